@@ -25,7 +25,7 @@ option(TIMEJERK_BUILD_TESTS "Build the GoogleTest suite and register it with cte
 option(TIMEJERK_BUILD_EXAMPLES "Build the C++ example binary timejerk_example" ON)
 option(TIMEJERK_BUILD_BENCHMARKS "Build the C++ benchmark binaries (benchmarks/cpp/*.cpp)" OFF)
 
-# ---- system dependencies (Debian: libeigen3-dev liborocos-kdl-dev liburdfdom-dev) ----
+# ---- system dependencies (Debian: libeigen3-dev liborocos-kdl-dev liburdfdom-dev libnlopt-cxx-dev) ----
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
@@ -40,6 +40,18 @@ target_include_directories(timejerk_kdl SYSTEM INTERFACE ${TIMEJERK_KDL_INCLUDE_
 # urdfdom's config rejects a version argument.
 find_package(urdfdom REQUIRED)
 
+# NLopt (the SQP planner). Debian's libnlopt-cxx-dev ships two configs named NLopt
+# (cmake/nlopt: target NLopt::nlopt, cmake/nlopt_cxx: NLopt::nlopt_cxx); nlopt.hpp is a header
+# over the C API, so either library serves.
+find_package(NLopt 2.6 CONFIG REQUIRED)
+if(TARGET NLopt::nlopt_cxx)
+  set(TIMEJERK_NLOPT_TARGET NLopt::nlopt_cxx)
+elseif(TARGET NLopt::nlopt)
+  set(TIMEJERK_NLOPT_TARGET NLopt::nlopt)
+else()
+  message(FATAL_ERROR "NLopt found at ${NLopt_DIR} but it defines neither NLopt::nlopt_cxx nor NLopt::nlopt")
+endif()
+
 # ---- the core library ----
 file(GLOB TIMEJERK_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
 add_library(timejerk_core STATIC ${TIMEJERK_CORE_SOURCES})
@@ -48,7 +60,7 @@ target_include_directories(timejerk_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cpp
 target_compile_definitions(timejerk_core PUBLIC TIMEJERK_VERSION="${TIMEJERK_VERSION}")
 target_link_libraries(timejerk_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE timejerk_kdl ${urdfdom_LIBRARIES})
+  PRIVATE timejerk_kdl ${urdfdom_LIBRARIES} ${TIMEJERK_NLOPT_TARGET})
 target_include_directories(timejerk_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(timejerk_core PRIVATE -Wall -Wextra -Wpedantic)

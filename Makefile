@@ -7,7 +7,7 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 BUILD_DIR := build/cmake
-APT_PACKAGES := g++ make libeigen3-dev liborocos-kdl-dev liburdfdom-dev libgtest-dev
+APT_PACKAGES := g++ make libeigen3-dev liborocos-kdl-dev liburdfdom-dev libgtest-dev libnlopt-cxx-dev
 JOBS ?= 2
 
 .PHONY: all system-deps venv install build test ctest pytest demo reproduce readme-results bench stubs clean

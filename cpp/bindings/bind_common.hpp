@@ -26,6 +26,7 @@ void bind_spline(py::module_& m);
 void bind_objective(py::module_& m);
 void bind_optimizer(py::module_& m);
 void bind_task(py::module_& m);
+void bind_sqp(py::module_& m);
 
 // An argument type annotated `numpy.typing.ArrayLike` in signatures (pybind11's Eigen casters
 // would raise TypeError for bad values and annotate a fixed dtype).

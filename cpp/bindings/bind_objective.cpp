@@ -18,6 +18,12 @@ std::string vector_text(const Eigen::VectorXd& v) {
   return out.str();
 }
 
+template <typename M>
+py::object optional_array(const M& a) {
+  if (a.size() == 0) return py::none();
+  return py::cast(a);
+}
+
 py::array_t<bool> bool_array(const Eigen::Array<bool, Eigen::Dynamic, 1>& a) {
   py::array_t<bool> out(a.size());
   auto w = out.mutable_unchecked<1>();
@@ -42,6 +48,32 @@ void bind_objective(py::module_& m) {
       .def_readonly("violation", &Evaluation::violation,
                     "Sum over joints and limited quantities of max(0, max/limit - 1); 0 iff "
                     "feasible.")
+      .def_property_readonly(
+          "fitness_gradient", [](const Evaluation& e) { return optional_array(e.fitness_gradient); },
+          "(N,) d fitness / d dt_i [1/s], or None unless evaluate(dt, gradient=True).")
+      .def_property_readonly(
+          "jerk_gradient", [](const Evaluation& e) { return optional_array(e.jerk_gradient); },
+          "(N,) d J / d dt_i [rad/s^4], or None.")
+      .def_property_readonly(
+          "total_time_gradient",
+          [](const Evaluation& e) -> py::object {
+            if (e.fitness_gradient.size() == 0) return py::none();
+            return py::cast(Eigen::VectorXd::Ones(e.fitness_gradient.size()).eval());
+          },
+          "(N,) d T / d dt_i = 1 [-], or None.")
+      .def_property_readonly(
+          "max_velocity_gradient",
+          [](const Evaluation& e) { return optional_array(e.max_velocity_gradient); },
+          "(n, N) d max|q_p'| / d dt_i [rad/s^2] at the located argmax (a subgradient at ties), "
+          "or None.")
+      .def_property_readonly(
+          "max_acceleration_gradient",
+          [](const Evaluation& e) { return optional_array(e.max_acceleration_gradient); },
+          "(n, N) d max|q_p''| / d dt_i [rad/s^3], or None.")
+      .def_property_readonly(
+          "max_jerk_gradient",
+          [](const Evaluation& e) { return optional_array(e.max_jerk_gradient); },
+          "(n, N) d max|q_p'''| / d dt_i [rad/s^4], or None.")
       .def("__repr__", [](const Evaluation& e) {
         return concat("Evaluation(total_time=", e.total_time, ", jerk=", e.jerk,
                       ", fitness=", e.fitness, ", feasible=", e.feasible ? "True" : "False",
@@ -98,12 +130,15 @@ violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 i
       .def_property_readonly("degree", &TimeJerkObjective::degree, "Spline degree k.")
       .def(
           "evaluate",
-          [](const TimeJerkObjective& o, const ArrayLike& dt) {
+          [](const TimeJerkObjective& o, const ArrayLike& dt, bool gradient) {
             const Eigen::VectorXd h = to_vector(dt, "dt", -1, true);
             py::gil_scoped_release release;
-            return o.evaluate(h);
+            return o.evaluate(h, gradient);
           },
-          py::arg("dt"), "The objective at dt (N,) [s] (finite, > 0).")
+          py::arg("dt"), py::arg("gradient") = false,
+          "The objective at dt (N,) [s] (finite, > 0). gradient=True also computes the exact "
+          "derivatives with respect to dt (the *_gradient attributes; one adjoint solve on the "
+          "factored spline system); otherwise they are None and nothing extra is computed.")
       .def(
           "evaluate_batch",
           [](const TimeJerkObjective& o, const ArrayLike& X, const IntLike& threads) {

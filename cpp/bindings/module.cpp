@@ -29,4 +29,5 @@ PYBIND11_MODULE(_core, m) {
   bind_objective(m);
   bind_optimizer(m);
   bind_task(m);
+  bind_sqp(m);
 }

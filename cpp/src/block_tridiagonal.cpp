@@ -165,27 +165,28 @@ struct Kernel {
   }
 
   // Forward: R_i := S_i^{-1} (R_i - B_{i-1}^T R_{i-1}); back: R_i -= W_i R_{i+1}.
+  // `ld` >= cols is the row stride of rhs (a block of columns of a wider right-hand side).
   template <int NJ>
   static void solve(int m_runtime, int blocks, const double* upper, const double* inv,
-                    const double* gain, double* rhs, int cols) {
+                    const double* gain, double* rhs, int cols, int ld) {
     const int m = M > 0 ? M : m_runtime;
     const int n = NJ > 0 ? NJ : cols;
     const int mm = m * m;
-    const std::size_t stride = static_cast<std::size_t>(m) * n;
-    double* g = scratch(stride);
+    const std::size_t stride = static_cast<std::size_t>(m) * ld;
+    double* g = scratch(static_cast<std::size_t>(m) * n);
     for (int i = 0; i < blocks; ++i) {
       double* R = rhs + i * stride;
-      std::copy(R, R + stride, g);
+      for (int r = 0; r < m; ++r) std::copy(R + r * ld, R + r * ld + n, g + r * n);
       if (i > 0) {
         const double* B = upper + (i - 1) * mm;
         const double* P = R - stride;
         for (int r = 0; r < m; ++r)
-          for (int s = 0; s < m; ++s) rows::axpy<NJ>(-B[s * m + r], P + s * n, g + r * n, n);
+          for (int s = 0; s < m; ++s) rows::axpy<NJ>(-B[s * m + r], P + s * ld, g + r * n, n);
       }
       const double* Si = inv + i * mm;
       for (int r = 0; r < m; ++r) {
-        rows::scale<NJ>(Si[r * m], g, R + r * n, n);
-        for (int s = 1; s < m; ++s) rows::axpy<NJ>(Si[r * m + s], g + s * n, R + r * n, n);
+        rows::scale<NJ>(Si[r * m], g, R + r * ld, n);
+        for (int s = 1; s < m; ++s) rows::axpy<NJ>(Si[r * m + s], g + s * n, R + r * ld, n);
       }
     }
     for (int i = blocks - 2; i >= 0; --i) {
@@ -193,7 +194,7 @@ struct Kernel {
       const double* X = R + stride;
       const double* W = gain + i * mm;
       for (int r = 0; r < m; ++r)
-        for (int s = 0; s < m; ++s) rows::axpy<NJ>(-W[r * m + s], X + s * n, R + r * n, n);
+        for (int s = 0; s < m; ++s) rows::axpy<NJ>(-W[r * m + s], X + s * ld, R + r * ld, n);
     }
   }
 
@@ -256,11 +257,16 @@ void BlockTridiagonal::solve(double* rhs, int columns) const {
   if (!factored_) throw Error("BlockTridiagonal::solve called before factor()");
   if (blocks_ == 0 || columns == 0) return;
   dispatch(m_, [&](auto kernel) {
-    if (columns == 6)  // the common arm: a compile-time column count
-      kernel.template solve<6>(m_, blocks_, upper_.data(), inv_.data(), gain_.data(), rhs, 6);
-    else
+    // The common arm (6 joints, or a multiple of 6 adjoint right-hand sides): blocks of 6
+    // columns with a compile-time width; the columns are independent.
+    if (columns % 6 == 0) {
+      for (int c = 0; c < columns; c += 6)
+        kernel.template solve<6>(m_, blocks_, upper_.data(), inv_.data(), gain_.data(), rhs + c,
+                                 6, columns);
+    } else {
       kernel.template solve<0>(m_, blocks_, upper_.data(), inv_.data(), gain_.data(), rhs,
-                               columns);
+                               columns, columns);
+    }
   });
 }
 

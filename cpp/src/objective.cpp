@@ -1,5 +1,6 @@
 #include "timejerk/objective.hpp"
 
+#include "objective_workspace.hpp"
 #include "timejerk/bernstein.hpp"
 #include "timejerk/errors.hpp"
 #include "timejerk/spline_system.hpp"
@@ -12,25 +13,6 @@
 #include <vector>
 
 namespace timejerk {
-namespace {
-
-// Per-thread scratch: after the first call of a given size, evaluate() does not allocate
-// except for the (n,) result vectors.
-struct Workspace {
-  SplineSystem system;
-  RowMatrixXd derivatives;
-  std::vector<double> jerk_integrals, hulls, lowers;
-  std::vector<MaxAbsResult> maxima;
-};
-
-Workspace& workspace(int degree) {
-  thread_local Workspace ws;
-  if (ws.system.degree() != degree) ws.system.set_degree(degree);
-  return ws;
-}
-
-}  // namespace
-
 TimeJerkObjective::TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd vmax,
                                      Eigen::VectorXd amax, std::optional<Eigen::VectorXd> jmax,
                                      double a, double b, int degree)
@@ -58,10 +40,17 @@ Evaluation TimeJerkObjective::evaluate(const Eigen::Ref<const Eigen::VectorXd>& 
   return out;
 }
 
+Evaluation TimeJerkObjective::evaluate(const Eigen::Ref<const Eigen::VectorXd>& dt,
+                                       bool gradient) const {
+  Evaluation out = evaluate(dt);
+  if (gradient) gradient_into(out, true);
+  return out;
+}
+
 void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& dt,
                                       Evaluation& out) const {
   const int N = dimension(), n = dof();
-  Workspace& ws = workspace(degree_);
+  ObjectiveWorkspace& ws = objective_workspace(degree_);
   ws.system.assemble(dt);
   ws.system.solve(increments_, ws.derivatives);
   // No coefficient is stored: the scan gives the jerk integrals and the hull bounds, and the
@@ -87,7 +76,7 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
   out.max_acceleration.resize(n);
   out.max_jerk.resize(n);
   for (int d = 1; d <= 3; ++d) {
-    const Eigen::VectorXd* limits = d == 1 ? &vmax_ : d == 2 ? &amax_ : jmax_ ? &*jmax_ : nullptr;
+    const Eigen::VectorXd* limits = this->limits(d);
     Eigen::VectorXd& max = d == 1 ? out.max_velocity : d == 2 ? out.max_acceleration : out.max_jerk;
     ws.system.maxima(increments_, ws.derivatives, ws.hulls.data(), ws.lowers.data(), d,
                      limits ? limits->data() : nullptr, ws.maxima.data());

@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanMethod', 'Result', 'Robot', 'SCurve', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize']
+__all__: list[str] = ['Arc', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanMethod', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -594,9 +594,19 @@ class Evaluation:
         a T + b J.
         """
     @property
+    def fitness_gradient(self) -> typing.Any:
+        """
+        (N,) d fitness / d dt_i [1/s], or None unless evaluate(dt, gradient=True).
+        """
+    @property
     def jerk(self) -> float:
         """
         J = sum_j sqrt(int jerk_j^2 dt / T) [rad/s^3].
+        """
+    @property
+    def jerk_gradient(self) -> typing.Any:
+        """
+        (N,) d J / d dt_i [rad/s^4], or None.
         """
     @property
     def max_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -604,9 +614,19 @@ class Evaluation:
         (n,) certified max |q''| [rad/s^2].
         """
     @property
+    def max_acceleration_gradient(self) -> typing.Any:
+        """
+        (n, N) d max|q_p''| / d dt_i [rad/s^3], or None.
+        """
+    @property
     def max_jerk(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) certified max |q'''| [rad/s^3].
+        """
+    @property
+    def max_jerk_gradient(self) -> typing.Any:
+        """
+        (n, N) d max|q_p'''| / d dt_i [rad/s^4], or None.
         """
     @property
     def max_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -614,9 +634,19 @@ class Evaluation:
         (n,) certified max |q'| [rad/s].
         """
     @property
+    def max_velocity_gradient(self) -> typing.Any:
+        """
+        (n, N) d max|q_p'| / d dt_i [rad/s^2] at the located argmax (a subgradient at ties), or None.
+        """
+    @property
     def total_time(self) -> float:
         """
         T = sum(dt) [s].
+        """
+    @property
+    def total_time_gradient(self) -> typing.Any:
+        """
+        (N,) d T / d dt_i = 1 [-], or None.
         """
     @property
     def violation(self) -> float:
@@ -684,9 +714,9 @@ class TimeJerkObjective:
         """
     def __repr__(self) -> str:
         ...
-    def evaluate(self, dt: numpy.typing.ArrayLike) -> Evaluation:
+    def evaluate(self, dt: numpy.typing.ArrayLike, gradient: bool = False) -> Evaluation:
         """
-        The objective at dt (N,) [s] (finite, > 0).
+        The objective at dt (N,) [s] (finite, > 0). gradient=True also computes the exact derivatives with respect to dt (the *_gradient attributes; one adjoint solve on the factored spline system); otherwise they are None and nothing extra is computed.
         """
     def evaluate_batch(self, X: numpy.typing.ArrayLike, threads: typing.SupportsIndex = 1) -> EvaluationBatch:
         """
@@ -1517,11 +1547,290 @@ class Result:
         """
         Wall time of the run [s].
         """
+class SqpAlgorithm:
+    """
+    NLopt algorithm of sqp_minimize.
+    
+    Members:
+    
+      slsqp : NLOPT_LD_SLSQP: sequential least-squares QP.
+    
+      mma : NLOPT_LD_MMA: method of moving asymptotes.
+    
+      ccsaq : NLOPT_LD_CCSAQ: conservative quadratic approximations.
+    
+      auglag_lbfgs : NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (default: fastest on Task.paper()).
+    """
+    __members__: typing.ClassVar[dict[str, SqpAlgorithm]]
+    auglag_lbfgs: typing.ClassVar[SqpAlgorithm]
+    ccsaq: typing.ClassVar[SqpAlgorithm]
+    mma: typing.ClassVar[SqpAlgorithm]
+    slsqp: typing.ClassVar[SqpAlgorithm]
+    @typing.overload
+    def __eq__(self, other: SqpAlgorithm) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SqpAlgorithm) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SqpStatus:
+    """
+    How sqp_minimize ended.
+    
+    Members:
+    
+      converged : Tolerance reached; dt certified feasible.
+    
+      max_evaluations : Stopped at max_evaluations or max_time; dt the best feasible iterate.
+    
+      stalled : The solver stopped early (round-off, line search); the best feasible iterate kept.
+    
+      infeasible : No evaluated point was certified feasible; dt the least violation.
+    """
+    __members__: typing.ClassVar[dict[str, SqpStatus]]
+    converged: typing.ClassVar[SqpStatus]
+    infeasible: typing.ClassVar[SqpStatus]
+    max_evaluations: typing.ClassVar[SqpStatus]
+    stalled: typing.ClassVar[SqpStatus]
+    @typing.overload
+    def __eq__(self, other: SqpStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SqpStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SqpOptions:
+    """
+    Options of sqp_minimize (validated when it runs).
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def algorithm(self) -> SqpAlgorithm:
+        """
+        SqpAlgorithm (default auglag_lbfgs).
+        """
+    @algorithm.setter
+    def algorithm(self, arg0: SqpAlgorithm) -> None:
+        ...
+    @property
+    def box_hi(self) -> float:
+        """
+        Upper bound of dt_i in reference intervals.
+        """
+    @box_hi.setter
+    def box_hi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def box_lo(self) -> float:
+        """
+        Lower bound of dt_i in reference intervals.
+        """
+    @box_lo.setter
+    def box_lo(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ftol_rel(self) -> float:
+        """
+        Relative fitness tolerance.
+        """
+    @ftol_rel.setter
+    def ftol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gradient_fraction(self) -> float:
+        """
+        Constraint rows below this fraction of their limit carry no gradient.
+        """
+    @gradient_fraction.setter
+    def gradient_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        The constraint model's limits are (1 - margin) x limit, in [0, 0.5).
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_evaluations(self) -> int:
+        """
+        Cap on objective+gradient evaluations (>= 1).
+        """
+    @max_evaluations.setter
+    def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_time(self) -> float:
+        """
+        Wall-clock cap [s]; 0: none.
+        """
+    @max_time.setter
+    def max_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def per_joint(self) -> bool:
+        """
+        One constraint per (quantity, segment, joint) instead of per (quantity, segment).
+        """
+    @per_joint.setter
+    def per_joint(self, arg0: bool) -> None:
+        ...
+    @property
+    def reference_interval(self) -> float:
+        """
+        The uniform interval the box is relative to [s]; 0: mean of the start.
+        """
+    @reference_interval.setter
+    def reference_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def xtol_rel(self) -> float:
+        """
+        Relative tolerance on log dt.
+        """
+    @xtol_rel.setter
+    def xtol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SqpIteration:
+    """
+    One objective+gradient evaluation of a run.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def best_fitness(self) -> float:
+        """
+        Best certified-feasible fitness so far (inf before the first).
+        """
+    @property
+    def evaluation(self) -> int:
+        """
+        1-based evaluation count.
+        """
+    @property
+    def fitness(self) -> float:
+        """
+        Fitness at this point.
+        """
+    @property
+    def violation(self) -> float:
+        """
+        Certified violation (0 iff feasible).
+        """
+class SqpResult:
+    """
+    The result of sqp_minimize.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (N,) [s] the best certified-feasible iterate.
+        """
+    @property
+    def evaluation(self) -> Evaluation:
+        """
+        Evaluation at dt.
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Objective+gradient evaluations.
+        """
+    @property
+    def feasible(self) -> bool:
+        """
+        dt certified feasible.
+        """
+    @property
+    def history(self) -> list[SqpIteration]:
+        """
+        list of SqpIteration, per evaluation.
+        """
+    @property
+    def message(self) -> str:
+        """
+        What stopped the run, in words.
+        """
+    @property
+    def nlopt_result(self) -> int:
+        """
+        NLopt's result code.
+        """
+    @property
+    def status(self) -> SqpStatus:
+        """
+        SqpStatus.
+        """
 def optimize(task: Task, method: PlanMethod = ..., swarm: SwarmOptions = ..., box_lo: typing.SupportsFloat | typing.SupportsIndex = 0.25, box_hi: typing.SupportsFloat | typing.SupportsIndex = 2.0, callback: typing.Any = None) -> Result:
     """
     The engine behind timejerk.optimize: minimise task's time-jerk objective over dt in
     [box_lo, box_hi] x the uniform interval with the swarm options (its method is set from `method`),
     or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
     GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
+    """
+def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, options: SqpOptions = ...) -> SqpResult:
+    """
+    Minimises objective's fitness over dt from `start` (N,) [s] with NLopt and the exact
+    adjoint gradients: variables log dt in [box_lo, box_hi] x reference_interval, one constraint per
+    segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
+    feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.
     """
 __version__: str

@@ -29,6 +29,35 @@ struct Evaluation {
   Eigen::VectorXd max_jerk;          ///< (n,) certified max |q'''| [rad/s^3]
   bool feasible = false;             ///< every certified max within its limit
   double violation = 0.0;            ///< sum of relative excesses (>= 0, 0 iff feasible)
+
+  // Filled by evaluate(dt, true) only (empty otherwise). Exact derivatives with respect to
+  // every dt_i (adjoint of the spline system). A maximum is differentiated at its argmax (the
+  // located peak, whose value is within the certification tolerance of the bound): a
+  // subgradient where two peaks tie. dT/ddt_i = 1.
+  Eigen::VectorXd fitness_gradient;           ///< (N,) d fitness / d dt_i [1/s]
+  Eigen::VectorXd jerk_gradient;              ///< (N,) d J / d dt_i [rad/s^4]
+  Eigen::MatrixXd max_velocity_gradient;      ///< (n, N) d max|q_p'| / d dt_i [rad/s^2]
+  Eigen::MatrixXd max_acceleration_gradient;  ///< (n, N) d max|q_p''| / d dt_i [rad/s^3]
+  Eigen::MatrixXd max_jerk_gradient;          ///< (n, N) d max|q_p'''| / d dt_i [rad/s^4]
+};
+
+/// The smooth constraint model of the limits for gradient solvers (TimeJerkObjective::
+/// limit_constraints). One constraint per limited quantity x in {v, a, (jerk if jmax)} and
+/// segment j (and joint p when `per_joint`):
+///   c = max over the joints p (or for joint p) of max_{t in segment j} |q_p^(x)(t)| / limit_p - 1,
+/// <= 0 when the segment is within its limits. Each segment maximum is a located local peak
+/// (not the certified bound: smooth in dt); rows are ordered (x, j) or (x, j, p). The gradient
+/// row of a constraint is computed only when its peak ratio is >= `fraction` (else zero: a
+/// constraint that far from active does not shape the local model).
+struct LimitConstraints {
+  Eigen::VectorXd value;  ///< (count,) c [-]
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian;  ///< (count, N) [1/s]
+  int with_gradient = 0;  ///< rows whose gradient was computed
+};
+
+struct LimitConstraintOptions {
+  double fraction = 0.9;   ///< rows with peak / limit >= fraction get their gradient, in [0, 1]
+  bool per_joint = false;  ///< one row per (x, j, p) instead of per (x, j)
 };
 
 /// evaluate() for M rows of dt at once: row r of every array belongs to X.row(r).
@@ -58,6 +87,23 @@ class TimeJerkObjective {
   /// result does not depend on the thread.
   Evaluation evaluate(const Eigen::Ref<const Eigen::VectorXd>& dt) const;
 
+  /// As evaluate(dt), and with `gradient` also the exact derivatives (Evaluation's *_gradient
+  /// fields): one extra adjoint solve with 4n right-hand sides on the already factored system.
+  Evaluation evaluate(const Eigen::Ref<const Eigen::VectorXd>& dt, bool gradient) const;
+
+  /// evaluate(dt, with the gradient of the fitness only) into `out` (its max_*_gradient stay
+  /// empty), and the limit constraints with their Jacobian into `constraints`. The SQP's
+  /// callback; thread-safe like evaluate().
+  void limit_constraints(const Eigen::Ref<const Eigen::VectorXd>& dt,
+                         const LimitConstraintOptions& options, Evaluation& out,
+                         LimitConstraints& constraints) const;
+
+  /// Number of limited quantities (2, or 3 with jmax) and rows of limit_constraints().
+  int limited_quantities() const { return jmax_ ? 3 : 2; }
+  int constraint_count(bool per_joint) const {
+    return limited_quantities() * dimension() * (per_joint ? dof() : 1);
+  }
+
   /// evaluate() for every row of X (M, N), on `threads` std::threads (1..kMaxThreads = 256;
   /// rows split in contiguous chunks). Bit-identical to row-by-row evaluate() for any thread
   /// count. All rows are validated before any work starts.
@@ -73,6 +119,11 @@ class TimeJerkObjective {
 
  private:
   void evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& dt, Evaluation& out) const;
+  // The gradient part (objective_gradient.cpp); `maxima`: also the max_*_gradient fields.
+  void gradient_into(Evaluation& out, bool maxima) const;
+  const Eigen::VectorXd* limits(int derivative) const {
+    return derivative == 1 ? &vmax_ : derivative == 2 ? &amax_ : jmax_ ? &*jmax_ : nullptr;
+  }
 
   Eigen::MatrixXd waypoints_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> increments_;  // (N, n)

@@ -1,0 +1,87 @@
+"""The gradient planner's engine (beyond the paper): exact gradients and NLopt's solvers.
+
+1. build/cmake/bench_gradient: evaluate vs evaluate + gradient (T, J, fitness and the 3n maxima)
+   and limit_constraints (the SQP callback) at N = 25 ... 1600, n = 6, k = 7.
+2. timejerk._core.sqp_minimize on Task.paper() from the uniform dt with each NLopt algorithm
+   (SLSQP, MMA, CCSAQ, AUGLAG+LBFGS): fitness, wall time, evaluations, status.
+3. The default from 20 random starts (dt = uniform x U(0.4, 1.5), seed 11): spread of the results.
+
+    .venv/bin/python benchmarks/bench_sqp.py [--quick]
+"""
+
+import json
+import pathlib
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+import timejerk
+from timejerk import _core
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BINARY = ROOT / "build" / "cmake" / "bench_gradient"
+TARGET = 8.2075 * 1.0005  # SciPy SLSQP + finite differences on the same objective (issue 11)
+
+
+def best_time(f, repeats):
+    best, out = float("inf"), None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = f()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def main(quick: bool) -> None:
+    print("1. evaluate vs evaluate + gradient (one thread, k = 7, n = 6), us per call")
+    lines = subprocess.run([str(BINARY)] + (["--quick"] if quick else []), check=True,
+                           capture_output=True, text=True).stdout.splitlines()
+    rows = [json.loads(line) for line in lines]
+    print(f"{'N':>6} {'evaluate':>10} {'+gradient':>10} {'ratio':>6} {'constraints':>12} "
+          f"{'rows':>6} {'w/ grad':>8}")
+    for r in rows:
+        print(f"{r['N']:>6} {r['evaluate_us']:>10.1f} {r['evaluate_gradient_us']:>10.1f} "
+              f"{r['ratio']:>6.2f} {r['limit_constraints_us']:>12.1f} {r['constraint_rows']:>6} "
+              f"{r['rows_with_gradient']:>8}")
+
+    task = timejerk.Task.paper()
+    obj = task.objective
+    uniform = task.uniform_dt
+    print(f"\n2. sqp_minimize on Task.paper() (N = {task.intervals}) from the uniform dt "
+          f"(fitness {obj.evaluate(uniform).fitness:.4f}); target <= {TARGET:.4f} in <= 100 ms")
+    print(f"{'algorithm':>14} {'fitness':>9} {'T [s]':>7} {'J':>7} {'ms':>8} {'evals':>6}  status")
+    repeats = 1 if quick else 3
+    for algorithm in [_core.SqpAlgorithm.slsqp, _core.SqpAlgorithm.mma,
+                      _core.SqpAlgorithm.ccsaq, _core.SqpAlgorithm.auglag_lbfgs]:
+        opts = _core.SqpOptions()
+        opts.algorithm = algorithm
+        opts.reference_interval = float(uniform[0])
+        opts.max_evaluations = 3000
+        seconds, r = best_time(lambda: _core.sqp_minimize(obj, uniform, opts), repeats)
+        e = r.evaluation
+        print(f"{algorithm.name:>14} {e.fitness:>9.4f} {e.total_time:>7.3f} {e.jerk:>7.3f} "
+              f"{seconds * 1e3:>8.1f} {r.evaluations:>6}  {r.status.name}"
+              f"{'' if r.feasible else ' (infeasible)'}")
+
+    print("\n3. default options from 20 random starts (uniform x U(0.4, 1.5), seed 11)")
+    rng = np.random.default_rng(11)
+    opts = _core.SqpOptions()
+    opts.reference_interval = float(uniform[0])
+    results, times = [], []
+    for _ in range(5 if quick else 20):
+        start = uniform * rng.uniform(0.4, 1.5, uniform.shape)
+        t0 = time.perf_counter()
+        r = _core.sqp_minimize(obj, start, opts)
+        times.append(time.perf_counter() - t0)
+        results.append(r.evaluation.fitness if r.feasible else float("inf"))
+    results = np.array(results)
+    best = results.min()
+    print(f"  best {best:.5f}, worst {results.max():.5f} ({(results.max() / best - 1) * 100:.3f} % "
+          f"above), all within 0.1 %: {bool(np.all(results <= best * 1.001))}; "
+          f"median {np.median(times) * 1e3:.0f} ms per run")
+
+
+if __name__ == "__main__":
+    main("--quick" in sys.argv[1:])

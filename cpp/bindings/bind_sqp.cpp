@@ -1,0 +1,86 @@
+// timejerk._core.sqp_minimize and its plain-data option/result types (the gradient planner's
+// engine, beyond the paper).
+#include "bind_common.hpp"
+
+#include "timejerk/errors.hpp"
+#include "timejerk/sqp.hpp"
+
+namespace timejerk::bindings {
+
+void bind_sqp(py::module_& m) {
+  py::enum_<SqpAlgorithm>(m, "SqpAlgorithm", "NLopt algorithm of sqp_minimize.")
+      .value("slsqp", SqpAlgorithm::slsqp, "NLOPT_LD_SLSQP: sequential least-squares QP.")
+      .value("mma", SqpAlgorithm::mma, "NLOPT_LD_MMA: method of moving asymptotes.")
+      .value("ccsaq", SqpAlgorithm::ccsaq, "NLOPT_LD_CCSAQ: conservative quadratic approximations.")
+      .value("auglag_lbfgs", SqpAlgorithm::auglag_lbfgs,
+             "NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (default: fastest on Task.paper()).");
+  py::enum_<SqpStatus>(m, "SqpStatus", "How sqp_minimize ended.")
+      .value("converged", SqpStatus::converged, "Tolerance reached; dt certified feasible.")
+      .value("max_evaluations", SqpStatus::max_evaluations,
+             "Stopped at max_evaluations or max_time; dt the best feasible iterate.")
+      .value("stalled", SqpStatus::stalled,
+             "The solver stopped early (round-off, line search); the best feasible iterate kept.")
+      .value("infeasible", SqpStatus::infeasible,
+             "No evaluated point was certified feasible; dt the least violation.");
+
+  py::class_<SqpOptions>(m, "SqpOptions", "Options of sqp_minimize (validated when it runs).")
+      .def(py::init<>())
+      .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default auglag_lbfgs).")
+      .def_readwrite("reference_interval", &SqpOptions::reference_interval,
+                     "The uniform interval the box is relative to [s]; 0: mean of the start.")
+      .def_readwrite("box_lo", &SqpOptions::box_lo, "Lower bound of dt_i in reference intervals.")
+      .def_readwrite("box_hi", &SqpOptions::box_hi, "Upper bound of dt_i in reference intervals.")
+      .def_readwrite("ftol_rel", &SqpOptions::ftol_rel, "Relative fitness tolerance.")
+      .def_readwrite("xtol_rel", &SqpOptions::xtol_rel, "Relative tolerance on log dt.")
+      .def_readwrite("max_evaluations", &SqpOptions::max_evaluations,
+                     "Cap on objective+gradient evaluations (>= 1).")
+      .def_readwrite("max_time", &SqpOptions::max_time, "Wall-clock cap [s]; 0: none.")
+      .def_readwrite("margin", &SqpOptions::margin,
+                     "The constraint model's limits are (1 - margin) x limit, in [0, 0.5).")
+      .def_readwrite("gradient_fraction", &SqpOptions::gradient_fraction,
+                     "Constraint rows below this fraction of their limit carry no gradient.")
+      .def_readwrite("per_joint", &SqpOptions::per_joint,
+                     "One constraint per (quantity, segment, joint) instead of per (quantity, "
+                     "segment).");
+
+  py::class_<SqpIteration>(m, "SqpIteration", "One objective+gradient evaluation of a run.")
+      .def_readonly("evaluation", &SqpIteration::evaluation, "1-based evaluation count.")
+      .def_readonly("fitness", &SqpIteration::fitness, "Fitness at this point.")
+      .def_readonly("violation", &SqpIteration::violation, "Certified violation (0 iff feasible).")
+      .def_readonly("best_fitness", &SqpIteration::best_fitness,
+                    "Best certified-feasible fitness so far (inf before the first).")
+      .def("__repr__", [](const SqpIteration& it) {
+        return concat("SqpIteration(evaluation=", it.evaluation, ", fitness=", it.fitness,
+                      ", violation=", it.violation, ", best_fitness=", it.best_fitness, ")");
+      });
+
+  py::class_<SqpResult>(m, "SqpResult", "The result of sqp_minimize.")
+      .def_readonly("status", &SqpResult::status, "SqpStatus.")
+      .def_readonly("message", &SqpResult::message, "What stopped the run, in words.")
+      .def_readonly("dt", &SqpResult::dt, "(N,) [s] the best certified-feasible iterate.")
+      .def_readonly("evaluation", &SqpResult::evaluation, "Evaluation at dt.")
+      .def_readonly("feasible", &SqpResult::feasible, "dt certified feasible.")
+      .def_readonly("history", &SqpResult::history, "list of SqpIteration, per evaluation.")
+      .def_readonly("evaluations", &SqpResult::evaluations, "Objective+gradient evaluations.")
+      .def_readonly("nlopt_result", &SqpResult::nlopt_result, "NLopt's result code.")
+      .def("__repr__", [](const SqpResult& r) {
+        return concat("SqpResult(status=", static_cast<int>(r.status), ", fitness=",
+                      r.evaluation.fitness, ", feasible=", r.feasible ? "True" : "False",
+                      ", evaluations=", r.evaluations, ")");
+      });
+
+  m.def(
+      "sqp_minimize",
+      [](const TimeJerkObjective& objective, const ArrayLike& start, const SqpOptions& options) {
+        const Eigen::VectorXd x = to_vector(start, "start", objective.dimension(), true);
+        py::gil_scoped_release release;
+        return sqp_minimize(objective, x, options);
+      },
+      py::arg("objective"), py::arg("start"), py::arg("options") = SqpOptions(),
+      R"doc(Minimises objective's fitness over dt from `start` (N,) [s] with NLopt and the exact
+adjoint gradients: variables log dt in [box_lo, box_hi] x reference_interval, one constraint per
+segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
+feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.)doc");
+}
+
+}  // namespace timejerk::bindings
