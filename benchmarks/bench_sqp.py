@@ -19,19 +19,11 @@ import numpy as np
 
 import timejerk
 from timejerk import _core
+from timing import best_time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BINARY = ROOT / "build" / "cmake" / "bench_gradient"
 TARGET = 8.2075 * 1.0005  # SciPy SLSQP + finite differences on the same objective (issue 11)
-
-
-def best_time(f, repeats):
-    best, out = float("inf"), None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def main(quick: bool) -> None:
@@ -59,7 +51,8 @@ def main(quick: bool) -> None:
         opts.algorithm = algorithm
         opts.reference_interval = float(uniform[0])
         opts.max_evaluations = 3000
-        seconds, r = best_time(lambda: _core.sqp_minimize(obj, uniform, opts), repeats)
+        seconds = best_time(lambda: _core.sqp_minimize(obj, uniform, opts), repeats, 0.0)
+        r = _core.sqp_minimize(obj, uniform, opts)  # deterministic: the timed runs' result
         e = r.evaluation
         print(f"{algorithm.name:>14} {e.fitness:>9.4f} {e.total_time:>7.3f} {e.jerk:>7.3f} "
               f"{seconds * 1e3:>8.1f} {r.evaluations:>6}  {r.status.name}"

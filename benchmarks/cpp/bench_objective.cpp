@@ -12,6 +12,7 @@
 //
 //   build/cmake/bench_objective [--quick]
 #include "../../tests/cpp/test_spline_support.hpp"  // synthetic_waypoints, shared with the tests
+#include "bench_timing.hpp"
 #include "timejerk/objective.hpp"
 #include "timejerk/spline_system.hpp"
 
@@ -39,28 +40,7 @@ Eigen::VectorXd bench_dt(int N, bool perturbed) {
   return dt;
 }
 
-using Clock = std::chrono::steady_clock;
-
-// Best of 7 runs of the mean time per call [us]; each run lasts about budget / 7 seconds.
-template <typename F>
-double time_us(F&& f, double budget) {
-  f();
-  int reps = 1;
-  for (;;) {
-    const auto t0 = Clock::now();
-    for (int r = 0; r < reps; ++r) f();
-    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (s > budget / 7 || reps > (1 << 24)) break;
-    reps *= 2;
-  }
-  double best = 1e300;
-  for (int k = 0; k < 7; ++k) {
-    const auto t0 = Clock::now();
-    for (int r = 0; r < reps; ++r) f();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count() * 1e6 / reps);
-  }
-  return best;
-}
+using timejerk::bench::time_us;
 
 volatile double sink = 0.0;
 
