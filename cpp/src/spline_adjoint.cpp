@@ -17,8 +17,8 @@ struct Tables {
   std::array<Eigen::MatrixXd, 4> mono;        // mono[d](l, e): coefficient of s^l in H_e^(d)
   Eigen::MatrixXd jerk;                       // int_0^1 H_e''' H_f''' ds, (2m+2, 2m+2)
   // Acting on the scaled end data V_f = h^r(f) u_f, f = 1..2m+1 (u_0 = 0): rows 0..2m-1 give
-  // (E V)_e and rows 2m..4m-1 (E R V)_e for the unknown data e (R = diag r), rows 4m.. (Q V)_e
-  // for e = 1..2m+1 (Q = jerk).
+  // sum_f E(e,f) x(e,f) V_f for the unknown data e, x = r(e) + r(f) - 2m - 1, and rows 2m..
+  // (Q V)_e for e = 1..2m+1 (Q = jerk).
   Eigen::MatrixXd stacked;
 };
 
@@ -48,13 +48,11 @@ Tables make_tables(int k) {
     for (int b = 0; b < j.rows(); ++b) t.jerk += j.row(a).transpose() * j.row(b) / (a + b + 1.0);
   const Eigen::MatrixXd& E = basis.energy;
   const int m = t.m, F = P - 1;
-  t.stacked.resize(4 * m + F, F);
+  t.stacked.resize(2 * m + F, F);
   for (int q = 0; q < 2 * m; ++q) {
     const int e = q < m ? 1 + q : m + 2 + (q - m);
-    for (int f = 1; f < P; ++f) {
-      t.stacked(q, f - 1) = E(e, f);
-      t.stacked(2 * m + q, f - 1) = E(e, f) * t.order[f];
-    }
+    for (int f = 1; f < P; ++f)
+      t.stacked(q, f - 1) = E(e, f) * (t.order[e] + t.order[f] - 2 * m - 1);
   }
   t.stacked.bottomRows(F) = t.jerk.bottomRightCorner(F, F);
   return t;
@@ -90,6 +88,64 @@ double polish(const double* d1, const double* d2, int n1, double lo, double hi, 
 
 }  // namespace
 
+// The per-segment work of prepare(); NJ > 0 fixes the joint count at compile time.
+template <int M, int NJ>
+void SplineAdjoint::prepare_segments(const RowMatrixXd& increments,
+                                     const RowMatrixXd& derivatives) {
+  const int n = NJ > 0 ? NJ : n_;
+  const int F = M > 0 ? 2 * M + 1 : P_ - 1, R = M > 0 ? 4 * M + 1 : 2 * m_ + F;
+  segment_.resize(static_cast<std::size_t>(F + R) * n);
+  const Tables& t = tables(k_);
+  double* V = segment_.data();             // (F, n): V_f = h^r(f) u_f, f = 1..2m+1
+  double* S = V + static_cast<std::size_t>(F) * n;  // (R, n): Tables::stacked V
+  for (int j = 0; j < N_; ++j) {  // one segment at a time: its data stay in L1
+    double* uj = u_.data() + static_cast<std::size_t>(j) * P_ * n;
+    std::fill(uj, uj + n, 0.0);
+    for (int e = 1; e < P_; ++e) {
+      double* o = uj + static_cast<std::size_t>(e) * n;
+      const double* src = e == m_ + 1 ? &increments(j, 0) : &derivatives(row(j, e), 0);
+      const double w = hp(j, t.order[e]);
+      double* v = V + static_cast<std::size_t>(e - 1) * n;
+      for (int p = 0; p < n; ++p) {
+        o[p] = src[p];
+        v[p] = w * src[p];
+      }
+    }
+    for (int r = 0; r < R; ++r) {
+      double* out = S + static_cast<std::size_t>(r) * n;
+      std::fill(out, out + n, 0.0);
+      for (int f = 0; f < F; ++f) {
+        const double w = t.stacked(r, f);
+        const double* v = V + static_cast<std::size_t>(f) * n;
+        for (int p = 0; p < n; ++p) out[p] += w * v[p];
+      }
+    }
+    // With x = r(e) + r(f) - 2m - 1 and V_f = h^r(f) u_f:
+    //   d/dh (1/2) dE_j/du_e = sum_f E(e,f) x h^(x-1) u_f = h^(r(e)-2m-2) sum_f E(e,f) x V_f,
+    //   dI_j/du_e = 2 h^(r(e)-5) (Q V)_e,   dI_j/dh = (1/h) sum_e (r(e) - 5/2) u_e dI_j/du_e
+    // (the last because the exponent r(e) + r(f) - 5 splits symmetrically between e and f).
+    for (int q = 0; q < 2 * m_; ++q) {
+      const int e = q < m_ ? 1 + q : m_ + 2 + (q - m_);
+      const double w = hp(j, t.order[e] - 2 * m_ - 2);
+      double* out = dg_.data() + (static_cast<std::size_t>(j) * 2 * m_ + q) * n;
+      const double* in = S + static_cast<std::size_t>(q) * n;
+      for (int p = 0; p < n; ++p) out[p] = w * in[p];
+    }
+    double* jh = jerk_h_.data() + static_cast<std::size_t>(j) * n;
+    std::fill(jh, jh + n, 0.0);
+    for (int e = 1; e < P_; ++e) {
+      const double w = 2.0 * hp(j, t.order[e] - 5), c = (t.order[e] - 2.5) * hp(j, -1);
+      double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P_ + e) * n;
+      const double* ue = uj + static_cast<std::size_t>(e) * n;
+      const double* in = S + static_cast<std::size_t>(2 * m_ + e - 1) * n;
+      for (int p = 0; p < n; ++p) {
+        ju[p] = w * in[p];
+        jh[p] += c * ue[p] * ju[p];
+      }
+    }
+  }
+}
+
 void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& increments,
                             const RowMatrixXd& derivatives) {
   system_ = &system;
@@ -112,53 +168,12 @@ void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& incre
     }
   }
   u_.resize(static_cast<std::size_t>(N_) * P_ * n_);
-  const int F = P_ - 1;
-  scaled_.resize(F, static_cast<Eigen::Index>(N_) * n_);  // column j n + p: V_f = h^r(f) u_f
-  const Tables& t = tables(k_);
-  for (int j = 0; j < N_; ++j) {
-    double* uj = u_.data() + static_cast<std::size_t>(j) * P_ * n_;
-    for (int e = 0; e < P_; ++e) {
-      double* o = uj + static_cast<std::size_t>(e) * n_;
-      if (e == 0) std::fill(o, o + n_, 0.0);
-      else if (e == m_ + 1) std::copy(&increments(j, 0), &increments(j, 0) + n_, o);
-      else std::copy(&derivatives(row(j, e), 0), &derivatives(row(j, e), 0) + n_, o);
-      if (e > 0) {
-        const double w = hp(j, t.order[e]);
-        for (int p = 0; p < n_; ++p) scaled_(e - 1, static_cast<Eigen::Index>(j) * n_ + p) = w * o[p];
-      }
-    }
-  }
-  products_.noalias() = t.stacked * scaled_;  // one small GEMM for every segment and joint
-  // With x = r(e) + r(f) - 2m - 1 and V_f = h^r(f) u_f:
-  //   d/dh (1/2) dE_j/du_e = sum_f E(e,f) x h^(x-1) u_f
-  //                        = h^(r(e)-2m-2) ((r(e) - 2m - 1) (E V)_e + (E R V)_e),
-  //   dI_j/du_e = 2 h^(r(e)-5) (Q V)_e,   dI_j/dh = (1/h) sum_e (r(e) - 5/2) u_e dI_j/du_e
-  // (the last because the exponent r(e) + r(f) - 5 splits symmetrically between e and f).
   dg_.resize(static_cast<std::size_t>(N_) * 2 * m_ * n_);
   jerk_u_.resize(static_cast<std::size_t>(N_) * P_ * n_);
   jerk_h_.resize(static_cast<std::size_t>(N_) * n_);
-  for (int j = 0; j < N_; ++j) {
-    const Eigen::Index col = static_cast<Eigen::Index>(j) * n_;
-    for (int q = 0; q < 2 * m_; ++q) {
-      const int e = q < m_ ? 1 + q : m_ + 2 + (q - m_);
-      const double w = hp(j, t.order[e] - 2 * m_ - 2), c = t.order[e] - 2 * m_ - 1.0;
-      double* out = dg_.data() + (static_cast<std::size_t>(j) * 2 * m_ + q) * n_;
-      for (int p = 0; p < n_; ++p)
-        out[p] = w * (c * products_(q, col + p) + products_(2 * m_ + q, col + p));
-    }
-    double* jh = jerk_h_.data() + static_cast<std::size_t>(j) * n_;
-    std::fill(jh, jh + n_, 0.0);
-    const double* uj = u(j);
-    for (int e = 1; e < P_; ++e) {
-      const double w = 2.0 * hp(j, t.order[e] - 5), c = (t.order[e] - 2.5) * hp(j, -1);
-      double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P_ + e) * n_;
-      const double* ue = uj + static_cast<std::size_t>(e) * n_;
-      for (int p = 0; p < n_; ++p) {
-        ju[p] = w * products_(4 * m_ + e - 1, col + p);
-        jh[p] += c * ue[p] * ju[p];
-      }
-    }
-  }
+  if (n_ == 6 && m_ == 3) prepare_segments<3, 6>(increments, derivatives);  // k = 7, 6 joints
+  else if (n_ == 6 && m_ == 2) prepare_segments<2, 6>(increments, derivatives);
+  else prepare_segments<0, 0>(increments, derivatives);
 }
 
 int SplineAdjoint::row(int segment, int e) const {

@@ -54,6 +54,8 @@ class SplineAdjoint {
   // The unscaled end data of a segment, (2m+2, n): u[e * n + p].
   const double* u(int segment) const { return u_.data() + static_cast<std::size_t>(segment) * P_ * n_; }
   int row(int segment, int e) const;              // derivatives row of end datum e, -1 if none
+  template <int M, int NJ>
+  void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
   double hp(int segment, int e) const { return hpow_[segment * kSpan + e + kOffset]; }
 
   static constexpr int kOffset = 10, kSpan = 21;  // h^e for e in -10..10
@@ -67,8 +69,7 @@ class SplineAdjoint {
   std::vector<double> dg_;    // (N, 2m, n): d/dh of (1/2) dE_j/du_e for the unknown end data
   std::vector<double> jerk_u_;  // (N, 2m+2, n): d I_j / d u_e (I_j: segment j's jerk integral)
   std::vector<double> jerk_h_;  // (N, n): d I_j / d h at fixed u
-  Eigen::MatrixXd scaled_;
-  RowMatrixXd products_;  // the scaled end data and Tables::stacked times them
+  std::vector<double> segment_;  // one segment's scaled end data and their products  // the scaled end data and Tables::stacked times them
   std::vector<double> acc_;
   bool grouped_ = false;      // joints_[c] == c mod n
   std::vector<int> joints_;

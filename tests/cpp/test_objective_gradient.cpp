@@ -110,7 +110,8 @@ TEST(ObjectiveGradient, MatchesCentralFiniteDifferences) {
   int checked_maxima = 0, skipped_ties = 0, trials = 0;
   for (int k : {3, 5, 7}) {
     for (bool with_jmax : {false, true}) {
-      const int N = 9, n = 3;
+      // n = 3 takes the generic kernels, n = 6 the compile-time ones of the common arm.
+      const int N = 9, n = with_jmax ? 6 : 3;
       const Eigen::MatrixXd Q = synthetic_waypoints(N, n);
       std::optional<Eigen::VectorXd> jmax;
       if (with_jmax) jmax = Eigen::VectorXd::Constant(n, 40.0);
@@ -176,7 +177,7 @@ TEST(ObjectiveGradient, MatchesCentralFiniteDifferences) {
     }
   }
   EXPECT_EQ(trials, 240);
-  EXPECT_GT(checked_maxima, 240 * 9 / 2);  // ties (and k = 3's piecewise-constant jerk) aside
+  EXPECT_GT(checked_maxima, 120 * 9 * 3 / 2);  // ties (and k = 3's piecewise-constant jerk) aside
   (void)skipped_ties;
 }
 
