@@ -5,6 +5,11 @@
 2. timejerk._core.sqp_minimize on Task.paper() from the uniform dt with each NLopt algorithm
    (SLSQP, MMA, CCSAQ, AUGLAG+LBFGS): fitness, wall time, evaluations, status.
 3. The default from 20 random starts (dt = uniform x U(0.4, 1.5), seed 11): spread of the results.
+4. Time alone (a = 1, b = 0) on Task.paper()'s waypoints beside TOPP-RA (4000 grid intervals,
+   same limits; when toppra is installed): certified T against TOPP-RA's duration.
+5. examples/tasks/ur5_glue_seam.toml (per-joint limits, jmax) beside SciPy's SLSQP with finite
+   differences on the same objective (log dt in [0.05, 2] x uniform, constraints
+   1 - max/limit >= 0 per joint and limited quantity), the reference of issue 11.
 
     .venv/bin/python benchmarks/bench_sqp.py [--quick]
 """
@@ -46,7 +51,8 @@ def main(quick: bool) -> None:
     print(f"{'algorithm':>14} {'fitness':>9} {'T [s]':>7} {'J':>7} {'ms':>8} {'evals':>6}  status")
     repeats = 1 if quick else 3
     for algorithm in [_core.SqpAlgorithm.slsqp, _core.SqpAlgorithm.mma,
-                      _core.SqpAlgorithm.ccsaq, _core.SqpAlgorithm.auglag_lbfgs]:
+                      _core.SqpAlgorithm.ccsaq, _core.SqpAlgorithm.auglag_lbfgs,
+                      _core.SqpAlgorithm.automatic]:
         opts = _core.SqpOptions()
         opts.algorithm = algorithm
         opts.reference_interval = float(uniform[0])
@@ -76,5 +82,89 @@ def main(quick: bool) -> None:
           f"median {np.median(times) * 1e3:.0f} ms per run")
 
 
+def time_alone(quick: bool) -> None:
+    task = timejerk.Task.paper()
+    uniform = task.uniform_dt
+    obj = timejerk.TimeJerkObjective(task.waypoints, task.vmax, task.amax, task.jmax, a=1.0,
+                                     b=0.0, degree=task.degree)
+    print("\n4. time alone (a = 1, b = 0) on Task.paper()'s waypoints, from the uniform dt")
+    try:
+        import logging
+
+        import toppra
+        import toppra.algorithm
+        import toppra.constraint
+
+        logging.getLogger("toppra").setLevel(logging.ERROR)
+        geometric = toppra.SplineInterpolator(task.arc_lengths / task.path.length, task.waypoints)
+        instance = toppra.algorithm.TOPPRA(
+            [toppra.constraint.JointVelocityConstraint(np.column_stack([-task.vmax, task.vmax])),
+             toppra.constraint.JointAccelerationConstraint(
+                 np.column_stack([-task.amax, task.amax]))],
+            geometric, parametrizer="ParametrizeConstAccel",
+            gridpoints=np.linspace(0.0, 1.0, 4001))
+        t0 = time.perf_counter()
+        topp = instance.compute_trajectory().duration
+        print(f"  TOPP-RA (4000 grid intervals; limits at grid points only): T = {topp:.4f} s "
+              f"({(time.perf_counter() - t0) * 1e3:.0f} ms)")
+    except ImportError:
+        topp = None
+        print("  toppra not installed: no reference")
+    for algorithm in [_core.SqpAlgorithm.slsqp, _core.SqpAlgorithm.auglag_lbfgs]:
+        opts = _core.SqpOptions()
+        opts.algorithm = algorithm
+        opts.reference_interval = float(uniform[0])
+        opts.max_evaluations = 1000 if quick else 5000
+        t0 = time.perf_counter()
+        r = _core.sqp_minimize(obj, uniform, opts)
+        seconds = time.perf_counter() - t0
+        ratio = f", {r.evaluation.total_time / topp:.4f} x TOPP-RA" if topp else ""
+        print(f"  {algorithm.name:>13}: certified T = {r.evaluation.total_time:.4f} s{ratio} "
+              f"({seconds * 1e3:.0f} ms, {r.evaluations} evaluations, {r.status.name})")
+
+
+def glue_seam() -> None:
+    from scipy.optimize import minimize
+
+    task = timejerk.load_task_file(ROOT / "examples" / "tasks" / "ur5_glue_seam.toml").task
+    obj = task.objective
+    uniform = task.uniform_dt
+    limits = [obj.vmax, obj.amax] + ([obj.jmax] if obj.jmax is not None else [])
+    print(f"\n5. {task.intervals} intervals of ur5_glue_seam.toml (jmax "
+          f"{'set' if obj.jmax is not None else 'none'}), from the uniform dt "
+          f"(fitness {obj.evaluate(uniform).fitness:.4f})")
+    count = [0]
+
+    def f(z):
+        count[0] += 1
+        return obj.evaluate(np.exp(z)).fitness
+
+    def g(z):
+        count[0] += 1
+        e = obj.evaluate(np.exp(z))
+        maxima = [e.max_velocity, e.max_acceleration, e.max_jerk][:len(limits)]
+        return np.concatenate([1 - m / lim for m, lim in zip(maxima, limits)])
+
+    z0 = np.log(uniform)
+    bounds = list(zip(np.log(0.05 * uniform), np.log(2.0 * uniform)))
+    t0 = time.perf_counter()
+    res = minimize(f, z0, method="SLSQP", bounds=bounds,
+                   constraints=[{"type": "ineq", "fun": g}], options={"maxiter": 500})
+    scipy_s = time.perf_counter() - t0
+    e = obj.evaluate(np.exp(res.x))
+    print(f"  SciPy SLSQP + FD: fitness {e.fitness:.5f} (certified feasible: {e.feasible}), "
+          f"{scipy_s:.2f} s, {count[0]} evaluations")
+    opts = _core.SqpOptions()
+    opts.reference_interval = float(uniform[0])
+    t0 = time.perf_counter()
+    r = _core.sqp_minimize(obj, uniform, opts)
+    print(f"  sqp_minimize (default): fitness {r.evaluation.fitness:.5f} (certified feasible: "
+          f"{r.feasible}), {(time.perf_counter() - t0) * 1e3:.0f} ms, {r.evaluations} "
+          f"evaluations, {r.status.name}")
+
+
 if __name__ == "__main__":
-    main("--quick" in sys.argv[1:])
+    quick = "--quick" in sys.argv[1:]
+    main(quick)
+    time_alone(quick)
+    glue_seam()

@@ -13,7 +13,9 @@ void bind_sqp(py::module_& m) {
       .value("mma", SqpAlgorithm::mma, "NLOPT_LD_MMA: method of moving asymptotes.")
       .value("ccsaq", SqpAlgorithm::ccsaq, "NLOPT_LD_CCSAQ: conservative quadratic approximations.")
       .value("auglag_lbfgs", SqpAlgorithm::auglag_lbfgs,
-             "NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (default: fastest on Task.paper()).");
+             "NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (fastest on Task.paper()).")
+      .value("automatic", SqpAlgorithm::automatic,
+             "Default: auglag_lbfgs when b > 0, slsqp for time alone (b = 0).");
   py::enum_<SqpStatus>(m, "SqpStatus", "How sqp_minimize ended.")
       .value("converged", SqpStatus::converged, "Tolerance reached; dt certified feasible.")
       .value("max_evaluations", SqpStatus::max_evaluations,
@@ -25,7 +27,7 @@ void bind_sqp(py::module_& m) {
 
   py::class_<SqpOptions>(m, "SqpOptions", "Options of sqp_minimize (validated when it runs).")
       .def(py::init<>())
-      .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default auglag_lbfgs).")
+      .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default automatic).")
       .def_readwrite("reference_interval", &SqpOptions::reference_interval,
                      "The uniform interval the box is relative to [s]; 0: mean of the start.")
       .def_readwrite("box_lo", &SqpOptions::box_lo, "Lower bound of dt_i in reference intervals.")
@@ -62,6 +64,7 @@ void bind_sqp(py::module_& m) {
       .def_readonly("feasible", &SqpResult::feasible, "dt certified feasible.")
       .def_readonly("history", &SqpResult::history, "list of SqpIteration, per evaluation.")
       .def_readonly("evaluations", &SqpResult::evaluations, "Objective+gradient evaluations.")
+      .def_readonly("algorithm", &SqpResult::algorithm, "The SqpAlgorithm that ran.")
       .def_readonly("nlopt_result", &SqpResult::nlopt_result, "NLopt's result code.")
       .def("__repr__", [](const SqpResult& r) {
         return concat("SqpResult(status=", static_cast<int>(r.status), ", fitness=",

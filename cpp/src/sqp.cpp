@@ -134,7 +134,7 @@ void validate(const SqpOptions& o) {
     invalid_argument("gradient_fraction must be in [0, 1], got ", o.gradient_fraction);
   switch (o.algorithm) {
     case SqpAlgorithm::slsqp: case SqpAlgorithm::mma: case SqpAlgorithm::ccsaq:
-    case SqpAlgorithm::auglag_lbfgs: break;
+    case SqpAlgorithm::auglag_lbfgs: case SqpAlgorithm::automatic: break;
     default: invalid_argument("algorithm must be an SqpAlgorithm, got ", static_cast<int>(o.algorithm));
   }
 }
@@ -163,8 +163,12 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   P.scale = std::max(std::abs(P.e.fitness), 1e-300);
   P.cached = true;
 
-  nlopt::opt opt(algorithm_of(options.algorithm), static_cast<unsigned>(N));
-  if (options.algorithm == SqpAlgorithm::auglag_lbfgs) {
+  SqpAlgorithm algorithm = options.algorithm;
+  if (algorithm == SqpAlgorithm::automatic)
+    algorithm = objective.b() > 0.0 ? SqpAlgorithm::auglag_lbfgs : SqpAlgorithm::slsqp;
+  result.algorithm = algorithm;
+  nlopt::opt opt(algorithm_of(algorithm), static_cast<unsigned>(N));
+  if (algorithm == SqpAlgorithm::auglag_lbfgs) {
     nlopt::opt local(nlopt::LD_LBFGS, static_cast<unsigned>(N));
     local.set_ftol_rel(options.ftol_rel);
     local.set_xtol_rel(options.xtol_rel);

@@ -1559,10 +1559,13 @@ class SqpAlgorithm:
     
       ccsaq : NLOPT_LD_CCSAQ: conservative quadratic approximations.
     
-      auglag_lbfgs : NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (default: fastest on Task.paper()).
+      auglag_lbfgs : NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (fastest on Task.paper()).
+    
+      automatic : Default: auglag_lbfgs when b > 0, slsqp for time alone (b = 0).
     """
     __members__: typing.ClassVar[dict[str, SqpAlgorithm]]
     auglag_lbfgs: typing.ClassVar[SqpAlgorithm]
+    automatic: typing.ClassVar[SqpAlgorithm]
     ccsaq: typing.ClassVar[SqpAlgorithm]
     mma: typing.ClassVar[SqpAlgorithm]
     slsqp: typing.ClassVar[SqpAlgorithm]
@@ -1662,7 +1665,7 @@ class SqpOptions:
     @property
     def algorithm(self) -> SqpAlgorithm:
         """
-        SqpAlgorithm (default auglag_lbfgs).
+        SqpAlgorithm (default automatic).
         """
     @algorithm.setter
     def algorithm(self, arg0: SqpAlgorithm) -> None:
@@ -1779,6 +1782,11 @@ class SqpResult:
     """
     def __repr__(self) -> str:
         ...
+    @property
+    def algorithm(self) -> SqpAlgorithm:
+        """
+        The SqpAlgorithm that ran.
+        """
     @property
     def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """

@@ -54,6 +54,26 @@ TEST(Sqp, ImprovesAFeasibleStartAndStaysCertifiedFeasible) {
   }
 }
 
+TEST(Sqp, AutomaticPicksSlsqpForTimeAloneAndAuglagOtherwise) {
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(12, 2.5);
+  const auto weighted = timejerk::sqp_minimize(small_problem(), start);
+  EXPECT_EQ(weighted.algorithm, SqpAlgorithm::auglag_lbfgs);
+  const TimeJerkObjective time_alone = small_problem(12, 1.0, 0.0);
+  const auto fast = timejerk::sqp_minimize(time_alone, start);
+  EXPECT_EQ(fast.algorithm, SqpAlgorithm::slsqp);
+  ASSERT_TRUE(fast.feasible) << fast.message;
+  // Time alone: T = sum dt, and some limit binds on every stretch of the path; the result is
+  // no slower than any uniform timing that is feasible (the slowest uniform scale that is
+  // feasible bounds it from above).
+  EXPECT_DOUBLE_EQ(fast.evaluation.fitness, fast.dt.sum());
+  double lo = 0.01, hi = 10.0;  // bisection on the uniform interval
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (time_alone.evaluate(Eigen::VectorXd::Constant(12, mid)).feasible ? hi : lo) = mid;
+  }
+  EXPECT_LT(fast.evaluation.total_time, 12 * hi);
+}
+
 TEST(Sqp, IsDeterministic) {
   const TimeJerkObjective objective = small_problem();
   const Eigen::VectorXd start = Eigen::VectorXd::Constant(12, 0.8);

@@ -28,10 +28,14 @@ enum class SqpAlgorithm {
   slsqp,         ///< NLOPT_LD_SLSQP: sequential least-squares QP (BFGS Hessian)
   mma,           ///< NLOPT_LD_MMA: method of moving asymptotes
   ccsaq,         ///< NLOPT_LD_CCSAQ: conservative convex separable quadratic approximations
-  /// NLOPT_AUGLAG with NLOPT_LD_LBFGS for the subproblems — the default: on Task.paper() it
-  /// reaches SLSQP's optimum in ~1.5x its evaluations but ~6x faster (SLSQP's dense QP over
-  /// the 2N constraint rows costs ~1.5 ms per iteration at N = 100; benchmarks/README.md).
+  /// NLOPT_AUGLAG with NLOPT_LD_LBFGS for the subproblems: on Task.paper() it reaches SLSQP's
+  /// optimum in ~1.5x its evaluations but ~6x faster (SLSQP's dense QP over the 2N constraint
+  /// rows costs ~1.5 ms per iteration at N = 100; benchmarks/README.md).
   auglag_lbfgs,
+  /// The default: auglag_lbfgs when the fitness weighs the jerk (b > 0); slsqp for time alone
+  /// (b = 0), where the objective is linear, every limit binds, and AUGLAG's penalty
+  /// subproblems stall far from the optimum (8.45 s against SLSQP's 5.40 s on Task.paper()).
+  automatic,
 };
 
 enum class SqpStatus {
@@ -42,7 +46,7 @@ enum class SqpStatus {
 };
 
 struct SqpOptions {
-  SqpAlgorithm algorithm = SqpAlgorithm::auglag_lbfgs;
+  SqpAlgorithm algorithm = SqpAlgorithm::automatic;
   /// The uniform interval the box is relative to [s]; 0: the mean of the start.
   double reference_interval = 0.0;
   double box_lo = 0.02;  ///< lower bound of every dt_i in reference intervals [-], > 0
@@ -79,6 +83,7 @@ struct SqpResult {
   bool feasible = false;          ///< dt certified feasible
   std::vector<SqpIteration> history;  ///< per evaluation, in order
   int evaluations = 0;            ///< objective+gradient evaluations
+  SqpAlgorithm algorithm = SqpAlgorithm::automatic;  ///< the algorithm that ran (never automatic)
   int nlopt_result = 0;           ///< NLopt's nlopt_result code (diagnostics)
 };
 
