@@ -61,7 +61,7 @@ $(VENV)/.stamp: pyproject.toml Makefile | system-deps
 	$(PY) -c "import pip" >/dev/null 2>&1 || { rm -rf $(VENV) && $(PYTHON) -m venv $(VENV); }
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q "scikit-build-core>=0.10" "pybind11>=3.0" "cmake>=3.18" ninja
-	$(MAKE) --no-print-directory install PIP_INSTALL_ARGS='.[test,bench]'
+	$(MAKE) --no-print-directory install PIP_INSTALL_ARGS='.[test,bench,stats]'
 	touch $@
 
 venv: system-deps $(VENV)/.stamp

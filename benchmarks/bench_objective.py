@@ -1,7 +1,7 @@
 """Benchmark of the time-jerk objective (issue 4): microseconds per evaluate of the C++ core
 (benchmarks/cpp/bench_objective.cpp, one thread) for k = 3, 5, 7 and N = 25 ... 1600 with 6
 joints, the Python binding's evaluate / evaluate_batch, and the SciPy reference
-(timejerk.reference.reference_evaluate, 64 samples per interval for the maxima) on identical
+(tests/python/reference.py: reference_evaluate, 64 samples per interval for the maxima) on identical
 input, measured side by side in this run. Writes benchmarks/out/objective.json.
 
     .venv/bin/python benchmarks/bench_objective.py [--quick]
@@ -17,7 +17,9 @@ import sys
 import numpy as np
 
 import timejerk
-from timejerk import reference as R
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests" / "python"))
+import reference as R  # noqa: E402  (the SciPy oracle lives with the tests, not in the package)
 from timing import best_time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]

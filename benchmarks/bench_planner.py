@@ -5,7 +5,7 @@
    fitness, and whether the two thread counts gave bit-identical results.
 2. pyswarms' GlobalBestPSO with the same M, iterations, c1 = c2 = 1.49445, w = 0.8, box
    [0.25, 2] x 0.2 s, velocity bound 0.2 x box width and the uniform baseline as particle 0,
-   driving timejerk.reference.reference_evaluate (NumPy/SciPy: make_interp_spline, dense
+   driving tests/python/reference.py: reference_evaluate (NumPy/SciPy: make_interp_spline, dense
    sampling) with a penalty 1e3 x violation for the limits: wall time, time ratio to timejerk,
    best fitness, and that point's certified feasibility (C++ objective).
 
@@ -21,12 +21,14 @@ import argparse
 import json
 import logging
 import pathlib
+import sys
 import time
 
 import numpy as np
 
 import timejerk as tj
-from timejerk.reference import reference_evaluate
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests" / "python"))
+from reference import reference_evaluate  # noqa: E402  (the SciPy oracle of the tests)
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 PARTICLES, ITERATIONS = 100, 400

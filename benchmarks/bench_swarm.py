@@ -3,7 +3,7 @@
 The paper's budget, 100 particles x 400 iterations, on a 100-D Rastrigin function:
 1. the C++ binary build/cmake/bench_swarm: threads 1 vs 2 with an artificial cost of ~20 us per
    evaluation (a busy wait), and the engine's own overhead (cost 0);
-2. the same from Python (timejerk.BenchmarkFunction runs in C++ without the GIL);
+2. the same from Python (timejerk.testing.BenchmarkFunction runs in C++ without the GIL);
 3. pyswarms' GlobalBestPSO with the same M, iterations, c1, c2, w, velocity bound and boundary
    rule (clamp, pyswarms' "nearest") on a vectorised NumPy Rastrigin, with the same artificial
    cost (20 us per particle, busy-waited in Python) and without it; time ratios against
@@ -24,6 +24,7 @@ import time
 import numpy as np
 
 import timejerk as tj
+from timejerk import testing
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 BINARY = ROOT / "build" / "cmake" / "bench_swarm"
@@ -49,7 +50,7 @@ def best_time(fn, repeats: int):
 
 
 def timejerk_run(method, threads: int, cost_us: float, iterations: int):
-    f = tj.BenchmarkFunction(tj.BenchmarkFunctionKind.rastrigin, D, cost=cost_us * 1e-6)
+    f = testing.BenchmarkFunction(testing.BenchmarkFunctionKind.rastrigin, D, cost=cost_us * 1e-6)
     options = tj.SwarmOptions(method=method, particles=M, iterations=iterations, threads=threads,
                               initialization=tj.Initialization.box, seed=1)
     return tj.ParticleSwarm(options).minimize(f, f.lo, f.hi)

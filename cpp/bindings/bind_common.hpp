@@ -77,6 +77,10 @@ Eigen::VectorXd to_broadcast(const py::handle& obj, const std::string& name, Eig
 /// A (4, 4) homogeneous transform: finite, last row (0, 0, 0, 1), rotation orthonormal to 1e-6.
 Eigen::Matrix4d to_pose(const py::handle& obj, const std::string& name);
 
+/// Python's shortest round-trip repr of a float, infinities as float('inf') (so that a repr
+/// built from it evaluates back to the same value).
+std::string float_repr(double v);
+
 /// repr(obj) shortened for error messages.
 std::string short_repr(const py::handle& obj);
 

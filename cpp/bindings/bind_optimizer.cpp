@@ -1,5 +1,6 @@
 // timejerk.ParticleSwarm, SwarmOptions, SwarmResult, their enums, and BenchmarkFunction.
 #include "bind_optimizer.hpp"
+#include "bind_swarm_options.hpp"
 
 #include "timejerk/errors.hpp"
 #include "timejerk/swarm_options.hpp"
@@ -13,83 +14,6 @@
 
 namespace timejerk::bindings {
 namespace {
-
-// The Python argument of a SwarmOptions field of type T: numbers arrive as any object and are
-// converted by to_int / to_double, so that a bool, a string or an out-of-range int is a
-// ValueError naming the option (pybind11's casters take True as 1 and raise TypeError for the
-// rest); enums keep their typed caster.
-template <typename T>
-struct Arg {
-  using type = T;
-  static T get(const T& value, const std::string&) { return value; }
-};
-template <>
-struct Arg<int> {
-  using type = IntLike;
-  static int get(const IntLike& value, const std::string& name) { return to_int(value, name); }
-};
-template <>
-struct Arg<double> {
-  using type = FloatLike;
-  static double get(const FloatLike& value, const std::string& name) {
-    return to_double(value, name);
-  }
-};
-
-std::string option_name(const char* name) { return std::string("SwarmOptions.") + name; }
-
-// A read/write SwarmOptions field whose setter validates the field (cross-field checks wait
-// for ParticleSwarm, so the order of assignments does not matter).
-template <typename T>
-void field(py::class_<SwarmOptions>& cls, const char* name, T SwarmOptions::*member,
-           const char* doc) {
-  cls.def_property(
-      name, [member](const SwarmOptions& o) { return o.*member; },
-      [member, key = option_name(name)](SwarmOptions& o, const typename Arg<T>::type& value) {
-        SwarmOptions copy = o;
-        copy.*member = Arg<T>::get(value, key);
-        validate_fields(copy);
-        o = copy;
-      },
-      doc);
-}
-
-std::uint64_t to_seed(const py::int_& value) {
-  const py::int_ zero(0), top(py::int_(1).attr("__lshift__")(64));
-  if (value < zero || value >= top)
-    invalid_argument("SwarmOptions.seed must be in [0, 2**64), got ", short_repr(value));
-  return value.cast<std::uint64_t>();
-}
-
-template <typename Enum>
-std::string enum_repr(const char* type, Enum value) {
-  return concat(type, ".", to_string(value));
-}
-
-// Python's shortest round-trip repr of a float; infinities as float('inf') so that the repr of
-// SwarmOptions evaluates back to equal options.
-std::string num(double v) {
-  if (std::isinf(v)) return v > 0 ? "float('inf')" : "float('-inf')";
-  return py::repr(py::float_(v)).cast<std::string>();
-}
-
-std::string options_repr(const SwarmOptions& o) {
-  return concat(
-      "SwarmOptions(method=", enum_repr("Method", o.method), ", particles=", o.particles,
-      ", iterations=", o.iterations, ", c1=", num(o.c1), ", c2=", num(o.c2),
-      ", inertia=", num(o.inertia), ", inertia_end=", num(o.inertia_end),
-      ", inertia_schedule=", enum_repr("InertiaSchedule", o.inertia_schedule),
-      ", velocity_fraction=", num(o.velocity_fraction), ", subgroups=", o.subgroups,
-      ", breeding_probability=", num(o.breeding_probability),
-      ", cross_subgroup_probability=", num(o.cross_subgroup_probability),
-      ", crossover_weights=", enum_repr("CrossoverWeights", o.crossover_weights),
-      ", initialization=", enum_repr("Initialization", o.initialization),
-      ", around_noise=", num(o.around_noise),
-      ", constraint_handling=", enum_repr("ConstraintHandling", o.constraint_handling),
-      ", penalty=", num(o.penalty), ", boundary=", enum_repr("BoundaryHandling", o.boundary),
-      ", target_fitness=", num(o.target_fitness), ", threads=", o.threads, ", seed=", o.seed,
-      ")");
-}
 
 py::array_t<double> to_numpy(const std::vector<double>& v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
@@ -123,7 +47,10 @@ PointValue to_point_value(const py::handle& r) {
 }
 
 void bind_enums(py::module_& m) {
-  py::native_enum<Method>(m, "Method", "enum.Enum", "The optimiser: standard or hybrid PSO.")
+  py::native_enum<Method>(m, "Method", "enum.Enum",
+                          "How timejerk.optimize plans a task; SwarmOptions.method takes the "
+                          "swarm methods (pso, hpso).")
+      .value("uniform", Method::uniform, "no search: the uniform dt (the baseline)")
       .value("pso", Method::pso, "standard PSO (the paper's Algorithm 1), global best")
       .value("hpso", Method::hpso, "hybrid PSO: subgroup bests (eq. 7) and breeding (eq. 9, 10)")
       .finalize();
@@ -169,101 +96,25 @@ void bind_enums(py::module_& m) {
 }
 
 void bind_options(py::module_& m) {
-  py::class_<SwarmOptions> cls(m, "SwarmOptions",
-                               "Options of ParticleSwarm (defaults: the paper's Table I). Every "
-                               "field is validated when set (ValueError naming it); options that "
-                               "depend on each other are checked by ParticleSwarm.");
-  const SwarmOptions d;
-  using I = const IntLike&;
-  using F = const FloatLike&;
-  cls.def(py::init([](Method method, I particles, I iterations, F c1, F c2, F inertia,
-                      F inertia_end, InertiaSchedule inertia_schedule, F velocity_fraction,
-                      I subgroups, F breeding_probability, F cross_subgroup_probability,
-                      CrossoverWeights crossover_weights, Initialization initialization,
-                      F around_noise, ConstraintHandling constraint_handling, F penalty,
-                      BoundaryHandling boundary, F target_fitness, I threads,
-                      const py::int_& seed) {
-            const auto i = [](I v, const char* name) { return to_int(v, option_name(name)); };
-            const auto f = [](F v, const char* name) { return to_double(v, option_name(name)); };
-            SwarmOptions o{method,
-                           i(particles, "particles"),
-                           i(iterations, "iterations"),
-                           f(c1, "c1"),
-                           f(c2, "c2"),
-                           f(inertia, "inertia"),
-                           f(inertia_end, "inertia_end"),
-                           inertia_schedule,
-                           f(velocity_fraction, "velocity_fraction"),
-                           i(subgroups, "subgroups"),
-                           f(breeding_probability, "breeding_probability"),
-                           f(cross_subgroup_probability, "cross_subgroup_probability"),
-                           crossover_weights,
-                           initialization,
-                           f(around_noise, "around_noise"),
-                           constraint_handling,
-                           f(penalty, "penalty"),
-                           boundary,
-                           f(target_fitness, "target_fitness"),
-                           i(threads, "threads"),
-                           to_seed(seed)};
-            validate_fields(o);
-            return o;
-          }),
-          py::kw_only(), py::arg_v("method", d.method, "Method.hpso"),
-          py::arg("particles") = d.particles, py::arg("iterations") = d.iterations,
-          py::arg("c1") = d.c1, py::arg("c2") = d.c2, py::arg("inertia") = d.inertia,
-          py::arg("inertia_end") = d.inertia_end,
-          py::arg_v("inertia_schedule", d.inertia_schedule, "InertiaSchedule.constant"),
-          py::arg("velocity_fraction") = d.velocity_fraction, py::arg("subgroups") = d.subgroups,
-          py::arg("breeding_probability") = d.breeding_probability,
-          py::arg("cross_subgroup_probability") = d.cross_subgroup_probability,
-          py::arg_v("crossover_weights", d.crossover_weights, "CrossoverWeights.per_dimension"),
-          py::arg_v("initialization", d.initialization, "Initialization.box_with_baseline"),
-          py::arg("around_noise") = d.around_noise,
-          py::arg_v("constraint_handling", d.constraint_handling,
-                    "ConstraintHandling.feasibility_rules"),
-          py::arg("penalty") = d.penalty,
-          py::arg_v("boundary", d.boundary, "BoundaryHandling.clamp"),
-          py::arg_v("target_fitness", d.target_fitness, "float('-inf')"),
-          py::arg("threads") = d.threads, py::arg("seed") = 0,
-          "All options by keyword; see the fields for units and ranges.");
-  field(cls, "method", &SwarmOptions::method, "Method: pso or hpso (default).");
-  field(cls, "particles", &SwarmOptions::particles, "Swarm size M (Table I: 100), >= 1.");
-  field(cls, "iterations", &SwarmOptions::iterations,
-        "Iterations (Table I: 400), >= 1; each evaluates all particles once.");
-  field(cls, "c1", &SwarmOptions::c1, "Cognitive coefficient (Table I: 1.49445), >= 0.");
-  field(cls, "c2", &SwarmOptions::c2, "Social coefficient (Table I: 1.49445), >= 0.");
-  field(cls, "inertia", &SwarmOptions::inertia,
-        "Inertia w (Table I: 0.8), >= 0; the start value of a linear schedule.");
-  field(cls, "inertia_end", &SwarmOptions::inertia_end, "Final w of a linear schedule, >= 0.");
-  field(cls, "inertia_schedule", &SwarmOptions::inertia_schedule, "constant or linear.");
-  field(cls, "velocity_fraction", &SwarmOptions::velocity_fraction,
-        "|v_j| <= velocity_fraction * (hi_j - lo_j), in (0, 1].");
-  field(cls, "subgroups", &SwarmOptions::subgroups, "HPSO subgroups S, in [1, particles].");
-  field(cls, "breeding_probability", &SwarmOptions::breeding_probability,
-        "HPSO: chance p_b of a particle to enter the breeding pool, in [0, 1].");
-  field(cls, "cross_subgroup_probability", &SwarmOptions::cross_subgroup_probability,
-        "HPSO: chance a mate comes from another subgroup, in [0, 1].");
-  field(cls, "crossover_weights", &SwarmOptions::crossover_weights,
-        "HPSO: per_dimension (default) or per_pair crossover weights of eq. (10).");
-  field(cls, "initialization", &SwarmOptions::initialization,
-        "box, box_with_baseline (default) or around.");
-  field(cls, "around_noise", &SwarmOptions::around_noise,
-        "Noise of `around` relative to the box width, in (0, 1].");
-  field(cls, "constraint_handling", &SwarmOptions::constraint_handling,
-        "feasibility_rules (default) or penalty.");
-  field(cls, "penalty", &SwarmOptions::penalty,
-        "rho of the penalty mode, >= 0 [fitness per unit violation].");
-  field(cls, "boundary", &SwarmOptions::boundary, "clamp (default) or reflect.");
-  field(cls, "target_fitness", &SwarmOptions::target_fitness,
-        "Stop when the best feasible fitness is <= this (-inf: never).");
-  field(cls, "threads", &SwarmOptions::threads,
-        "Evaluation threads, the calling one included, in [1, 256].");
-  cls.def_property(
-      "seed", [](const SwarmOptions& o) { return o.seed; },
-      [](SwarmOptions& o, const py::int_& seed) { o.seed = to_seed(seed); },
-      "The only source of randomness, in [0, 2**64).");
+  py::class_<SwarmOptions> cls(m, "SwarmOptions", options_doc().c_str());
+  cls.def(py::init([](const py::kwargs& fields) { return options_from(SwarmOptions{}, fields); }),
+          "SwarmOptions(**fields): the defaults with the given fields set by name (validated "
+          "one by one; ValueError naming the field, or an unknown name).");
+  for (const OptionField& f : option_fields()) {
+    cls.def_property(
+        f.name, [get = f.get](const SwarmOptions& o) { return get(o); },
+        [&f](SwarmOptions& o, const py::object& value) {
+          SwarmOptions copy = o;
+          f.set(copy, value);
+          validate_fields(copy);
+          o = copy;
+        },
+        f.doc);
+  }
   cls.def("__repr__", &options_repr);
+  cls.def("__eq__", [](const SwarmOptions& a, const SwarmOptions& b) {
+    return options_repr(a) == options_repr(b);
+  }, py::arg("other"));
   cls.def("__copy__", [](const SwarmOptions& o) { return o; });
   cls.def("__deepcopy__", [](const SwarmOptions& o, const py::dict&) { return o; },
           py::arg("memo"));
@@ -287,10 +138,10 @@ void bind_result(py::module_& m) {
           "Mean fitness of the swarm in each iteration, (iterations,).")
       .def_readonly("seed", &SwarmResult::seed, "The seed of the run.")
       .def("__repr__", [](const SwarmResult& r) {
-        return concat("SwarmResult(fitness=", num(r.fitness),
+        return concat("SwarmResult(fitness=", float_repr(r.fitness),
                       ", feasible=", r.feasible ? "True" : "False", ", status=SwarmStatus.",
                       to_string(r.status), ", iterations=", r.iterations,
-                      ", evaluations=", r.evaluations, ", wall_time=", num(r.wall_time), ")");
+                      ", evaluations=", r.evaluations, ", wall_time=", float_repr(r.wall_time), ")");
       });
 }
 
@@ -350,16 +201,6 @@ SwarmObjective python_objective(const py::handle& objective) {
   };
 }
 
-SwarmOptions swarm_options_from_kwargs(const py::kwargs& kwargs, const SwarmOptions& base) {
-  py::object options = py::cast(base);
-  for (const auto& [key, value] : kwargs) {
-    const std::string name = py::str(key);
-    if (name.empty() || name[0] == '_' || !py::hasattr(options, name.c_str()))
-      invalid_argument("unknown swarm option '", name, "'");
-    options.attr(name.c_str()) = value;
-  }
-  return options.cast<SwarmOptions>();
-}
 
 void bind_optimizer(py::module_& m) {
   bind_enums(m);
@@ -370,14 +211,18 @@ void bind_optimizer(py::module_& m) {
                             "Standard PSO (the paper's Algorithm 1) and hybrid PSO (subgroups "
                             "and breeding, eq. 7-10) over a box; deterministic for a seed "
                             "whatever the thread count.")
-      .def(py::init([](const SwarmOptions& options, const py::kwargs& overrides) {
-             return ParticleSwarm(swarm_options_from_kwargs(overrides, options));
+      .def(py::init([](const std::optional<SwarmOptions>& options, const py::kwargs& overrides) {
+             // A copy: neither `options` nor a default object is ever changed, and a failed
+             // construction leaves nothing behind.
+             return ParticleSwarm(options_from(options.value_or(SwarmOptions{}), overrides));
            }),
-           py::arg_v("options", SwarmOptions(), "SwarmOptions()"),
-           "`options` with any SwarmOptions field overridden by keyword, e.g. "
+           py::arg("options") = py::none(),
+           "A copy of `options` (None: SwarmOptions()) with any field overridden by keyword, e.g. "
            "ParticleSwarm(method=Method.pso, seed=3); validates them all (ValueError naming "
-           "the option, or an unknown name).")
-      .def_property_readonly("options", &ParticleSwarm::options, "The options (a copy).")
+           "the option, or an unknown name). `options` itself is never changed.")
+      .def_property_readonly(
+          "options", [](const ParticleSwarm& s) { return SwarmOptions(s.options()); },
+          "The options (a copy: changing it does not change the swarm).")
       .def("__repr__",
            [](const ParticleSwarm& s) { return concat("ParticleSwarm(", options_repr(s.options()),
                                                       ")"); })

@@ -1,6 +1,6 @@
 // Python glue of the particle swarm, shared with bindings that run the swarm on their own
-// objective (e.g. timejerk.optimize(task, ...)): the per-iteration callback with Ctrl-C handling,
-// the Python objective adapter, and SwarmOptions from keyword arguments.
+// objective (e.g. timejerk.optimize(task, ...)): the per-iteration callback with Ctrl-C handling
+// and the Python objective adapter.
 #pragma once
 
 #include "bind_common.hpp"
@@ -19,9 +19,5 @@ IterationCallback python_callback(const py::handle& callback);
 /// with the GIL taken per call (x is a fresh float64 array (D,)). `objective` must outlive the
 /// run; it is not copied (no reference counting happens without the GIL).
 SwarmObjective python_objective(const py::handle& objective);
-
-/// `base` with every keyword set through SwarmOptions' validated Python properties; ValueError
-/// for an unknown name ("unknown swarm option 'partcles'") or a bad value.
-SwarmOptions swarm_options_from_kwargs(const py::kwargs& kwargs, const SwarmOptions& base = {});
 
 }  // namespace timejerk::bindings

@@ -144,52 +144,53 @@ void bind_segment(py::class_<T>& cls) {
 
 void bind_path(py::module_& m) {
   py::class_<Line> line(m, "Line",
-                        (std::string("A straight path segment from p0 to p1 [m], with the tool "
+                        (std::string("A straight path segment from start to end [m], with the tool "
                                      "orientation slerped from start_orientation to "
                                      "end_orientation by arc length. ") +
                          kOrientationDoc)
                             .c_str());
-  line.def(py::init([](const ArrayLike& p0, const ArrayLike& p1,
+  line.def(py::init([](const ArrayLike& start, const ArrayLike& end,
                        const OptionalArray& start_orientation,
                        const OptionalArray& end_orientation) {
-             return Line(to_point(p0, "Line: p0"), to_point(p1, "Line: p1"),
+             return Line(to_point(start, "Line: start"), to_point(end, "Line: end"),
                          start_orientation_of(start_orientation, "Line"),
                          end_orientation_of(end_orientation, "Line"));
            }),
-           py::arg("p0"), py::arg("p1"), py::arg("start_orientation") = py::none(),
+           py::arg("start"), py::arg("end"), py::arg("start_orientation") = py::none(),
            py::arg("end_orientation") = py::none(),
            "Args:\n"
-           "    p0: (3,) start point [m].\n"
-           "    p1: (3,) end point [m], at least 1e-9 m from p0.\n"
+           "    start: (3,) start point [m].\n"
+           "    end: (3,) end point [m], at least 1e-9 m from start.\n"
            "    start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);\n"
            "        None: identity.\n"
            "    end_orientation: the same; None: start_orientation (constant orientation).\n\n"
            "Raises:\n    ValueError: non-finite or coincident points, a bad orientation.");
   bind_segment(line);
   line.def("__repr__", [](const Line& x) {
-    return "Line(p0=" + list_text(x.start()) + ", p1=" + list_text(x.end()) + ", " +
+    return "Line(start=" + list_text(x.start()) + ", end=" + list_text(x.end()) + ", " +
            orientations_text(x.start_orientation(), x.end_orientation()) + ")";
   });
 
   py::class_<Arc> arc(m, "Arc",
-                      (std::string("A circular path segment in any plane of space, from p0 via a "
-                                   "point to p1 [m], with the tool orientation slerped from "
+                      (std::string("A circular path segment in any plane of space, from start via a "
+                                   "point to end [m], with the tool orientation slerped from "
                                    "start_orientation to end_orientation by arc length. ") +
                        kOrientationDoc)
                           .c_str());
-  arc.def(py::init([](const ArrayLike& p0, const ArrayLike& via, const ArrayLike& p1,
+  arc.def(py::init([](const ArrayLike& start, const ArrayLike& via, const ArrayLike& end,
                       const OptionalArray& start_orientation,
                       const OptionalArray& end_orientation) {
-            return Arc(to_point(p0, "Arc: p0"), to_point(via, "Arc: via"), to_point(p1, "Arc: p1"),
+            return Arc(to_point(start, "Arc: start"), to_point(via, "Arc: via"),
+                       to_point(end, "Arc: end"),
                        start_orientation_of(start_orientation, "Arc"),
                        end_orientation_of(end_orientation, "Arc"));
           }),
-          py::arg("p0"), py::arg("via"), py::arg("p1"), py::arg("start_orientation") = py::none(),
+          py::arg("start"), py::arg("via"), py::arg("end"), py::arg("start_orientation") = py::none(),
           py::arg("end_orientation") = py::none(),
-          "The arc of the circle through three points that starts at p0, passes via and ends at "
-          "p1.\n\n"
+          "The arc of the circle through three points that starts at start, passes via and ends "
+          "at end.\n\n"
           "Args:\n"
-          "    p0, via, p1: (3,) points [m], pairwise >= 1e-9 m apart, not collinear.\n"
+          "    start, via, end: (3,) points [m], pairwise >= 1e-9 m apart, not collinear.\n"
           "    start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);\n"
            "        None: identity.\n"
           "    end_orientation: the same; None: start_orientation (constant orientation).\n\n"
@@ -228,8 +229,8 @@ void bind_path(py::module_& m) {
       .def_property_readonly("radius", &Arc::radius, "Radius [m].")
       .def_property_readonly("angle", &Arc::angle, "Swept angle [rad], in (0, 2 pi).")
       .def("__repr__", [](const Arc& x) {
-        return "Arc(p0=" + list_text(x.start()) + ", via=" + list_text(x.via()) +
-               ", p1=" + list_text(x.end()) + ", " +
+        return "Arc(start=" + list_text(x.start()) + ", via=" + list_text(x.via()) +
+               ", end=" + list_text(x.end()) + ", " +
                orientations_text(x.start_orientation(), x.end_orientation()) + ")";
       });
 

@@ -1,7 +1,10 @@
 // timejerk.Task (the planning task and its waypoints), timejerk.Trajectory with its samples and
-// check, and the planner behind timejerk.optimize (PlanMethod, Result, _core.optimize).
+// check, and the planner behind timejerk.optimize (PlanOptions, Result, _core.optimize).
+// Task.from_toml / to_toml are attached in Python (timejerk.taskfile): the core does not know
+// the layer above it.
 #include "bind_common.hpp"
 #include "bind_optimizer.hpp"
+#include "bind_swarm_options.hpp"
 
 #include "timejerk/check.hpp"
 #include "timejerk/errors.hpp"
@@ -174,20 +177,6 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly("waypoints", &Task::waypoints, "(N+1, n) joint waypoints [rad].")
       .def_property_readonly("objective", &Task::objective,
                              "The TimeJerkObjective of these waypoints, limits, weights, degree.")
-      .def_static(
-          "from_toml",
-          [](const py::object& path) {
-            return py::module_::import("timejerk.taskfile").attr("load_task")(path).cast<Task>();
-          },
-          py::arg("path"),
-          "The task of a TOML task file (see timejerk.taskfile for the format); ValueError "
-          "naming the key for a malformed file.")
-      .def(
-          "to_toml",
-          [](const py::object& self) {
-            return py::module_::import("timejerk.taskfile").attr("dump_task")(self).cast<std::string>();
-          },
-          "This task as the text of a TOML task file (Task.from_toml reads it back).")
       .def("__copy__", [](const Task& t) { return t; })
       .def("__deepcopy__", [](const Task& t, const py::dict&) { return t; }, py::arg("memo"))
       .def("__repr__", [](const Task& t) {
@@ -273,15 +262,49 @@ deviation of the executed tool path FK(q(t)) from the task's Cartesian path betw
 }
 
 void bind_planner(py::module_& m) {
-  py::native_enum<PlanMethod>(m, "PlanMethod", "enum.Enum", "What timejerk.optimize runs.")
-      .value("uniform", PlanMethod::uniform, "No search: the uniform dt (the baseline).")
-      .value("pso", PlanMethod::pso, "Standard PSO (the paper's Algorithm 1).")
-      .value("hpso", PlanMethod::hpso, "Hybrid PSO with subgroups and breeding.")
-      .finalize();
+  py::class_<PlanOptions>(m, "PlanOptions",
+                          "Options of timejerk.optimize, set by name: PlanOptions(method=Method.pso, "
+                          "box_hi=3.0, swarm=SwarmOptions(seed=2)). The defaults are the struct's.")
+      .def(py::init([](const py::kwargs& fields) {
+             PlanOptions o;
+             py::object self = py::cast(o);
+             for (const auto& [key, value] : fields) {
+               const std::string name = py::str(key);
+               if (name != "method" && name != "swarm" && name != "box_lo" && name != "box_hi")
+                 throw ArgumentError(concat("unknown plan option '", name, "'"),
+                                     ArgumentError("", name, "", "is not a plan option"));
+               self.attr(name.c_str()) = value;
+             }
+             return self.cast<PlanOptions>();
+           }),
+           "PlanOptions(**fields): the defaults with the given fields set by name.")
+      .def_readwrite("method", &PlanOptions::method, "Method: uniform, pso or hpso (default).")
+      .def_readwrite("swarm", &PlanOptions::swarm,
+                     "SwarmOptions of the search (its method is set from `method`).")
+      .def_property(
+          "box_lo", [](const PlanOptions& o) { return o.box_lo; },
+          [](PlanOptions& o, const FloatLike& v) { o.box_lo = to_double(v, "box_lo"); },
+          "Lower bound of every dt_i, in uniform intervals [-], > 0 (checked by optimize).")
+      .def_property(
+          "box_hi", [](const PlanOptions& o) { return o.box_hi; },
+          [](PlanOptions& o, const FloatLike& v) { o.box_hi = to_double(v, "box_hi"); },
+          "Upper bound of every dt_i, in uniform intervals [-], > box_lo (checked by optimize).")
+      .def("validate", [](const PlanOptions& o) { validate(o); },
+           "The checks optimize() makes first: the box, the method and, for a swarm method, the "
+           "swarm options with that method (subgroups <= particles, ...); ValueError "
+           "(timejerk.ArgumentError) naming the option.")
+      .def("__repr__", [](const PlanOptions& o) {
+        return concat("PlanOptions(method=Method.", to_string(o.method), ", swarm=",
+                      options_repr(o.swarm), ", box_lo=", float_repr(o.box_lo),
+                      ", box_hi=", float_repr(o.box_hi), ")");
+      });
 
   py::class_<Result>(m, "Result", "The outcome of timejerk.optimize.")
-      .def_readonly("method", &Result::method, "The PlanMethod that ran.")
-      .def_readonly("dt", &Result::dt, "(N,) the best interval lengths [s].")
+      .def_readonly("method", &Result::method, "The Method that ran.")
+      .def_readonly("swarm", &Result::swarm,
+                    "The search's SwarmResult: x = dt, status, iterations, evaluations, "
+                    "history, seed (uniform: x = the uniform dt, 1 evaluation).")
+      .def_property_readonly("dt", &Result::dt, "(N,) the best interval lengths [s] (= swarm.x).")
       .def_readonly("evaluation", &Result::evaluation, "The Evaluation of dt.")
       .def_property_readonly("total_time", [](const Result& r) { return r.evaluation.total_time; },
                              "T = sum(dt) [s].")
@@ -291,41 +314,41 @@ void bind_planner(py::module_& m) {
                              "a T + b J.")
       .def_property_readonly("feasible", [](const Result& r) { return r.evaluation.feasible; },
                              "Within every limit over continuous time.")
-      .def_readonly("status", &Result::status, "Why the search stopped (SwarmStatus).")
-      .def_readonly("iterations", &Result::iterations, "Swarm iterations run (0 for uniform).")
-      .def_readonly("evaluations", &Result::evaluations, "Objective evaluations.")
-      .def_readonly("wall_time", &Result::wall_time, "Wall time of the run [s].")
-      .def_readonly("seed", &Result::seed, "The seed of the run.")
+      .def_property_readonly("status", [](const Result& r) { return r.swarm.status; },
+                             "swarm.status: why the search stopped.")
+      .def_property_readonly("iterations", [](const Result& r) { return r.swarm.iterations; },
+                             "swarm.iterations: iterations run (0 for uniform).")
+      .def_property_readonly("evaluations", [](const Result& r) { return r.swarm.evaluations; },
+                             "swarm.evaluations: objective evaluations.")
+      .def_property_readonly("seed", [](const Result& r) { return r.swarm.seed; },
+                             "swarm.seed: the seed of the run.")
       .def_property_readonly(
-          "history",
-          [](const Result& r) { return vector_array(r.history); },
-          "(iterations,) best fitness after each iteration.")
+          "history", [](const Result& r) { return vector_array(r.swarm.history); },
+          "swarm.history: (iterations,) best fitness after each iteration.")
       .def_property_readonly(
-          "mean_history",
-          [](const Result& r) { return vector_array(r.mean_history); },
-          "(iterations,) mean fitness of the swarm in each iteration.")
+          "mean_history", [](const Result& r) { return vector_array(r.swarm.mean_history); },
+          "swarm.mean_history: (iterations,) mean fitness of the swarm in each iteration.")
+      .def_readonly("wall_time", &Result::wall_time,
+                    "Wall time of the whole plan (search, evaluation, trajectory) [s].")
       .def_readonly("trajectory", &Result::trajectory, "The Trajectory at dt.")
       .def("__repr__", [](const Result& r) {
         return concat("Result(method=", to_string(r.method), ", total_time=",
                       r.evaluation.total_time, ", jerk=", r.evaluation.jerk, ", fitness=",
                       r.evaluation.fitness, ", feasible=", r.evaluation.feasible ? "True" : "False",
-                      ", evaluations=", r.evaluations, ", seed=", r.seed, ")");
+                      ", evaluations=", r.swarm.evaluations, ", seed=", r.swarm.seed, ")");
       });
 
   m.def(
       "optimize",
-      [](const Task& task, PlanMethod method, const SwarmOptions& swarm, double box_lo,
-         double box_hi, const py::object& callback) {
-        PlanOptions options{method, swarm, box_lo, box_hi};
+      [](const Task& task, const PlanOptions& options, const py::object& callback) {
         const IterationCallback cb = python_callback(callback);
         py::gil_scoped_release release;
         return optimize(task, options, cb);
       },
-      py::arg("task"), py::arg("method") = PlanMethod::hpso, py::arg("swarm") = SwarmOptions{},
-      py::arg("box_lo") = 0.25, py::arg("box_hi") = 2.0, py::arg("callback") = py::none(),
+      py::arg("task"), py::arg("options"), py::arg("callback") = py::none(),
       R"doc(
 The engine behind timejerk.optimize: minimise task's time-jerk objective over dt in
-[box_lo, box_hi] x the uniform interval with the swarm options (its method is set from `method`),
+[box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
 or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
 GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
 )doc");

@@ -6,13 +6,82 @@
 
 namespace timejerk::bindings {
 
+namespace {
+
+// The Python classes, created once by bind_errors and kept for the translator (never freed:
+// the module lives until the interpreter ends).
+PyObject* error_type = nullptr;
+PyObject* unreachable_type = nullptr;
+PyObject* argument_type = nullptr;
+
+py::object index_or_none(int index) {
+  if (index < 0) return py::none();
+  return py::int_(index);
+}
+
+// Raises `type(message)` with the attributes `fields` set on the instance.
+void raise(PyObject* type, const char* message, const py::dict& fields) {
+  py::object error = py::reinterpret_borrow<py::object>(type)(message);
+  for (const auto& [name, value] : fields) py::setattr(error, name, value);
+  PyErr_SetObject(type, error.ptr());
+}
+
+PyObject* new_type(py::module_& m, const char* name, PyObject* base, const char* doc,
+                   const py::dict& defaults) {
+  PyObject* type = PyErr_NewExceptionWithDoc(
+      (std::string("timejerk._core.") + name).c_str(), doc, base, defaults.ptr());
+  if (type == nullptr) throw py::error_already_set();
+  m.attr(name) = py::handle(type);
+  return type;
+}
+
+}  // namespace
+
 void bind_errors(py::module_& m) {
-  // Base first: pybind11 tries translators newest first, so the subclass wins for its type.
-  auto& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
-  error.attr("__doc__") = "Base class of timejerk's errors: a well-formed but impossible request.";
-  auto& unreachable = py::register_exception<UnreachableError>(m, "UnreachableError", error.ptr());
-  unreachable.attr("__doc__") =
-      "A pose or path point the robot cannot reach (or not without a branch jump).";
+  py::dict none_indices;
+  for (const char* name : {"waypoint", "joint", "segment"}) none_indices[name] = py::none();
+  py::dict argument_defaults;
+  for (const char* name : {"argument", "element", "reason"}) argument_defaults[name] = "";
+  argument_defaults["segment"] = py::none();
+  error_type = new_type(m, "Error", PyExc_RuntimeError,
+                        "Base class of timejerk's errors: a well-formed but impossible request.",
+                        py::dict());
+  unreachable_type = new_type(
+      m, "UnreachableError", error_type,
+      "A pose or path point the robot cannot reach (or not without a branch jump).\n\n"
+      "Attributes (0-based, None when not known): waypoint, joint, segment (the path segment "
+      "holding the waypoint).",
+      none_indices);
+  argument_type = new_type(
+      m, "ArgumentError", PyExc_ValueError,
+      "Malformed input: a ValueError whose parts are kept.\n\n"
+      "Attributes: argument (its name, e.g. 'vmax', 'start', 'particles'), element ('' or the "
+      "index, e.g. '[3]'), reason (e.g. 'must be > 0, got -1'), segment (the 0-based path "
+      "segment it concerns, or None). str(error) reads '<argument><element> <reason>', after a "
+      "context such as 'Line: ' or 'SwarmOptions.'.",
+      argument_defaults);
+  // Newest first: this translator runs before pybind11's own (std::invalid_argument ->
+  // ValueError), so ArgumentError keeps its fields.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ArgumentError& e) {
+      py::dict fields;
+      fields["argument"] = e.argument();
+      fields["element"] = e.element();
+      fields["reason"] = e.reason();
+      fields["segment"] = index_or_none(e.segment());
+      raise(argument_type, e.what(), fields);
+    } catch (const UnreachableError& e) {
+      py::dict fields;
+      fields["waypoint"] = index_or_none(e.waypoint);
+      fields["joint"] = index_or_none(e.joint);
+      fields["segment"] = index_or_none(e.segment);
+      raise(unreachable_type, e.what(), fields);
+    } catch (const Error& e) {
+      PyErr_SetString(error_type, e.what());
+    }
+  });
 }
 
 }  // namespace timejerk::bindings

@@ -50,7 +50,7 @@ bool plan_paper_task() {
               "max|qd|", "max|qdd|", "feasible", "evals", "wall [s]", "dev [mm]");
   bool ok = true;
   double uniform_fitness = 0.0;
-  for (const PlanMethod method : {PlanMethod::uniform, PlanMethod::pso, PlanMethod::hpso}) {
+  for (const Method method : {Method::uniform, Method::pso, Method::hpso}) {
     PlanOptions options;
     options.method = method;
     const Result r = optimize(task, options);
@@ -59,10 +59,10 @@ bool plan_paper_task() {
     std::printf("%-8s %9.4f %9.4f %9.5f %9.4f %9.4f %9s %8ld %8.3f %9.4f\n",
                 to_string(method).c_str(), e.total_time, e.jerk, e.fitness,
                 e.max_velocity.maxCoeff(), e.max_acceleration.maxCoeff(),
-                e.feasible ? "yes" : "NO", r.evaluations, r.wall_time,
+                e.feasible ? "yes" : "NO", r.swarm.evaluations, r.wall_time,
                 check.max_position_deviation * 1e3);
-    if (method == PlanMethod::uniform) uniform_fitness = e.fitness;
-    ok = ok && check.within_limits && (method == PlanMethod::uniform || e.fitness < uniform_fitness);
+    if (method == Method::uniform) uniform_fitness = e.fitness;
+    ok = ok && check.within_limits && (method == Method::uniform || e.fitness < uniform_fitness);
   }
   std::printf("paper (for reference): Uniform 20 s / 19.3154 / 19.93154; PSO 18.5858 s / 7.2879 / "
               "17.45601; HPSO 17.3158 s / 7.9377 / 16.37799\n");

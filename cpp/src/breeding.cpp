@@ -1,4 +1,4 @@
-#include "timejerk/breeding.hpp"
+#include "breeding.hpp"
 
 #include "timejerk/errors.hpp"
 

@@ -3,7 +3,7 @@
 #include "timejerk/bernstein.hpp"
 #include "timejerk/errors.hpp"
 #include "timejerk/spline_system.hpp"
-#include "timejerk/thread_pool.hpp"
+#include "thread_pool.hpp"
 #include "timejerk/validate.hpp"
 
 #include <algorithm>

@@ -18,24 +18,32 @@ std::string junction(std::size_t k) {  // between the 1-based segments k and k +
   return concat("between segments ", k, " and ", k + 1, ": ");
 }
 
+// An ArgumentError about segment k (0-based `k` here: the later one of the junction) whose
+// `argument` names what is wrong with it: its start, its orientation or (tangent) the segments.
+template <typename... Parts>
+[[noreturn]] void junction_error(std::size_t k, const char* argument, const std::string& subject,
+                                 const Parts&... reason) {
+  throw ArgumentError(concat(junction(k), subject), argument, "", concat(reason...),
+                      static_cast<int>(k));
+}
+
 void check_junction(const Segment& before, const Segment& after, std::size_t k) {
   const double gap = (start(after) - end(before)).norm();
   if (!(gap <= kPointTolerance))
-    invalid_argument(junction(k), "segment ", k + 1, " starts ", brief(gap),
-                     " m from the end of segment ", k, " (at most ", brief(kPointTolerance),
-                     " m allowed)");
+    junction_error(k, "start", concat("segment ", k + 1, "'s "), "is ", brief(gap),
+                   " m from the end of the previous segment (at most ", brief(kPointTolerance),
+                   " m allowed)");
   const Eigen::Vector3d t0 = tangent(before, length(before));
   const Eigen::Vector3d t1 = tangent(after, 0.0);
   const double turn = std::atan2(t0.cross(t1).norm(), t0.dot(t1)) / kDegree;
   if (!(turn <= kTangentTolerance))
-    invalid_argument(junction(k), "tangent turns ", brief(turn), " deg (at most ",
-                     brief(kTangentTolerance), " deg allowed); insert an arc");
+    junction_error(k, "tangent", "", "turns ", brief(turn), " deg (at most ",
+                   brief(kTangentTolerance), " deg allowed); insert an arc");
   const double jump = rotation_angle(end_orientation(before), start_orientation(after));
   if (!(jump <= kOrientationTolerance))
-    invalid_argument(junction(k), "orientation jumps ", brief(jump), " rad (",
-                     brief(jump / kDegree), " deg; at most ", brief(kOrientationTolerance),
-                     " rad allowed); start segment ", k + 1,
-                     " with the end orientation of segment ", k);
+    junction_error(k, "orientation", "", "jumps ", brief(jump), " rad (", brief(jump / kDegree),
+                   " deg; at most ", brief(kOrientationTolerance),
+                   " rad allowed); start the segment with the end orientation of the previous one");
 }
 
 }  // namespace

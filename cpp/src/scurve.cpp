@@ -45,9 +45,9 @@ SCurve SCurve::with_duration(double distance, double duration, double accel_frac
   require_finite(distance, "distance");
   require_positive(duration, "duration");
   if (!(accel_fraction > 0.0 && accel_fraction <= 0.5))
-    invalid_argument("accel_fraction must be in (0, 0.5], got ", accel_fraction);
+    argument_error("accel_fraction", "", "must be in (0, 0.5], got ", accel_fraction);
   if (!(jerk_fraction > 0.0 && jerk_fraction <= 0.5))
-    invalid_argument("jerk_fraction must be in (0, 0.5], got ", jerk_fraction);
+    argument_error("jerk_fraction", "", "must be in (0, 0.5], got ", jerk_fraction);
   const double ta = accel_fraction * duration;
   const double tj = jerk_fraction * ta;
   return SCurve(distance, duration, tj, std::max(0.0, ta - 2.0 * tj),

@@ -28,8 +28,8 @@ void require_apart(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const cha
                    const char* name_a, const char* name_b) {
   const double gap = (b - a).norm();
   if (!(gap >= kPointTolerance))
-    invalid_argument(kind, ": ", name_a, " and ", name_b, " coincide (", brief(gap),
-                     " m apart; at least ", brief(kPointTolerance), " m needed)");
+    argument_error(concat(kind, ": ", name_b), "", "coincides with ", name_a, " (", brief(gap),
+                   " m apart; at least ", brief(kPointTolerance), " m needed)");
 }
 
 // The end orientation: the given one, or the start (constant orientation).
@@ -50,11 +50,11 @@ Eigen::Quaterniond slerp(const Eigen::Quaterniond& q0, const Eigen::Quaterniond&
 
 Eigen::Quaterniond normalized_orientation(const Eigen::Quaterniond& q, const std::string& name) {
   if (!q.coeffs().allFinite())
-    invalid_argument(name, " must be a finite quaternion, got (x, y, z, w) = (", q.x(), ", ",
+    argument_error(name, "", "must be a finite quaternion, got (x, y, z, w) = (", q.x(), ", ",
                      q.y(), ", ", q.z(), ", ", q.w(), ")");
   const double norm = q.norm();
   if (!(norm >= 1e-12))
-    invalid_argument(name, " must be a quaternion with non-zero norm, got norm ", norm);
+    argument_error(name, "", "must be a quaternion with non-zero norm, got norm ", norm);
   return Eigen::Quaterniond(q.coeffs() / norm);
 }
 
@@ -68,9 +68,9 @@ Line::Line(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
            const Eigen::Quaterniond& start_orientation,
            std::optional<Eigen::Quaterniond> end_orientation)
     : start_(p0), end_(p1) {
-  require_point(p0, "Line", "p0");
-  require_point(p1, "Line", "p1");
-  require_apart(p0, p1, "Line", "p0", "p1");
+  require_point(p0, "Line", "start");
+  require_point(p1, "Line", "end");
+  require_apart(p0, p1, "Line", "start", "end");
   length_ = (p1 - p0).norm();
   direction_ = (p1 - p0) / length_;
   start_orientation_ = normalized_orientation(start_orientation, "Line: start_orientation");
@@ -98,19 +98,19 @@ Arc::Arc(const Eigen::Vector3d& p0, const Eigen::Vector3d& via, const Eigen::Vec
          const Eigen::Quaterniond& start_orientation,
          std::optional<Eigen::Quaterniond> end_orientation)
     : start_(p0), via_(via), end_(p1) {
-  require_point(p0, "Arc", "p0");
+  require_point(p0, "Arc", "start");
   require_point(via, "Arc", "via");
-  require_point(p1, "Arc", "p1");
-  require_apart(p0, via, "Arc", "p0", "via");
-  require_apart(via, p1, "Arc", "via", "p1");
-  require_apart(p0, p1, "Arc", "p0", "p1");
+  require_point(p1, "Arc", "end");
+  require_apart(p0, via, "Arc", "start", "via");
+  require_apart(via, p1, "Arc", "via", "end");
+  require_apart(p0, p1, "Arc", "start", "end");
   // Circumcentre relative to via: ((|a|^2 b - |b|^2 a) x (a x b)) / (2 |a x b|^2).
   const Eigen::Vector3d a = p0 - via, b = p1 - via;
   const Eigen::Vector3d n = a.cross(b);
   const double sine = n.norm() / (a.norm() * b.norm());
   if (!(sine >= 1e-9))
-    invalid_argument("Arc: p0, via and p1 are collinear (sine of the angle at via ", brief(sine),
-                     " < 1e-09); use a Line");
+    argument_error("Arc: via", "", "is collinear with start and end (sine of the angle at via ",
+                   brief(sine), " < 1e-09); use a Line");
   center_ = via + (a.squaredNorm() * b - b.squaredNorm() * a).cross(n) / (2.0 * n.squaredNorm());
   // Travel p0 -> via -> p1 turns about (via - p0) x (p1 - via) = b x a.
   axis_ = -n / n.norm();
@@ -132,17 +132,17 @@ Arc Arc::from_center(const Eigen::Vector3d& center, const Eigen::Vector3d& axis,
   require_point(start, "Arc", "start");
   require_finite(angle, "Arc: angle");
   const double axis_norm = axis.norm();
-  if (!(axis_norm >= 1e-12)) invalid_argument("Arc: axis must be non-zero, got norm ", axis_norm);
+  if (!(axis_norm >= 1e-12)) argument_error("Arc: axis", "", "must be non-zero, got norm ", axis_norm);
   if (!(std::abs(angle) > 0.0 && std::abs(angle) < kTwoPi))
-    invalid_argument("Arc: angle must satisfy 0 < |angle| < 2 pi [rad], got ", angle);
+    argument_error("Arc: angle", "", "must satisfy 0 < |angle| < 2 pi [rad], got ", angle);
   Arc arc;
   arc.axis_ = (angle > 0.0 ? 1.0 : -1.0) * axis / axis_norm;
   arc.angle_ = std::abs(angle);
   arc.center_ = center + arc.axis_ * (start - center).dot(arc.axis_);
   arc.radius_ = (start - arc.center_).norm();
   if (!(arc.radius_ >= kPointTolerance))
-    invalid_argument("Arc: start lies on the axis (", brief(arc.radius_), " m from it; at least ",
-                     brief(kPointTolerance), " m needed)");
+    argument_error("Arc: start", "", "lies on the axis (", brief(arc.radius_),
+                   " m from it; at least ", brief(kPointTolerance), " m needed)");
   arc.e1_ = (start - arc.center_) / arc.radius_;
   arc.e2_ = arc.axis_.cross(arc.e1_);
   arc.start_ = start;

@@ -1,9 +1,9 @@
 #include "timejerk/swarm.hpp"
 
-#include "timejerk/breeding.hpp"
+#include "breeding.hpp"
 #include "timejerk/errors.hpp"
-#include "timejerk/random.hpp"
-#include "timejerk/thread_pool.hpp"
+#include "random.hpp"
+#include "thread_pool.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -126,27 +126,16 @@ SwarmResult ParticleSwarm::minimize(const SwarmObjectiveFactory& make_objective,
   return run(objectives, lo, hi, baseline, callback);
 }
 
-SwarmResult ParticleSwarm::run(const std::vector<const SwarmObjective*>& objectives,
-                               const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                               const std::optional<Eigen::VectorXd>& baseline,
-                               const IterationCallback& callback) const {
-  const auto start = std::chrono::steady_clock::now();
-  const SwarmOptions& o = options_;
-  validate_box(lo, hi);
-  validate_baseline(baseline, o.initialization, lo, hi);
+namespace {
 
+// Step 0: positions (uniform in the box, or around the baseline), velocities, empty bests.
+Swarm initial_swarm(const SwarmOptions& o, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                    const std::optional<Eigen::VectorXd>& baseline, int S, Random& random) {
   const Eigen::Index D = lo.size();
   const std::size_t M = static_cast<std::size_t>(o.particles);
   const Eigen::Index Mi = static_cast<Eigen::Index>(M);
-  const bool hybrid = o.method == Method::hpso;
-  const int S = hybrid ? o.subgroups : 1;
   const Eigen::VectorXd width = hi - lo;
   const Eigen::VectorXd vmax = o.velocity_fraction * width;
-  const auto better = [&](const PointValue& a, const PointValue& b) {
-    return is_better(a, b, o.constraint_handling, o.penalty);
-  };
-
-  Random random(o.seed);
   Swarm s;
   s.x.resize(D, Mi);
   s.v.resize(D, Mi);
@@ -173,6 +162,141 @@ SwarmResult ParticleSwarm::run(const std::vector<const SwarmObjective*>& objecti
   s.sbest.resize(D, S);
   s.sbest_value.assign(static_cast<std::size_t>(S), PointValue{});
   s.sbest_set.assign(static_cast<std::size_t>(S), false);
+  return s;
+}
+
+// Step 2: each pbest, then each subgroup best in particle order (the only reduction, so it is
+// thread-count independent), then the global best. Returns the swarm's mean fitness.
+double update_bests(Swarm& s, const SwarmOptions& o) {
+  const auto better = [&](const PointValue& a, const PointValue& b) {
+    return is_better(a, b, o.constraint_handling, o.penalty);
+  };
+  const std::size_t M = s.value.size();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < M; ++i) {
+    const Eigen::Index ii = static_cast<Eigen::Index>(i);
+    const PointValue& val = s.value[i];
+    sum += val.fitness;
+    if (val.feasible() && (!s.any_feasible || val.fitness < s.feasible_value.fitness)) {
+      s.any_feasible = true;
+      s.feasible_value = val;
+      s.feasible_best = s.x.col(ii);
+    }
+    if (!s.pbest_set[i] || better(val, s.pbest_value[i])) {
+      s.pbest.col(ii) = s.x.col(ii);
+      s.pbest_value[i] = val;
+      s.pbest_set[i] = true;
+    }
+    const auto g = static_cast<std::size_t>(s.subgroup[i]);
+    if (!s.sbest_set[g] || better(s.pbest_value[i], s.sbest_value[g])) {
+      s.sbest.col(s.subgroup[i]) = s.pbest.col(ii);
+      s.sbest_value[g] = s.pbest_value[i];
+      s.sbest_set[g] = true;
+    }
+  }
+  s.global = 0;  // from scratch: any subgroup may have overtaken the previous holder
+  const int S = static_cast<int>(s.sbest_value.size());
+  for (int g = 1; g < S; ++g)
+    if (better(s.sbest_value[static_cast<std::size_t>(g)],
+               s.sbest_value[static_cast<std::size_t>(s.global)]))
+      s.global = g;
+  return sum / static_cast<double>(M);
+}
+
+// The best fitness so far as reported: the global best's, or the best feasible point's when
+// the global best is infeasible (possible with the penalty rule).
+double reported_best(const Swarm& s) {
+  const PointValue& gv = s.sbest_value[static_cast<std::size_t>(s.global)];
+  return s.any_feasible && !gv.feasible() ? s.feasible_value.fitness : gv.fitness;
+}
+
+// The inertia w of move k (of `updates` moves).
+double inertia_at(const SwarmOptions& o, int k, int updates) {
+  return (o.inertia_schedule == InertiaSchedule::linear && updates > 1)
+             ? o.inertia + (o.inertia_end - o.inertia) * k / (updates - 1)
+             : o.inertia;
+}
+
+// Step 4: v <- w v + c1 r1 (pbest - x) + c2 r2 (attractor - x), clamped; x <- x + v, kept in
+// the box. `r` holds r1, r2 interleaved per (particle, dimension).
+void move(Swarm& s, const SwarmOptions& o, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+          double w, const std::vector<double>& r) {
+  const Eigen::VectorXd vmax = o.velocity_fraction * (hi - lo);
+  const Eigen::Index D = lo.size();
+  const double* next_r = r.data();
+  for (Eigen::Index i = 0; i < s.x.cols(); ++i) {
+    const auto attractor = s.sbest.col(s.subgroup[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < D; ++j) {
+      const double r1 = *next_r++;
+      const double r2 = *next_r++;
+      double vj = w * s.v(j, i) + o.c1 * r1 * (s.pbest(j, i) - s.x(j, i)) +
+                  o.c2 * r2 * (attractor[j] - s.x(j, i));
+      vj = std::clamp(vj, -vmax[j], vmax[j]);
+      double xj = s.x(j, i) + vj;
+      if (xj < lo[j] || xj > hi[j]) {
+        if (o.boundary == BoundaryHandling::clamp) {
+          xj = std::clamp(xj, lo[j], hi[j]);
+          vj = 0.0;
+        } else {
+          xj = xj < lo[j] ? 2.0 * lo[j] - xj : 2.0 * hi[j] - xj;
+          xj = std::clamp(xj, lo[j], hi[j]);
+          vj = -vj;
+        }
+      }
+      s.x(j, i) = xj;
+      s.v(j, i) = vj;
+    }
+  }
+}
+
+// Step 5 (HPSO): breeding pairs, their crossover weights in pair order, children in place with
+// their personal bests reset.
+void breed_swarm(Swarm& s, const SwarmOptions& o, Random& random, Eigen::VectorXd& weights) {
+  const auto pairs = draw_breeding_pairs(s.subgroup, o.breeding_probability,
+                                         o.cross_subgroup_probability, random);
+  for (const BreedingPair& pair : pairs) {
+    if (o.crossover_weights == CrossoverWeights::per_pair)
+      weights.setConstant(random.uniform());
+    else
+      for (Eigen::Index j = 0; j < weights.size(); ++j) weights[j] = random.uniform();
+    const auto a = static_cast<Eigen::Index>(pair.first);
+    const auto b = static_cast<Eigen::Index>(pair.second);
+    breed(weights, s.x.col(a), s.v.col(a), s.x.col(b), s.v.col(b));
+    s.pbest_set[pair.first] = s.pbest_set[pair.second] = false;
+  }
+}
+
+// The result's best point: the global best, or the best feasible point when that is infeasible.
+void set_best(const Swarm& s, SwarmResult& result) {
+  const PointValue& gv = s.sbest_value[static_cast<std::size_t>(s.global)];
+  if (s.any_feasible && !gv.feasible()) {
+    result.x = s.feasible_best;
+    result.fitness = s.feasible_value.fitness;
+    result.violation = 0.0;
+  } else {
+    result.x = s.sbest.col(s.global);
+    result.fitness = gv.fitness;
+    result.violation = gv.violation;
+  }
+  result.feasible = result.violation == 0.0;
+}
+
+}  // namespace
+
+// One iteration per pass of the loop, in the order of the header's steps 1-5.
+SwarmResult ParticleSwarm::run(const std::vector<const SwarmObjective*>& objectives,
+                               const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                               const std::optional<Eigen::VectorXd>& baseline,
+                               const IterationCallback& callback) const {
+  const auto start = std::chrono::steady_clock::now();
+  const SwarmOptions& o = options_;
+  validate_box(lo, hi);
+  validate_baseline(baseline, o.initialization, lo, hi);
+
+  const std::size_t M = static_cast<std::size_t>(o.particles);
+  const bool hybrid = o.method == Method::hpso;
+  Random random(o.seed);
+  Swarm s = initial_swarm(o, lo, hi, baseline, hybrid ? o.subgroups : 1, random);
 
   ThreadPool pool(o.threads);
   const ThreadPool::Task evaluate = [&](std::size_t i, int worker) {
@@ -186,57 +310,25 @@ SwarmResult ParticleSwarm::run(const std::vector<const SwarmObjective*>& objecti
   result.history.reserve(static_cast<std::size_t>(o.iterations));
   result.mean_history.reserve(static_cast<std::size_t>(o.iterations));
   const int updates = o.iterations - 1;  // no move after the last evaluation
-  Eigen::VectorXd weights(D);
+  Eigen::VectorXd weights(lo.size());
   // r1, r2 of the next move, interleaved per (particle, dimension). They do not depend on the
   // evaluation, so the caller draws them while the workers evaluate: the stream order is the
   // same, and the serial part of an iteration shrinks.
-  std::vector<double> r(2 * M * static_cast<std::size_t>(D));
+  std::vector<double> r(2 * M * static_cast<std::size_t>(lo.size()));
   const std::function<void()> draw_r = [&] {
     for (double& u : r) u = random.uniform();
   };
 
   for (int k = 0; k < o.iterations; ++k) {
-    pool.run(M, evaluate, k < updates ? draw_r : std::function<void()>());
+    pool.run(M, evaluate, k < updates ? draw_r : std::function<void()>());  // step 1
     result.evaluations += static_cast<long>(M);
-
-    // Bests, in particle order (the only reduction, so it is thread-count independent).
-    double sum = 0.0;
-    for (std::size_t i = 0; i < M; ++i) {
-      const Eigen::Index ii = static_cast<Eigen::Index>(i);
-      const PointValue& val = s.value[i];
-      sum += val.fitness;
-      if (val.feasible() && (!s.any_feasible || val.fitness < s.feasible_value.fitness)) {
-        s.any_feasible = true;
-        s.feasible_value = val;
-        s.feasible_best = s.x.col(ii);
-      }
-      if (!s.pbest_set[i] || better(val, s.pbest_value[i])) {
-        s.pbest.col(ii) = s.x.col(ii);
-        s.pbest_value[i] = val;
-        s.pbest_set[i] = true;
-      }
-      const auto g = static_cast<std::size_t>(s.subgroup[i]);
-      if (!s.sbest_set[g] || better(s.pbest_value[i], s.sbest_value[g])) {
-        s.sbest.col(s.subgroup[i]) = s.pbest.col(ii);
-        s.sbest_value[g] = s.pbest_value[i];
-        s.sbest_set[g] = true;
-      }
-    }
-    s.global = 0;  // from scratch: any subgroup may have overtaken the previous holder
-    for (int g = 1; g < S; ++g)
-      if (better(s.sbest_value[static_cast<std::size_t>(g)],
-                 s.sbest_value[static_cast<std::size_t>(s.global)]))
-        s.global = g;
-
-    const PointValue& gv = s.sbest_value[static_cast<std::size_t>(s.global)];
-    const bool use_feasible = s.any_feasible && !gv.feasible();
-    const double best = use_feasible ? s.feasible_value.fitness : gv.fitness;
-    const double mean = sum / static_cast<double>(M);
+    const double mean = update_bests(s, o);  // step 2
+    const double best = reported_best(s);
     result.history.push_back(best);
     result.mean_history.push_back(mean);
     result.iterations = k + 1;
 
-    if (s.any_feasible && s.feasible_value.fitness <= o.target_fitness) {
+    if (s.any_feasible && s.feasible_value.fitness <= o.target_fitness) {  // step 3
       result.status = SwarmStatus::target_reached;
       if (callback) callback(k, best, mean);  // progress reporting sees the last iteration
       break;
@@ -247,62 +339,11 @@ SwarmResult ParticleSwarm::run(const std::vector<const SwarmObjective*>& objecti
     }
     if (k == o.iterations - 1) break;
 
-    // Move (eq. 7, 8 / Algorithm 1 lines 10-11).
-    const double w = (o.inertia_schedule == InertiaSchedule::linear && updates > 1)
-                         ? o.inertia + (o.inertia_end - o.inertia) * k / (updates - 1)
-                         : o.inertia;
-    const double* next_r = r.data();
-    for (Eigen::Index i = 0; i < Mi; ++i) {
-      const auto attractor = s.sbest.col(s.subgroup[static_cast<std::size_t>(i)]);
-      for (Eigen::Index j = 0; j < D; ++j) {
-        const double r1 = *next_r++;
-        const double r2 = *next_r++;
-        double vj = w * s.v(j, i) + o.c1 * r1 * (s.pbest(j, i) - s.x(j, i)) +
-                    o.c2 * r2 * (attractor[j] - s.x(j, i));
-        vj = std::clamp(vj, -vmax[j], vmax[j]);
-        double xj = s.x(j, i) + vj;
-        if (xj < lo[j] || xj > hi[j]) {
-          if (o.boundary == BoundaryHandling::clamp) {
-            xj = std::clamp(xj, lo[j], hi[j]);
-            vj = 0.0;
-          } else {
-            xj = xj < lo[j] ? 2.0 * lo[j] - xj : 2.0 * hi[j] - xj;
-            xj = std::clamp(xj, lo[j], hi[j]);
-            vj = -vj;
-          }
-        }
-        s.x(j, i) = xj;
-        s.v(j, i) = vj;
-      }
-    }
-
-    if (hybrid && M >= 2) {
-      const auto pairs = draw_breeding_pairs(s.subgroup, o.breeding_probability,
-                                             o.cross_subgroup_probability, random);
-      for (const BreedingPair& pair : pairs) {
-        if (o.crossover_weights == CrossoverWeights::per_pair)
-          weights.setConstant(random.uniform());
-        else
-          for (Eigen::Index j = 0; j < D; ++j) weights[j] = random.uniform();
-        const auto a = static_cast<Eigen::Index>(pair.first);
-        const auto b = static_cast<Eigen::Index>(pair.second);
-        breed(weights, s.x.col(a), s.v.col(a), s.x.col(b), s.v.col(b));
-        s.pbest_set[pair.first] = s.pbest_set[pair.second] = false;
-      }
-    }
+    move(s, o, lo, hi, inertia_at(o, k, updates), r);  // step 4 (eq. 7, 8; Algorithm 1 10-11)
+    if (hybrid && M >= 2) breed_swarm(s, o, random, weights);  // step 5
   }
 
-  const PointValue& gv = s.sbest_value[static_cast<std::size_t>(s.global)];
-  if (s.any_feasible && !gv.feasible()) {
-    result.x = s.feasible_best;
-    result.fitness = s.feasible_value.fitness;
-    result.violation = 0.0;
-  } else {
-    result.x = s.sbest.col(s.global);
-    result.fitness = gv.fitness;
-    result.violation = gv.violation;
-  }
-  result.feasible = result.violation == 0.0;
+  set_best(s, result);
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -1,30 +1,36 @@
 #include "timejerk/swarm_options.hpp"
 
 #include "timejerk/errors.hpp"
-#include "timejerk/thread_pool.hpp"
+#include "thread_pool.hpp"
 
 #include <cmath>
 
 namespace timejerk {
 namespace {
 
+// "SwarmOptions.particles must be >= 1, got 0": argument "particles" in context "SwarmOptions.".
+template <typename... Parts>
+[[noreturn]] void option_error(const char* name, const Parts&... reason) {
+  throw ArgumentError("SwarmOptions.", name, "", concat(reason...));
+}
+
 void require_at_least(int value, int low, const char* name) {
-  if (value < low) invalid_argument("SwarmOptions.", name, " must be >= ", low, ", got ", value);
+  if (value < low) option_error(name, "must be >= ", low, ", got ", value);
 }
 
 void require_nonnegative(double value, const char* name) {
   if (!std::isfinite(value) || value < 0.0)
-    invalid_argument("SwarmOptions.", name, " must be finite and >= 0, got ", value);
+    option_error(name, "must be finite and >= 0, got ", value);
 }
 
 void require_probability(double value, const char* name) {
   if (!(value >= 0.0 && value <= 1.0))
-    invalid_argument("SwarmOptions.", name, " must be in [0, 1], got ", value);
+    option_error(name, "must be in [0, 1], got ", value);
 }
 
 void require_fraction(double value, const char* name) {
   if (!(value > 0.0 && value <= 1.0))
-    invalid_argument("SwarmOptions.", name, " must be in (0, 1], got ", value);
+    option_error(name, "must be in (0, 1], got ", value);
 }
 
 // An enum holding a value outside its enumerators (possible from C++ by a cast).
@@ -32,13 +38,13 @@ template <typename Enum>
 void require_enum(Enum value, int count, const char* name) {
   const int v = static_cast<int>(value);
   if (v < 0 || v >= count)
-    invalid_argument("SwarmOptions.", name, " is not a valid enumerator, got ", v);
+    option_error(name, "is not a valid enumerator, got ", v);
 }
 
 }  // namespace
 
 void validate_fields(const SwarmOptions& o) {
-  require_enum(o.method, 2, "method");
+  require_enum(o.method, kMethodCount, "method");
   require_at_least(o.particles, 1, "particles");
   require_at_least(o.iterations, 1, "iterations");
   require_nonnegative(o.c1, "c1");
@@ -57,21 +63,25 @@ void validate_fields(const SwarmOptions& o) {
   require_nonnegative(o.penalty, "penalty");
   require_enum(o.boundary, 2, "boundary");
   if (std::isnan(o.target_fitness) || o.target_fitness == std::numeric_limits<double>::infinity())
-    invalid_argument("SwarmOptions.target_fitness must be a number < inf, got ", o.target_fitness);
+    option_error("target_fitness", "must be a number < inf, got ", o.target_fitness);
   require_at_least(o.threads, 1, "threads");
   if (o.threads > kMaxThreads)
-    invalid_argument("SwarmOptions.threads must be <= ", kMaxThreads, ", got ", o.threads);
+    option_error("threads", "must be <= ", kMaxThreads, ", got ", o.threads);
 }
 
 void validate(const SwarmOptions& o) {
   validate_fields(o);
+  if (!is_swarm_method(o.method))
+    option_error("method", "must be pso or hpso (a swarm method), got ",
+                     to_string(o.method));
   if (o.method == Method::hpso && o.subgroups > o.particles)
-    invalid_argument("SwarmOptions.subgroups must be <= particles (", o.particles, "), got ",
+    option_error("subgroups", "must be <= particles (", o.particles, "), got ",
                      o.subgroups);
 }
 
 std::string to_string(Method value) {
   switch (value) {
+    case Method::uniform: return "uniform";
     case Method::pso: return "pso";
     case Method::hpso: return "hpso";
   }

@@ -13,13 +13,13 @@ namespace {
 // always has a valid objective(); the S-curve fractions are checked by SCurve::with_duration.
 const TaskSettings& checked(const TaskSettings& s) {
   if (s.intervals < 1 || s.intervals > 1000000)
-    invalid_argument("intervals must be in [1, 1000000], got ", s.intervals);
+    argument_error("intervals", "", "must be in [1, 1000000], got ", s.intervals);
   require_positive(s.duration, "duration");
   require_positive(s.max_joint_step, "max_joint_step");
   require_nonnegative(s.a, "a");
   require_nonnegative(s.b, "b");
   if (s.degree != 3 && s.degree != 5 && s.degree != 7)
-    invalid_argument("degree must be 3, 5 or 7, got ", s.degree);
+    argument_error("degree", "", "must be 3, 5 or 7, got ", s.degree);
   return s;
 }
 
@@ -90,6 +90,7 @@ TimeJerkObjective Task::objective() const {
 
 void Task::solve_waypoints() {
   const int N = settings_.intervals;
+  const auto segment = [this](double s) { return static_cast<int>(path_.locate(s).first); };
   const int n = robot_.dof();
   const Eigen::VectorXd t = times();
   const Eigen::MatrixX2d limits = robot_.position_limits();
@@ -104,14 +105,16 @@ void Task::solve_waypoints() {
     try {
       q = robot_.ik(path_.pose(s), previous);
     } catch (const UnreachableError& e) {
-      throw UnreachableError(concat("waypoint ", i, " of 0..", N, " (s = ", s, " m): ", e.what()));
+      throw UnreachableError(concat("waypoint ", i, " of 0..", N, " (s = ", s, " m): ", e.what()),
+                             i, e.joint, segment(s));
     }
     for (int j = 0; j < n; ++j) {
       if (q[j] < limits(j, 0) || q[j] > limits(j, 1))
         throw UnreachableError(concat("waypoint ", i, " of 0..", N, ": joint ", j + 1, " (",
                                       robot_.joint_names()[j], ") at ", q[j],
                                       " rad is outside its position limits [", limits(j, 0), ", ",
-                                      limits(j, 1), "]"));
+                                      limits(j, 1), "]"),
+                               i, j, segment(s));
     }
     if (i > 0) {
       Eigen::Index j = 0;
@@ -121,7 +124,8 @@ void Task::solve_waypoints() {
             "waypoint ", i, " of 0..", N, " (s = ", s, " m): joint ", j + 1, " (",
             robot_.joint_names()[j], ") jumps ", jump, " rad from waypoint ", i - 1,
             " (max_joint_step ", settings_.max_joint_step,
-            " rad): the path crosses a singularity or leaves the workspace"));
+            " rad): the path crosses a singularity or leaves the workspace"),
+            i, static_cast<int>(j), segment(s));
     }
     waypoints_.row(i) = q.transpose();
     previous = q;

@@ -1,4 +1,4 @@
-#include "timejerk/thread_pool.hpp"
+#include "thread_pool.hpp"
 
 #include "timejerk/errors.hpp"
 

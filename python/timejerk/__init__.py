@@ -2,12 +2,15 @@
 
 The compiled core lives in the private extension ``timejerk._core``; this module re-exports
 the public API. Units are SI throughout: metres, radians, seconds.
+
+Subpackages and modules beside it: ``timejerk.taskfile`` (TOML task files), ``timejerk.export``
+(CSV, JSON, URScript), ``timejerk.plots`` (matplotlib), ``timejerk.paper`` (the paper's
+experiment: ``timejerk reproduce``), ``timejerk.testing`` (benchmark functions for the swarm).
 """
 
 from ._core import (
     Arc,
-    BenchmarkFunction,
-    BenchmarkFunctionKind,
+    ArgumentError,
     BoundaryHandling,
     ConstraintHandling,
     CrossoverWeights,
@@ -22,7 +25,7 @@ from ._core import (
     Method,
     ParticleSwarm,
     Path,
-    PlanMethod,
+    PlanOptions,
     Result,
     Robot,
     SCurve,
@@ -46,12 +49,17 @@ from .export import (
     read_trajectory_json,
 )
 from .planning import optimize
-from .taskfile import TaskFile, load_task_file
+from .taskfile import TaskFile, dump_task, load_task, load_task_file
+
+# The task-file methods of Task live here, above the core: the core does not import Python.
+Task.from_toml = staticmethod(load_task)
+Task.from_toml.__doc__ = ("Task.from_toml(path) -> Task: the task of a TOML task file (format: "
+                          "timejerk.taskfile); ValueError naming the key for a malformed file.")
+Task.to_toml = dump_task
 
 __all__ = [
     "Arc",
-    "BenchmarkFunction",
-    "BenchmarkFunctionKind",
+    "ArgumentError",
     "BoundaryHandling",
     "ConstraintHandling",
     "CrossoverWeights",
@@ -72,7 +80,7 @@ __all__ = [
     "optimize",
     "ParticleSwarm",
     "Path",
-    "PlanMethod",
+    "PlanOptions",
     "read_trajectory_json",
     "Result",
     "Robot",

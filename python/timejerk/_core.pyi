@@ -7,8 +7,9 @@ import enum
 import numpy
 import numpy.typing
 import os
+import pathlib
 import typing
-__all__: list[str] = ['Arc', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanMethod', 'Result', 'Robot', 'SCurve', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -16,7 +17,22 @@ class Error(RuntimeError):
 class UnreachableError(Error):
     """
     A pose or path point the robot cannot reach (or not without a branch jump).
+    
+    Attributes (0-based, None when not known): waypoint, joint, segment (the path segment holding the waypoint).
     """
+    joint = None
+    segment = None
+    waypoint = None
+class ArgumentError(ValueError):
+    """
+    Malformed input: a ValueError whose parts are kept.
+    
+    Attributes: argument (its name, e.g. 'vmax', 'start', 'particles'), element ('' or the index, e.g. '[3]'), reason (e.g. 'must be > 0, got -1'), segment (the 0-based path segment it concerns, or None). str(error) reads '<argument><element> <reason>', after a context such as 'Line: ' or 'SwarmOptions.'.
+    """
+    argument: typing.ClassVar[str] = ''
+    element: typing.ClassVar[str] = ''
+    reason: typing.ClassVar[str] = ''
+    segment = None
 class JointType(enum.Enum):
     """
     Kind of a movable joint (continuous = revolute without limits).
@@ -164,13 +180,13 @@ class Robot:
         """
 class Line:
     """
-    A straight path segment from p0 to p1 [m], with the tool orientation slerped from start_orientation to end_orientation by arc length. Orientations are a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w) (scalar last, as in ROS and SciPy); quaternions are normalised (zero norm: ValueError). They are returned as (4,) quaternions (x, y, z, w).
+    A straight path segment from start to end [m], with the tool orientation slerped from start_orientation to end_orientation by arc length. Orientations are a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w) (scalar last, as in ROS and SciPy); quaternions are normalised (zero norm: ValueError). They are returned as (4,) quaternions (x, y, z, w).
     """
-    def __init__(self, p0: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> None:
+    def __init__(self, start: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> None:
         """
         Args:
-            p0: (3,) start point [m].
-            p1: (3,) end point [m], at least 1e-9 m from p0.
+            start: (3,) start point [m].
+            end: (3,) end point [m], at least 1e-9 m from start.
             start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);
                 None: identity.
             end_orientation: the same; None: start_orientation (constant orientation).
@@ -225,7 +241,7 @@ class Line:
         """
 class Arc:
     """
-    A circular path segment in any plane of space, from p0 via a point to p1 [m], with the tool orientation slerped from start_orientation to end_orientation by arc length. Orientations are a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w) (scalar last, as in ROS and SciPy); quaternions are normalised (zero norm: ValueError). They are returned as (4,) quaternions (x, y, z, w).
+    A circular path segment in any plane of space, from start via a point to end [m], with the tool orientation slerped from start_orientation to end_orientation by arc length. Orientations are a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w) (scalar last, as in ROS and SciPy); quaternions are normalised (zero norm: ValueError). They are returned as (4,) quaternions (x, y, z, w).
     """
     @staticmethod
     def from_center(center: numpy.typing.ArrayLike, axis: numpy.typing.ArrayLike, angle: typing.SupportsFloat | typing.SupportsIndex, start: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> Arc:
@@ -239,12 +255,12 @@ class Arc:
             start: (3,) first point [m], >= 1e-9 m off the axis.
             start_orientation, end_orientation: as for Arc().
         """
-    def __init__(self, p0: numpy.typing.ArrayLike, via: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> None:
+    def __init__(self, start: numpy.typing.ArrayLike, via: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> None:
         """
-        The arc of the circle through three points that starts at p0, passes via and ends at p1.
+        The arc of the circle through three points that starts at start, passes via and ends at end.
         
         Args:
-            p0, via, p1: (3,) points [m], pairwise >= 1e-9 m apart, not collinear.
+            start, via, end: (3,) points [m], pairwise >= 1e-9 m apart, not collinear.
             start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);
                 None: identity.
             end_orientation: the same; None: start_orientation (constant orientation).
@@ -739,10 +755,11 @@ class TimeJerkObjective:
         """
 class Method(enum.Enum):
     """
-    The optimiser: standard or hybrid PSO.
+    How timejerk.optimize plans a task; SwarmOptions.method takes the swarm methods (pso, hpso).
     """
     hpso: typing.ClassVar[Method]
     pso: typing.ClassVar[Method]
+    uniform: typing.ClassVar[Method]
     @classmethod
     def __new__(cls, value):
         ...
@@ -815,185 +832,211 @@ class BenchmarkFunctionKind(enum.Enum):
         ...
 class SwarmOptions:
     """
-    Options of ParticleSwarm (defaults: the paper's Table I). Every field is validated when set (ValueError naming it); options that depend on each other are checked by ParticleSwarm.
+    Options of ParticleSwarm (defaults: the paper's Table I), set by name: SwarmOptions(particles=50, initialization='box'). Every field is validated when set (ValueError naming it; enum fields also take the member's name); options that depend on each other are checked by ParticleSwarm.
+    
+    Fields and defaults:
+        method = Method.hpso: Method: pso or hpso (default).
+        particles = 100: Swarm size M (Table I: 100), >= 1.
+        iterations = 400: Iterations (Table I: 400), >= 1; each evaluates all particles once.
+        c1 = 1.49445: Cognitive coefficient (Table I: 1.49445), >= 0.
+        c2 = 1.49445: Social coefficient (Table I: 1.49445), >= 0.
+        inertia = 0.8: Inertia w (Table I: 0.8), >= 0; the start value of a linear schedule.
+        inertia_end = 0.4: Final w of a linear schedule, >= 0.
+        inertia_schedule = InertiaSchedule.constant: constant or linear.
+        velocity_fraction = 0.2: |v_j| <= velocity_fraction * (hi_j - lo_j), in (0, 1].
+        subgroups = 4: HPSO subgroups S, in [1, particles].
+        breeding_probability = 0.2: HPSO: chance p_b of a particle to enter the breeding pool, in [0, 1].
+        cross_subgroup_probability = 0.1: HPSO: chance a mate comes from another subgroup, in [0, 1].
+        crossover_weights = CrossoverWeights.per_dimension: HPSO: per_dimension (default) or per_pair crossover weights of eq. (10).
+        initialization = Initialization.box_with_baseline: box, box_with_baseline (default) or around.
+        around_noise = 0.1: Noise of `around` relative to the box width, in (0, 1].
+        constraint_handling = ConstraintHandling.feasibility_rules: feasibility_rules (default) or penalty.
+        penalty = 1000.0: rho of the penalty mode, >= 0 [fitness per unit violation].
+        boundary = BoundaryHandling.clamp: clamp (default) or reflect.
+        target_fitness = float('-inf'): Stop when the best feasible fitness is <= this (-inf: never).
+        threads = 2: Evaluation threads, the calling one included, in [1, 256].
+        seed = 0: The only source of randomness, in [0, 2**64).
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SwarmOptions:
         ...
     def __deepcopy__(self, memo: dict) -> SwarmOptions:
         ...
-    def __init__(self, *, method: Method = ..., particles: typing.SupportsIndex = 100, iterations: typing.SupportsIndex = 400, c1: typing.SupportsFloat = 1.49445, c2: typing.SupportsFloat = 1.49445, inertia: typing.SupportsFloat = 0.8, inertia_end: typing.SupportsFloat = 0.4, inertia_schedule: InertiaSchedule = ..., velocity_fraction: typing.SupportsFloat = 0.2, subgroups: typing.SupportsIndex = 4, breeding_probability: typing.SupportsFloat = 0.2, cross_subgroup_probability: typing.SupportsFloat = 0.1, crossover_weights: CrossoverWeights = ..., initialization: Initialization = ..., around_noise: typing.SupportsFloat = 0.1, constraint_handling: ConstraintHandling = ..., penalty: typing.SupportsFloat = 1000.0, boundary: BoundaryHandling = ..., target_fitness: typing.SupportsFloat = ..., threads: typing.SupportsIndex = 2, seed: int = 0) -> None:
+    def __eq__(self, other: SwarmOptions) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
         """
-        All options by keyword; see the fields for units and ranges.
+        SwarmOptions(**fields): the defaults with the given fields set by name (validated one by one; ValueError naming the field, or an unknown name).
         """
     def __repr__(self) -> str:
         ...
     @property
-    def around_noise(self) -> float:
+    def around_noise(self) -> typing.Any:
         """
         Noise of `around` relative to the box width, in (0, 1].
         """
     @around_noise.setter
-    def around_noise(self, arg1: typing.SupportsFloat) -> None:
+    def around_noise(self, arg1: typing.Any) -> None:
         ...
     @property
-    def boundary(self) -> BoundaryHandling:
+    def boundary(self) -> typing.Any:
         """
         clamp (default) or reflect.
         """
     @boundary.setter
-    def boundary(self, arg1: BoundaryHandling) -> None:
+    def boundary(self, arg1: typing.Any) -> None:
         ...
     @property
-    def breeding_probability(self) -> float:
+    def breeding_probability(self) -> typing.Any:
         """
         HPSO: chance p_b of a particle to enter the breeding pool, in [0, 1].
         """
     @breeding_probability.setter
-    def breeding_probability(self, arg1: typing.SupportsFloat) -> None:
+    def breeding_probability(self, arg1: typing.Any) -> None:
         ...
     @property
-    def c1(self) -> float:
+    def c1(self) -> typing.Any:
         """
         Cognitive coefficient (Table I: 1.49445), >= 0.
         """
     @c1.setter
-    def c1(self, arg1: typing.SupportsFloat) -> None:
+    def c1(self, arg1: typing.Any) -> None:
         ...
     @property
-    def c2(self) -> float:
+    def c2(self) -> typing.Any:
         """
         Social coefficient (Table I: 1.49445), >= 0.
         """
     @c2.setter
-    def c2(self, arg1: typing.SupportsFloat) -> None:
+    def c2(self, arg1: typing.Any) -> None:
         ...
     @property
-    def constraint_handling(self) -> ConstraintHandling:
+    def constraint_handling(self) -> typing.Any:
         """
         feasibility_rules (default) or penalty.
         """
     @constraint_handling.setter
-    def constraint_handling(self, arg1: ConstraintHandling) -> None:
+    def constraint_handling(self, arg1: typing.Any) -> None:
         ...
     @property
-    def cross_subgroup_probability(self) -> float:
+    def cross_subgroup_probability(self) -> typing.Any:
         """
         HPSO: chance a mate comes from another subgroup, in [0, 1].
         """
     @cross_subgroup_probability.setter
-    def cross_subgroup_probability(self, arg1: typing.SupportsFloat) -> None:
+    def cross_subgroup_probability(self, arg1: typing.Any) -> None:
         ...
     @property
-    def crossover_weights(self) -> CrossoverWeights:
+    def crossover_weights(self) -> typing.Any:
         """
         HPSO: per_dimension (default) or per_pair crossover weights of eq. (10).
         """
     @crossover_weights.setter
-    def crossover_weights(self, arg1: CrossoverWeights) -> None:
+    def crossover_weights(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia(self) -> float:
+    def inertia(self) -> typing.Any:
         """
         Inertia w (Table I: 0.8), >= 0; the start value of a linear schedule.
         """
     @inertia.setter
-    def inertia(self, arg1: typing.SupportsFloat) -> None:
+    def inertia(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia_end(self) -> float:
+    def inertia_end(self) -> typing.Any:
         """
         Final w of a linear schedule, >= 0.
         """
     @inertia_end.setter
-    def inertia_end(self, arg1: typing.SupportsFloat) -> None:
+    def inertia_end(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia_schedule(self) -> InertiaSchedule:
+    def inertia_schedule(self) -> typing.Any:
         """
         constant or linear.
         """
     @inertia_schedule.setter
-    def inertia_schedule(self, arg1: InertiaSchedule) -> None:
+    def inertia_schedule(self, arg1: typing.Any) -> None:
         ...
     @property
-    def initialization(self) -> Initialization:
+    def initialization(self) -> typing.Any:
         """
         box, box_with_baseline (default) or around.
         """
     @initialization.setter
-    def initialization(self, arg1: Initialization) -> None:
+    def initialization(self, arg1: typing.Any) -> None:
         ...
     @property
-    def iterations(self) -> int:
+    def iterations(self) -> typing.Any:
         """
         Iterations (Table I: 400), >= 1; each evaluates all particles once.
         """
     @iterations.setter
-    def iterations(self, arg1: typing.SupportsIndex) -> None:
+    def iterations(self, arg1: typing.Any) -> None:
         ...
     @property
-    def method(self) -> Method:
+    def method(self) -> typing.Any:
         """
         Method: pso or hpso (default).
         """
     @method.setter
-    def method(self, arg1: Method) -> None:
+    def method(self, arg1: typing.Any) -> None:
         ...
     @property
-    def particles(self) -> int:
+    def particles(self) -> typing.Any:
         """
         Swarm size M (Table I: 100), >= 1.
         """
     @particles.setter
-    def particles(self, arg1: typing.SupportsIndex) -> None:
+    def particles(self, arg1: typing.Any) -> None:
         ...
     @property
-    def penalty(self) -> float:
+    def penalty(self) -> typing.Any:
         """
         rho of the penalty mode, >= 0 [fitness per unit violation].
         """
     @penalty.setter
-    def penalty(self, arg1: typing.SupportsFloat) -> None:
+    def penalty(self, arg1: typing.Any) -> None:
         ...
     @property
-    def seed(self) -> int:
+    def seed(self) -> typing.Any:
         """
         The only source of randomness, in [0, 2**64).
         """
     @seed.setter
-    def seed(self, arg1: int) -> None:
+    def seed(self, arg1: typing.Any) -> None:
         ...
     @property
-    def subgroups(self) -> int:
+    def subgroups(self) -> typing.Any:
         """
         HPSO subgroups S, in [1, particles].
         """
     @subgroups.setter
-    def subgroups(self, arg1: typing.SupportsIndex) -> None:
+    def subgroups(self, arg1: typing.Any) -> None:
         ...
     @property
-    def target_fitness(self) -> float:
+    def target_fitness(self) -> typing.Any:
         """
         Stop when the best feasible fitness is <= this (-inf: never).
         """
     @target_fitness.setter
-    def target_fitness(self, arg1: typing.SupportsFloat) -> None:
+    def target_fitness(self, arg1: typing.Any) -> None:
         ...
     @property
-    def threads(self) -> int:
+    def threads(self) -> typing.Any:
         """
         Evaluation threads, the calling one included, in [1, 256].
         """
     @threads.setter
-    def threads(self, arg1: typing.SupportsIndex) -> None:
+    def threads(self, arg1: typing.Any) -> None:
         ...
     @property
-    def velocity_fraction(self) -> float:
+    def velocity_fraction(self) -> typing.Any:
         """
         |v_j| <= velocity_fraction * (hi_j - lo_j), in (0, 1].
         """
     @velocity_fraction.setter
-    def velocity_fraction(self, arg1: typing.SupportsFloat) -> None:
+    def velocity_fraction(self, arg1: typing.Any) -> None:
         ...
 class SwarmResult:
     """
@@ -1107,9 +1150,9 @@ class ParticleSwarm:
     """
     Standard PSO (the paper's Algorithm 1) and hybrid PSO (subgroups and breeding, eq. 7-10) over a box; deterministic for a seed whatever the thread count.
     """
-    def __init__(self, options: SwarmOptions = ..., **kwargs) -> None:
+    def __init__(self, options: SwarmOptions | None = None, **kwargs) -> None:
         """
-        `options` with any SwarmOptions field overridden by keyword, e.g. ParticleSwarm(method=Method.pso, seed=3); validates them all (ValueError naming the option, or an unknown name).
+        A copy of `options` (None: SwarmOptions()) with any field overridden by keyword, e.g. ParticleSwarm(method=Method.pso, seed=3); validates them all (ValueError naming the option, or an unknown name). `options` itself is never changed.
         """
     def __repr__(self) -> str:
         ...
@@ -1125,7 +1168,7 @@ class ParticleSwarm:
     @property
     def options(self) -> SwarmOptions:
         """
-        The options (a copy).
+        The options (a copy: changing it does not change the swarm).
         """
 class Task:
     """
@@ -1140,9 +1183,9 @@ class Task:
     the joint and the jump.
     """
     @staticmethod
-    def from_toml(path: typing.Any) -> Task:
+    def from_toml(path: str | pathlib.Path) -> _core.Task:
         """
-        The task of a TOML task file (see timejerk.taskfile for the format); ValueError naming the key for a malformed file.
+        Task.from_toml(path) -> Task: the task of a TOML task file (format: timejerk.taskfile); ValueError naming the key for a malformed file.
         """
     @staticmethod
     def paper() -> Task:
@@ -1156,6 +1199,17 @@ class Task:
         heading -x. The nozzle stays normal to the surface and yaws 45 deg through each corner.
         Length 1.607 m, cruise speed 0.107 m/s; the uniform trajectory is feasible with its peak joint
         acceleration at about two thirds of amax.
+        """
+    @staticmethod
+    def to_toml(task: _core.Task, *, optimizer: dict[str, typing.Any] | None = None, robot: dict[str, str] | None = None, header: str = '') -> str:
+        """
+        The task file text of `task`.
+        
+            optimizer: an ``[optimizer]`` table (timejerk.optimize keywords; None: no table, the
+            defaults apply). robot: the ``[robot]`` table without initial_configuration (required for a
+            URDF robot: ``{"urdf": path, "base": link, "tip": link}``; default ``{"model": name}``).
+            header: text written first as ``#`` comments.
+            
         """
     def __copy__(self) -> Task:
         ...
@@ -1180,10 +1234,6 @@ class Task:
         initial_configuration, or any setting of the constructor. The waypoints are re-solved only when
         the geometry or the sampling changed (robot, path, initial_configuration, intervals, duration,
         accel_fraction, jerk_fraction, max_joint_step).
-        """
-    def to_toml(self) -> str:
-        """
-        This task as the text of a TOML task file (Task.from_toml reads it back).
         """
     @property
     def a(self) -> float:
@@ -1426,15 +1476,51 @@ class Trajectory:
         """
         (N+1, n) joint waypoints [rad].
         """
-class PlanMethod(enum.Enum):
+class PlanOptions:
     """
-    What timejerk.optimize runs.
+    Options of timejerk.optimize, set by name: PlanOptions(method=Method.pso, box_hi=3.0, swarm=SwarmOptions(seed=2)). The defaults are the struct's.
     """
-    hpso: typing.ClassVar[PlanMethod]
-    pso: typing.ClassVar[PlanMethod]
-    uniform: typing.ClassVar[PlanMethod]
-    @classmethod
-    def __new__(cls, value):
+    def __init__(self, **kwargs) -> None:
+        """
+        PlanOptions(**fields): the defaults with the given fields set by name.
+        """
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        """
+        The checks optimize() makes first: the box, the method and, for a swarm method, the swarm options with that method (subgroups <= particles, ...); ValueError (timejerk.ArgumentError) naming the option.
+        """
+    @property
+    def box_hi(self) -> float:
+        """
+        Upper bound of every dt_i, in uniform intervals [-], > box_lo (checked by optimize).
+        """
+    @box_hi.setter
+    def box_hi(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def box_lo(self) -> float:
+        """
+        Lower bound of every dt_i, in uniform intervals [-], > 0 (checked by optimize).
+        """
+    @box_lo.setter
+    def box_lo(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def method(self) -> Method:
+        """
+        Method: uniform, pso or hpso (default).
+        """
+    @method.setter
+    def method(self, arg0: Method) -> None:
+        ...
+    @property
+    def swarm(self) -> SwarmOptions:
+        """
+        SwarmOptions of the search (its method is set from `method`).
+        """
+    @swarm.setter
+    def swarm(self, arg0: SwarmOptions) -> None:
         ...
 class Result:
     """
@@ -1445,7 +1531,7 @@ class Result:
     @property
     def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (N,) the best interval lengths [s].
+        (N,) the best interval lengths [s] (= swarm.x).
         """
     @property
     def evaluation(self) -> Evaluation:
@@ -1455,7 +1541,7 @@ class Result:
     @property
     def evaluations(self) -> int:
         """
-        Objective evaluations.
+        swarm.evaluations: objective evaluations.
         """
     @property
     def feasible(self) -> bool:
@@ -1470,12 +1556,12 @@ class Result:
     @property
     def history(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (iterations,) best fitness after each iteration.
+        swarm.history: (iterations,) best fitness after each iteration.
         """
     @property
     def iterations(self) -> int:
         """
-        Swarm iterations run (0 for uniform).
+        swarm.iterations: iterations run (0 for uniform).
         """
     @property
     def jerk(self) -> float:
@@ -1485,22 +1571,27 @@ class Result:
     @property
     def mean_history(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        (iterations,) mean fitness of the swarm in each iteration.
+        swarm.mean_history: (iterations,) mean fitness of the swarm in each iteration.
         """
     @property
-    def method(self) -> PlanMethod:
+    def method(self) -> Method:
         """
-        The PlanMethod that ran.
+        The Method that ran.
         """
     @property
     def seed(self) -> int:
         """
-        The seed of the run.
+        swarm.seed: the seed of the run.
         """
     @property
     def status(self) -> SwarmStatus:
         """
-        Why the search stopped (SwarmStatus).
+        swarm.status: why the search stopped.
+        """
+    @property
+    def swarm(self) -> SwarmResult:
+        """
+        The search's SwarmResult: x = dt, status, iterations, evaluations, history, seed (uniform: x = the uniform dt, 1 evaluation).
         """
     @property
     def total_time(self) -> float:
@@ -1515,12 +1606,12 @@ class Result:
     @property
     def wall_time(self) -> float:
         """
-        Wall time of the run [s].
+        Wall time of the whole plan (search, evaluation, trajectory) [s].
         """
-def optimize(task: Task, method: PlanMethod = ..., swarm: SwarmOptions = ..., box_lo: typing.SupportsFloat | typing.SupportsIndex = 0.25, box_hi: typing.SupportsFloat | typing.SupportsIndex = 2.0, callback: typing.Any = None) -> Result:
+def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> Result:
     """
     The engine behind timejerk.optimize: minimise task's time-jerk objective over dt in
-    [box_lo, box_hi] x the uniform interval with the swarm options (its method is set from `method`),
+    [box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
     or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
     GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
     """

@@ -4,7 +4,8 @@
     timejerk plan TASK.toml [--method hpso] [--seed S] [--out DIR] [--export csv,json,urscript]
     timejerk validate TASK.toml
 
-Each subcommand lives in its own module (reproduce.py, commands.py); this file only parses.
+Each subcommand lives in its own module (paper/reproduce.py, commands.py); this file only
+parses. Defaults of the swarm budget are SwarmOptions()'s.
 Exit codes: 0 success, 1 a failed check or an invalid task, 2 bad command-line usage, 130
 interrupted (Ctrl-C).
 """
@@ -17,7 +18,10 @@ from collections.abc import Sequence
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from . import __version__
+    from . import PlanOptions, __version__
+
+    plan_defaults = PlanOptions()
+    d = plan_defaults.swarm
 
     parser = argparse.ArgumentParser(
         prog="timejerk", description="Time-jerk optimal trajectory planning for robot arms.")
@@ -29,9 +33,12 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--runs", type=int, default=1,
                      help="seeds 0..R-1 for PSO and HPSO (default 1; use >= 20 for statistics)")
     rep.add_argument("--out", default="results", help="output directory (default results/)")
-    rep.add_argument("--particles", type=int, default=100, help="swarm size M (Table I: 100)")
-    rep.add_argument("--iterations", type=int, default=400, help="iterations (Table I: 400)")
-    rep.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
+    rep.add_argument("--particles", type=int, default=d.particles,
+                     help=f"swarm size M (Table I: {d.particles})")
+    rep.add_argument("--iterations", type=int, default=d.iterations,
+                     help=f"iterations (Table I: {d.iterations})")
+    rep.add_argument("--threads", type=int, default=d.threads,
+                     help=f"worker threads (default {d.threads})")
     rep.add_argument("--init", default="box_with_baseline,box,around",
                      help="comma-separated swarm initialisations, all run for PSO and HPSO; the "
                           "first drives Table II and Fig. 2-4 (default box_with_baseline,box,"
@@ -42,15 +49,17 @@ def build_parser() -> argparse.ArgumentParser:
 
     plan = sub.add_parser("plan", help="optimise a task file, check and export the trajectory")
     plan.add_argument("task", help="the task file (TOML)")
-    plan.add_argument("--method", choices=("uniform", "pso", "hpso"), default=None,
-                      help="overrides [optimizer].method (default hpso)")
+    plan.add_argument("--method", choices=tuple(type(plan_defaults.method).__members__),
+                      default=None,
+                      help=f"overrides [optimizer].method (default {plan_defaults.method.name})")
     plan.add_argument("--seed", type=int, default=None, help="overrides [optimizer].seed")
     plan.add_argument("--particles", type=int, default=None,
-                      help="overrides [optimizer].particles (default 100)")
+                      help=f"overrides [optimizer].particles (default {d.particles})")
     plan.add_argument("--iterations", type=int, default=None,
-                      help="overrides [optimizer].iterations (default 400)")
+                      help=f"overrides [optimizer].iterations (default {d.iterations})")
     plan.add_argument("--threads", type=int, default=None,
-                      help="overrides [optimizer].threads (default 2; results do not depend on it)")
+                      help=f"overrides [optimizer].threads (default {d.threads}; results do not "
+                           "depend on it)")
     plan.add_argument("--out", default="results", help="output directory (default results/)")
     plan.add_argument("--export", default="csv,json,urscript",
                       help="comma-separated formats: csv, json, urscript, or none (default all)")
@@ -69,7 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command == "reproduce":
-        from .reproduce import run
+        from .paper.reproduce import run
     else:
         from .commands import plan as run_plan, validate as run_validate
 

@@ -26,7 +26,7 @@ import numpy as np
 
 from . import _core
 from .export import FORMATS, export_all, servo_period, violations
-from .planning import optimize
+from .planning import optimize, plan_options
 from .taskfile import TaskFile, load_task_file
 
 
@@ -141,8 +141,9 @@ def plan(args: argparse.Namespace) -> int:
         return _fail("plan", f"optimizer: {error}")
     uniform = task.objective.evaluate(task.uniform_dt)
     ev = result.evaluation
-    budget = ("" if result.method is _core.PlanMethod.uniform else
-              f", {settings.get('particles', 100)} particles x {result.iterations} iterations")
+    particles = plan_options(**settings).swarm.particles
+    budget = ("" if result.method is _core.Method.uniform else
+              f", {particles} particles x {result.iterations} iterations")
     rows = [("task", f"{task.robot.name}, {len(task.path.segments)} segments, "
                      f"{task.path.length:.4g} m, N = {task.intervals}"),
             ("method", f"{result.method.name}, seed {result.seed}{budget}, "

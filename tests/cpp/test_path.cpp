@@ -57,9 +57,9 @@ TEST(Line, SlerpTakesTheShorterArc) {
 TEST(Line, RejectsDegenerateInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(message_of([&] { Line(Vector3d(0, nan, 0), Vector3d::UnitX()); }),
-            "Line: p0[1] must be finite, got nan");
+            "Line: start[1] must be finite, got nan");
   EXPECT_EQ(message_of([] { Line(Vector3d::UnitX(), Vector3d::UnitX()); }),
-            "Line: p0 and p1 coincide (0 m apart; at least 1e-09 m needed)");
+            "Line: end coincides with start (0 m apart; at least 1e-09 m needed)");
   EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, 0, 0, 0)); }),
             "Line: start_orientation must be a quaternion with non-zero norm, got norm 0");
   EXPECT_EQ(message_of([&] {
@@ -111,12 +111,12 @@ TEST(Arc, FromCenterMatchesThreePoints) {
 TEST(Arc, RejectsDegenerateInput) {
   const Vector3d o = Vector3d::Zero(), x = Vector3d::UnitX(), y = Vector3d::UnitY();
   EXPECT_EQ(message_of([&] { Arc(o, 0.5 * x, x); }),
-            "Arc: p0, via and p1 are collinear (sine of the angle at via 0 < 1e-09); use a Line");
-  EXPECT_EQ(message_of([&] { Arc(o, o, x); }).substr(0, 27), "Arc: p0 and via coincide (0");
-  EXPECT_EQ(message_of([&] { Arc(o, x, x); }).substr(0, 27), "Arc: via and p1 coincide (0");
-  EXPECT_EQ(message_of([&] { Arc(o, x, o); }).substr(0, 26), "Arc: p0 and p1 coincide (0");
+            "Arc: via is collinear with start and end (sine of the angle at via 0 < 1e-09); use a Line");
+  EXPECT_EQ(message_of([&] { Arc(o, o, x); }).substr(0, 32), "Arc: via coincides with start (0");
+  EXPECT_EQ(message_of([&] { Arc(o, x, x); }).substr(0, 30), "Arc: end coincides with via (0");
+  EXPECT_EQ(message_of([&] { Arc(o, x, o); }).substr(0, 32), "Arc: end coincides with start (0");
   EXPECT_EQ(message_of([&] { Arc(o, x, Vector3d(std::nan(""), 0, 0)); }),
-            "Arc: p1[0] must be finite, got nan");
+            "Arc: end[0] must be finite, got nan");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, o, 1.0, x); }),
             "Arc: axis must be non-zero, got norm 0");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, y, 7.0, x); }),
@@ -177,14 +177,14 @@ TEST(Path, ContinuityErrorsNameTheJunction) {
   auto segments = hairpin(q);
   segments[2] = Line(Vector3d(1.001, 1, 0), Vector3d(0, 1, 0));
   EXPECT_EQ(message_of([&] { Path{segments}; }),
-            "between segments 2 and 3: segment 3 starts 0.001 m from the end of segment 2 "
-            "(at most 1e-09 m allowed)");
+            "between segments 2 and 3: segment 3's start is 0.001 m from the end of the previous "
+            "segment (at most 1e-09 m allowed)");
   // An orientation jump of 0.01 rad.
   segments = hairpin(q);
   segments[1] = Arc(Vector3d(1, 0, 0), Vector3d(1.5, 0.5, 0), Vector3d(1, 1, 0), about_z(0.01));
   EXPECT_EQ(message_of([&] { Path{segments}; }),
             "between segments 1 and 2: orientation jumps 0.01 rad (0.573 deg; at most 1e-09 rad "
-            "allowed); start segment 2 with the end orientation of segment 1");
+            "allowed); start the segment with the end orientation of the previous one");
   // Just inside the tolerances: a 0.9 deg kink, a 0.5e-9 m gap, q and -q.
   const double k = 0.9 * kPi / 180;
   EXPECT_NO_THROW(Path({Line(Vector3d(0, 0, 0), Vector3d(1, 0, 0), about_z(0.2)),

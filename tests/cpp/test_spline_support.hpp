@@ -2,7 +2,7 @@
 // a seeded RNG, the synthetic joint path of the benchmarks, dense sampling.
 #pragma once
 
-#include "timejerk/random.hpp"
+#include "random.hpp"
 #include "timejerk/spline.hpp"
 
 #include <Eigen/Core>

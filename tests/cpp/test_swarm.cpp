@@ -1,7 +1,7 @@
 // ParticleSwarm: determinism, convergence on standard functions, initialisation, movement.
 #include "test_swarm_support.hpp"
 
-#include "timejerk/random.hpp"
+#include "random.hpp"
 #include "timejerk/swarm.hpp"
 #include "timejerk/benchmark_functions.hpp"
 

@@ -96,23 +96,23 @@ TEST(Task, JumpBetweenWaypointsIsUnreachable) {
 
 TEST(Planner, UniformIsTheBaselineAndSwarmsBeatIt) {
   PlanOptions options;
-  options.method = PlanMethod::uniform;
+  options.method = Method::uniform;
   const Result uniform = optimize(paper(), options);
-  EXPECT_EQ(uniform.dt, paper().uniform_dt());
+  EXPECT_EQ(uniform.dt(), paper().uniform_dt());
   EXPECT_TRUE(uniform.evaluation.feasible);
-  options.method = PlanMethod::hpso;
+  options.method = Method::hpso;
   options.swarm.particles = 20;
   options.swarm.iterations = 40;
   const Result hpso = optimize(paper(), options);
   EXPECT_TRUE(hpso.evaluation.feasible);
   EXPECT_LT(hpso.evaluation.fitness, uniform.evaluation.fitness);
-  EXPECT_EQ(hpso.evaluations, 800);
-  EXPECT_EQ(hpso.trajectory.dt(), hpso.dt);
+  EXPECT_EQ(hpso.swarm.evaluations, 800);
+  EXPECT_EQ(hpso.trajectory.dt(), hpso.dt());
 }
 
 TEST(Planner, ThreadCountDoesNotChangeTheResult) {
   PlanOptions options;
-  options.method = PlanMethod::pso;
+  options.method = Method::pso;
   options.swarm.particles = 16;
   options.swarm.iterations = 30;
   options.swarm.seed = 11;
@@ -120,9 +120,9 @@ TEST(Planner, ThreadCountDoesNotChangeTheResult) {
   const Result serial = optimize(paper(), options);
   options.swarm.threads = 2;
   const Result parallel = optimize(paper(), options);
-  EXPECT_EQ(serial.dt, parallel.dt);
-  EXPECT_EQ(serial.history, parallel.history);
-  EXPECT_EQ(serial.mean_history, parallel.mean_history);
+  EXPECT_EQ(serial.dt(), parallel.dt());
+  EXPECT_EQ(serial.swarm.history, parallel.swarm.history);
+  EXPECT_EQ(serial.swarm.mean_history, parallel.swarm.mean_history);
 }
 
 TEST(Trajectory, SamplesEndAtRestAndCheckAgreesWithTheObjective) {

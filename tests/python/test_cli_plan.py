@@ -45,22 +45,22 @@ def run(capsys, *argv):
 
 # ---- validate ----
 
-def test_validate_summarises_the_paper_task(capsys):
+def test_validate_summarises_the_paper_task(capsys, paper):
     code, out, err = run(capsys, "validate", TASKS / "paper_ur10.toml")
     assert code == 0 and err == ""
     for text in ("paper_ur10.toml: valid", "ur10 (6 joints)", "6 segments (2 lines, 4 arcs), "
                  "1.607 m", "N = 100 (101 waypoints), T_uniform = 20 s", "uniform      feasible",
                  "max |qd|", "max |qdd|", "% of the limit, joint 5", "particles = 100"):
         assert text in out, text
-    ev = timejerk.Task.paper().objective.evaluate(timejerk.Task.paper().uniform_dt)
+    ev = paper.objective.evaluate(paper.uniform_dt)
     assert f"{100 * ev.max_acceleration.max() / 2.0:.1f}% of the limit" in out
 
 
 def test_validate_a_broken_file_exits_1_with_the_message(capsys, broken):
     code, out, err = run(capsys, "validate", broken)
     assert code == 1 and out == ""
-    assert err.startswith(f"timejerk validate: {broken}: path.segments[2].via: the three points "
-                          "are collinear")
+    assert err.startswith(f"timejerk validate: {broken}: path.segments[2].via is collinear "
+                          "with start and end")
     assert "Traceback" not in err
     code, _, err = run(capsys, "validate", broken.with_name("missing.toml"))
     assert code == 1 and "cannot read" in err and "No such file" in err
@@ -155,16 +155,15 @@ def test_ctrl_c_during_plan_exits_130_without_a_traceback(capsys, small, tmp_pat
 
 def test_plan_a_broken_file_exits_1(capsys, broken, tmp_path):
     code, out, err = run(capsys, "plan", broken, "--out", tmp_path / "out")
-    assert code == 1 and out == "" and "path.segments[2].via: the three points" in err
+    assert code == 1 and out == "" and "path.segments[2].via is collinear with start and end" in err
     assert not (tmp_path / "out").exists()
 
 
-def test_plan_the_paper_task_with_its_full_budget(capsys, tmp_path):
+def test_plan_the_paper_task_with_its_full_budget(capsys, tmp_path, paper):
     code, out, _ = run(capsys, "plan", TASKS / "paper_ur10.toml", "--out", tmp_path, "--quiet",
                        "--export", "json")
     assert code == 0
     meta = json.loads((tmp_path / "paper_ur10.json").read_text())["result"]
-    paper = timejerk.Task.paper()
     uniform = paper.objective.evaluate(paper.uniform_dt)
     assert meta["evaluations"] == 100 * 400 and meta["feasible"]
     assert meta["fitness"] < uniform.fitness and meta["total_time"] < 20.0
@@ -192,7 +191,7 @@ def test_console_script_plans_an_example_and_rejects_a_broken_file(tmp_path, bro
     assert ", 0, 0, 0.008, 0.1, 300)" in script  # the UR5 is a CB-series arm
     done = console("validate", broken, cwd=tmp_path)
     assert done.returncode == 1 and done.stdout == ""
-    assert "path.segments[2].via: the three points are collinear" in done.stderr
+    assert "path.segments[2].via is collinear with start and end" in done.stderr
     assert "Traceback" not in done.stderr
     done = console("validate", TASKS / "ur5_glue_seam.toml", cwd=tmp_path)
     assert done.returncode == 0 and "ur5 (6 joints)" in done.stdout

@@ -8,11 +8,6 @@ import pytest
 import timejerk as tj
 
 
-@pytest.fixture(scope="module")
-def paper():
-    return tj.Task.paper()
-
-
 def test_task_settings_accept_numpy_scalars(paper):
     task = paper.replace(intervals=np.int64(50), duration=np.float32(18.0), degree=np.int32(5))
     assert (task.intervals, task.duration, task.degree) == (50, 18.0, 5)

@@ -19,8 +19,8 @@ SERVOJ = re.compile(r"^  servoj\(\[([^\]]*)\], 0, 0, ([0-9.e-]+), ([0-9.]+), ([0
 
 
 @pytest.fixture(scope="module")
-def task():
-    return Task.paper().replace(intervals=30)
+def task(paper):
+    return paper.replace(intervals=30)
 
 
 @pytest.fixture(scope="module")

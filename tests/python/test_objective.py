@@ -1,4 +1,4 @@
-"""timejerk.TimeJerkObjective against the independent SciPy reference (timejerk.reference), and
+"""timejerk.TimeJerkObjective against the independent SciPy reference (tests/python/reference.py), and
 its feasibility decision, batch evaluation and input validation."""
 
 import threading
@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 import timejerk
-from timejerk import reference as R
+import reference as R
 
 
 @pytest.fixture(scope="module", params=["paper", "synthetic"])
-def task(request):
+def task(request, paper):
     """The problems under test: waypoints (N+1, 6) [rad], nominal dt (N,) [s], vmax, amax.
 
     Task.paper() (its waypoints, uniform dt and limits 1 rad/s, 2 rad/s^2), and a synthetic
@@ -19,7 +19,6 @@ def task(request):
     """
     if request.param == "synthetic":
         return R.synthetic_case(100)
-    paper = timejerk.Task.paper()
     return R.SyntheticCase(paper.waypoints, paper.uniform_dt, float(paper.vmax[0]),
                            float(paper.amax[0]))
 
@@ -199,8 +198,7 @@ def test_extreme_interval_ratios_raise_timejerk_error(task):
         o.evaluate(dt)
 
 
-def test_task_objective_is_the_objective_of_its_waypoints_and_limits():
-    paper = timejerk.Task.paper()
+def test_task_objective_is_the_objective_of_its_waypoints_and_limits(paper):
     direct = timejerk.TimeJerkObjective(paper.waypoints, paper.vmax, paper.amax, a=paper.a,
                                         b=paper.b, degree=paper.degree)
     for seed in range(3):

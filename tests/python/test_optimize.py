@@ -9,27 +9,22 @@ BUDGET = dict(particles=30, iterations=60)
 
 
 @pytest.fixture(scope="module")
-def paper():
-    return tj.Task.paper()
-
-
-@pytest.fixture(scope="module")
-def uniform(paper):
-    return tj.optimize(paper, "uniform")
+def uniform(paper_uniform):
+    return paper_uniform
 
 
 def test_uniform_is_the_baseline(paper, uniform):
     np.testing.assert_array_equal(uniform.dt, paper.uniform_dt)
     e = paper.objective.evaluate(paper.uniform_dt)
     assert (uniform.total_time, uniform.jerk, uniform.fitness) == (e.total_time, e.jerk, e.fitness)
-    assert uniform.feasible and uniform.method is tj.PlanMethod.uniform
+    assert uniform.feasible and uniform.method is tj.Method.uniform
     assert uniform.iterations == 0 and len(uniform.history) == 0 and uniform.evaluations == 1
 
 
 @pytest.mark.parametrize("method", ["pso", "hpso"])
 def test_swarms_beat_the_uniform_baseline(paper, uniform, method):
     r = tj.optimize(paper, method, seed=3, **BUDGET)
-    assert r.method is tj.PlanMethod[method]
+    assert r.method is tj.Method[method]
     assert r.feasible and r.fitness < uniform.fitness - 1.0
     assert r.total_time < uniform.total_time
     assert r.evaluations == 30 * 60 and r.iterations == 60 and len(r.history) == 60
@@ -128,7 +123,7 @@ def test_bad_arguments_raise_value_errors(paper):
     (dict(initialization=1), "initialization must be one of box, box_with_baseline, around, "
                              "got 1"),
     (dict(boundary=tj.Initialization.box), "boundary must be one of"),
-    (dict(box_lo="a"), "box_lo must be a number (a multiple of the uniform interval), got 'a'"),
+    (dict(box_lo="a"), "box_lo must be a number, got 'a'"),
     (dict(box_hi=[2.0]), "box_hi must be a number"),
     (dict(callback=3), "callback must be callable or None, got 3"),
 ])

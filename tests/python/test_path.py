@@ -179,15 +179,16 @@ def test_end_orientation_is_named():
 
 @pytest.mark.parametrize("make, message", [
     (lambda: Line([0, 0, 0], [0, 0, 0]),
-     r"Line: p0 and p1 coincide \(0 m apart; at least 1e-09 m needed\)"),
-    (lambda: Line([0, math.nan, 0], [1, 0, 0]), r"Line: p0\[1\] must be finite, got nan"),
-    (lambda: Line([0, 0, 0], [1, 0, math.inf]), r"Line: p1\[2\] must be finite, got inf"),
-    (lambda: Line([0, 0], [1, 0, 0]), "Line: p0 must have 3 entries, got 2"),
+     r"Line: end coincides with start \(0 m apart; at least 1e-09 m needed\)"),
+    (lambda: Line([0, math.nan, 0], [1, 0, 0]), r"Line: start\[1\] must be finite, got nan"),
+    (lambda: Line([0, 0, 0], [1, 0, math.inf]), r"Line: end\[2\] must be finite, got inf"),
+    (lambda: Line([0, 0], [1, 0, 0]), "Line: start must have 3 entries, got 2"),
     (lambda: Arc([0, 0, 0], [1, 1, 1], [2, 2, 2]),
-     r"Arc: p0, via and p1 are collinear \(sine of the angle at via .* < 1e-09\); use a Line"),
-    (lambda: Arc([0, 0, 0], [0, 0, 0], [1, 0, 0]), r"Arc: p0 and via coincide \(0 m apart"),
-    (lambda: Arc([0, 0, 0], [1, 0, 0], [1, 0, 0]), r"Arc: via and p1 coincide"),
-    (lambda: Arc([0, 0, 0], [1, 1, 0], [0, 0, 0]), r"Arc: p0 and p1 coincide"),
+     r"Arc: via is collinear with start and end \(sine of the angle at via .* < 1e-09\); use a "
+     r"Line"),
+    (lambda: Arc([0, 0, 0], [0, 0, 0], [1, 0, 0]), r"Arc: via coincides with start \(0 m apart"),
+    (lambda: Arc([0, 0, 0], [1, 0, 0], [1, 0, 0]), r"Arc: end coincides with via"),
+    (lambda: Arc([0, 0, 0], [1, 1, 0], [0, 0, 0]), r"Arc: end coincides with start"),
     (lambda: Arc([0, 0, 0], [1, 1, math.nan], [2, 0, 0]), r"Arc: via\[2\] must be finite, got nan"),
     (lambda: Arc.from_center([0, 0, 0], [0, 0, 0], 1.0, [1, 0, 0]),
      "Arc: axis must be non-zero, got norm 0"),
@@ -298,7 +299,7 @@ def test_segments_and_repr():
     assert kinds == [Line, Arc]
     np.testing.assert_array_equal(path.segments[1].via, arc.via)
     assert repr(path) == "<Path of 2 segments (Line, Arc), length 2.5708 m>"
-    assert repr(line) == ("Line(p0=[0, 0, 0], p1=[1, 0, 0], start_orientation=[0, 0, 0, 1], "
+    assert repr(line) == ("Line(start=[0, 0, 0], end=[1, 0, 0], start_orientation=[0, 0, 0, 1], "
                           "end_orientation=[0, 0, 0, 1])")
     again = eval(repr(arc), {"Arc": Arc})
     np.testing.assert_allclose(again.center, arc.center, atol=1e-6)
@@ -318,12 +319,12 @@ def corner_path(degrees):
     (corner_path(1.05), r"between segments 2 and 3: tangent turns 1.05 deg"),
     (corner_path(180.0), r"between segments 2 and 3: tangent turns 180 deg"),
     ([Line([0, 0, 0], [1, 0, 0]), Line([1, 2e-9, 0], [2, 0, 0])],
-     r"between segments 1 and 2: segment 2 starts 2e-09 m from the end of segment 1 \(at most "
-     r"1e-09 m allowed\)"),
+     r"between segments 1 and 2: segment 2's start is 2e-09 m from the end of the previous "
+     r"segment \(at most 1e-09 m allowed\)"),
     ([Line([0, 0, 0], [1, 0, 0]), Arc([1, 0, 0], [2, 1, 0], [1, 2, 0]),
       Line([1, 2, 0], [0, 2, 0], [0, 0, math.sin(0.01), math.cos(0.01)])],
      r"between segments 2 and 3: orientation jumps 0.02 rad \(1.15 deg; at most 1e-09 rad "
-     r"allowed\); start segment 3 with the end orientation of segment 2"),
+     r"allowed\); start the segment with the end orientation of the previous one"),
     ([Line([0, 0, 0], [1, 0, 0]), "arc"],
      r"segment 2 \(segments\[1\]\) must be a timejerk.Line or timejerk.Arc, got 'arc'"),
 ])

@@ -17,8 +17,8 @@ from timejerk import plots
 
 
 @pytest.fixture(scope="module")
-def task():
-    return timejerk.Task.paper()
+def task(paper):
+    return paper
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.polynomial import polynomial as P
 
-from timejerk import reference as R
+import reference as R
 
 
 def smoothstep(k: int) -> np.ndarray:

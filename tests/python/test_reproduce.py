@@ -21,7 +21,8 @@ import pytest
 from matplotlib.image import imread
 
 import timejerk
-from timejerk import cli, tables
+from timejerk import cli
+from timejerk.paper import tables
 
 BUDGET = ["--particles", "20", "--iterations", "20"]
 INITS = ("box_with_baseline", "box", "around")
@@ -36,8 +37,8 @@ def reproduce(out: Path, *extra: str) -> int:
 
 
 @pytest.fixture(scope="module")
-def task():
-    return timejerk.Task.paper()
+def task(paper):
+    return paper
 
 
 @pytest.fixture(scope="module")

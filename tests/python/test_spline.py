@@ -1,19 +1,18 @@
-"""timejerk.JointSpline against SciPy's B-spline (timejerk.reference), closed forms and its own
+"""timejerk.JointSpline against SciPy's B-spline (tests/python/reference.py), closed forms and its own
 stated properties."""
 
 import numpy as np
 import pytest
 
 import timejerk
-from timejerk import reference as R
+import reference as R
 
 
 @pytest.fixture(scope="module", params=["paper", "synthetic"])
-def case(request):
+def case(request, paper):
     """The paths under test: Task.paper()'s waypoints and uniform dt, and a synthetic one."""
     if request.param == "synthetic":
         return R.synthetic_case(100)
-    paper = timejerk.Task.paper()
     return R.SyntheticCase(paper.waypoints, paper.uniform_dt)
 
 

@@ -14,9 +14,10 @@ import pytest
 from pyswarms.utils.functions import single_obj
 
 import timejerk as tj
+from timejerk import testing
 import swarm_reference
 
-Kind = tj.BenchmarkFunctionKind
+Kind = testing.BenchmarkFunctionKind
 
 
 def options(method=tj.Method.hpso, **kw):
@@ -61,7 +62,7 @@ def test_engine_equals_independent_reference_bit_for_bit(hybrid, seed):
 
 @pytest.mark.parametrize("method", [tj.Method.pso, tj.Method.hpso])
 def test_threads_and_reruns_are_bit_identical(method):
-    f = tj.BenchmarkFunction(Kind.rastrigin, 6, cost=2e-6)
+    f = testing.BenchmarkFunction(Kind.rastrigin, 6, cost=2e-6)
     runs = [tj.ParticleSwarm(options(method, threads=t, seed=11)).minimize(f, f.lo, f.hi)
             for t in (1, 2, 2, 4)]
     for r in runs[1:]:
@@ -70,7 +71,7 @@ def test_threads_and_reruns_are_bit_identical(method):
         assert np.array_equal(r.mean_history, runs[0].mean_history)
         assert r.fitness == runs[0].fitness
     # A Python objective computing the same numbers gives the same run, with 1 or 2 threads.
-    g = tj.BenchmarkFunction(Kind.sphere, 5)
+    g = testing.BenchmarkFunction(Kind.sphere, 5)
     ref = tj.ParticleSwarm(options(method, seed=3)).minimize(g, g.lo, g.hi)
     for t in (1, 2):
         r = tj.ParticleSwarm(options(method, seed=3, threads=t)).minimize(sphere_loop, g.lo, g.hi)
@@ -78,7 +79,7 @@ def test_threads_and_reruns_are_bit_identical(method):
 
 
 def test_different_seeds_differ():
-    f = tj.BenchmarkFunction(Kind.ackley, 4)
+    f = testing.BenchmarkFunction(Kind.ackley, 4)
     a = tj.ParticleSwarm(options(seed=1)).minimize(f, f.lo, f.hi)
     b = tj.ParticleSwarm(options(seed=2)).minimize(f, f.lo, f.hi)
     assert not np.array_equal(a.history, b.history)
@@ -93,7 +94,7 @@ def test_benchmark_functions_match_pyswarms_definitions():
     for kind, ref, box in [(Kind.sphere, fx.sphere, 5.12), (Kind.rastrigin, fx.rastrigin, 5.12),
                            (Kind.rosenbrock, fx.rosenbrock, 5.0), (Kind.ackley, fx.ackley, 32.0)]:
         for d in (2, 3, 7):
-            f = tj.BenchmarkFunction(kind, d)
+            f = testing.BenchmarkFunction(kind, d)
             points = rng.uniform(-box, box, size=(200, d))
             ours = np.array([f(p) for p in points])
             np.testing.assert_allclose(ours, ref(points), rtol=1e-12, atol=1e-12)
@@ -107,7 +108,7 @@ def test_benchmark_functions_match_pyswarms_definitions():
 def test_on_par_with_pyswarms_global_best_on_the_same_budget(method, factor):
     # Same M, iterations, c1, c2, w, velocity bound; pyswarms seeded through NumPy's generator.
     ps = pyswarms
-    f = tj.BenchmarkFunction(Kind.sphere, 10)
+    f = testing.BenchmarkFunction(Kind.sphere, 10)
     ours, theirs = [], []
     for seed in range(10):
         o = options(method, particles=30, iterations=150, seed=seed)
@@ -123,7 +124,7 @@ def test_on_par_with_pyswarms_global_best_on_the_same_budget(method, factor):
 
 def test_low_dimensional_optima():
     for kind, tol in [(Kind.sphere, 1e-10), (Kind.rosenbrock, 1e-6), (Kind.rastrigin, 1e-6)]:
-        f = tj.BenchmarkFunction(kind, 2)
+        f = testing.BenchmarkFunction(kind, 2)
         for seed in range(3):
             r = tj.ParticleSwarm(options(tj.Method.pso, particles=30, iterations=300,
                                          seed=seed)).minimize(f, f.lo, f.hi)
@@ -132,7 +133,7 @@ def test_low_dimensional_optima():
 
 
 def test_hybrid_not_worse_than_standard_on_ackley_fixed_seeds():
-    f = tj.BenchmarkFunction(Kind.ackley, 30)
+    f = testing.BenchmarkFunction(Kind.ackley, 30)
     pso = [tj.ParticleSwarm(options(tj.Method.pso, particles=40, iterations=300, seed=s))
            .minimize(f, f.lo, f.hi).fitness for s in range(6)]
     hpso = [tj.ParticleSwarm(options(tj.Method.hpso, particles=40, iterations=300, seed=s))
@@ -162,7 +163,7 @@ def test_feasibility_rules_with_a_python_objective():
 
 
 def test_baseline_modes():
-    f = tj.BenchmarkFunction(Kind.sphere, 3)
+    f = testing.BenchmarkFunction(Kind.sphere, 3)
     baseline = np.array([1.0, -2.0, 0.5])
     for init in (tj.Initialization.box_with_baseline, tj.Initialization.around):
         first = []
@@ -181,7 +182,7 @@ def test_baseline_modes():
 # ---- callbacks, cancellation, Ctrl-C, exceptions ----
 
 def test_callback_sees_history_and_cancels():
-    f = tj.BenchmarkFunction(Kind.rastrigin, 3)
+    f = testing.BenchmarkFunction(Kind.rastrigin, 3)
     calls = []
 
     def callback(k, best, mean):
@@ -197,7 +198,7 @@ def test_callback_sees_history_and_cancels():
 
 
 def test_target_fitness_stops():
-    f = tj.BenchmarkFunction(Kind.sphere, 2)
+    f = testing.BenchmarkFunction(Kind.sphere, 2)
     r = tj.ParticleSwarm(options(iterations=1000, target_fitness=1e-4)).minimize(f, f.lo, f.hi)
     assert r.status == tj.SwarmStatus.target_reached
     assert r.fitness <= 1e-4 < r.history[-2]
@@ -245,7 +246,7 @@ def slow_python_sphere(x):
 @pytest.mark.parametrize("threads", [1, 2])
 def test_ctrl_c_stops_within_an_iteration_and_raises_keyboard_interrupt(objective, threads):
     # >= 40 s of work; SIGINT after 0.3 s must end it promptly, in C++ or in Python code.
-    f = tj.BenchmarkFunction(Kind.sphere, 10, cost=1e-3)
+    f = testing.BenchmarkFunction(Kind.sphere, 10, cost=1e-3)
     if objective == "python":
         f = slow_python_sphere
     o = options(particles=20, iterations=4000, threads=threads)
@@ -261,7 +262,7 @@ def test_ctrl_c_stops_within_an_iteration_and_raises_keyboard_interrupt(objectiv
 
 
 def test_gil_is_released_during_a_run():
-    f = tj.BenchmarkFunction(Kind.sphere, 5, cost=2e-4)
+    f = testing.BenchmarkFunction(Kind.sphere, 5, cost=2e-4)
     o = options(particles=10, iterations=100, threads=2)  # ~0.1 s
     ticks = []
     worker = threading.Thread(target=lambda: ticks.append(tj.ParticleSwarm(o).minimize(
@@ -324,7 +325,7 @@ def test_cross_field_checks_and_overrides():
 
 
 def test_result_is_read_only_numpy():
-    f = tj.BenchmarkFunction(Kind.sphere, 3)
+    f = testing.BenchmarkFunction(Kind.sphere, 3)
     r = tj.ParticleSwarm(options()).minimize(f, f.lo, f.hi)
     assert r.x.shape == (3,) and r.x.dtype == np.float64
     assert r.history.shape == (60,) and r.mean_history.shape == (60,)
@@ -349,8 +350,8 @@ def test_bad_box_names_the_argument(lo, hi, message):
 
 def test_benchmark_function_arguments():
     with pytest.raises(ValueError, match="dimension of rosenbrock must be >= 2, got 1"):
-        tj.BenchmarkFunction(Kind.rosenbrock, 1)
+        testing.BenchmarkFunction(Kind.rosenbrock, 1)
     with pytest.raises(ValueError, match="cost must be in \\[0, 1\\] s, got -1"):
-        tj.BenchmarkFunction(Kind.sphere, 2, cost=-1.0)
+        testing.BenchmarkFunction(Kind.sphere, 2, cost=-1.0)
     with pytest.raises(ValueError, match="x must have 2 entries, got 3"):
-        tj.BenchmarkFunction(Kind.sphere, 2)([1.0, 2.0, 3.0])
+        testing.BenchmarkFunction(Kind.sphere, 2)([1.0, 2.0, 3.0])

@@ -6,11 +6,6 @@ import pytest
 import timejerk as tj
 
 
-@pytest.fixture(scope="module")
-def paper():
-    return tj.Task.paper()
-
-
 def wrap(x):
     return (np.asarray(x) + np.pi) % (2 * np.pi) - np.pi
 

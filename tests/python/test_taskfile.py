@@ -78,8 +78,7 @@ def quat_deg(rpy_deg):
 
 # ---- the paper's file ----
 
-def test_paper_file_equals_task_paper():
-    paper = Task.paper()
+def test_paper_file_equals_task_paper(paper):
     from_file = Task.from_toml(TASKS / "paper_ur10.toml")
     same_task(from_file, paper)
     assert np.array_equal(from_file.waypoints, paper.waypoints)  # in fact bit for bit
@@ -108,8 +107,7 @@ def test_example_tasks_load_validate_and_round_trip(file):
 
 # ---- round trips ----
 
-def test_paper_round_trip_is_exact_and_idempotent(tmp_path):
-    paper = Task.paper()
+def test_paper_round_trip_is_exact_and_idempotent(tmp_path, paper):
     text = paper.to_toml()
     file = tmp_path / "t.toml"
     file.write_text(text)
@@ -275,8 +273,8 @@ COLLINEAR = edit("via = [0.8309698831278217, -0.40567085809127245, 0.10]",
                  "via = [0.81338834764831845, -0.39838834764831845, 0.10]")
 
 MESSAGES = [
-    (COLLINEAR, "path.segments[2].via: the three points are collinear (start, via and end; "
-                "sine of the angle at via "),
+    (COLLINEAR, "path.segments[2].via is collinear with start and end (sine of the angle at "
+                "via "),
     (edit("vmax = [1, 1, 1, 2, 2, 2]", "vmax = [1, 1, 1, -1, 2, 2]"),
      "limits.vmax[3] must be > 0, got -1"),
     (edit("amax = 2.0", "amax = 0.0"), "limits.amax must be > 0, got 0.0"),
@@ -334,10 +332,10 @@ MESSAGES = [
     (edit("rpy_deg = [180, 0, 0]", "orientation = [0, 0, 0, 0]"),
      "path.segments[0].orientation must be a quaternion [x, y, z, w] with non-zero norm"),
     (edit("end = [0.60, -0.56, 0.10]", "end = [0.45, -0.56, 0.10]"),
-     "path.segments[0]: start and end coincide"),
+     "path.segments[0].end coincides with start (0 m apart"),
     (edit("type = \"arc\"\ncenter", "type = \"arc\"\nstart = [0.601, -0.56, 0.10]\ncenter"),
-     "path.segments[0] -> path.segments[1]: segments[1] starts 0.001 m from the end of "
-     "segments[0] (at most 1e-09 m allowed); omit its `start`"),
+     "path.segments[0] -> path.segments[1]: start is 0.001 m from the end of the previous "
+     "segment (at most 1e-09 m allowed); omit its `start`"),
     (edit("axis = [0, 0, 1]", "axis = [0, 0, -1]"),
      "path.segments[0] -> path.segments[1]: tangent turns 180 deg"),
     (edit("amax = 2.0", "amax = 2.0\nmax_joint_step = -1"),
@@ -353,7 +351,7 @@ MESSAGES = [
     (BASE + '\n[optimizer]\nparticles = "many"\n', "optimizer.particles must be an integer, got 'many'"),
     (BASE + "\n[optimizer]\nc1 = [1]\n", "optimizer.c1 must be a number, got [1]"),
     (BASE + "\n[optimizer]\nbox_lo = 3.0\n",
-     "optimizer.box_lo and box_hi must satisfy 0 < box_lo < box_hi, got 3.0 and 2.0"),
+     "optimizer.box_hi must be > box_lo, got box_lo = 3, box_hi = 2"),
     (BASE + "\n[optimizer]\nparticles = 10\nsubgroups = 20\n",
      "optimizer.subgroups must be <= particles (10), got 20"),
     (BASE + "\n[optimizer]\nseed = 1.0\n", "optimizer.seed must be an integer, got 1.0"),
@@ -400,7 +398,7 @@ def test_unreachable_path_names_the_segment_and_stays_unreachable_error():
 def test_from_toml_keeps_the_exception_types(tmp_path):
     file = tmp_path / "bad.toml"
     file.write_text(COLLINEAR)
-    with pytest.raises(ValueError, match=re.escape("path.segments[2].via: the three points")):
+    with pytest.raises(ValueError, match=re.escape("path.segments[2].via is collinear with start and end")):
         Task.from_toml(file)
     with pytest.raises(FileNotFoundError):
         Task.from_toml(tmp_path / "missing.toml")

@@ -22,9 +22,35 @@ class Error : public std::runtime_error {
 };
 
 /// A pose (or a path point) that the robot cannot reach, or reach without a branch jump.
+/// The indices say where (-1: not known or not applicable), so that callers map them to their
+/// own names (a task file's keys) without reading the message.
 class UnreachableError : public Error {
  public:
   using Error::Error;
+  UnreachableError(const std::string& message, int waypoint, int joint, int segment)
+      : Error(message), waypoint(waypoint), joint(joint), segment(segment) {}
+  int waypoint = -1;  ///< 0-based waypoint index
+  int joint = -1;     ///< 0-based joint index
+  int segment = -1;   ///< 0-based index of the path segment holding the waypoint
+};
+
+/// Malformed input (ValueError in Python, timejerk.ArgumentError): what() is
+/// `context + argument + element + " " + reason`, e.g. "Line: " "start" "[1]" " must be finite,
+/// got nan". The parts are kept, so callers re-key the argument without parsing the message.
+class ArgumentError : public std::invalid_argument {
+ public:
+  ArgumentError(std::string context, std::string argument, std::string element,
+                std::string reason, int segment = -1);
+  /// The same error with a message of its own (the parts unchanged).
+  ArgumentError(const std::string& message, const ArgumentError& parts);
+  const std::string& argument() const { return argument_; }  ///< "start", "vmax", "particles"
+  const std::string& element() const { return element_; }    ///< "", "[3]", "[1, 0]"
+  const std::string& reason() const { return reason_; }      ///< "must be finite, got nan"
+  int segment() const { return segment_; }  ///< 0-based path segment it concerns, or -1
+
+ private:
+  std::string argument_, element_, reason_;
+  int segment_ = -1;
 };
 
 namespace detail {
@@ -47,6 +73,16 @@ std::string concat(const Parts&... parts) {
   std::ostringstream out;
   (detail::append(out, parts), ...);
   return out.str();
+}
+
+/// Throw ArgumentError for `name`, which may start with a context ending in ": " ("Arc: via"
+/// is argument "via" in context "Arc: "): the message is `name element reason...`.
+[[noreturn]] void throw_argument_error(const std::string& name, const std::string& element,
+                                       const std::string& reason);
+template <typename... Parts>
+[[noreturn]] void argument_error(const std::string& name, const std::string& element,
+                                 const Parts&... reason) {
+  throw_argument_error(name, element, concat(reason...));
 }
 
 /// Throw std::invalid_argument (ValueError in Python) with a message built from `parts`.

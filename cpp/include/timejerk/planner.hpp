@@ -7,6 +7,7 @@
 // default initialisation a run never ends worse than the uniform trajectory (when it is feasible).
 #pragma once
 
+#include "timejerk/method.hpp"
 #include "timejerk/objective.hpp"
 #include "timejerk/swarm.hpp"
 #include "timejerk/task.hpp"
@@ -14,40 +15,32 @@
 
 #include <Eigen/Core>
 
-#include <cstdint>
-#include <string>
-#include <vector>
+#include <utility>
 
 namespace timejerk {
 
-enum class PlanMethod {
-  uniform,  ///< no search: the uniform dt (the paper's "Uniform" row)
-  pso,      ///< standard PSO (Algorithm 1)
-  hpso,     ///< hybrid PSO with subgroups and breeding
-};
-std::string to_string(PlanMethod method);
-
 /// Options of optimize(), plain data.
 struct PlanOptions {
-  PlanMethod method = PlanMethod::hpso;
+  Method method = Method::hpso;  ///< uniform, pso or hpso
   SwarmOptions swarm;   ///< particles, iterations, seed, threads, ... (its `method` is set from `method`)
   double box_lo = 0.25;  ///< lower bound of every dt_i, in uniform intervals [-], > 0
   double box_hi = 2.0;   ///< upper bound of every dt_i, in uniform intervals [-], > box_lo
 };
 
-/// The outcome of optimize() (built by it: the trajectory has no default).
+/// Checks the box, the method and, for a swarm method, the swarm options with that method
+/// (what optimize() checks first); ArgumentError naming the option.
+void validate(const PlanOptions& options);
+
+/// The outcome of optimize(). The search's own outcome is `swarm` (for uniform: x = the uniform
+/// dt, one evaluation, no iterations), kept whole rather than copied field by field.
 struct Result {
-  PlanMethod method = PlanMethod::hpso;
-  Eigen::VectorXd dt;        ///< (N,) the best interval lengths [s]
-  Evaluation evaluation;     ///< the objective at dt: T, J, fitness, certified maxima, feasibility
-  SwarmStatus status = SwarmStatus::max_iterations;
-  int iterations = 0;        ///< swarm iterations run (0 for uniform)
-  long evaluations = 0;      ///< objective evaluations
-  double wall_time = 0.0;    ///< [s]
-  std::uint64_t seed = 0;
-  std::vector<double> history;       ///< best fitness after each iteration
-  std::vector<double> mean_history;  ///< mean fitness of the swarm in each iteration
-  Trajectory trajectory;     ///< the joint trajectory through the task's waypoints at dt
+  explicit Result(Trajectory trajectory_) : trajectory(std::move(trajectory_)) {}
+  Method method = Method::hpso;
+  SwarmResult swarm;      ///< x = dt (N,) [s], status, iterations, evaluations, history, seed
+  Evaluation evaluation;  ///< the objective at dt: T, J, fitness, certified maxima, feasibility
+  double wall_time = 0.0;  ///< of the whole plan (search, evaluation, trajectory) [s]
+  Trajectory trajectory;   ///< the joint trajectory through the task's waypoints at dt
+  const Eigen::VectorXd& dt() const { return swarm.x; }  ///< (N,) the best interval lengths [s]
 };
 
 /// Plans `task` with `options`; `callback` is called once per swarm iteration (false cancels:

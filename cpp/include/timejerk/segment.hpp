@@ -31,13 +31,13 @@ inline constexpr double kPointTolerance = 1e-9;
 /// A straight segment from start() to end().
 class Line {
  public:
-  /// From p0 to p1 [m] (finite, at least kPointTolerance apart). The orientation goes from
+  /// From start to end [m] (finite, at least kPointTolerance apart). The orientation goes from
   /// start_orientation to end_orientation (default: start_orientation, i.e. constant).
-  Line(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+  Line(const Eigen::Vector3d& start, const Eigen::Vector3d& end,
        const Eigen::Quaterniond& start_orientation = Eigen::Quaterniond::Identity(),
        std::optional<Eigen::Quaterniond> end_orientation = std::nullopt);
 
-  /// |p1 - p0| [m].
+  /// |end - start| [m].
   double length() const { return length_; }
   /// Point at arc length s [m] (clamped to [0, length]); exactly start()/end() at the ends.
   Eigen::Vector3d position(double s) const;
@@ -46,8 +46,8 @@ class Line {
   /// Slerped orientation at arc length s [m] (clamped to [0, length]).
   Eigen::Quaterniond orientation(double s) const;
 
-  const Eigen::Vector3d& start() const { return start_; }  ///< p0 [m]
-  const Eigen::Vector3d& end() const { return end_; }      ///< p1 [m]
+  const Eigen::Vector3d& start() const { return start_; }  ///< start [m]
+  const Eigen::Vector3d& end() const { return end_; }      ///< end [m]
   const Eigen::Quaterniond& start_orientation() const { return start_orientation_; }
   const Eigen::Quaterniond& end_orientation() const { return end_orientation_; }
 
@@ -61,10 +61,10 @@ class Line {
 /// through center().
 class Arc {
  public:
-  /// The arc of the circle through p0, via and p1 [m] that starts at p0, passes via and ends at
-  /// p1. The three points must be finite, pairwise at least kPointTolerance apart and not
+  /// The arc of the circle through start, via and end [m] that starts at start, passes via and ends at
+  /// end. The three points must be finite, pairwise at least kPointTolerance apart and not
   /// collinear (sine of the angle at `via` >= 1e-9).
-  Arc(const Eigen::Vector3d& p0, const Eigen::Vector3d& via, const Eigen::Vector3d& p1,
+  Arc(const Eigen::Vector3d& start, const Eigen::Vector3d& via, const Eigen::Vector3d& end,
       const Eigen::Quaterniond& start_orientation = Eigen::Quaterniond::Identity(),
       std::optional<Eigen::Quaterniond> end_orientation = std::nullopt);
 
@@ -97,8 +97,8 @@ class Arc {
   /// Slerped orientation at arc length s [m] (clamped to [0, length]).
   Eigen::Quaterniond orientation(double s) const;
 
-  const Eigen::Vector3d& start() const { return start_; }  ///< p0 [m]
-  const Eigen::Vector3d& end() const { return end_; }      ///< p1 [m]
+  const Eigen::Vector3d& start() const { return start_; }  ///< start [m]
+  const Eigen::Vector3d& end() const { return end_; }      ///< end [m]
   /// The given via point, or the mid-point of the arc for from_center [m].
   const Eigen::Vector3d& via() const { return via_; }
   const Eigen::Quaterniond& start_orientation() const { return start_orientation_; }

@@ -3,17 +3,13 @@
 // Table I where it gives them.
 #pragma once
 
+#include "timejerk/method.hpp"
+
 #include <cstdint>
 #include <limits>
 #include <string>
 
 namespace timejerk {
-
-/// The optimiser.
-enum class Method {
-  pso,   ///< standard PSO (Algorithm 1): one swarm, global best.
-  hpso,  ///< hybrid PSO: subgroups with their own best (eq. 7) plus breeding (eq. 9, 10).
-};
 
 /// How the swarm starts.
 enum class Initialization {
@@ -51,7 +47,7 @@ enum class CrossoverWeights {
 
 /// Options of ParticleSwarm. Plain data; ParticleSwarm's constructor validates them.
 struct SwarmOptions {
-  Method method = Method::hpso;
+  Method method = Method::hpso;  ///< pso or hpso (Method's swarm methods).
   int particles = 100;   ///< swarm size M (Table I: 100), >= 1 (>= 2 for breeding to happen).
   int iterations = 400;  ///< iterations Ger (Table I: 400); each evaluates all M particles.
   double c1 = 1.49445;   ///< cognitive coefficient (Table I), >= 0.
@@ -80,14 +76,13 @@ struct SwarmOptions {
 
 /// Throws std::invalid_argument (ValueError) naming the first bad option and its value, e.g.
 /// "SwarmOptions.particles must be >= 1, got 0". Checks each field on its own, then the fields
-/// that depend on each other (subgroups <= particles for HPSO).
+/// that depend on each other (a swarm method; subgroups <= particles for HPSO).
 void validate(const SwarmOptions& options);
 
 /// Only the checks of single fields (what a Python setter can check without ordering issues).
 void validate_fields(const SwarmOptions& options);
 
 /// Enum names as in C++ and Python ("hpso", "box_with_baseline", ...).
-std::string to_string(Method value);
 std::string to_string(Initialization value);
 std::string to_string(ConstraintHandling value);
 std::string to_string(BoundaryHandling value);

@@ -3,7 +3,7 @@
 // of breeding pairs, and the crossover of eq. (9) (velocities) and eq. (10) (positions).
 #pragma once
 
-#include "timejerk/random.hpp"
+#include "random.hpp"
 
 #include <Eigen/Core>
 

@@ -27,8 +27,9 @@ from typing import Any
 
 import numpy as np
 
-from . import _core, tables
-from .planning import SWARM_OPTIONS, optimize, swarm_options
+from .. import _core
+from . import tables
+from ..planning import SWARM_OPTIONS, optimize, plan_options
 
 DEFAULT_INITS = ("box_with_baseline", "box", "around")
 FIGURE_SEED = 0
@@ -110,13 +111,14 @@ def task_settings(task: _core.Task) -> dict[str, Any]:
 
 
 def settings(task: _core.Task, runs: int, particles: int, iterations: int, threads: int,
-             inits: tuple[str, ...], box_lo: float = 0.25, box_hi: float = 2.0) -> dict[str, Any]:
-    """The settings block of runs.json. Validates the swarm options for both methods, as
-    ParticleSwarm does (ValueError, e.g. fewer particles than HPSO's subgroups)."""
-    options = swarm_options(particles=particles, iterations=iterations, threads=threads)
+             inits: tuple[str, ...]) -> dict[str, Any]:
+    """The settings block of runs.json (the box is PlanOptions' default). Validates the options
+    for both methods, as optimize does (ValueError, e.g. fewer particles than HPSO's
+    subgroups)."""
     for method in tables.SWARM_METHODS:
-        options.method = _core.Method[method]
-        _core.ParticleSwarm(options)
+        plan = plan_options(method, particles=particles, iterations=iterations, threads=threads)
+        plan.validate()
+    options, box_lo, box_hi = plan.swarm, plan.box_lo, plan.box_hi
     return {
         "task": task_settings(task),
         "swarm": _plain({name: getattr(options, name) for name in SWARM_OPTIONS
@@ -160,7 +162,7 @@ def run_experiment(task: _core.Task, runs: int = 1, particles: int = 100,
 
 
 def runs_json(exp: Experiment) -> str:
-    from . import __version__
+    from .. import __version__
 
     return json.dumps({
         "version": __version__, "python": platform.python_version(), "numpy": np.__version__,
@@ -225,7 +227,7 @@ def stats_text(exp: Experiment) -> tuple[str, str, str]:
 
 def write_figures(exp: Experiment, out: Path, joint: int) -> list[Path]:
     """Fig. 2-4, the 3-D path and (several modes) the initialisation figure; joint is 1-based."""
-    from . import plots
+    from .. import plots
 
     seed, primary = FIGURE_SEED, exp.primary
     chosen = {"uniform": exp.results[("uniform", None, 0)],

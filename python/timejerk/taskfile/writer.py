@@ -1,4 +1,5 @@
-"""Writes a Task as a task file (``Task.to_toml()``); the format is described in taskfile.py.
+"""Writes a Task as a task file (``Task.to_toml()``); the format is described in
+``timejerk.taskfile``.
 
 Every number is written in its shortest round-trip form (``repr``), so ``Task.from_toml`` reads
 the file back to the same settings and, up to the last bits of re-normalised quaternions and
@@ -17,9 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from . import _core
-from .rotations import quaternion_to_rpy
-from .taskfile import OPTIMIZER_KEYS, ROBOTS
+from .. import _core
+from ..rotations import quaternion_to_rpy
+from .schema import OPTIMIZER_KEYS, ROBOTS
 
 
 def value(x: Any) -> str:

@@ -1,24 +1,20 @@
-"""The ``[[path.segments]]`` of a task file (format in taskfile.py): lines, arcs through a via
-point, arcs by centre-axis-angle, orientations as quaternions or roll-pitch-yaw.
+"""The ``[[path.segments]]`` of a task file (format in ``timejerk.taskfile``): lines, arcs
+through a via point, arcs by centre-axis-angle, orientations as quaternions or roll-pitch-yaw.
 
-The core's segment and junction messages ("Arc: p0, via and p1 are collinear", "between
-segments 2 and 3: ...", 1-based) are re-raised in terms of the file's keys, 0-based.
+The core's segment and junction errors (``timejerk.ArgumentError``: the argument, e.g. ``via``,
+and for junctions the 0-based segment) are re-raised in terms of the file's keys.
 """
 
 from __future__ import annotations
 
 import math
-import re
 from typing import Any
 
 import numpy as np
 
-from . import _core
-from .rotations import rpy_to_quaternion
-from .taskfile import check_keys, number, vector
-
-SEGMENT_KEYS = ("type", "start", "end", "via", "center", "axis", "angle", "angle_deg",
-                "orientation", "rpy", "rpy_deg", "end_orientation", "end_rpy", "end_rpy_deg")
+from .. import _core
+from ..rotations import rpy_to_quaternion
+from .schema import SEGMENT_KEYS, check_keys, number, rekeyed, vector
 
 
 def parse_path(table: Any) -> _core.Path:
@@ -35,8 +31,8 @@ def parse_path(table: Any) -> _core.Path:
         built.append(_segment(seg, i, built[-1] if built else None))
     try:
         return _core.Path(built)
-    except ValueError as error:
-        raise ValueError(_junction_message(str(error))) from None
+    except _core.ArgumentError as error:
+        raise _junction_error(error) from None
 
 
 def _orientation(seg: dict[str, Any], prefix: str, where: str) -> np.ndarray | None:
@@ -118,39 +114,25 @@ def _segment(seg: Any, i: int, previous: Any) -> Any:
                              f"{'2 pi' if key == 'angle' else '360'}, got {seg[key]!r}")
         angle = angle if key == "angle" else math.radians(angle)
         return _core.Arc.from_center(point("center"), point("axis"), angle, start, start_q, end_q)
-    except ValueError as error:
-        message = str(error)
-        if message.startswith(where):
-            raise
-        raise ValueError(_segment_message(message, where, seg)) from None
+    except _core.ArgumentError as error:  # the core's, about one of Line's or Arc's arguments
+        key = _CORE_KEYS.get(error.argument, error.argument)
+        if key == "angle" and "angle_deg" in seg:
+            key = "angle_deg"
+        raise rekeyed(error, f"{where}.{key}") from None
 
 
-_CORE_NAMES = {"p0": "start", "p1": "end", "start_orientation": "orientation"}
+# The core's argument names that differ from the segment's keys.
+_CORE_KEYS = {"start_orientation": "orientation"}
 
 
-def _segment_message(message: str, where: str, seg: dict[str, Any]) -> str:
-    """The core's "Line: ..."/"Arc: ..." message in terms of the segment's keys."""
-    message = re.sub(r"^(Line|Arc): ", "", message)
-    if "collinear" in message:
-        detail = re.search(r"\((sine[^)]*)\)", message)
-        return (f"{where}.via: the three points are collinear (start, via and end"
-                + (f"; {detail.group(1)}" if detail else "") + "); use a line")
-    words = re.split(r"(\W+)", message)
-    words = [_CORE_NAMES.get(w, w) for w in words]
-    first = words[0]
-    if first == "angle" and "angle_deg" in seg:
-        first = "angle_deg"
-    if first in SEGMENT_KEYS and words[1:2] == [" "] and words[2:3] != ["and"]:
-        return f"{where}.{first}{''.join(words[1:])}"
-    return f"{where}: {''.join(words)}"
-
-
-def _junction_message(message: str) -> str:
-    """Path's "between segments 2 and 3: ..." (1-based) as path.segments[1] -> [2] (0-based)."""
-    match = re.match(r"between segments (\d+) and (\d+): (.*)", message, re.S)
-    if not match:
-        return f"path.segments: {message}"
-    k = int(match.group(2)) - 1
-    rest = re.sub(r"segment (\d+)", lambda m: f"segments[{int(m.group(1)) - 1}]", match.group(3))
-    hint = ("; omit its `start` to continue from the previous end" if "starts" in rest else "")
-    return f"path.segments[{k - 1}] -> path.segments[{k}]: {rest}{hint}"
+def _junction_error(error: Any) -> Any:
+    """Path's junction error (its 0-based `segment` k, `argument` start / tangent / orientation)
+    as path.segments[k-1] -> path.segments[k]."""
+    k = error.segment
+    if k is None:
+        return rekeyed(error, "path.segments", f"path.segments: {error}")
+    hint = "; omit its `start` to continue from the previous end" if error.argument == "start" \
+        else ""
+    return rekeyed(error, f"path.segments[{k}].{error.argument}",
+                   f"path.segments[{k - 1}] -> path.segments[{k}]: {error.argument} "
+                   f"{error.reason}{hint}")

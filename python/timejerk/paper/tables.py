@@ -245,8 +245,12 @@ def statistics(records: Iterable[Mapping[str, Any]], uniform_fitness: float) -> 
 def paired(records: Iterable[Mapping[str, Any]]) -> list[dict]:
     """HPSO against PSO per initialisation, paired by seed: the number and share of seeds where
     HPSO's fitness is strictly lower, the mean difference HPSO - PSO, and the two-sided Wilcoxon
-    signed-rank p-value (NaN when every difference is zero)."""
-    from scipy.stats import wilcoxon
+    signed-rank p-value (NaN when every difference is zero, or when SciPy, an optional
+    dependency: ``pip install timejerk[stats]``, is not installed)."""
+    try:
+        from scipy.stats import wilcoxon
+    except ImportError:
+        wilcoxon = None
 
     groups = _groups(records)
     out = []
@@ -257,7 +261,7 @@ def paired(records: Iterable[Mapping[str, Any]]) -> list[dict]:
         if not seeds:
             continue
         d = np.array([hpso[s] - pso[s] for s in seeds])
-        p = float(wilcoxon(d).pvalue) if np.any(d != 0) else math.nan
+        p = float(wilcoxon(d).pvalue) if wilcoxon is not None and np.any(d != 0) else math.nan
         wins = int(np.sum(d < 0))
         out.append({"initialization": init, "runs": len(seeds), "hpso_wins": wins,
                     "hpso_win_share": wins / len(seeds), "mean_difference": float(d.mean()),

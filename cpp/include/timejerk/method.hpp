@@ -1,0 +1,29 @@
+// The planning method: one enum for the planner (optimize) and for the particle swarm, which
+// runs the swarm methods among them. New engines add their values here (after hpso, so that the
+// existing values keep their numbers).
+#pragma once
+
+#include <string>
+
+namespace timejerk {
+
+/// How a task is planned (PlanOptions::method) and, for the swarm methods, which swarm runs
+/// (SwarmOptions::method, where only pso and hpso are valid).
+enum class Method {
+  uniform,  ///< no search: the uniform dt (the paper's "Uniform" row); not a swarm method.
+  pso,      ///< standard PSO (the paper's Algorithm 1): one swarm, global best.
+  hpso,     ///< hybrid PSO: subgroups with their own best (eq. 7) plus breeding (eq. 9, 10).
+};
+
+/// Number of Method values (for validation of values cast from integers).
+inline constexpr int kMethodCount = 3;
+
+/// Whether ParticleSwarm runs `method` (pso, hpso).
+constexpr bool is_swarm_method(Method method) {
+  return method == Method::pso || method == Method::hpso;
+}
+
+/// "uniform", "pso", "hpso" (the names in C++, Python and task files).
+std::string to_string(Method value);
+
+}  // namespace timejerk

@@ -1,0 +1,111 @@
+"""The task file's schema, the leaf of ``timejerk.taskfile``: the known tables and keys, the robot
+names, the readers of numbers, vectors and limits (each ValueError names the key), and the
+mapping of the core's structured errors (``timejerk.ArgumentError`` fields) to keys.
+
+It imports nothing of the subpackage; ``path``, ``reader`` and ``writer`` import it.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from typing import Any
+
+import numpy as np
+
+from ..planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
+
+ROBOTS = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
+_FIRST = ("seed", "particles", "iterations", "threads")
+OPTIMIZER_KEYS = ("method",) + PLAN_OPTIONS + tuple(k for k in _FIRST if k in SWARM_OPTIONS) + \
+    tuple(sorted(set(SWARM_OPTIONS) - set(_FIRST)))
+
+# Which table each Task setting lives in (also maps the core's argument names to keys).
+SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction": "timing",
+                  "jerk_fraction": "timing", "vmax": "limits", "amax": "limits",
+                  "jmax": "limits", "max_joint_step": "limits", "a": "objective",
+                  "b": "objective", "degree": "objective"}
+SCHEMA: dict[str, tuple[str, ...]] = {
+    "": ("robot", "path", "timing", "limits", "objective", "optimizer"),
+    "robot": ("model", "urdf", "base", "tip", "initial_configuration"),
+    "path": ("segments",),
+    **{table: tuple(k for k, t in SETTING_TABLES.items() if t == table)
+       for table in ("timing", "limits", "objective")},
+    "optimizer": OPTIMIZER_KEYS,
+}
+INTEGER_SETTINGS = ("intervals", "degree")
+SEGMENT_KEYS = ("type", "start", "end", "via", "center", "axis", "angle", "angle_deg",
+                "orientation", "rpy", "rpy_deg", "end_orientation", "end_rpy", "end_rpy_deg")
+
+
+def check_keys(table: dict[str, Any], where: str, allowed: tuple[str, ...] | None = None) -> None:
+    """ValueError for the first key of `table` not in `allowed` (default SCHEMA[where])."""
+    allowed = SCHEMA[where] if allowed is None else allowed
+    for key in table:
+        if key in allowed:
+            continue
+        near = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
+        if near:
+            hint = f"; did you mean `{_join(where, near[0])}`?"
+        else:
+            elsewhere = [t for t, keys in SCHEMA.items() if t and key in keys]
+            hint = (f"; it belongs in [{elsewhere[0]}]" if elsewhere else
+                    f"; valid keys: {', '.join(allowed)}")
+        raise ValueError(f"unknown key `{_join(where, key)}`{hint}")
+
+
+def _join(where: str, key: str) -> str:
+    return f"{where}.{key}" if where else key
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def number(value: Any, where: str) -> float:
+    """A finite number (TOML integer or float) as float."""
+    if not _is_number(value) or not math.isfinite(value):
+        raise ValueError(f"{where} must be a finite number, got {value!r}")
+    return float(value)
+
+
+def integer(value: Any, where: str) -> int:
+    if not isinstance(value, int) or isinstance(value, bool):
+        raise ValueError(f"{where} must be an integer, got {value!r}")
+    return value
+
+
+def string(value: Any, where: str) -> str:
+    if not isinstance(value, str) or not value:
+        raise ValueError(f"{where} must be a non-empty string, got {value!r}")
+    return value
+
+
+def vector(value: Any, where: str, size: int | None = None) -> np.ndarray:
+    """A list of finite numbers (exactly `size` of them when given)."""
+    if not isinstance(value, list):
+        expected = f"a list of {size} numbers" if size else "a list of numbers"
+        raise ValueError(f"{where} must be {expected}, got {value!r}")
+    for i, item in enumerate(value):
+        if not _is_number(item) or not math.isfinite(item):
+            raise ValueError(f"{where}[{i}] must be a finite number, got {item!r}")
+    if size is not None and len(value) != size:
+        raise ValueError(f"{where} must have {size} entries, got {len(value)}")
+    return np.asarray(value, dtype=float)
+
+
+def limit(value: Any, where: str, dof: int) -> np.ndarray:
+    """A joint limit: one number or `dof`, each > 0."""
+    if _is_number(value):
+        if not number(value, where) > 0:
+            raise ValueError(f"{where} must be > 0, got {value!r}")
+        return np.array([float(value)])
+    if not isinstance(value, list):
+        raise ValueError(f"{where} must be a number or a list of {dof} numbers, got {value!r}")
+    v = vector(value, where)
+    if v.size != dof:
+        raise ValueError(f"{where} must be one number or {dof} (one per joint), got {v.size}")
+    for i, item in enumerate(value):
+        if not item > 0:
+            raise ValueError(f"{where}[{i}] must be > 0, got {item!r}")
+    return v
