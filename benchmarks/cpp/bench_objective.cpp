@@ -1,6 +1,6 @@
 // Microseconds per TimeJerkObjective::evaluate on one thread, for degrees 3, 5, 7 and
 // N = 25 ... 1600, 6 joints, on two inputs of the synthetic path of
-// timejerk.reference.synthetic_waypoints (same formulas in benchmarks/bench_objective.py, which
+// synthetic_waypoints of tests/python/reference.py (same formulas in benchmarks/bench_objective.py, which
 // times the SciPy reference on identical input):
 //   nominal:   dt_i = 20 s / N (the paper's "Uniform" timing),
 //   perturbed: dt_i = 20 s / N * (1 + 0.3 u_i), u_i = 2 frac(43758.5453 sin(12.9898 (i+1))) - 1,

@@ -69,7 +69,7 @@ SCurve::SCurve(double distance, double duration, double jerk_time, double const_
   // E.g. with_duration(1, 1e-300): J = D / (Ta Tj (Ta - Tj)) overflows and evaluate() would
   // return NaN states. (SCurve's own peaks stay below its finite limits.)
   if (!std::isfinite(jerk_) || !(jerk_ > 0.0))
-    invalid_argument("duration ", duration, " s is too short for distance ", distance,
+    argument_error("duration", "", duration, " s is too short for distance ", distance,
                      ": the peak jerk ", jerk_, " is not a finite positive number");
 }
 

@@ -79,15 +79,6 @@ void validate(const SwarmOptions& o) {
                      o.subgroups);
 }
 
-std::string to_string(Method value) {
-  switch (value) {
-    case Method::uniform: return "uniform";
-    case Method::pso: return "pso";
-    case Method::hpso: return "hpso";
-  }
-  return "invalid";
-}
-
 std::string to_string(Initialization value) {
   switch (value) {
     case Initialization::box: return "box";

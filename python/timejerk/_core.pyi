@@ -1180,7 +1180,7 @@ class Task:
     Raises ValueError for malformed settings and timejerk.UnreachableError when a waypoint cannot be
     reached, lies outside the joint position limits, or jumps more than max_joint_step [rad] from its
     neighbour (a singularity or a branch change on the way); the message names the waypoint index,
-    the joint and the jump.
+    the joint and the jump, and the error's fields waypoint, joint and segment give them 0-based.
     """
     @staticmethod
     def from_toml(path: str | pathlib.Path) -> _core.Task:

@@ -22,7 +22,7 @@ class Rng : public Random {
   int integer(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }
 };
 
-/// The benchmark path (timejerk.reference.synthetic_waypoints): smooth, rest to rest, (N+1, dof):
+/// The benchmark path (synthetic_waypoints of tests/python/reference.py): smooth, rest to rest, (N+1, dof):
 /// q_p(tau) = 0.1 p + A_p sigma(tau) + B_p sin^2(pi tau) sin((p+4) pi tau + 0.3 p), tau = i/N,
 /// sigma(tau) = tau - sin(2 pi tau) / (2 pi) (rest to rest), B_p = 0.5 + 0.05 (p mod 6).
 inline Eigen::MatrixXd synthetic_waypoints(int N, int dof = 6) {

@@ -1,6 +1,7 @@
 // The planning method: one enum for the planner (optimize) and for the particle swarm, which
-// runs the swarm methods among them. New engines add their values here (after hpso, so that the
-// existing values keep their numbers).
+// runs the swarm methods among them. A new engine adds its value here (after hpso, so that the
+// existing values keep their numbers), raises kMethodCount, names it in to_string (method.cpp)
+// and in the Python enum (bind_optimizer.cpp), and dispatches on it in optimize (planner.cpp).
 #pragma once
 
 #include <string>

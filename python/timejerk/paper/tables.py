@@ -2,7 +2,7 @@
 and the statistics over seeds, as README-ready Markdown and as CSV.
 
 Every function works on run records, the plain dicts that runs.json holds (see
-timejerk.reproduce.record): method, initialization, seed, total_time [s], jerk [rad/s^3],
+timejerk.paper.reproduce.record): method, initialization, seed, total_time [s], jerk [rad/s^3],
 fitness, max_velocity (n,) [rad/s], max_acceleration (n,) [rad/s^2], feasible, evaluations,
 wall_time [s], ... CSV cells keep full precision (repr of the float); Markdown cells are rounded
 to the digits given in FORMATS.
