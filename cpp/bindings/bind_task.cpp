@@ -74,6 +74,18 @@ Task make_task(const Robot& robot, const Path& path, const py::handle& initial_c
   return Task(robot, path, std::move(q0), std::move(s));
 }
 
+// "Task(robot, path, initial_configuration, *, intervals=100, ...)": the defaults read from
+// TaskSettings, their only source.
+std::string task_signature() {
+  const TaskSettings d;
+  const auto f = [](double v) { return float_repr(v); };
+  return concat("Task(robot, path, initial_configuration, *, intervals=", d.intervals,
+                ", duration=", f(d.duration), ", accel_fraction=", f(d.accel_fraction),
+                ",\n     jerk_fraction=", f(d.jerk_fraction), ", vmax=", f(d.vmax[0]),
+                ", amax=", f(d.amax[0]), ", jmax=None, a=", f(d.a), ", b=", f(d.b),
+                ", degree=", d.degree, ",\n     max_joint_step=", f(d.max_joint_step), ")");
+}
+
 void bind_task_class(py::module_& m) {
   py::class_<Task>(m, "Task", R"doc(
 An immutable planning task: a robot, a Cartesian path, the S-curve time scale that samples it at
@@ -90,16 +102,15 @@ the joint and the jump, and the error's fields waypoint, joint and segment give 
                        const py::kwargs& settings) {
              return make_task(robot, path, q0, settings);
            }),
-           py::arg("robot"), py::arg("path"), py::arg("initial_configuration"), R"doc(
-Task(robot, path, initial_configuration, *, intervals=100, duration=20.0, accel_fraction=0.25,
-     jerk_fraction=1/3, vmax=1.0, amax=2.0, jmax=None, a=0.9, b=0.1, degree=7,
-     max_joint_step=0.25)
+           py::arg("robot"), py::arg("path"), py::arg("initial_configuration"),
+           (task_signature() + R"doc(
 
 initial_configuration (n,) [rad] picks the IK branch; intervals N; duration T_uniform [s];
 accel_fraction, jerk_fraction: the S-curve's shape (see SCurve.with_duration); vmax [rad/s],
 amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or one per joint; a, b: the
 fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad].
 )doc")
+               .c_str())
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
 The paper's experiment on our own path: UR10, N = 100, T_uniform = 20 s, vmax = 1 rad/s,

@@ -1218,7 +1218,7 @@ class Task:
     def __init__(self, robot: Robot, path: Path, initial_configuration: numpy.typing.ArrayLike, **kwargs) -> None:
         """
         Task(robot, path, initial_configuration, *, intervals=100, duration=20.0, accel_fraction=0.25,
-             jerk_fraction=1/3, vmax=1.0, amax=2.0, jmax=None, a=0.9, b=0.1, degree=7,
+             jerk_fraction=0.3333333333333333, vmax=1.0, amax=2.0, jmax=None, a=0.9, b=0.1, degree=7,
              max_joint_step=0.25)
         
         initial_configuration (n,) [rad] picks the IK branch; intervals N; duration T_uniform [s];
