@@ -103,12 +103,12 @@ def test_each_module_imports_alone_in_a_fresh_interpreter():
     assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr
 
 
-def test_the_bindings_do_not_import_python():
+def test_the_bindings_do_not_import_python(paper):
     for source in (ROOT / "cpp").rglob("*.[ch]pp"):
         assert 'module_::import("timejerk' not in source.read_text(), source
     # The task-file methods are attached above the core and stay public.
     assert tj.Task.from_toml(ROOT / "examples" / "tasks" / "paper_ur10.toml").intervals == 100
-    assert tj.Task.paper().to_toml().startswith("[robot]")
+    assert paper.to_toml().startswith("[robot]")
 
 
 def test_no_regular_expression_reads_the_core_messages():
@@ -192,7 +192,7 @@ def test_a_failed_construction_leaves_nothing_changed():
 
 # ---- structured errors ----
 
-def test_argument_errors_carry_the_argument():
+def test_argument_errors_carry_the_argument(paper):
     with pytest.raises(tj.ArgumentError) as info:
         tj.Line([0, float("nan"), 0], [1, 0, 0])
     e = info.value
@@ -204,7 +204,7 @@ def test_argument_errors_carry_the_argument():
         tj.Arc([0, 0, 0], [1, 1, 1], [2, 2, 2])
     assert info.value.argument == "via"
     with pytest.raises(tj.ArgumentError) as info:
-        tj.Task.paper().replace(vmax=[1, 1, 1, -1, 1, 1])
+        paper.replace(vmax=[1, 1, 1, -1, 1, 1])
     assert (info.value.argument, info.value.element) == ("vmax", "[3]")
 
 
@@ -268,3 +268,23 @@ def test_import_and_commands_work_without_scipy_and_pytest(tmp_path):
                           timeout=300, cwd=tmp_path)
     assert done.returncode == 0, done.stderr[-3000:]
     assert (tmp_path / "rep" / "table2.md").exists() and (tmp_path / "rep" / "stats.md").exists()
+
+
+def test_task_file_errors_keep_the_fields_under_the_files_keys():
+    from test_taskfile import BASE, COLLINEAR, edit
+
+    from timejerk.taskfile import parse_task_file
+
+    with pytest.raises(tj.ArgumentError) as info:
+        parse_task_file(COLLINEAR)
+    assert (info.value.argument, info.value.reason[:16]) == ("path.segments[2].via",
+                                                             "is collinear wit")
+    with pytest.raises(tj.ArgumentError) as info:
+        parse_task_file(BASE + "\n[optimizer]\nparticles = 0\n")
+    assert str(info.value) == "optimizer.particles must be >= 1, got 0"
+    text = edit("end = [0.85, -0.31, 0.10]\n", "end = [0.85, -0.31, 0.10]\n\n"
+                "[[path.segments]]\ntype = \"line\"\nend = [0.85, 2.5, 0.10]\n")
+    with pytest.raises(tj.UnreachableError) as info:
+        parse_task_file(text.replace("intervals = 20", "intervals = 400"))
+    e = info.value
+    assert e.segment == 3 and str(e).startswith(f"path.segments[3]: waypoint {e.waypoint} of ")
