@@ -45,9 +45,9 @@ SCurve SCurve::with_duration(double distance, double duration, double accel_frac
   require_finite(distance, "distance");
   require_positive(duration, "duration");
   if (!(accel_fraction > 0.0 && accel_fraction <= 0.5))
-    invalid_argument("accel_fraction must be in (0, 0.5], got ", accel_fraction);
+    argument_error("accel_fraction", "", "must be in (0, 0.5], got ", accel_fraction);
   if (!(jerk_fraction > 0.0 && jerk_fraction <= 0.5))
-    invalid_argument("jerk_fraction must be in (0, 0.5], got ", jerk_fraction);
+    argument_error("jerk_fraction", "", "must be in (0, 0.5], got ", jerk_fraction);
   const double ta = accel_fraction * duration;
   const double tj = jerk_fraction * ta;
   return SCurve(distance, duration, tj, std::max(0.0, ta - 2.0 * tj),
@@ -69,7 +69,7 @@ SCurve::SCurve(double distance, double duration, double jerk_time, double const_
   // E.g. with_duration(1, 1e-300): J = D / (Ta Tj (Ta - Tj)) overflows and evaluate() would
   // return NaN states. (SCurve's own peaks stay below its finite limits.)
   if (!std::isfinite(jerk_) || !(jerk_ > 0.0))
-    invalid_argument("duration ", duration, " s is too short for distance ", distance,
+    argument_error("duration", "", duration, " s is too short for distance ", distance,
                      ": the peak jerk ", jerk_, " is not a finite positive number");
 }
 
