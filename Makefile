@@ -10,7 +10,7 @@ BUILD_DIR := build/cmake
 APT_PACKAGES := g++ make libeigen3-dev liborocos-kdl-dev liburdfdom-dev libgtest-dev
 JOBS ?= 2
 
-.PHONY: all system-deps venv install build test ctest pytest demo reproduce readme-results bench stubs clean
+.PHONY: all system-deps venv install build test ctest pytest sanitize demo reproduce readme-results bench stubs clean
 
 all: build
 
@@ -84,6 +84,21 @@ pytest: build
 	$(PY) -m pytest -q
 
 test: ctest pytest
+
+# The core and the GoogleTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer in
+# their own tree (the Python module is not: it would need a sanitized interpreter), then ctest
+# there. Any report fails the run (halt_on_error, no recovery from UB, leak checks on).
+SANITIZE_DIR := build/sanitize
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+sanitize: venv
+	PATH="$(abspath $(VENV))/bin:$$PATH" cmake -S . -B $(SANITIZE_DIR) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DTIMEJERK_BUILD_TESTS=ON -DTIMEJERK_BUILD_EXAMPLES=ON
+	PATH="$(abspath $(VENV))/bin:$$PATH" cmake --build $(SANITIZE_DIR) -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(VENV)/bin/ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
 # The README's main command: sets everything up like `make test`, then runs the paper's
 # experiment with the default settings (Table II, Fig. 2-4, runs.json into results/; a few

@@ -44,7 +44,12 @@ double to_double(const py::handle& obj, const std::string& name) {
 py::array_t<double, py::array::c_style> as_array(const py::handle& obj, const std::string& name) {
   if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
     invalid_argument(name, " must be an array of numbers, got ", short_repr(obj));
-  auto arr = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  // forcecast alone would drop the imaginary part of a complex array (or list) silently
+  const py::array natural = py::array::ensure(obj);
+  if (natural && natural.dtype().kind() == 'c')
+    invalid_argument(name, " must be an array of real numbers, got a complex array");
+  auto arr = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+      natural ? py::handle(natural) : obj);
   if (!arr) invalid_argument(name, " must be an array of numbers, got ", short_repr(obj));
   return arr;
 }

@@ -17,7 +17,8 @@ velocity and acceleration; k = 3: only the velocity (a cubic spline cannot also 
 accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
 time (Bernstein convex hulls with branch and bound), not sampled.
 )doc")
-      .def(py::init([](const ArrayLike& waypoints, const ArrayLike& dt, int degree) {
+      .def(py::init([](const ArrayLike& waypoints, const ArrayLike& dt, const IntLike& degree_obj) {
+             const int degree = to_int(degree_obj, "degree");
              const Eigen::MatrixXd Q = to_matrix(waypoints, "waypoints");
              const Eigen::VectorXd h = to_vector(dt, "dt", -1, true);
              py::gil_scoped_release release;
@@ -35,7 +36,8 @@ time (Bernstein convex hulls with branch and bound), not sampled.
       .def_property_readonly("waypoints", &JointSpline::waypoints, "Waypoints (N+1, n) [rad].")
       .def(
           "evaluate",
-          [](const JointSpline& s, const ArrayLike& t, int derivative) -> py::object {
+          [](const JointSpline& s, const ArrayLike& t, const IntLike& derivative_obj) -> py::object {
+            const int derivative = to_int(derivative_obj, "derivative");
             const bool scalar = as_array(t, "t").ndim() == 0;
             const Eigen::VectorXd times = to_vector(t, "t", -1, true);
             Eigen::MatrixXd out;
@@ -51,13 +53,23 @@ time (Bernstein convex hulls with branch and bound), not sampled.
           "(m,) gives (m, n), in rad/s^derivative; derivative in 0..k.")
       .def("jerk_integral", &JointSpline::jerk_integral, py::call_guard<py::gil_scoped_release>(),
            "Exact integral of jerk^2 over [0, T] per joint (n,) [rad^2/s^5] (closed form).")
-      .def("max_abs", &JointSpline::max_abs, py::arg("derivative"),
-           py::call_guard<py::gil_scoped_release>(),
+      .def("max_abs",
+           [](const JointSpline& s, const IntLike& derivative) {
+             const int d = to_int(derivative, "derivative");
+             py::gil_scoped_release release;
+             return s.max_abs(d);
+           },
+           py::arg("derivative"),
            "Certified max over [0, T] of |d^derivative q / dt^derivative| per joint (n,) "
            "[rad/s^d], derivative in 0..3: never below the true maximum, at most 1e-6 relative "
            "above it.")
-      .def("bernstein", &JointSpline::bernstein, py::arg("joint"), py::arg("segment"),
-           py::arg("derivative"),
+      .def("bernstein",
+           [](const JointSpline& s, const IntLike& joint, const IntLike& segment,
+              const IntLike& derivative) {
+             return s.bernstein(to_int(joint, "joint"), to_int(segment, "segment"),
+                                to_int(derivative, "derivative"));
+           },
+           py::arg("joint"), py::arg("segment"), py::arg("derivative"),
            "Bernstein coefficients (k+1-d,) of the d-th derivative of `joint` on `segment` "
            "(d = 0: relative to waypoints[segment, joint]) [rad/s^d].")
       .def("__repr__", [](const JointSpline& s) {

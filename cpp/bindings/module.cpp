@@ -2,6 +2,7 @@
 #include "bind_common.hpp"
 
 #include "timejerk/errors.hpp"
+#include "timejerk/interrupt.hpp"
 #include "timejerk/version.hpp"
 
 namespace timejerk::bindings {
@@ -15,6 +16,13 @@ void bind_errors(py::module_& m) {
       "A pose or path point the robot cannot reach (or not without a branch jump).";
 }
 
+// The core's interrupt hook: a pending Ctrl-C (a Python signal handler that raised) aborts the
+// C++ loop with the KeyboardInterrupt. Called without the GIL from any thread.
+void check_python_signals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 }  // namespace timejerk::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -22,6 +30,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "timejerk's C++ core: kinematics, path, S-curve, splines, objective and PSO/HPSO.";
   m.attr("__version__") = timejerk::version;
   bind_errors(m);
+  timejerk::set_interrupt_check(&check_python_signals);
   bind_robot(m);
   bind_path(m);
   bind_scurve(m);

@@ -117,7 +117,16 @@ Eigen::VectorXd Robot::ik(const Eigen::Matrix4d& pose,
                           const Eigen::Ref<const Eigen::VectorXd>& seed) const {
   require_pose(pose, "pose");
   check_q(seed, "seed");
-  const Eigen::VectorXd reference = seed;
+  // A revolute seed beyond kMaxSeedAngle is first reduced modulo 2 pi, exactly (sin and cos
+  // reduce their argument exactly): near 1e15 rad, angle + 2 pi k is not representable to
+  // 1e-9 rad, and the solution there missed the pose by up to 1.7 rad (and 174 deg in a plan).
+  constexpr double kMaxSeedAngle = 1e6;  // [rad]; ulp 1.2e-10 there
+  Eigen::VectorXd reference = seed;
+  for (Eigen::Index i = 0; i < reference.size(); ++i) {
+    if (joint_types_[static_cast<std::size_t>(i)] != JointType::prismatic &&
+        std::abs(reference[i]) > kMaxSeedAngle)
+      reference[i] = std::atan2(std::sin(reference[i]), std::cos(reference[i]));
+  }
   if (!ur_) {
     std::optional<Eigen::VectorXd> q = chain_->ik(pose, reference);
     if (!q)
@@ -125,7 +134,7 @@ Eigen::VectorXd Robot::ik(const Eigen::Matrix4d& pose,
                                    numeric_ik_tolerance, " m and rad within the joint limits"));
     return *q;
   }
-  const UrIkSolutions s = ur_ik(*ur_, pose, seed[5]);
+  const UrIkSolutions s = ur_ik(*ur_, pose, reference[5]);
   if (s.count == 0) unreachable(pose, "no analytic IK solution (out of reach)");
   std::optional<Eigen::VectorXd> best;
   double best_distance = std::numeric_limits<double>::infinity();

@@ -17,7 +17,9 @@ SCurve::SCurve(double distance, double vmax, double amax, double jmax) {
   double tj = 0.0, tc = 0.0, tv = 0.0;
   if (d > 0.0) {
     // Acceleration to vmax: with amax reached (trapezoidal acceleration) or not (triangular).
-    if (vmax * jmax >= amax * amax) {
+    // Compared as ratios: vmax jmax >= amax^2 overflowed to inf >= inf for limits near 1e300
+    // (SCurve(1, 1e12, 1e300, 1e300) then peaked at 6.3e99, far above vmax).
+    if (vmax / amax >= amax / jmax) {
       tj = amax / jmax;
       tc = std::max(0.0, vmax / amax - tj);
     } else {
@@ -27,7 +29,7 @@ SCurve::SCurve(double distance, double vmax, double amax, double jmax) {
     if (!(tv > 0.0)) {
       // vmax is not reached: no cruise; the peak velocity follows from the distance.
       tv = 0.0;
-      if (d >= 2.0 * amax * amax * amax / (jmax * jmax)) {
+      if (d >= 2.0 * amax * (amax / jmax) * (amax / jmax)) {  // D >= 2 amax^3 / jmax^2
         tj = amax / jmax;
         // Ta = (Tj + sqrt(Tj^2 + 4 D/amax)) / 2 solves D = amax (Ta - Tj) Ta; Tc = Ta - 2 Tj.
         tc = std::max(0.0, 0.5 * (std::sqrt(tj * tj + 4.0 * d / amax) - 3.0 * tj));
@@ -68,9 +70,11 @@ SCurve::SCurve(double distance, double duration, double jerk_time, double const_
   jerk_ = acceleration_ / tj_;                       // J = A / Tj
   // E.g. with_duration(1, 1e-300): J = D / (Ta Tj (Ta - Tj)) overflows and evaluate() would
   // return NaN states. (SCurve's own peaks stay below its finite limits.)
+  // And with_duration(1, 1e300) underflows it to 0: too long, not too short.
   if (!std::isfinite(jerk_) || !(jerk_ > 0.0))
-    invalid_argument("duration ", duration, " s is too short for distance ", distance,
-                     ": the peak jerk ", jerk_, " is not a finite positive number");
+    invalid_argument("duration ", duration, " s is too ", jerk_ > 0.0 ? "short" : "long",
+                     " for distance ", distance, ": the peak jerk ", jerk_,
+                     " is not a finite positive number");
 }
 
 std::array<double, 7> SCurve::phase_durations() const {

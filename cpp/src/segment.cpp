@@ -20,8 +20,22 @@ double clamp_arc_length(double s, double length) {
   return std::clamp(s, 0.0, length);
 }
 
+// Positions beyond this are not a robot's workspace, and their squares overflow (a 1e200 m arc
+// would report "collinear (sine nan)" and a 1e300 m line an infinite length).
+constexpr double kMaxCoordinate = 1e6;  // [m]
+
 void require_point(const Eigen::Vector3d& p, const char* kind, const char* name) {
   require_finite(p, concat(kind, ": ", name));
+  if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+    invalid_argument(kind, ": ", name, " must have coordinates within +-", kMaxCoordinate,
+                     " m, got (", p.x(), ", ", p.y(), ", ", p.z(), ")");
+}
+
+// v / |v| computed on v / max|v_i|, so no component overflows or underflows when squared.
+template <typename Vector>
+Vector scaled_unit(const Vector& v) {
+  const Vector w = v / v.cwiseAbs().maxCoeff();
+  return w / w.norm();
 }
 
 void require_apart(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const char* kind,
@@ -52,10 +66,9 @@ Eigen::Quaterniond normalized_orientation(const Eigen::Quaterniond& q, const std
   if (!q.coeffs().allFinite())
     invalid_argument(name, " must be a finite quaternion, got (x, y, z, w) = (", q.x(), ", ",
                      q.y(), ", ", q.z(), ", ", q.w(), ")");
-  const double norm = q.norm();
-  if (!(norm >= 1e-12))
-    invalid_argument(name, " must be a quaternion with non-zero norm, got norm ", norm);
-  return Eigen::Quaterniond(q.coeffs() / norm);
+  if (!(q.coeffs().cwiseAbs().maxCoeff() > 0.0))
+    invalid_argument(name, " must be a non-zero quaternion, got (0, 0, 0, 0)");
+  return Eigen::Quaterniond(scaled_unit(Eigen::Vector4d(q.coeffs())));
 }
 
 double rotation_angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
@@ -128,15 +141,15 @@ Arc Arc::from_center(const Eigen::Vector3d& center, const Eigen::Vector3d& axis,
                      const Eigen::Vector3d& start, const Eigen::Quaterniond& start_orientation,
                      std::optional<Eigen::Quaterniond> end_orientation) {
   require_point(center, "Arc", "center");
-  require_point(axis, "Arc", "axis");
+  require_finite(axis, "Arc: axis");  // a direction: any finite scale
   require_point(start, "Arc", "start");
   require_finite(angle, "Arc: angle");
-  const double axis_norm = axis.norm();
-  if (!(axis_norm >= 1e-12)) invalid_argument("Arc: axis must be non-zero, got norm ", axis_norm);
+  if (!(axis.cwiseAbs().maxCoeff() > 0.0))
+    invalid_argument("Arc: axis must be non-zero, got (0, 0, 0)");
   if (!(std::abs(angle) > 0.0 && std::abs(angle) < kTwoPi))
     invalid_argument("Arc: angle must satisfy 0 < |angle| < 2 pi [rad], got ", angle);
   Arc arc;
-  arc.axis_ = (angle > 0.0 ? 1.0 : -1.0) * axis / axis_norm;
+  arc.axis_ = (angle > 0.0 ? 1.0 : -1.0) * scaled_unit(axis);
   arc.angle_ = std::abs(angle);
   arc.center_ = center + arc.axis_ * (start - center).dot(arc.axis_);
   arc.radius_ = (start - arc.center_).norm();

@@ -26,6 +26,10 @@ void validate_box(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
     if (!(lo[j] < hi[j]))
       invalid_argument("lo[", j, "] must be < hi[", j, "], got lo[", j, "] = ", lo[j], ", hi[", j,
                        "] = ", hi[j]);
+    // The box width sets positions and velocities: an infinite one gave x = [inf].
+    if (!std::isfinite(hi[j] - lo[j]))
+      invalid_argument("hi[", j, "] - lo[", j, "] must be finite, got ", hi[j], " - ", lo[j],
+                       " (overflows)");
   }
 }
 
@@ -44,11 +48,11 @@ void validate_baseline(const std::optional<Eigen::VectorXd>& baseline, Initializ
                        hi[j], "], got ", b[j]);
 }
 
-// NaNs rank last; a negative violation is a bug of the objective.
+// A NaN fitness ranks last and counts as infeasible (an all-NaN objective gave fitness inf,
+// feasible); a negative or NaN violation is a bug of the objective.
 PointValue checked(PointValue v, std::size_t particle) {
-  if (std::isnan(v.fitness)) v.fitness = inf;
-  if (std::isnan(v.violation)) v.violation = inf;
-  if (v.violation < 0.0)
+  if (std::isnan(v.fitness)) v = PointValue{inf, inf};
+  if (!(v.violation >= 0.0))
     invalid_argument("the objective returned violation ", v.violation,
                      " (must be >= 0) for particle ", particle);
   return v;

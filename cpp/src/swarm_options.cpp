@@ -67,7 +67,8 @@ void validate(const SwarmOptions& o) {
   validate_fields(o);
   if (o.method == Method::hpso && o.subgroups > o.particles)
     invalid_argument("SwarmOptions.subgroups must be <= particles (", o.particles, "), got ",
-                     o.subgroups);
+                     o.subgroups, " (HPSO splits the swarm into subgroups, 4 by default: give "
+                     "at least that many particles or fewer subgroups)");
 }
 
 std::string to_string(Method value) {

@@ -1,6 +1,7 @@
 #include "timejerk/task.hpp"
 
 #include "timejerk/errors.hpp"
+#include "timejerk/interrupt.hpp"
 #include "timejerk/validate.hpp"
 
 #include <cmath>
@@ -12,8 +13,9 @@ namespace {
 // Checks every setting up front (the limits in broadcast_limits), so that a Task that exists
 // always has a valid objective(); the S-curve fractions are checked by SCurve::with_duration.
 const TaskSettings& checked(const TaskSettings& s) {
-  if (s.intervals < 1 || s.intervals > 1000000)
-    invalid_argument("intervals must be in [1, 1000000], got ", s.intervals);
+  // 1e5 waypoints already take ~15 s of IK and a 6e5-dimensional swarm search; more is no use.
+  if (s.intervals < 1 || s.intervals > kMaxIntervals)
+    invalid_argument("intervals must be in [1, ", kMaxIntervals, "], got ", s.intervals);
   require_positive(s.duration, "duration");
   require_positive(s.max_joint_step, "max_joint_step");
   require_nonnegative(s.a, "a");
@@ -97,6 +99,7 @@ void Task::solve_waypoints() {
   waypoints_.resize(N + 1, n);
   Eigen::VectorXd previous = initial_configuration_;
   for (int i = 0; i <= N; ++i) {
+    if (i % 256 == 255) poll_interrupt();  // Ctrl-C stops a large N within ~10 ms
     // The last sample is the path's end exactly, not the S-curve's rounding of it.
     const double s = i == N ? path_.length() : time_scale_.evaluate(t[i]).position;
     arc_lengths_[i] = s;

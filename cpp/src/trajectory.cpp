@@ -18,8 +18,9 @@ TrajectorySamples Trajectory::sample(double rate) const {
   if (count > 1e8) invalid_argument("rate gives more than 1e8 samples: ", rate, " Hz over ", T, " s");
   // k / rate for k = 0..K, then T itself, unless the last grid point is T up to rounding
   // (within 1e-6 of a period): then it becomes T, so no near-duplicate end sample appears.
+  // With K = 0 the grid point is t = 0 itself, which stays (T is appended).
   const auto K = static_cast<Eigen::Index>(count);
-  const bool end_on_grid = T - static_cast<double>(K) / rate < 1e-6 / rate;
+  const bool end_on_grid = K > 0 && T - static_cast<double>(K) / rate < 1e-6 / rate;
   Eigen::VectorXd t(K + (end_on_grid ? 1 : 2));
   for (Eigen::Index k = 0; k <= K; ++k) t[k] = std::min(static_cast<double>(k) / rate, T);
   t[t.size() - 1] = T;

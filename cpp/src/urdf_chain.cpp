@@ -14,12 +14,17 @@
 
 #include <Eigen/SVD>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
 #include <limits>
 #include <mutex>
-#include <sstream>
 
 namespace timejerk {
 namespace {
@@ -28,16 +33,106 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 // ---- reading and parsing ----
 
+// Hostile files: the XML parser (TinyXML) recurses once per nesting level and overflows the stack
+// around 40,000 levels, and reading a FIFO or /dev/zero never ends. So only regular files of at
+// most kMaxUrdfBytes are read (opened non-blocking, checked with fstat), and the text's element
+// nesting is bounded before the parser sees it. A URDF nests about 4 deep.
+constexpr std::size_t kMaxUrdfBytes = std::size_t{64} << 20;  // [B]
+constexpr int kMaxUrdfDepth = 200;
+
+std::string read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) invalid_argument("source: cannot read URDF file '", path, "'");
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } close_fd{fd};
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+    invalid_argument("source: URDF file '", path, "' is not a regular file");
+  if (static_cast<std::uintmax_t>(info.st_size) > kMaxUrdfBytes)
+    invalid_argument("source: URDF file '", path, "' has ", info.st_size, " bytes, more than the ",
+                     kMaxUrdfBytes, " allowed");
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {  // at most kMaxUrdfBytes + 1 even if the file grows meanwhile
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      invalid_argument("source: cannot read URDF file '", path, "'");
+    }
+    if (got == 0) break;
+    text.append(buffer, static_cast<std::size_t>(got));
+    if (text.size() > kMaxUrdfBytes)
+      invalid_argument("source: URDF file '", path, "' has more than the ", kMaxUrdfBytes,
+                       " bytes allowed");
+  }
+  return text;
+}
+
+// The deepest element nesting of `xml`, counted like an XML parser (comments, CDATA, processing
+// instructions, declarations and quoted attribute values skipped); stops early past `limit`.
+// Unclosed constructs count as open to the end, so the estimate is never below the parser's.
+int nesting_depth(const std::string& xml, int limit) {
+  int depth = 0, deepest = 0;
+  const auto skip_to = [&](std::size_t from, const char* end) {
+    const auto at = xml.find(end, from);
+    return at == std::string::npos ? xml.size() : at + std::char_traits<char>::length(end);
+  };
+  std::size_t i = 0;
+  while (i < xml.size()) {
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skip_to(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skip_to(i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0) {
+      i = skip_to(i + 2, ">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      depth = std::max(depth - 1, 0);
+      i = skip_to(i + 2, ">");
+    } else {  // a start tag: to its '>' outside quotes; "/>" closes it at once
+      std::size_t j = i + 1;
+      char quote = 0;
+      for (; j < xml.size(); ++j) {
+        if (quote) {
+          if (xml[j] == quote) quote = 0;
+        } else if (xml[j] == '"' || xml[j] == '\'') {
+          quote = xml[j];
+        } else if (xml[j] == '>') {
+          break;
+        }
+      }
+      const bool empty = j < xml.size() && xml[j - 1] == '/';
+      if (!empty && ++depth > deepest) {
+        deepest = depth;
+        if (deepest > limit) return deepest;
+      }
+      i = j + 1;
+    }
+  }
+  return deepest;
+}
+
 std::string load_source(const std::string& source) {
   const auto first = source.find_first_not_of(" \t\r\n");
   if (first == std::string::npos)
     invalid_argument("source must be a URDF file path or URDF XML text, got an empty string");
-  if (source[first] == '<') return source;
-  std::ifstream file(source, std::ios::binary);
-  if (!file) invalid_argument("source: cannot read URDF file '", source, "'");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
+  const bool is_text = source[first] == '<';
+  if (is_text && source.size() > kMaxUrdfBytes)
+    invalid_argument("source: the URDF text has ", source.size(), " bytes, more than the ",
+                     kMaxUrdfBytes, " allowed");
+  std::string text = is_text ? source : read_file(source);
+  if (nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth)
+    invalid_argument("source: ",
+                     is_text ? std::string("the URDF text") : "URDF file '" + source + "'",
+                     " nests elements more than ", kMaxUrdfDepth, " deep");
+  return text;
 }
 
 // Collects urdfdom's console_bridge messages so they end up in our exception, not on stderr.

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from .export import FORMATS, export_all, servo_period, violations
+from .export import FORMATS, check_folder, check_rate, export_all, servo_period, violations
 from .planning import optimize
 from .taskfile import TaskFile, load_task_file
 
@@ -128,8 +128,10 @@ def plan(args: argparse.Namespace) -> int:
         return _fail("plan", loaded)
     task = loaded.task
     try:  # the export settings, before the optimiser runs
-        if "csv" in formats and not (math.isfinite(args.rate) and args.rate > 0):
-            raise ValueError(f"--rate must be finite and > 0 [Hz], got {args.rate:g}")
+        if "csv" in formats:
+            check_rate(args.rate, "--rate")
+        if formats:
+            check_folder(args.out, "--out")
         if "urscript" in formats:
             servo_period(task, args.period)
     except ValueError as error:

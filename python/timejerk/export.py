@@ -33,12 +33,13 @@ import dataclasses
 import json
 import math
 import pathlib
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from typing import Any
 
 import numpy as np
 
 from . import _core
+from ._files import atomic_write_set, loads_json, read_text
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -46,6 +47,10 @@ LOOKAHEAD_TIME = 0.1   # [s], servoj's smoothing horizon (UR's default; range 0.
 GAIN = 300             # servoj's proportional gain (UR's default; range 100-2000)
 MOVEJ_ACCELERATION = 0.5  # [rad/s^2] of the approach to the start configuration
 MOVEJ_SPEED = 0.25        # [rad/s]
+MAX_RATE_HZ = 10_000.0   # [Hz] export sample rates: 20x the fastest UR controller (500 Hz)
+MIN_PERIOD = 0.001       # [s] servoj period (UR controllers run at 0.008 or 0.002 s)
+MAX_SAMPLES = 100_000_000  # rows of one export (Trajectory.sample's cap)
+CHUNK_ROWS = 4096        # rows sampled and formatted at a time (memory stays constant)
 JSON_FORMAT = "timejerk.trajectory"
 JSON_FORMAT_VERSION = 1
 
@@ -107,14 +112,51 @@ def _numbers(values: Iterable[float]) -> str:
     return ",".join(map(repr, values))
 
 
-def _csv_text(trajectory: _core.Trajectory, rate_hz: float) -> tuple[str, int]:
-    """The CSV file's text and its number of samples."""
-    samples = trajectory.sample(rate_hz)
+def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
+    """rate_hz itself when finite and in (0, MAX_RATE_HZ] [Hz]; else ValueError naming `name`."""
+    if isinstance(rate_hz, bool) or not isinstance(rate_hz, (int, float)):
+        raise ValueError(f"{name} must be a number [Hz], got {rate_hz!r}")
+    if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
+        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {rate_hz!r}")
+    return float(rate_hz)
+
+
+def sample_count(trajectory: _core.Trajectory, rate_hz: float, name: str = "rate_hz") -> int:
+    """len(trajectory.sample(rate_hz)), computed without sampling; ValueError beyond
+    MAX_SAMPLES (checked before any file is opened)."""
+    rate_hz = check_rate(rate_hz, name)
+    duration = trajectory.duration
+    grid = math.floor(duration * rate_hz)
+    if not grid < MAX_SAMPLES:
+        raise ValueError(f"{name} {rate_hz!r} Hz over {duration!r} s gives more than "
+                         f"{MAX_SAMPLES:g} samples")
+    # the grid k / rate, k = 0..K, plus the end T unless K / rate is T up to 1e-6 of a period
+    # (Trajectory.sample's rule, which tests compare against)
+    end_on_grid = grid > 0 and duration - grid / rate_hz < 1e-6 / rate_hz
+    return grid + (1 if end_on_grid else 2)
+
+
+def _sample_chunks(trajectory: _core.Trajectory, rate_hz: float, derivatives: int
+                   ) -> Iterator[np.ndarray]:
+    """Trajectory.sample(rate_hz) as (m, 1 + n * derivatives) blocks [t, q, qd, ...] of at most
+    CHUNK_ROWS rows: memory stays constant whatever the count."""
+    count = sample_count(trajectory, rate_hz)
+    duration, spline = trajectory.duration, trajectory.spline
+    for start in range(0, count, CHUNK_ROWS):
+        k = np.arange(start, min(start + CHUNK_ROWS, count), dtype=float)
+        t = np.minimum(k / rate_hz, duration)
+        if k[-1] == count - 1:
+            t[-1] = duration
+        yield np.column_stack([t] + [spline.evaluate(t, d) for d in range(derivatives)])
+
+
+def _csv_chunks(trajectory: _core.Trajectory, rate_hz: float) -> Iterator[str]:
+    """The CSV file's text, header first, in chunks."""
     n = trajectory.task.dof
     header = ["t"] + [f"{k}{j}" for k in ("q", "qd", "qdd", "qddd") for j in range(1, n + 1)]
-    table = np.column_stack([samples.t, samples.q, samples.qd, samples.qdd, samples.qddd])
-    lines = [",".join(header)] + [_numbers(row) for row in table.tolist()]
-    return "\n".join(lines) + "\n", len(samples)
+    yield ",".join(header) + "\n"
+    for block in _sample_chunks(trajectory, rate_hz, 4):
+        yield "".join(_numbers(row) + "\n" for row in block.tolist())
 
 
 def _evaluation(ev: _core.Evaluation) -> dict[str, Any]:
@@ -175,8 +217,8 @@ def servo_period(task: _core.Task, period: float | None = None,
         raise ValueError(f"URScript needs a 6-joint arm, got {task.dof} joints")
     if period is None:
         period = controller_period(task.robot.name)
-    if not (math.isfinite(period) and 0 < period <= 0.1):
-        raise ValueError(f"period must be in (0, 0.1] s, got {period!r}")
+    if not (math.isfinite(period) and MIN_PERIOD <= period <= 0.1):
+        raise ValueError(f"period must be in [{MIN_PERIOD:g}, 0.1] s, got {period!r}")
     if not 0.03 <= lookahead_time <= 0.2:
         raise ValueError(f"lookahead_time must be in [0.03, 0.2] s, got {lookahead_time!r}")
     if not 100 <= gain <= 2000:
@@ -184,38 +226,74 @@ def servo_period(task: _core.Task, period: float | None = None,
     return period
 
 
-def _urscript_text(trajectory: _core.Trajectory, period: float | None, lookahead_time: float,
-                   gain: float) -> tuple[str, int]:
-    """The URScript program and its number of servoj targets."""
+def _urscript_chunks(trajectory: _core.Trajectory, period: float, lookahead_time: float,
+                     gain: float) -> Iterator[str]:
+    """The URScript program in chunks (period already checked by servo_period)."""
     task = trajectory.task
-    period = servo_period(task, period, lookahead_time, gain)
-    samples = trajectory.sample(1.0 / period)
-    q = samples.q.tolist()
-    servo = f"], 0, 0, {period!r}, {lookahead_time!r}, {gain!r})"
-    lines = [
+    count = sample_count(trajectory, 1.0 / period, "1 / period")
+    q0 = trajectory.spline.evaluate(0.0, 0).tolist()
+    servo = f"], 0, 0, {period!r}, {lookahead_time!r}, {gain!r})\n"
+    yield "\n".join([
         f"# timejerk {_core.__version__}: a planned trajectory for the {task.robot.name}",
-        f"# duration {trajectory.duration:.6g} s; {len(q)} servoj targets, one per controller "
+        f"# duration {trajectory.duration:.6g} s; {count} servoj targets, one per controller "
         f"period {period!r} s ({1 / period:.6g} Hz), the last one at the end (at rest).",
         "# servoj(q, a, v, t, lookahead_time, gain): a and v are unused; t = the period; "
         f"lookahead_time {lookahead_time!r} s, gain {gain!r}.",
         "def timejerk_trajectory():",
         '  textmsg("timejerk: moving to the start configuration")',
-        f"  movej([{_numbers(q[0])}], a={MOVEJ_ACCELERATION!r}, v={MOVEJ_SPEED!r})",
-        f'  textmsg("timejerk: playing {len(q)} samples")',
-    ]
-    lines += [f"  servoj([{_numbers(row)}{servo}" for row in q]
-    lines += ["  stopj(2.0)", '  textmsg("timejerk: done")', "end", "timejerk_trajectory()"]
-    return "\n".join(lines) + "\n", len(q)
+        f"  movej([{_numbers(q0)}], a={MOVEJ_ACCELERATION!r}, v={MOVEJ_SPEED!r})",
+        f'  textmsg("timejerk: playing {count} samples")', ""])
+    for block in _sample_chunks(trajectory, 1.0 / period, 1):
+        yield "".join(f"  servoj([{_numbers(row)}{servo}" for row in block[:, 1:].tolist())
+    yield "\n".join(["  stopj(2.0)", '  textmsg("timejerk: done")', "end",
+                     "timejerk_trajectory()", ""])
 
 
 # ---- the public writers ----
 
+def _write(files: dict[str, pathlib.Path], chunks: dict[str, Iterable[str]]) -> None:
+    """All files or none (see _files.atomic_write_set); the previous ones stay on failure."""
+    with atomic_write_set(list(files.values())) as streams:
+        for stream, fmt in zip(streams, files):
+            for chunk in chunks[fmt]:
+                stream.write(chunk)
+
+
+def _single(path: str | pathlib.Path, chunks: Iterable[str]) -> None:
+    path = pathlib.Path(path)
+    _output_folder(path.parent, "path")
+    _write({"file": path}, {"file": chunks})
+
+
+def check_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
+    """pathlib.Path(directory); ValueError naming `name` when it, or a parent, is not a folder."""
+    out = pathlib.Path(directory)
+    for folder in (out, *out.parents):
+        if folder.exists():
+            if not folder.is_dir():
+                raise ValueError(f"{name}: {str(folder)!r} exists and is not a directory")
+            break
+    return out
+
+
+def _output_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
+    """The folder the exports go to, made if missing; ValueError when a file is in the way."""
+    out = check_folder(directory, name)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:  # a parent is a file
+        raise ValueError(f"{name}: cannot make the directory {str(out)!r}: a parent is a file"
+                         ) from None
+    return out
+
+
 def export_csv(x: Any, path: str | pathlib.Path, rate_hz: float = 500.0) -> _core.TrajectoryCheck:
-    """Checks, then writes the samples at rate_hz [Hz] as CSV; returns the check."""
+    """Checks, then writes the samples at rate_hz [Hz] (at most MAX_RATE_HZ) as CSV; returns
+    the check."""
     trajectory = _trajectory(x)
+    sample_count(trajectory, rate_hz)
     checked = check(trajectory)
-    text, _ = _csv_text(trajectory, rate_hz)
-    pathlib.Path(path).write_text(text, encoding="utf-8")
+    _single(path, _csv_chunks(trajectory, rate_hz))
     return checked
 
 
@@ -225,7 +303,7 @@ def export_json(x: Any, path: str | pathlib.Path, task_toml: str | None = None
     ``task.to_toml()``; a URDF task needs its TaskFile's ``to_toml()``, else ``task`` is null)."""
     trajectory = _trajectory(x)
     checked = check(trajectory)
-    pathlib.Path(path).write_text(_json_text(x, trajectory, checked, task_toml), encoding="utf-8")
+    _single(path, [_json_text(x, trajectory, checked, task_toml)])
     return checked
 
 
@@ -234,10 +312,10 @@ def export_urscript(x: Any, path: str | pathlib.Path, period: float | None = Non
                     ) -> _core.TrajectoryCheck:
     """Checks, then writes the URScript program (period [s]: default from the robot's name)."""
     trajectory = _trajectory(x)
-    servo_period(trajectory.task, period, lookahead_time, gain)
+    period = servo_period(trajectory.task, period, lookahead_time, gain)
+    sample_count(trajectory, 1.0 / period, "1 / period")
     checked = check(trajectory)
-    text, _ = _urscript_text(trajectory, period, lookahead_time, gain)
-    pathlib.Path(path).write_text(text, encoding="utf-8")
+    _single(path, _urscript_chunks(trajectory, period, lookahead_time, gain))
     return checked
 
 
@@ -253,30 +331,33 @@ class ExportReport:
 def export_all(x: Any, directory: str | pathlib.Path, stem: str,
                formats: Iterable[str] = ("csv", "json", "urscript"), rate_hz: float = 500.0,
                period: float | None = None, task_toml: str | None = None) -> ExportReport:
-    """One check, then ``directory/stem.csv``, ``.json``, ``.script`` for the given formats;
-    every file's text is built (and so every setting checked) before the first is written."""
-    formats = list(formats)
+    """One check, then ``directory/stem.csv``, ``.json``, ``.script`` for the given formats:
+    every setting is checked before the first byte is written, and the files appear together
+    or not at all (a failed run leaves the previous ones untouched)."""
+    formats = list(dict.fromkeys(formats))
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
         raise ValueError(f"export format must be one of {', '.join(FORMATS)}, got {unknown[0]!r}")
     trajectory = _trajectory(x)
+    samples: dict[str, int | None] = {"json": None}
+    if "csv" in formats:
+        samples["csv"] = sample_count(trajectory, rate_hz)
     if "urscript" in formats:  # fail before writing anything
         period = servo_period(trajectory.task, period, LOOKAHEAD_TIME, GAIN)
+        samples["urscript"] = sample_count(trajectory, 1.0 / period, "1 / period")
     checked = check(trajectory)
-    texts: dict[str, tuple[str, int | None]] = {}
+    chunks: dict[str, Iterable[str]] = {}
     for fmt in formats:
         if fmt == "csv":
-            texts[fmt] = _csv_text(trajectory, rate_hz)
+            chunks[fmt] = _csv_chunks(trajectory, rate_hz)
         elif fmt == "json":
-            texts[fmt] = _json_text(x, trajectory, checked, task_toml), None
+            chunks[fmt] = [_json_text(x, trajectory, checked, task_toml)]
         else:
-            texts[fmt] = _urscript_text(trajectory, period, LOOKAHEAD_TIME, GAIN)
-    out = pathlib.Path(directory)
-    out.mkdir(parents=True, exist_ok=True)
-    files = {fmt: out / f"{stem}{FORMATS[fmt]}" for fmt in texts}
-    for fmt, (text, _) in texts.items():
-        files[fmt].write_text(text, encoding="utf-8")
-    return ExportReport(checked, files, {fmt: count for fmt, (_, count) in texts.items()})
+            chunks[fmt] = _urscript_chunks(trajectory, period, LOOKAHEAD_TIME, GAIN)
+    out = _output_folder(directory)
+    files = {fmt: out / f"{stem}{FORMATS[fmt]}" for fmt in formats}
+    _write(files, chunks)
+    return ExportReport(checked, files, {fmt: samples[fmt] for fmt in formats})
 
 
 # ---- reading the JSON back ----
@@ -301,9 +382,10 @@ class TrajectoryRecord:
 def read_trajectory_json(path: str | pathlib.Path) -> TrajectoryRecord:
     """Reads an export_json file; ValueError naming the field for a malformed one."""
     path = pathlib.Path(path)
+    text = read_text(path, "path")
     try:
-        record = json.loads(path.read_text(encoding="utf-8"))
-    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        record = loads_json(text, f"{path}")
+    except json.JSONDecodeError as error:
         raise ValueError(f"{path}: not valid JSON: {error}") from None
     if not isinstance(record, dict) or record.get("format") != JSON_FORMAT:
         raise ValueError(f"{path}: not a timejerk trajectory (format must be {JSON_FORMAT!r})")
@@ -339,6 +421,10 @@ def load_trajectory_json(path: str | pathlib.Path) -> _core.Trajectory:
         raise ValueError(f"{path}: holds no task (a URDF task exported without its task file); "
                          "read_trajectory_json(path).spline() rebuilds the trajectory")
     task = parse_task_file(record.task_toml, pathlib.Path(path).resolve().parent).task
+    degree = task.degree
+    if record.degree != degree:
+        raise ValueError(f"{path}: degree {record.degree} but its task's objective.degree is "
+                         f"{degree}; read_trajectory_json(path).spline() is the stored trajectory")
     gap = (np.abs(task.waypoints - record.waypoints).max()
            if task.waypoints.shape == record.waypoints.shape else math.inf)
     if not gap <= 1e-12:

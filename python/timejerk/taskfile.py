@@ -91,6 +91,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
+from ._files import loads_toml, read_text
 from .planning import SWARM_OPTIONS, optimize, plan_method, swarm_options
 
 ROBOTS = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
@@ -142,10 +143,10 @@ class TaskFile:
 def load_task_file(path: str | pathlib.Path) -> TaskFile:
     """Reads a task file; ValueError naming the key, UnreachableError for an unreachable path.
 
-    OSError when the file cannot be read.
+    ValueError too when it is not a readable regular file of at most 16 MiB (``_files``).
     """
     path = pathlib.Path(path)
-    text = path.read_text(encoding="utf-8")
+    text = read_text(path, "task file")
     return dataclasses.replace(parse_task_file(text, path.resolve().parent), source=path)
 
 
@@ -164,7 +165,7 @@ def dump_task(task: _core.Task, **kwargs: Any) -> str:
 def parse_task_file(text: str, base_dir: str | pathlib.Path = ".") -> TaskFile:
     """A task file's text; a relative ``robot.urdf`` is resolved against `base_dir`."""
     try:
-        doc = tomllib.loads(text)
+        doc = loads_toml(text, "task file")
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"not valid TOML: {error}") from None
     check_keys(doc, "")

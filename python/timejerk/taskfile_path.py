@@ -49,7 +49,7 @@ def _orientation(seg: dict[str, Any], prefix: str, where: str) -> np.ndarray | N
     key = given[0]
     if key.endswith("orientation"):
         q = vector(seg[key], f"{where}.{key}", 4)
-        if not np.linalg.norm(q) >= 1e-12:
+        if not np.any(q):  # any scale is fine: the core normalises with scaling
             raise ValueError(f"{where}.{key} must be a quaternion [x, y, z, w] with non-zero norm, "
                              f"got {seg[key]!r}")
         return q

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <complex>
 #include <stdexcept>
 #include <vector>
@@ -322,6 +323,41 @@ TEST(Ik, ErrorsNameTheProblem) {
   EXPECT_EQ(message_of<UnreachableError>([&] { urdf.ik(far, Eigen::VectorXd::Zero(6)); }),
             "ur10 cannot reach the pose at position (3, 0, 0.5) m: numeric IK from the seed did "
             "not converge to 1e-09 m and rad within the joint limits");
+}
+
+// Seeds of any finite size: beyond 1e6 rad they are reduced exactly modulo 2 pi. Before, with
+// q6 = 1e15 on the UR3 (wrist 3 unlimited) the returned solution missed the pose by 0.028, with
+// 1e17 by 1.7.
+TEST(Ik, HugeSeedsGiveSolutionsThatReachThePose) {
+  std::mt19937_64 rng(99);
+  for (const Robot& robot : all_builtin()) {
+    double worst = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const Eigen::VectorXd q = random_q(rng, 6);
+      const Eigen::Matrix4d pose = robot.fk(q);
+      Eigen::VectorXd seed = q;
+      const double magnitude = std::pow(10.0, uniform(rng, 0.0, 308.0));
+      seed[static_cast<Eigen::Index>(k % 6)] = (k % 2 ? -1.0 : 1.0) * magnitude;
+      if (k % 7 == 0) seed = Eigen::VectorXd::Constant(6, magnitude);
+      try {
+        const PoseError e = pose_error(robot.fk(robot.ik(pose, seed)), pose);
+        worst = std::max({worst, e.position, e.rotation});
+      } catch (const UnreachableError&) {
+        // a huge seed on a limited joint: no shift reaches it, the nearest solution is taken
+        ADD_FAILURE() << robot.name() << " seed " << seed.transpose();
+      }
+    }
+    EXPECT_LE(worst, 1e-9) << robot.name();
+  }
+  const Robot ur3 = Robot::ur3();
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, -1.2, 1.1, -0.7, 1.4, 0.2).finished();
+  for (const double q6 : {1e15, 1e17, 1e300}) {
+    Eigen::VectorXd seed = q;
+    seed[5] = q6;
+    const Eigen::VectorXd s = ur3.ik(ur3.fk(q), seed);
+    EXPECT_LE(pose_error(ur3.fk(s), ur3.fk(q)).rotation, 1e-12) << q6;
+    EXPECT_NEAR(std::remainder(s[5] - q[5], 2 * M_PI), 0.0, 1e-12) << q6;
+  }
 }
 
 }  // namespace

@@ -47,6 +47,31 @@ TEST(Line, OrientationDefaultsToConstantAndIsNormalised) {
   EXPECT_EQ(line.end_orientation().coeffs(), Quaterniond::Identity().coeffs());
 }
 
+// Components whose squares overflow (1e300) or underflow (1e-300) still give the unit quaternion
+// or axis (the norm was inf or 0: orientation (0, 0, 0, 0) or "norm 0"); coordinates beyond 1e6 m
+// are named instead of overflowing into an infinite length or a "collinear (sine nan)".
+TEST(Line, HugeAndTinyQuaternionsNormaliseAndHugeCoordinatesAreNamed) {
+  for (const double scale : {1e300, 1e200, 1e154, 1e-300, 1e-320}) {
+    const Line line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(scale, scale, scale, scale));
+    EXPECT_NEAR((line.start_orientation().coeffs() - Eigen::Vector4d::Constant(0.5)).norm(), 0.0,
+                1e-15) << scale;
+    const Line down(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, scale, 0, 0));  // (x,y,z,w)
+    EXPECT_EQ(down.start_orientation().coeffs(), Eigen::Vector4d(1, 0, 0, 0)) << scale;
+  }
+  EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d(1e300, 0, 0)); }),
+            "Line: p1 must have coordinates within +-1e+06 m, got (1e+300, 0, 0)");
+  EXPECT_EQ(message_of([] {
+              Arc(Vector3d(1e200, 0, 0), Vector3d(0, 1e200, 0), Vector3d(-1e200, 0, 0),
+                  Quaterniond::Identity());
+            }),
+            "Arc: p0 must have coordinates within +-1e+06 m, got (1e+200, 0, 0)");
+  for (const double scale : {1e300, 1e-300}) {
+    const Arc arc = Arc::from_center(Vector3d::Zero(), Vector3d(0, 0, scale), kPi / 2,
+                                     Vector3d::UnitX(), Quaterniond::Identity());
+    EXPECT_EQ(arc.axis(), Vector3d::UnitZ()) << scale;
+  }
+}
+
 TEST(Line, SlerpTakesTheShorterArc) {
   // -q is the same orientation as q: the slerp must not swing through a full turn.
   const Quaterniond q1(-about_z(0.5).coeffs());
@@ -61,7 +86,7 @@ TEST(Line, RejectsDegenerateInput) {
   EXPECT_EQ(message_of([] { Line(Vector3d::UnitX(), Vector3d::UnitX()); }),
             "Line: p0 and p1 coincide (0 m apart; at least 1e-09 m needed)");
   EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, 0, 0, 0)); }),
-            "Line: start_orientation must be a quaternion with non-zero norm, got norm 0");
+            "Line: start_orientation must be a non-zero quaternion, got (0, 0, 0, 0)");
   EXPECT_EQ(message_of([&] {
               Line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond::Identity(),
                    Quaterniond(nan, 0, 0, 0));
@@ -118,7 +143,7 @@ TEST(Arc, RejectsDegenerateInput) {
   EXPECT_EQ(message_of([&] { Arc(o, x, Vector3d(std::nan(""), 0, 0)); }),
             "Arc: p1[0] must be finite, got nan");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, o, 1.0, x); }),
-            "Arc: axis must be non-zero, got norm 0");
+            "Arc: axis must be non-zero, got (0, 0, 0)");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, y, 7.0, x); }),
             "Arc: angle must satisfy 0 < |angle| < 2 pi [rad], got 7");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, y, 0.0, x); }),

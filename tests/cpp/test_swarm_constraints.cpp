@@ -252,7 +252,8 @@ TEST(Errors, BadOptionsNameTheOption) {
        "SwarmOptions.velocity_fraction must be in (0, 1], got 0"},
       {[](SwarmOptions& o) { o.subgroups = 0; }, "SwarmOptions.subgroups must be >= 1, got 0"},
       {[](SwarmOptions& o) { o.subgroups = 101; },
-       "SwarmOptions.subgroups must be <= particles (100), got 101"},
+       "SwarmOptions.subgroups must be <= particles (100), got 101 (HPSO splits the swarm into "
+       "subgroups, 4 by default: give at least that many particles or fewer subgroups)"},
       {[](SwarmOptions& o) { o.breeding_probability = 1.5; },
        "SwarmOptions.breeding_probability must be in [0, 1], got 1.5"},
       {[](SwarmOptions& o) { o.cross_subgroup_probability = nan; },

@@ -64,7 +64,7 @@ TEST(Task, BadSettingsNameTheField) {
   };
   TaskSettings s = paper().settings();
   s.intervals = 0;
-  EXPECT_EQ(message(s), "intervals must be in [1, 1000000], got 0");
+  EXPECT_EQ(message(s), "intervals must be in [1, 100000], got 0");
   s = paper().settings();
   s.amax = Eigen::VectorXd::Constant(6, 2.0);
   s.amax[4] = 0.0;
@@ -160,6 +160,18 @@ TEST(Trajectory, CheckEndsOnAVeryLongPath) {
                   Eigen::VectorXd::Zero(1), s);
   const TrajectoryCheck check = check_trajectory(Trajectory(task, task.uniform_dt()), 1.0);
   EXPECT_LT(check.max_position_deviation, 1e-6);  // the cart moves exactly along the line
+}
+
+// A rate below 1e-6 / T: the grid is t = 0 alone and the end is appended (the end-on-grid test
+// overwrote t = 0 with T, so sample(1e-9) was the end only).
+TEST(Trajectory, TinyRatesKeepTheFirstSample) {
+  const Trajectory trajectory(paper(), paper().uniform_dt());
+  for (const double rate : {1e-9, 1e-20, 1e-300}) {
+    const TrajectorySamples s = trajectory.sample(rate);
+    ASSERT_EQ(s.t.size(), 2) << rate;
+    EXPECT_EQ(s.t[0], 0.0);
+    EXPECT_EQ(s.t[1], trajectory.duration());
+  }
 }
 
 }  // namespace

@@ -7,7 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <complex>
+#include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -222,6 +226,40 @@ TEST(Urdf, UnsupportedJointsAreRejectedByName) {
   // urdfdom itself requires <limit> on revolute joints.
   EXPECT_TRUE(contains(joint_error(R"(<joint name="r" type="revolute">)" + ab + "</joint>"),
                        "source is not a valid URDF"));
+}
+
+// Hostile sources: TinyXML recursed once per level and crashed (SIGSEGV) at ~40,000 levels; a
+// FIFO blocked forever and /dev/zero was read until memory ran out.
+TEST(Urdf, DeepNestingFifosAndDevicesAreValueErrors) {
+  std::string deep = "<robot name=\"x\">";
+  for (int i = 0; i < 50000; ++i) deep += "<a>";
+  for (int i = 0; i < 50000; ++i) deep += "</a>";
+  deep += "</robot>";
+  EXPECT_EQ(message_of([&] { Robot::from_urdf(deep, "a", "b"); }),
+            "source: the URDF text nests elements more than 200 deep");
+  // Comments, CDATA and quoted '>' do not count; 199 real levels parse (as malformed URDF).
+  std::string ok = "<robot name=\"x\"><!-- <a><a> --><![CDATA[<a><a>]]><link name=\"a>\"/>";
+  for (int i = 0; i < 198; ++i) ok += "<a>";
+  for (int i = 0; i < 198; ++i) ok += "</a>";
+  ok += "</robot>";
+  EXPECT_EQ(message_of([&] { Robot::from_urdf(ok, "a>", "b"); }).find("nests"),
+            std::string::npos);
+  const std::string file = ::testing::TempDir() + "timejerk_deep.urdf";
+  {
+    std::ofstream out(file);
+    out << deep;
+  }
+  EXPECT_EQ(message_of([&] { Robot::from_urdf(file, "a", "b"); }),
+            "source: URDF file '" + file + "' nests elements more than 200 deep");
+  std::remove(file.c_str());
+  const std::string fifo = ::testing::TempDir() + "timejerk_fifo.urdf";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(message_of([&] { Robot::from_urdf(fifo, "a", "b"); }),
+            "source: URDF file '" + fifo + "' is not a regular file");
+  std::remove(fifo.c_str());
+  EXPECT_EQ(message_of([] { Robot::from_urdf("/dev/zero", "a", "b"); }),
+            "source: URDF file '/dev/zero' is not a regular file");
 }
 
 }  // namespace

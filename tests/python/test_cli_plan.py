@@ -124,11 +124,14 @@ def test_plan_refuses_to_write_a_trajectory_beyond_its_limits(capsys, tmp_path):
 @pytest.mark.parametrize("argv, message", [
     (["--export", "csv,pdf"], "timejerk plan: --export: unknown format 'pdf'"),
     (["--particles", "0"], "timejerk plan: optimizer: "),
-    (["--period", "0"], "timejerk plan: export: period must be in (0, 0.1] s, got 0.0"),
-    (["--rate", "0"], "timejerk plan: export: --rate must be finite and > 0 [Hz], got 0"),
+    (["--period", "0"], "timejerk plan: export: period must be in [0.001, 0.1] s, got 0.0"),
+    (["--period", "1e-9"], "timejerk plan: export: period must be in [0.001, 0.1] s, got 1e-09"),
+    (["--rate", "0"], "timejerk plan: export: --rate must be finite and in (0, 10000] Hz, got 0.0"),
+    (["--rate", "5e6"], "timejerk plan: export: --rate must be finite and in (0, 10000] Hz"),
     (["--rate", "nan", "--export", "json,csv"], "timejerk plan: export: --rate must be finite"),
 ])
 def test_plan_bad_options_exit_1(capsys, small, tmp_path, argv, message):
+    # all before the optimiser runs (--period 1e-9 failed only after it, about the "rate")
     code, out, err = run(capsys, "plan", small, "--out", tmp_path / "out", "--quiet",
                          "--iterations", "2", *argv)
     assert code == 1 and err.startswith(message), err
@@ -196,3 +199,11 @@ def test_console_script_plans_an_example_and_rejects_a_broken_file(tmp_path, bro
     assert "Traceback" not in done.stderr
     done = console("validate", TASKS / "ur5_glue_seam.toml", cwd=tmp_path)
     assert done.returncode == 0 and "ur5 (6 joints)" in done.stdout
+
+
+def test_plan_out_that_is_a_file_is_named_before_optimising(capsys, small, tmp_path):
+    file = tmp_path / "afile"
+    file.write_text("x")
+    code, out, err = run(capsys, "plan", small, "--out", file, "--quiet", "--iterations", "2")
+    assert code == 1 and out == ""
+    assert err.startswith(f"timejerk plan: export: --out: '{file}' exists and is not a directory")

@@ -215,7 +215,7 @@ def test_export_all_writes_each_format_once_checked(tmp_path, result):
 
 @pytest.mark.parametrize("formats", [["json", "csv"], ["urscript", "json", "csv"]])
 def test_export_all_writes_nothing_when_a_later_format_fails(tmp_path, result, formats):
-    with pytest.raises(ValueError, match="rate must be finite and > 0, got 0"):
+    with pytest.raises(ValueError, match=r"rate_hz must be finite and in \(0, 10000\] Hz, got 0.0"):
         export_all(result, tmp_path / "out", "x", formats, rate_hz=0.0)
     assert not (tmp_path / "out").exists()
 

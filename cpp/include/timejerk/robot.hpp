@@ -87,6 +87,8 @@ class Robot {
   /// angle shifted by a multiple of 2*pi towards the seed where the limits allow, the one with
   /// the smallest Euclidean joint distance to the seed (first in ik(pose) order on ties). URDF
   /// robots: KDL's numeric solver from the seed (UrdfChain::ik), accurate to 1e-9 m and rad.
+  /// A revolute seed beyond 1e6 rad is first reduced exactly modulo 2*pi (a solution near it
+  /// could not be represented to 1e-9 rad).
   /// Throws UnreachableError (with the position) when no solution exists within the limits.
   Eigen::VectorXd ik(const Eigen::Matrix4d& pose,
                      const Eigen::Ref<const Eigen::VectorXd>& seed) const;

@@ -17,6 +17,9 @@
 
 namespace timejerk {
 
+/// The largest TaskSettings::intervals (N).
+inline constexpr int kMaxIntervals = 100000;
+
 /// The settings of a Task, plain data. Limits take one entry (broadcast to every joint) or one
 /// per joint.
 struct TaskSettings {
