@@ -520,17 +520,17 @@ class JointSpline:
     accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
     time (Bernstein convex hulls with branch and bound), not sampled.
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7) -> None:
         """
         waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7.
         """
     def __repr__(self) -> str:
         ...
-    def bernstein(self, joint: typing.SupportsInt | typing.SupportsIndex, segment: typing.SupportsInt | typing.SupportsIndex, derivative: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def bernstein(self, joint: typing.SupportsIndex, segment: typing.SupportsIndex, derivative: typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Bernstein coefficients (k+1-d,) of the d-th derivative of `joint` on `segment` (d = 0: relative to waypoints[segment, joint]) [rad/s^d].
         """
-    def evaluate(self, t: numpy.typing.ArrayLike, derivative: typing.SupportsInt | typing.SupportsIndex = 0) -> typing.Any:
+    def evaluate(self, t: numpy.typing.ArrayLike, derivative: typing.SupportsIndex = 0) -> typing.Any:
         """
         d^derivative q / dt^derivative at t [s] in [0, T]: a scalar t gives (n,), an array (m,) gives (m, n), in rad/s^derivative; derivative in 0..k.
         """
@@ -538,7 +538,7 @@ class JointSpline:
         """
         Exact integral of jerk^2 over [0, T] per joint (n,) [rad^2/s^5] (closed form).
         """
-    def max_abs(self, derivative: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def max_abs(self, derivative: typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Certified max over [0, T] of |d^derivative q / dt^derivative| per joint (n,) [rad/s^d], derivative in 0..3: never below the true maximum, at most 1e-6 relative above it.
         """
