@@ -31,9 +31,13 @@ void require_point(const Eigen::Vector3d& p, const char* kind, const char* name)
                      " m, got (", p.x(), ", ", p.y(), ", ", p.z(), ")");
 }
 
-// v / |v| computed on v / max|v_i|, so no component overflows or underflows when squared.
+// v / |v| for a non-zero finite v. Where |v|^2 would overflow or underflow (components beyond
+// ~1e150 or below ~1e-150: [1e300]*4 became (0, 0, 0, 0)) v is first divided by max |v_i|;
+// ordinary vectors keep the plain v / |v| (bit-identical to before).
 template <typename Vector>
 Vector scaled_unit(const Vector& v) {
+  const double norm = v.norm();
+  if (norm > 1e-150 && norm < 1e150) return v / norm;
   const Vector w = v / v.cwiseAbs().maxCoeff();
   return w / w.norm();
 }
@@ -67,7 +71,7 @@ Eigen::Quaterniond normalized_orientation(const Eigen::Quaterniond& q, const std
     invalid_argument(name, " must be a finite quaternion, got (x, y, z, w) = (", q.x(), ", ",
                      q.y(), ", ", q.z(), ", ", q.w(), ")");
   if (!(q.coeffs().cwiseAbs().maxCoeff() > 0.0))
-    invalid_argument(name, " must be a non-zero quaternion, got (0, 0, 0, 0)");
+    invalid_argument(name, " must be a quaternion with non-zero norm, got norm 0");
   return Eigen::Quaterniond(scaled_unit(Eigen::Vector4d(q.coeffs())));
 }
 
@@ -145,7 +149,7 @@ Arc Arc::from_center(const Eigen::Vector3d& center, const Eigen::Vector3d& axis,
   require_point(start, "Arc", "start");
   require_finite(angle, "Arc: angle");
   if (!(axis.cwiseAbs().maxCoeff() > 0.0))
-    invalid_argument("Arc: axis must be non-zero, got (0, 0, 0)");
+    invalid_argument("Arc: axis must be non-zero, got norm 0");
   if (!(std::abs(angle) > 0.0 && std::abs(angle) < kTwoPi))
     invalid_argument("Arc: angle must satisfy 0 < |angle| < 2 pi [rad], got ", angle);
   Arc arc;

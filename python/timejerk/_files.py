@@ -4,9 +4,9 @@ Reading (every file a user names is hostile until checked):
 
 - ``read_text(path, what=..., max_bytes=...)``: the text of a *regular* file of at most
   ``max_bytes`` bytes, UTF-8 with an optional byte-order mark. A FIFO, a device (``/dev/zero``), a
-  directory, a missing or unreadable file, an oversized file or undecodable bytes raise
-  ``ValueError`` naming ``what`` and the path; nothing blocks (the file is opened non-blocking
-  and checked with fstat before the first read).
+  directory, an oversized file or undecodable bytes raise ``ValueError`` naming ``what`` and the
+  path; a missing or unreadable file the usual ``OSError`` (FileNotFoundError, ...). Nothing
+  blocks: the file is opened non-blocking and checked with fstat before the first read.
 - ``loads_json(text, what=...)`` / ``loads_toml(text, what=...)``: parsed documents whose
   arrays and tables nest at most ``max_depth`` deep, else ``ValueError`` (never RecursionError).
 - ``check_depth(value, what=..., max_depth=...)``: the same bound for an already parsed value.
@@ -37,8 +37,7 @@ import tomllib
 from collections.abc import Iterator, Sequence
 from typing import IO, Any
 
-MAX_TEXT_BYTES = 16 * 1024 * 1024  # [B] task files and JSON records (a 1e6-waypoint record ~ 60 MB
-#                                    would be a different use; the exports are written, not read)
+MAX_TEXT_BYTES = 16 * 1024 * 1024  # [B] task files (a few kB); callers may pass more
 MAX_DEPTH = 64                     # arrays/tables: the task file needs 4, a JSON record 3
 
 _BOM = "\ufeff"
@@ -48,10 +47,7 @@ def read_text(path: str | os.PathLike[str], what: str = "file",
               max_bytes: int = MAX_TEXT_BYTES) -> str:
     """The UTF-8 text (BOM dropped) of the regular file `path` of at most `max_bytes` bytes."""
     name = os.fspath(path)
-    try:
-        fd = os.open(name, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
-    except OSError as error:
-        raise ValueError(f"{what}: cannot read {name!r}: {error.strerror}") from None
+    fd = os.open(name, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     try:
         info = os.fstat(fd)
         if not stat.S_ISREG(info.st_mode):
@@ -68,8 +64,6 @@ def read_text(path: str | os.PathLike[str], what: str = "file",
             total += len(chunk)
             if total > max_bytes:
                 raise ValueError(f"{what}: {name!r} has more than the {max_bytes} bytes allowed")
-    except OSError as error:
-        raise ValueError(f"{what}: cannot read {name!r}: {error.strerror}") from None
     finally:
         os.close(fd)
     try:
@@ -196,11 +190,12 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
             for folder in {t.parent for t in targets}:
                 _fsync_folder(folder)
         finally:
-            for temporary, stream in temporaries:
-                with contextlib.suppress(OSError):
-                    stream.close()
-                with contextlib.suppress(OSError):
-                    temporary.unlink()
+            with _signals_held():  # a second signal must not cut the clean-up short
+                for temporary, stream in temporaries:
+                    with contextlib.suppress(OSError):
+                        stream.close()
+                    with contextlib.suppress(OSError):
+                        temporary.unlink()
 
 
 def _fsync_folder(folder: pathlib.Path) -> None:

@@ -25,6 +25,12 @@ Cartesian path between the waypoints. Writers take a ``Result`` or a ``Trajector
   500 Hz) are better streamed over RTDE from the CSV.
 - ``export_all(result, directory, stem, formats)``: one check, then each format (what
   ``timejerk plan`` calls).
+
+Files are written all-or-nothing (``_files.atomic_write_set``: temporaries in the same folder,
+fsynced, renamed together; a full disk, an exception, SIGINT or SIGTERM leaves the previous files
+untouched). Rows are sampled and written CHUNK_ROWS at a time, so memory stays constant. Limits,
+checked before any work: ``rate_hz`` in (0, MAX_RATE_HZ = 10 kHz], the servoj period in
+[MIN_PERIOD = 1 ms, 0.1 s], at most MAX_SAMPLES = 1e8 rows per file.
 """
 
 from __future__ import annotations
@@ -50,6 +56,7 @@ MOVEJ_SPEED = 0.25        # [rad/s]
 MAX_RATE_HZ = 10_000.0   # [Hz] export sample rates: 20x the fastest UR controller (500 Hz)
 MIN_PERIOD = 0.001       # [s] servoj period (UR controllers run at 0.008 or 0.002 s)
 MAX_SAMPLES = 100_000_000  # rows of one export (Trajectory.sample's cap)
+MAX_JSON_BYTES = 256 * 1024 * 1024  # [B] read back: a 1e5-interval export is ~20 MB
 CHUNK_ROWS = 4096        # rows sampled and formatted at a time (memory stays constant)
 JSON_FORMAT = "timejerk.trajectory"
 JSON_FORMAT_VERSION = 1
@@ -382,7 +389,7 @@ class TrajectoryRecord:
 def read_trajectory_json(path: str | pathlib.Path) -> TrajectoryRecord:
     """Reads an export_json file; ValueError naming the field for a malformed one."""
     path = pathlib.Path(path)
-    text = read_text(path, "path")
+    text = read_text(path, "path", max_bytes=MAX_JSON_BYTES)
     try:
         record = loads_json(text, f"{path}")
     except json.JSONDecodeError as error:

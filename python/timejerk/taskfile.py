@@ -143,7 +143,8 @@ class TaskFile:
 def load_task_file(path: str | pathlib.Path) -> TaskFile:
     """Reads a task file; ValueError naming the key, UnreachableError for an unreachable path.
 
-    ValueError too when it is not a readable regular file of at most 16 MiB (``_files``).
+    OSError when the file cannot be read; ValueError when it is not a regular file of at most
+    16 MiB (``_files.read_text``).
     """
     path = pathlib.Path(path)
     text = read_text(path, "task file")

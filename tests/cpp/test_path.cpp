@@ -86,7 +86,7 @@ TEST(Line, RejectsDegenerateInput) {
   EXPECT_EQ(message_of([] { Line(Vector3d::UnitX(), Vector3d::UnitX()); }),
             "Line: p0 and p1 coincide (0 m apart; at least 1e-09 m needed)");
   EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, 0, 0, 0)); }),
-            "Line: start_orientation must be a non-zero quaternion, got (0, 0, 0, 0)");
+            "Line: start_orientation must be a quaternion with non-zero norm, got norm 0");
   EXPECT_EQ(message_of([&] {
               Line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond::Identity(),
                    Quaterniond(nan, 0, 0, 0));
@@ -143,7 +143,7 @@ TEST(Arc, RejectsDegenerateInput) {
   EXPECT_EQ(message_of([&] { Arc(o, x, Vector3d(std::nan(""), 0, 0)); }),
             "Arc: p1[0] must be finite, got nan");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, o, 1.0, x); }),
-            "Arc: axis must be non-zero, got (0, 0, 0)");
+            "Arc: axis must be non-zero, got norm 0");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, y, 7.0, x); }),
             "Arc: angle must satisfy 0 < |angle| < 2 pi [rad], got 7");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, y, 0.0, x); }),

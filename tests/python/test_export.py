@@ -238,5 +238,5 @@ def test_json_reader_names_a_malformed_field(tmp_path, result, field, value, mes
 def test_json_reader_names_a_file_that_is_not_text(tmp_path):
     file = tmp_path / "t.json"
     file.write_bytes(b"\xff\xfe{}")
-    with pytest.raises(ValueError, match=re.escape(f"{file}: not valid JSON: 'utf-8' codec")):
+    with pytest.raises(ValueError, match=re.escape(f"path: '{file}' is not UTF-8 text")):
         read_trajectory_json(file)

@@ -53,7 +53,7 @@ def test_read_text_caps_the_size_and_drops_a_bom(tmp_path):
     file.write_bytes(b"\xff\xfe")
     with pytest.raises(ValueError, match="is not UTF-8 text"):
         _files.read_text(file)
-    with pytest.raises(ValueError, match="cannot read"):
+    with pytest.raises(FileNotFoundError):
         _files.read_text(tmp_path / "missing")
 
 

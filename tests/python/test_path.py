@@ -155,7 +155,7 @@ def test_orientation_inputs_are_equivalent_and_normalised():
 
 
 @pytest.mark.parametrize("orientation, message", [
-    ([0, 0, 0, 0], "Line: start_orientation must be a non-zero quaternion, got (0, 0, 0, 0)"),
+    ([0, 0, 0, 0], "Line: start_orientation must be a quaternion with non-zero norm, got norm 0"),
     ([0, 0, math.nan, 1], r"Line: start_orientation must be a finite quaternion, got "
                           r"\(x, y, z, w\) = \(0, 0, nan, 1\)"),
     ([1, 0, 0], r"Line: start_orientation must be a \(3, 3\) rotation matrix or a \(4,\) "
@@ -190,7 +190,7 @@ def test_end_orientation_is_named():
     (lambda: Arc([0, 0, 0], [1, 1, 0], [0, 0, 0]), r"Arc: p0 and p1 coincide"),
     (lambda: Arc([0, 0, 0], [1, 1, math.nan], [2, 0, 0]), r"Arc: via\[2\] must be finite, got nan"),
     (lambda: Arc.from_center([0, 0, 0], [0, 0, 0], 1.0, [1, 0, 0]),
-     "Arc: axis must be non-zero, got (0, 0, 0)"),
+     "Arc: axis must be non-zero, got norm 0"),
     (lambda: Arc.from_center([0, 0, 0], [0, 0, 1], 2 * math.pi, [1, 0, 0]),
      r"Arc: angle must satisfy 0 < \|angle\| < 2 pi \[rad\], got 6.28"),
     (lambda: Arc.from_center([0, 0, 0], [0, 0, 1], math.nan, [1, 0, 0]),

@@ -328,7 +328,7 @@ MESSAGES = [
     (edit("angle_deg = 45", "angle = -7.0"),
      "path.segments[1].angle must satisfy 0 < |angle| < 2 pi, got -7.0"),
     (edit("axis = [0, 0, 1]", "axis = [0, 0, 0]"),
-     "path.segments[1].axis must be non-zero, got (0, 0, 0)"),
+     "path.segments[1].axis must be non-zero, got norm 0"),
     (edit("rpy_deg = [180, 0, 0]", "rpy_deg = [180, 0, 0]\norientation = [1, 0, 0, 0]"),
      "path.segments[0]: give one of `orientation`, `rpy_deg`, not several"),
     (edit("rpy_deg = [180, 0, 0]", "orientation = [0, 0, 0, 0]"),
