@@ -87,16 +87,22 @@ test: ctest pytest
 
 # The core and the GoogleTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer in
 # their own tree (the Python module is not: it would need a sanitized interpreter), then ctest
-# there. Any report fails the run (halt_on_error, no recovery from UB, leak checks on).
+# there. Any report fails the run (halt_on_error, no recovery from UB, leak checks on; the only
+# suppression is urdfdom's own leak, tests/cpp/lsan.supp). Eigen uses its own aligned malloc under
+# ASan unless told that malloc aligns already, and KDL (built without ASan) then frees what our
+# inlined Eigen code allocated the other way: EIGEN_MALLOC_ALREADY_ALIGNED=1 keeps both alike
+# (UBSan's alignment check verifies the assumption).
 SANITIZE_DIR := build/sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SANITIZE_CXXFLAGS := $(SANITIZE_FLAGS) -DEIGEN_MALLOC_ALREADY_ALIGNED=1
 sanitize: venv
 	PATH="$(abspath $(VENV))/bin:$$PATH" cmake -S . -B $(SANITIZE_DIR) -G Ninja \
 	  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_CXXFLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DTIMEJERK_BUILD_TESTS=ON -DTIMEJERK_BUILD_EXAMPLES=ON
 	PATH="$(abspath $(VENV))/bin:$$PATH" cmake --build $(SANITIZE_DIR) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(abspath tests/cpp/lsan.supp) \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(VENV)/bin/ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
