@@ -286,7 +286,7 @@ def _robot(table: dict[str, Any], base_dir: pathlib.Path) -> tuple[_core.Robot, 
                              f"{'first' if key == 'base' else 'last'} link)")
     base, tip = string(table["base"], "robot.base"), string(table["tip"], "robot.tip")
     file = (base_dir / urdf).resolve()
-    if not file.is_file():
+    if not file.exists():  # other than a regular file: the core says what it is
         raise ValueError(f"robot.urdf: no such file {urdf!r} (looked for {file})")
     try:
         robot = _core.Robot.from_urdf(str(file), base, tip)

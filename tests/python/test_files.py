@@ -282,3 +282,20 @@ def test_trajectory_sample_keeps_the_first_sample_at_tiny_rates(result):
     for rate in (1e-9, 1e-20, 1e-300):
         s = trajectory.sample(rate)
         np.testing.assert_array_equal(s.t, [0.0, trajectory.duration])
+
+
+def test_validate_a_task_whose_urdf_is_hostile(tmp_path, capsys):
+    # the deep one crashed the process (SIGSEGV in TinyXML); the FIFO blocked forever
+    deep = tmp_path / "deep.urdf"
+    deep.write_text('<robot name="x">' + "<a>" * 50000 + "</a>" * 50000 + "</robot>")
+    fifo = tmp_path / "fifo.urdf"
+    os.mkfifo(fifo)
+    text = (TASKS / "ur5_glue_seam.toml").read_text()
+    model = next(line for line in text.splitlines() if line.startswith("model"))
+    for urdf, message in ((deep, "nests elements more than 200 deep"),
+                          (fifo, "is not a regular file")):
+        task = tmp_path / f"{urdf.stem}.toml"
+        task.write_text(text.replace(model, f'urdf = "{urdf.name}"\nbase = "a"\ntip = "b"'))
+        assert timejerk.cli.main(["validate", str(task)]) == 1
+        err = capsys.readouterr().err
+        assert f"robot.urdf: source: URDF file '{urdf}' {message}" in err, err
