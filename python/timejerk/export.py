@@ -38,6 +38,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import numbers
 import pathlib
 from collections.abc import Iterable, Iterator
 from typing import Any
@@ -121,7 +122,7 @@ def _numbers(values: Iterable[float]) -> str:
 
 def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
     """rate_hz itself when finite and in (0, MAX_RATE_HZ] [Hz]; else ValueError naming `name`."""
-    if isinstance(rate_hz, bool) or not isinstance(rate_hz, (int, float)):
+    if isinstance(rate_hz, bool) or not isinstance(rate_hz, numbers.Real):
         raise ValueError(f"{name} must be a number [Hz], got {rate_hz!r}")
     if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
         raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {rate_hz!r}")

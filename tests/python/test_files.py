@@ -232,6 +232,12 @@ def test_rates_beyond_the_cap_fail_before_any_work(tmp_path, result):
     assert not (tmp_path / "out").exists()
 
 
+def test_numpy_rates_are_accepted(tmp_path, result):
+    export_csv(result, tmp_path / "t.csv", rate_hz=np.float32(100.0))
+    assert len(np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1)) == len(
+        result.trajectory.sample(100.0))
+
+
 def test_csv_streams_in_chunks_with_the_samples_values(tmp_path, result, monkeypatch):
     monkeypatch.setattr(export, "CHUNK_ROWS", 7)
     file = tmp_path / "t.csv"
