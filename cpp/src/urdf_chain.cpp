@@ -283,7 +283,10 @@ struct UrdfChain::Impl {
       q = trial;
       if (residual < 1e-14) break;
       if (jac->JntToJac(trial, J) < 0) break;
-      trial.data += J.data.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(e);
+      // As a dynamic matrix: Eigen 3.4's JacobiSVD of a 6 x n (n < 6) fixed-row matrix resizes
+      // a fixed 6-vector workspace to n (an assertion failure in `make sanitize`'s debug build).
+      const Eigen::MatrixXd Jd = J.data;
+      trial.data += Jd.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(e);
     }
     return best;
   }
