@@ -1,7 +1,7 @@
 """Property and fuzz tests (hypothesis: derandomized, no example database, bounded example
 counts): every mutation of the example task files and of an exported JSON record is a ValueError, a
 timejerk.Error or a valid result, never another exception; certified maxima are never below
-densely sampled values on random splines and random task limits; UR IK from any finite seed
+densely sampled values on random splines, task limits and paths; UR IK from any finite seed
 reaches the pose. The counts are listed in the README's "Guarantees"."""
 
 import json
@@ -177,3 +177,36 @@ def test_ik_from_any_finite_seed_reaches_the_pose(seed, joint, exponent, negativ
     solution = robot.ik(pose, start)
     error = robot.fk(solution) - pose
     assert np.abs(error).max() <= 1e-9
+
+
+@settings(max_examples=25, deadline=None, database=None, derandomize=True,
+          suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**32 - 1), vmax=st.floats(0.3, 3.0), amax=st.floats(0.5, 6.0),
+       degree=st.sampled_from([3, 5, 7]), intervals=st.integers(10, 40))
+def test_certified_maxima_on_random_paths_are_never_below_dense_samples(seed, vmax, amax,
+                                                                        degree, intervals):
+    """A random line then a random arc by centre from the paper's start pose (UR10)."""
+    rng = np.random.default_rng(seed)
+    paper = Task.paper()
+    start = paper.path.segments[0].start
+    down = paper.path.segments[0].start_orientation
+    end = start + rng.uniform(-0.12, 0.12, 3)
+    tangent = (end - start) / np.linalg.norm(end - start)
+    normal = np.cross(tangent, rng.normal(size=3))  # an arc tangent to the line at its end
+    centre = end + rng.uniform(0.03, 0.15) * np.cross(normal, tangent) / np.linalg.norm(normal)
+    try:
+        path = timejerk.Path([
+            timejerk.Line(start, end, down),
+            timejerk.Arc.from_center(centre, normal, rng.uniform(0.3, 2.0), end, down)])
+        task = Task(paper.robot, path, paper.initial_configuration, intervals=intervals,
+                    duration=float(rng.uniform(8.0, 30.0)), vmax=vmax, amax=amax,
+                    jmax=float(rng.uniform(5.0, 50.0)), degree=degree, max_joint_step=3.0)
+    except timejerk.Error:  # unreachable: another example
+        assume(False)
+    dt = task.uniform_dt * rng.uniform(0.3, 2.0, intervals)
+    checked = Trajectory(task, dt).check(2000.0)
+    ev = checked.certified
+    for certified, sampled in ((ev.max_velocity, checked.sampled_max_velocity),
+                               (ev.max_acceleration, checked.sampled_max_acceleration),
+                               (ev.max_jerk, checked.sampled_max_jerk)):
+        assert np.all(np.asarray(certified) >= np.asarray(sampled) * (1 - 1e-12))
