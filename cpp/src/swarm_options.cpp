@@ -75,8 +75,9 @@ void validate(const SwarmOptions& o) {
     option_error("method", "must be pso or hpso (a swarm method), got ",
                      to_string(o.method));
   if (o.method == Method::hpso && o.subgroups > o.particles)
-    option_error("subgroups", "must be <= particles (", o.particles, "), got ",
-                     o.subgroups);
+    option_error("subgroups", "must be <= particles (", o.particles, "), got ", o.subgroups,
+                 " (HPSO splits the swarm into subgroups, 4 by default: give at least that "
+                 "many particles or fewer subgroups)");
 }
 
 std::string to_string(Initialization value) {

@@ -47,6 +47,31 @@ TEST(Line, OrientationDefaultsToConstantAndIsNormalised) {
   EXPECT_EQ(line.end_orientation().coeffs(), Quaterniond::Identity().coeffs());
 }
 
+// Components whose squares overflow (1e300) or underflow (1e-300) still give the unit quaternion
+// or axis (the norm was inf or 0: orientation (0, 0, 0, 0) or "norm 0"); coordinates beyond 1e6 m
+// are named instead of overflowing into an infinite length or a "collinear (sine nan)".
+TEST(Line, HugeAndTinyQuaternionsNormaliseAndHugeCoordinatesAreNamed) {
+  for (const double scale : {1e300, 1e200, 1e154, 1e-300, 1e-320}) {
+    const Line line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(scale, scale, scale, scale));
+    EXPECT_NEAR((line.start_orientation().coeffs() - Eigen::Vector4d::Constant(0.5)).norm(), 0.0,
+                1e-15) << scale;
+    const Line down(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, scale, 0, 0));  // (x,y,z,w)
+    EXPECT_EQ(down.start_orientation().coeffs(), Eigen::Vector4d(1, 0, 0, 0)) << scale;
+  }
+  EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d(1e300, 0, 0)); }),
+            "Line: end must have coordinates within +-1e+06 m, got (1e+300, 0, 0)");
+  EXPECT_EQ(message_of([] {
+              Arc(Vector3d(1e200, 0, 0), Vector3d(0, 1e200, 0), Vector3d(-1e200, 0, 0),
+                  Quaterniond::Identity());
+            }),
+            "Arc: start must have coordinates within +-1e+06 m, got (1e+200, 0, 0)");
+  for (const double scale : {1e300, 1e-300}) {
+    const Arc arc = Arc::from_center(Vector3d::Zero(), Vector3d(0, 0, scale), kPi / 2,
+                                     Vector3d::UnitX(), Quaterniond::Identity());
+    EXPECT_EQ(arc.axis(), Vector3d::UnitZ()) << scale;
+  }
+}
+
 TEST(Line, SlerpTakesTheShorterArc) {
   // -q is the same orientation as q: the slerp must not swing through a full turn.
   const Quaterniond q1(-about_z(0.5).coeffs());

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from .. import _core
+from .._files import loads_toml, read_text
 from ..planning import method_names, optimize, plan_method, plan_options
 from .path import parse_path
 from .schema import (INTEGER_SETTINGS, ROBOTS, SCHEMA, SETTING_TABLES, check_keys, integer,
@@ -44,10 +45,11 @@ class TaskFile:
 def load_task_file(path: str | pathlib.Path) -> TaskFile:
     """Reads a task file; ValueError naming the key, UnreachableError for an unreachable path.
 
-    OSError when the file cannot be read.
+    OSError when the file cannot be read; ValueError when it is not a regular file of at most
+    16 MiB (``_files.read_text``).
     """
     path = pathlib.Path(path)
-    text = path.read_text(encoding="utf-8")
+    text = read_text(path, "task file")
     return dataclasses.replace(parse_task_file(text, path.resolve().parent), source=path)
 
 
@@ -59,7 +61,7 @@ def load_task(path: str | pathlib.Path) -> _core.Task:
 def parse_task_file(text: str, base_dir: str | pathlib.Path = ".") -> TaskFile:
     """A task file's text; a relative ``robot.urdf`` is resolved against `base_dir`."""
     try:
-        doc = tomllib.loads(text)
+        doc = loads_toml(text, "task file")
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"not valid TOML: {error}") from None
     check_keys(doc, "")
@@ -102,7 +104,7 @@ def _robot(table: dict[str, Any], base_dir: pathlib.Path) -> tuple[_core.Robot, 
                              f"{'first' if key == 'base' else 'last'} link)")
     base, tip = string(table["base"], "robot.base"), string(table["tip"], "robot.tip")
     file = (base_dir / urdf).resolve()
-    if not file.is_file():
+    if not file.exists():  # other than a regular file: the core says what it is
         raise ValueError(f"robot.urdf: no such file {urdf!r} (looked for {file})")
     try:
         robot = _core.Robot.from_urdf(str(file), base, tip)
