@@ -10,6 +10,7 @@
 5. examples/tasks/ur5_glue_seam.toml (per-joint limits, jmax) beside SciPy's SLSQP with finite
    differences on the same objective (log dt in [0.05, 2] x uniform, constraints
    1 - max/limit >= 0 per joint and limited quantity), the reference of issue 11.
+6. timejerk.pareto(Task.paper(), points=20): wall time, monotonicity of the front.
 
     .venv/bin/python benchmarks/bench_sqp.py [--quick]
 """
@@ -163,8 +164,25 @@ def glue_seam() -> None:
           f"evaluations, {r.status.name}")
 
 
+def front() -> None:
+    task = timejerk.Task.paper()
+    t0 = time.perf_counter()
+    points = timejerk.pareto(task, points=20)
+    seconds = time.perf_counter() - t0
+    t = np.array([p.total_time for p in points])
+    j = np.array([p.jerk for p in points])
+    monotone = bool(np.all(np.diff(t) >= -1e-4 * t[1:]) and np.all(np.diff(j) <= 1e-4 * j[:-1]))
+    first = points[0].result
+    print(f"\n6. pareto(Task.paper(), points=20): {seconds:.2f} s (target < 1 s; the time-alone "
+          f"point {first.wall_time:.2f} s, {first.evaluations} evaluations), "
+          f"{sum(p.result.evaluations for p in points)} evaluations, all feasible: "
+          f"{all(p.result.feasible for p in points)}, monotone: {monotone}; "
+          f"T {t[0]:.3f} .. {t[-1]:.3f} s, J {j[0]:.3f} .. {j[-1]:.3f}")
+
+
 if __name__ == "__main__":
     quick = "--quick" in sys.argv[1:]
     main(quick)
     time_alone(quick)
     glue_seam()
+    front()

@@ -5,28 +5,48 @@
 #include "timejerk/errors.hpp"
 #include "timejerk/sqp.hpp"
 
+#include <pybind11/native_enum.h>
+
 namespace timejerk::bindings {
 
 void bind_sqp(py::module_& m) {
-  py::enum_<SqpAlgorithm>(m, "SqpAlgorithm", "NLopt algorithm of sqp_minimize.")
+  py::native_enum<SqpAlgorithm>(m, "SqpAlgorithm", "enum.Enum", "NLopt algorithm of sqp_minimize.")
       .value("slsqp", SqpAlgorithm::slsqp, "NLOPT_LD_SLSQP: sequential least-squares QP.")
       .value("mma", SqpAlgorithm::mma, "NLOPT_LD_MMA: method of moving asymptotes.")
       .value("ccsaq", SqpAlgorithm::ccsaq, "NLOPT_LD_CCSAQ: conservative quadratic approximations.")
       .value("auglag_lbfgs", SqpAlgorithm::auglag_lbfgs,
              "NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (fastest on Task.paper()).")
       .value("automatic", SqpAlgorithm::automatic,
-             "Default: auglag_lbfgs when b > 0, slsqp for time alone (b = 0).");
-  py::enum_<SqpStatus>(m, "SqpStatus", "How sqp_minimize ended.")
+             "Default: auglag_lbfgs when b > 0, slsqp for time alone (b = 0).")
+      .finalize();
+  py::native_enum<SqpStatus>(m, "SqpStatus", "enum.Enum", "How sqp_minimize ended.")
       .value("converged", SqpStatus::converged, "Tolerance reached; dt certified feasible.")
       .value("max_evaluations", SqpStatus::max_evaluations,
              "Stopped at max_evaluations or max_time; dt the best feasible iterate.")
       .value("stalled", SqpStatus::stalled,
              "The solver stopped early (round-off, line search); the best feasible iterate kept.")
       .value("infeasible", SqpStatus::infeasible,
-             "No evaluated point was certified feasible; dt the least violation.");
+             "No evaluated point was certified feasible; dt the least violation.")
+      .finalize();
 
-  py::class_<SqpOptions>(m, "SqpOptions", "Options of sqp_minimize (validated when it runs).")
-      .def(py::init<>())
+  py::class_<SqpOptions>(m, "SqpOptions",
+                         "Options of sqp_minimize, set by name: SqpOptions(max_evaluations=500). "
+                         "Validated when it runs (ArgumentError naming the field).")
+      .def(py::init([](const py::kwargs& fields) {
+             SqpOptions o;
+             py::object self = py::cast(o);
+             for (const auto& [key, value] : fields) {
+               const std::string name = py::str(key);
+               if (!py::hasattr(self, name.c_str()) || name.rfind("_", 0) == 0)
+                 throw ArgumentError(concat("unknown SQP option '", name, "'"),
+                                     ArgumentError("", name, "", "is not an SQP option"));
+               self.attr(name.c_str()) = value;
+             }
+             return self.cast<SqpOptions>();
+           }),
+           "SqpOptions(**fields): the defaults with the given fields set by name.")
+      .def("validate", [](const SqpOptions& o) { validate(o); },
+           "The checks sqp_minimize makes first; ArgumentError naming the field.")
       .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default automatic).")
       .def_readwrite("reference_interval", &SqpOptions::reference_interval,
                      "The uniform interval the box is relative to [s]; 0: mean of the start.")

@@ -20,16 +20,34 @@ double clamp_arc_length(double s, double length) {
   return std::clamp(s, 0.0, length);
 }
 
+// Positions beyond this are not a robot's workspace, and their squares overflow (a 1e200 m arc
+// would report "collinear (sine nan)" and a 1e300 m line an infinite length).
+constexpr double kMaxCoordinate = 1e6;  // [m]
+
 void require_point(const Eigen::Vector3d& p, const char* kind, const char* name) {
   require_finite(p, concat(kind, ": ", name));
+  if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+    invalid_argument(kind, ": ", name, " must have coordinates within +-", kMaxCoordinate,
+                     " m, got (", p.x(), ", ", p.y(), ", ", p.z(), ")");
+}
+
+// v / |v| for a non-zero finite v. Where |v|^2 would overflow or underflow (components beyond
+// ~1e150 or below ~1e-150: [1e300]*4 became (0, 0, 0, 0)) v is first divided by max |v_i|;
+// ordinary vectors keep the plain v / |v| (bit-identical to before).
+template <typename Vector>
+Vector scaled_unit(const Vector& v) {
+  const double norm = v.norm();
+  if (norm > 1e-150 && norm < 1e150) return v / norm;
+  const Vector w = v / v.cwiseAbs().maxCoeff();
+  return w / w.norm();
 }
 
 void require_apart(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const char* kind,
                    const char* name_a, const char* name_b) {
   const double gap = (b - a).norm();
   if (!(gap >= kPointTolerance))
-    invalid_argument(kind, ": ", name_a, " and ", name_b, " coincide (", brief(gap),
-                     " m apart; at least ", brief(kPointTolerance), " m needed)");
+    argument_error(concat(kind, ": ", name_b), "", "coincides with ", name_a, " (", brief(gap),
+                   " m apart; at least ", brief(kPointTolerance), " m needed)");
 }
 
 // The end orientation: the given one, or the start (constant orientation).
@@ -50,12 +68,11 @@ Eigen::Quaterniond slerp(const Eigen::Quaterniond& q0, const Eigen::Quaterniond&
 
 Eigen::Quaterniond normalized_orientation(const Eigen::Quaterniond& q, const std::string& name) {
   if (!q.coeffs().allFinite())
-    invalid_argument(name, " must be a finite quaternion, got (x, y, z, w) = (", q.x(), ", ",
+    argument_error(name, "", "must be a finite quaternion, got (x, y, z, w) = (", q.x(), ", ",
                      q.y(), ", ", q.z(), ", ", q.w(), ")");
-  const double norm = q.norm();
-  if (!(norm >= 1e-12))
-    invalid_argument(name, " must be a quaternion with non-zero norm, got norm ", norm);
-  return Eigen::Quaterniond(q.coeffs() / norm);
+  if (!(q.coeffs().cwiseAbs().maxCoeff() > 0.0))
+    argument_error(name, "", "must be a quaternion with non-zero norm, got norm 0");
+  return Eigen::Quaterniond(scaled_unit(Eigen::Vector4d(q.coeffs())));
 }
 
 double rotation_angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
@@ -68,9 +85,9 @@ Line::Line(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
            const Eigen::Quaterniond& start_orientation,
            std::optional<Eigen::Quaterniond> end_orientation)
     : start_(p0), end_(p1) {
-  require_point(p0, "Line", "p0");
-  require_point(p1, "Line", "p1");
-  require_apart(p0, p1, "Line", "p0", "p1");
+  require_point(p0, "Line", "start");
+  require_point(p1, "Line", "end");
+  require_apart(p0, p1, "Line", "start", "end");
   length_ = (p1 - p0).norm();
   direction_ = (p1 - p0) / length_;
   start_orientation_ = normalized_orientation(start_orientation, "Line: start_orientation");
@@ -98,19 +115,19 @@ Arc::Arc(const Eigen::Vector3d& p0, const Eigen::Vector3d& via, const Eigen::Vec
          const Eigen::Quaterniond& start_orientation,
          std::optional<Eigen::Quaterniond> end_orientation)
     : start_(p0), via_(via), end_(p1) {
-  require_point(p0, "Arc", "p0");
+  require_point(p0, "Arc", "start");
   require_point(via, "Arc", "via");
-  require_point(p1, "Arc", "p1");
-  require_apart(p0, via, "Arc", "p0", "via");
-  require_apart(via, p1, "Arc", "via", "p1");
-  require_apart(p0, p1, "Arc", "p0", "p1");
+  require_point(p1, "Arc", "end");
+  require_apart(p0, via, "Arc", "start", "via");
+  require_apart(via, p1, "Arc", "via", "end");
+  require_apart(p0, p1, "Arc", "start", "end");
   // Circumcentre relative to via: ((|a|^2 b - |b|^2 a) x (a x b)) / (2 |a x b|^2).
   const Eigen::Vector3d a = p0 - via, b = p1 - via;
   const Eigen::Vector3d n = a.cross(b);
   const double sine = n.norm() / (a.norm() * b.norm());
   if (!(sine >= 1e-9))
-    invalid_argument("Arc: p0, via and p1 are collinear (sine of the angle at via ", brief(sine),
-                     " < 1e-09); use a Line");
+    argument_error("Arc: via", "", "is collinear with start and end (sine of the angle at via ",
+                   brief(sine), " < 1e-09); use a Line");
   center_ = via + (a.squaredNorm() * b - b.squaredNorm() * a).cross(n) / (2.0 * n.squaredNorm());
   // Travel p0 -> via -> p1 turns about (via - p0) x (p1 - via) = b x a.
   axis_ = -n / n.norm();
@@ -128,21 +145,21 @@ Arc Arc::from_center(const Eigen::Vector3d& center, const Eigen::Vector3d& axis,
                      const Eigen::Vector3d& start, const Eigen::Quaterniond& start_orientation,
                      std::optional<Eigen::Quaterniond> end_orientation) {
   require_point(center, "Arc", "center");
-  require_point(axis, "Arc", "axis");
+  require_finite(axis, "Arc: axis");  // a direction: any finite scale
   require_point(start, "Arc", "start");
   require_finite(angle, "Arc: angle");
-  const double axis_norm = axis.norm();
-  if (!(axis_norm >= 1e-12)) invalid_argument("Arc: axis must be non-zero, got norm ", axis_norm);
+  if (!(axis.cwiseAbs().maxCoeff() > 0.0))
+    argument_error("Arc: axis", "", "must be non-zero, got norm 0");
   if (!(std::abs(angle) > 0.0 && std::abs(angle) < kTwoPi))
-    invalid_argument("Arc: angle must satisfy 0 < |angle| < 2 pi [rad], got ", angle);
+    argument_error("Arc: angle", "", "must satisfy 0 < |angle| < 2 pi [rad], got ", angle);
   Arc arc;
-  arc.axis_ = (angle > 0.0 ? 1.0 : -1.0) * axis / axis_norm;
+  arc.axis_ = (angle > 0.0 ? 1.0 : -1.0) * scaled_unit(axis);
   arc.angle_ = std::abs(angle);
   arc.center_ = center + arc.axis_ * (start - center).dot(arc.axis_);
   arc.radius_ = (start - arc.center_).norm();
   if (!(arc.radius_ >= kPointTolerance))
-    invalid_argument("Arc: start lies on the axis (", brief(arc.radius_), " m from it; at least ",
-                     brief(kPointTolerance), " m needed)");
+    argument_error("Arc: start", "", "lies on the axis (", brief(arc.radius_),
+                   " m from it; at least ", brief(kPointTolerance), " m needed)");
   arc.e1_ = (start - arc.center_) / arc.radius_;
   arc.e2_ = arc.axis_.cross(arc.e1_);
   arc.start_ = start;

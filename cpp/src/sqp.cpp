@@ -118,24 +118,24 @@ nlopt::algorithm algorithm_of(SqpAlgorithm a) {
 
 void validate(const SqpOptions& o) {
   if (!(o.box_lo > 0.0) || !std::isfinite(o.box_lo))
-    invalid_argument("box_lo must be finite and > 0, got ", o.box_lo);
+    argument_error("box_lo", "", "must be finite and > 0, got ", o.box_lo);
   if (!(o.box_hi > o.box_lo) || !std::isfinite(o.box_hi))
-    invalid_argument("box_hi must be finite and > box_lo = ", o.box_lo, ", got ", o.box_hi);
+    argument_error("box_hi", "", "must be finite and > box_lo = ", o.box_lo, ", got ", o.box_hi);
   if (!(o.reference_interval >= 0.0) || !std::isfinite(o.reference_interval))
-    invalid_argument("reference_interval must be finite and >= 0, got ", o.reference_interval);
-  if (!(o.ftol_rel >= 0.0)) invalid_argument("ftol_rel must be >= 0, got ", o.ftol_rel);
-  if (!(o.xtol_rel >= 0.0)) invalid_argument("xtol_rel must be >= 0, got ", o.xtol_rel);
+    argument_error("reference_interval", "", "must be finite and >= 0, got ", o.reference_interval);
+  if (!(o.ftol_rel >= 0.0)) argument_error("ftol_rel", "", "must be >= 0, got ", o.ftol_rel);
+  if (!(o.xtol_rel >= 0.0)) argument_error("xtol_rel", "", "must be >= 0, got ", o.xtol_rel);
   if (o.max_evaluations < 1)
-    invalid_argument("max_evaluations must be >= 1, got ", o.max_evaluations);
-  if (!(o.max_time >= 0.0)) invalid_argument("max_time must be >= 0, got ", o.max_time);
+    argument_error("max_evaluations", "", "must be >= 1, got ", o.max_evaluations);
+  if (!(o.max_time >= 0.0)) argument_error("max_time", "", "must be >= 0, got ", o.max_time);
   if (!(o.margin >= 0.0 && o.margin < 0.5))
-    invalid_argument("margin must be in [0, 0.5), got ", o.margin);
+    argument_error("margin", "", "must be in [0, 0.5), got ", o.margin);
   if (!(o.gradient_fraction >= 0.0 && o.gradient_fraction <= 1.0))
-    invalid_argument("gradient_fraction must be in [0, 1], got ", o.gradient_fraction);
+    argument_error("gradient_fraction", "", "must be in [0, 1], got ", o.gradient_fraction);
   switch (o.algorithm) {
     case SqpAlgorithm::slsqp: case SqpAlgorithm::mma: case SqpAlgorithm::ccsaq:
     case SqpAlgorithm::auglag_lbfgs: case SqpAlgorithm::automatic: break;
-    default: invalid_argument("algorithm must be an SqpAlgorithm, got ", static_cast<int>(o.algorithm));
+    default: argument_error("algorithm", "", "must be an SqpAlgorithm, got ", static_cast<int>(o.algorithm));
   }
 }
 
@@ -181,7 +181,8 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   opt.add_inequality_mconstraint(constraint_callback, &P, std::vector<double>(rows, 0.0));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);
-  opt.set_maxeval(options.max_evaluations);
+  // Our own count (distinct points) caps the run; NLopt's counts calls, some of them cached.
+  opt.set_maxeval(options.max_evaluations + 1);
   if (options.max_time > 0.0) opt.set_maxtime(options.max_time);
 
   nlopt::result code = nlopt::FAILURE;

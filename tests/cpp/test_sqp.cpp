@@ -2,8 +2,11 @@
 // determinism, an infeasible start driven to feasibility, every NLopt algorithm, and option
 // validation. (SciPy SLSQP agreement is tested in tests/python/test_sqp.py.)
 #include "test_spline_support.hpp"
+#include "timejerk/check.hpp"
 #include "timejerk/objective.hpp"
+#include "timejerk/planner.hpp"
 #include "timejerk/sqp.hpp"
+#include "timejerk/task.hpp"
 
 #include <gtest/gtest.h>
 
@@ -122,6 +125,58 @@ TEST(Sqp, ValidatesItsArguments) {
   Eigen::VectorXd negative = start;
   negative[3] = -1.0;
   EXPECT_THROW(timejerk::sqp_minimize(objective, negative), std::invalid_argument);
+}
+
+}  // namespace
+
+
+namespace {
+
+TEST(SqpPlanner, PlansThePaperTaskToTheOptimumCertifiedFeasible) {
+  const timejerk::Task task = timejerk::Task::paper();
+  timejerk::PlanOptions options;
+  options.method = timejerk::Method::sqp;
+  const timejerk::Result r = timejerk::optimize(task, options);
+  EXPECT_EQ(r.method, timejerk::Method::sqp);
+  EXPECT_EQ(r.sqp.status, SqpStatus::converged) << r.sqp.message;
+  EXPECT_TRUE(r.evaluation.feasible);
+  EXPECT_TRUE(timejerk::check_trajectory(r.trajectory).within_limits);
+  // SciPy SLSQP with finite differences on the same objective: 8.2075 (issue 11).
+  EXPECT_LT(r.evaluation.fitness, 8.2075 * 1.0005);
+  EXPECT_EQ(r.swarm.evaluations, r.sqp.evaluations);
+  EXPECT_EQ(r.swarm.history.size(), r.sqp.history.size());
+  EXPECT_EQ(r.swarm.x, r.dt());
+
+  // hpso+sqp: a short swarm, then SQP from its best — no worse than that best.
+  options.method = timejerk::Method::hpso_sqp;
+  options.swarm.particles = 20;
+  options.swarm.iterations = 20;
+  const timejerk::Result h = timejerk::optimize(task, options);
+  ASSERT_TRUE(h.evaluation.feasible) << h.sqp.message;
+  EXPECT_EQ(h.swarm.evaluations, 20 * 20 + h.sqp.evaluations);
+  EXPECT_EQ(h.swarm.history.size(), 20 + h.sqp.history.size());
+  EXPECT_LE(h.evaluation.fitness, h.swarm.history[19]);
+  EXPECT_LT(h.evaluation.fitness, 8.2075 * 1.001);
+
+  // From a start: the result is never worse than a feasible start.
+  options.method = timejerk::Method::sqp;
+  options.start = r.dt();
+  const timejerk::Result again = timejerk::optimize(task, options);
+  EXPECT_LE(again.evaluation.fitness, r.evaluation.fitness);
+}
+
+TEST(SqpPlanner, ValidatesTheStartAndTheSqpOptions) {
+  const timejerk::Task task = timejerk::Task::paper();
+  timejerk::PlanOptions options;
+  options.method = timejerk::Method::hpso;
+  options.start = task.uniform_dt();
+  EXPECT_THROW(timejerk::validate(options), std::invalid_argument);  // start only for sqp
+  options.method = timejerk::Method::sqp;
+  options.start = Eigen::VectorXd::Constant(3, 0.2);
+  EXPECT_THROW(timejerk::optimize(task, options), std::invalid_argument);  // wrong size
+  options.start.resize(0);
+  options.sqp.max_evaluations = 0;
+  EXPECT_THROW(timejerk::validate(options), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ from scipy.optimize import minimize
 
 import timejerk
 from timejerk import _core
-from timejerk import reference as R
+import reference as R
 
 
 def small_objective(N=8, n=3, jmax=None, degree=7):

@@ -56,7 +56,7 @@ struct LimitConstraints {
 };
 
 struct LimitConstraintOptions {
-  double fraction = 0.9;   ///< rows with peak / limit >= fraction get their gradient, in [0, 1]
+  double fraction = 0.5;   ///< rows with peak / limit >= fraction get their gradient, in [0, 1]
   bool per_joint = false;  ///< one row per (x, j, p) instead of per (x, j)
 };
 

@@ -59,10 +59,11 @@ struct SqpOptions {
   /// 1e-6 relative above the located peaks, so margin > 1e-6 makes the converged point
   /// certified feasible.
   double margin = 1e-5;
-  /// Constraint rows whose peak is below this fraction of its limit carry no gradient (they
-  /// are inactive with a margin: no effect on the local model, and their adjoint columns and
-  /// peak searches are saved).
-  double gradient_fraction = 0.9;
+  /// Constraint rows whose peak is below this fraction of its limit carry no gradient (their
+  /// adjoint columns and peak searches are saved). Too high a fraction misleads SLSQP's linear
+  /// model on long steps: on a 20-interval time-optimal task 0.9 stopped at 4.50 s where 0.5
+  /// reaches the optimum 2.04 s.
+  double gradient_fraction = 0.5;
   bool per_joint = false;  ///< one constraint per (quantity, segment, joint) instead of the max
                            ///< over the joints per (quantity, segment)
 };
