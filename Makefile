@@ -117,7 +117,8 @@ reproduce: build
 readme-results: build
 	$(VENV)/bin/timejerk reproduce --runs 20 --out build/readme --quiet
 	mkdir -p examples/results
-	cp build/readme/fig3_convergence.png build/readme/fig4_joint2.png build/readme/fig_path3d.png \
+	cp build/readme/fig3_convergence.png build/readme/fig3_evaluations.png \
+	  build/readme/fig4_joint2.png build/readme/fig_path3d.png \
 	  build/readme/stats.md build/readme/table2.md examples/results/
 
 demo: build

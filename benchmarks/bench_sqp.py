@@ -65,6 +65,12 @@ def main(quick: bool) -> None:
               f"{seconds * 1e3:>8.1f} {r.evaluations:>6}  {r.status.name}"
               f"{'' if r.feasible else ' (infeasible)'}")
 
+    for method in ("sqp", "hpso+sqp"):
+        t0 = time.perf_counter()
+        r = timejerk.optimize(task, method)
+        print(f"  timejerk.optimize(task, {method!r}): fitness {r.fitness:.5f}, "
+              f"{(time.perf_counter() - t0) * 1e3:.0f} ms, {r.evaluations} evaluations, "
+              f"{r.status.name}")
     print("\n3. default options from 20 random starts (uniform x U(0.4, 1.5), seed 11)")
     rng = np.random.default_rng(11)
     opts = _core.SqpOptions()
