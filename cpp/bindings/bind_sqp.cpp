@@ -8,6 +8,17 @@
 #include <pybind11/native_enum.h>
 
 namespace timejerk::bindings {
+namespace {
+
+// A double field converted and named like the other option structs' (ValueError, not TypeError).
+void float_field(py::class_<SqpOptions>& cls, const char* name, double SqpOptions::*member,
+                 const char* doc) {
+  cls.def_property(
+      name, [member](const SqpOptions& o) { return o.*member; },
+      [member, name](SqpOptions& o, const FloatLike& v) { o.*member = to_double(v, name); }, doc);
+}
+
+}  // namespace
 
 void bind_sqp(py::module_& m) {
   py::native_enum<SqpAlgorithm>(m, "SqpAlgorithm", "enum.Enum", "NLopt algorithm of sqp_minimize.")
@@ -29,9 +40,10 @@ void bind_sqp(py::module_& m) {
              "No evaluated point was certified feasible; dt the least violation.")
       .finalize();
 
-  py::class_<SqpOptions>(m, "SqpOptions",
+  py::class_<SqpOptions> options(m, "SqpOptions",
                          "Options of sqp_minimize, set by name: SqpOptions(max_evaluations=500). "
-                         "Validated when it runs (ArgumentError naming the field).")
+                         "Validated when it runs (ArgumentError naming the field).");
+  options
       .def(py::init([](const py::kwargs& fields) {
              SqpOptions o;
              py::object self = py::cast(o);
@@ -47,23 +59,30 @@ void bind_sqp(py::module_& m) {
            "SqpOptions(**fields): the defaults with the given fields set by name.")
       .def("validate", [](const SqpOptions& o) { validate(o); },
            "The checks sqp_minimize makes first; ArgumentError naming the field.")
-      .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default automatic).")
-      .def_readwrite("reference_interval", &SqpOptions::reference_interval,
-                     "The uniform interval the box is relative to [s]; 0: mean of the start.")
-      .def_readwrite("box_lo", &SqpOptions::box_lo, "Lower bound of dt_i in reference intervals.")
-      .def_readwrite("box_hi", &SqpOptions::box_hi, "Upper bound of dt_i in reference intervals.")
-      .def_readwrite("ftol_rel", &SqpOptions::ftol_rel, "Relative fitness tolerance.")
-      .def_readwrite("xtol_rel", &SqpOptions::xtol_rel, "Relative tolerance on log dt.")
-      .def_readwrite("max_evaluations", &SqpOptions::max_evaluations,
-                     "Cap on objective+gradient evaluations (>= 1).")
-      .def_readwrite("max_time", &SqpOptions::max_time, "Wall-clock cap [s]; 0: none.")
-      .def_readwrite("margin", &SqpOptions::margin,
-                     "The constraint model's limits are (1 - margin) x limit, in [0, 0.5).")
-      .def_readwrite("gradient_fraction", &SqpOptions::gradient_fraction,
-                     "Constraint rows below this fraction of their limit carry no gradient.")
-      .def_readwrite("per_joint", &SqpOptions::per_joint,
-                     "One constraint per (quantity, segment, joint) instead of per (quantity, "
-                     "segment).");
+      .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default automatic).");
+  float_field(options, "reference_interval", &SqpOptions::reference_interval,
+              "The uniform interval the box is relative to [s]; 0: mean of the start.");
+  float_field(options, "box_lo", &SqpOptions::box_lo,
+              "Lower bound of dt_i in reference intervals.");
+  float_field(options, "box_hi", &SqpOptions::box_hi,
+              "Upper bound of dt_i in reference intervals.");
+  float_field(options, "ftol_rel", &SqpOptions::ftol_rel,
+              "Relative fitness tolerance.");
+  float_field(options, "xtol_rel", &SqpOptions::xtol_rel,
+              "Relative tolerance on log dt.");
+  options.def_property(
+      "max_evaluations", [](const SqpOptions& o) { return o.max_evaluations; },
+      [](SqpOptions& o, const IntLike& v) { o.max_evaluations = to_int(v, "max_evaluations"); },
+      "Cap on objective+gradient evaluations (>= 1).");
+  float_field(options, "max_time", &SqpOptions::max_time,
+              "Wall-clock cap [s]; 0: none.");
+  float_field(options, "margin", &SqpOptions::margin,
+              "The constraint model's limits are (1 - margin) x limit, in [0, 0.5).");
+  float_field(options, "gradient_fraction", &SqpOptions::gradient_fraction,
+              "Constraint rows below this fraction of their limit carry no gradient.");
+  options.def_readwrite("per_joint", &SqpOptions::per_joint,
+                        "One constraint per (quantity, segment, joint) instead of per "
+                        "(quantity, segment).");
 
   py::class_<SqpIteration>(m, "SqpIteration", "One objective+gradient evaluation of a run.")
       .def_readonly("evaluation", &SqpIteration::evaluation, "1-based evaluation count.")

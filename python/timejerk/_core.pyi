@@ -832,7 +832,7 @@ class SqpOptions:
         Upper bound of dt_i in reference intervals.
         """
     @box_hi.setter
-    def box_hi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def box_hi(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def box_lo(self) -> float:
@@ -840,7 +840,7 @@ class SqpOptions:
         Lower bound of dt_i in reference intervals.
         """
     @box_lo.setter
-    def box_lo(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def box_lo(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def ftol_rel(self) -> float:
@@ -848,7 +848,7 @@ class SqpOptions:
         Relative fitness tolerance.
         """
     @ftol_rel.setter
-    def ftol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def ftol_rel(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def gradient_fraction(self) -> float:
@@ -856,7 +856,7 @@ class SqpOptions:
         Constraint rows below this fraction of their limit carry no gradient.
         """
     @gradient_fraction.setter
-    def gradient_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def gradient_fraction(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def margin(self) -> float:
@@ -864,7 +864,7 @@ class SqpOptions:
         The constraint model's limits are (1 - margin) x limit, in [0, 0.5).
         """
     @margin.setter
-    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def margin(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def max_evaluations(self) -> int:
@@ -872,7 +872,7 @@ class SqpOptions:
         Cap on objective+gradient evaluations (>= 1).
         """
     @max_evaluations.setter
-    def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_evaluations(self, arg1: typing.SupportsIndex) -> None:
         ...
     @property
     def max_time(self) -> float:
@@ -880,7 +880,7 @@ class SqpOptions:
         Wall-clock cap [s]; 0: none.
         """
     @max_time.setter
-    def max_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_time(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def per_joint(self) -> bool:
@@ -896,7 +896,7 @@ class SqpOptions:
         The uniform interval the box is relative to [s]; 0: mean of the start.
         """
     @reference_interval.setter
-    def reference_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def reference_interval(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def xtol_rel(self) -> float:
@@ -904,7 +904,7 @@ class SqpOptions:
         Relative tolerance on log dt.
         """
     @xtol_rel.setter
-    def xtol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def xtol_rel(self, arg1: typing.SupportsFloat) -> None:
         ...
 class SqpIteration:
     """

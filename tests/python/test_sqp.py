@@ -92,3 +92,17 @@ def test_sqp_options_are_validated():
         _core.sqp_minimize(obj, np.full(8, 2.5), opts)
     with pytest.raises(ValueError, match="start"):
         _core.sqp_minimize(obj, np.full(7, 2.5))
+
+
+def test_sqp_options_convert_and_name_their_fields():
+    opts = _core.SqpOptions(max_evaluations=7, box_hi=4, algorithm=_core.SqpAlgorithm.slsqp)
+    assert (opts.max_evaluations, opts.box_hi, opts.algorithm) == (7, 4.0, _core.SqpAlgorithm.slsqp)
+    with pytest.raises(ValueError, match="max_evaluations"):
+        _core.SqpOptions(max_evaluations="many")
+    with pytest.raises(ValueError, match="ftol_rel"):
+        opts.ftol_rel = "tight"
+    with pytest.raises(ValueError, match="unknown SQP option 'maxeval'"):
+        _core.SqpOptions(maxeval=3)
+    bad = _core.SqpOptions(margin=0.7)
+    with pytest.raises(ValueError, match="margin must be in"):
+        bad.validate()
