@@ -1,6 +1,7 @@
 #include "timejerk/sqp.hpp"
 
 #include "timejerk/errors.hpp"
+#include "timejerk/interrupt.hpp"
 #include "timejerk/validate.hpp"
 
 #include <nlopt.hpp>
@@ -41,6 +42,7 @@ struct Problem {
       out_of_evaluations = true;
       throw nlopt::forced_stop();
     }
+    poll_interrupt();  // Ctrl-C (Python) stops the run within one evaluation
     z.assign(x, x + N);
     cached = false;
     for (int i = 0; i < N; ++i) dt[i] = reference * std::exp(x[i]);

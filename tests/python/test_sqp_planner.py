@@ -127,3 +127,22 @@ def test_pareto_command_writes_csv_and_figure(capsys, tmp_path):
     assert t == sorted(t)
     assert (out_dir / "fig_pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "5 Pareto points" in out
+
+
+def test_ctrl_c_stops_the_sqp(paper):
+    import os
+    import signal
+    import threading
+    import time
+
+    fast = paper.replace(a=1.0, b=0.0)  # SLSQP, ~1 s at N = 100
+    timer = threading.Timer(0.15, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            tj.optimize(fast, "sqp", sqp=tj.SqpOptions(max_evaluations=100000, ftol_rel=0,
+                                                       xtol_rel=0))
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 5.0
