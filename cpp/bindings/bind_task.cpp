@@ -281,7 +281,8 @@ void bind_planner(py::module_& m) {
              py::object self = py::cast(o);
              for (const auto& [key, value] : fields) {
                const std::string name = py::str(key);
-               if (name != "method" && name != "swarm" && name != "box_lo" && name != "box_hi")
+               if (name != "method" && name != "swarm" && name != "box_lo" && name != "box_hi" &&
+                   name != "sqp" && name != "start")
                  throw ArgumentError(concat("unknown plan option '", name, "'"),
                                      ArgumentError("", name, "", "is not a plan option"));
                self.attr(name.c_str()) = value;
@@ -289,7 +290,21 @@ void bind_planner(py::module_& m) {
              return self.cast<PlanOptions>();
            }),
            "PlanOptions(**fields): the defaults with the given fields set by name.")
-      .def_readwrite("method", &PlanOptions::method, "Method: uniform, pso or hpso (default).")
+      .def_readwrite("method", &PlanOptions::method,
+                     "Method: uniform, pso, hpso (default), sqp or hpso_sqp.")
+      .def_readwrite("sqp", &PlanOptions::sqp,
+                     "SqpOptions of the SQP (sqp, hpso_sqp); its reference_interval is set to "
+                     "the task's uniform interval.")
+      .def_property(
+          "start",
+          [](const PlanOptions& o) -> py::object {
+            if (o.start.size() == 0) return py::none();
+            return py::cast(o.start);
+          },
+          [](PlanOptions& o, const py::object& v) {
+            o.start = v.is_none() ? Eigen::VectorXd() : to_vector(v, "start", -1, true);
+          },
+          "Start of the SQP for method sqp: (N,) [s], or None for the uniform dt.")
       .def_readwrite("swarm", &PlanOptions::swarm,
                      "SwarmOptions of the search (its method is set from `method`).")
       .def_property(
@@ -325,8 +340,16 @@ void bind_planner(py::module_& m) {
                              "a T + b J.")
       .def_property_readonly("feasible", [](const Result& r) { return r.evaluation.feasible; },
                              "Within every limit over continuous time.")
-      .def_property_readonly("status", [](const Result& r) { return r.swarm.status; },
-                             "swarm.status: why the search stopped.")
+      .def_property_readonly(
+          "status",
+          [](const Result& r) -> py::object {
+            if (is_sqp_method(r.method)) return py::cast(r.sqp.status);
+            return py::cast(r.swarm.status);
+          },
+          "Why the search stopped: SwarmStatus, or SqpStatus for sqp and hpso_sqp.")
+      .def_readonly("sqp", &Result::sqp,
+                    "The SQP run (SqpResult: status, message, history per evaluation, "
+                    "evaluations) for sqp and hpso_sqp.")
       .def_property_readonly("iterations", [](const Result& r) { return r.swarm.iterations; },
                              "swarm.iterations: iterations run (0 for uniform).")
       .def_property_readonly("evaluations", [](const Result& r) { return r.swarm.evaluations; },

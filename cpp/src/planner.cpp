@@ -16,11 +16,15 @@ void validate(const PlanOptions& options) {
                    ", box_hi = ", options.box_hi);
   if (static_cast<int>(options.method) < 0 || static_cast<int>(options.method) >= kMethodCount)
     argument_error("method", "", "is not a valid Method, got ", static_cast<int>(options.method));
-  if (is_swarm_method(options.method)) {
+  if (is_swarm_method(options.method) || options.method == Method::hpso_sqp) {
     SwarmOptions swarm = options.swarm;
-    swarm.method = options.method;
+    swarm.method = options.method == Method::hpso_sqp ? Method::hpso : options.method;
     validate(swarm);
   }
+  if (is_sqp_method(options.method)) validate(options.sqp);
+  if (options.start.size() > 0 && options.method != Method::sqp)
+    argument_error("start", "", "is only used by method sqp, got method ",
+                   to_string(options.method));
 }
 
 namespace {
@@ -31,7 +35,7 @@ namespace {
 SwarmResult search(const TimeJerkObjective& objective, const Eigen::VectorXd& uniform,
                    const PlanOptions& options, const IterationCallback& callback) {
   SwarmOptions swarm = options.swarm;
-  swarm.method = options.method;
+  swarm.method = options.method == Method::hpso_sqp ? Method::hpso : options.method;
   const ParticleSwarm optimizer(swarm);
   return optimizer.minimize(
       [&objective](const Eigen::Ref<const Eigen::VectorXd>& dt) {
@@ -55,14 +59,27 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
   const Eigen::VectorXd uniform = task.uniform_dt();
 
   SwarmResult run;
-  if (options.method == Method::uniform) {
+  SqpResult sqp;
+  if (options.method == Method::uniform || options.method == Method::sqp) {
     run.x = uniform;
-    run.evaluations = 1;
+    run.evaluations = options.method == Method::uniform ? 1 : 0;
     run.seed = options.swarm.seed;
   } else {
     run = search(objective, uniform, options, callback);
   }
+  if (is_sqp_method(options.method) && run.status != SwarmStatus::cancelled) {
+    SqpOptions sqp_options = options.sqp;
+    sqp_options.reference_interval = uniform[0];
+    const Eigen::VectorXd& from =
+        options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
+    sqp = sqp_minimize(objective, from, sqp_options);
+    run.x = sqp.dt;
+    run.evaluations += sqp.evaluations;
+    for (const SqpIteration& it : sqp.history) run.history.push_back(it.best_fitness);
+    run.iterations = static_cast<int>(run.history.size());
+  }
   Result result(Trajectory(task, run.x));
+  result.sqp = std::move(sqp);
   result.method = options.method;
   result.evaluation = objective.evaluate(run.x);
   run.fitness = result.evaluation.fitness;  // the search saw the same (uniform: no search)

@@ -29,6 +29,11 @@ from ._core import (
     Result,
     Robot,
     SCurve,
+    SqpAlgorithm,
+    SqpIteration,
+    SqpOptions,
+    SqpResult,
+    SqpStatus,
     SwarmOptions,
     SwarmResult,
     SwarmStatus,
@@ -39,6 +44,7 @@ from ._core import (
     TrajectorySamples,
     UnreachableError,
     __version__,
+    sqp_minimize,
 )
 from .export import (
     TrajectoryLimitError,
@@ -48,6 +54,7 @@ from .export import (
     load_trajectory_json,
     read_trajectory_json,
 )
+from .pareto import ParetoPoint, pareto
 from .planning import optimize
 from .taskfile import TaskFile, dump_task, load_task, load_task_file
 
@@ -78,6 +85,8 @@ __all__ = [
     "load_trajectory_json",
     "Method",
     "optimize",
+    "pareto",
+    "ParetoPoint",
     "ParticleSwarm",
     "Path",
     "PlanOptions",
@@ -85,6 +94,12 @@ __all__ = [
     "Result",
     "Robot",
     "SCurve",
+    "SqpAlgorithm",
+    "SqpIteration",
+    "SqpOptions",
+    "SqpResult",
+    "SqpStatus",
+    "sqp_minimize",
     "SwarmOptions",
     "SwarmResult",
     "SwarmStatus",

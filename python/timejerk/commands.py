@@ -103,6 +103,10 @@ def validate(args: argparse.Namespace) -> int:
     return 0
 
 
+# `timejerk plan`'s method when neither the task file nor --method names one.
+PLAN_DEFAULT_METHOD = "sqp"
+
+
 def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     names = ("method", "seed", "particles", "iterations", "threads")
     return {name: getattr(args, name) for name in names if getattr(args, name, None) is not None}
@@ -136,7 +140,8 @@ def plan(args: argparse.Namespace) -> int:
             servo_period(task, args.period)
     except ValueError as error:
         return _fail("plan", f"export: {error}")
-    settings = {**loaded.optimizer, **_overrides(args)}
+    # A task file that names no method is planned with the gradient planner (beyond the paper).
+    settings = {"method": PLAN_DEFAULT_METHOD, **loaded.optimizer, **_overrides(args)}
     try:
         result = optimize(task, progress=not args.quiet, **settings)
     except ValueError as error:
@@ -144,8 +149,11 @@ def plan(args: argparse.Namespace) -> int:
     uniform = task.objective.evaluate(task.uniform_dt)
     ev = result.evaluation
     particles = plan_options(**settings).swarm.particles
-    budget = ("" if result.method is _core.Method.uniform else
-              f", {particles} particles x {result.iterations} iterations")
+    budget = ("" if result.method in (_core.Method.uniform, _core.Method.sqp) else
+              f", {particles} particles x {plan_options(**settings).swarm.iterations} "
+              "iterations")
+    if result.method in (_core.Method.sqp, _core.Method.hpso_sqp):
+        budget += f", SQP {result.sqp.status.name} in {result.sqp.evaluations} evaluations"
     rows = [("task", f"{task.robot.name}, {len(task.path.segments)} segments, "
                      f"{task.path.length:.4g} m, N = {task.intervals}"),
             ("method", f"{result.method.name}, seed {result.seed}{budget}, "
@@ -189,3 +197,80 @@ def _change(value: float, reference: float) -> str:
     if reference == 0:
         return "n/a"
     return f"{100 * (value - reference) / reference:+.1f}%"
+
+
+def _topp_time(task: _core.Task) -> float | None:
+    """TOPP-RA's time-optimal duration of the task's joint path (cubic spline over the arc
+    length, same velocity and acceleration limits, 4000 grid intervals), or None without
+    toppra."""
+    try:
+        import logging
+
+        import toppra
+        import toppra.algorithm
+        import toppra.constraint
+    except ImportError:
+        return None
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    geometric = toppra.SplineInterpolator(task.arc_lengths / task.path.length, task.waypoints)
+    instance = toppra.algorithm.TOPPRA(
+        [toppra.constraint.JointVelocityConstraint(np.column_stack([-task.vmax, task.vmax])),
+         toppra.constraint.JointAccelerationConstraint(np.column_stack([-task.amax, task.amax]))],
+        geometric, parametrizer="ParametrizeConstAccel", gridpoints=np.linspace(0.0, 1.0, 4001))
+    trajectory = instance.compute_trajectory()
+    return None if trajectory is None else float(trajectory.duration)
+
+
+def pareto(args: argparse.Namespace) -> int:
+    """`timejerk pareto TASK.toml`: the time-jerk front (beyond the paper) into pareto.csv and
+    fig_pareto.png, both written all-or-nothing; 0 on success, else 1."""
+    import os
+    import tempfile
+
+    from . import plots
+    from ._files import atomic_write_set
+    from .pareto import pareto as sweep
+
+    loaded = _load("pareto", args.task)
+    if isinstance(loaded, str):
+        return _fail("pareto", loaded)
+    try:
+        check_folder(args.out, "--out")
+        front = sweep(loaded.task, points=args.points)
+    except ValueError as error:
+        return _fail("pareto", str(error))
+    task = loaded.task
+    uniform = task.objective.evaluate(task.uniform_dt)
+    marks = {"uniform": (uniform.total_time, uniform.jerk)}
+    swarm = {k: v for k, v in loaded.optimizer.items() if k != "method"}
+    for method in ("pso", "hpso"):
+        result = optimize(task, method, **swarm)
+        marks[method] = (result.total_time, result.jerk)
+    topp = _topp_time(task)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    fig = plots.pareto_figure([(p.total_time, p.jerk) for p in front], marks, topp,
+                              f"{pathlib.Path(args.task).stem}: time-jerk Pareto front "
+                              "(beyond the paper)")
+    fd, png = tempfile.mkstemp(prefix=".fig_pareto.", suffix=".png", dir=out)
+    try:
+        with os.fdopen(fd, "wb") as stream:
+            fig.savefig(stream, format="png", dpi=150)
+            stream.flush()
+            os.fsync(stream.fileno())
+        with atomic_write_set([out / "pareto.csv"]) as (csv,):
+            csv.write("a,b,total_time_s,jerk,fitness,feasible,evaluations,status\n")
+            for p in front:
+                r = p.result
+                csv.write(f"{p.a:.17g},{p.b:.17g},{r.total_time:.17g},{r.jerk:.17g},"
+                          f"{r.fitness:.17g},{int(r.feasible)},{r.evaluations},"
+                          f"{r.status.name}\n")
+        os.replace(png, out / "fig_pareto.png")
+    finally:
+        if os.path.exists(png):
+            os.unlink(png)
+    print(f"{args.task}: {len(front)} Pareto points, T {front[0].total_time:.4g} .. "
+          f"{front[-1].total_time:.4g} s, J {front[0].jerk:.4g} .. {front[-1].jerk:.4g}"
+          + (f"; TOPP-RA time alone {topp:.4g} s" if topp is not None else "")
+          + f" -> {out / 'pareto.csv'}, {out / 'fig_pareto.png'}")
+    return 0

@@ -1,4 +1,6 @@
-"""timejerk.optimize: plan a Task with the uniform baseline, PSO or the hybrid PSO.
+"""timejerk.optimize: plan a Task with the uniform baseline, PSO or the hybrid PSO (the paper's
+methods), or, beyond the paper, the gradient planner: SQP with exact gradients ("sqp") and HPSO
+followed by SQP ("hpso+sqp").
 
 The options and their defaults live once, in the core's structs: ``PlanOptions`` (method, the
 dt box) and its ``SwarmOptions`` (particles, iterations, seed, threads, c1, ...). Keywords are set
@@ -33,9 +35,14 @@ def rekeyed(error: Any, key: str, text: str | None = None) -> Any:
     return new
 
 
+# Names accepted beside the Method members' (task files write HPSO then SQP as "hpso+sqp").
+METHOD_ALIASES = {"hpso+sqp": "hpso_sqp"}
+
+
 def method_names(quote: str = "'") -> str:
-    """"'uniform', 'pso' or 'hpso'": the Method values, for messages."""
-    names = [f"{quote}{name}{quote}" for name in _core.Method.__members__]
+    """"'uniform', 'pso', 'hpso', 'sqp' or 'hpso+sqp'": the Method values, for messages."""
+    alias = {v: k for k, v in METHOD_ALIASES.items()}
+    names = [f"{quote}{alias.get(name, name)}{quote}" for name in _core.Method.__members__]
     return ", ".join(names[:-1]) + f" or {names[-1]}" if len(names) > 1 else names[0]
 
 
@@ -43,8 +50,10 @@ def plan_method(method: str | _core.Method) -> _core.Method:
     """The Method from its name (any case) or a Method value."""
     if isinstance(method, _core.Method):
         return method
-    if isinstance(method, str) and method.lower() in _core.Method.__members__:
-        return _core.Method[method.lower()]
+    if isinstance(method, str):
+        name = METHOD_ALIASES.get(method.lower(), method.lower())
+        if name in _core.Method.__members__:
+            return _core.Method[name]
     raise ValueError(f"method must be {method_names()}, got {method!r}")
 
 
@@ -66,10 +75,12 @@ def swarm_options(**options: Any) -> _core.SwarmOptions:
         raise rekeyed(error, error.argument) from None
 
 
-def plan_options(method: str | _core.Method | None = None, **options: Any) -> _core.PlanOptions:
+def plan_options(method: str | _core.Method | None = None, *, start: Any = None,
+                 sqp: _core.SqpOptions | None = None, **options: Any) -> _core.PlanOptions:
     """PlanOptions from optimize()'s keywords: `method` (None: the struct's default), box_lo,
-    box_hi and any SwarmOptions field. Fields are checked one by one; call ``validate()`` for
-    the checks across fields."""
+    box_hi, any SwarmOptions field, and for the SQP methods `start` (N,) [s] and `sqp` (an
+    SqpOptions). Fields are checked one by one; call ``validate()`` for the checks across
+    fields."""
     for name in options:
         if name not in SWARM_OPTIONS and name not in PLAN_OPTIONS:
             raise _unknown(name, SWARM_OPTIONS + PLAN_OPTIONS)
@@ -80,6 +91,12 @@ def plan_options(method: str | _core.Method | None = None, **options: Any) -> _c
     for name in PLAN_OPTIONS:
         if name in options:
             setattr(plan, name, options[name])
+    if sqp is not None:
+        if not isinstance(sqp, _core.SqpOptions):
+            raise ValueError(f"sqp must be a timejerk.SqpOptions or None, got {sqp!r}")
+        plan.sqp = sqp
+    if start is not None:
+        plan.start = start
     return plan
 
 
@@ -87,6 +104,8 @@ def optimize(
     task: _core.Task,
     method: str | _core.Method | None = None,
     *,
+    start: Any = None,
+    sqp: _core.SqpOptions | None = None,
     progress: bool = False,
     callback: Callable[[int, float, float], Any] | None = None,
     **options: Any,
@@ -94,8 +113,11 @@ def optimize(
     """Plans `task`: the interval lengths dt (N,) minimising fitness = a T + b J under the limits.
 
     method: "hpso" (the default of PlanOptions: hybrid PSO with subgroups and breeding), "pso"
-    (the paper's Algorithm 1) or "uniform" (no search: the baseline dt = duration / N), or a
-    Method. **options: box_lo, box_hi (the search box, in multiples of the uniform interval) and
+    (the paper's Algorithm 1) or "uniform" (no search: the baseline dt = duration / N), or
+    beyond the paper "sqp" (a deterministic local NLP with exact adjoint gradients, NLopt,
+    from the uniform dt or `start` (N,) [s]) or "hpso+sqp" (HPSO at the given budget, then SQP
+    from its best); or a Method. sqp: SqpOptions (algorithm, box, tolerances,
+    max_evaluations); time-optimal planning is ``optimize(task.replace(a=1, b=0), "sqp")``. **options: box_lo, box_hi (the search box, in multiples of the uniform interval) and
     any SwarmOptions field: seed, particles, iterations, threads (the budget; Table I: 100 x
     400; the same seed gives bit-identical results for any thread count), c1, c2, inertia,
     subgroups, initialization="box", constraint_handling="penalty", ... Defaults: those of
@@ -106,15 +128,17 @@ def optimize(
 
     Returns a Result: dt, total_time [s], jerk [rad/s^3], fitness, feasible, evaluation, swarm
     (the search's SwarmResult: history, status, iterations, evaluations, seed), wall_time [s],
-    trajectory.
+    trajectory; for the SQP methods also sqp (SqpResult), status is an SqpStatus, history ends
+    with the best certified-feasible fitness per SQP evaluation and evaluations counts the
+    objective+gradient calls (plus the swarm's for hpso+sqp).
     """
     if not isinstance(task, _core.Task):
         raise TypeError(f"task must be a timejerk.Task, got {type(task).__name__}")
     if callback is not None and not callable(callback):
         raise ValueError(f"callback must be callable or None, got {callback!r}")
-    plan = plan_options(method, **options)
+    plan = plan_options(method, start=start, sqp=sqp, **options)
     bar = None
-    if progress and plan.method is not _core.Method.uniform:
+    if progress and plan.method not in (_core.Method.uniform, _core.Method.sqp):
         from tqdm import tqdm
 
         bar = tqdm(total=plan.swarm.iterations, desc=plan.method.name, file=sys.stderr,

@@ -8,7 +8,7 @@ pyplot (no figure leaks in long loops). Show one in Jupyter by evaluating it; sa
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from os import PathLike
 
 import numpy as np
@@ -21,6 +21,9 @@ STYLE = {
     "uniform": {"color": "0.45", "label": "Uniform"},
     "pso": {"color": "tab:blue", "label": "PSO"},
     "hpso": {"color": "tab:red", "label": "HPSO"},
+    # beyond the paper
+    "sqp": {"color": "tab:green", "label": "SQP"},
+    "hpso_sqp": {"color": "tab:olive", "label": "HPSO+SQP"},
 }
 INIT_LINESTYLE = {"box_with_baseline": "-", "box": "--", "around": ":"}
 LIMIT_STYLE = {"color": "black", "linestyle": "--", "linewidth": 1.0}
@@ -238,4 +241,69 @@ def path_figure(task: _core.Task, axis_every: int = 10, axis_length: float = 0.0
     ax.set_zlabel("z [m]")
     ax.legend(loc="upper left", fontsize="small")
     ax.set_title(f"Task path: {len(path.segments)} segments, {path.length:.3f} m")
+    return fig
+
+
+def pareto_figure(front: Sequence[tuple[float, float]], marks: Mapping[str, tuple[float, float]],
+                  topp_time: float | None = None, title: str = "") -> Figure:
+    """The time-jerk Pareto front (beyond the paper): `front` (T [s], J [rad/s^3]) in sweep order
+    as a line with its points, `marks` {method: (T, J)} (Uniform, PSO, HPSO) as markers, and
+    TOPP-RA's duration (time alone) as a vertical line when given."""
+    if len(front) == 0:
+        raise ValueError("front must hold at least one point, got none")
+    fig = Figure(figsize=(7.0, 4.5), layout="constrained")
+    ax = fig.subplots()
+    t, j = np.asarray(front, dtype=float).T
+    ax.plot(t, j, "-o", color="tab:purple", markersize=3, label="Pareto front (SQP)")
+    for method, (tm, jm) in marks.items():
+        style = _style(method)
+        ax.plot([tm], [jm], "s", color=style["color"], markersize=7,
+                label=f"{style['label']} ({tm:.3g} s, {jm:.3g})")
+    if topp_time is not None:
+        ax.axvline(topp_time, **LIMIT_STYLE, label=f"TOPP-RA time alone {topp_time:.3g} s")
+    ax.set_xlabel("total time T [s]")
+    ax.set_ylabel("jerk measure J [rad/s^3]")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    ax.set_title(title or "time-jerk Pareto front (beyond the paper)")
+    return fig
+
+
+def evaluations_figure(swarms: Mapping[str, tuple[int, ArrayLike]],
+                       gradient: Mapping[str, ArrayLike], particles: int, iterations: int,
+                       uniform_fitness: float | None = None) -> Figure:
+    """Fig. 3 against objective evaluations (beyond the paper), so that the comparison is fair:
+    swarms[method] = (particles, histories (iters,) or (R, iters)) at evaluations particles x
+    (k + 1) (the median over seeds); gradient["sqp"] the best certified-feasible fitness per SQP
+    evaluation; gradient["hpso_sqp"] the swarm's `iterations` bests (of `particles` each) then
+    the SQP's per evaluation. Log evaluation axis."""
+    fig = Figure(figsize=(7.5, 4.5), layout="constrained")
+    ax = fig.subplots()
+    for method, (m, history) in swarms.items():
+        runs = np.atleast_2d(np.asarray(history, dtype=float))
+        x = m * np.arange(1, runs.shape[1] + 1)
+        style = _style(method)
+        ax.plot(x, np.median(runs, axis=0), color=style["color"], label=style["label"])
+    for method, history in gradient.items():
+        h = np.asarray(history, dtype=float)
+        if method == "hpso_sqp":
+            x = np.concatenate([particles * np.arange(1, iterations + 1),
+                                particles * iterations + np.arange(1, len(h) - iterations + 1)])
+        else:
+            x = np.arange(1, len(h) + 1)
+        style = _style(method)
+        finite = np.isfinite(h)
+        ax.plot(x[finite], h[finite], color=style["color"], linewidth=2,
+                label=f"{style['label']} (beyond the paper): {h[-1]:.4f} after {x[-1]} "
+                      "evaluations")
+    if uniform_fitness is not None:
+        ax.axhline(uniform_fitness, color=STYLE["uniform"]["color"], linestyle="--",
+                   label=f"Uniform {uniform_fitness:.4f}")
+    ax.set_xscale("log")
+    ax.set_xlabel("objective evaluations (SQP: objective + gradient)")
+    ax.set_ylabel("best fitness a T + b J")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    ax.set_title("Fig. 3 by evaluations: swarm and gradient planners")
     return fig

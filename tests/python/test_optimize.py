@@ -99,7 +99,7 @@ def test_progress_bar_goes_to_stderr(paper, capsys):
 
 
 def test_bad_arguments_raise_value_errors(paper):
-    with pytest.raises(ValueError, match="method must be 'uniform', 'pso' or 'hpso', got 'ga'"):
+    with pytest.raises(ValueError, match=r"method must be 'uniform', 'pso', 'hpso', 'sqp' or 'hpso\+sqp', got 'ga'"):
         tj.optimize(paper, "ga")
     with pytest.raises(ValueError, match="unknown optimizer option 'partcles'; did you mean 'particles'"):
         tj.optimize(paper, "hpso", partcles=10)

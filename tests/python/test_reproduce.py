@@ -28,7 +28,7 @@ BUDGET = ["--particles", "20", "--iterations", "20"]
 INITS = ("box_with_baseline", "box", "around")
 COMMON = {"table2.md", "table2.csv", "initialization.md", "initialization.csv", "runs.json",
           "fig2_intervals.png", "fig3_convergence.png", "fig4_joint2.png", "fig_path3d.png",
-          "fig_initialization.png"}
+          "fig_initialization.png", "fig3_evaluations.png"}
 STATS = {"stats.md", "stats.csv", "stats_paired.csv"}
 
 
@@ -195,8 +195,10 @@ def test_runs_json(three, task):
     assert s["swarm"]["target_fitness"] == "-inf"
     assert (s["runs"], s["seeds"], s["initializations"]) == (3, [0, 1, 2], list(INITS))
     runs = data["runs"]
-    assert len(runs) == 1 + 3 * len(INITS) * 2
+    assert len(runs) == 1 + 3 * len(INITS) * 2 + 2  # + SQP and HPSO+SQP (beyond the paper)
     for r in runs:
+        if r["method"] in ("sqp", "hpso_sqp"):
+            continue  # test_beyond_the_paper_rows
         assert len(r["dt"]) == 100
         assert math.fsum(r["dt"]) == pytest.approx(r["total_time"], rel=1e-13)
         assert len(r["max_velocity"]) == len(r["max_acceleration"]) == 6
@@ -212,6 +214,24 @@ def test_runs_json(three, task):
                                initialization="box")
     assert record["dt"] == direct.dt.tolist() and record["fitness"] == direct.fitness
     assert record["history"] == direct.history.tolist()
+
+
+def test_beyond_the_paper_rows(one, task):
+    runs = load(one)["runs"]
+    sqp, hybrid = find(runs, "sqp", None, 0), find(runs, "hpso_sqp", INITS[0], 0)
+    direct = timejerk.optimize(task, "sqp")
+    assert sqp["dt"] == direct.dt.tolist() and sqp["evaluations"] == direct.evaluations
+    assert sqp["status"] == "converged" and sqp["feasible"] and hybrid["feasible"]
+    assert len(sqp["history"]) == sqp["evaluations"]
+    assert hybrid["evaluations"] == 20 * 20 + len(hybrid["history"]) - 20
+    assert hybrid["fitness"] <= find(runs, "hpso", INITS[0], 0)["fitness"]
+    # the paper's Table II keeps its three rows; the gradient planner's are marked beyond it
+    assert [r["method"] for r in rows_csv(one / "table2.csv")] == ["uniform", "pso", "hpso"]
+    rows = {r[0]: r for r in rows_md(one / "table2.md", "**Beyond the paper")}
+    assert list(rows) == ["SQP", "HPSO+SQP"]
+    assert rows["SQP"][3] == tables.fmt(sqp["fitness"], "fitness")
+    assert rows["SQP"][7] == str(sqp["evaluations"])
+    assert rows["HPSO+SQP"][7] == str(hybrid["evaluations"])
 
 
 def test_same_numbers_with_one_thread(one, tmp_path):

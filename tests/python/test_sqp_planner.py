@@ -1,0 +1,148 @@
+"""The gradient planner through the product (beyond the paper): timejerk.optimize with "sqp" and
+"hpso+sqp", time-optimal mode, task files naming the methods, `timejerk plan`'s default, the
+Pareto front and `timejerk pareto`."""
+
+import csv
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+import timejerk as tj
+from timejerk.cli import main
+from timejerk.pareto import pareto
+from timejerk.taskfile import parse_task_file
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from test_taskfile import BASE  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return tj.Task.paper()
+
+
+def test_sqp_reaches_the_optimum_certified_feasible(paper):
+    r = tj.optimize(paper, "sqp")
+    assert r.method is tj.Method.sqp and r.status is tj.SqpStatus.converged
+    assert r.feasible and r.trajectory.check(1000.0).within_limits
+    assert r.fitness <= 8.2075 * 1.0005  # SciPy SLSQP + finite differences: 8.2075
+    # history: best certified-feasible fitness per objective+gradient evaluation, non-increasing
+    assert len(r.history) == r.evaluations == r.sqp.evaluations
+    assert np.all(np.diff(r.history) <= 0) and r.history[-1] == pytest.approx(r.fitness)
+    assert r.history[0] == pytest.approx(paper.objective.evaluate(paper.uniform_dt).fitness)
+
+
+def test_hpso_sqp_is_no_worse_than_its_swarm_and_counts_both(paper):
+    r = tj.optimize(paper, "hpso+sqp", particles=20, iterations=15, seed=3)
+    assert r.method is tj.Method.hpso_sqp and r.feasible
+    assert r.evaluations == 20 * 15 + r.sqp.evaluations
+    assert len(r.history) == 15 + r.sqp.evaluations
+    assert r.fitness <= r.history[14] and r.fitness <= 8.2075 * 1.001
+
+
+def test_a_start_is_never_made_worse(paper):
+    start = paper.uniform_dt * np.linspace(0.9, 1.1, paper.intervals)
+    assert paper.objective.evaluate(start).feasible
+    r = tj.optimize(paper, "sqp", start=start, sqp=tj.SqpOptions(max_evaluations=5))
+    assert r.evaluations == 5 and r.status is tj.SqpStatus.max_evaluations
+    assert r.fitness <= paper.objective.evaluate(start).fitness
+    with pytest.raises(ValueError, match="start"):
+        tj.optimize(paper, "hpso", start=start)
+
+
+def test_time_optimal_mode_binds_a_limit_everywhere(paper):
+    fast = paper.replace(a=1.0, b=0.0)
+    r = tj.optimize(fast, "sqp")
+    assert r.sqp.algorithm is tj.SqpAlgorithm.slsqp and r.feasible
+    assert r.fitness == pytest.approx(r.total_time)
+    # no uniform timing is as fast: the fastest feasible uniform scale by bisection
+    lo, hi = 0.01, 1.0
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        ok = fast.objective.evaluate(paper.uniform_dt * mid).feasible
+        lo, hi = (lo, mid) if ok else (mid, hi)
+    assert r.total_time < 0.95 * hi * paper.uniform_dt.sum()
+    # TOPP-RA re-times the same waypoints to ~5.3 s (benchmarks/README.md): within 4 %
+    assert r.total_time <= 1.04 * 5.3160
+
+
+@pytest.mark.parametrize("name, method", [("sqp", tj.Method.sqp),
+                                          ("hpso+sqp", tj.Method.hpso_sqp)])
+def test_task_files_name_the_sqp_methods(name, method):
+    loaded = parse_task_file(BASE + f'\n[optimizer]\nmethod = "{name}"\n')
+    assert loaded.optimizer["method"] == name
+    assert tj.planning.plan_method(name) is method
+
+
+def test_plan_uses_sqp_when_the_task_file_names_no_method(capsys, tmp_path):
+    file = tmp_path / "plain.toml"
+    file.write_text(BASE)
+    assert "method" not in parse_task_file(BASE).optimizer
+    code = main(["plan", str(file), "--out", str(tmp_path), "--quiet", "--export", "none"])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    assert "method     sqp, seed" in out and "SQP converged in" in out
+
+
+def front_is_monotone(front, rtol=1e-4):
+    t = np.array([p.total_time for p in front])
+    j = np.array([p.jerk for p in front])
+    return bool(np.all(np.diff(t) >= -rtol * t[1:]) and np.all(np.diff(j) <= rtol * j[:-1]))
+
+
+def test_pareto_front_is_monotone_and_warm_started(paper):
+    task = paper.replace(intervals=40)
+    front = pareto(task, points=6)
+    assert [p.a for p in front] == pytest.approx([1.0, 0.82, 0.64, 0.46, 0.28, 0.1])
+    assert [p.b for p in front] == pytest.approx([0.0, 0.18, 0.36, 0.54, 0.72, 0.9])
+    assert all(p.result.feasible for p in front)
+    assert front_is_monotone(front)
+    assert front[-1].total_time > 2 * front[0].total_time
+    # each point is the optimum of its weights: no other point of the front does better on them
+    for p in front:
+        for q in front:
+            assert p.a * p.total_time + p.b * p.jerk <= \
+                (p.a * q.total_time + p.b * q.jerk) * (1 + 1e-5)
+    with pytest.raises(ValueError, match="points"):
+        pareto(task, points=1)
+    with pytest.raises(ValueError, match="method"):
+        pareto(task, method="hpso")
+
+
+def test_pareto_command_writes_csv_and_figure(capsys, tmp_path):
+    file = tmp_path / "small.toml"
+    file.write_text(BASE + '\n[optimizer]\nparticles = 8\niterations = 5\n')
+    out_dir = tmp_path / "out"
+    code = main(["pareto", str(file), "--points", "5", "--out", str(out_dir)])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    assert sorted(p.name for p in out_dir.iterdir()) == ["fig_pareto.png", "pareto.csv"]
+    with open(out_dir / "pareto.csv") as stream:
+        rows = list(csv.DictReader(stream))
+    assert len(rows) == 5 and rows[0]["b"] == "0"
+    assert all(r["feasible"] == "1" for r in rows)
+    t = [float(r["total_time_s"]) for r in rows]
+    assert t == sorted(t)
+    assert (out_dir / "fig_pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "5 Pareto points" in out
+
+
+def test_ctrl_c_stops_the_sqp(paper):
+    import os
+    import signal
+    import threading
+    import time
+
+    fast = paper.replace(a=1.0, b=0.0)  # SLSQP, ~1 s at N = 100
+    timer = threading.Timer(0.15, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            tj.optimize(fast, "sqp", sqp=tj.SqpOptions(max_evaluations=100000, ftol_rel=0,
+                                                       xtol_rel=0))
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 5.0
