@@ -106,14 +106,15 @@ maxima certified over continuous time; feasible iff every certified maximum is w
 violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 iff feasible).
 )doc")
       .def(py::init([](const ArrayLike& waypoints, const ArrayLike& vmax, const ArrayLike& amax,
-                       const std::optional<ArrayLike>& jmax, double a, double b, int degree) {
+                       const std::optional<ArrayLike>& jmax, double a, double b,
+                       const IntLike& degree) {
              Eigen::MatrixXd Q = to_matrix(waypoints, "waypoints");
              Eigen::VectorXd v = to_vector(vmax, "vmax", -1, true);
              Eigen::VectorXd acc = to_vector(amax, "amax", -1, true);
              std::optional<Eigen::VectorXd> j;
              if (jmax && !jmax->is_none()) j = to_vector(*jmax, "jmax", -1, true);
              return TimeJerkObjective(std::move(Q), std::move(v), std::move(acc), std::move(j), a,
-                                      b, degree);
+                                      b, to_int(degree, "degree"));
            }),
            py::arg("waypoints"), py::arg("vmax"), py::arg("amax"), py::arg("jmax") = py::none(),
            py::arg("a") = 0.9, py::arg("b") = 0.1, py::arg("degree") = 7,

@@ -155,7 +155,10 @@ void bind_test_function(py::module_& m) {
                            "A standard test function (sphere, Rosenbrock, Rastrigin, Ackley) "
                            "with its usual box and known minimum. Passed to "
                            "ParticleSwarm.minimize it runs in C++ without the GIL.")
-      .def(py::init<BenchmarkFunctionKind, int, double>(), py::arg("kind"), py::arg("dimension"),
+      .def(py::init([](BenchmarkFunctionKind kind, const IntLike& dimension, double cost) {
+             return BenchmarkFunction(kind, to_int(dimension, "dimension"), cost);
+           }),
+           py::arg("kind"), py::arg("dimension"),
            py::arg("cost") = 0.0,
            "`cost` [s] is a busy wait added to every evaluation (for parallel benchmarks).")
       .def_property_readonly("kind", &BenchmarkFunction::kind, "Which function.")

@@ -7,22 +7,12 @@
 #include <cmath>
 
 namespace timejerk {
-namespace {
-constexpr double kMinIntervalLength = 1e-30, kMaxIntervalLength = 1e30;  // [s]
-}  // namespace
-
 JointSpline::JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
                          const Eigen::Ref<const Eigen::VectorXd>& dt, int degree)
     : degree_(degree) {
   require_spline_degree(degree);
   require_waypoints(waypoints);
   require_intervals(dt, waypoints.rows() - 1);
-  // The system's entries scale like dt^-k: beyond these bounds they overflow, and the factoring
-  // failed with a misleading "dt differ by too many orders of magnitude" for equal dt = 1e-300.
-  for (Eigen::Index j = 0; j < dt.size(); ++j)
-    if (!(dt[j] >= kMinIntervalLength && dt[j] <= kMaxIntervalLength))
-      invalid_argument("dt[", j, "] must be in [", kMinIntervalLength, ", ", kMaxIntervalLength,
-                       "] s, got ", dt[j]);
   waypoints_ = waypoints;
   dt_ = dt;
   const int N = intervals();

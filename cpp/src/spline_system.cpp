@@ -66,6 +66,12 @@ void require_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints) {
 void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index intervals) {
   require_size(dt, intervals, "dt");
   require_positive(dt, "dt");
+  // The system's entries scale like dt^-k: beyond these bounds they overflow, and the factoring
+  // failed with a misleading "dt differ by too many orders of magnitude" for equal dt = 1e-300.
+  for (Eigen::Index j = 0; j < dt.size(); ++j)
+    if (!(dt[j] >= kMinIntervalLength && dt[j] <= kMaxIntervalLength))
+      invalid_argument("dt[", j, "] must be in [", kMinIntervalLength, ", ", kMaxIntervalLength,
+                       "] s, got ", dt[j]);
 }
 
 const HermiteBasis& HermiteBasis::get(int degree) {

@@ -724,7 +724,7 @@ class TimeJerkObjective:
     maxima certified over continuous time; feasible iff every certified maximum is within its limit.
     violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 iff feasible).
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7) -> None:
         """
         waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7.
         """
@@ -1339,7 +1339,7 @@ class BenchmarkFunction:
         """
         The value at x (D,).
         """
-    def __init__(self, kind: BenchmarkFunctionKind, dimension: typing.SupportsInt | typing.SupportsIndex, cost: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, kind: BenchmarkFunctionKind, dimension: typing.SupportsIndex, cost: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
         `cost` [s] is a busy wait added to every evaluation (for parallel benchmarks).
         """

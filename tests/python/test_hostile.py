@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import timejerk as tj
+import timejerk.testing
 from timejerk.taskfile import parse_task_file
 
 TASKS = pathlib.Path(__file__).resolve().parents[2] / "examples" / "tasks"
@@ -52,7 +53,11 @@ def test_ints_beyond_c_int_are_value_errors():
     for call, name in ((lambda: tj.JointSpline(np.zeros((3, 2)), [1.0, 1.0], 2**31), "degree"),
                        (lambda: spline.evaluate(0.5, 2**31), "derivative"),
                        (lambda: spline.max_abs(2**40), "derivative"),
-                       (lambda: spline.bernstein(2**31, 0, 0), "joint")):
+                       (lambda: spline.bernstein(2**31, 0, 0), "joint"),
+                       (lambda: tj.TimeJerkObjective(np.zeros((3, 2)), [1.0], [2.0],
+                                                     degree=2**31), "degree"),
+                       (lambda: tj.testing.BenchmarkFunction(
+                           tj.testing.BenchmarkFunctionKind.sphere, 2**31), "dimension")):
         with pytest.raises(ValueError, match=f"{name} is out of range, got"):
             call()
 
@@ -96,6 +101,10 @@ def test_messages_say_what_is_wrong():
         tj.SCurve.with_duration(1.0, 1e300)
     with pytest.raises(ValueError, match=r"dt\[0\] must be in \[1e-30, 1e\+30\] s, got 1e-300"):
         tj.JointSpline(np.zeros((3, 2)), [1e-300] * 2)
+    objective = tj.TimeJerkObjective(np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]]), [1.0], [2.0])
+    for gradient in (False, True):
+        with pytest.raises(ValueError, match=r"dt\[0\] must be in \[1e-30, 1e\+30\] s, got 1e-300"):
+            objective.evaluate([1e-300] * 2, gradient=gradient)
 
 
 def test_ctrl_c_stops_task_building():

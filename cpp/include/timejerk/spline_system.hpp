@@ -48,7 +48,11 @@ void require_spline_degree(int degree);
 /// neighbouring rows (no overflow); else invalid_argument naming `waypoints`.
 void require_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints);
 
-/// dt has `intervals` entries, all finite and > 0; else invalid_argument naming `dt`.
+/// The interval lengths a spline system accepts [s]: beyond them its entries (~dt^-k) overflow.
+inline constexpr double kMinIntervalLength = 1e-30, kMaxIntervalLength = 1e30;
+
+/// dt has `intervals` entries, all finite and in [kMinIntervalLength, kMaxIntervalLength];
+/// else invalid_argument naming `dt`.
 void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index intervals);
 
 /// Number of derivative orders (0..3) kept per segment by SplineSystem::pieces.
