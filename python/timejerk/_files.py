@@ -28,6 +28,7 @@ import errno
 import json
 import os
 import pathlib
+import shutil
 import signal
 import stat
 import sys
@@ -162,10 +163,12 @@ def _signals_held() -> Iterator[None]:
 
 
 @contextlib.contextmanager
-def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "utf-8"
-                     ) -> Iterator[list[IO[str]]]:
-    """Text streams for `paths` (same order); the files appear together or not at all."""
+def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "utf-8",
+                     binary: Sequence[str | os.PathLike[str]] = ()) -> Iterator[list[IO[Any]]]:
+    """Streams for `paths` (same order): text, or bytes for the paths also named in `binary`
+    (e.g. a PNG); the files appear together or not at all."""
     targets = [pathlib.Path(p) for p in paths]
+    binary_targets = {os.path.abspath(p) for p in binary}
     if len(set(map(os.path.abspath, targets))) != len(targets):
         raise ValueError(f"paths: the same file is named twice in {[str(p) for p in targets]}")
     temporaries: list[tuple[pathlib.Path, IO[str]]] = []
@@ -175,8 +178,11 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
             for target in targets:
                 fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
                                             dir=target.parent)
-                temporaries.append((pathlib.Path(name), os.fdopen(fd, "w", encoding=encoding,
-                                                                   newline="")))
+                if os.path.abspath(target) in binary_targets:
+                    stream: IO[Any] = os.fdopen(fd, "wb")
+                else:
+                    stream = os.fdopen(fd, "w", encoding=encoding, newline="")
+                temporaries.append((pathlib.Path(name), stream))
                 os.fchmod(fd, mode)
             yield [stream for _, stream in temporaries]
             for _, stream in temporaries:
@@ -184,8 +190,8 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
                 os.fsync(stream.fileno())
                 stream.close()
             with _signals_held():
-                for (temporary, _), target in zip(temporaries, targets):
-                    os.replace(temporary, target)
+                _replace_all([(temporary, target)
+                              for (temporary, _), target in zip(temporaries, targets)])
                 temporaries.clear()
             for folder in {t.parent for t in targets}:
                 _fsync_folder(folder)
@@ -196,6 +202,45 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
                         stream.close()
                     with contextlib.suppress(OSError):
                         temporary.unlink()
+
+
+def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
+    """Renames each temporary onto its target. When one rename fails, the targets already
+    replaced get their previous files back (kept as hard links, or copies where the file system
+    has none) and the new ones are removed, so the set stays as it was; the OSError names the
+    target, not the temporary."""
+    for _, target in pairs:  # the usual failure, found before anything moves
+        if target.is_dir():
+            raise IsADirectoryError(errno.EISDIR, f"cannot write {target}: it is a directory")
+    done: list[tuple[pathlib.Path, pathlib.Path | None]] = []
+    try:
+        for temporary, target in pairs:
+            backup = None
+            if os.path.lexists(target):
+                backup = target.with_name(f".{target.name}.{os.getpid()}.{id(done):x}.bak")
+                try:
+                    os.link(target, backup, follow_symlinks=False)
+                except OSError:
+                    shutil.copy2(target, backup, follow_symlinks=False)
+            try:
+                os.replace(temporary, target)
+            except OSError as error:
+                if backup is not None:
+                    backup.unlink()
+                raise OSError(error.errno, f"cannot write {target}: {error.strerror}") from None
+            done.append((target, backup))
+    except BaseException:
+        for target, backup in reversed(done):
+            with contextlib.suppress(OSError):
+                if backup is None:
+                    target.unlink()
+                else:
+                    os.replace(backup, target)
+        raise
+    for _, backup in done:
+        if backup is not None:
+            with contextlib.suppress(OSError):
+                backup.unlink()
 
 
 def _fsync_folder(folder: pathlib.Path) -> None:

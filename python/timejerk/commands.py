@@ -224,9 +224,6 @@ def _topp_time(task: _core.Task) -> float | None:
 def pareto(args: argparse.Namespace) -> int:
     """`timejerk pareto TASK.toml`: the time-jerk front (beyond the paper) into pareto.csv and
     fig_pareto.png, both written all-or-nothing; 0 on success, else 1."""
-    import os
-    import tempfile
-
     from . import plots
     from ._files import atomic_write_set
     from .pareto import pareto as sweep
@@ -252,23 +249,18 @@ def pareto(args: argparse.Namespace) -> int:
     fig = plots.pareto_figure([(p.total_time, p.jerk) for p in front], marks, topp,
                               f"{pathlib.Path(args.task).stem}: time-jerk Pareto front "
                               "(beyond the paper)")
-    fd, png = tempfile.mkstemp(prefix=".fig_pareto.", suffix=".png", dir=out)
     try:
-        with os.fdopen(fd, "wb") as stream:
-            fig.savefig(stream, format="png", dpi=150)
-            stream.flush()
-            os.fsync(stream.fileno())
-        with atomic_write_set([out / "pareto.csv"]) as (csv,):
+        with atomic_write_set([out / "pareto.csv", out / "fig_pareto.png"],
+                              binary=[out / "fig_pareto.png"]) as (csv, png):
+            fig.savefig(png, format="png", dpi=150)
             csv.write("a,b,total_time_s,jerk,fitness,feasible,evaluations,status\n")
             for p in front:
                 r = p.result
                 csv.write(f"{p.a:.17g},{p.b:.17g},{r.total_time:.17g},{r.jerk:.17g},"
                           f"{r.fitness:.17g},{int(r.feasible)},{r.evaluations},"
                           f"{r.status.name}\n")
-        os.replace(png, out / "fig_pareto.png")
-    finally:
-        if os.path.exists(png):
-            os.unlink(png)
+    except OSError as error:
+        return _fail("pareto", str(error))
     print(f"{args.task}: {len(front)} Pareto points, T {front[0].total_time:.4g} .. "
           f"{front[-1].total_time:.4g} s, J {front[0].jerk:.4g} .. {front[-1].jerk:.4g}"
           + (f"; TOPP-RA time alone {topp:.4g} s" if topp is not None else "")

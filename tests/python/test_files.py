@@ -139,6 +139,40 @@ def test_atomic_write_set_renames_all_or_nothing(tmp_path):
             pass
 
 
+def test_a_failing_rename_puts_the_renamed_files_back(tmp_path, monkeypatch):
+    a, b, c = tmp_path / "a.txt", tmp_path / "b.txt", tmp_path / "c.txt"
+    a.write_text("old a")
+    c.write_text("old c")
+    real, calls = os.replace, []
+
+    def replace(src, dst):  # the third rename of the set fails (a full or read-only folder)
+        calls.append(dst)
+        if len(calls) == 3:
+            raise OSError(errno.EROFS, "Read-only file system")
+        return real(src, dst)
+
+    monkeypatch.setattr(_files.os, "replace", replace)
+    with pytest.raises(OSError, match=r"cannot write .*c\.txt: Read-only file system"):
+        with _files.atomic_write_set([a, b, c]) as streams:
+            for stream in streams:
+                stream.write("new")
+    monkeypatch.undo()
+    assert (a.read_text(), b.exists(), c.read_text()) == ("old a", False, "old c")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.txt", "c.txt"]
+
+
+def test_a_target_that_is_a_folder_changes_nothing(tmp_path):
+    a, b = tmp_path / "a.txt", tmp_path / "b.script"
+    a.write_text("old a")
+    b.mkdir()
+    with pytest.raises(IsADirectoryError, match=r"cannot write .*b\.script: it is a directory"):
+        with _files.atomic_write_set([a, b]) as streams:
+            for stream in streams:
+                stream.write("new")
+    assert a.read_text() == "old a" and b.is_dir()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.txt", "b.script"]
+
+
 def _full_disk(monkeypatch, after_bytes):
     """os.write and file writes raise ENOSPC once `after_bytes` were written in total."""
     written = [0]

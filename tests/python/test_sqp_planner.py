@@ -127,6 +127,14 @@ def test_pareto_command_writes_csv_and_figure(capsys, tmp_path):
     assert t == sorted(t)
     assert (out_dir / "fig_pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "5 Pareto points" in out
+    # a second run that cannot write the figure leaves the first run's pair untouched
+    before = (out_dir / "pareto.csv").read_bytes()
+    (out_dir / "fig_pareto.png").unlink()
+    (out_dir / "fig_pareto.png").mkdir()
+    assert main(["pareto", str(file), "--points", "3", "--out", str(out_dir)]) == 1
+    assert "fig_pareto.png: it is a directory" in capsys.readouterr().err
+    assert (out_dir / "pareto.csv").read_bytes() == before
+    assert sorted(p.name for p in out_dir.iterdir()) == ["fig_pareto.png", "pareto.csv"]
 
 
 def test_ctrl_c_stops_the_sqp(paper):
