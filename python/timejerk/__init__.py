@@ -46,6 +46,7 @@ from .export import (
     read_trajectory_json,
 )
 from .planning import optimize
+from .ros import export_bag, export_ros_yaml
 from .taskfile import TaskFile, load_task_file
 
 __all__ = [
@@ -58,8 +59,10 @@ __all__ = [
     "Error",
     "Evaluation",
     "EvaluationBatch",
+    "export_bag",
     "export_csv",
     "export_json",
+    "export_ros_yaml",
     "export_urscript",
     "InertiaSchedule",
     "Initialization",
