@@ -133,3 +133,12 @@ def max_abs(b: np.ndarray, groups: np.ndarray, count: int, rtol: float = 1e-9,
     both = np.concatenate([b, -b])
     up, low = max_value(both, np.concatenate([groups, groups]), count, rtol, atol)
     return np.maximum(up, 0.0), np.maximum(low, 0.0)
+
+
+def value_range(b: np.ndarray, groups: np.ndarray, count: int, rtol: float = 1e-9,
+                atol: float = 1e-15) -> tuple[np.ndarray, np.ndarray]:
+    """Certified (lo, hi), each (count,): every piece of a group stays within [lo, hi], and
+    lo, hi are within the tolerance of the true minimum and maximum."""
+    hi, _ = max_value(b, groups, count, rtol, atol)
+    neg, _ = max_value(-np.asarray(b, dtype=float), groups, count, rtol, atol)
+    return -neg, hi

@@ -182,6 +182,31 @@ def _ours_bernstein(spline: _core.JointSpline, a: np.ndarray, b: np.ndarray) -> 
     return bz.hermite_bernstein((b - a)[:, None], start, end)
 
 
+def position_range(x: Any, rtol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
+    """Certified (lowest, highest) position (n,) [rad] of trajectory x over continuous time."""
+    spline, _ = _spline(x)
+    t = spline.times
+    b = _ours_bernstein(spline, t[:-1], t[1:])  # (N, n, k+1)
+    groups = np.tile(np.arange(spline.dof), len(b))
+    return bz.value_range(b.reshape(-1, b.shape[-1]), groups, spline.dof, rtol)
+
+
+def position_violations(lowest: np.ndarray, highest: np.ndarray, lower: np.ndarray | None,
+                        upper: np.ndarray | None, joint_names=None, what: str = "") -> list[str]:
+    """'joint 3 (elbow_joint) reaches 3.2 rad, 0.0584 rad above its upper limit 3.14159' for
+    every joint whose certified range leaves [lower, upper]."""
+    found = []
+    for j in range(len(lowest)):
+        name = f"joint {j + 1}" + (f" ({joint_names[j]})" if joint_names is not None else "")
+        if lower is not None and lowest[j] < lower[j]:
+            found.append(f"{name}{what} reaches {lowest[j]:.6g} rad, {lower[j] - lowest[j]:.3g} "
+                         f"rad below its lower limit {lower[j]:.6g}")
+        if upper is not None and highest[j] > upper[j]:
+            found.append(f"{name}{what} reaches {highest[j]:.6g} rad, {highest[j] - upper[j]:.3g}"
+                         f" rad above its upper limit {upper[j]:.6g}")
+    return found
+
+
 def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation,
                rtol: float) -> np.ndarray:
     """Certified max |ours - executed| per (knot interval, joint): (K-1, n) [rad]."""
@@ -244,8 +269,9 @@ class ControllerCertificate(_Verdict):
     continuous time: maxima (n,) of |q'| [rad/s], |q''| [rad/s^2], |q'''| [rad/s^3] of the
     executed curve (upper bounds, never below the true maxima; within one piece for q''' and,
     in cubic mode, q''), the largest jump of q'' at a knot (n,) [rad/s^2] (cubic; linear: of q'
-    [rad/s] in ``velocity_jump``), its deviation from our trajectory (n,) [rad], per-interval
-    maxima (K-1, n) and the violations of the limits it was checked against."""
+    [rad/s] in ``velocity_jump``), its deviation from our trajectory (n,) [rad], its certified
+    lowest and highest positions (n,) [rad], per-interval maxima (K-1, n) and the violations of
+    the limits it was checked against."""
 
     interpolation: Interpolation
     knots: Knots
@@ -255,6 +281,8 @@ class ControllerCertificate(_Verdict):
     velocity_jump: np.ndarray
     acceleration_jump: np.ndarray
     max_deviation: np.ndarray
+    position_min: np.ndarray
+    position_max: np.ndarray
     interval_maxima: dict[str, np.ndarray]
     violations: list[str]
 
@@ -284,10 +312,11 @@ def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
 def certify_controller(x: Any, knots: Knots | None = None,
                        interpolation_mode: str | Interpolation = Interpolation.quintic,
                        vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
-                       rtol: float = 1e-9) -> ControllerCertificate:
+                       rtol: float = 1e-9, lower=None, upper=None) -> ControllerCertificate:
     """Certificate of the curve JTC executes from ``knots`` (default: our waypoints) of x (a
     Result, Trajectory or JointSpline), against vmax, amax, jmax (default: the task's; a
-    JointSpline needs them given) and max_deviation [rad] (None: not a limit)."""
+    JointSpline needs them given), max_deviation [rad] (None: not a limit) and the position
+    limits lower, upper (n,) [rad] (default: the robot's)."""
     spline, trajectory = _spline(x)
     mode = interpolation(interpolation_mode)
     if knots is None:
@@ -302,8 +331,8 @@ def certify_controller(x: Any, knots: Knots | None = None,
     for name in ("position", "velocity", "acceleration", "jerk"):
         if name != "position":
             b = bz.derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
-            upper, _ = bz.max_abs(b.reshape(K1 * n, -1), groups, K1 * n, rtol)
-            maxima[name] = upper.reshape(K1, n)
+            bound, _ = bz.max_abs(b.reshape(K1 * n, -1), groups, K1 * n, rtol)
+            maxima[name] = bound.reshape(K1, n)
     # jumps at interior knots: the derivative's end coefficient left vs start coefficient right
     vel = bz.derivative(pos, h[:, None])
     acc = bz.derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
@@ -312,7 +341,12 @@ def certify_controller(x: Any, knots: Knots | None = None,
     velocity_jump, acceleration_jump = jump(vel), jump(acc)
     deviation = _deviation(spline, knots, mode, rtol)
     maxima["deviation"] = deviation
-    found = []
+    lowest, highest = bz.value_range(pos.reshape(K1 * n, -1), np.tile(np.arange(n), K1), n, rtol)
+    if trajectory is not None:
+        limits = trajectory.task.robot.position_limits
+        lower = limits[:, 0] if lower is None else lower
+        upper = limits[:, 1] if upper is None else upper
+    found = position_violations(lowest, highest, lower, upper)
     names = [f"joint {j + 1}" for j in range(n)]
     checks = [("velocity", maxima["velocity"].max(axis=0), vmax, "vmax", "rad/s"),
               ("acceleration", maxima["acceleration"].max(axis=0), amax, "amax", "rad/s^2"),
@@ -336,7 +370,8 @@ def certify_controller(x: Any, knots: Knots | None = None,
                          f"{max_deviation:.3g}")
     return ControllerCertificate(
         mode, knots, maxima["velocity"].max(axis=0), maxima["acceleration"].max(axis=0),
-        maxima["jerk"].max(axis=0), velocity_jump, acceleration_jump, peak_dev, maxima, found)
+        maxima["jerk"].max(axis=0), velocity_jump, acceleration_jump, peak_dev, lowest, highest,
+        maxima, found)
 
 
 def controller_knots(x: Any, rate_hz: float | None = None,

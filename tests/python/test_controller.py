@@ -183,3 +183,21 @@ def test_servoj_stream_differences_stay_within_the_certified_maxima(paper):
     assert cert.summary().startswith("servoj (2501 targets every 8 ms)")
     with pytest.raises(ValueError, match="period"):
         ctl.servoj_certificate(paper, 0.0)
+
+
+def test_position_ranges_are_certified_against_dense_samples(paper):
+    t = np.linspace(0, paper.duration, 200_001)
+    q = paper.spline.evaluate(t, 0)
+    lo, hi = ctl.position_range(paper)
+    assert np.all(lo <= q.min(0)) and np.all(hi >= q.max(0))
+    assert np.allclose(lo, q.min(0), atol=1e-9) and np.allclose(hi, q.max(0), atol=1e-9)
+    cert = ctl.certify_controller(paper)
+    assert np.all(cert.position_min <= q.min(0) + 1e-5) and np.all(cert.position_max >= hi - 1e-5)
+    # a position limit inside the range names the joint and the excess
+    upper = hi.copy()
+    upper[2] = hi[2] - 0.01
+    found = ctl.position_violations(lo, hi, None, upper, ["a", "b", "elbow", "d", "e", "f"])
+    assert found == [f"joint 3 (elbow) reaches {hi[2]:.6g} rad, 0.01 rad above its upper limit "
+                     f"{upper[2]:.6g}"]
+    cert = ctl.certify_controller(paper, upper=upper)
+    assert not cert.within_limits and "joint 3 reaches" in cert.violations[0]
