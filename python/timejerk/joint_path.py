@@ -33,7 +33,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-DEFAULT_MAX_JOINT_STEP = 0.25  # [rad], as Task's default
+# [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
+# output (a few waypoints over a large motion) through
+DEFAULT_MAX_JOINT_STEP = math.pi / 2
 DUPLICATE_TOLERANCE = 1e-12    # [rad]
 
 
