@@ -47,6 +47,31 @@ TEST(Line, OrientationDefaultsToConstantAndIsNormalised) {
   EXPECT_EQ(line.end_orientation().coeffs(), Quaterniond::Identity().coeffs());
 }
 
+// Components whose squares overflow (1e300) or underflow (1e-300) still give the unit quaternion
+// or axis (the norm was inf or 0: orientation (0, 0, 0, 0) or "norm 0"); coordinates beyond 1e6 m
+// are named instead of overflowing into an infinite length or a "collinear (sine nan)".
+TEST(Line, HugeAndTinyQuaternionsNormaliseAndHugeCoordinatesAreNamed) {
+  for (const double scale : {1e300, 1e200, 1e154, 1e-300, 1e-320}) {
+    const Line line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(scale, scale, scale, scale));
+    EXPECT_NEAR((line.start_orientation().coeffs() - Eigen::Vector4d::Constant(0.5)).norm(), 0.0,
+                1e-15) << scale;
+    const Line down(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, scale, 0, 0));  // (x,y,z,w)
+    EXPECT_EQ(down.start_orientation().coeffs(), Eigen::Vector4d(1, 0, 0, 0)) << scale;
+  }
+  EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d(1e300, 0, 0)); }),
+            "Line: end must have coordinates within +-1e+06 m, got (1e+300, 0, 0)");
+  EXPECT_EQ(message_of([] {
+              Arc(Vector3d(1e200, 0, 0), Vector3d(0, 1e200, 0), Vector3d(-1e200, 0, 0),
+                  Quaterniond::Identity());
+            }),
+            "Arc: start must have coordinates within +-1e+06 m, got (1e+200, 0, 0)");
+  for (const double scale : {1e300, 1e-300}) {
+    const Arc arc = Arc::from_center(Vector3d::Zero(), Vector3d(0, 0, scale), kPi / 2,
+                                     Vector3d::UnitX(), Quaterniond::Identity());
+    EXPECT_EQ(arc.axis(), Vector3d::UnitZ()) << scale;
+  }
+}
+
 TEST(Line, SlerpTakesTheShorterArc) {
   // -q is the same orientation as q: the slerp must not swing through a full turn.
   const Quaterniond q1(-about_z(0.5).coeffs());
@@ -57,9 +82,9 @@ TEST(Line, SlerpTakesTheShorterArc) {
 TEST(Line, RejectsDegenerateInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(message_of([&] { Line(Vector3d(0, nan, 0), Vector3d::UnitX()); }),
-            "Line: p0[1] must be finite, got nan");
+            "Line: start[1] must be finite, got nan");
   EXPECT_EQ(message_of([] { Line(Vector3d::UnitX(), Vector3d::UnitX()); }),
-            "Line: p0 and p1 coincide (0 m apart; at least 1e-09 m needed)");
+            "Line: end coincides with start (0 m apart; at least 1e-09 m needed)");
   EXPECT_EQ(message_of([] { Line(Vector3d::Zero(), Vector3d::UnitX(), Quaterniond(0, 0, 0, 0)); }),
             "Line: start_orientation must be a quaternion with non-zero norm, got norm 0");
   EXPECT_EQ(message_of([&] {
@@ -111,12 +136,12 @@ TEST(Arc, FromCenterMatchesThreePoints) {
 TEST(Arc, RejectsDegenerateInput) {
   const Vector3d o = Vector3d::Zero(), x = Vector3d::UnitX(), y = Vector3d::UnitY();
   EXPECT_EQ(message_of([&] { Arc(o, 0.5 * x, x); }),
-            "Arc: p0, via and p1 are collinear (sine of the angle at via 0 < 1e-09); use a Line");
-  EXPECT_EQ(message_of([&] { Arc(o, o, x); }).substr(0, 27), "Arc: p0 and via coincide (0");
-  EXPECT_EQ(message_of([&] { Arc(o, x, x); }).substr(0, 27), "Arc: via and p1 coincide (0");
-  EXPECT_EQ(message_of([&] { Arc(o, x, o); }).substr(0, 26), "Arc: p0 and p1 coincide (0");
+            "Arc: via is collinear with start and end (sine of the angle at via 0 < 1e-09); use a Line");
+  EXPECT_EQ(message_of([&] { Arc(o, o, x); }).substr(0, 32), "Arc: via coincides with start (0");
+  EXPECT_EQ(message_of([&] { Arc(o, x, x); }).substr(0, 30), "Arc: end coincides with via (0");
+  EXPECT_EQ(message_of([&] { Arc(o, x, o); }).substr(0, 32), "Arc: end coincides with start (0");
   EXPECT_EQ(message_of([&] { Arc(o, x, Vector3d(std::nan(""), 0, 0)); }),
-            "Arc: p1[0] must be finite, got nan");
+            "Arc: end[0] must be finite, got nan");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, o, 1.0, x); }),
             "Arc: axis must be non-zero, got norm 0");
   EXPECT_EQ(message_of([&] { Arc::from_center(o, y, 7.0, x); }),
@@ -177,14 +202,14 @@ TEST(Path, ContinuityErrorsNameTheJunction) {
   auto segments = hairpin(q);
   segments[2] = Line(Vector3d(1.001, 1, 0), Vector3d(0, 1, 0));
   EXPECT_EQ(message_of([&] { Path{segments}; }),
-            "between segments 2 and 3: segment 3 starts 0.001 m from the end of segment 2 "
-            "(at most 1e-09 m allowed)");
+            "between segments 2 and 3: segment 3's start is 0.001 m from the end of the previous "
+            "segment (at most 1e-09 m allowed)");
   // An orientation jump of 0.01 rad.
   segments = hairpin(q);
   segments[1] = Arc(Vector3d(1, 0, 0), Vector3d(1.5, 0.5, 0), Vector3d(1, 1, 0), about_z(0.01));
   EXPECT_EQ(message_of([&] { Path{segments}; }),
             "between segments 1 and 2: orientation jumps 0.01 rad (0.573 deg; at most 1e-09 rad "
-            "allowed); start segment 2 with the end orientation of segment 1");
+            "allowed); start the segment with the end orientation of the previous one");
   // Just inside the tolerances: a 0.9 deg kink, a 0.5e-9 m gap, q and -q.
   const double k = 0.9 * kPi / 180;
   EXPECT_NO_THROW(Path({Line(Vector3d(0, 0, 0), Vector3d(1, 0, 0), about_z(0.2)),

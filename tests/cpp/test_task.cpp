@@ -64,7 +64,7 @@ TEST(Task, BadSettingsNameTheField) {
   };
   TaskSettings s = paper().settings();
   s.intervals = 0;
-  EXPECT_EQ(message(s), "intervals must be in [1, 1000000], got 0");
+  EXPECT_EQ(message(s), "intervals must be in [1, 100000], got 0");
   s = paper().settings();
   s.amax = Eigen::VectorXd::Constant(6, 2.0);
   s.amax[4] = 0.0;
@@ -96,23 +96,23 @@ TEST(Task, JumpBetweenWaypointsIsUnreachable) {
 
 TEST(Planner, UniformIsTheBaselineAndSwarmsBeatIt) {
   PlanOptions options;
-  options.method = PlanMethod::uniform;
+  options.method = Method::uniform;
   const Result uniform = optimize(paper(), options);
-  EXPECT_EQ(uniform.dt, paper().uniform_dt());
+  EXPECT_EQ(uniform.dt(), paper().uniform_dt());
   EXPECT_TRUE(uniform.evaluation.feasible);
-  options.method = PlanMethod::hpso;
+  options.method = Method::hpso;
   options.swarm.particles = 20;
   options.swarm.iterations = 40;
   const Result hpso = optimize(paper(), options);
   EXPECT_TRUE(hpso.evaluation.feasible);
   EXPECT_LT(hpso.evaluation.fitness, uniform.evaluation.fitness);
-  EXPECT_EQ(hpso.evaluations, 800);
-  EXPECT_EQ(hpso.trajectory.dt(), hpso.dt);
+  EXPECT_EQ(hpso.swarm.evaluations, 800);
+  EXPECT_EQ(hpso.trajectory.dt(), hpso.dt());
 }
 
 TEST(Planner, ThreadCountDoesNotChangeTheResult) {
   PlanOptions options;
-  options.method = PlanMethod::pso;
+  options.method = Method::pso;
   options.swarm.particles = 16;
   options.swarm.iterations = 30;
   options.swarm.seed = 11;
@@ -120,9 +120,9 @@ TEST(Planner, ThreadCountDoesNotChangeTheResult) {
   const Result serial = optimize(paper(), options);
   options.swarm.threads = 2;
   const Result parallel = optimize(paper(), options);
-  EXPECT_EQ(serial.dt, parallel.dt);
-  EXPECT_EQ(serial.history, parallel.history);
-  EXPECT_EQ(serial.mean_history, parallel.mean_history);
+  EXPECT_EQ(serial.dt(), parallel.dt());
+  EXPECT_EQ(serial.swarm.history, parallel.swarm.history);
+  EXPECT_EQ(serial.swarm.mean_history, parallel.swarm.mean_history);
 }
 
 TEST(Trajectory, SamplesEndAtRestAndCheckAgreesWithTheObjective) {
@@ -160,6 +160,18 @@ TEST(Trajectory, CheckEndsOnAVeryLongPath) {
                   Eigen::VectorXd::Zero(1), s);
   const TrajectoryCheck check = check_trajectory(Trajectory(task, task.uniform_dt()), 1.0);
   EXPECT_LT(check.max_position_deviation, 1e-6);  // the cart moves exactly along the line
+}
+
+// A rate below 1e-6 / T: the grid is t = 0 alone and the end is appended (the end-on-grid test
+// overwrote t = 0 with T, so sample(1e-9) was the end only).
+TEST(Trajectory, TinyRatesKeepTheFirstSample) {
+  const Trajectory trajectory(paper(), paper().uniform_dt());
+  for (const double rate : {1e-9, 1e-20, 1e-300}) {
+    const TrajectorySamples s = trajectory.sample(rate);
+    ASSERT_EQ(s.t.size(), 2) << rate;
+    EXPECT_EQ(s.t[0], 0.0);
+    EXPECT_EQ(s.t[1], trajectory.duration());
+  }
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ SERVOJ = re.compile(r"^  servoj\(\[([^\]]*)\], 0, 0, ([0-9.e-]+), ([0-9.]+), ([0
 
 
 @pytest.fixture(scope="module")
-def task():
-    return Task.paper().replace(intervals=30)
+def task(paper):
+    return paper.replace(intervals=30)
 
 
 @pytest.fixture(scope="module")
@@ -215,7 +215,7 @@ def test_export_all_writes_each_format_once_checked(tmp_path, result):
 
 @pytest.mark.parametrize("formats", [["json", "csv"], ["urscript", "json", "csv"]])
 def test_export_all_writes_nothing_when_a_later_format_fails(tmp_path, result, formats):
-    with pytest.raises(ValueError, match="rate must be finite and > 0, got 0"):
+    with pytest.raises(ValueError, match=r"rate_hz must be finite and in \(0, 10000\] Hz, got 0.0"):
         export_all(result, tmp_path / "out", "x", formats, rate_hz=0.0)
     assert not (tmp_path / "out").exists()
 
@@ -238,5 +238,5 @@ def test_json_reader_names_a_malformed_field(tmp_path, result, field, value, mes
 def test_json_reader_names_a_file_that_is_not_text(tmp_path):
     file = tmp_path / "t.json"
     file.write_bytes(b"\xff\xfe{}")
-    with pytest.raises(ValueError, match=re.escape(f"{file}: not valid JSON: 'utf-8' codec")):
+    with pytest.raises(ValueError, match=re.escape(f"path: '{file}' is not UTF-8 text")):
         read_trajectory_json(file)
