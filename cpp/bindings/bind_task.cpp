@@ -86,6 +86,52 @@ std::string task_signature() {
                 ", degree=", d.degree, ",\n     max_joint_step=", f(d.max_joint_step), ")");
 }
 
+// Task.from_joint_path: vmax defaults to the robot's URDF velocity limits; amax is required
+// (a URDF has no acceleration limits).
+Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
+                     const py::object& joint_names, const py::object& duration,
+                     const py::kwargs& settings) {
+  Eigen::MatrixXd q = to_matrix(waypoints, "waypoints");
+  std::optional<Robot> r;
+  if (!robot.is_none()) r = cast_or_raise<Robot>(robot, "robot", "timejerk.Robot or None");
+  std::vector<std::string> names;
+  if (!joint_names.is_none()) {
+    if (py::isinstance<py::str>(joint_names) || !py::isinstance<py::sequence>(joint_names))
+      argument_error("joint_names", "", "must be a list of names or None, got ",
+                     short_repr(joint_names));
+    for (const auto& name : joint_names) {
+      if (!py::isinstance<py::str>(name) || name.cast<std::string>().empty())
+        argument_error("joint_names", "", "must be non-empty strings, got ", short_repr(name));
+      names.push_back(name.cast<std::string>());
+    }
+  }
+  TaskSettings s;
+  bool has_vmax = false, has_amax = false;
+  for (const auto& [key, value] : settings) {
+    const auto name = key.cast<std::string>();
+    if (name == "intervals")
+      argument_error("intervals", "", "is not a setting of a joint-space task (its waypoints "
+                     "give N)");
+    set_setting(s, name, value);
+    has_vmax |= name == "vmax";
+    has_amax |= name == "amax";
+  }
+  if (!has_vmax) {
+    if (!r || !r->velocity_limits().allFinite())
+      argument_error("vmax", "", "is required [rad/s]: ",
+                     r ? concat("robot ", r->name(), " has no velocity limit for every joint")
+                       : std::string("no robot given"));
+    s.vmax = r->velocity_limits();
+  }
+  if (!has_amax)
+    argument_error("amax", "", "is required for a joint-space task [rad/s^2] (a URDF has no "
+                   "acceleration limits)");
+  std::optional<double> T;
+  if (!duration.is_none()) T = to_double(duration, "duration");
+  py::gil_scoped_release release;
+  return Task::from_joint_path(std::move(q), std::move(r), std::move(s), std::move(names), T);
+}
+
 void bind_task_class(py::module_& m) {
   py::class_<Task>(m, "Task", R"doc(
 An immutable planning task: a robot, a Cartesian path, the S-curve time scale that samples it at
@@ -111,6 +157,28 @@ amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or one per join
 fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad].
 )doc")
                .c_str())
+      .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
+                  py::arg("robot") = py::none(), py::arg("joint_names") = py::none(),
+                  py::arg("duration") = py::none(), R"doc(
+A joint-space task: the waypoints are given (no Cartesian path, no IK).
+
+Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, *, vmax=..., amax=...,
+                     jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=0.25,
+                     accel_fraction=0.25, jerk_fraction=1/3)
+
+waypoints (M, n) [rad], M >= 2: N = M - 1 intervals. robot (optional): its joint names, its
+position limits (every waypoint must lie within them) and its URDF velocity limits as the
+default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
+uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
+(accel_fraction, jerk_fraction) over the waypoints' cumulative distance sum max_j |dq_j| / vmax_j,
+so that the motion starts and ends smoothly however dense the waypoints. duration: its total T
+[s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
+T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
+jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_scale or
+arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
+waypoint, one outside the position limits or a step larger than max_joint_step (naming the
+waypoint and the joint).
+)doc")
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
 The paper's experiment on our own path: UR10, N = 100, T_uniform = 20 s, vmax = 1 rad/s,
@@ -139,6 +207,10 @@ acceleration at about two thirds of amax.
                else set_setting(s, name, value);
              }
              py::gil_scoped_release release;
+             if ((robot || path || q0) && !task.has_path())
+               argument_error(robot ? "robot" : path ? "path" : "initial_configuration", "",
+                              "cannot be replaced in a joint-space task: build another with "
+                              "Task.from_joint_path");
              if (robot || path || q0)
                return Task(robot ? *robot : task.robot(), path ? *path : task.path(),
                            q0 ? *q0 : task.initial_configuration(), s);
@@ -150,11 +222,18 @@ initial_configuration, or any setting of the constructor. The waypoints are re-s
 the geometry or the sampling changed (robot, path, initial_configuration, intervals, duration,
 accel_fraction, jerk_fraction, max_joint_step).
 )doc")
-      .def_property_readonly("robot", &Task::robot, "The robot.")
-      .def_property_readonly("path", &Task::path, "The Cartesian path.")
+      .def_property_readonly(
+          "robot", [](const Task& t) { return t.has_robot() ? py::cast(t.robot()) : py::none(); },
+          "The robot (None for a joint-space task without one).")
+      .def_property_readonly(
+          "path", [](const Task& t) { return t.has_path() ? py::cast(t.path()) : py::none(); },
+          "The Cartesian path (None for a joint-space task).")
+      .def_property_readonly("joint_names", &Task::joint_names,
+                             "(n,) joint names (the robot's, or given to from_joint_path).")
       .def_property_readonly("initial_configuration", &Task::initial_configuration,
-                             "(n,) the IK seed of the first waypoint [rad].")
-      .def_property_readonly("dof", [](const Task& t) { return t.robot().dof(); }, "n, joints.")
+                             "(n,) the IK seed of the first waypoint [rad] (joint-space: the "
+                             "first waypoint).")
+      .def_property_readonly("dof", &Task::dof, "n, joints.")
       .def_property_readonly("intervals", [](const Task& t) { return t.settings().intervals; },
                              "N, the number of time intervals (N + 1 waypoints).")
       .def_property_readonly("duration", [](const Task& t) { return t.settings().duration; },
@@ -178,19 +257,30 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly("max_joint_step",
                              [](const Task& t) { return t.settings().max_joint_step; },
                              "Largest joint change between neighbouring waypoints [rad].")
-      .def_property_readonly("time_scale", &Task::time_scale,
-                             "The S-curve s(t) over the path length and duration.")
+      .def_property_readonly(
+          "time_scale",
+          [](const Task& t) { return t.has_path() ? py::cast(t.time_scale()) : py::none(); },
+          "The S-curve s(t) over the path length and duration (None for a joint-space task).")
       .def_property_readonly("uniform_dt", &Task::uniform_dt,
-                             "(N,) all equal to duration / N [s].")
-      .def_property_readonly("times", &Task::times, "(N+1,) uniform sample times [s].")
-      .def_property_readonly("arc_lengths", &Task::arc_lengths,
-                             "(N+1,) arc lengths s(t_i) of the waypoints [m].")
+                             "(N,) the baseline dt, summing to duration [s]: all equal to "
+                             "duration / N (joint-space: the S-curve over the waypoints).")
+      .def_property_readonly("times", &Task::times,
+                             "(N+1,) baseline times: cumulative uniform_dt from 0 [s].")
+      .def_property_readonly(
+          "arc_lengths",
+          [](const Task& t) { return t.has_path() ? py::cast(t.arc_lengths()) : py::none(); },
+          "(N+1,) arc lengths s(t_i) of the waypoints [m] (None for a joint-space task).")
       .def_property_readonly("waypoints", &Task::waypoints, "(N+1, n) joint waypoints [rad].")
       .def_property_readonly("objective", &Task::objective,
                              "The TimeJerkObjective of these waypoints, limits, weights, degree.")
       .def("__copy__", [](const Task& t) { return t; })
       .def("__deepcopy__", [](const Task& t, const py::dict&) { return t; }, py::arg("memo"))
       .def("__repr__", [](const Task& t) {
+        if (!t.has_path())
+          return concat("Task(joint path of ", t.waypoints().rows(), " waypoints x ", t.dof(),
+                        " joints, robot=", t.has_robot() ? t.robot().name() : "None",
+                        ", duration=", t.settings().duration, ", degree=", t.settings().degree,
+                        ")");
         return concat("Task(robot=", t.robot().name(), ", path=", t.path().segments().size(),
                       " segments / ", t.path().length(), " m, intervals=", t.settings().intervals,
                       ", duration=", t.settings().duration, ", degree=", t.settings().degree, ")");
@@ -207,8 +297,9 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("qddd", &TrajectorySamples::qddd, "(m, n) joint jerks [rad/s^3].")
       .def("__len__", [](const TrajectorySamples& s) { return s.t.size(); });
 
-  py::class_<TrajectoryCheck>(m, "TrajectoryCheck",
-                              "What Trajectory.check found (the check made before every export).")
+  auto check =
+      py::class_<TrajectoryCheck>(m, "TrajectoryCheck",
+                                  "What Trajectory.check found (the check made before every export).")
       .def_readonly("rate", &TrajectoryCheck::rate, "Sampling rate [Hz].")
       .def_readonly("sampled_max_velocity", &TrajectoryCheck::sampled_max_velocity,
                     "(n,) max |q'| over the samples [rad/s].")
@@ -221,7 +312,8 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("within_limits", &TrajectoryCheck::within_limits,
                     "The certified maxima (hence every sample) are within the task's limits.")
       .def_readonly("max_position_deviation", &TrajectoryCheck::max_position_deviation,
-                    "Max distance of the executed tool position from the path [m].")
+                    "Max distance of the executed tool position from the path [m] (0 for a "
+                    "joint-space task: it has no path).")
       .def_readonly("max_orientation_deviation", &TrajectoryCheck::max_orientation_deviation,
                     "Max rotation angle of the executed tool from the path's orientation [rad].")
       .def_readonly("worst_time", &TrajectoryCheck::worst_time,
@@ -270,6 +362,11 @@ deviation of the executed tool path FK(q(t)) from the task's Cartesian path betw
         return concat("Trajectory(duration=", t.duration(), ", intervals=", t.dt().size(),
                       ", degree=", t.degree(), ")");
       });
+  // after Trajectory, so that the signature names its type
+  check.def_property_readonly(
+      "trajectory", [](const TrajectoryCheck& c) { return *c.trajectory; },
+      "The Trajectory that was checked (TrajectoryCheck.controller, attached in Python, "
+      "certifies what a controller executes from it).");
 }
 
 void bind_planner(py::module_& m) {

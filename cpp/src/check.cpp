@@ -51,6 +51,8 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   out.sampled_max_jerk = samples.qddd.cwiseAbs().colwise().maxCoeff().transpose();
   out.certified = task.objective().evaluate(trajectory.dt());
   out.within_limits = out.certified.feasible;
+  out.trajectory = std::make_shared<const Trajectory>(trajectory);
+  if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
 
   const Eigen::VectorXd times = trajectory.times();
   const Eigen::VectorXd& s = task.arc_lengths();

@@ -4,7 +4,9 @@
 #include "timejerk/interrupt.hpp"
 #include "timejerk/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace timejerk {
@@ -43,15 +45,148 @@ Task::Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSe
       path_(std::move(path)),
       initial_configuration_(std::move(initial_configuration)),
       settings_(std::move(settings)),
-      time_scale_(make_time_scale(path_, settings_)) {
-  require_size(initial_configuration_, robot_.dof(), "initial_configuration");
+      time_scale_(make_time_scale(*path_, settings_)) {
+  require_size(initial_configuration_, robot_->dof(), "initial_configuration");
   require_finite(initial_configuration_, "initial_configuration");
+  joint_names_ = robot_->joint_names();
+  waypoints_.resize(0, robot_->dof());
   broadcast_limits();
   solve_waypoints();
 }
 
+Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
+                           TaskSettings settings, std::vector<std::string> joint_names,
+                           std::optional<double> duration) {
+  if (waypoints.rows() < 2 || waypoints.cols() < 1)
+    argument_error("waypoints", "", "must be (M, n) with M >= 2 and n >= 1, got (",
+                   waypoints.rows(), ", ", waypoints.cols(), ")");
+  if (waypoints.rows() - 1 > kMaxIntervals)
+    argument_error("waypoints", "", "must be at most ", kMaxIntervals + 1, " rows, got ",
+                   waypoints.rows());
+  const auto n = static_cast<int>(waypoints.cols());
+  if (robot && robot->dof() != n)
+    argument_error("waypoints", "", "have ", n, " joints but robot ", robot->name(), " has ",
+                   robot->dof());
+  if (joint_names.empty()) {
+    if (robot) {
+      joint_names = robot->joint_names();
+    } else {
+      for (int j = 1; j <= n; ++j) joint_names.push_back(concat("joint_", j));
+    }
+  }
+  if (static_cast<int>(joint_names.size()) != n)
+    argument_error("joint_names", "", "must name the ", n, " joints, got ", joint_names.size());
+  Task task;
+  task.robot_ = std::move(robot);
+  task.joint_names_ = std::move(joint_names);
+  task.waypoints_ = std::move(waypoints);
+  settings.intervals = static_cast<int>(task.waypoints_.rows()) - 1;
+  task.auto_duration_ = !duration.has_value();
+  if (duration) settings.duration = *duration;
+  task.settings_ = checked(settings);
+  task.initial_configuration_ = task.waypoints_.row(0).transpose();
+  task.arc_lengths_ = Eigen::VectorXd::Zero(task.waypoints_.rows());
+  task.check_joint_path();
+  task.broadcast_limits();
+  task.baseline_shape();
+  if (task.auto_duration_) task.shortest_uniform_duration();
+  return task;
+}
+
+void Task::baseline_shape() {
+  const Eigen::MatrixXd& q = waypoints_;
+  const Eigen::Index N = q.rows() - 1;
+  Eigen::VectorXd sigma(N + 1);  // cumulative time-like distance
+  sigma[0] = 0.0;
+  for (Eigen::Index i = 1; i <= N; ++i)
+    sigma[i] = sigma[i - 1] +
+               ((q.row(i) - q.row(i - 1)).cwiseAbs().transpose().array() / vmax_.array()).maxCoeff();
+  shape_ = Eigen::VectorXd::Constant(N, 1.0 / static_cast<double>(N));
+  if (!(sigma[N] > 0.0)) return;  // at rest throughout: uniform
+  const SCurve scale = SCurve::with_duration(sigma[N], 1.0, settings_.accel_fraction,
+                                             settings_.jerk_fraction);
+  Eigen::VectorXd t(N + 1);  // t_i with s(t_i) = sigma_i, by bisection (s is increasing)
+  t[0] = 0.0;
+  t[N] = 1.0;
+  for (Eigen::Index i = 1; i < N; ++i) {
+    double lo = t[i - 1], hi = 1.0;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (scale.evaluate(mid).position < sigma[i] ? lo : hi) = mid;
+    }
+    t[i] = 0.5 * (lo + hi);
+  }
+  // A repeated (or nearly repeated) waypoint would get dt ~ 0, which the spline system cannot
+  // take; no interval gets less than 1e-3 of the uniform one.
+  shape_ = (t.tail(N) - t.head(N)).cwiseMax(1e-3 / static_cast<double>(N));
+  shape_ /= shape_.sum();
+}
+
+void Task::check_joint_path() const {
+  const Eigen::MatrixXd& q = waypoints_;
+  for (Eigen::Index i = 0; i < q.rows(); ++i)
+    for (Eigen::Index j = 0; j < q.cols(); ++j)
+      if (!std::isfinite(q(i, j)))
+        argument_error("waypoints", concat("[", i, ", ", j, "]"), "(waypoint ", i, ", joint ",
+                       j + 1, " ", joint_names_[j], ") must be finite, got ", q(i, j));
+  if (robot_) {
+    const Eigen::MatrixX2d limits = robot_->position_limits();
+    for (Eigen::Index i = 0; i < q.rows(); ++i)
+      for (Eigen::Index j = 0; j < q.cols(); ++j)
+        if (q(i, j) < limits(j, 0) || q(i, j) > limits(j, 1))
+          argument_error("waypoints", concat("[", i, ", ", j, "]"), "(waypoint ", i, ", joint ",
+                         j + 1, " ", joint_names_[j], ") at ", q(i, j),
+                         " rad is outside its position limits [", limits(j, 0), ", ",
+                         limits(j, 1), "] by ",
+                         std::max(limits(j, 0) - q(i, j), q(i, j) - limits(j, 1)), " rad");
+  }
+  for (Eigen::Index i = 1; i < q.rows(); ++i) {
+    Eigen::Index j = 0;
+    const double step = (q.row(i) - q.row(i - 1)).cwiseAbs().maxCoeff(&j);
+    if (step > settings_.max_joint_step)
+      argument_error("waypoints", concat("[", i, ", ", j, "]"), "(waypoint ", i, ", joint ",
+                     j + 1, " ", joint_names_[j], ") jumps ", step, " rad from waypoint ", i - 1,
+                     " (max_joint_step ", settings_.max_joint_step, " rad)");
+  }
+}
+
+// The spline through the waypoints at dt = c shape is q(t / c) for the one at dt = shape, so
+// its maxima scale as c^-1, c^-2, c^-3: the smallest c within every limit is closed form. The
+// certified maxima carry a relative tolerance, so c is then raised until evaluate() agrees.
+void Task::shortest_uniform_duration() {
+  const TimeJerkObjective unit(waypoints_, vmax_, amax_, jmax_, settings_.a, settings_.b,
+                               settings_.degree);
+  const Evaluation e = unit.evaluate(shape_);
+  double c = 0.0;
+  for (int j = 0; j < dof(); ++j) {
+    c = std::max(c, e.max_velocity[j] / vmax_[j]);
+    c = std::max(c, std::sqrt(e.max_acceleration[j] / amax_[j]));
+    if (jmax_) c = std::max(c, std::cbrt(e.max_jerk[j] / (*jmax_)[j]));
+  }
+  if (!(c > 0.0)) c = 1.0;  // a path at rest
+  c *= 1.0 + 1e-6;
+  for (int attempt = 0; attempt < 60 && !unit.evaluate(c * shape_).feasible; ++attempt)
+    c *= 1.0 + 1e-4;
+  settings_.duration = c;
+}
+
+const Robot& Task::robot() const {
+  if (!robot_) throw std::logic_error("this joint-space task has no robot");
+  return *robot_;
+}
+
+const Path& Task::path() const {
+  if (!path_) throw std::logic_error("a joint-space task has no Cartesian path");
+  return *path_;
+}
+
+const SCurve& Task::time_scale() const {
+  if (!time_scale_) throw std::logic_error("a joint-space task has no time scale");
+  return *time_scale_;
+}
+
 void Task::broadcast_limits() {
-  const Eigen::Index n = robot_.dof();
+  const Eigen::Index n = dof();
   vmax_ = broadcast(settings_.vmax, n, "vmax");
   amax_ = broadcast(settings_.amax, n, "amax");
   require_positive(vmax_, "vmax");
@@ -65,22 +200,42 @@ void Task::broadcast_limits() {
 
 Task Task::with_settings(const TaskSettings& settings) const {
   Task copy = *this;
+  if (!path_) {  // joint-space: the waypoints fix N; the baseline follows the limits
+    TaskSettings s = settings;
+    if (s.intervals != settings_.intervals)
+      argument_error("intervals", "", "of a joint-space task are its waypoints - 1 = ",
+                     settings_.intervals, ", got ", s.intervals);
+    if (s.duration != settings_.duration) copy.auto_duration_ = false;
+    copy.settings_ = checked(s);
+    copy.check_joint_path();
+    copy.broadcast_limits();
+    copy.baseline_shape();
+    if (copy.auto_duration_) copy.shortest_uniform_duration();
+    return copy;
+  }
   copy.settings_ = checked(settings);
   copy.broadcast_limits();
   if (!same_sampling(settings_, settings)) {
-    copy.time_scale_ = make_time_scale(path_, settings);
+    copy.time_scale_ = make_time_scale(*path_, settings);
     copy.solve_waypoints();
   }
   return copy;
 }
 
 Eigen::VectorXd Task::uniform_dt() const {
+  if (!path_) return settings_.duration * shape_;
   return Eigen::VectorXd::Constant(settings_.intervals, settings_.duration / settings_.intervals);
 }
 
 Eigen::VectorXd Task::times() const {
   const int N = settings_.intervals;
   Eigen::VectorXd t(N + 1);
+  if (!path_) {
+    const Eigen::VectorXd dt = uniform_dt();
+    t[0] = 0.0;
+    for (int i = 0; i < N; ++i) t[i + 1] = t[i] + dt[i];
+    return t;
+  }
   for (int i = 0; i <= N; ++i) t[i] = settings_.duration * i / N;
   return t;
 }
@@ -92,21 +247,21 @@ TimeJerkObjective Task::objective() const {
 
 void Task::solve_waypoints() {
   const int N = settings_.intervals;
-  const auto segment = [this](double s) { return static_cast<int>(path_.locate(s).first); };
-  const int n = robot_.dof();
+  const auto segment = [this](double s) { return static_cast<int>(path_->locate(s).first); };
+  const int n = robot_->dof();
   const Eigen::VectorXd t = times();
-  const Eigen::MatrixX2d limits = robot_.position_limits();
+  const Eigen::MatrixX2d limits = robot_->position_limits();
   arc_lengths_.resize(N + 1);
   waypoints_.resize(N + 1, n);
   Eigen::VectorXd previous = initial_configuration_;
   for (int i = 0; i <= N; ++i) {
     if (i % 256 == 255) poll_interrupt();  // Ctrl-C stops a large N within ~10 ms
     // The last sample is the path's end exactly, not the S-curve's rounding of it.
-    const double s = i == N ? path_.length() : time_scale_.evaluate(t[i]).position;
+    const double s = i == N ? path_->length() : time_scale_->evaluate(t[i]).position;
     arc_lengths_[i] = s;
     Eigen::VectorXd q;
     try {
-      q = robot_.ik(path_.pose(s), previous);
+      q = robot_->ik(path_->pose(s), previous);
     } catch (const UnreachableError& e) {
       throw UnreachableError(concat("waypoint ", i, " of 0..", N, " (s = ", s, " m): ", e.what()),
                              i, e.joint, segment(s));
@@ -114,7 +269,7 @@ void Task::solve_waypoints() {
     for (int j = 0; j < n; ++j) {
       if (q[j] < limits(j, 0) || q[j] > limits(j, 1))
         throw UnreachableError(concat("waypoint ", i, " of 0..", N, ": joint ", j + 1, " (",
-                                      robot_.joint_names()[j], ") at ", q[j],
+                                      joint_names_[j], ") at ", q[j],
                                       " rad is outside its position limits [", limits(j, 0), ", ",
                                       limits(j, 1), "]"),
                                i, j, segment(s));
@@ -125,7 +280,7 @@ void Task::solve_waypoints() {
       if (jump > settings_.max_joint_step)
         throw UnreachableError(concat(
             "waypoint ", i, " of 0..", N, " (s = ", s, " m): joint ", j + 1, " (",
-            robot_.joint_names()[j], ") jumps ", jump, " rad from waypoint ", i - 1,
+            joint_names_[j], ") jumps ", jump, " rad from waypoint ", i - 1,
             " (max_joint_step ", settings_.max_joint_step,
             " rad): the path crosses a singularity or leaves the workspace"),
             i, static_cast<int>(j), segment(s));

@@ -49,6 +49,8 @@ from .export import (
     read_trajectory_json,
 )
 from .planning import optimize
+from .controller import certify_controller as _certify_controller
+from .retime import PositionLimitError, load_joint_path, retime
 from .ros import export_bag, export_ros_yaml
 from .taskfile import TaskFile, dump_task, load_task, load_task_file
 
@@ -57,6 +59,11 @@ Task.from_toml = staticmethod(load_task)
 Task.from_toml.__doc__ = ("Task.from_toml(path) -> Task: the task of a TOML task file (format: "
                           "timejerk.taskfile); ValueError naming the key for a malformed file.")
 Task.to_toml = dump_task
+# What a controller executes from a checked trajectory (timejerk.controller), likewise above it.
+TrajectoryCheck.controller = property(
+    lambda check: _certify_controller(check.trajectory),
+    doc="What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots "
+        "(quintic): a timejerk.controller.ControllerCertificate, computed on access.")
 
 __all__ = [
     "Arc",
@@ -77,6 +84,7 @@ __all__ = [
     "JointSpline",
     "JointType",
     "Line",
+    "load_joint_path",
     "load_task_file",
     "load_trajectory_json",
     "Method",
@@ -84,8 +92,10 @@ __all__ = [
     "ParticleSwarm",
     "Path",
     "PlanOptions",
+    "PositionLimitError",
     "read_trajectory_json",
     "Result",
+    "retime",
     "Robot",
     "SCurve",
     "SwarmOptions",

@@ -1183,6 +1183,28 @@ class Task:
     the joint and the jump, and the error's fields waypoint, joint and segment give them 0-based.
     """
     @staticmethod
+    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, **kwargs) -> Task:
+        """
+        A joint-space task: the waypoints are given (no Cartesian path, no IK).
+        
+        Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, *, vmax=..., amax=...,
+                             jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=0.25,
+                             accel_fraction=0.25, jerk_fraction=1/3)
+        
+        waypoints (M, n) [rad], M >= 2: N = M - 1 intervals. robot (optional): its joint names, its
+        position limits (every waypoint must lie within them) and its URDF velocity limits as the
+        default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
+        uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
+        (accel_fraction, jerk_fraction) over the waypoints' cumulative distance sum max_j |dq_j| / vmax_j,
+        so that the motion starts and ends smoothly however dense the waypoints. duration: its total T
+        [s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
+        T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
+        jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_scale or
+        arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
+        waypoint, one outside the position limits or a step larger than max_joint_step (naming the
+        waypoint and the joint).
+        """
+    @staticmethod
     def from_toml(path: str | pathlib.Path) -> _core.Task:
         """
         Task.from_toml(path) -> Task: the task of a TOML task file (format: timejerk.taskfile); ValueError naming the key for a malformed file.
@@ -1251,9 +1273,9 @@ class Task:
         (n,) joint acceleration limits [rad/s^2].
         """
     @property
-    def arc_lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def arc_lengths(self) -> typing.Any:
         """
-        (N+1,) arc lengths s(t_i) of the waypoints [m].
+        (N+1,) arc lengths s(t_i) of the waypoints [m] (None for a joint-space task).
         """
     @property
     def b(self) -> float:
@@ -1278,7 +1300,7 @@ class Task:
     @property
     def initial_configuration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (n,) the IK seed of the first waypoint [rad].
+        (n,) the IK seed of the first waypoint [rad] (joint-space: the first waypoint).
         """
     @property
     def intervals(self) -> int:
@@ -1296,6 +1318,11 @@ class Task:
         (n,) joint jerk limits [rad/s^3], or None.
         """
     @property
+    def joint_names(self) -> list[str]:
+        """
+        (n,) joint names (the robot's, or given to from_joint_path).
+        """
+    @property
     def max_joint_step(self) -> float:
         """
         Largest joint change between neighbouring waypoints [rad].
@@ -1306,29 +1333,29 @@ class Task:
         The TimeJerkObjective of these waypoints, limits, weights, degree.
         """
     @property
-    def path(self) -> Path:
+    def path(self) -> typing.Any:
         """
-        The Cartesian path.
-        """
-    @property
-    def robot(self) -> Robot:
-        """
-        The robot.
+        The Cartesian path (None for a joint-space task).
         """
     @property
-    def time_scale(self) -> SCurve:
+    def robot(self) -> typing.Any:
         """
-        The S-curve s(t) over the path length and duration.
+        The robot (None for a joint-space task without one).
+        """
+    @property
+    def time_scale(self) -> typing.Any:
+        """
+        The S-curve s(t) over the path length and duration (None for a joint-space task).
         """
     @property
     def times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (N+1,) uniform sample times [s].
+        (N+1,) baseline times: cumulative uniform_dt from 0 [s].
         """
     @property
     def uniform_dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (N,) all equal to duration / N [s].
+        (N,) the baseline dt, summing to duration [s]: all equal to duration / N (joint-space: the S-curve over the waypoints).
         """
     @property
     def vmax(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1381,6 +1408,11 @@ class TrajectoryCheck:
         The Evaluation at dt: maxima certified over continuous time.
         """
     @property
+    def controller(self):
+        """
+        What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots (quintic): a timejerk.controller.ControllerCertificate, computed on access.
+        """
+    @property
     def max_orientation_deviation(self) -> float:
         """
         Max rotation angle of the executed tool from the path's orientation [rad].
@@ -1388,7 +1420,7 @@ class TrajectoryCheck:
     @property
     def max_position_deviation(self) -> float:
         """
-        Max distance of the executed tool position from the path [m].
+        Max distance of the executed tool position from the path [m] (0 for a joint-space task: it has no path).
         """
     @property
     def rate(self) -> float:
@@ -1409,6 +1441,11 @@ class TrajectoryCheck:
     def sampled_max_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) max |q'| over the samples [rad/s].
+        """
+    @property
+    def trajectory(self) -> Trajectory:
+        """
+        The Trajectory that was checked (TrajectoryCheck.controller, attached in Python, certifies what a controller executes from it).
         """
     @property
     def within_limits(self) -> bool:

@@ -1,11 +1,15 @@
-"""The `timejerk` command: reproduce the paper's experiment, plan or validate a task file.
+"""The `timejerk` command: reproduce the paper's experiment, plan or validate a task file, retime
+a joint path.
 
     timejerk reproduce [--runs R] [--out DIR] [--quiet] ...
     timejerk plan TASK.toml [--method hpso] [--seed S] [--out DIR] [--export csv,json,urscript]
     timejerk validate TASK.toml
+    timejerk retime PATH.csv|PATH.yaml|BAG --robot ur10|--urdf FILE --base L --tip L
+                    [--joint-limits joint_limits.yaml] [--vmax V --amax A --jmax J] ...
+                    [--out DIR] [--export csv,json,yaml,bag]
 
-Each subcommand lives in its own module (paper/reproduce.py, commands.py); this file only
-parses. Defaults of the swarm budget are SwarmOptions()'s.
+Each subcommand lives in its own module (paper/reproduce.py, commands.py, retime_command.py);
+this file only parses. Defaults of the swarm budget are SwarmOptions()'s.
 Exit codes: 0 success, 1 a failed check or an invalid task, 2 bad command-line usage, 130
 interrupted (Ctrl-C).
 """
@@ -62,7 +66,8 @@ def build_parser() -> argparse.ArgumentParser:
                            "depend on it)")
     plan.add_argument("--out", default="results", help="output directory (default results/)")
     plan.add_argument("--export", default="csv,json,urscript",
-                      help="comma-separated formats: csv, json, urscript, or none (default all)")
+                      help="comma-separated formats: csv, json, urscript, yaml (a ROS 2 "
+                           "JointTrajectory), or none (default csv,json,urscript)")
     plan.add_argument("--rate", type=float, default=500.0, help="CSV sample rate [Hz] (500)")
     plan.add_argument("--period", type=float, default=None,
                       help="URScript servoj period [s] (default from the robot: 0.008 CB-series, "
@@ -72,6 +77,10 @@ def build_parser() -> argparse.ArgumentParser:
     val = sub.add_parser("validate", help="parse a task file, check continuity and reachability, "
                                           "summarise the uniform trajectory")
     val.add_argument("task", help="the task file (TOML)")
+
+    from .retime_command import add_parser as add_retime
+
+    add_retime(sub)
     return parser
 
 
@@ -79,6 +88,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command == "reproduce":
         from .paper.reproduce import run
+    elif args.command == "retime":
+        from .retime_command import run
     else:
         from .commands import plan as run_plan, validate as run_validate
 

@@ -114,7 +114,7 @@ def _formats(text: str) -> list[str] | str:
         return []
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
-        return f"--export: unknown format {unknown[0]!r} (csv, json, urscript or none)"
+        return f"--export: unknown format {unknown[0]!r} (csv, json, urscript, yaml or none)"
     return list(dict.fromkeys(formats))
 
 
@@ -161,6 +161,8 @@ def plan(args: argparse.Namespace) -> int:
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
+    rows.append(("executed", checked.controller.summary() + " (waypoints as "
+                               "joint_trajectory_controller knots)"))
     print(f"{args.task}: planned")
     _print_rows(rows)
     found = violations(checked, task)
@@ -180,7 +182,8 @@ def plan(args: argparse.Namespace) -> int:
         count = report.samples[fmt]
         detail = {"csv": f"{count} samples at {args.rate:g} Hz",
                   "urscript": f"{count} servoj targets",
-                  "json": "waypoints, dt, task and metadata"}[fmt]
+                  "json": "waypoints, dt, task and metadata",
+                  "yaml": f"ROS 2 JointTrajectory, {count} knots"}[fmt]
         print(f"  wrote {file} ({detail})")
     return 0
 

@@ -342,7 +342,7 @@ def certify_controller(x: Any, knots: Knots | None = None,
     deviation = _deviation(spline, knots, mode, rtol)
     maxima["deviation"] = deviation
     lowest, highest = bz.value_range(pos.reshape(K1 * n, -1), np.tile(np.arange(n), K1), n, rtol)
-    if trajectory is not None:
+    if trajectory is not None and trajectory.task.robot is not None:
         limits = trajectory.task.robot.position_limits
         lower = limits[:, 0] if lower is None else lower
         upper = limits[:, 1] if upper is None else upper

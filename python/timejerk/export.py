@@ -23,6 +23,9 @@ Cartesian path between the waypoints. Writers take a ``Result`` or a ``Trajector
   follow it closely without amplifying the 1-sample quantisation; lower lookahead / higher gain
   track tighter. The program holds every sample inline, so very long trajectories (minutes at
   500 Hz) are better streamed over RTDE from the CSV.
+- ``yaml``: the ROS 2 JointTrajectory message of ``timejerk.ros.export_ros_yaml`` (knots chosen
+  so that what joint_trajectory_controller executes keeps the limits; ``timejerk.ros`` also
+  writes rosbag2 bags).
 - ``export_all(result, directory, stem, formats)``: one check, then each format (what
   ``timejerk plan`` calls).
 
@@ -46,9 +49,10 @@ from typing import Any
 import numpy as np
 
 from . import _core
+from .checking import TrajectoryLimitError, _trajectory, check, violations
 from ._files import atomic_write_set, loads_json, read_text
 
-FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script"}
+FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
 LOOKAHEAD_TIME = 0.1   # [s], servoj's smoothing horizon (UR's default; range 0.03-0.2)
 GAIN = 300             # servoj's proportional gain (UR's default; range 100-2000)
@@ -61,46 +65,6 @@ MAX_JSON_BYTES = 256 * 1024 * 1024  # [B] read back: a 1e5-interval export is ~2
 CHUNK_ROWS = 4096        # rows sampled and formatted at a time (memory stays constant)
 JSON_FORMAT = "timejerk.trajectory"
 JSON_FORMAT_VERSION = 1
-
-
-class TrajectoryLimitError(_core.Error):
-    """The trajectory exceeds a joint limit; nothing was written."""
-
-
-def _trajectory(x: Any) -> _core.Trajectory:
-    if isinstance(x, _core.Trajectory):
-        return x
-    if isinstance(x, _core.Result):
-        return x.trajectory
-    raise TypeError(f"expected a timejerk.Result or timejerk.Trajectory, got {type(x).__name__}")
-
-
-def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
-    """What exceeds a limit, e.g. 'joint 2 acceleration 2.13 rad/s^2 > amax 2'."""
-    ev = check.certified
-    rows = [("velocity", ev.max_velocity, check.sampled_max_velocity, task.vmax, "vmax", "rad/s"),
-            ("acceleration", ev.max_acceleration, check.sampled_max_acceleration, task.amax,
-             "amax", "rad/s^2")]
-    if task.jmax is not None:
-        rows.append(("jerk", ev.max_jerk, check.sampled_max_jerk, task.jmax, "jmax", "rad/s^3"))
-    found = []
-    for quantity, certified, sampled, lim, name, unit in rows:
-        for j in range(len(lim)):
-            peak = max(certified[j], sampled[j])
-            if not peak <= lim[j]:
-                found.append(f"joint {j + 1} {quantity} {peak:.6g} {unit} > {name} {lim[j]:.6g}")
-    return found
-
-
-def check(x: Any, rate_hz: float = 1000.0) -> _core.TrajectoryCheck:
-    """``Trajectory.check(rate_hz)``; TrajectoryLimitError naming every violation if not within."""
-    trajectory = _trajectory(x)
-    result = trajectory.check(rate_hz)
-    found = violations(result, trajectory.task)
-    if not result.within_limits or found:
-        raise TrajectoryLimitError("the trajectory exceeds its limits (" + (
-            "; ".join(found) or "certified maxima") + "): not exported")
-    return result
 
 
 def controller_period(robot_name: str) -> float:
@@ -186,6 +150,8 @@ def _result(x: Any, checked: _core.TrajectoryCheck) -> dict[str, Any]:
 def _task_text(task: _core.Task, task_toml: str | None) -> str | None:
     if task_toml is not None:
         return task_toml
+    if task.path is None:  # a joint-space task has no task file: the spline is rebuildable
+        return None
     try:
         return task.to_toml()
     except ValueError:  # a URDF robot without its table: the spline is still rebuildable
@@ -198,7 +164,8 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
     record = {
         "format": JSON_FORMAT, "format_version": JSON_FORMAT_VERSION,
         "version": _core.__version__,
-        "robot": task.robot.name, "joint_names": list(task.robot.joint_names),
+        "robot": None if task.robot is None else task.robot.name,
+        "joint_names": list(task.joint_names),
         "degree": trajectory.degree, "duration": trajectory.duration,
         "dt": trajectory.dt.tolist(), "times": trajectory.times.tolist(),
         "waypoints": trajectory.waypoints.tolist(),
@@ -223,6 +190,9 @@ def servo_period(task: _core.Task, period: float | None = None,
     """The servoj period [s] (default from the robot's name); ValueError for bad settings."""
     if task.dof != 6:
         raise ValueError(f"URScript needs a 6-joint arm, got {task.dof} joints")
+    if period is None and task.robot is None:
+        raise ValueError("period: the task has no robot to read the controller period from; "
+                         "pass period=0.008 (CB-series) or 0.002 (e-series)")
     if period is None:
         period = controller_period(task.robot.name)
     if not (math.isfinite(period) and MIN_PERIOD <= period <= 0.1):
@@ -242,7 +212,8 @@ def _urscript_chunks(trajectory: _core.Trajectory, period: float, lookahead_time
     q0 = trajectory.spline.evaluate(0.0, 0).tolist()
     servo = f"], 0, 0, {period!r}, {lookahead_time!r}, {gain!r})\n"
     yield "\n".join([
-        f"# timejerk {_core.__version__}: a planned trajectory for the {task.robot.name}",
+        f"# timejerk {_core.__version__}: a planned trajectory for the "
+        f"{task.robot.name if task.robot is not None else 'robot'}",
         f"# duration {trajectory.duration:.6g} s; {count} servoj targets, one per controller "
         f"period {period!r} s ({1 / period:.6g} Hz), the last one at the end (at rest).",
         "# servoj(q, a, v, t, lookahead_time, gain): a and v are unused; t = the period; "
@@ -360,6 +331,12 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
             chunks[fmt] = _csv_chunks(trajectory, rate_hz)
         elif fmt == "json":
             chunks[fmt] = [_json_text(x, trajectory, checked, task_toml)]
+        elif fmt == "yaml":  # a ROS 2 JointTrajectory (timejerk.ros), knots for the controller
+            from .ros import yaml_text
+
+            text, ros_report = yaml_text(trajectory)
+            chunks[fmt] = [text]
+            samples[fmt] = len(ros_report.controller.knots)
         else:
             chunks[fmt] = _urscript_chunks(trajectory, period, LOOKAHEAD_TIME, GAIN)
     out = _output_folder(directory)

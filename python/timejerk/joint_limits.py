@@ -173,12 +173,13 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
 def read_joint_limits(path: str | pathlib.Path, joint_names: Sequence[str], **kwargs: Any
                       ) -> JointLimits:
     """parse_joint_limits of a YAML file; ValueError naming the file for invalid YAML."""
+    from ._reading import read_file
+
     path = pathlib.Path(path)
+    text = read_file(path, "joint_limits", 16 * 1024 * 1024)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as error:
-        raise ValueError(f"joint_limits: cannot read {path}: {error.strerror}") from None
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
         raise ValueError(f"{path}: not valid YAML: {error}") from None
     return parse_joint_limits(data, joint_names, source=str(path), **kwargs)
 

@@ -33,6 +33,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ._reading import read_file
+
 # [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
 # output (a few waypoints over a large motion) through
 DEFAULT_MAX_JOINT_STEP = math.pi / 2
@@ -153,7 +155,7 @@ def reduction_error(q, kept: np.ndarray) -> float:
 # ---- files ----
 
 def _read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndarray | None]:
-    text = path.read_text(encoding="utf-8-sig")
+    text = read_file(path, "joint path")
     reader = csv.reader(io.StringIO(text))
     rows = []  # (line number, cells), without blank and '#' comment lines
     for cells in reader:

@@ -35,6 +35,8 @@ import yaml
 
 from . import _core
 from . import controller as ctl
+from .checking import _trajectory, check
+from ._files import atomic_write_set
 
 TRAJECTORY = "trajectory_msgs/msg/JointTrajectory"
 JOINT_STATE = "sensor_msgs/msg/JointState"
@@ -45,22 +47,12 @@ _POINT_KEYS = ("positions", "velocities", "accelerations", "effort", "time_from_
 _MESSAGE_KEYS = ("header", "joint_names", "points")
 
 
-# ---- all-or-nothing writes (one function, to be replaced by timejerk._files) ----
+# ---- all-or-nothing writes ----
 
-def _atomic_write(path: pathlib.Path, data: bytes) -> None:
-    """Writes data to path via a temporary file in the same folder (flush, fsync, rename)."""
-    path = pathlib.Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as out:
-            out.write(data)
-            out.flush()
-            os.fsync(out.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
-        raise
-    _fsync_directory(path.parent)
+def _atomic_write(path: pathlib.Path, text: str) -> None:
+    """Writes text to path all-or-nothing (timejerk._files.atomic_write_set)."""
+    with atomic_write_set([path]) as (stream,):
+        stream.write(text)
 
 
 def _fsync_directory(path: pathlib.Path) -> None:
@@ -103,16 +95,8 @@ class RosExport:
     controller: ctl.ControllerCertificate
 
 
-def _trajectory(x: Any) -> _core.Trajectory:
-    if isinstance(x, _core.Result):
-        return x.trajectory
-    if isinstance(x, _core.Trajectory):
-        return x
-    raise TypeError(f"expected a timejerk.Result or timejerk.Trajectory, got {type(x).__name__}")
-
-
 def _names(trajectory: _core.Trajectory, joint_names: Sequence[str] | None) -> list[str]:
-    names = list(trajectory.task.robot.joint_names if joint_names is None else joint_names)
+    names = list(trajectory.task.joint_names if joint_names is None else joint_names)
     if len(names) != trajectory.task.dof or not all(isinstance(s, str) and s for s in names):
         raise ValueError(f"joint_names must be {trajectory.task.dof} non-empty strings, got "
                          f"{joint_names!r}")
@@ -123,8 +107,6 @@ def _names(trajectory: _core.Trajectory, joint_names: Sequence[str] | None) -> l
 
 def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolation,
              max_deviation: float | None) -> tuple[_core.Trajectory, RosExport]:
-    from .export import check
-
     trajectory = _trajectory(x)
     mode = ctl.interpolation(interpolation)
     checked = check(trajectory)
@@ -160,12 +142,20 @@ def export_ros_yaml(x: Any, path: str | pathlib.Path, rate_hz: float | None = No
     accelerations; linear: positions only); joint_names: default the robot's; max_deviation
     [rad]: also keep the executed curve this close to ours. Raises TrajectoryLimitError or
     ControllerLimitError without writing anything."""
+    text, report = yaml_text(x, rate_hz, interpolation, joint_names, max_deviation)
+    _atomic_write(pathlib.Path(path), text)
+    return report
+
+
+def yaml_text(x: Any, rate_hz: float | None = None,
+              interpolation: str | ctl.Interpolation = "quintic",
+              joint_names: Sequence[str] | None = None, max_deviation: float | None = None
+              ) -> tuple[str, RosExport]:
+    """The checked JointTrajectory YAML text (as export_ros_yaml writes it) and its report."""
     trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation)
     msg = joint_trajectory_message(_names(trajectory, joint_names), report.controller.knots,
                                    report.controller.interpolation)
-    text = yaml.safe_dump(msg, default_flow_style=None, sort_keys=False, width=1 << 16)
-    _atomic_write(pathlib.Path(path), text.encode("utf-8"))
-    return report
+    return yaml.safe_dump(msg, default_flow_style=None, sort_keys=False, width=1 << 16), report
 
 
 def _typestore():
@@ -304,9 +294,12 @@ def read_ros_yaml(path: str | pathlib.Path) -> RosJointPath:
     """A JointTrajectory YAML file (also wrapped as a FollowJointTrajectory goal's
     ``trajectory:`` or a RobotTrajectory's ``joint_trajectory:``)."""
     path = pathlib.Path(path)
+    from ._reading import read_file
+
+    text = read_file(path, "joint path")
     try:
-        msg = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        msg = yaml.safe_load(text)
+    except yaml.YAMLError as error:
         raise ValueError(f"{path}: not valid YAML: {error}") from None
     return joint_path_from_message(msg, str(path))
 

@@ -103,3 +103,38 @@ def test_urdf_joint_names_lists_every_joint():
     assert urdf_joint_names(urdf) == ["j"]
     with pytest.raises(ValueError, match="urdf"):
         urdf_joint_names("<robot")
+
+
+def test_task_files_take_joint_limits_yaml(tmp_path):
+    import re
+
+    import timejerk as tj
+
+    text = tj.Task.paper().to_toml()
+    (tmp_path / "joint_limits.yaml").write_text("joint_limits:\n" + "".join(
+        f"  {name}:\n    has_acceleration_limits: true\n    max_acceleration: {1.5 + j}\n"
+        for j, name in enumerate(tj.Robot.ur10().joint_names)))
+    body = text.replace("[limits]\n", "[limits]\njoint_limits = \"joint_limits.yaml\"\n"
+                        "acceleration_scaling = 0.5\n", 1)
+    body = re.sub(r"\namax = .*\n", "\n", body, count=1)  # amax from the yaml
+    (tmp_path / "task.toml").write_text(body)
+    task = tj.Task.from_toml(tmp_path / "task.toml")
+    assert np.array_equal(task.vmax, np.full(6, 1.0))  # [limits] vmax, not scaled (factor 1)
+    assert np.allclose(task.amax, 0.5 * (1.5 + np.arange(6)))
+    assert task.jmax is None
+    # [limits]' own amax wins over the file's, and is scaled too
+    both = text.replace("[limits]\n", "[limits]\njoint_limits = \"joint_limits.yaml\"\n"
+                        "acceleration_scaling = 0.5\n", 1)
+    assert np.allclose(tj.taskfile.parse_task_file(both, tmp_path).task.amax, 1.0)
+
+
+def test_task_file_joint_limits_errors_name_the_key(tmp_path):
+    import timejerk as tj
+
+    text = tj.Task.paper().to_toml()
+    bad = text.replace("[limits]\n", "[limits]\njoint_limit = \"x.yaml\"\n", 1)
+    with pytest.raises(ValueError, match="did you mean `limits.joint_limits`"):
+        tj.taskfile.parse_task_file(bad, tmp_path)
+    missing = text.replace("[limits]\n", "[limits]\njoint_limits = \"missing.yaml\"\n", 1)
+    with pytest.raises(ValueError, match="joint_limits: cannot read"):
+        tj.taskfile.parse_task_file(missing, tmp_path)

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <memory>
+
 namespace timejerk {
 
 /// What check() found: sampled and certified maxima against the task's limits, and how far the
@@ -20,6 +22,7 @@ struct TrajectoryCheck {
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]
+  std::shared_ptr<const Trajectory> trajectory;  ///< what was checked (for the controller certificate)
 };
 
 /// Samples `trajectory` at `rate` [Hz] (> 0; default 1 kHz). Each sample's tool position is

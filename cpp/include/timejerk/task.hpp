@@ -1,9 +1,11 @@
 // A planning task: a robot, a Cartesian path, the time scale that samples it, the joint limits
-// and the fitness weights; it solves and caches the joint waypoints.
+// and the fitness weights; it solves and caches the joint waypoints. Or a joint-space task:
+// given joint waypoints, without a Cartesian path (and optionally without a robot).
 //
 // Data flow: path + time scale s(t) -> poses at s(t_i), t_i = i T_uniform / N -> joint
 // waypoints by IK with branch continuity (each waypoint is the IK solution closest to the
 // previous one, the first the one closest to initial_configuration) -> TimeJerkObjective.
+// A joint-space task starts at the waypoints.
 #pragma once
 
 #include "timejerk/objective.hpp"
@@ -14,6 +16,8 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace timejerk {
 
@@ -49,12 +53,35 @@ class Task {
   /// The paper's experiment on our own path (UR10; see paper_task.cpp for the geometry).
   static Task paper();
 
+  /// A joint-space task: the waypoints (M, n) [rad], M >= 2, are given (no path, no IK), so
+  /// intervals = M - 1 (settings.intervals is ignored, like the S-curve fractions). The robot
+  /// is optional: it gives the joint names and position limits every waypoint must lie within.
+  /// joint_names: empty for the robot's (or joint_1 .. joint_n without a robot). The baseline
+  /// timing (uniform_dt) is the S-curve time scale (settings' accel_fraction, jerk_fraction)
+  /// over the waypoints' cumulative distance sum_i max_j |dq_ij| / vmax_j, so that the motion
+  /// starts and ends smoothly however dense the waypoints; duration is its total T [s],
+  /// nullopt for the shortest one within the limits (kept up to date by with_settings).
+  /// Throws std::invalid_argument for a malformed waypoint, a waypoint outside the position
+  /// limits or a step above max_joint_step (naming the waypoint and the joint).
+  static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
+                              TaskSettings settings, std::vector<std::string> joint_names = {},
+                              std::optional<double> duration = std::nullopt);
+
   /// A copy with other settings; the waypoints are re-solved only when the sampling changed
   /// (intervals, duration, S-curve fractions or max_joint_step).
   Task with_settings(const TaskSettings& settings) const;
 
-  const Robot& robot() const { return robot_; }
-  const Path& path() const { return path_; }
+  /// False for a joint-space task without a robot; robot() then throws std::logic_error.
+  bool has_robot() const { return robot_.has_value(); }
+  /// False for a joint-space task; path() then throws std::logic_error (likewise
+  /// initial_configuration(), time_scale() and arc_lengths() describe the Cartesian sampling).
+  bool has_path() const { return path_.has_value(); }
+  const Robot& robot() const;
+  const Path& path() const;
+  /// n, the number of joints.
+  int dof() const { return static_cast<int>(waypoints_.cols()); }
+  /// The joint names (the robot's, or given to from_joint_path).
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
   const Eigen::VectorXd& initial_configuration() const { return initial_configuration_; }
   const TaskSettings& settings() const { return settings_; }
   /// vmax broadcast to (n,) [rad/s]; likewise amax [rad/s^2] and jmax [rad/s^3].
@@ -63,10 +90,12 @@ class Task {
   const std::optional<Eigen::VectorXd>& jmax() const { return jmax_; }
 
   /// The S-curve s(t) over the path length and settings().duration.
-  const SCurve& time_scale() const { return time_scale_; }
-  /// (N,) all equal to duration / N [s].
+  const SCurve& time_scale() const;
+  /// (N,) the baseline interval lengths [s], summing to duration: all equal to duration / N
+  /// (the waypoints sample the S-curve at uniform times); for a joint-space task the S-curve
+  /// over its waypoints (see from_joint_path).
   Eigen::VectorXd uniform_dt() const;
-  /// (N+1,) the uniform sample times i * duration / N [s].
+  /// (N+1,) the baseline times: cumulative uniform_dt from 0 [s].
   Eigen::VectorXd times() const;
   /// (N+1,) the arc lengths s(t_i) of the waypoints [m].
   const Eigen::VectorXd& arc_lengths() const { return arc_lengths_; }
@@ -76,16 +105,23 @@ class Task {
   TimeJerkObjective objective() const;
 
  private:
+  Task() = default;
   void broadcast_limits();       // broadcasts and checks the limits of settings_
   void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_
+  void check_joint_path() const;  // joint-space: waypoints within limits and steps
+  void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
+  void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
 
-  Robot robot_;
-  Path path_;
+  std::optional<Robot> robot_;
+  std::optional<Path> path_;
+  std::vector<std::string> joint_names_;
+  bool auto_duration_ = false;  // joint-space: duration follows the limits
+  Eigen::VectorXd shape_;       // joint-space: uniform_dt / duration (N,), sums to 1
   Eigen::VectorXd initial_configuration_;
   TaskSettings settings_;
   Eigen::VectorXd vmax_, amax_;
   std::optional<Eigen::VectorXd> jmax_;
-  SCurve time_scale_;
+  std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;
 };

@@ -39,6 +39,10 @@ A task file holds one task and, optionally, how to optimise it. Units: metres, r
     amax = [2, 2, 2, 3, 3, 3]      # [rad/s^2]
     # jmax = 20.0                  # [rad/s^3]; optional (default: no jerk limit)
     max_joint_step = 0.25          # [rad] between neighbouring waypoints (branch-jump guard)
+    # joint_limits = "joint_limits.yaml"   # MoveIt's file (relative to this one); with it,
+    # velocity_scaling = 0.5               # each joint's limit is vmax/amax/jmax above if given,
+    # acceleration_scaling = 0.5           # else the file's, else the URDF's velocity; the
+    #                                      # scaling factors (0, 1] multiply vmax and amax
 
     [objective]
     a = 0.9                        # fitness = a T + b J

@@ -14,8 +14,8 @@ from .. import _core
 from .._files import loads_toml, read_text
 from ..planning import method_names, optimize, plan_method, plan_options
 from .path import parse_path
-from .schema import (INTEGER_SETTINGS, ROBOTS, SCHEMA, SETTING_TABLES, check_keys, integer,
-                     limit, number, rekeyed, string, vector)
+from .schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA, SETTING_TABLES,
+                     check_keys, integer, limit, number, rekeyed, string, vector)
 from .writer import dump_task
 
 
@@ -74,6 +74,8 @@ def parse_task_file(text: str, base_dir: str | pathlib.Path = ".") -> TaskFile:
     q0 = _initial_configuration(doc["robot"], robot.dof)
     path = parse_path(doc.get("path"))
     settings = _settings(doc, robot.dof)
+    settings.update(_limit_file(doc.get("limits", {}), settings, robot, robot_table,
+                                pathlib.Path(base_dir)))
     optimizer = _optimizer(doc.get("optimizer", {}))
     task = _task(robot, path, q0, settings)
     return TaskFile(task, optimizer, robot_table)
@@ -128,6 +130,8 @@ def _settings(doc: dict[str, Any], dof: int) -> dict[str, Any]:
         check_keys(values, table)
         for key, value in values.items():
             where = f"{table}.{key}"
+            if key in LIMIT_FILE_KEYS:
+                continue
             if key in ("vmax", "amax", "jmax"):
                 settings[key] = limit(value, where, dof)
             elif key in INTEGER_SETTINGS:
@@ -135,6 +139,31 @@ def _settings(doc: dict[str, Any], dof: int) -> dict[str, Any]:
             else:
                 settings[key] = number(value, where)
     return settings
+
+
+def _limit_file(table: dict[str, Any], settings: dict[str, Any], robot: _core.Robot,
+                robot_table: dict[str, str], base_dir: pathlib.Path) -> dict[str, Any]:
+    """vmax, amax, jmax from `limits.joint_limits` (MoveIt's joint_limits.yaml, relative to the
+    task file) and the scaling factors, as timejerk.retime resolves them: [limits]' own vmax /
+    amax / jmax first, then the file, then the URDF's velocities; both factors multiply."""
+    if not any(key in table for key in LIMIT_FILE_KEYS):
+        return {}
+    from ..retime import resolve_limits
+
+    file = None
+    if "joint_limits" in table:
+        file = base_dir / string(table["joint_limits"], "limits.joint_limits")
+    scales = {}
+    for key in ("velocity_scaling", "acceleration_scaling"):
+        if key in table:
+            scales[key] = number(table[key], f"limits.{key}")
+    given = {key: settings[key] for key in ("vmax", "amax", "jmax") if key in settings}
+    try:
+        vmax, amax, jmax, _ = resolve_limits(robot.joint_names, robot, joint_limits=file,
+                                             urdf=robot_table.get("urdf"), **given, **scales)
+    except ValueError as error:
+        raise ValueError(f"limits: {error}") from None
+    return {"vmax": vmax, "amax": amax, "jmax": jmax}
 
 
 def _optimizer(table: dict[str, Any]) -> dict[str, Any]:

@@ -25,11 +25,14 @@ SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction":
                   "jerk_fraction": "timing", "vmax": "limits", "amax": "limits",
                   "jmax": "limits", "max_joint_step": "limits", "a": "objective",
                   "b": "objective", "degree": "objective"}
+# [limits] keys that are not Task settings: MoveIt's joint_limits.yaml and scaling factors
+LIMIT_FILE_KEYS = ("joint_limits", "velocity_scaling", "acceleration_scaling")
 SCHEMA: dict[str, tuple[str, ...]] = {
     "": ("robot", "path", "timing", "limits", "objective", "optimizer"),
     "robot": ("model", "urdf", "base", "tip", "initial_configuration"),
     "path": ("segments",),
     **{table: tuple(k for k, t in SETTING_TABLES.items() if t == table)
+       + (LIMIT_FILE_KEYS if table == "limits" else ())
        for table in ("timing", "limits", "objective")},
     "optimizer": OPTIMIZER_KEYS,
 }

@@ -1,0 +1,53 @@
+"""The check every export makes first: ``Trajectory.check`` against the task's limits.
+
+Its own module so that each writer (timejerk.export, timejerk.ros) uses it without importing the
+other.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from . import _core
+
+__all__ = ["TrajectoryLimitError", "check", "violations"]
+
+
+class TrajectoryLimitError(_core.Error):
+    """The trajectory exceeds a joint limit; nothing was written."""
+
+
+def _trajectory(x: Any) -> _core.Trajectory:
+    if isinstance(x, _core.Trajectory):
+        return x
+    if isinstance(x, _core.Result):
+        return x.trajectory
+    raise TypeError(f"expected a timejerk.Result or timejerk.Trajectory, got {type(x).__name__}")
+
+
+def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
+    """What exceeds a limit, e.g. 'joint 2 acceleration 2.13 rad/s^2 > amax 2'."""
+    ev = check.certified
+    rows = [("velocity", ev.max_velocity, check.sampled_max_velocity, task.vmax, "vmax", "rad/s"),
+            ("acceleration", ev.max_acceleration, check.sampled_max_acceleration, task.amax,
+             "amax", "rad/s^2")]
+    if task.jmax is not None:
+        rows.append(("jerk", ev.max_jerk, check.sampled_max_jerk, task.jmax, "jmax", "rad/s^3"))
+    found = []
+    for quantity, certified, sampled, lim, name, unit in rows:
+        for j in range(len(lim)):
+            peak = max(certified[j], sampled[j])
+            if not peak <= lim[j]:
+                found.append(f"joint {j + 1} {quantity} {peak:.6g} {unit} > {name} {lim[j]:.6g}")
+    return found
+
+
+def check(x: Any, rate_hz: float = 1000.0) -> _core.TrajectoryCheck:
+    """``Trajectory.check(rate_hz)``; TrajectoryLimitError naming every violation if not within."""
+    trajectory = _trajectory(x)
+    result = trajectory.check(rate_hz)
+    found = violations(result, trajectory.task)
+    if not result.within_limits or found:
+        raise TrajectoryLimitError("the trajectory exceeds its limits (" + (
+            "; ".join(found) or "certified maxima") + "): not exported")
+    return result

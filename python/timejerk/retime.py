@@ -1,0 +1,227 @@
+"""Joint-space retiming: time a joint path you already have (from MoveIt, OMPL, a teach pendant
+or your own IK) under certified velocity, acceleration and jerk limits.
+
+``retime(q, robot=None, ...)`` is the one call: waypoints (M, n) [rad] (an array, a
+``JointPath`` or a file ``load_joint_path`` reads) -> a ``Result`` whose trajectory passes
+through every waypoint, with its limits certified over continuous time, and its positions
+certified to stay within the robot's (and joint_limits.yaml's) position limits between the
+waypoints too (else ``PositionLimitError`` naming the joint and by how much).
+
+Limits, per joint, from the first source that has one: the argument (one number or one per
+joint), MoveIt's joint_limits.yaml (``joint_limits=``), the URDF's ``<limit velocity>``
+(velocity only). The velocity and acceleration scaling factors (MoveIt's; default the file's
+``default_*_scaling_factor``, else 1) multiply the velocity and acceleration limits whatever
+their source; jerk limits are not scaled.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from . import controller as ctl
+from .joint_limits import JointLimits, parse_joint_limits, read_joint_limits, urdf_joint_names
+from .joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
+                         clean_joint_path, read_joint_path, reduce_waypoints)
+
+NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
+DEFAULT_METHOD = "sqp" if "sqp" in _core.Method.__members__ else "hpso"
+
+
+class PositionLimitError(_core.Error):
+    """The retimed trajectory leaves a joint's position limits between the waypoints."""
+
+
+def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
+                    max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+                    duplicate_tolerance: float = DUPLICATE_TOLERANCE) -> JointPath:
+    """Waypoints of a CSV, JointTrajectory YAML or rosbag2 (see timejerk.joint_path)."""
+    return read_joint_path(file, topic, max_joint_step, duplicate_tolerance)
+
+
+def _as_path(q: Any, joint_names: Sequence[str] | None, max_joint_step: float | None) -> JointPath:
+    if isinstance(q, JointPath):
+        return q if joint_names is None else clean_joint_path(
+            q.positions, joint_names, q.times, max_joint_step, source=q.source)
+    if isinstance(q, (str, os.PathLike)):
+        path = load_joint_path(q, max_joint_step=max_joint_step)
+        return path if joint_names is None else clean_joint_path(
+            path.positions, joint_names, path.times, max_joint_step, source=path.source)
+    return clean_joint_path(q, joint_names, None, max_joint_step, source="q")
+
+
+def _ordered(path: JointPath, robot: _core.Robot | None) -> tuple[np.ndarray, list[str] | None]:
+    """The path's columns in the robot's joint order (by name when the path names them)."""
+    if robot is None or path.joint_names is None:
+        if robot is not None and path.dof != robot.dof:
+            raise ValueError(f"{path.source}: {path.dof} joints, but robot {robot.name} has "
+                             f"{robot.dof}")
+        return path.positions, path.joint_names
+    names = list(robot.joint_names)
+    index = {name: j for j, name in enumerate(path.joint_names)}
+    missing = [name for name in names if name not in index]
+    extra = [name for name in path.joint_names if name not in names]
+    if missing or extra:
+        import difflib
+
+        hint = ""
+        if extra and missing:
+            near = difflib.get_close_matches(extra[0], missing, n=1)
+            hint = f"; did you mean {near[0]!r} for {extra[0]!r}?" if near else ""
+        raise ValueError(f"{path.source}: joint names {path.joint_names} do not match robot "
+                         f"{robot.name}'s {names} (missing {missing}, unknown {extra}){hint}")
+    return path.positions[:, [index[name] for name in names]], names
+
+
+def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
+    if value is None:
+        return None
+    try:
+        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be one number or {n} numbers, got {value!r}") from None
+    if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    return arr
+
+
+def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None,
+                   amax=None, jmax=None, joint_limits: Any = None,
+                   velocity_scaling: float | None = None,
+                   acceleration_scaling: float | None = None, urdf: str | None = None
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, JointLimits | None]:
+    """(vmax, amax, jmax or None, the JointLimits read) per joint, from the sources in the
+    module docstring's order; ValueError naming the joint that has no velocity or
+    acceleration limit from any of them."""
+    n = len(names)
+    file = None
+    if joint_limits is not None:
+        other = urdf_joint_names(urdf) if urdf is not None else ()
+        if isinstance(joint_limits, JointLimits):
+            file = joint_limits
+        elif isinstance(joint_limits, dict):
+            file = parse_joint_limits(joint_limits, names, other_joints=other,
+                                      velocity_scaling=velocity_scaling,
+                                      acceleration_scaling=acceleration_scaling)
+        else:
+            file = read_joint_limits(joint_limits, names, other_joints=other,
+                                     velocity_scaling=velocity_scaling,
+                                     acceleration_scaling=acceleration_scaling)
+    from .joint_limits import scaling
+
+    v_scale = file.velocity_scaling if file else scaling("velocity_scaling", velocity_scaling, 1)
+    a_scale = file.acceleration_scaling if file else scaling("acceleration_scaling",
+                                                             acceleration_scaling, 1)
+    out = []
+    for quantity, given, scale, from_file, fallback in (
+            ("vmax", vmax, v_scale, None if file is None else file.vmax / v_scale,
+             None if robot is None else robot.velocity_limits),
+            ("amax", amax, a_scale, None if file is None else file.amax / a_scale, None),
+            ("jmax", jmax, 1.0, None if file is None else file.jmax, None)):
+        limit = np.full(n, math.inf)
+        given = _per_joint(quantity, given, n)
+        for source in (fallback, from_file, given):  # later sources win
+            if source is not None:
+                limit = np.where(np.isfinite(source), source, limit)
+        limit = limit * scale
+        if quantity != "jmax":
+            missing = np.flatnonzero(~np.isfinite(limit))
+            if len(missing):
+                j = missing[0]
+                raise ValueError(f"{quantity}: no {'velocity' if quantity == 'vmax' else 'acceleration'}"
+                                 f" limit for joint {j + 1} ({names[j]}): give {quantity} or "
+                                 f"has_{'velocity' if quantity == 'vmax' else 'acceleration'}"
+                                 "_limits in joint_limits.yaml")
+        out.append(limit)
+    jerk = out[2] if np.isfinite(out[2]).any() else None
+    if jerk is not None:
+        jerk = np.where(np.isfinite(jerk), jerk, NO_JERK_LIMIT)
+    return out[0], out[1], jerk, file
+
+
+def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vmax=None,
+               amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
+               joint_limits: Any = None, velocity_scaling: float | None = None,
+               acceleration_scaling: float | None = None, urdf: str | None = None,
+               max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+               reduce_tolerance: float | None = None, duration: float | None = None
+               ) -> tuple[_core.Task, JointLimits | None]:
+    """The joint-space Task of q (see retime), and the joint_limits.yaml it read (or None)."""
+    path = _as_path(q, joint_names, max_joint_step)
+    positions, names = _ordered(path, robot)
+    if names is None:
+        names = list(robot.joint_names) if robot is not None else [
+            f"joint_{j}" for j in range(1, path.dof + 1)]
+    if reduce_tolerance is not None:
+        positions = positions[reduce_waypoints(positions, reduce_tolerance, max_joint_step)]
+    vmax, amax, jmax, file = resolve_limits(
+        names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
+        velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
+    step = max_joint_step if max_joint_step is not None else math.inf
+    task = _core.Task.from_joint_path(positions, robot, names, duration, vmax=vmax, amax=amax,
+                                      jmax=jmax, a=a, b=b, degree=degree, max_joint_step=step)
+    return task, file
+
+
+def position_limits(task: _core.Task, file: JointLimits | None) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper) (n,) [rad]: the robot's and the file's, whichever is tighter."""
+    n = task.dof
+    lower, upper = np.full(n, -math.inf), np.full(n, math.inf)
+    if task.robot is not None:
+        lower, upper = task.robot.position_limits.T.copy()
+    if file is not None:
+        lower, upper = np.maximum(lower, file.lower), np.minimum(upper, file.upper)
+    return lower, upper
+
+
+def check_position_limits(result: Any, lower: np.ndarray, upper: np.ndarray,
+                          joint_names: Sequence[str] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The certified (lowest, highest) positions of the trajectory; PositionLimitError naming
+    every joint that leaves [lower, upper] and by how much."""
+    lowest, highest = ctl.position_range(result)
+    found = ctl.position_violations(lowest, highest, lower, upper, joint_names)
+    if found:
+        raise PositionLimitError("the retimed trajectory leaves its position limits between "
+                                 "waypoints: " + "; ".join(found))
+    return lowest, highest
+
+
+def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_METHOD,
+           joint_names=None, vmax=None, amax=None, jmax=None, a: float = 0.9, b: float = 0.1,
+           degree: int = 7, joint_limits: Any = None, velocity_scaling: float | None = None,
+           acceleration_scaling: float | None = None, urdf: str | None = None,
+           max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+           reduce_tolerance: float | None = None, **optimizer: Any) -> _core.Result:
+    """Times the joint path q under the limits; returns the optimiser's Result.
+
+    q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
+    with joint names and a robot the columns are matched by name. robot: its joint names,
+    position limits (certified over continuous time) and URDF velocity limits (the default
+    vmax). vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or
+    one per joint; joint_limits: a MoveIt joint_limits.yaml (path, parsed dict or JointLimits);
+    velocity_scaling, acceleration_scaling: MoveIt's factors in (0, 1]; urdf: the robot's URDF
+    file, whose other joints (a gripper's) joint_limits.yaml may list. a, b: fitness = a T + b J
+    (a = 1, b = 0: time alone); degree 3, 5 or 7; method: "sqp" (default where available),
+    "hpso", "pso" or "uniform", and **optimizer: timejerk.optimize's other arguments (seed,
+    iterations, ...). max_joint_step [rad]: the largest step allowed between neighbouring
+    waypoints; reduce_tolerance [rad]: first drop waypoints within this of the polyline through
+    the rest (see timejerk.joint_path.reduce_waypoints).
+    """
+    from .planning import optimize
+
+    task, file = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax, jmax=jmax,
+                            a=a, b=b, degree=degree, joint_limits=joint_limits,
+                            velocity_scaling=velocity_scaling,
+                            acceleration_scaling=acceleration_scaling, urdf=urdf,
+                            max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance)
+    result = optimize(task, method, **optimizer)
+    lower, upper = position_limits(task, file)
+    check_position_limits(result, lower, upper, task.joint_names)
+    return result
+
+

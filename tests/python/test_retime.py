@@ -1,0 +1,181 @@
+"""Joint-space tasks (Task.from_joint_path) and timejerk.retime, end to end on real robots."""
+
+import importlib.metadata
+
+import numpy as np
+import pytest
+
+import timejerk as tj
+from timejerk import controller as ctl
+from timejerk.retime import resolve_limits
+
+ROBOTS = importlib.metadata.distribution("example-robot-data").locate_file(
+    "cmeel.prefix/share/example-robot-data/robots")
+PANDA_URDF = str(ROBOTS / "panda_description/urdf/panda.urdf")
+PANDA_HOME = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+
+
+def panda_path(m):
+    s = np.linspace(0.0, 1.0, m)[:, None]
+    amplitude = np.array([1.2, 0.5, 0.8, 0.7, 1.0, 0.6, 1.5])
+    return PANDA_HOME + amplitude * np.sin(np.pi * s) * (0.8 * np.sin(2 * np.pi * s
+                                                                      + np.arange(7) * 0.7) + 0.2)
+
+
+@pytest.fixture(scope="module")
+def panda():
+    return tj.Robot.from_urdf(PANDA_URDF, "panda_link0", "panda_link8")
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return tj.Task.paper()
+
+
+def test_a_joint_space_task_has_no_path_and_a_feasible_shortest_baseline(paper):
+    task = tj.Task.from_joint_path(paper.waypoints, tj.Robot.ur10(), vmax=1.0, amax=2.0)
+    assert task.path is None and task.time_scale is None and task.arc_lengths is None
+    assert task.joint_names == tj.Robot.ur10().joint_names and task.dof == 6
+    assert task.intervals == 100 and np.isclose(task.uniform_dt.sum(), task.duration)
+    assert np.allclose(task.times, np.concatenate([[0], np.cumsum(task.uniform_dt)]))
+    baseline = tj.optimize(task, "uniform")
+    ev = baseline.evaluation
+    ratio = max((ev.max_velocity / 1.0).max(), (ev.max_acceleration / 2.0).max())
+    assert baseline.feasible and 1 - 1e-3 < ratio <= 1  # the shortest: some limit is reached
+    check = baseline.trajectory.check()
+    assert check.within_limits and check.max_position_deviation == 0.0
+    # at the limit, the quintics through the waypoints overshoot it a little; halving the
+    # intervals where they do brings the executed curve within
+    assert check.controller.max_acceleration.max() > 2.0
+    refined = ctl.controller_knots(baseline)
+    assert refined.within_limits and len(refined.knots) > 101
+    assert "joint path of 101 waypoints" in repr(task)
+
+
+def test_the_baseline_scales_in_closed_form_with_the_limits(paper):
+    # only the velocity binding (amax huge): T scales as 1 / vmax; only amax: as 1 / sqrt(amax)
+    fast = tj.Task.from_joint_path(paper.waypoints, vmax=1.0, amax=1e6)
+    slow = fast.replace(vmax=0.5)
+    assert np.isclose(slow.duration, 2 * fast.duration, rtol=1e-4)
+    acc = tj.Task.from_joint_path(paper.waypoints, vmax=1e6, amax=2.0)
+    assert np.isclose(acc.replace(amax=0.5).duration, 2 * acc.duration, rtol=1e-4)
+    jerk = tj.Task.from_joint_path(paper.waypoints, vmax=1e6, amax=1e6, jmax=8.0)
+    assert np.isclose(jerk.replace(jmax=1.0).duration, 2 * jerk.duration, rtol=1e-4)
+    fixed = fast.replace(duration=50.0)  # a given duration is kept when the limits change
+    assert fixed.replace(vmax=0.1).duration == 50.0
+
+
+def test_urdf_velocity_limits_are_the_default(panda):
+    task = tj.Task.from_joint_path(panda_path(50), panda, amax=5.0)
+    assert np.array_equal(task.vmax, panda.velocity_limits)
+    assert task.joint_names == panda.joint_names
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"vmax": 1.0}, "amax is required"),
+    ({"amax": 1.0, "intervals": 5}, "intervals is not a setting"),
+    ({"amax": 1.0, "joint_names": ["a"]}, "joint_names must name the 6 joints"),
+    ({"amax": 1.0, "joint_names": "abc"}, "joint_names must be a list"),
+    ({"amax": 1.0, "robot": 5}, "robot must be a timejerk.Robot"),
+])
+def test_joint_task_arguments_are_checked(paper, kwargs, match):
+    kwargs.setdefault("vmax", 1.0)
+    with pytest.raises(ValueError, match=match):
+        tj.Task.from_joint_path(paper.waypoints, **kwargs)
+
+
+def test_waypoints_outside_limits_or_jumping_name_the_joint(paper):
+    q = paper.waypoints.copy()
+    q[7, 2] = 3.3
+    with pytest.raises(ValueError, match=r"waypoints\[7, 2\] \(waypoint 7, joint 3 elbow_joint\) "
+                                         r"at 3.3 rad is outside its position limits .* by 0.158"):
+        tj.Task.from_joint_path(q, tj.Robot.ur10(), amax=2.0)
+    with pytest.raises(ValueError, match=r"\(waypoint 7, joint 3 joint_3\) jumps"):
+        tj.Task.from_joint_path(q, vmax=1.0, amax=2.0)
+    task = tj.Task.from_joint_path(paper.waypoints, vmax=1.0, amax=2.0)
+    with pytest.raises(ValueError, match="path cannot be replaced in a joint-space task"):
+        task.replace(path=paper.path)
+    with pytest.raises(ValueError, match="intervals of a joint-space task"):
+        task.replace(intervals=50)
+
+
+def test_limits_come_from_arguments_then_joint_limits_yaml_then_the_urdf(panda):
+    names = panda.joint_names
+    file = {"default_velocity_scaling_factor": 0.5, "joint_limits": {
+        "panda_joint1": {"has_velocity_limits": True, "max_velocity": 1.0,
+                         "has_acceleration_limits": True, "max_acceleration": 4.0,
+                         "has_jerk_limits": True, "max_jerk": 100.0},
+        "panda_finger_joint1": {"has_velocity_limits": True, "max_velocity": 0.2}}}
+    vmax, amax, jmax, read = resolve_limits(names, panda, amax=[8.0] + [10.0] * 6,
+                                            joint_limits=file, urdf=PANDA_URDF,
+                                            acceleration_scaling=0.25)
+    assert np.allclose(vmax, 0.5 * np.array([1.0] + list(panda.velocity_limits[1:])))
+    assert np.allclose(amax, 0.25 * np.array([8.0] + [10.0] * 6))  # the argument wins
+    assert jmax[0] == 100.0 and np.all(jmax[1:] >= 1e15)
+    assert read.velocity_scaling == 0.5
+    with pytest.raises(ValueError, match=r"amax: no acceleration limit for joint 2 "
+                                         r"\(panda_joint2\)"):
+        resolve_limits(names, panda, joint_limits=file, urdf=PANDA_URDF)
+    with pytest.raises(ValueError, match="unknown joint 'panda_finger_joint1'"):
+        resolve_limits(names, panda, amax=1.0, joint_limits=file)  # no URDF: fingers unknown
+
+
+def test_panda_retime_end_to_end(panda, tmp_path):
+    q = panda_path(60)
+    result = tj.retime(q, panda, amax=[15, 7.5, 10, 12.5, 15, 20, 20],
+                       jmax=[7500, 3750, 5000, 6250, 7500, 10000, 10000], a=1.0, b=0.0,
+                       method="hpso", iterations=60, seed=1)
+    task = result.trajectory.task
+    assert result.feasible and task.dof == 7 and task.robot.name == panda.name
+    spline = result.trajectory.spline
+    assert np.allclose(spline.evaluate(result.trajectory.times, 0), q, atol=1e-9)
+    t = np.linspace(0, spline.duration, 100_001)
+    for d, lim in ((1, task.vmax), (2, task.amax), (3, task.jmax)):
+        assert np.all(np.abs(spline.evaluate(t, d)).max(0) <= lim)
+    lo, hi = ctl.position_range(result)
+    assert np.all(lo >= panda.position_limits[:, 0]) and np.all(hi <= panda.position_limits[:, 1])
+    baseline = tj.optimize(task, "uniform")
+    assert result.total_time < baseline.total_time
+    report = tj.export_bag(result, tmp_path / "bag")
+    assert report.controller.within_limits
+    back = tj.load_joint_path(tmp_path / "bag")
+    assert back.joint_names == panda.joint_names
+
+
+def test_positions_between_waypoints_are_certified_against_the_limits(panda):
+    q = panda_path(12)
+    result = tj.retime(q, panda, amax=10.0, method="uniform")
+    lo, hi = ctl.position_range(result)
+    j = int(np.argmax(hi - q.max(0)))
+    overshoot = hi[j] - q[:, j].max()
+    assert overshoot > 1e-6  # the spline rises above its highest waypoint on this joint
+    upper = q[:, j].max() + overshoot / 2
+    limits = {"joint_limits": {panda.joint_names[j]: {
+        "has_position_limits": True, "min_position": -10.0, "max_position": upper}}}
+    with pytest.raises(tj.PositionLimitError,
+                       match=rf"joint {j + 1} \({panda.joint_names[j]}\) reaches .* rad above"):
+        tj.retime(q, panda, amax=10.0, method="uniform", joint_limits=limits, urdf=PANDA_URDF)
+
+
+def test_named_columns_are_matched_to_the_robot(panda, tmp_path):
+    q = panda_path(20)
+    order = [3, 0, 6, 1, 5, 2, 4]
+    path = tmp_path / "path.csv"
+    names = [panda.joint_names[k] for k in order]
+    path.write_text(",".join(names) + "\n" + "\n".join(
+        ",".join(map(repr, row)) for row in q[:, order].tolist()) + "\n")
+    result = tj.retime(path, panda, amax=10.0, method="uniform")
+    assert np.allclose(result.trajectory.waypoints, q, atol=1e-15)
+    bad = tmp_path / "bad.csv"
+    bad.write_text(",".join(["panda_joint_1"] + names[1:]) + "\n" + ",".join(["0.1"] * 7) + "\n"
+                   + ",".join(["0.2"] * 7) + "\n")
+    with pytest.raises(ValueError, match="did you mean 'panda_joint4' for 'panda_joint_1'"):
+        tj.retime(bad, panda, amax=10.0, method="uniform")
+
+
+def test_dense_paths_retime_and_can_be_reduced_first():
+    q = panda_path(1000)
+    result = tj.retime(q, vmax=2.0, amax=10.0, method="uniform")
+    assert result.feasible and len(result.dt) == 999
+    reduced = tj.retime(q, vmax=2.0, amax=10.0, method="uniform", reduce_tolerance=1e-4)
+    assert len(reduced.dt) < 500 and reduced.feasible
