@@ -90,7 +90,7 @@ std::string task_signature() {
 // (a URDF has no acceleration limits).
 Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
                      const py::object& joint_names, const py::object& duration,
-                     const py::kwargs& settings) {
+                     const py::object& times, const py::kwargs& settings) {
   Eigen::MatrixXd q = to_matrix(waypoints, "waypoints");
   std::optional<Robot> r;
   if (!robot.is_none()) r = cast_or_raise<Robot>(robot, "robot", "timejerk.Robot or None");
@@ -128,8 +128,11 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
                    "acceleration limits)");
   std::optional<double> T;
   if (!duration.is_none()) T = to_double(duration, "duration");
+  std::optional<Eigen::VectorXd> t;
+  if (!times.is_none()) t = to_vector(times, "times", q.rows());
   py::gil_scoped_release release;
-  return Task::from_joint_path(std::move(q), std::move(r), std::move(s), std::move(names), T);
+  return Task::from_joint_path(std::move(q), std::move(r), std::move(s), std::move(names), T,
+                               std::move(t));
 }
 
 void bind_task_class(py::module_& m) {
@@ -159,10 +162,11 @@ fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad].
                .c_str())
       .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
                   py::arg("robot") = py::none(), py::arg("joint_names") = py::none(),
-                  py::arg("duration") = py::none(), R"doc(
+                  py::arg("duration") = py::none(), py::arg("times") = py::none(), R"doc(
 A joint-space task: the waypoints are given (no Cartesian path, no IK).
 
-Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, *, vmax=..., amax=...,
+Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
+                     vmax=..., amax=...,
                      jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=0.25,
                      accel_fraction=0.25, jerk_fraction=1/3)
 
@@ -171,7 +175,8 @@ position limits (every waypoint must lie within them) and its URDF velocity limi
 default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
 uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
 (accel_fraction, jerk_fraction) over the waypoints' cumulative distance sum max_j |dq_j| / vmax_j,
-so that the motion starts and ends smoothly however dense the waypoints. duration: its total T
+so that the motion starts and ends smoothly however dense the waypoints; times (M,) [s], the
+waypoints' given times (strictly increasing), shape it instead. duration: its total T
 [s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
 T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
 jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_scale or

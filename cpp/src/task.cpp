@@ -56,7 +56,8 @@ Task::Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSe
 
 Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                            TaskSettings settings, std::vector<std::string> joint_names,
-                           std::optional<double> duration) {
+                           std::optional<double> duration,
+                           std::optional<Eigen::VectorXd> times) {
   if (waypoints.rows() < 2 || waypoints.cols() < 1)
     argument_error("waypoints", "", "must be (M, n) with M >= 2 and n >= 1, got (",
                    waypoints.rows(), ", ", waypoints.cols(), ")");
@@ -76,7 +77,20 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
   }
   if (static_cast<int>(joint_names.size()) != n)
     argument_error("joint_names", "", "must name the ", n, " joints, got ", joint_names.size());
+  if (times) {
+    if (times->size() != waypoints.rows())
+      argument_error("times", "", "must have one entry per waypoint (", waypoints.rows(),
+                     "), got ", times->size());
+    for (Eigen::Index i = 0; i < times->size(); ++i) {
+      if (!std::isfinite((*times)[i]))
+        argument_error("times", concat("[", i, "]"), "must be finite, got ", (*times)[i]);
+      if (i > 0 && !((*times)[i] > (*times)[i - 1]))
+        argument_error("times", concat("[", i, "]"), "must be greater than times[", i - 1,
+                       "] = ", (*times)[i - 1], ", got ", (*times)[i]);
+    }
+  }
   Task task;
+  task.given_times_ = std::move(times);
   task.robot_ = std::move(robot);
   task.joint_names_ = std::move(joint_names);
   task.waypoints_ = std::move(waypoints);
@@ -96,6 +110,13 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
 void Task::baseline_shape() {
   const Eigen::MatrixXd& q = waypoints_;
   const Eigen::Index N = q.rows() - 1;
+  if (given_times_) {  // the given timing's shape, no interval below 1e-3 of the mean
+    const Eigen::VectorXd& t = *given_times_;
+    shape_ = (t.tail(N) - t.head(N)) / (t[N] - t[0]);
+    shape_ = shape_.cwiseMax(1e-3 / static_cast<double>(N));
+    shape_ /= shape_.sum();
+    return;
+  }
   Eigen::VectorXd sigma(N + 1);  // cumulative time-like distance
   sigma[0] = 0.0;
   for (Eigen::Index i = 1; i <= N; ++i)

@@ -1183,11 +1183,12 @@ class Task:
     the joint and the jump, and the error's fields waypoint, joint and segment give them 0-based.
     """
     @staticmethod
-    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, **kwargs) -> Task:
+    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, times: typing.Any = None, **kwargs) -> Task:
         """
         A joint-space task: the waypoints are given (no Cartesian path, no IK).
         
-        Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, *, vmax=..., amax=...,
+        Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
+                             vmax=..., amax=...,
                              jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=0.25,
                              accel_fraction=0.25, jerk_fraction=1/3)
         
@@ -1196,7 +1197,8 @@ class Task:
         default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
         uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
         (accel_fraction, jerk_fraction) over the waypoints' cumulative distance sum max_j |dq_j| / vmax_j,
-        so that the motion starts and ends smoothly however dense the waypoints. duration: its total T
+        so that the motion starts and ends smoothly however dense the waypoints; times (M,) [s], the
+        waypoints' given times (strictly increasing), shape it instead. duration: its total T
         [s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
         T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
         jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_scale or

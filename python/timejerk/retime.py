@@ -149,22 +149,28 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                joint_limits: Any = None, velocity_scaling: float | None = None,
                acceleration_scaling: float | None = None, urdf: str | None = None,
                max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
-               reduce_tolerance: float | None = None, duration: float | None = None
-               ) -> tuple[_core.Task, JointLimits | None]:
+               reduce_tolerance: float | None = None, duration: float | None = None,
+               use_times: bool = True) -> tuple[_core.Task, JointLimits | None]:
     """The joint-space Task of q (see retime), and the joint_limits.yaml it read (or None)."""
     path = _as_path(q, joint_names, max_joint_step)
     positions, names = _ordered(path, robot)
     if names is None:
         names = list(robot.joint_names) if robot is not None else [
             f"joint_{j}" for j in range(1, path.dof + 1)]
+    times = path.times if use_times else None
     if reduce_tolerance is not None:
-        positions = positions[reduce_waypoints(positions, reduce_tolerance, max_joint_step)]
+        kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
+        positions = positions[kept]
+        times = None if times is None else times[kept]
+    if times is not None and not np.all(np.diff(times) > 0):
+        times = None  # repeated stamps (a JointState stream): the S-curve shape instead
     vmax, amax, jmax, file = resolve_limits(
         names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
     step = max_joint_step if max_joint_step is not None else math.inf
-    task = _core.Task.from_joint_path(positions, robot, names, duration, vmax=vmax, amax=amax,
-                                      jmax=jmax, a=a, b=b, degree=degree, max_joint_step=step)
+    task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
+                                      amax=amax, jmax=jmax, a=a, b=b, degree=degree,
+                                      max_joint_step=step)
     return task, file
 
 
@@ -196,7 +202,8 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            degree: int = 7, joint_limits: Any = None, velocity_scaling: float | None = None,
            acceleration_scaling: float | None = None, urdf: str | None = None,
            max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
-           reduce_tolerance: float | None = None, **optimizer: Any) -> _core.Result:
+           reduce_tolerance: float | None = None, use_times: bool = True,
+           **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
     q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
@@ -210,7 +217,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     "hpso", "pso" or "uniform", and **optimizer: timejerk.optimize's other arguments (seed,
     iterations, ...). max_joint_step [rad]: the largest step allowed between neighbouring
     waypoints; reduce_tolerance [rad]: first drop waypoints within this of the polyline through
-    the rest (see timejerk.joint_path.reduce_waypoints).
+    the rest (see timejerk.joint_path.reduce_waypoints). use_times: the file's own times
+    (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
+    S-curve; only the geometry is kept either way.
     """
     from .planning import optimize
 
@@ -218,7 +227,8 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                             a=a, b=b, degree=degree, joint_limits=joint_limits,
                             velocity_scaling=velocity_scaling,
                             acceleration_scaling=acceleration_scaling, urdf=urdf,
-                            max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance)
+                            max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
+                            use_times=use_times)
     result = optimize(task, method, **optimizer)
     lower, upper = position_limits(task, file)
     check_position_limits(result, lower, upper, task.joint_names)

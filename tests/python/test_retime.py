@@ -179,3 +179,23 @@ def test_dense_paths_retime_and_can_be_reduced_first():
     assert result.feasible and len(result.dt) == 999
     reduced = tj.retime(q, vmax=2.0, amax=10.0, method="uniform", reduce_tolerance=1e-4)
     assert len(reduced.dt) < 500 and reduced.feasible
+
+
+def test_given_times_shape_the_baseline_and_are_checked(paper):
+    q = paper.waypoints
+    times = np.cumsum(np.r_[0.0, np.linspace(1.0, 3.0, 100)])
+    task = tj.Task.from_joint_path(q, vmax=1.0, amax=2.0, times=times)
+    dt = task.uniform_dt
+    assert np.allclose(dt / dt.sum(), np.diff(times) / times[-1], rtol=1e-12)
+    assert tj.optimize(task, "uniform").feasible
+    with pytest.raises(ValueError, match=r"times\[5\] must be greater than times\[4\]"):
+        tj.Task.from_joint_path(q, vmax=1.0, amax=2.0, times=np.r_[times[:5], times[4:-1]])
+    with pytest.raises(ValueError, match="times"):
+        tj.Task.from_joint_path(q, vmax=1.0, amax=2.0, times=times[:-1])
+    # a file's times reach the task through retime (a timejerk CSV export has a t column)
+    path = tj.joint_path.clean_joint_path(q, None, times)
+    result = tj.retime(path, vmax=1.0, amax=2.0, method="uniform")
+    got = result.trajectory.dt
+    assert np.allclose(got / got.sum(), np.diff(times) / times[-1], rtol=1e-12)
+    plain = tj.retime(path, vmax=1.0, amax=2.0, method="uniform", use_times=False)
+    assert not np.allclose(plain.trajectory.dt / plain.total_time, got / got.sum())

@@ -63,9 +63,12 @@ class Task {
   /// nullopt for the shortest one within the limits (kept up to date by with_settings).
   /// Throws std::invalid_argument for a malformed waypoint, a waypoint outside the position
   /// limits or a step above max_joint_step (naming the waypoint and the joint).
+  /// times (M,) [s]: the waypoints' given times, strictly increasing, which then shape the
+  /// baseline instead of the S-curve (scaled like it; only a start for the optimiser).
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                               TaskSettings settings, std::vector<std::string> joint_names = {},
-                              std::optional<double> duration = std::nullopt);
+                              std::optional<double> duration = std::nullopt,
+                              std::optional<Eigen::VectorXd> times = std::nullopt);
 
   /// A copy with other settings; the waypoints are re-solved only when the sampling changed
   /// (intervals, duration, S-curve fractions or max_joint_step).
@@ -117,6 +120,7 @@ class Task {
   std::vector<std::string> joint_names_;
   bool auto_duration_ = false;  // joint-space: duration follows the limits
   Eigen::VectorXd shape_;       // joint-space: uniform_dt / duration (N,), sums to 1
+  std::optional<Eigen::VectorXd> given_times_;  // joint-space: the shape, when given
   Eigen::VectorXd initial_configuration_;
   TaskSettings settings_;
   Eigen::VectorXd vmax_, amax_;
