@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -31,6 +31,15 @@ from .joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
 
 NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
 DEFAULT_METHOD = "sqp" if "sqp" in _core.Method.__members__ else "hpso"
+
+
+class JointTask(NamedTuple):
+    """What joint_task builds: the task, the joint_limits.yaml read (or None), and whether the
+    path's own times shaped the baseline."""
+
+    task: _core.Task
+    limits: JointLimits | None
+    timed: bool
 
 
 class PositionLimitError(_core.Error):
@@ -150,8 +159,9 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                acceleration_scaling: float | None = None, urdf: str | None = None,
                max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                reduce_tolerance: float | None = None, duration: float | None = None,
-               use_times: bool = True) -> tuple[_core.Task, JointLimits | None]:
-    """The joint-space Task of q (see retime), and the joint_limits.yaml it read (or None)."""
+               use_times: bool = True) -> JointTask:
+    """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
+    whether the path's own times shaped its baseline."""
     path = _as_path(q, joint_names, max_joint_step)
     positions, names = _ordered(path, robot)
     if names is None:
@@ -171,7 +181,30 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
                                       amax=amax, jmax=jmax, a=a, b=b, degree=degree,
                                       max_joint_step=step)
-    return task, file
+    return JointTask(task, file, times is not None)
+
+
+def _gradient_method(method: Any) -> bool:
+    name = method.name if isinstance(method, _core.Method) else str(method).lower()
+    return name in ("sqp", "hpso_sqp", "hpso+sqp")
+
+
+SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999
+
+
+def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
+    """Time alone (b = 0) with the gradient planner: the best feasible of its automatic choice
+    (SLSQP, up to SLSQP_MAX_INTERVALS intervals) and AUGLAG+LBFGS, both from the baseline.
+    Neither wins everywhere on joint paths: on benchmarks/bench_retime.py SLSQP reaches 0.99x
+    TOPP-RA's duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG
+    1.02x on the Panda path where SLSQP stops in a local optimum at 1.6x."""
+    from .planning import optimize
+
+    runs = [optimize(task, method, sqp=_core.SqpOptions(
+        algorithm=_core.SqpAlgorithm.auglag_lbfgs), **optimizer)]
+    if task.intervals <= SLSQP_MAX_INTERVALS:
+        runs.append(optimize(task, method, **optimizer))
+    return min(runs, key=lambda r: (not r.feasible, r.total_time))
 
 
 def position_limits(task: _core.Task, file: JointLimits | None) -> tuple[np.ndarray, np.ndarray]:
@@ -223,13 +256,16 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     """
     from .planning import optimize
 
-    task, file = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax, jmax=jmax,
-                            a=a, b=b, degree=degree, joint_limits=joint_limits,
-                            velocity_scaling=velocity_scaling,
-                            acceleration_scaling=acceleration_scaling, urdf=urdf,
-                            max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
-                            use_times=use_times)
-    result = optimize(task, method, **optimizer)
+    task, file, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
+                               jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,
+                               velocity_scaling=velocity_scaling,
+                               acceleration_scaling=acceleration_scaling, urdf=urdf,
+                               max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
+                               use_times=use_times)
+    if _gradient_method(method) and task.b == 0 and "sqp" not in optimizer:
+        result = _time_alone(task, method, optimizer)
+    else:
+        result = optimize(task, method, **optimizer)
     lower, upper = position_limits(task, file)
     check_position_limits(result, lower, upper, task.joint_names)
     return result
