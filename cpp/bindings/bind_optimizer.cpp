@@ -53,6 +53,11 @@ void bind_enums(py::module_& m) {
       .value("uniform", Method::uniform, "no search: the uniform dt (the baseline)")
       .value("pso", Method::pso, "standard PSO (the paper's Algorithm 1), global best")
       .value("hpso", Method::hpso, "hybrid PSO: subgroup bests (eq. 7) and breeding (eq. 9, 10)")
+      .value("sqp", Method::sqp,
+             "beyond the paper: SQP (NLopt) with exact adjoint gradients from the uniform dt or "
+             "a start")
+      .value("hpso_sqp", Method::hpso_sqp,
+             "beyond the paper: HPSO at the given budget, then SQP from its best")
       .finalize();
   py::native_enum<Initialization>(m, "Initialization", "enum.Enum", "How the swarm starts.")
       .value("box", Initialization::box, "every particle uniform in [lo, hi]")

@@ -105,6 +105,7 @@ PYBIND11_MODULE(_core, m) {
   bind_scurve(m);
   bind_spline(m);
   bind_objective(m);
+  bind_sqp(m);  // before the planner, whose PlanOptions holds an SqpOptions
   bind_optimizer(m);
   bind_task(m);
 }

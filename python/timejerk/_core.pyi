@@ -9,7 +9,7 @@ import numpy.typing
 import os
 import pathlib
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -610,9 +610,19 @@ class Evaluation:
         a T + b J.
         """
     @property
+    def fitness_gradient(self) -> typing.Any:
+        """
+        (N,) d fitness / d dt_i [1/s], or None unless evaluate(dt, gradient=True).
+        """
+    @property
     def jerk(self) -> float:
         """
         J = sum_j sqrt(int jerk_j^2 dt / T) [rad/s^3].
+        """
+    @property
+    def jerk_gradient(self) -> typing.Any:
+        """
+        (N,) d J / d dt_i [rad/s^4], or None.
         """
     @property
     def max_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -620,9 +630,19 @@ class Evaluation:
         (n,) certified max |q''| [rad/s^2].
         """
     @property
+    def max_acceleration_gradient(self) -> typing.Any:
+        """
+        (n, N) d max|q_p''| / d dt_i [rad/s^3], or None.
+        """
+    @property
     def max_jerk(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) certified max |q'''| [rad/s^3].
+        """
+    @property
+    def max_jerk_gradient(self) -> typing.Any:
+        """
+        (n, N) d max|q_p'''| / d dt_i [rad/s^4], or None.
         """
     @property
     def max_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -630,9 +650,19 @@ class Evaluation:
         (n,) certified max |q'| [rad/s].
         """
     @property
+    def max_velocity_gradient(self) -> typing.Any:
+        """
+        (n, N) d max|q_p'| / d dt_i [rad/s^2] at the located argmax (a subgradient at ties), or None.
+        """
+    @property
     def total_time(self) -> float:
         """
         T = sum(dt) [s].
+        """
+    @property
+    def total_time_gradient(self) -> typing.Any:
+        """
+        (N,) d T / d dt_i = 1 [-], or None.
         """
     @property
     def violation(self) -> float:
@@ -700,9 +730,9 @@ class TimeJerkObjective:
         """
     def __repr__(self) -> str:
         ...
-    def evaluate(self, dt: numpy.typing.ArrayLike) -> Evaluation:
+    def evaluate(self, dt: numpy.typing.ArrayLike, gradient: bool = False) -> Evaluation:
         """
-        The objective at dt (N,) [s] (finite, > 0).
+        The objective at dt (N,) [s] (finite, > 0). gradient=True also computes the exact derivatives with respect to dt (the *_gradient attributes; one adjoint solve on the factored spline system); otherwise they are None and nothing extra is computed.
         """
     def evaluate_batch(self, X: numpy.typing.ArrayLike, threads: typing.SupportsIndex = 1) -> EvaluationBatch:
         """
@@ -753,12 +783,214 @@ class TimeJerkObjective:
         """
         (N+1, n) [rad].
         """
+class SqpAlgorithm(enum.Enum):
+    """
+    NLopt algorithm of sqp_minimize.
+    """
+    auglag_lbfgs: typing.ClassVar[SqpAlgorithm]
+    automatic: typing.ClassVar[SqpAlgorithm]
+    ccsaq: typing.ClassVar[SqpAlgorithm]
+    mma: typing.ClassVar[SqpAlgorithm]
+    slsqp: typing.ClassVar[SqpAlgorithm]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class SqpStatus(enum.Enum):
+    """
+    How sqp_minimize ended.
+    """
+    converged: typing.ClassVar[SqpStatus]
+    infeasible: typing.ClassVar[SqpStatus]
+    max_evaluations: typing.ClassVar[SqpStatus]
+    stalled: typing.ClassVar[SqpStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class SqpOptions:
+    """
+    Options of sqp_minimize, set by name: SqpOptions(max_evaluations=500). Validated when it runs (ArgumentError naming the field).
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        SqpOptions(**fields): the defaults with the given fields set by name.
+        """
+    def validate(self) -> None:
+        """
+        The checks sqp_minimize makes first; ArgumentError naming the field.
+        """
+    @property
+    def algorithm(self) -> SqpAlgorithm:
+        """
+        SqpAlgorithm (default automatic).
+        """
+    @algorithm.setter
+    def algorithm(self, arg0: SqpAlgorithm) -> None:
+        ...
+    @property
+    def box_hi(self) -> float:
+        """
+        Upper bound of dt_i in reference intervals.
+        """
+    @box_hi.setter
+    def box_hi(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def box_lo(self) -> float:
+        """
+        Lower bound of dt_i in reference intervals.
+        """
+    @box_lo.setter
+    def box_lo(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def ftol_rel(self) -> float:
+        """
+        Relative fitness tolerance.
+        """
+    @ftol_rel.setter
+    def ftol_rel(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def gradient_fraction(self) -> float:
+        """
+        Constraint rows below this fraction of their limit carry no gradient.
+        """
+    @gradient_fraction.setter
+    def gradient_fraction(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        The constraint model's limits are (1 - margin) x limit, in [0, 0.5).
+        """
+    @margin.setter
+    def margin(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def max_evaluations(self) -> int:
+        """
+        Cap on objective+gradient evaluations (>= 1).
+        """
+    @max_evaluations.setter
+    def max_evaluations(self, arg1: typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_time(self) -> float:
+        """
+        Wall-clock cap [s]; 0: none.
+        """
+    @max_time.setter
+    def max_time(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def per_joint(self) -> bool:
+        """
+        One constraint per (quantity, segment, joint) instead of per (quantity, segment).
+        """
+    @per_joint.setter
+    def per_joint(self, arg0: bool) -> None:
+        ...
+    @property
+    def reference_interval(self) -> float:
+        """
+        The uniform interval the box is relative to [s]; 0: mean of the start.
+        """
+    @reference_interval.setter
+    def reference_interval(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
+    def xtol_rel(self) -> float:
+        """
+        Relative tolerance on log dt.
+        """
+    @xtol_rel.setter
+    def xtol_rel(self, arg1: typing.SupportsFloat) -> None:
+        ...
+class SqpIteration:
+    """
+    One objective+gradient evaluation of a run.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def best_fitness(self) -> float:
+        """
+        Best certified-feasible fitness so far (inf before the first).
+        """
+    @property
+    def evaluation(self) -> int:
+        """
+        1-based evaluation count.
+        """
+    @property
+    def fitness(self) -> float:
+        """
+        Fitness at this point.
+        """
+    @property
+    def violation(self) -> float:
+        """
+        Certified violation (0 iff feasible).
+        """
+class SqpResult:
+    """
+    The result of sqp_minimize.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def algorithm(self) -> SqpAlgorithm:
+        """
+        The SqpAlgorithm that ran.
+        """
+    @property
+    def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (N,) [s] the best certified-feasible iterate.
+        """
+    @property
+    def evaluation(self) -> Evaluation:
+        """
+        Evaluation at dt.
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Objective+gradient evaluations.
+        """
+    @property
+    def feasible(self) -> bool:
+        """
+        dt certified feasible.
+        """
+    @property
+    def history(self) -> list[SqpIteration]:
+        """
+        list of SqpIteration, per evaluation.
+        """
+    @property
+    def message(self) -> str:
+        """
+        What stopped the run, in words.
+        """
+    @property
+    def nlopt_result(self) -> int:
+        """
+        NLopt's result code.
+        """
+    @property
+    def status(self) -> SqpStatus:
+        """
+        SqpStatus.
+        """
 class Method(enum.Enum):
     """
     How timejerk.optimize plans a task; SwarmOptions.method takes the swarm methods (pso, hpso).
     """
     hpso: typing.ClassVar[Method]
+    hpso_sqp: typing.ClassVar[Method]
     pso: typing.ClassVar[Method]
+    sqp: typing.ClassVar[Method]
     uniform: typing.ClassVar[Method]
     @classmethod
     def __new__(cls, value):
@@ -1548,10 +1780,26 @@ class PlanOptions:
     @property
     def method(self) -> Method:
         """
-        Method: uniform, pso or hpso (default).
+        Method: uniform, pso, hpso (default), sqp or hpso_sqp.
         """
     @method.setter
     def method(self, arg0: Method) -> None:
+        ...
+    @property
+    def sqp(self) -> SqpOptions:
+        """
+        SqpOptions of the SQP (sqp, hpso_sqp); its reference_interval is set to the task's uniform interval.
+        """
+    @sqp.setter
+    def sqp(self, arg0: SqpOptions) -> None:
+        ...
+    @property
+    def start(self) -> typing.Any:
+        """
+        Start of the SQP for method sqp: (N,) [s], or None for the uniform dt.
+        """
+    @start.setter
+    def start(self, arg1: typing.Any) -> None:
         ...
     @property
     def swarm(self) -> SwarmOptions:
@@ -1623,9 +1871,14 @@ class Result:
         swarm.seed: the seed of the run.
         """
     @property
-    def status(self) -> SwarmStatus:
+    def sqp(self) -> SqpResult:
         """
-        swarm.status: why the search stopped.
+        The SQP run (SqpResult: status, message, history per evaluation, evaluations) for sqp and hpso_sqp.
+        """
+    @property
+    def status(self) -> typing.Any:
+        """
+        Why the search stopped: SwarmStatus, or SqpStatus for sqp and hpso_sqp.
         """
     @property
     def swarm(self) -> SwarmResult:
@@ -1653,5 +1906,12 @@ def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> R
     [box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
     or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
     GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
+    """
+def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, options: SqpOptions = ...) -> SqpResult:
+    """
+    Minimises objective's fitness over dt from `start` (N,) [s] with NLopt and the exact
+    adjoint gradients: variables log dt in [box_lo, box_hi] x reference_interval, one constraint per
+    segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
+    feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.
     """
 __version__: str

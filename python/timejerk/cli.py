@@ -53,9 +53,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     plan = sub.add_parser("plan", help="optimise a task file, check and export the trajectory")
     plan.add_argument("task", help="the task file (TOML)")
-    plan.add_argument("--method", choices=tuple(type(plan_defaults.method).__members__),
-                      default=None,
-                      help=f"overrides [optimizer].method (default {plan_defaults.method.name})")
+    plan.add_argument("--method", choices=tuple(type(plan_defaults.method).__members__) +
+                      ("hpso+sqp",), default=None,
+                      help="overrides [optimizer].method (default: the task file's, else sqp)")
     plan.add_argument("--seed", type=int, default=None, help="overrides [optimizer].seed")
     plan.add_argument("--particles", type=int, default=None,
                       help=f"overrides [optimizer].particles (default {d.particles})")
@@ -74,6 +74,12 @@ def build_parser() -> argparse.ArgumentParser:
                            "0.002 e-series)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
 
+    par = sub.add_parser("pareto", help="the time-jerk Pareto front of a task file (beyond the "
+                                        "paper): pareto.csv and fig_pareto.png")
+    par.add_argument("task", help="the task file (TOML)")
+    par.add_argument("--points", type=int, default=20, help="points of the front (default 20)")
+    par.add_argument("--out", default="results", help="output directory (default results/)")
+
     val = sub.add_parser("validate", help="parse a task file, check continuity and reachability, "
                                           "summarise the uniform trajectory")
     val.add_argument("task", help="the task file (TOML)")
@@ -91,9 +97,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     elif args.command == "retime":
         from .retime_command import run
     else:
-        from .commands import plan as run_plan, validate as run_validate
+        from .commands import pareto as run_pareto, plan as run_plan, validate as run_validate
 
-        run = run_plan if args.command == "plan" else run_validate
+        run = {"plan": run_plan, "pareto": run_pareto}.get(args.command, run_validate)
     try:
         return run(args)
     except KeyboardInterrupt:

@@ -343,7 +343,7 @@ MESSAGES = [
     (BASE + "\n[objective]\ndegree = 4\n", "objective.degree must be 3, 5 or 7, got 4"),
     (edit("duration = 6.0", "duration = 6.0\naccel_fraction = 0.7"), "timing.accel_fraction"),
     (BASE + '\n[optimizer]\nmethod = "ga"\n',
-     "optimizer.method must be \"uniform\", \"pso\" or \"hpso\", got 'ga'"),
+     "optimizer.method must be \"uniform\", \"pso\", \"hpso\", \"sqp\" or \"hpso+sqp\", got 'ga'"),
     (BASE + "\n[optimizer]\nseed = -1\n", "optimizer.seed must be in [0, 2**64), got -1"),
     (BASE + "\n[optimizer]\nparticles = 0\n", "optimizer.particles must be >= 1, got 0"),
     (BASE + '\n[optimizer]\ninitialization = "boxx"\n',

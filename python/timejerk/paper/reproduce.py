@@ -12,6 +12,11 @@ directory:
     runs.json                      settings and every run (numbers, dt, histories, wall time)
     fig2_intervals.png, fig3_convergence.png, fig4_joint<J>.png, fig_path3d.png,
     fig_initialization.png         (more than one mode)
+    fig3_evaluations.png           beyond the paper: best fitness against objective evaluations,
+                                   the SQP and HPSO+SQP curves beside PSO and HPSO
+
+Beyond the paper, table2.md also holds the gradient planner's rows (SQP from the uniform dt,
+HPSO+SQP at the same budget and seed 0), marked as such, with their wall time and evaluations.
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ from . import tables
 from ..planning import SWARM_OPTIONS, optimize, plan_options
 
 DEFAULT_INITS = ("box_with_baseline", "box", "around")
+BEYOND_METHODS = ("sqp", "hpso_sqp")  # the gradient planner (issue 11), not the paper's
 FIGURE_SEED = 0
 INIT_NOTES = {
     "box_with_baseline": "uniform random in the box, the uniform dt as particle 0 (the default: "
@@ -158,7 +164,41 @@ def run_experiment(task: _core.Task, runs: int = 1, particles: int = 100,
                     exp.records.append(record(result, init))
                     if seed == FIGURE_SEED:
                         exp.results[(method, init, seed)] = result
+    # Beyond the paper: SQP (deterministic, from the uniform dt) and HPSO+SQP (seed 0, primary
+    # initialisation, the same swarm budget).
+    sqp = optimize(task, "sqp")
+    exp.records.append(record(sqp, None))
+    exp.results[("sqp", None, FIGURE_SEED)] = sqp
+    hybrid = optimize(task, "hpso+sqp", seed=FIGURE_SEED, particles=particles,
+                      iterations=iterations, threads=threads, initialization=inits[0],
+                      box_lo=exp.settings["box_lo"], box_hi=exp.settings["box_hi"])
+    exp.records.append(record(hybrid, inits[0]))
+    exp.results[("hpso_sqp", inits[0], FIGURE_SEED)] = hybrid
     return exp
+
+
+def beyond_text(exp: Experiment) -> str:
+    """The gradient planner's rows of table2.md, marked as beyond the paper."""
+    uniform = exp.uniform
+    rows = []
+    for method, init in (("sqp", None), ("hpso_sqp", exp.primary)):
+        r = exp.record(method, init, FIGURE_SEED)
+        rows.append([{"sqp": "SQP", "hpso_sqp": "HPSO+SQP"}[method],
+                     tables.fmt(r["total_time"], "total_time"), tables.fmt(r["jerk"], "jerk"),
+                     tables.fmt(r["fitness"], "fitness"),
+                     tables.percent(tables.change(r["fitness"], uniform["fitness"])),
+                     "yes" if r["feasible"] else "NO", r["status"], str(r["evaluations"]),
+                     f"{r['wall_time']:.3f}"])
+    return "\n\n".join([
+        "**Beyond the paper: the gradient planner** (issue 11; not in the paper: SQP with exact "
+        "adjoint gradients through the spline system, NLopt; SQP from the uniform dt, HPSO+SQP "
+        f"from HPSO's best at the budget above, seed {FIGURE_SEED})",
+        tables.markdown(["Method", "T [s]", "J [rad/s^3]", "Fitness", "Fitness vs Uniform",
+                         "Feasible", "Status", "Evaluations", "Wall [s]"], rows),
+        "Evaluations: objective(+gradient) calls — 100 x 400 = 40,000 for a swarm at the paper's "
+        "budget, a few hundred for SQP. The swarm's result lies far above the optimum the "
+        "gradient planner reaches on the same objective and limits.",
+    ])
 
 
 def runs_json(exp: Experiment) -> str:
@@ -196,6 +236,7 @@ def table2_text(exp: Experiment) -> tuple[str, str, str, str]:
         "**Change against Uniform** (negative = reduction)",
         tables.changes_markdown(changed),
         tables.changes_note(changed, task["a"], task["b"]),
+        beyond_text(exp),
     ]) + "\n"
     init_rows = tables.init_rows(exp.records, exp.uniform["fitness"], FIGURE_SEED)
     init_md = "\n\n".join([
@@ -245,6 +286,13 @@ def write_figures(exp: Experiment, out: Path, joint: int) -> list[Path]:
         f"fig4_joint{joint}.png": plots.joint_figure(
             {m: r.trajectory for m, r in chosen.items()}, joint - 1),
         "fig_path3d.png": plots.path_figure(exp.task),
+        # beyond the paper: the same curves against evaluations, the SQP's beside them
+        "fig3_evaluations.png": plots.evaluations_figure(
+            {m: (exp.settings["swarm"]["particles"], histories(m, primary))
+             for m in tables.SWARM_METHODS},
+            {m: exp.results[(m, i, seed)].history
+             for m, i in (("sqp", None), ("hpso_sqp", primary))},
+            exp.settings["swarm"]["particles"], exp.settings["swarm"]["iterations"], uniform),
     }
     if len(exp.settings["initializations"]) > 1:
         figures["fig_initialization.png"] = plots.initialization_figure(

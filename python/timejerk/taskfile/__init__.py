@@ -50,7 +50,7 @@ A task file holds one task and, optionally, how to optimise it. Units: metres, r
     degree = 7                     # joint spline degree: 3, 5 or 7
 
     [optimizer]                    # timejerk.optimize's settings, used by `timejerk plan`
-    method = "hpso"                # uniform, pso or hpso
+    method = "hpso"                # uniform, pso, hpso, or beyond the paper sqp, hpso+sqp
     seed = 0
     particles = 100
     iterations = 400

@@ -1,0 +1,78 @@
+"""timejerk.pareto: the time-jerk Pareto front of a task (beyond the paper).
+
+The fitness a T + b J weighs the total time T against the jerk measure J. Sweeping the weights
+from time alone (a = 1, b = 0) towards jerk-heavy ones (a = 1 - w, b = w, w up to `w_max`) and
+solving each point with the gradient planner, warm-started from its neighbour's dt, traces the
+front: T rises and J falls as b grows.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import numbers
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from .planning import optimize, plan_method
+
+
+@dataclasses.dataclass(frozen=True)
+class ParetoPoint:
+    """One point of the front: the weights and the planner's Result for them."""
+
+    a: float                # weight of T [1/s]
+    b: float                # weight of J [s^3/rad]
+    result: _core.Result    # certified feasible unless result.feasible says otherwise
+
+    @property
+    def total_time(self) -> float:
+        """T [s]."""
+        return self.result.total_time
+
+    @property
+    def jerk(self) -> float:
+        """J [rad/s^3]."""
+        return self.result.jerk
+
+
+def weights(points: int, w_max: float = 0.9) -> list[tuple[float, float]]:
+    """(a, b) = (1 - w, w) for `points` values of w from 0 (time alone) to w_max, in order."""
+    if isinstance(points, bool) or not isinstance(points, numbers.Integral) or points < 2:
+        raise ValueError(f"points must be an integer >= 2, got {points!r}")
+    if not (isinstance(w_max, numbers.Real) and 0.0 < w_max < 1.0):
+        raise ValueError(f"w_max must be in (0, 1), got {w_max!r}")
+    return [(1.0 - w, w) for w in np.linspace(0.0, float(w_max), int(points))]
+
+
+def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp", *,
+           w_max: float = 0.9, **options: Any) -> list[ParetoPoint]:
+    """The Pareto front of `task`: `points` ParetoPoints from time alone (a = 1, b = 0) to
+    a = 1 - w_max, b = w_max, in that order.
+
+    method: "sqp" (every point by SQP, the first from the uniform dt, each next one from its
+    neighbour's dt) or "hpso+sqp" (the first point by HPSO then SQP, the others by SQP from
+    their neighbour). **options: timejerk.optimize keywords (sqp=SqpOptions(...), box, and
+    for hpso+sqp the swarm's budget and seed).
+    """
+    if not isinstance(task, _core.Task):
+        raise TypeError(f"task must be a timejerk.Task, got {type(task).__name__}")
+    first = plan_method(method)
+    if first not in (_core.Method.sqp, _core.Method.hpso_sqp):
+        raise ValueError(f"method must be 'sqp' or 'hpso+sqp', got {method!r}")
+    if "start" in options:
+        raise ValueError("start is set by the sweep (each point starts from its neighbour)")
+    swarm_only = {k: v for k, v in options.items() if k != "sqp" and k not in ("box_lo", "box_hi")}
+    front: list[ParetoPoint] = []
+    start = None
+    for a, b in weights(points, w_max):
+        weighted = task.replace(a=a, b=b)
+        if not front:
+            result = optimize(weighted, first, **options)
+        else:
+            sqp_options = {k: v for k, v in options.items() if k not in swarm_only}
+            result = optimize(weighted, _core.Method.sqp, start=start, **sqp_options)
+        front.append(ParetoPoint(a, b, result))
+        start = result.dt
+    return front
