@@ -199,3 +199,17 @@ def test_given_times_shape_the_baseline_and_are_checked(paper):
     assert np.allclose(got / got.sum(), np.diff(times) / times[-1], rtol=1e-12)
     plain = tj.retime(path, vmax=1.0, amax=2.0, method="uniform", use_times=False)
     assert not np.allclose(plain.trajectory.dt / plain.total_time, got / got.sum())
+
+
+def test_the_default_method_is_the_gradient_planner_and_beats_the_swarm(panda):
+    assert tj.retime.__kwdefaults__["method"] == "sqp"
+    q = panda_path(40)
+    limits = dict(amax=[15, 7.5, 10, 12.5, 15, 20, 20], a=1.0, b=0.0)
+    sqp = tj.retime(q, panda, **limits)
+    swarm = tj.retime(q, panda, method="hpso", iterations=50, **limits)
+    baseline = tj.retime(q, panda, method="uniform", **limits)
+    assert sqp.feasible and sqp.method is tj.Method.sqp
+    assert sqp.total_time < swarm.total_time < baseline.total_time
+    # time alone: some limit is reached (within the planner's margin)
+    ev, task = sqp.evaluation, sqp.trajectory.task
+    assert max((ev.max_velocity / task.vmax).max(), (ev.max_acceleration / task.amax).max()) > 0.99
