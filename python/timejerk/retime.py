@@ -184,9 +184,9 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     return JointTask(task, file, times is not None)
 
 
-def _gradient_method(method: Any) -> bool:
+def _is_sqp(method: Any) -> bool:
     name = method.name if isinstance(method, _core.Method) else str(method).lower()
-    return name in ("sqp", "hpso_sqp", "hpso+sqp")
+    return name == "sqp"  # (hpso+sqp polishes a swarm's best: one run)
 
 
 SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999
@@ -262,7 +262,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
                                use_times=use_times)
-    if _gradient_method(method) and task.b == 0 and "sqp" not in optimizer:
+    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
         result = _time_alone(task, method, optimizer)
     else:
         result = optimize(task, method, **optimizer)
