@@ -70,3 +70,17 @@ def test_retime_errors_exit_1_without_writing(path_csv, tmp_path, capsys, extra,
     err = capsys.readouterr().err
     assert code == 1 and match in err and "Traceback" not in err
     assert not out.exists()
+
+
+def test_the_panda_example_runs(tmp_path):
+    import pathlib
+    import subprocess
+    import sys
+
+    script = pathlib.Path(__file__).resolve().parents[2] / "examples" / "retime_panda.py"
+    done = subprocess.run([sys.executable, str(script), str(tmp_path)], capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "feasible True (sqp)" in done.stdout and "within limits" in done.stdout
+    back = tj.load_joint_path(tmp_path / "trajectory_bag")
+    assert back.joint_names == [f"panda_joint{i}" for i in range(1, 8)]
