@@ -1,0 +1,273 @@
+"""Joint-space retiming: time a joint path you already have (from MoveIt, OMPL, a teach pendant
+or your own IK) under certified velocity, acceleration and jerk limits.
+
+``retime(q, robot=None, ...)`` is the one call: waypoints (M, n) [rad] (an array, a
+``JointPath`` or a file ``load_joint_path`` reads) -> a ``Result`` whose trajectory passes
+through every waypoint, with its limits certified over continuous time, and its positions
+certified to stay within the robot's (and joint_limits.yaml's) position limits between the
+waypoints too (else ``PositionLimitError`` naming the joint and by how much).
+
+Limits, per joint, from the first source that has one: the argument (one number or one per
+joint), MoveIt's joint_limits.yaml (``joint_limits=``), the URDF's ``<limit velocity>``
+(velocity only). The velocity and acceleration scaling factors (MoveIt's; default the file's
+``default_*_scaling_factor``, else 1) multiply the velocity and acceleration limits whatever
+their source; jerk limits are not scaled.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from . import _core
+from . import controller as ctl
+from .joint_limits import JointLimits, parse_joint_limits, read_joint_limits, urdf_joint_names
+from .joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
+                         clean_joint_path, read_joint_path, reduce_waypoints)
+
+NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
+DEFAULT_METHOD = "sqp" if "sqp" in _core.Method.__members__ else "hpso"
+
+
+class JointTask(NamedTuple):
+    """What joint_task builds: the task, the joint_limits.yaml read (or None), and whether the
+    path's own times shaped the baseline."""
+
+    task: _core.Task
+    limits: JointLimits | None
+    timed: bool
+
+
+class PositionLimitError(_core.Error):
+    """The retimed trajectory leaves a joint's position limits between the waypoints."""
+
+
+def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
+                    max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+                    duplicate_tolerance: float = DUPLICATE_TOLERANCE) -> JointPath:
+    """Waypoints of a CSV, JointTrajectory YAML or rosbag2 (see timejerk.joint_path)."""
+    return read_joint_path(file, topic, max_joint_step, duplicate_tolerance)
+
+
+def _as_path(q: Any, joint_names: Sequence[str] | None, max_joint_step: float | None) -> JointPath:
+    if isinstance(q, JointPath):
+        return q if joint_names is None else clean_joint_path(
+            q.positions, joint_names, q.times, max_joint_step, source=q.source)
+    if isinstance(q, (str, os.PathLike)):
+        path = load_joint_path(q, max_joint_step=max_joint_step)
+        return path if joint_names is None else clean_joint_path(
+            path.positions, joint_names, path.times, max_joint_step, source=path.source)
+    return clean_joint_path(q, joint_names, None, max_joint_step, source="q")
+
+
+def _ordered(path: JointPath, robot: _core.Robot | None) -> tuple[np.ndarray, list[str] | None]:
+    """The path's columns in the robot's joint order (by name when the path names them)."""
+    if robot is None or path.joint_names is None:
+        if robot is not None and path.dof != robot.dof:
+            raise ValueError(f"{path.source}: {path.dof} joints, but robot {robot.name} has "
+                             f"{robot.dof}")
+        return path.positions, path.joint_names
+    names = list(robot.joint_names)
+    index = {name: j for j, name in enumerate(path.joint_names)}
+    missing = [name for name in names if name not in index]
+    extra = [name for name in path.joint_names if name not in names]
+    if missing or extra:
+        import difflib
+
+        hint = ""
+        if extra and missing:
+            near = difflib.get_close_matches(extra[0], missing, n=1)
+            hint = f"; did you mean {near[0]!r} for {extra[0]!r}?" if near else ""
+        raise ValueError(f"{path.source}: joint names {path.joint_names} do not match robot "
+                         f"{robot.name}'s {names} (missing {missing}, unknown {extra}){hint}")
+    return path.positions[:, [index[name] for name in names]], names
+
+
+def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
+    if value is None:
+        return None
+    try:
+        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be one number or {n} numbers, got {value!r}") from None
+    if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    return arr
+
+
+def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None,
+                   amax=None, jmax=None, joint_limits: Any = None,
+                   velocity_scaling: float | None = None,
+                   acceleration_scaling: float | None = None, urdf: str | None = None
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, JointLimits | None]:
+    """(vmax, amax, jmax or None, the JointLimits read) per joint, from the sources in the
+    module docstring's order; ValueError naming the joint that has no velocity or
+    acceleration limit from any of them."""
+    n = len(names)
+    file = None
+    if joint_limits is not None:
+        other = urdf_joint_names(urdf) if urdf is not None else ()
+        if isinstance(joint_limits, JointLimits):
+            file = joint_limits
+        elif isinstance(joint_limits, dict):
+            file = parse_joint_limits(joint_limits, names, other_joints=other,
+                                      velocity_scaling=velocity_scaling,
+                                      acceleration_scaling=acceleration_scaling)
+        else:
+            file = read_joint_limits(joint_limits, names, other_joints=other,
+                                     velocity_scaling=velocity_scaling,
+                                     acceleration_scaling=acceleration_scaling)
+    from .joint_limits import scaling
+
+    v_scale = file.velocity_scaling if file else scaling("velocity_scaling", velocity_scaling, 1)
+    a_scale = file.acceleration_scaling if file else scaling("acceleration_scaling",
+                                                             acceleration_scaling, 1)
+    out = []
+    for quantity, given, scale, from_file, fallback in (
+            ("vmax", vmax, v_scale, None if file is None else file.vmax / v_scale,
+             None if robot is None else robot.velocity_limits),
+            ("amax", amax, a_scale, None if file is None else file.amax / a_scale, None),
+            ("jmax", jmax, 1.0, None if file is None else file.jmax, None)):
+        limit = np.full(n, math.inf)
+        given = _per_joint(quantity, given, n)
+        for source in (fallback, from_file, given):  # later sources win
+            if source is not None:
+                limit = np.where(np.isfinite(source), source, limit)
+        limit = limit * scale
+        if quantity != "jmax":
+            missing = np.flatnonzero(~np.isfinite(limit))
+            if len(missing):
+                j = missing[0]
+                raise ValueError(f"{quantity}: no {'velocity' if quantity == 'vmax' else 'acceleration'}"
+                                 f" limit for joint {j + 1} ({names[j]}): give {quantity} or "
+                                 f"has_{'velocity' if quantity == 'vmax' else 'acceleration'}"
+                                 "_limits in joint_limits.yaml")
+        out.append(limit)
+    jerk = out[2] if np.isfinite(out[2]).any() else None
+    if jerk is not None:
+        jerk = np.where(np.isfinite(jerk), jerk, NO_JERK_LIMIT)
+    return out[0], out[1], jerk, file
+
+
+def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vmax=None,
+               amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
+               joint_limits: Any = None, velocity_scaling: float | None = None,
+               acceleration_scaling: float | None = None, urdf: str | None = None,
+               max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+               reduce_tolerance: float | None = None, duration: float | None = None,
+               use_times: bool = True) -> JointTask:
+    """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
+    whether the path's own times shaped its baseline."""
+    path = _as_path(q, joint_names, max_joint_step)
+    positions, names = _ordered(path, robot)
+    if names is None:
+        names = list(robot.joint_names) if robot is not None else [
+            f"joint_{j}" for j in range(1, path.dof + 1)]
+    times = path.times if use_times else None
+    if reduce_tolerance is not None:
+        kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
+        positions = positions[kept]
+        times = None if times is None else times[kept]
+    if times is not None and not np.all(np.diff(times) > 0):
+        times = None  # repeated stamps (a JointState stream): the S-curve shape instead
+    vmax, amax, jmax, file = resolve_limits(
+        names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
+        velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
+    step = max_joint_step if max_joint_step is not None else math.inf
+    task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
+                                      amax=amax, jmax=jmax, a=a, b=b, degree=degree,
+                                      max_joint_step=step)
+    return JointTask(task, file, times is not None)
+
+
+def _is_sqp(method: Any) -> bool:
+    name = method.name if isinstance(method, _core.Method) else str(method).lower()
+    return name == "sqp"  # (hpso+sqp polishes a swarm's best: one run)
+
+
+SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999
+
+
+def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
+    """Time alone (b = 0) with the gradient planner: the best feasible of its automatic choice
+    (SLSQP, up to SLSQP_MAX_INTERVALS intervals) and AUGLAG+LBFGS, both from the baseline.
+    Neither wins everywhere on joint paths: on benchmarks/bench_retime.py SLSQP reaches 0.99x
+    TOPP-RA's duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG
+    1.02x on the Panda path where SLSQP stops in a local optimum at 1.6x."""
+    from .planning import optimize
+
+    runs = [optimize(task, method, sqp=_core.SqpOptions(
+        algorithm=_core.SqpAlgorithm.auglag_lbfgs), **optimizer)]
+    if task.intervals <= SLSQP_MAX_INTERVALS:
+        runs.append(optimize(task, method, **optimizer))
+    return min(runs, key=lambda r: (not r.feasible, r.total_time))
+
+
+def position_limits(task: _core.Task, file: JointLimits | None) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper) (n,) [rad]: the robot's and the file's, whichever is tighter."""
+    n = task.dof
+    lower, upper = np.full(n, -math.inf), np.full(n, math.inf)
+    if task.robot is not None:
+        lower, upper = task.robot.position_limits.T.copy()
+    if file is not None:
+        lower, upper = np.maximum(lower, file.lower), np.minimum(upper, file.upper)
+    return lower, upper
+
+
+def check_position_limits(result: Any, lower: np.ndarray, upper: np.ndarray,
+                          joint_names: Sequence[str] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The certified (lowest, highest) positions of the trajectory; PositionLimitError naming
+    every joint that leaves [lower, upper] and by how much."""
+    lowest, highest = ctl.position_range(result)
+    found = ctl.position_violations(lowest, highest, lower, upper, joint_names)
+    if found:
+        raise PositionLimitError("the retimed trajectory leaves its position limits between "
+                                 "waypoints: " + "; ".join(found))
+    return lowest, highest
+
+
+def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_METHOD,
+           joint_names=None, vmax=None, amax=None, jmax=None, a: float = 0.9, b: float = 0.1,
+           degree: int = 7, joint_limits: Any = None, velocity_scaling: float | None = None,
+           acceleration_scaling: float | None = None, urdf: str | None = None,
+           max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+           reduce_tolerance: float | None = None, use_times: bool = True,
+           **optimizer: Any) -> _core.Result:
+    """Times the joint path q under the limits; returns the optimiser's Result.
+
+    q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
+    with joint names and a robot the columns are matched by name. robot: its joint names,
+    position limits (certified over continuous time) and URDF velocity limits (the default
+    vmax). vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or
+    one per joint; joint_limits: a MoveIt joint_limits.yaml (path, parsed dict or JointLimits);
+    velocity_scaling, acceleration_scaling: MoveIt's factors in (0, 1]; urdf: the robot's URDF
+    file, whose other joints (a gripper's) joint_limits.yaml may list. a, b: fitness = a T + b J
+    (a = 1, b = 0: time alone); degree 3, 5 or 7; method: "sqp" (default where available),
+    "hpso", "pso" or "uniform", and **optimizer: timejerk.optimize's other arguments (seed,
+    iterations, ...). max_joint_step [rad]: the largest step allowed between neighbouring
+    waypoints; reduce_tolerance [rad]: first drop waypoints within this of the polyline through
+    the rest (see timejerk.joint_path.reduce_waypoints). use_times: the file's own times
+    (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
+    S-curve; only the geometry is kept either way.
+    """
+    from .planning import optimize
+
+    task, file, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
+                               jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,
+                               velocity_scaling=velocity_scaling,
+                               acceleration_scaling=acceleration_scaling, urdf=urdf,
+                               max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
+                               use_times=use_times)
+    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
+        result = _time_alone(task, method, optimizer)
+    else:
+        result = optimize(task, method, **optimizer)
+    lower, upper = position_limits(task, file)
+    check_position_limits(result, lower, upper, task.joint_names)
+    return result
+
+
