@@ -33,6 +33,16 @@ ODD_TEXT = ["[", "]", "{", "}", "=", "\"", "'''", "\n", "#", ".", ",", "[[path.s
             "x = " + "[" * 200, "a.b.c.d.e.f = 1\n"]
 
 
+
+def _assert_certified_above_samples(task, dt):
+    """The certified maxima of the trajectory are never below its 2 kHz samples."""
+    checked = Trajectory(task, dt).check(2000.0)
+    ev = checked.certified
+    for certified, sampled in ((ev.max_velocity, checked.sampled_max_velocity),
+                               (ev.max_acceleration, checked.sampled_max_acceleration),
+                               (ev.max_jerk, checked.sampled_max_jerk)):
+        assert np.all(np.asarray(certified) >= np.asarray(sampled) * (1 - 1e-12))
+
 @st.composite
 def mutated_task_text(draw):
     text = draw(st.sampled_from(sorted(EXAMPLES.values())))
@@ -156,12 +166,7 @@ def test_certified_task_maxima_are_never_below_dense_samples(seed, intervals, vm
     task = Task.paper().replace(intervals=intervals, vmax=vmax, amax=amax, jmax=jmax,
                                 max_joint_step=3.0, degree=degree, duration=duration)
     dt = task.uniform_dt * np.random.default_rng(seed).uniform(0.3, 2.0, intervals)
-    checked = Trajectory(task, dt).check(2000.0)
-    ev = checked.certified
-    for certified, sampled in ((ev.max_velocity, checked.sampled_max_velocity),
-                               (ev.max_acceleration, checked.sampled_max_acceleration),
-                               (ev.max_jerk, checked.sampled_max_jerk)):
-        assert np.all(np.asarray(certified) >= np.asarray(sampled) * (1 - 1e-12))
+    _assert_certified_above_samples(task, dt)
 
 
 @settings(max_examples=200, deadline=None, database=None, derandomize=True)
@@ -204,9 +209,4 @@ def test_certified_maxima_on_random_paths_are_never_below_dense_samples(seed, vm
     except timejerk.Error:  # unreachable: another example
         assume(False)
     dt = task.uniform_dt * rng.uniform(0.3, 2.0, intervals)
-    checked = Trajectory(task, dt).check(2000.0)
-    ev = checked.certified
-    for certified, sampled in ((ev.max_velocity, checked.sampled_max_velocity),
-                               (ev.max_acceleration, checked.sampled_max_acceleration),
-                               (ev.max_jerk, checked.sampled_max_jerk)):
-        assert np.all(np.asarray(certified) >= np.asarray(sampled) * (1 - 1e-12))
+    _assert_certified_above_samples(task, dt)
