@@ -33,7 +33,6 @@ ODD_TEXT = ["[", "]", "{", "}", "=", "\"", "'''", "\n", "#", ".", ",", "[[path.s
             "x = " + "[" * 200, "a.b.c.d.e.f = 1\n"]
 
 
-
 def _assert_certified_above_samples(task, dt):
     """The certified maxima of the trajectory are never below its 2 kHz samples."""
     checked = Trajectory(task, dt).check(2000.0)
@@ -42,6 +41,7 @@ def _assert_certified_above_samples(task, dt):
                                (ev.max_acceleration, checked.sampled_max_acceleration),
                                (ev.max_jerk, checked.sampled_max_jerk)):
         assert np.all(np.asarray(certified) >= np.asarray(sampled) * (1 - 1e-12))
+
 
 @st.composite
 def mutated_task_text(draw):
