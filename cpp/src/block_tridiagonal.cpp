@@ -259,8 +259,13 @@ void BlockTridiagonal::solve(double* rhs, int columns) const {
   dispatch(m_, [&](auto kernel) {
     // The common arm (6 joints, or a multiple of 6 adjoint right-hand sides): blocks of 6
     // columns with a compile-time width; the columns are independent.
+    // The gradient's 4 x 6 adjoint right-hand sides run 24 at a time: one pass over the factor.
     if (columns % 6 == 0) {
-      for (int c = 0; c < columns; c += 6)
+      int c = 0;
+      for (; c + 24 <= columns; c += 24)
+        kernel.template solve<24>(m_, blocks_, upper_.data(), inv_.data(), gain_.data(), rhs + c,
+                                  24, columns);
+      for (; c < columns; c += 6)
         kernel.template solve<6>(m_, blocks_, upper_.data(), inv_.data(), gain_.data(), rhs + c,
                                  6, columns);
     } else {

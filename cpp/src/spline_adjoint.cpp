@@ -146,6 +146,59 @@ void SplineAdjoint::prepare_segments(const RowMatrixXd& increments,
   }
 }
 
+// prepare_segments with compile-time sizes: the tables are copied to fixed-size locals and the
+// outputs written through local pointers, so the compiler keeps the products in registers (no
+// reloads for fear of aliasing through the members); same formulas as below.
+template <int M, int NJ>
+void SplineAdjoint::prepare_fixed(const RowMatrixXd& increments, const RowMatrixXd& derivatives) {
+  constexpr int P = 2 * M + 2, F = P - 1, R = 2 * M + F;
+  using Row = Eigen::Array<double, 1, NJ>;
+  using Data = Eigen::Matrix<double, F, NJ, Eigen::RowMajor>;
+  const Tables& t = tables(k_);
+  const Eigen::Matrix<double, R, F> stacked = t.stacked;
+  int order[P];
+  for (int e = 0; e < P; ++e) order[e] = t.order[e];
+  double* u_all = u_.data();
+  double* dg = dg_.data();
+  double* ju_all = jerk_u_.data();
+  double* jh_all = jerk_h_.data();
+  const double* hpow = hpow_.data();
+  for (int j = 0; j < N_; ++j) {
+    const double* hp = hpow + static_cast<std::size_t>(j) * kSpan + kOffset;
+    double* uj = u_all + static_cast<std::size_t>(j) * P * NJ;
+    Data V;
+    Eigen::Map<Row>(uj).setZero();
+    for (int e = 1; e < P; ++e) {
+      const double* src = e == M + 1 ? &increments(j, 0)
+                                     : e <= M ? &derivatives(j * M + e - 1, 0)
+                                              : &derivatives((j + 1) * M + (e - M - 2), 0);
+      const Eigen::Map<const Row> x(src);
+      Eigen::Map<Row>(uj + e * NJ) = x;
+      V.row(e - 1) = hp[order[e]] * x.matrix();
+    }
+    // Summed in the order of the general loop (f = 0, 1, ...): bit-identical results.
+    Eigen::Matrix<double, R, NJ, Eigen::RowMajor> S;
+    for (int r = 0; r < R; ++r) {
+      Row a = Row::Zero();
+      for (int f = 0; f < F; ++f) a += stacked(r, f) * V.row(f).array();
+      S.row(r) = a.matrix();
+    }
+    double* dgj = dg + static_cast<std::size_t>(j) * 2 * M * NJ;
+    for (int q = 0; q < 2 * M; ++q) {
+      const int e = q < M ? 1 + q : M + 2 + (q - M);
+      Eigen::Map<Row>(dgj + q * NJ) = hp[order[e] - 2 * M - 2] * S.row(q).array();
+    }
+    Row jh = Row::Zero();
+    double* juj = ju_all + static_cast<std::size_t>(j) * P * NJ;
+    for (int e = 1; e < P; ++e) {
+      const Row ju = (2.0 * hp[order[e] - 5]) * S.row(2 * M + e - 1).array();
+      Eigen::Map<Row>(juj + e * NJ) = ju;
+      jh += ((order[e] - 2.5) * hp[-1]) * Eigen::Map<const Row>(uj + e * NJ) * ju;
+    }
+    Eigen::Map<Row>(jh_all + static_cast<std::size_t>(j) * NJ) = jh;
+  }
+}
+
 void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& increments,
                             const RowMatrixXd& derivatives) {
   system_ = &system;
@@ -171,8 +224,8 @@ void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& incre
   dg_.resize(static_cast<std::size_t>(N_) * 2 * m_ * n_);
   jerk_u_.resize(static_cast<std::size_t>(N_) * P_ * n_);
   jerk_h_.resize(static_cast<std::size_t>(N_) * n_);
-  if (n_ == 6 && m_ == 3) prepare_segments<3, 6>(increments, derivatives);  // k = 7, 6 joints
-  else if (n_ == 6 && m_ == 2) prepare_segments<2, 6>(increments, derivatives);
+  if (n_ == 6 && m_ == 3) prepare_fixed<3, 6>(increments, derivatives);  // k = 7, 6 joints
+  else if (n_ == 6 && m_ == 2) prepare_fixed<2, 6>(increments, derivatives);
   else prepare_segments<0, 0>(increments, derivatives);
 }
 
@@ -224,7 +277,7 @@ void SplineAdjoint::begin(const std::vector<int>& joints) {
   grouped_ = C % n_ == 0;
   for (int c = 0; c < C && grouped_; ++c) grouped_ = joints[c] == c % n_;
   lambda_.setZero(static_cast<Eigen::Index>(N_ + 1) * m_, C);
-  direct_.setZero(C, N_);
+  direct_.setZero(N_, C);
 }
 
 void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak) {
@@ -242,21 +295,65 @@ void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak) {
     const int r = row(j, e);
     if (r >= 0) lambda_(r, column) += sign * a * hp(j, x);
   }
-  direct_(column, j) += direct;
+  direct_(j, column) += direct;
 }
 
 void SplineAdjoint::seed_jerk_integrals() {
   const int C = static_cast<int>(joints_.size());
+  const int n = n_, m = m_, P = P_;
+  const double* ju_all = jerk_u_.data();
+  const double* jh_all = jerk_h_.data();
+  double* lambda = lambda_.data();
+  double* direct = direct_.data();
   for (int j = 0; j < N_; ++j) {
-    for (int e = 1; e < P_; ++e) {
-      const int r = row(j, e);
-      if (r < 0) continue;
-      const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P_ + e) * n_;
-      double* l = lambda_.data() + static_cast<std::size_t>(r) * C;
-      for (int p = 0; p < n_; ++p) l[p] += ju[p];
+    for (int e = 1; e < P; ++e) {
+      if (e == m + 1) continue;  // the increment: no unknown
+      const int r = e <= m ? j * m + e - 1 : (j + 1) * m + (e - m - 2);
+      const double* ju = ju_all + (static_cast<std::size_t>(j) * P + e) * n;
+      double* l = lambda + static_cast<std::size_t>(r) * C;
+      for (int p = 0; p < n; ++p) l[p] += ju[p];
     }
-    const double* jh = jerk_h_.data() + static_cast<std::size_t>(j) * n_;
-    for (int p = 0; p < n_; ++p) direct_(p, j) += jh[p];
+    const double* jh = jh_all + static_cast<std::size_t>(j) * n;
+    double* d = direct + static_cast<std::size_t>(j) * C;
+    for (int p = 0; p < n; ++p) d[p] += jh[p];
+  }
+}
+
+// The contraction of finish() for any column layout.
+void SplineAdjoint::contract(int C) {
+  const int n = n_;
+  for (int j = 0; j < N_; ++j) {
+    double* acc = direct_.data() + static_cast<std::size_t>(j) * C;  // row j: in place
+    for (int q = 0; q < 2 * m_; ++q) {
+      const int r = q < m_ ? j * m_ + q : (j + 1) * m_ + (q - m_);
+      const double* l = lambda_.data() + static_cast<std::size_t>(r) * C;
+      const double* w = dg_.data() + (static_cast<std::size_t>(j) * 2 * m_ + q) * n;
+      if (grouped_) {  // joints_[c] == c mod n: contiguous, no gather
+        for (int c0 = 0; c0 < C; c0 += n)
+          for (int p = 0; p < n; ++p) acc[c0 + p] -= l[c0 + p] * w[p];
+      } else {
+        for (int c = 0; c < C; ++c) acc[c] -= l[c] * w[joints_[c]];
+      }
+    }
+  }
+}
+
+// The grouped arm with a compile-time joint count: each group of NJ columns of a segment is
+// accumulated in registers over the segment's 2m unknowns (no aliasing of acc, lambda, dg).
+template <int M, int NJ>
+void SplineAdjoint::contract_grouped(int C) {
+  using Row = Eigen::Array<double, NJ, 1>;
+  for (int j = 0; j < N_; ++j) {
+    double* acc = direct_.data() + static_cast<std::size_t>(j) * C;
+    const double* w = dg_.data() + static_cast<std::size_t>(j) * 2 * M * NJ;
+    const double* l0 = lambda_.data() + static_cast<std::size_t>(j) * M * C;  // rows jm..jm+2m-1
+    for (int c0 = 0; c0 < C; c0 += NJ) {
+      Row a = Eigen::Map<const Row>(acc + c0);
+      for (int q = 0; q < 2 * M; ++q)
+        a -= Eigen::Map<const Row>(l0 + static_cast<std::size_t>(q) * C + c0) *
+             Eigen::Map<const Row>(w + q * NJ);
+      Eigen::Map<Row>(acc + c0) = a;
+    }
   }
 }
 
@@ -267,24 +364,12 @@ void SplineAdjoint::finish(double* out) {
   lambda_.topRows(m_).setZero();
   lambda_.bottomRows(m_).setZero();
   system_->matrix().solve(lambda_.data() + static_cast<std::size_t>(m_) * C, C);
-  // g_c[j] = direct - sum over the unknowns q of segment j of lambda[row, c] dg[j, q, p(c)].
-  acc_.resize(C);
-  double* acc = acc_.data();
-  for (int j = 0; j < N_; ++j) {
-    for (int c = 0; c < C; ++c) acc[c] = direct_(c, j);
-    for (int q = 0; q < 2 * m_; ++q) {
-      const int r = q < m_ ? j * m_ + q : (j + 1) * m_ + (q - m_);
-      const double* l = lambda_.data() + static_cast<std::size_t>(r) * C;
-      const double* w = dg_.data() + (static_cast<std::size_t>(j) * 2 * m_ + q) * n_;
-      if (grouped_) {  // joints_[c] == c mod n: contiguous, no gather
-        for (int c0 = 0; c0 < C; c0 += n_)
-          for (int p = 0; p < n_; ++p) acc[c0 + p] -= l[c0 + p] * w[p];
-      } else {
-        for (int c = 0; c < C; ++c) acc[c] -= l[c] * w[joints_[c]];
-      }
-    }
-    for (int c = 0; c < C; ++c) out[static_cast<std::size_t>(c) * N_ + j] = acc[c];
-  }
+  // g_c[j] = direct - sum over the unknowns q of segment j of lambda[row, c] dg[j, q, p(c)],
+  // accumulated in direct_ (N, C) row by row, then transposed to out (C, N).
+  if (grouped_ && n_ == 6 && m_ == 3) contract_grouped<3, 6>(C);
+  else if (grouped_ && n_ == 6 && m_ == 2) contract_grouped<2, 6>(C);
+  else contract(C);
+  Eigen::Map<RowMatrixXd>(out, C, N_) = direct_.transpose();
 }
 
 }  // namespace timejerk

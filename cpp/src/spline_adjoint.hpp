@@ -55,7 +55,12 @@ class SplineAdjoint {
   const double* u(int segment) const { return u_.data() + static_cast<std::size_t>(segment) * P_ * n_; }
   int row(int segment, int e) const;              // derivatives row of end datum e, -1 if none
   template <int M, int NJ>
+  void prepare_fixed(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
+  template <int M, int NJ>
   void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
+  void contract(int C);
+  template <int M, int NJ>
+  void contract_grouped(int C);
   double hp(int segment, int e) const { return hpow_[segment * kSpan + e + kOffset]; }
 
   static constexpr int kOffset = 10, kSpan = 21;  // h^e for e in -10..10
@@ -70,11 +75,10 @@ class SplineAdjoint {
   std::vector<double> jerk_u_;  // (N, 2m+2, n): d I_j / d u_e (I_j: segment j's jerk integral)
   std::vector<double> jerk_h_;  // (N, n): d I_j / d h at fixed u
   std::vector<double> segment_;  // one segment's scaled end data and their products  // the scaled end data and Tables::stacked times them
-  std::vector<double> acc_;
   bool grouped_ = false;      // joints_[c] == c mod n
   std::vector<int> joints_;
   RowMatrixXd lambda_;        // ((N+1) m, C): seeds, then adjoint solutions
-  RowMatrixXd direct_;        // (C, N): partial derivatives at fixed x
+  RowMatrixXd direct_;        // (N, C): partial derivatives at fixed x, then the gradients
 };
 
 }  // namespace timejerk
