@@ -1,9 +1,12 @@
 """timejerk.pareto: the time-jerk Pareto front of a task (beyond the paper).
 
 The fitness a T + b J weighs the total time T against the jerk measure J. Sweeping the weights
-from time alone (a = 1, b = 0) towards jerk-heavy ones (a = 1 - w, b = w, w up to `w_max`) and
-solving each point with the gradient planner, warm-started from its neighbour's dt, traces the
-front: T rises and J falls as b grows.
+(a = 1 - w, b = w, w from 0, time alone, to `w_max`) and solving each point with the gradient
+planner, warm-started from its neighbour's dt, traces the front: T rises and J falls as b grows.
+The sweep runs from the jerk-heavy end towards time alone: the weighted points are smooth
+problems (AUGLAG + L-BFGS solves them from anywhere in tens of milliseconds), while time alone
+(SLSQP, every limit binding) is costly from a distant start but cheap from its neighbour's
+near-optimal dt.
 """
 
 from __future__ import annotations
@@ -51,9 +54,9 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
     """The Pareto front of `task`: `points` ParetoPoints from time alone (a = 1, b = 0) to
     a = 1 - w_max, b = w_max, in that order.
 
-    method: "sqp" (every point by SQP, the first from the uniform dt, each next one from its
-    neighbour's dt) or "hpso+sqp" (the first point by HPSO then SQP, the others by SQP from
-    their neighbour). **options: timejerk.optimize keywords (sqp=SqpOptions(...), box, and
+    method: "sqp" (every point by SQP: the jerk-heavy end w_max from the uniform dt, each next
+    one towards time alone from its neighbour's dt) or "hpso+sqp" (the jerk-heavy end by HPSO
+    then SQP, the others by SQP from their neighbour). **options: timejerk.optimize keywords (sqp=SqpOptions(...), box, and
     for hpso+sqp the swarm's budget and seed).
     """
     if not isinstance(task, _core.Task):
@@ -66,7 +69,7 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
     swarm_only = {k: v for k, v in options.items() if k != "sqp" and k not in ("box_lo", "box_hi")}
     front: list[ParetoPoint] = []
     start = None
-    for a, b in weights(points, w_max):
+    for a, b in reversed(weights(points, w_max)):
         weighted = task.replace(a=a, b=b)
         if not front:
             result = optimize(weighted, first, **options)
@@ -75,4 +78,4 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
             result = optimize(weighted, _core.Method.sqp, start=start, **sqp_options)
         front.append(ParetoPoint(a, b, result))
         start = result.dt
-    return front
+    return front[::-1]
