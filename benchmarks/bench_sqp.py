@@ -170,8 +170,22 @@ def glue_seam() -> None:
           f"evaluations, {r.status.name}")
 
 
+def previous_order(task, points: int = 20) -> float:
+    """The sweep before it was reversed (time alone first, from the uniform dt), for the A/B."""
+    from timejerk.pareto import weights
+
+    t0 = time.perf_counter()
+    start = None
+    for a, b in weights(points):
+        weighted = task.replace(a=a, b=b)
+        result = timejerk.optimize(weighted, "sqp", start=start)
+        start = result.dt
+    return time.perf_counter() - t0
+
+
 def front() -> None:
     task = timejerk.Task.paper()
+    print(f"\n6. previous sweep order (time alone first): {previous_order(task):.2f} s")
     t0 = time.perf_counter()
     points = timejerk.pareto(task, points=20)
     seconds = time.perf_counter() - t0
