@@ -74,7 +74,7 @@ class SplineAdjoint {
   std::vector<double> dg_;    // (N, 2m, n): d/dh of (1/2) dE_j/du_e for the unknown end data
   std::vector<double> jerk_u_;  // (N, 2m+2, n): d I_j / d u_e (I_j: segment j's jerk integral)
   std::vector<double> jerk_h_;  // (N, n): d I_j / d h at fixed u
-  std::vector<double> segment_;  // one segment's scaled end data and their products  // the scaled end data and Tables::stacked times them
+  std::vector<double> segment_;  // one segment's scaled end data and Tables::stacked times them
   bool grouped_ = false;      // joints_[c] == c mod n
   std::vector<int> joints_;
   RowMatrixXd lambda_;        // ((N+1) m, C): seeds, then adjoint solutions
