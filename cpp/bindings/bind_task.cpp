@@ -106,6 +106,7 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
     }
   }
   TaskSettings s;
+  s.max_joint_step = kJointPathMaxJointStep;
   bool has_vmax = false, has_amax = false;
   for (const auto& [key, value] : settings) {
     const auto name = key.cast<std::string>();
@@ -167,10 +168,14 @@ A joint-space task: the waypoints are given (no Cartesian path, no IK).
 
 Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
                      vmax=..., amax=...,
-                     jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=0.25,
+                     jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=pi/2,
                      accel_fraction=0.25, jerk_fraction=1/3)
 
-waypoints (M, n) [rad], M >= 2: N = M - 1 intervals. robot (optional): its joint names, its
+waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
+rad; a stream holding still) are merged, keeping the first of each run and its time, as
+load_joint_path does; at least 2 distinct waypoints must remain (ValueError otherwise): N =
+distinct - 1 intervals. max_joint_step: default JOINT_PATH_MAX_JOINT_STEP (pi/2, as retime and
+load_joint_path). robot (optional): its joint names, its
 position limits (every waypoint must lie within them) and its URDF velocity limits as the
 default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
 uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
@@ -314,8 +319,12 @@ void bind_trajectory(py::module_& m) {
                     "(n,) max |q'''| over the samples [rad/s^3].")
       .def_readonly("certified", &TrajectoryCheck::certified,
                     "The Evaluation at dt: maxima certified over continuous time.")
+      .def_readonly("end_acceleration_step", &TrajectoryCheck::end_acceleration_step,
+                    "(n,) max |q''| at t = 0 and T [rad/s^2]: a step from rest (unbounded jerk; "
+                    "nonzero for degree 3, whose spline clamps only the velocity).")
       .def_readonly("within_limits", &TrajectoryCheck::within_limits,
-                    "The certified maxima (hence every sample) are within the task's limits.")
+                    "The certified maxima (hence every sample) are within the task's limits and, "
+                    "with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).")
       .def_readonly("max_position_deviation", &TrajectoryCheck::max_position_deviation,
                     "Max distance of the executed tool position from the path [m] (0 for a "
                     "joint-space task: it has no path).")
@@ -493,6 +502,8 @@ GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteratio
 }  // namespace
 
 void bind_task(py::module_& m) {
+  m.attr("JOINT_PATH_MAX_JOINT_STEP") = kJointPathMaxJointStep;  // [rad], joint-space default
+  m.attr("DUPLICATE_TOLERANCE") = kDuplicateTolerance;  // [rad], held waypoints merged
   bind_task_class(m);
   bind_trajectory(m);
   bind_planner(m);

@@ -51,6 +51,12 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   out.sampled_max_jerk = samples.qddd.cwiseAbs().colwise().maxCoeff().transpose();
   out.certified = task.objective().evaluate(trajectory.dt());
   out.within_limits = out.certified.feasible;
+  // Outside [0, T] the robot is at rest: the spline's end accelerations are steps from 0.
+  const Eigen::MatrixXd ends = trajectory.spline().evaluate(
+      Eigen::Vector2d(0.0, trajectory.duration()), 2);
+  out.end_acceleration_step = ends.cwiseAbs().colwise().maxCoeff().transpose();
+  if (task.jmax() && (out.end_acceleration_step.array() > 1e-9 * task.amax().array()).any())
+    out.within_limits = false;
   out.trajectory = std::make_shared<const Trajectory>(trajectory);
   if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
 

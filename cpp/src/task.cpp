@@ -100,11 +100,36 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
   task.settings_ = checked(settings);
   task.initial_configuration_ = task.waypoints_.row(0).transpose();
   task.arc_lengths_ = Eigen::VectorXd::Zero(task.waypoints_.rows());
-  task.check_joint_path();
+  task.check_joint_path();  // (indices in its messages are the given rows)
+  task.merge_duplicates();
   task.broadcast_limits();
   task.baseline_shape();
   if (task.auto_duration_) task.shortest_uniform_duration();
   return task;
+}
+
+// A zero-length interval has no valid timing (the optimisers would divide by it), so a held
+// waypoint is one waypoint, as in timejerk.joint_path.clean_joint_path.
+void Task::merge_duplicates() {
+  const Eigen::MatrixXd& q = waypoints_;
+  std::vector<Eigen::Index> keep{0};
+  for (Eigen::Index i = 1; i < q.rows(); ++i)
+    if ((q.row(i) - q.row(keep.back())).cwiseAbs().maxCoeff() > kDuplicateTolerance)
+      keep.push_back(i);
+  if (keep.size() < 2)
+    argument_error("waypoints", "", "must hold at least 2 distinct waypoints, all ", q.rows(),
+                   " are the same");
+  if (static_cast<Eigen::Index>(keep.size()) == q.rows()) return;
+  Eigen::MatrixXd kept(static_cast<Eigen::Index>(keep.size()), q.cols());
+  Eigen::VectorXd kept_times(kept.rows());
+  for (Eigen::Index k = 0; k < kept.rows(); ++k) {
+    kept.row(k) = q.row(keep[k]);
+    if (given_times_) kept_times[k] = (*given_times_)[keep[k]];
+  }
+  waypoints_ = std::move(kept);
+  if (given_times_) given_times_ = std::move(kept_times);
+  settings_.intervals = static_cast<int>(waypoints_.rows()) - 1;
+  arc_lengths_ = Eigen::VectorXd::Zero(waypoints_.rows());
 }
 
 void Task::baseline_shape() {

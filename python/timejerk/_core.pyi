@@ -9,7 +9,7 @@ import numpy.typing
 import os
 import pathlib
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1421,10 +1421,14 @@ class Task:
         
         Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
                              vmax=..., amax=...,
-                             jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=0.25,
+                             jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=pi/2,
                              accel_fraction=0.25, jerk_fraction=1/3)
         
-        waypoints (M, n) [rad], M >= 2: N = M - 1 intervals. robot (optional): its joint names, its
+        waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
+        rad; a stream holding still) are merged, keeping the first of each run and its time, as
+        load_joint_path does; at least 2 distinct waypoints must remain (ValueError otherwise): N =
+        distinct - 1 intervals. max_joint_step: default JOINT_PATH_MAX_JOINT_STEP (pi/2, as retime and
+        load_joint_path). robot (optional): its joint names, its
         position limits (every waypoint must lie within them) and its URDF velocity limits as the
         default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
         uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
@@ -1647,6 +1651,11 @@ class TrajectoryCheck:
         What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots (quintic): a timejerk.controller.ControllerCertificate, computed on access.
         """
     @property
+    def end_acceleration_step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) max |q''| at t = 0 and T [rad/s^2]: a step from rest (unbounded jerk; nonzero for degree 3, whose spline clamps only the velocity).
+        """
+    @property
     def max_orientation_deviation(self) -> float:
         """
         Max rotation angle of the executed tool from the path's orientation [rad].
@@ -1684,7 +1693,7 @@ class TrajectoryCheck:
     @property
     def within_limits(self) -> bool:
         """
-        The certified maxima (hence every sample) are within the task's limits.
+        The certified maxima (hence every sample) are within the task's limits and, with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).
         """
     @property
     def worst_time(self) -> float:
@@ -1914,4 +1923,6 @@ def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, op
     segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
     feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.
     """
+DUPLICATE_TOLERANCE: float = 1e-12
+JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
 __version__: str

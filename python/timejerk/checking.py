@@ -39,6 +39,13 @@ def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
             peak = max(certified[j], sampled[j])
             if not peak <= lim[j]:
                 found.append(f"joint {j + 1} {quantity} {peak:.6g} {unit} > {name} {lim[j]:.6g}")
+    if task.jmax is not None:  # the robot rests outside [0, T]: a step there is unbounded jerk
+        step = check.end_acceleration_step
+        for j in range(len(step)):
+            if step[j] > 1e-9 * task.amax[j]:
+                found.append(f"joint {j + 1} acceleration steps by {step[j]:.6g} rad/s^2 from "
+                             "or to rest at the start or end (unbounded jerk > jmax; degree "
+                             f"{task.degree} fixes only the end velocity: plan with degree 5 or 7)")
     return found
 
 

@@ -250,6 +250,24 @@ def _state_in(knots: Knots, pieces: tuple[np.ndarray, np.ndarray], interval: np.
     return out[0], out[1], out[2]
 
 
+def _jumps(c: np.ndarray) -> np.ndarray:
+    """(K+1, n) steps of a derivative with pieces c (K-1, n, k+1) at the start, at each interior
+    knot and at the end: the end coefficient left vs the start coefficient right, and the
+    controller holds still (0) before the first knot and after the last."""
+    start, end = np.abs(c[:1, :, 0]), np.abs(c[-1:, :, -1])
+    return np.concatenate([start, np.abs(c[1:, :, 0] - c[:-1, :, -1]), end])
+
+
+def _where(steps: np.ndarray) -> str:
+    """Where the largest of the (K+1,) steps of _jumps is."""
+    k = int(np.argmax(steps))
+    if k == 0:
+        return "at the start (from rest; a degree-3 spline starts with q'' != 0)"
+    if k == len(steps) - 1:
+        return "at the end (to rest; a degree-3 spline ends with q'' != 0)"
+    return f"at knot {k} (the interpolation does not carry this derivative)"
+
+
 class _Verdict:
     """within_limits and its words, for the certificates below."""
 
@@ -268,8 +286,12 @@ class ControllerCertificate(_Verdict):
     """What the controller executes from ``knots`` with ``interpolation``, certified over
     continuous time: maxima (n,) of |q'| [rad/s], |q''| [rad/s^2], |q'''| [rad/s^3] of the
     executed curve (upper bounds, never below the true maxima; within one piece for q''' and,
-    in cubic mode, q''), the largest jump of q'' at a knot (n,) [rad/s^2] (cubic; linear: of q'
-    [rad/s] in ``velocity_jump``), its deviation from our trajectory (n,) [rad], its certified
+    in cubic mode, q''), the largest jump of q'' (n,) [rad/s^2] in ``acceleration_jump`` and of
+    q' [rad/s] in ``velocity_jump`` at a knot or at the start and end, where the controller
+    holds still before and after (a step from or to rest: degree-3 splines, whose acceleration
+    is not 0 there, cubic knots, linear knots' velocity); a velocity jump is always a
+    violation, an acceleration jump when a jmax is given (a step is an unbounded jerk); its
+    deviation from our trajectory (n,) [rad], its certified
     lowest and highest positions (n,) [rad], per-interval maxima (K-1, n) and the violations of
     the limits it was checked against."""
 
@@ -309,6 +331,24 @@ def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
             vec("jmax", jmax, None if task is None else task.jmax))
 
 
+def _position_limits(trajectory: _core.Trajectory | None, lower, upper, n: int):
+    """The tighter of the robot's position limits and lower, upper (n,) [rad] (e.g.
+    joint_limits.yaml's); None where there are none."""
+    def vec(name: str, value):
+        if value is None:
+            return None
+        arr = np.array(np.broadcast_to(np.asarray(value, dtype=float), (n,)))
+        if np.any(np.isnan(arr)):
+            raise ValueError(f"{name} must be numbers [rad], got {value!r}")
+        return arr
+    lower, upper = vec("lower", lower), vec("upper", upper)
+    if trajectory is not None and trajectory.task.robot is not None:
+        limits = trajectory.task.robot.position_limits
+        lower = limits[:, 0] if lower is None else np.maximum(lower, limits[:, 0])
+        upper = limits[:, 1] if upper is None else np.minimum(upper, limits[:, 1])
+    return lower, upper
+
+
 def certify_controller(x: Any, knots: Knots | None = None,
                        interpolation_mode: str | Interpolation = Interpolation.quintic,
                        vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
@@ -316,7 +356,8 @@ def certify_controller(x: Any, knots: Knots | None = None,
     """Certificate of the curve JTC executes from ``knots`` (default: our waypoints) of x (a
     Result, Trajectory or JointSpline), against vmax, amax, jmax (default: the task's; a
     JointSpline needs them given), max_deviation [rad] (None: not a limit) and the position
-    limits lower, upper (n,) [rad] (default: the robot's)."""
+    limits lower, upper (n,) [rad] (e.g. joint_limits.yaml's; the robot's apply too, whichever
+    is tighter)."""
     spline, trajectory = _spline(x)
     mode = interpolation(interpolation_mode)
     if knots is None:
@@ -333,19 +374,14 @@ def certify_controller(x: Any, knots: Knots | None = None,
             b = bz.derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
             bound, _ = bz.max_abs(b.reshape(K1 * n, -1), groups, K1 * n, rtol)
             maxima[name] = bound.reshape(K1, n)
-    # jumps at interior knots: the derivative's end coefficient left vs start coefficient right
     vel = bz.derivative(pos, h[:, None])
     acc = bz.derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
-    jump = lambda c: (np.abs(c[1:, :, 0] - c[:-1, :, -1]).max(axis=0) if K1 > 1  # noqa: E731
-                      else np.zeros(n))
-    velocity_jump, acceleration_jump = jump(vel), jump(acc)
+    velocity_jumps, acceleration_jumps = _jumps(vel), _jumps(acc)
+    velocity_jump, acceleration_jump = velocity_jumps.max(axis=0), acceleration_jumps.max(axis=0)
     deviation = _deviation(spline, knots, mode, rtol)
     maxima["deviation"] = deviation
     lowest, highest = bz.value_range(pos.reshape(K1 * n, -1), np.tile(np.arange(n), K1), n, rtol)
-    if trajectory is not None and trajectory.task.robot is not None:
-        limits = trajectory.task.robot.position_limits
-        lower = limits[:, 0] if lower is None else lower
-        upper = limits[:, 1] if upper is None else upper
+    lower, upper = _position_limits(trajectory, lower, upper, n)
     found = position_violations(lowest, highest, lower, upper)
     names = [f"joint {j + 1}" for j in range(n)]
     checks = [("velocity", maxima["velocity"].max(axis=0), vmax, "vmax", "rad/s"),
@@ -357,12 +393,12 @@ def certify_controller(x: Any, knots: Knots | None = None,
         for j in np.flatnonzero(peak > lim):
             found.append(f"{names[j]} {quantity} {peak[j]:.6g} {unit} > {lname} {lim[j]:.6g}")
     for j in np.flatnonzero(velocity_jump > 1e-9 * (1 + np.abs(knots.qd).max())):
-        found.append(f"{names[j]} velocity jumps by {velocity_jump[j]:.3g} rad/s at a knot "
-                     "(positions only: unbounded acceleration)")
+        found.append(f"{names[j]} velocity jumps by {velocity_jump[j]:.3g} rad/s "
+                     f"{_where(velocity_jumps[:, j])} (unbounded acceleration)")
     if jmax is not None:
         for j in np.flatnonzero(acceleration_jump > 1e-9 * (1 + np.abs(knots.qdd).max())):
             found.append(f"{names[j]} acceleration jumps by {acceleration_jump[j]:.3g} rad/s^2 "
-                         "at a knot (no accelerations: unbounded jerk)")
+                         f"{_where(acceleration_jumps[:, j])} (unbounded jerk > jmax)")
     peak_dev = deviation.max(axis=0)
     if max_deviation is not None:
         for j in np.flatnonzero(peak_dev > max_deviation):
@@ -377,12 +413,15 @@ def certify_controller(x: Any, knots: Knots | None = None,
 def controller_knots(x: Any, rate_hz: float | None = None,
                      interpolation_mode: str | Interpolation = Interpolation.quintic,
                      vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
-                     max_knots: int = 100_000, max_rounds: int = 24) -> ControllerCertificate:
+                     max_knots: int = 100_000, max_rounds: int = 24, lower=None,
+                     upper=None) -> ControllerCertificate:
     """Knots whose executed curve keeps every limit: start from our waypoints (or the rate_hz
     grid) and halve each interval whose executed curve exceeds a limit or max_deviation [rad],
     until none does. ControllerLimitError when our trajectory itself exceeds a limit, or that
     needs more than max_knots knots or max_rounds halvings (a trajectory that touches a limit:
-    plan with a small margin), or cannot help (velocity jumps of positions-only knots)."""
+    plan with a small margin), or cannot help (velocity jumps of positions-only knots, a
+    degree-3 acceleration step at the start or end with a jmax, positions beyond lower, upper
+    (n,) [rad] or the robot's limits)."""
     spline, trajectory = _spline(x)
     mode = interpolation(interpolation_mode)
     n = spline.dof
@@ -395,7 +434,8 @@ def controller_knots(x: Any, rate_hz: float | None = None,
                                        f"({ours[j]:.6g} > {lim[j]:.6g}): no knots can help")
     t_ns = default_times(spline, rate_hz)
     for halvings in range(max_rounds + 1):
-        cert = certify_controller(spline, knots_at(spline, t_ns), mode, *lims, max_deviation)
+        cert = certify_controller(x, knots_at(spline, t_ns), mode, *lims, max_deviation,
+                                  lower=lower, upper=upper)
         if cert.within_limits:
             return cert
         if halvings == max_rounds:

@@ -33,12 +33,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from . import _core
 from ._reading import read_file
 
 # [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
 # output (a few waypoints over a large motion) through
-DEFAULT_MAX_JOINT_STEP = math.pi / 2
-DUPLICATE_TOLERANCE = 1e-12    # [rad]
+DEFAULT_MAX_JOINT_STEP = _core.JOINT_PATH_MAX_JOINT_STEP  # [rad] pi/2, Task.from_joint_path's
+DUPLICATE_TOLERANCE = _core.DUPLICATE_TOLERANCE  # [rad]
 
 
 @dataclasses.dataclass(frozen=True)

@@ -25,7 +25,8 @@ import numpy as np
 
 from . import _core
 from . import controller as ctl
-from .joint_limits import JointLimits, parse_joint_limits, read_joint_limits, urdf_joint_names
+from .joint_limits import JointLimits, joint_limits_of
+from .joint_limits import position_limits as joint_position_limits
 from .joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
 
@@ -108,19 +109,8 @@ def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vm
     module docstring's order; ValueError naming the joint that has no velocity or
     acceleration limit from any of them."""
     n = len(names)
-    file = None
-    if joint_limits is not None:
-        other = urdf_joint_names(urdf) if urdf is not None else ()
-        if isinstance(joint_limits, JointLimits):
-            file = joint_limits
-        elif isinstance(joint_limits, dict):
-            file = parse_joint_limits(joint_limits, names, other_joints=other,
-                                      velocity_scaling=velocity_scaling,
-                                      acceleration_scaling=acceleration_scaling)
-        else:
-            file = read_joint_limits(joint_limits, names, other_joints=other,
-                                     velocity_scaling=velocity_scaling,
-                                     acceleration_scaling=acceleration_scaling)
+    file = joint_limits_of(joint_limits, names, urdf, velocity_scaling=velocity_scaling,
+                           acceleration_scaling=acceleration_scaling)
     from .joint_limits import scaling
 
     v_scale = file.velocity_scaling if file else scaling("velocity_scaling", velocity_scaling, 1)
@@ -209,13 +199,7 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
 
 def position_limits(task: _core.Task, file: JointLimits | None) -> tuple[np.ndarray, np.ndarray]:
     """(lower, upper) (n,) [rad]: the robot's and the file's, whichever is tighter."""
-    n = task.dof
-    lower, upper = np.full(n, -math.inf), np.full(n, math.inf)
-    if task.robot is not None:
-        lower, upper = task.robot.position_limits.T.copy()
-    if file is not None:
-        lower, upper = np.maximum(lower, file.lower), np.minimum(upper, file.upper)
-    return lower, upper
+    return joint_position_limits(task.joint_names, task.robot, file)
 
 
 def check_position_limits(result: Any, lower: np.ndarray, upper: np.ndarray,

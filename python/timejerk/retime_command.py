@@ -108,6 +108,7 @@ def _formats(text: str) -> list[str]:
 def run(args: argparse.Namespace) -> int:
     """`timejerk retime`: 0 on success, else 1."""
     from .export import export_all, violations
+    from .joint_limits import position_limits
     from .retime import DEFAULT_METHOD, PositionLimitError, retime
     from .ros import export_bag
 
@@ -133,7 +134,8 @@ def run(args: argparse.Namespace) -> int:
     checked = result.trajectory.check(1000.0)
     lowest, highest = ctl.position_range(result)
     try:
-        certificate = ctl.controller_knots(result, args.knot_rate)
+        lower, upper = position_limits(task.joint_names, task.robot, args.joint_limits, args.urdf)
+        certificate = ctl.controller_knots(result, args.knot_rate, lower=lower, upper=upper)
     except (ValueError, _core.Error) as error:
         certificate = None
         controller_line = f"FAILED: {error}"

@@ -85,4 +85,15 @@ TEST(JointTask, ChecksTheWaypointsAgainstTheRobot) {
   EXPECT_EQ(c.max_position_deviation, 0.0);
 }
 
+TEST(JointTask, MergesHeldWaypointsAndNeedsTwoDistinct) {
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(5, 2);
+  q.bottomRows(2).setConstant(0.1);  // rows 0-2 held, rows 3-4 held
+  const Task task = Task::from_joint_path(q, std::nullopt, limits());
+  EXPECT_EQ(task.settings().intervals, 1);
+  EXPECT_EQ(task.waypoints().rows(), 2);
+  EXPECT_EQ(task.waypoints()(1, 0), 0.1);
+  EXPECT_THROW(Task::from_joint_path(Eigen::MatrixXd::Zero(3, 2), std::nullopt, limits()),
+               std::invalid_argument);
+}
+
 }  // namespace

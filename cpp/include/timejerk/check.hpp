@@ -18,7 +18,13 @@ struct TrajectoryCheck {
   double rate = 0.0;                   ///< sampling rate [Hz]
   Eigen::VectorXd sampled_max_velocity, sampled_max_acceleration, sampled_max_jerk;  ///< (n,)
   Evaluation certified;                ///< the objective at dt (certified maxima over continuous time)
-  bool within_limits = false;          ///< the certified maxima (hence every sample) within the limits
+  /// (n,) max |q''| at t = 0 and t = T [rad/s^2]: the robot holds still before and after, so this
+  /// is a step in acceleration (an unbounded jerk). 0 for degrees 5 and 7 (they start and end at
+  /// rest in velocity and acceleration); degree 3 clamps only the velocity.
+  Eigen::VectorXd end_acceleration_step;
+  /// the certified maxima (hence every sample) within the limits and, with a jmax, no
+  /// end_acceleration_step (above 1e-9 amax)
+  bool within_limits = false;
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]

@@ -23,6 +23,11 @@ namespace timejerk {
 
 /// The largest TaskSettings::intervals (N).
 inline constexpr int kMaxIntervals = 100000;
+/// Default max_joint_step of a joint-space task [rad] (Task.from_joint_path, retime and
+/// load_joint_path): a guard against a branch flip in the joint path, not an IK branch check.
+inline constexpr double kJointPathMaxJointStep = 1.5707963267948966;  // pi / 2
+/// Consecutive joint-space waypoints within this of each other (every joint) are one [rad].
+inline constexpr double kDuplicateTolerance = 1e-12;
 
 /// The settings of a Task, plain data. Limits take one entry (broadcast to every joint) or one
 /// per joint.
@@ -36,7 +41,10 @@ struct TaskSettings {
   std::optional<Eigen::VectorXd> jmax;    ///< optional joint jerk limit [rad/s^3]
   double a = 0.9;                         ///< weight of the total time T in the fitness [1/s]
   double b = 0.1;                         ///< weight of the jerk measure J in the fitness [s^3/rad]
-  int degree = 7;                         ///< degree of the joint splines, 3, 5 or 7
+  /// degree of the joint splines, 3, 5 or 7. Degree 3 starts and ends at rest in velocity
+  /// only: its acceleration steps from 0 at both ends (unbounded jerk there; the controller
+  /// certificate reports it against jmax).
+  int degree = 7;
   double max_joint_step = 0.25;           ///< largest joint change between neighbouring waypoints [rad]
 };
 
@@ -53,10 +61,12 @@ class Task {
   /// The paper's experiment on our own path (UR10; see paper_task.cpp for the geometry).
   static Task paper();
 
-  /// A joint-space task: the waypoints (M, n) [rad], M >= 2, are given (no path, no IK), so
-  /// intervals = M - 1 (settings.intervals is ignored, like the S-curve fractions). The robot
-  /// is optional: it gives the joint names and position limits every waypoint must lie within.
-  /// joint_names: empty for the robot's (or joint_1 .. joint_n without a robot). The baseline
+  /// A joint-space task: the waypoints (M, n) [rad] are given (no path, no IK). Consecutive
+  /// duplicates (within kDuplicateTolerance; a stream holding still) are merged, keeping the
+  /// first of each run (and its time), and at least 2 distinct waypoints must remain, so
+  /// intervals = distinct - 1 (settings.intervals is ignored, like the S-curve fractions).
+  /// The robot is optional: it gives the joint names and position limits every waypoint must
+  /// lie within. joint_names: empty for the robot's (or joint_1 .. joint_n without a robot). The baseline
   /// timing (uniform_dt) is the S-curve time scale (settings' accel_fraction, jerk_fraction)
   /// over the waypoints' cumulative distance sum_i max_j |dq_ij| / vmax_j, so that the motion
   /// starts and ends smoothly however dense the waypoints; duration is its total T [s],
@@ -112,6 +122,7 @@ class Task {
   void broadcast_limits();       // broadcasts and checks the limits of settings_
   void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_
   void check_joint_path() const;  // joint-space: waypoints within limits and steps
+  void merge_duplicates();          // joint-space: one waypoint per run of held ones
   void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
 
