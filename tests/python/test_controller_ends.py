@@ -121,3 +121,30 @@ def test_from_joint_path_defaults_to_the_joint_path_max_joint_step():
     assert tj.Task.from_joint_path(step, vmax=1.0, amax=1.0).intervals == 1
     with pytest.raises(ValueError, match=r"jumps 1.6 rad .*max_joint_step 1.5707963"):
         tj.Task.from_joint_path(np.array([[0.0], [1.6]]), vmax=1.0, amax=1.0)
+
+
+def test_retime_cli_certifies_the_controller_against_joint_limits_yaml(tmp_path, monkeypatch,
+                                                                      capsys):
+    from timejerk.cli import main
+
+    robot = tj.Robot.ur10()
+    q = tj.Task.paper().waypoints
+    path = tmp_path / "seam.csv"
+    np.savetxt(path, q, delimiter=",", header=",".join(robot.joint_names), comments="")
+    upper = float(q[:, 0].max()) + 0.5
+    limits = tmp_path / "joint_limits.yaml"
+    limits.write_text(f"joint_limits:\n  {robot.joint_names[0]}:\n    has_position_limits: true\n"
+                      f"    min_position: -6.0\n    max_position: {upper!r}\n")
+    seen = {}
+    original = ctl.controller_knots
+
+    def spy(*args, **kwargs):
+        seen.update(kwargs)
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(ctl, "controller_knots", spy)
+    code = main(["retime", str(path), "--robot", "ur10", "--vmax", "1", "--amax", "2",
+                 "--joint-limits", str(limits), "--method", "uniform", "--export", "none"])
+    assert code == 0, capsys.readouterr()
+    assert seen["upper"][0] == upper and seen["lower"][0] == -6.0
+    assert np.array_equal(seen["upper"][1:], robot.position_limits[1:, 1])
