@@ -13,8 +13,10 @@ Reading (every file a user names is hostile until checked):
 
 Writing (all-or-nothing):
 
-- ``atomic_write_set(paths)``: a context manager yielding one text stream per path. Every stream
-  writes a temporary file in the target's folder; when the block ends without an exception each is
+- ``atomic_write_set(paths, binary=(), directories=())``: a context manager yielding one text
+  stream per path (a byte stream for those in ``binary``; for those in ``directories`` the
+  pathlib.Path of a fresh, not yet existing directory the caller builds, e.g. a rosbag2). Every
+  stream writes a temporary in the target's folder; when the block ends without an exception each is
   flushed and fsynced, then all are renamed into place (SIGINT/SIGTERM held back while renaming)
   and the folder is fsynced. On any exception, including KeyboardInterrupt and SIGTERM (turned into
   an exception while the block runs in the main thread, then re-delivered after the clean-up), the
@@ -164,18 +166,27 @@ def _signals_held() -> Iterator[None]:
 
 @contextlib.contextmanager
 def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "utf-8",
-                     binary: Sequence[str | os.PathLike[str]] = ()) -> Iterator[list[IO[Any]]]:
+                     binary: Sequence[str | os.PathLike[str]] = (),
+                     directories: Sequence[str | os.PathLike[str]] = ()
+                     ) -> Iterator[list[Any]]:
     """Streams for `paths` (same order): text, or bytes for the paths also named in `binary`
-    (e.g. a PNG); the files appear together or not at all."""
+    (e.g. a PNG), or for those named in `directories` the path of a directory to build (it
+    replaces a previous directory of that name whole); all appear together or not at all."""
     targets = [pathlib.Path(p) for p in paths]
     binary_targets = {os.path.abspath(p) for p in binary}
+    directory_targets = {os.path.abspath(p) for p in directories}
     if len(set(map(os.path.abspath, targets))) != len(targets):
         raise ValueError(f"paths: the same file is named twice in {[str(p) for p in targets]}")
-    temporaries: list[tuple[pathlib.Path, IO[str]]] = []
+    temporaries: list[tuple[pathlib.Path, Any]] = []
     with _sigterm_raises():
         try:
             mode = _file_mode()
             for target in targets:
+                if os.path.abspath(target) in directory_targets:
+                    scratch = pathlib.Path(tempfile.mkdtemp(prefix=f".{target.name}.",
+                                                            suffix=".tmp", dir=target.parent))
+                    temporaries.append((scratch, scratch / target.name))
+                    continue
                 fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
                                             dir=target.parent)
                 if os.path.abspath(target) in binary_targets:
@@ -186,18 +197,27 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
                 os.fchmod(fd, mode)
             yield [stream for _, stream in temporaries]
             for _, stream in temporaries:
+                if isinstance(stream, pathlib.Path):
+                    _fsync_tree(stream)
+                    continue
                 stream.flush()
                 os.fsync(stream.fileno())
                 stream.close()
             with _signals_held():
-                _replace_all([(temporary, target)
-                              for (temporary, _), target in zip(temporaries, targets)])
-                temporaries.clear()
+                _replace_all([(stream if isinstance(stream, pathlib.Path) else temporary, target)
+                              for (temporary, stream), target in zip(temporaries, targets)])
+            for temporary, stream in temporaries:  # the emptied scratch folders of directories
+                if isinstance(stream, pathlib.Path):
+                    shutil.rmtree(temporary, ignore_errors=True)
+            temporaries.clear()
             for folder in {t.parent for t in targets}:
                 _fsync_folder(folder)
         finally:
             with _signals_held():  # a second signal must not cut the clean-up short
                 for temporary, stream in temporaries:
+                    if isinstance(stream, pathlib.Path):
+                        shutil.rmtree(temporary, ignore_errors=True)
+                        continue
                     with contextlib.suppress(OSError):
                         stream.close()
                     with contextlib.suppress(OSError):
@@ -209,8 +229,10 @@ def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
     replaced get their previous files back (kept as hard links, or copies where the file system
     has none) and the new ones are removed, so the set stays as it was; the OSError names the
     target, not the temporary."""
-    for _, target in pairs:  # the usual failure, found before anything moves
-        if target.is_dir():
+    for temporary, target in pairs:  # the usual failure, found before anything moves
+        if temporary.is_dir() and os.path.lexists(target) and not target.is_dir():
+            raise FileExistsError(errno.EEXIST, f"cannot write {target}: it is not a directory")
+        if not temporary.is_dir() and target.is_dir():
             raise IsADirectoryError(errno.EISDIR, f"cannot write {target}: it is a directory")
     done: list[tuple[pathlib.Path, pathlib.Path | None]] = []
     try:
@@ -218,6 +240,9 @@ def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
             backup = None
             if os.path.lexists(target):
                 backup = target.with_name(f".{target.name}.{os.getpid()}.{id(done):x}.bak")
+            if backup is not None and temporary.is_dir():  # a directory moves aside whole
+                os.rename(target, backup)
+            elif backup is not None:
                 try:
                     os.link(target, backup, follow_symlinks=False)
                 except OSError:
@@ -225,7 +250,9 @@ def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
             try:
                 os.replace(temporary, target)
             except OSError as error:
-                if backup is not None:
+                if backup is not None and temporary.is_dir():
+                    os.rename(backup, target)
+                elif backup is not None:
                     backup.unlink()
                 raise OSError(error.errno, f"cannot write {target}: {error.strerror}") from None
             done.append((target, backup))
@@ -233,14 +260,34 @@ def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
         for target, backup in reversed(done):
             with contextlib.suppress(OSError):
                 if backup is None:
-                    target.unlink()
+                    _remove(target)
+                elif backup.is_dir():
+                    shutil.rmtree(target)
+                    os.rename(backup, target)
                 else:
                     os.replace(backup, target)
         raise
     for _, backup in done:
         if backup is not None:
             with contextlib.suppress(OSError):
-                backup.unlink()
+                _remove(backup)
+
+
+def _remove(path: pathlib.Path) -> None:
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path)
+    else:
+        path.unlink()
+
+
+def _fsync_tree(folder: pathlib.Path) -> None:
+    """fsyncs every file below `folder`, then the folders themselves."""
+    for file in folder.rglob("*"):
+        if file.is_file() and not file.is_symlink():
+            with open(file, "rb") as handle:
+                os.fsync(handle.fileno())
+    for sub in [folder, *(d for d in folder.rglob("*") if d.is_dir())]:
+        _fsync_folder(sub)
 
 
 def _fsync_folder(folder: pathlib.Path) -> None:

@@ -118,7 +118,7 @@ def _formats(text: str) -> list[str] | str:
         return []
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
-        return f"--export: unknown format {unknown[0]!r} (csv, json, urscript, yaml or none)"
+        return f"--export: unknown format {unknown[0]!r} (csv, json, urscript, yaml, bag or none)"
     return list(dict.fromkeys(formats))
 
 
@@ -171,6 +171,8 @@ def plan(args: argparse.Namespace) -> int:
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
     rows.append(("executed", checked.controller.summary() + " (waypoints as "
                                "joint_trajectory_controller knots)"))
+    if "urscript" in formats:
+        rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")
     _print_rows(rows)
     found = violations(checked, task)
@@ -191,9 +193,22 @@ def plan(args: argparse.Namespace) -> int:
         detail = {"csv": f"{count} samples at {args.rate:g} Hz",
                   "urscript": f"{count} servoj targets",
                   "json": "waypoints, dt, task and metadata",
-                  "yaml": f"ROS 2 JointTrajectory, {count} knots"}[fmt]
+                  "yaml": f"ROS 2 JointTrajectory, {count} knots",
+                  "bag": f"rosbag2, mcap, {count} knots"}[fmt]
         print(f"  wrote {file} ({detail})")
     return 0
+
+
+def servoj_line(result: Any, period: float | None) -> str:
+    """The servoj certificate of the URScript export (timejerk.controller.servoj_certificate)
+    as one report line."""
+    from .controller import servoj_certificate
+
+    task = result.trajectory.task
+    try:
+        return servoj_certificate(result, servo_period(task, period)).summary()
+    except (ValueError, _core.Error) as error:
+        return f"FAILED: {error}"
 
 
 def _change(value: float, reference: float) -> str:

@@ -52,7 +52,7 @@ from . import _core
 from .checking import TrajectoryLimitError, _trajectory, check, violations
 from ._files import atomic_write_set, loads_json, read_text
 
-FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml"}
+FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
 LOOKAHEAD_TIME = 0.1   # [s], servoj's smoothing horizon (UR's default; range 0.03-0.2)
 GAIN = 300             # servoj's proportional gain (UR's default; range 100-2000)
@@ -75,7 +75,7 @@ def controller_period(robot_name: str) -> float:
     if name in E_SERIES:
         return 0.002
     raise ValueError(f"period: robot {robot_name!r} is not a known UR arm; pass period=0.008 "
-                     "(CB-series) or 0.002 (e-series)")
+                     "(CB-series) or 0.002 (e-series) (--period on the command line)")
 
 
 # ---- the files' texts, without the check ----
@@ -182,6 +182,9 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                   "sampled_max_jerk": checked.sampled_max_jerk.tolist()},
         "task": _task_text(task, task_toml),
     }
+    if task.path is None:  # a joint-space task (timejerk.retime): rebuilt from these fields
+        record["joint_space"] = {"a": task.a, "b": task.b,
+                                 "max_joint_step": task.max_joint_step}
     return json.dumps(record, indent=1) + "\n"
 
 
@@ -192,7 +195,8 @@ def servo_period(task: _core.Task, period: float | None = None,
         raise ValueError(f"URScript needs a 6-joint arm, got {task.dof} joints")
     if period is None and task.robot is None:
         raise ValueError("period: the task has no robot to read the controller period from; "
-                         "pass period=0.008 (CB-series) or 0.002 (e-series)")
+                         "pass period=0.008 (CB-series) or 0.002 (e-series) (--period on the "
+                         "command line)")
     if period is None:
         period = controller_period(task.robot.name)
     if not (math.isfinite(period) and MIN_PERIOD <= period <= 0.1):
@@ -230,10 +234,15 @@ def _urscript_chunks(trajectory: _core.Trajectory, period: float, lookahead_time
 
 # ---- the public writers ----
 
-def _write(files: dict[str, pathlib.Path], chunks: dict[str, Iterable[str]]) -> None:
-    """All files or none (see _files.atomic_write_set); the previous ones stay on failure."""
-    with atomic_write_set(list(files.values())) as streams:
+def _write(files: dict[str, pathlib.Path], chunks: dict[str, Any]) -> None:
+    """All files or none (see _files.atomic_write_set); the previous ones stay on failure. A
+    callable chunk builds a directory (the bag) at the path it is given."""
+    folders = [files[fmt] for fmt in files if callable(chunks[fmt])]
+    with atomic_write_set(list(files.values()), directories=folders) as streams:
         for stream, fmt in zip(streams, files):
+            if callable(chunks[fmt]):
+                chunks[fmt](stream)
+                continue
             for chunk in chunks[fmt]:
                 stream.write(chunk)
 
@@ -309,10 +318,15 @@ class ExportReport:
 
 def export_all(x: Any, directory: str | pathlib.Path, stem: str,
                formats: Iterable[str] = ("csv", "json", "urscript"), rate_hz: float = 500.0,
-               period: float | None = None, task_toml: str | None = None) -> ExportReport:
-    """One check, then ``directory/stem.csv``, ``.json``, ``.script`` for the given formats:
-    every setting is checked before the first byte is written, and the files appear together
-    or not at all (a failed run leaves the previous ones untouched)."""
+               period: float | None = None, task_toml: str | None = None,
+               knot_rate: float | None = None, storage: str = "mcap",
+               inputs: Iterable[str | pathlib.Path] = ()) -> ExportReport:
+    """One check, then ``directory/stem.csv``, ``.json``, ``.script``, ``.yaml`` and the rosbag2
+    directory ``stem_bag`` (storage "mcap" or "sqlite3") for the given formats; the YAML and
+    the bag carry the same controller knots (from knot_rate [Hz] when given). Every setting is
+    checked before the first byte is written, and the files appear together or not at all (a
+    failed run leaves the previous ones untouched). ValueError when an output would replace
+    one of `inputs` (the files the run read)."""
     formats = list(dict.fromkeys(formats))
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
@@ -324,28 +338,67 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
     if "urscript" in formats:  # fail before writing anything
         period = servo_period(trajectory.task, period, LOOKAHEAD_TIME, GAIN)
         samples["urscript"] = sample_count(trajectory, 1.0 / period, "1 / period")
+    ros_formats = [f for f in formats if f in ("yaml", "bag")]
+    if ros_formats:
+        from . import ros
+
+        if storage not in ros.STORAGES:
+            raise ValueError(f"storage must be one of {', '.join(ros.STORAGES)}, got {storage!r}")
+        ros.check_knot_rate(trajectory, knot_rate, "knot_rate")
+    files = {fmt: check_folder(directory) / f"{stem}{FORMATS[fmt]}" for fmt in formats}
+    _not_inputs(files.values(), inputs)
     checked = check(trajectory)
-    chunks: dict[str, Iterable[str]] = {}
+    chunks: dict[str, Any] = {}
     for fmt in formats:
         if fmt == "csv":
             chunks[fmt] = _csv_chunks(trajectory, rate_hz)
         elif fmt == "json":
             chunks[fmt] = [_json_text(x, trajectory, checked, task_toml)]
-        elif fmt == "yaml":  # a ROS 2 JointTrajectory (timejerk.ros), knots for the controller
-            from .ros import yaml_text
-
-            text, ros_report = yaml_text(trajectory)
-            chunks[fmt] = [text]
-            samples[fmt] = len(ros_report.controller.knots)
-        else:
+        elif fmt == "urscript":
             chunks[fmt] = _urscript_chunks(trajectory, period, LOOKAHEAD_TIME, GAIN)
-    out = _output_folder(directory)
-    files = {fmt: out / f"{stem}{FORMATS[fmt]}" for fmt in formats}
+    if ros_formats:  # a ROS 2 JointTrajectory, knots for the controller (one set for both)
+        text, ros_report = ros.yaml_text(trajectory, knot_rate)
+        for fmt in ros_formats:
+            samples[fmt] = len(ros_report.controller.knots)
+        chunks["yaml"] = [text]
+        chunks["bag"] = ros.bag_builder(ros.joint_trajectory_message(
+            list(trajectory.task.joint_names), ros_report.controller.knots,
+            ros_report.controller.interpolation), storage=storage)
+    _output_folder(directory)
     _write(files, chunks)
     return ExportReport(checked, files, {fmt: samples[fmt] for fmt in formats})
 
 
+def _not_inputs(outputs: Iterable[pathlib.Path], inputs: Iterable[str | pathlib.Path]) -> None:
+    """ValueError when an output is, or lies inside, or contains one of the inputs."""
+    for given in inputs:
+        source = pathlib.Path(given).resolve()
+        for out in outputs:
+            target = out.resolve()
+            if target == source or source.is_relative_to(target) or \
+                    target.is_relative_to(source) and source.is_dir():
+                raise ValueError(f"--out: {str(out)!r} would overwrite the input {str(given)!r}; "
+                                 "choose another --out")
+
+
 # ---- reading the JSON back ----
+
+def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
+    """The Trajectory of a retime export: Task.from_joint_path of the stored waypoints and
+    limits (the built-in robot's position limits included), at the stored dt."""
+    meta, where = record.metadata, record.source
+    try:
+        space, limits = meta["joint_space"], meta["limits"]
+        name = meta.get("robot")
+        robot = getattr(_core.Robot, name)() if name in CB_SERIES + E_SERIES[:4] else None
+        task = _core.Task.from_joint_path(
+            record.waypoints, robot, list(meta["joint_names"]), vmax=limits["vmax"],
+            amax=limits["amax"], jmax=limits["jmax"], a=space["a"], b=space["b"],
+            degree=record.degree, max_joint_step=space["max_joint_step"])
+        return _core.Trajectory(task, record.dt)
+    except (KeyError, TypeError) as error:
+        raise ValueError(f"{where}: missing or malformed field {error}") from None
+
 
 @dataclasses.dataclass(frozen=True)
 class TrajectoryRecord:
@@ -402,6 +455,8 @@ def load_trajectory_json(path: str | pathlib.Path) -> _core.Trajectory:
     from .taskfile import parse_task_file
 
     record = read_trajectory_json(path)
+    if record.task_toml is None and isinstance(record.metadata.get("joint_space"), dict):
+        return _joint_space_trajectory(record)
     if record.task_toml is None:
         raise ValueError(f"{path}: holds no task (a URDF task exported without its task file); "
                          "read_trajectory_json(path).spline() rebuilds the trajectory")

@@ -29,6 +29,7 @@ import dataclasses
 import io
 import math
 import pathlib
+import stat
 from collections.abc import Sequence
 
 import numpy as np
@@ -158,9 +159,12 @@ def _read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndar
     text = read_file(path, "joint path")
     reader = csv.reader(io.StringIO(text))
     rows = []  # (line number, cells), without blank and '#' comment lines
-    for cells in reader:
-        if cells and any(c.strip() for c in cells) and not cells[0].lstrip().startswith("#"):
-            rows.append((reader.line_num, cells))
+    try:
+        for cells in reader:
+            if cells and any(c.strip() for c in cells) and not cells[0].lstrip().startswith("#"):
+                rows.append((reader.line_num, cells))
+    except csv.Error as error:  # a field beyond csv's limit, a NUL byte, ...
+        raise ValueError(f"{path}: line {reader.line_num + 1}: not valid CSV ({error})") from None
     if not rows:
         raise ValueError(f"{path}: no waypoints")
     header = None
@@ -180,13 +184,25 @@ def _read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndar
     if header and header[0].lower() in ("t", "time", "time_from_start"):
         times, data, header = data[:, 0], data[:, 1:], header[1:]
         exported = [h for h in header if h.startswith(("qd", "qdd", "qddd"))]
-        if exported:  # a timejerk export: positions are q1..qn
-            header = [h for h in header if h not in exported]
-            data = data[:, :len(header)]
+        if exported:  # a timejerk export: positions q1..qn in the robot's joint order
+            data = data[:, :len(header) - len(exported)]
+            header = None
     if header is not None:
         if not all(header) or len(set(header)) != len(header):
             raise ValueError(f"{path}: the header must name every column once, got {header}")
     return data, header, times
+
+
+def _regular(path: pathlib.Path) -> None:
+    """ValueError unless `path` is a regular file, or a folder of regular files and folders
+    (a rosbag2): a FIFO or device would block or never end when opened."""
+    entries = [path]
+    if path.is_dir():
+        entries += list(path.iterdir())[:10_000]
+    for entry in entries:
+        mode = entry.stat().st_mode
+        if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+            raise ValueError(f"joint path: {str(entry)!r} is not a regular file")
 
 
 def _is_number(text: str) -> bool:
@@ -210,6 +226,7 @@ def read_joint_path(file: str | pathlib.Path, topic: str | None = None,
     if not path.exists():
         raise ValueError(f"file: {path} does not exist")
     suffix = path.suffix.lower()
+    _regular(path)
     if path.is_dir() or suffix in (".mcap", ".db3"):
         found = ros.read_bag(path, topic)
         q, names, times = found.positions, found.joint_names, found.times

@@ -46,6 +46,9 @@ class PositionLimitError(_core.Error):
     """The retimed trajectory leaves a joint's position limits between the waypoints."""
 
 
+MAX_WAYPOINTS = 100_001  # a task's N <= 100,000 intervals (Task.from_joint_path's bound)
+
+
 def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
                     max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                     duplicate_tolerance: float = DUPLICATE_TOLERANCE) -> JointPath:
@@ -53,12 +56,13 @@ def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
     return read_joint_path(file, topic, max_joint_step, duplicate_tolerance)
 
 
-def _as_path(q: Any, joint_names: Sequence[str] | None, max_joint_step: float | None) -> JointPath:
+def _as_path(q: Any, joint_names: Sequence[str] | None, max_joint_step: float | None,
+             topic: str | None = None) -> JointPath:
     if isinstance(q, JointPath):
         return q if joint_names is None else clean_joint_path(
             q.positions, joint_names, q.times, max_joint_step, source=q.source)
     if isinstance(q, (str, os.PathLike)):
-        path = load_joint_path(q, max_joint_step=max_joint_step)
+        path = load_joint_path(q, topic, max_joint_step=max_joint_step)
         return path if joint_names is None else clean_joint_path(
             path.positions, joint_names, path.times, max_joint_step, source=path.source)
     return clean_joint_path(q, joint_names, None, max_joint_step, source="q")
@@ -159,10 +163,10 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                acceleration_scaling: float | None = None, urdf: str | None = None,
                max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                reduce_tolerance: float | None = None, duration: float | None = None,
-               use_times: bool = True) -> JointTask:
+               use_times: bool = True, topic: str | None = None) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline."""
-    path = _as_path(q, joint_names, max_joint_step)
+    path = _as_path(q, joint_names, max_joint_step, topic)
     positions, names = _ordered(path, robot)
     if names is None:
         names = list(robot.joint_names) if robot is not None else [
@@ -172,6 +176,10 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
         positions = positions[kept]
         times = None if times is None else times[kept]
+    if len(positions) > MAX_WAYPOINTS:
+        raise ValueError(f"{path.source}: {len(positions)} waypoints, more than the "
+                         f"{MAX_WAYPOINTS} a task takes; drop nearly collinear ones with "
+                         "reduce_tolerance= (--reduce-tolerance on the command line) [rad]")
     if times is not None and not np.all(np.diff(times) > 0):
         times = None  # repeated stamps (a JointState stream): the S-curve shape instead
     vmax, amax, jmax, file = resolve_limits(
@@ -236,7 +244,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            acceleration_scaling: float | None = None, urdf: str | None = None,
            max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
            reduce_tolerance: float | None = None, use_times: bool = True,
-           **optimizer: Any) -> _core.Result:
+           topic: str | None = None, **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
     q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
@@ -252,7 +260,8 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     waypoints; reduce_tolerance [rad]: first drop waypoints within this of the polyline through
     the rest (see timejerk.joint_path.reduce_waypoints). use_times: the file's own times
     (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
-    S-curve; only the geometry is kept either way.
+    S-curve; only the geometry is kept either way. topic: the bag's JointTrajectory or
+    JointState topic (needed when a bag has several).
     """
     from .planning import optimize
 
@@ -261,7 +270,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                velocity_scaling=velocity_scaling,
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
-                               use_times=use_times)
+                               use_times=use_times, topic=topic)
     if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
         result = _time_alone(task, method, optimizer)
     else:

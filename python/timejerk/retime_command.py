@@ -3,14 +3,18 @@
     timejerk retime PATH.csv|PATH.yaml|BAG (--robot ur10 | --urdf FILE [--base L --tip L])
                     [--joint-limits joint_limits.yaml] [--vmax V] [--amax A] [--jmax J]
                     [--velocity-scaling S] [--acceleration-scaling S] [--method sqp]
-                    [--a 0.9 --b 0.1] [--topic /t] [--out DIR] [--export csv,json,yaml,bag]
+                    [--a 0.9 --b 0.1] [--topic /t] [--reduce-tolerance R] [--knot-rate HZ]
+                    [--out DIR] [--export csv,json,yaml,bag,urscript] [--period S]
+                    [--storage mcap|sqlite3]
 
 Reads the path (timejerk.joint_path), builds the joint-space task (limits from the arguments,
 joint_limits.yaml and the URDF, scaled like MoveIt), retimes it (timejerk.retime), prints the
 result with our certified limits, the certified position range, and the certificate of what
 joint_trajectory_controller executes from the exported knots, then writes DIR/<stem>.csv,
-.json, .yaml (a JointTrajectory message) and the bag directory DIR/<stem>_bag. Exit code 0;
-1 for an invalid input or a trajectory that fails a check (then nothing is written).
+.json, .yaml (a JointTrajectory message), the bag directory DIR/<stem>_bag and, on request,
+the URScript DIR/<stem>.script (its servoj certificate reported), all together or none; an
+output never replaces the input. Exit code 0; 1 for an invalid input or a trajectory that
+fails a check (then nothing is written).
 """
 
 from __future__ import annotations
@@ -57,6 +61,12 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--iterations", type=int, default=None, help="swarm iterations")
     p.add_argument("--max-joint-step", type=float, default=math.pi / 2,
                    help="largest step between waypoints [rad] (default pi/2)")
+    p.add_argument("--reduce-tolerance", type=float, default=None,
+                   help="first drop waypoints within this of the polyline through the rest "
+                        "[rad] (dense paths)")
+    p.add_argument("--period", type=float, default=None,
+                   help="URScript servoj period [s] (default from the robot: 0.008 CB-series, "
+                        "0.002 e-series)")
     p.add_argument("--knot-rate", type=float, default=None,
                    help="start the exported knots from this uniform rate [Hz] instead of the "
                         "waypoints (refined until the controller's curve keeps the limits)")
@@ -105,15 +115,26 @@ def _formats(text: str) -> list[str]:
     return list(dict.fromkeys(formats))
 
 
+def _inputs(args: argparse.Namespace) -> list[str]:
+    return [f for f in (args.path, args.joint_limits, args.urdf) if f]
+
+
 def run(args: argparse.Namespace) -> int:
     """`timejerk retime`: 0 on success, else 1."""
-    from .export import export_all, violations
+    from .commands import servoj_line
+    from .export import check_folder, check_rate, export_all, servo_period, violations
     from .retime import DEFAULT_METHOD, PositionLimitError, retime
-    from .ros import export_bag
+    from .ros import check_knot_rate
 
-    try:
+    try:  # every setting before the optimiser runs
         formats = _formats(args.export)
+        if args.knot_rate is not None:
+            check_rate(args.knot_rate, "--knot-rate")
+        if formats:
+            check_folder(args.out, "--out")
         robot = _robot(args)
+        if "urscript" in formats and (args.period is not None or robot is not None):
+            servo_period(robot_task(robot), args.period)
         limits = {name: _limit(getattr(args, name), name) for name in ("vmax", "amax", "jmax")}
         optimizer = {k: getattr(args, k) for k in ("seed", "iterations")
                      if getattr(args, k) is not None}
@@ -122,8 +143,12 @@ def run(args: argparse.Namespace) -> int:
                         degree=args.degree, joint_limits=args.joint_limits,
                         velocity_scaling=args.velocity_scaling,
                         acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
-                        max_joint_step=args.max_joint_step,
+                        max_joint_step=args.max_joint_step, topic=args.topic,
+                        reduce_tolerance=args.reduce_tolerance,
                         progress=not args.quiet, **optimizer)
+        check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
+        if "urscript" in formats:
+            servo_period(result.trajectory.task, args.period)
     except PositionLimitError as error:
         return _fail(str(error) + "; nothing written")
     except (ValueError, OSError, _core.Error) as error:
@@ -157,6 +182,8 @@ def run(args: argparse.Namespace) -> int:
     rows.append(("positions", "certified range " + ", ".join(
         f"[{lo:.4g}, {hi:.4g}]" for lo, hi in zip(lowest, highest)) + " rad"))
     rows.append(("controller", controller_line))
+    if "urscript" in formats:
+        rows.append(("servoj", servoj_line(result, args.period)))
     width = max(len(key) for key, _ in rows)
     print(f"{args.path}: retimed")
     for key, text in rows:
@@ -165,21 +192,23 @@ def run(args: argparse.Namespace) -> int:
     if not checked.within_limits or found or certificate is None:
         return _fail("the trajectory fails a check (" + ("; ".join(found) or
                      "controller certificate") + "); nothing written")
+    if not formats:
+        return 0
     stem = pathlib.Path(args.path).stem or "path"
-    out = pathlib.Path(args.out)
     try:
-        files = [f for f in formats if f in ("csv", "json", "yaml", "urscript")]
-        if files:
-            report = export_all(result, out, stem, files)
-            for fmt, file in report.files.items():
-                count = report.samples[fmt]
-                unit = {"yaml": "knots", "csv": "samples", "urscript": "servoj targets"}
-                print(f"  wrote {file}" + (f" ({count} {unit[fmt]})" if count is not None
-                                            else ""))
-        if "bag" in formats:
-            bag = out / f"{stem}_bag"
-            export_bag(result, bag, storage=args.storage, rate_hz=args.knot_rate)
-            print(f"  wrote {bag} (rosbag2, {args.storage}, {len(certificate.knots)} knots)")
+        report = export_all(result, args.out, stem, formats, period=args.period,
+                            knot_rate=args.knot_rate, storage=args.storage,
+                            inputs=_inputs(args))
     except (ValueError, OSError, _core.Error) as error:
         return _fail(f"export: {error}")
+    unit = {"yaml": "knots", "bag": f"knots, rosbag2, {args.storage}", "csv": "samples",
+            "urscript": "servoj targets"}
+    for fmt, file in report.files.items():
+        count = report.samples[fmt]
+        print(f"  wrote {file}" + (f" ({count} {unit[fmt]})" if count is not None else ""))
     return 0
+
+
+def robot_task(robot: _core.Robot | None) -> Any:
+    """A stand-in with the fields servo_period reads (dof, robot), before the task exists."""
+    return argparse.Namespace(dof=6 if robot is None else robot.dof, robot=robot)

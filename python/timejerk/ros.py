@@ -25,8 +25,6 @@ import difflib
 import math
 import os
 import pathlib
-import shutil
-import tempfile
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -43,6 +41,7 @@ JOINT_STATE = "sensor_msgs/msg/JointState"
 DEFAULT_TOPIC = "/joint_trajectory_controller/joint_trajectory"
 STORAGES = ("mcap", "sqlite3")
 BAG_VERSION = 9
+MAX_KNOTS = 100_000  # controller_knots' default max_knots: a --knot-rate grid beyond it is refused
 _POINT_KEYS = ("positions", "velocities", "accelerations", "effort", "time_from_start")
 _MESSAGE_KEYS = ("header", "joint_names", "points")
 
@@ -50,38 +49,26 @@ _MESSAGE_KEYS = ("header", "joint_names", "points")
 # ---- all-or-nothing writes ----
 
 def _atomic_write(path: pathlib.Path, text: str) -> None:
-    """Writes text to path all-or-nothing (timejerk._files.atomic_write_set)."""
+    """Writes text to path all-or-nothing (timejerk._files.atomic_write_set); the folder is
+    made when missing."""
+    from .export import _output_folder
+
+    _output_folder(path.parent, "path")
     with atomic_write_set([path]) as (stream,):
         stream.write(text)
 
 
-def _fsync_directory(path: pathlib.Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 def _atomic_directory(path: pathlib.Path, build: Callable[[pathlib.Path], None]) -> None:
-    """Creates directory `path` (which must not exist) whole: build(tmp) fills a fresh path in
-    a temporary folder beside it; every file is fsynced before the rename."""
+    """Creates directory `path` (which must not exist) whole (timejerk._files.atomic_write_set
+    with a directory): build(tmp) fills a fresh path beside it; the folder is made if missing."""
+    from .export import _output_folder
+
     path = pathlib.Path(path)
-    if path.exists():
+    if os.path.lexists(path):
         raise FileExistsError(f"path: {path} exists already (a bag is never overwritten)")
-    scratch = pathlib.Path(tempfile.mkdtemp(prefix=f".{path.name}.", dir=path.parent))
-    try:
-        target = scratch / path.name
+    _output_folder(path.parent, "path")
+    with atomic_write_set([path], directories=[path]) as (target,):
         build(target)
-        for file in target.rglob("*"):
-            if file.is_file():
-                with open(file, "rb") as handle:
-                    os.fsync(handle.fileno())
-        _fsync_directory(target)
-        os.rename(target, path)
-        _fsync_directory(path.parent)
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
 
 
 # ---- exports ----
@@ -109,9 +96,25 @@ def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolati
              max_deviation: float | None) -> tuple[_core.Trajectory, RosExport]:
     trajectory = _trajectory(x)
     mode = ctl.interpolation(interpolation)
+    check_knot_rate(trajectory, rate_hz)
     checked = check(trajectory)
     certificate = ctl.controller_knots(trajectory, rate_hz, mode, max_deviation=max_deviation)
     return trajectory, RosExport(checked, certificate)
+
+
+def check_knot_rate(trajectory: _core.Trajectory, rate_hz: float | None,
+                    name: str = "rate_hz") -> None:
+    """ValueError naming `name` unless rate_hz is None or a rate in (0, MAX_RATE_HZ] [Hz] whose
+    uniform grid over the trajectory has at most MAX_KNOTS knots (checked before any work)."""
+    from .export import check_rate
+
+    if rate_hz is None:
+        return
+    rate = check_rate(rate_hz, name)
+    count = math.floor(trajectory.duration * rate) + 2
+    if count > MAX_KNOTS:
+        raise ValueError(f"{name} {rate:g} Hz over {trajectory.duration:.6g} s gives {count} "
+                         f"knots, more than the {MAX_KNOTS} allowed")
 
 
 def joint_trajectory_message(names: Sequence[str], knots: ctl.Knots,
@@ -190,8 +193,6 @@ def export_bag(x: Any, path: str | pathlib.Path, topic: str = DEFAULT_TOPIC,
     """Checks, chooses the knots (as export_ros_yaml) and writes a rosbag2 directory `path`
     (which must not exist) with one JointTrajectory message on `topic` at bag time
     timestamp_ns [ns]; storage "mcap" or "sqlite3"."""
-    from rosbags.rosbag2 import StoragePlugin, Writer
-
     if storage not in STORAGES:
         raise ValueError(f"storage must be one of {', '.join(STORAGES)}, got {storage!r}")
     if not (isinstance(topic, str) and topic.startswith("/") and len(topic) > 1):
@@ -202,6 +203,15 @@ def export_bag(x: Any, path: str | pathlib.Path, topic: str = DEFAULT_TOPIC,
     trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation)
     msg = joint_trajectory_message(_names(trajectory, joint_names), report.controller.knots,
                                    report.controller.interpolation)
+    _atomic_directory(pathlib.Path(path), bag_builder(msg, topic, storage, timestamp_ns))
+    return report
+
+
+def bag_builder(msg: dict[str, Any], topic: str = DEFAULT_TOPIC, storage: str = "mcap",
+                timestamp_ns: int = 0) -> Callable[[pathlib.Path], None]:
+    """A function writing the rosbag2 directory (given its path) of the one message `msg`."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+
     store = _typestore()
     data = store.serialize_cdr(_ros_message(store, msg), TRAJECTORY)
     plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
@@ -211,8 +221,7 @@ def export_bag(x: Any, path: str | pathlib.Path, topic: str = DEFAULT_TOPIC,
             connection = writer.add_connection(topic, TRAJECTORY, typestore=store)
             writer.write(connection, timestamp_ns, data)
 
-    _atomic_directory(pathlib.Path(path), build)
-    return report
+    return build
 
 
 # ---- readers ----
@@ -325,7 +334,7 @@ def read_bag(path: str | pathlib.Path, topic: str | None = None) -> RosJointPath
                                  f" messages; topics: {sorted({c.topic for c in usable})}")
         else:
             if len({c.topic for c in usable}) != 1:
-                raise ValueError(f"{path}: pass topic= one of "
+                raise ValueError(f"{path}: choose the topic (topic=, --topic) from "
                                  f"{sorted({c.topic for c in usable})} (JointTrajectory or "
                                  "JointState topics)")
             chosen = usable
