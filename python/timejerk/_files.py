@@ -302,3 +302,10 @@ def _fsync_folder(folder: pathlib.Path) -> None:
             raise
     finally:
         os.close(fd)
+
+
+def shown(value: Any) -> str:
+    """repr of value for an error message, numpy scalars and arrays as plain Python numbers and
+    lists (``1.0``, not ``np.float64(1.0)``)."""
+    item = getattr(value, "tolist", None)
+    return repr(item() if callable(item) and type(value).__module__ == "numpy" else value)

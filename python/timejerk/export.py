@@ -50,7 +50,7 @@ import numpy as np
 
 from . import _core
 from .checking import TrajectoryLimitError, _trajectory, check, violations
-from ._files import atomic_write_set, loads_json, read_text
+from ._files import atomic_write_set, loads_json, read_text, shown
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -87,9 +87,9 @@ def _numbers(values: Iterable[float]) -> str:
 def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
     """rate_hz itself when finite and in (0, MAX_RATE_HZ] [Hz]; else ValueError naming `name`."""
     if isinstance(rate_hz, bool) or not isinstance(rate_hz, numbers.Real):
-        raise ValueError(f"{name} must be a number [Hz], got {rate_hz!r}")
+        raise ValueError(f"{name} must be a number [Hz], got {shown(rate_hz)}")
     if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
-        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {rate_hz!r}")
+        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {shown(rate_hz)}")
     return float(rate_hz)
 
 
@@ -200,7 +200,7 @@ def servo_period(task: _core.Task, period: float | None = None,
     if period is None:
         period = controller_period(task.robot.name)
     if not (math.isfinite(period) and MIN_PERIOD <= period <= 0.1):
-        raise ValueError(f"period must be in [{MIN_PERIOD:g}, 0.1] s, got {period!r}")
+        raise ValueError(f"period must be in [{MIN_PERIOD:g}, 0.1] s, got {shown(period)}")
     if not 0.03 <= lookahead_time <= 0.2:
         raise ValueError(f"lookahead_time must be in [0.03, 0.2] s, got {lookahead_time!r}")
     if not 100 <= gain <= 2000:

@@ -34,6 +34,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ._files import shown
 from ._reading import read_file
 
 # [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
@@ -83,15 +84,15 @@ def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
             raise ValueError(f"{source}: {len(joint_names)} joint names for {q.shape[1]} "
                              "columns")
     if max_joint_step is not None and not (math.isfinite(max_joint_step) and max_joint_step > 0):
-        raise ValueError(f"max_joint_step must be > 0 [rad], got {max_joint_step!r}")
+        raise ValueError(f"max_joint_step must be > 0 [rad], got {shown(max_joint_step)}")
     if times is not None:
         times = np.asarray(times, dtype=float)
         if times.shape != (len(q),) or not np.all(np.isfinite(times)):
             raise ValueError(f"{source}: times must be ({len(q)},) finite numbers")
         if np.any(np.diff(times) < 0):
             k = int(np.flatnonzero(np.diff(times) < 0)[0]) + 1
-            raise ValueError(f"{source}: times decrease at waypoint {k} ({times[k - 1]!r} -> "
-                             f"{times[k]!r})")
+            raise ValueError(f"{source}: times decrease at waypoint {k} ({shown(times[k - 1])} -> "
+                             f"{shown(times[k])})")
     keep = [0]
     for i in range(1, len(q)):
         if np.max(np.abs(q[i] - q[keep[-1]])) > duplicate_tolerance:
@@ -122,7 +123,7 @@ def reduce_waypoints(q, tolerance: float, max_joint_step: float | None = None) -
     [rad] per joint of the chord between its kept neighbours (see the module docstring)."""
     q = np.asarray(q, dtype=float)
     if not (math.isfinite(tolerance) and tolerance >= 0):
-        raise ValueError(f"tolerance must be >= 0 [rad], got {tolerance!r}")
+        raise ValueError(f"tolerance must be >= 0 [rad], got {shown(tolerance)}")
     keep = np.zeros(len(q), dtype=bool)
     keep[[0, -1]] = True
     stack = [(0, len(q) - 1)]

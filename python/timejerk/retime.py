@@ -25,6 +25,7 @@ import numpy as np
 
 from . import _core
 from . import controller as ctl
+from ._files import shown
 from .joint_limits import JointLimits, parse_joint_limits, read_joint_limits, urdf_joint_names
 from .joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
@@ -97,9 +98,9 @@ def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
     try:
         arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be one number or {n} numbers, got {value!r}") from None
+        raise ValueError(f"{name} must be one number or {n} numbers, got {shown(value)}") from None
     if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
-        raise ValueError(f"{name} must be > 0, got {value!r}")
+        raise ValueError(f"{name} must be > 0, got {shown(value)}")
     return arr
 
 

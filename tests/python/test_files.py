@@ -339,3 +339,35 @@ def test_validate_a_task_whose_urdf_is_hostile(tmp_path, capsys):
         assert timejerk.cli.main(["validate", str(task)]) == 1
         err = capsys.readouterr().err
         assert f"robot.urdf: source: URDF file '{urdf}' {message}" in err, err
+
+
+def test_a_directory_in_the_set_replaces_the_old_one_or_nothing(tmp_path, monkeypatch):
+    from timejerk import _files
+
+    bag, note = tmp_path / "bag", tmp_path / "note.txt"
+    bag.mkdir()
+    (bag / "old.db3").write_text("old")
+    note.write_text("old note")
+    real, calls = os.replace, []
+
+    def failing(src, dst):  # the second rename (the note) fails after the bag moved in
+        calls.append(dst)
+        if len(calls) == 2:
+            raise OSError(28, "No space left on device")
+        return real(src, dst)
+
+    monkeypatch.setattr(_files.os, "replace", failing)
+    with pytest.raises(OSError, match="cannot write .*note.txt"):
+        with _files.atomic_write_set([bag, note], directories=[bag]) as (folder, stream):
+            folder.mkdir()
+            (folder / "new.mcap").write_text("new")
+            stream.write("new note")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bag", "note.txt"]
+    assert [p.name for p in bag.iterdir()] == ["old.db3"] and note.read_text() == "old note"
+    monkeypatch.setattr(_files.os, "replace", real)
+    with _files.atomic_write_set([bag, note], directories=[bag]) as (folder, stream):
+        folder.mkdir()
+        (folder / "new.mcap").write_text("new")
+        stream.write("new note")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bag", "note.txt"]
+    assert [p.name for p in bag.iterdir()] == ["new.mcap"] and note.read_text() == "new note"

@@ -37,7 +37,7 @@ def test_a_timejerk_csv_export_reads_as_a_joint_path(tmp_path):
     tj.export_csv(result, path, rate_hz=50)
     got = read_joint_path(path)
     samples = result.trajectory.sample(50)
-    assert got.joint_names == [f"q{j}" for j in range(1, 7)]
+    assert got.joint_names is None  # q1..qn: positional, so any robot (panda too) reads it
     assert np.array_equal(got.positions, samples.q[got.source_index])
     assert np.array_equal(got.times, samples.t[got.source_index])
 

@@ -208,3 +208,15 @@ def test_hostile_joint_limits_yaml(path_csv, tmp_path, capsys, make, match):
     code, _, err = _run(capsys, path_csv, "--robot", "ur10", "--amax", "2", "--method",
                         "uniform", "--joint-limits", limits, "--export", "none")
     assert code == 1 and match in err and "joint_limits" in err
+
+
+def test_messages_show_plain_numbers():
+    with pytest.raises(ValueError) as error:
+        tj.retime(tj.Task.paper().waypoints, tj.Robot.ur10(), amax=np.float64(-1.0))
+    assert "got -1.0" in str(error.value) and "np." not in str(error.value)
+    with pytest.raises(ValueError) as error:
+        tj.export.check_rate(np.float64(0.0))
+    assert str(error.value).endswith("got 0.0")
+    times = np.array([0.0, 2.0, 1.0])
+    with pytest.raises(ValueError, match=r"\(2.0 -> 1.0\)"):
+        tj.joint_path.clean_joint_path(np.array([[0.0], [0.1], [0.2]]), times=times)
