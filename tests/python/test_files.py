@@ -356,18 +356,18 @@ def test_a_directory_in_the_set_replaces_the_old_one_or_nothing(tmp_path, monkey
             raise OSError(28, "No space left on device")
         return real(src, dst)
 
-    monkeypatch.setattr(_files.os, "replace", failing)
-    with pytest.raises(OSError, match="cannot write .*note.txt"):
+    def write_set():
         with _files.atomic_write_set([bag, note], directories=[bag]) as (folder, stream):
             folder.mkdir()
             (folder / "new.mcap").write_text("new")
             stream.write("new note")
+
+    monkeypatch.setattr(_files.os, "replace", failing)
+    with pytest.raises(OSError, match="cannot write .*note.txt"):
+        write_set()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bag", "note.txt"]
     assert [p.name for p in bag.iterdir()] == ["old.db3"] and note.read_text() == "old note"
     monkeypatch.setattr(_files.os, "replace", real)
-    with _files.atomic_write_set([bag, note], directories=[bag]) as (folder, stream):
-        folder.mkdir()
-        (folder / "new.mcap").write_text("new")
-        stream.write("new note")
+    write_set()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bag", "note.txt"]
     assert [p.name for p in bag.iterdir()] == ["new.mcap"] and note.read_text() == "new note"
