@@ -309,3 +309,25 @@ def shown(value: Any) -> str:
     lists (``1.0``, not ``np.float64(1.0)``)."""
     item = getattr(value, "tolist", None)
     return repr(item() if callable(item) and type(value).__module__ == "numpy" else value)
+
+
+def check_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
+    """pathlib.Path(directory); ValueError naming `name` when it, or a parent, is not a folder."""
+    out = pathlib.Path(directory)
+    for folder in (out, *out.parents):
+        if folder.exists():
+            if not folder.is_dir():
+                raise ValueError(f"{name}: {str(folder)!r} exists and is not a directory")
+            break
+    return out
+
+
+def _output_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
+    """The folder the exports go to, made if missing; ValueError when a file is in the way."""
+    out = check_folder(directory, name)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:  # a parent is a file
+        raise ValueError(f"{name}: cannot make the directory {str(out)!r}: a parent is a file"
+                         ) from None
+    return out

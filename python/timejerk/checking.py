@@ -6,9 +6,14 @@ other.
 
 from __future__ import annotations
 
+import math
+import numbers
 from typing import Any
 
 from . import _core
+from ._files import shown
+
+MAX_RATE_HZ = 10_000.0  # [Hz] export sample rates: 20x the fastest UR controller (500 Hz)
 
 __all__ = ["TrajectoryLimitError", "check", "violations"]
 
@@ -51,3 +56,12 @@ def check(x: Any, rate_hz: float = 1000.0) -> _core.TrajectoryCheck:
         raise TrajectoryLimitError("the trajectory exceeds its limits (" + (
             "; ".join(found) or "certified maxima") + "): not exported")
     return result
+
+
+def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
+    """rate_hz itself when finite and in (0, MAX_RATE_HZ] [Hz]; else ValueError naming `name`."""
+    if isinstance(rate_hz, bool) or not isinstance(rate_hz, numbers.Real):
+        raise ValueError(f"{name} must be a number [Hz], got {shown(rate_hz)}")
+    if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
+        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {shown(rate_hz)}")
+    return float(rate_hz)

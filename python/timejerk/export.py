@@ -41,7 +41,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import numbers
 import pathlib
 from collections.abc import Iterable, Iterator
 from typing import Any
@@ -49,8 +48,10 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from .checking import TrajectoryLimitError, _trajectory, check, violations
-from ._files import atomic_write_set, loads_json, read_text, shown
+from .checking import (MAX_RATE_HZ, TrajectoryLimitError, _trajectory, check, check_rate,
+                       violations)
+from ._files import (_output_folder, atomic_write_set, check_folder, loads_json, read_text,
+                     shown)
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -58,7 +59,6 @@ LOOKAHEAD_TIME = 0.1   # [s], servoj's smoothing horizon (UR's default; range 0.
 GAIN = 300             # servoj's proportional gain (UR's default; range 100-2000)
 MOVEJ_ACCELERATION = 0.5  # [rad/s^2] of the approach to the start configuration
 MOVEJ_SPEED = 0.25        # [rad/s]
-MAX_RATE_HZ = 10_000.0   # [Hz] export sample rates: 20x the fastest UR controller (500 Hz)
 MIN_PERIOD = 0.001       # [s] servoj period (UR controllers run at 0.008 or 0.002 s)
 MAX_SAMPLES = 100_000_000  # rows of one export (Trajectory.sample's cap)
 MAX_JSON_BYTES = 256 * 1024 * 1024  # [B] read back: a 1e5-interval export is ~20 MB
@@ -82,15 +82,6 @@ def controller_period(robot_name: str) -> float:
 
 def _numbers(values: Iterable[float]) -> str:
     return ",".join(map(repr, values))
-
-
-def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
-    """rate_hz itself when finite and in (0, MAX_RATE_HZ] [Hz]; else ValueError naming `name`."""
-    if isinstance(rate_hz, bool) or not isinstance(rate_hz, numbers.Real):
-        raise ValueError(f"{name} must be a number [Hz], got {shown(rate_hz)}")
-    if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
-        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {shown(rate_hz)}")
-    return float(rate_hz)
 
 
 def sample_count(trajectory: _core.Trajectory, rate_hz: float, name: str = "rate_hz") -> int:
@@ -251,28 +242,6 @@ def _single(path: str | pathlib.Path, chunks: Iterable[str]) -> None:
     path = pathlib.Path(path)
     _output_folder(path.parent, "path")
     _write({"file": path}, {"file": chunks})
-
-
-def check_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
-    """pathlib.Path(directory); ValueError naming `name` when it, or a parent, is not a folder."""
-    out = pathlib.Path(directory)
-    for folder in (out, *out.parents):
-        if folder.exists():
-            if not folder.is_dir():
-                raise ValueError(f"{name}: {str(folder)!r} exists and is not a directory")
-            break
-    return out
-
-
-def _output_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
-    """The folder the exports go to, made if missing; ValueError when a file is in the way."""
-    out = check_folder(directory, name)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except FileExistsError:  # a parent is a file
-        raise ValueError(f"{name}: cannot make the directory {str(out)!r}: a parent is a file"
-                         ) from None
-    return out
 
 
 def export_csv(x: Any, path: str | pathlib.Path, rate_hz: float = 500.0) -> _core.TrajectoryCheck:

@@ -33,15 +33,15 @@ import yaml
 
 from . import _core
 from . import controller as ctl
-from .checking import _trajectory, check
-from ._files import atomic_write_set
+from .checking import _trajectory, check, check_rate
+from ._files import _output_folder, atomic_write_set
 
 TRAJECTORY = "trajectory_msgs/msg/JointTrajectory"
 JOINT_STATE = "sensor_msgs/msg/JointState"
 DEFAULT_TOPIC = "/joint_trajectory_controller/joint_trajectory"
 STORAGES = ("mcap", "sqlite3")
 BAG_VERSION = 9
-MAX_KNOTS = 100_000  # controller_knots' default max_knots: a --knot-rate grid beyond it is refused
+MAX_KNOTS = 100_000  # controller_knots' default max_knots: a longer --knot-rate grid is refused
 _POINT_KEYS = ("positions", "velocities", "accelerations", "effort", "time_from_start")
 _MESSAGE_KEYS = ("header", "joint_names", "points")
 
@@ -51,8 +51,6 @@ _MESSAGE_KEYS = ("header", "joint_names", "points")
 def _atomic_write(path: pathlib.Path, text: str) -> None:
     """Writes text to path all-or-nothing (timejerk._files.atomic_write_set); the folder is
     made when missing."""
-    from .export import _output_folder
-
     _output_folder(path.parent, "path")
     with atomic_write_set([path]) as (stream,):
         stream.write(text)
@@ -61,8 +59,6 @@ def _atomic_write(path: pathlib.Path, text: str) -> None:
 def _atomic_directory(path: pathlib.Path, build: Callable[[pathlib.Path], None]) -> None:
     """Creates directory `path` (which must not exist) whole (timejerk._files.atomic_write_set
     with a directory): build(tmp) fills a fresh path beside it; the folder is made if missing."""
-    from .export import _output_folder
-
     path = pathlib.Path(path)
     if os.path.lexists(path):
         raise FileExistsError(f"path: {path} exists already (a bag is never overwritten)")
@@ -106,8 +102,6 @@ def check_knot_rate(trajectory: _core.Trajectory, rate_hz: float | None,
                     name: str = "rate_hz") -> None:
     """ValueError naming `name` unless rate_hz is None or a rate in (0, MAX_RATE_HZ] [Hz] whose
     uniform grid over the trajectory has at most MAX_KNOTS knots (checked before any work)."""
-    from .export import check_rate
-
     if rate_hz is None:
         return
     rate = check_rate(rate_hz, name)
