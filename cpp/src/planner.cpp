@@ -69,7 +69,10 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
   }
   if (is_sqp_method(options.method) && run.status != SwarmStatus::cancelled) {
     SqpOptions sqp_options = options.sqp;
-    sqp_options.reference_interval = uniform[0];
+    // The box [box_lo, box_hi] x reference must hold the baseline: a joint-space task's is not
+    // uniform (its S-curve shape), and clamping its longest interval into a box around its
+    // first one made a feasible start infeasible. For a Cartesian task every entry is equal.
+    sqp_options.reference_interval = uniform.maxCoeff();
     const Eigen::VectorXd& from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
     sqp = sqp_minimize(objective, from, sqp_options);

@@ -213,3 +213,19 @@ def test_the_default_method_is_the_gradient_planner_and_beats_the_swarm(panda):
     # time alone: some limit is reached (within the planner's margin)
     ev, task = sqp.evaluation, sqp.trajectory.task
     assert max((ev.max_velocity / task.vmax).max(), (ev.max_acceleration / task.amax).max()) > 0.99
+
+
+@pytest.mark.parametrize("rows", [5, 8])
+@pytest.mark.parametrize("weights", [(0.9, 0.1), (1.0, 0.0)])
+def test_sqp_from_a_non_uniform_baseline_is_feasible_and_no_worse(rows, weights):
+    # A joint-space baseline is not uniform (its S-curve shape, here 0.010 .. 0.058 s): the SQP
+    # box once sat around its first interval, clamped the last one and lost the feasible start.
+    q = tj.Task.paper().waypoints[:rows]
+    a, b = weights
+    task = tj.Task.from_joint_path(q, tj.Robot.ur10(), vmax=tj.Robot.ur10().velocity_limits,
+                                   amax=2.0, a=a, b=b)
+    baseline = task.objective.evaluate(task.uniform_dt)
+    assert baseline.feasible and task.uniform_dt.max() > 4 * task.uniform_dt.min()
+    result = tj.optimize(task, "sqp")
+    assert result.feasible and result.status == tj.SqpStatus.converged
+    assert result.fitness <= baseline.fitness

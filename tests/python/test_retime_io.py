@@ -123,7 +123,7 @@ def test_the_input_is_never_overwritten(path_csv, capsys):
 
 
 def test_default_sqp_with_urscript_reports_the_servoj_certificate(tmp_path, capsys):
-    q = tj.Task.paper().waypoints[2:7]  # (the first 5 or 8: sqp ends infeasible, see report)
+    q = tj.Task.paper().waypoints[2:7]
     file = _csv(tmp_path / "short.csv", q)
     out = tmp_path / "out"
     code, printed, err = _run(capsys, file, "--robot", "ur10", "--amax", "2", "--out", out,
