@@ -170,31 +170,35 @@ def glue_seam() -> None:
           f"evaluations, {r.status.name}")
 
 
-def previous_order(task, points: int = 20) -> float:
-    """The sweep before it was reversed (time alone first, from the uniform dt), for the A/B."""
+def serial_sweep(task, points: int = 20) -> float:
+    """pareto() with its time-alone point planned after the sweep on the same thread (the
+    previous implementation: from its neighbour's dt), for the A/B."""
     from timejerk.pareto import weights
 
     t0 = time.perf_counter()
     start = None
-    for a, b in weights(points):
-        weighted = task.replace(a=a, b=b)
-        result = timejerk.optimize(weighted, "sqp", start=start)
+    for a, b in reversed(weights(points)):
+        result = timejerk.optimize(task.replace(a=a, b=b), "sqp", start=start)
         start = result.dt
     return time.perf_counter() - t0
 
 
 def front() -> None:
     task = timejerk.Task.paper()
-    print(f"\n6. previous sweep order (time alone first): {previous_order(task):.2f} s")
-    t0 = time.perf_counter()
-    points = timejerk.pareto(task, points=20)
-    seconds = time.perf_counter() - t0
+    serial, parallel = [], []
+    for _ in range(3):  # alternating pairs: the machine's load changes
+        serial.append(serial_sweep(task))
+        t0 = time.perf_counter()
+        points = timejerk.pareto(task, points=20)
+        parallel.append(time.perf_counter() - t0)
     t = np.array([p.total_time for p in points])
     j = np.array([p.jerk for p in points])
     monotone = bool(np.all(np.diff(t) >= -1e-4 * t[1:]) and np.all(np.diff(j) <= 1e-4 * j[:-1]))
     first = points[0].result
-    print(f"\n6. pareto(Task.paper(), points=20): {seconds:.2f} s (target < 1 s; the time-alone "
-          f"point {first.wall_time:.2f} s, {first.evaluations} evaluations), "
+    print(f"\n6. pareto(Task.paper(), points=20): {' / '.join(f'{x:.2f}' for x in parallel)} s "
+          f"(target < 1 s; time alone on a second thread: {first.wall_time:.2f} s, "
+          f"{first.evaluations} evaluations); one thread, same points: "
+          f"{' / '.join(f'{x:.2f}' for x in serial)} s; "
           f"{sum(p.result.evaluations for p in points)} evaluations, all feasible: "
           f"{all(p.result.feasible for p in points)}, monotone: {monotone}; "
           f"T {t[0]:.3f} .. {t[-1]:.3f} s, J {j[0]:.3f} .. {j[-1]:.3f}")

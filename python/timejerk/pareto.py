@@ -3,14 +3,18 @@
 The fitness a T + b J weighs the total time T against the jerk measure J. Sweeping the weights
 (a = 1 - w, b = w, w from 0, time alone, to `w_max`) and solving each point with the gradient
 planner, warm-started from its neighbour's dt, traces the front: T rises and J falls as b grows.
-The sweep runs from the jerk-heavy end towards time alone: the weighted points are smooth
-problems (AUGLAG + L-BFGS solves them from anywhere in tens of milliseconds), while time alone
-(SLSQP, every limit binding) is costly from a distant start but cheap from its neighbour's
-near-optimal dt.
+The weighted points are swept from the jerk-heavy end towards time alone: they are smooth
+problems (AUGLAG + L-BFGS solves them from a neighbour in tens of milliseconds). Time alone
+(SLSQP, every limit binding) needs ~210 evaluations from any start, its neighbour's dt or the
+uniform one, so it runs from the uniform dt on a second thread beside the sweep (the core
+releases the GIL). No result depends on the threads; the front takes about as long as the
+longer of the two (0.80-0.87 s on Task.paper() against 1.12-1.19 s on one thread; an idle
+2-core machine, benchmarks/bench_sqp.py).
 """
 
 from __future__ import annotations
 
+import concurrent.futures
 import dataclasses
 import numbers
 from typing import Any
@@ -54,10 +58,10 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
     """The Pareto front of `task`: `points` ParetoPoints from time alone (a = 1, b = 0) to
     a = 1 - w_max, b = w_max, in that order.
 
-    method: "sqp" (every point by SQP: the jerk-heavy end w_max from the uniform dt, each next
-    one towards time alone from its neighbour's dt) or "hpso+sqp" (the jerk-heavy end by HPSO
-    then SQP, the others by SQP from their neighbour). **options: timejerk.optimize keywords (sqp=SqpOptions(...), box, and
-    for hpso+sqp the swarm's budget and seed).
+    method: "sqp" (time alone from the uniform dt; the jerk-heavy end w_max from the uniform dt
+    and each next one towards time alone from its neighbour's dt) or "hpso+sqp" (the
+    jerk-heavy end by HPSO then SQP, the others as with "sqp"). **options: timejerk.optimize
+    keywords (sqp=SqpOptions(...), box, and for hpso+sqp the swarm's budget and seed).
     """
     if not isinstance(task, _core.Task):
         raise TypeError(f"task must be a timejerk.Task, got {type(task).__name__}")
@@ -66,16 +70,21 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
         raise ValueError(f"method must be 'sqp' or 'hpso+sqp', got {method!r}")
     if "start" in options:
         raise ValueError("start is set by the sweep (each point starts from its neighbour)")
+    grid = weights(points, w_max)
     swarm_only = {k: v for k, v in options.items() if k != "sqp" and k not in ("box_lo", "box_hi")}
-    front: list[ParetoPoint] = []
-    start = None
-    for a, b in reversed(weights(points, w_max)):
-        weighted = task.replace(a=a, b=b)
-        if not front:
-            result = optimize(weighted, first, **options)
-        else:
-            sqp_options = {k: v for k, v in options.items() if k not in swarm_only}
-            result = optimize(weighted, _core.Method.sqp, start=start, **sqp_options)
-        front.append(ParetoPoint(a, b, result))
-        start = result.dt
+    sqp_options = {k: v for k, v in options.items() if k not in swarm_only}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        time_alone = pool.submit(optimize, task.replace(a=1.0, b=0.0), _core.Method.sqp,
+                                 **sqp_options)
+        front: list[ParetoPoint] = []
+        start = None
+        for a, b in reversed(grid[1:]):
+            weighted = task.replace(a=a, b=b)
+            if not front:
+                result = optimize(weighted, first, **options)
+            else:
+                result = optimize(weighted, _core.Method.sqp, start=start, **sqp_options)
+            front.append(ParetoPoint(a, b, result))
+            start = result.dt
+        front.append(ParetoPoint(1.0, 0.0, time_alone.result()))
     return front[::-1]

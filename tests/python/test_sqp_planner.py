@@ -105,6 +105,11 @@ def test_pareto_front_is_monotone_and_warm_started(paper):
         for q in front:
             assert p.a * p.total_time + p.b * p.jerk <= \
                 (p.a * q.total_time + p.b * q.jerk) * (1 + 1e-5)
+    # time alone ran on the second thread: the same as planning it alone, bit for bit
+    alone = tj.optimize(task.replace(a=1.0, b=0.0), "sqp")
+    assert np.array_equal(front[0].result.dt, alone.dt)
+    again = pareto(task, points=6)
+    assert all(np.array_equal(p.result.dt, q.result.dt) for p, q in zip(front, again))
     with pytest.raises(ValueError, match="points"):
         pareto(task, points=1)
     with pytest.raises(ValueError, match="method"):
