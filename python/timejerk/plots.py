@@ -294,7 +294,9 @@ def evaluations_figure(swarms: Mapping[str, tuple[int, ArrayLike]],
             x = np.arange(1, len(h) + 1)
         style = _style(method)
         finite = np.isfinite(h)
+        # HPSO+SQP repeats HPSO's curve up to the budget: dashed, so that HPSO's stays visible
         ax.plot(x[finite], h[finite], color=style["color"], linewidth=2,
+                linestyle="--" if method == "hpso_sqp" else "-",
                 label=f"{style['label']} (beyond the paper): {h[-1]:.4f} after {x[-1]} "
                       "evaluations")
     if uniform_fitness is not None:
@@ -304,6 +306,6 @@ def evaluations_figure(swarms: Mapping[str, tuple[int, ArrayLike]],
     ax.set_xlabel("objective evaluations (SQP: objective + gradient)")
     ax.set_ylabel("best fitness a T + b J")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    fig.legend(fontsize=8, loc="outside lower center", ncols=2)  # every curve stays visible
     ax.set_title("Fig. 3 by evaluations: swarm and gradient planners")
     return fig
