@@ -405,7 +405,7 @@ void bind_planner(py::module_& m) {
                      "Method: uniform, pso, hpso (default), sqp or hpso_sqp.")
       .def_readwrite("sqp", &PlanOptions::sqp,
                      "SqpOptions of the SQP (sqp, hpso_sqp); its reference_interval is set to "
-                     "the task's uniform interval.")
+                     "the baseline's longest interval (a Cartesian task's uniform interval).")
       .def_property(
           "start",
           [](const PlanOptions& o) -> py::object {

@@ -1797,7 +1797,7 @@ class PlanOptions:
     @property
     def sqp(self) -> SqpOptions:
         """
-        SqpOptions of the SQP (sqp, hpso_sqp); its reference_interval is set to the task's uniform interval.
+        SqpOptions of the SQP (sqp, hpso_sqp); its reference_interval is set to the baseline's longest interval (a Cartesian task's uniform interval).
         """
     @sqp.setter
     def sqp(self, arg0: SqpOptions) -> None:

@@ -28,7 +28,8 @@ struct PlanOptions {
   double box_hi = 2.0;   ///< upper bound of every dt_i, in uniform intervals [-], > box_lo
   /// The SQP's options (sqp, hpso_sqp; beyond the paper). Its box is its own (default
   /// [0.02, 5] x uniform: the optimum of Task.paper() uses intervals down to 0.14 x uniform);
-  /// its reference_interval is set to the task's uniform interval.
+  /// its reference_interval is set to the baseline's longest interval (the uniform one of a
+  /// Cartesian task), so that the box holds the baseline.
   SqpOptions sqp;
   /// Start of the SQP (method sqp): (N,) [s], or empty for the uniform dt.
   Eigen::VectorXd start;
