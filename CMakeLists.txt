@@ -53,10 +53,12 @@ else()
 endif()
 
 # ---- the core library ----
-file(GLOB TIMEJERK_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
+# One folder per domain (cpp/src/<domain>/, private headers beside their .cpp).
+file(GLOB_RECURSE TIMEJERK_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
 add_library(timejerk_core STATIC ${TIMEJERK_CORE_SOURCES})
 add_library(timejerk::core ALIAS timejerk_core)
-target_include_directories(timejerk_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include")
+target_include_directories(timejerk_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src")
 target_compile_definitions(timejerk_core PUBLIC TIMEJERK_VERSION="${TIMEJERK_VERSION}")
 target_link_libraries(timejerk_core
   PUBLIC Eigen3::Eigen Threads::Threads

@@ -16,7 +16,7 @@ import sys
 import numpy as np
 
 import timejerk as tj
-from timejerk import controller
+from timejerk.certify import controller
 
 out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "results/retime_panda")
 out.mkdir(parents=True, exist_ok=True)

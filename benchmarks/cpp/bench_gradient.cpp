@@ -7,7 +7,7 @@
 //   build/cmake/bench_gradient [--quick]
 #include "../../tests/cpp/test_spline_support.hpp"
 #include "bench_timing.hpp"
-#include "timejerk/objective.hpp"
+#include "timejerk/objective/objective.hpp"
 
 #include <Eigen/Core>
 

@@ -4,8 +4,8 @@
 // Each operation runs over 1024 precomputed random inputs per batch; a batch is repeated 21
 // times and the median and best batch are reported per call. Results feed a volatile sink so
 // the work cannot be optimised away.
-#include "timejerk/robot.hpp"
-#include "timejerk/ur_kinematics.hpp"
+#include "timejerk/kinematics/robot.hpp"
+#include "timejerk/kinematics/ur_kinematics.hpp"
 
 #include <Eigen/Core>
 

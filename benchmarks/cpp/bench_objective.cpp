@@ -13,8 +13,8 @@
 //   build/cmake/bench_objective [--quick]
 #include "../../tests/cpp/test_spline_support.hpp"  // synthetic_waypoints, shared with the tests
 #include "bench_timing.hpp"
-#include "timejerk/objective.hpp"
-#include "timejerk/spline_system.hpp"
+#include "timejerk/objective/objective.hpp"
+#include "timejerk/spline/spline_system.hpp"
 
 #include <Eigen/Core>
 

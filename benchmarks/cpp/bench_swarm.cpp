@@ -4,8 +4,8 @@
 // read by benchmarks/bench_swarm.py.
 //
 // usage: bench_swarm [cost_us=20] [repeats=3]
-#include "timejerk/benchmark_functions.hpp"
-#include "timejerk/swarm.hpp"
+#include "timejerk/optimize/benchmark_functions.hpp"
+#include "timejerk/optimize/swarm.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,8 +1,8 @@
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/kinematics_util.hpp"
-#include "timejerk/validate.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/kinematics/kinematics_util.hpp"
+#include "timejerk/common/validate.hpp"
 
 #include <Eigen/LU>
 

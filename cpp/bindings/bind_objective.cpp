@@ -1,8 +1,8 @@
 // timejerk.TimeJerkObjective, Evaluation and EvaluationBatch.
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/objective.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/objective/objective.hpp"
 
 #include <optional>
 

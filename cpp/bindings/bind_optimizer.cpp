@@ -2,9 +2,9 @@
 #include "bind_optimizer.hpp"
 #include "bind_swarm_options.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/swarm_options.hpp"
-#include "timejerk/benchmark_functions.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/optimize/swarm_options.hpp"
+#include "timejerk/optimize/benchmark_functions.hpp"
 
 #include <pybind11/native_enum.h>
 

@@ -5,7 +5,7 @@
 
 #include "bind_common.hpp"
 
-#include "timejerk/swarm.hpp"
+#include "timejerk/optimize/swarm.hpp"
 
 namespace timejerk::bindings {
 

@@ -1,7 +1,7 @@
 // timejerk.Line, timejerk.Arc, timejerk.Path: the Cartesian path (cpp/include/timejerk/path.hpp).
 #include "bind_vectorize.hpp"
 
-#include "timejerk/path.hpp"
+#include "timejerk/path/path.hpp"
 
 #include <cstdio>
 #include <optional>

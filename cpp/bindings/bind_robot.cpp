@@ -2,8 +2,8 @@
 // (ValueError naming the argument); the C++ work runs without the GIL.
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/robot.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/kinematics/robot.hpp"
 
 #include <pybind11/native_enum.h>
 

@@ -2,7 +2,7 @@
 // (cpp/include/timejerk/scurve.hpp).
 #include "bind_vectorize.hpp"
 
-#include "timejerk/scurve.hpp"
+#include "timejerk/path/scurve.hpp"
 
 #include <pybind11/typing.h>
 

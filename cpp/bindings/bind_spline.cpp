@@ -1,8 +1,8 @@
 // timejerk.JointSpline: the joint splines through timed waypoints.
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/spline.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/spline/spline.hpp"
 
 namespace timejerk::bindings {
 

@@ -2,8 +2,8 @@
 // engine, beyond the paper).
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/sqp.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/optimize/sqp.hpp"
 
 #include <pybind11/native_enum.h>
 

@@ -1,6 +1,6 @@
 #include "bind_swarm_options.hpp"
 
-#include "timejerk/errors.hpp"
+#include "timejerk/common/errors.hpp"
 
 #include <pybind11/native_enum.h>
 

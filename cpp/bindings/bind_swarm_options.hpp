@@ -6,7 +6,7 @@
 
 #include "bind_common.hpp"
 
-#include "timejerk/swarm_options.hpp"
+#include "timejerk/optimize/swarm_options.hpp"
 
 #include <functional>
 #include <string>

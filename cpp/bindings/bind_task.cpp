@@ -6,10 +6,10 @@
 #include "bind_optimizer.hpp"
 #include "bind_swarm_options.hpp"
 
-#include "timejerk/check.hpp"
-#include "timejerk/errors.hpp"
-#include "timejerk/planner.hpp"
-#include "timejerk/task.hpp"
+#include "timejerk/plan/check.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/plan/planner.hpp"
+#include "timejerk/task/task.hpp"
 
 #include <pybind11/native_enum.h>
 

@@ -4,7 +4,7 @@
 
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
+#include "timejerk/common/errors.hpp"
 
 #include <cstddef>
 #include <stdexcept>

@@ -1,9 +1,9 @@
 // timejerk._core: the compiled core. Private; python/timejerk/__init__.py re-exports the API.
 #include "bind_common.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/interrupt.hpp"
-#include "timejerk/version.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/common/interrupt.hpp"
+#include "timejerk/common/version.hpp"
 
 namespace timejerk::bindings {
 

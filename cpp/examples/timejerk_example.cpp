@@ -5,11 +5,11 @@
 // Planning: Task::paper() (the paper's experiment) with Uniform, PSO and HPSO at Table I's
 // budget, printed as the rows of Table II, each trajectory checked (certified limits, 1 kHz
 // samples, Cartesian deviation). Exits non-zero if a round trip or a check fails.
-#include "timejerk/check.hpp"
-#include "timejerk/errors.hpp"
-#include "timejerk/planner.hpp"
-#include "timejerk/robot.hpp"
-#include "timejerk/version.hpp"
+#include "timejerk/plan/check.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/plan/planner.hpp"
+#include "timejerk/kinematics/robot.hpp"
+#include "timejerk/common/version.hpp"
 
 #include <Eigen/Core>
 

@@ -3,12 +3,12 @@
 The compiled core lives in the private extension ``timejerk._core``; this module re-exports
 the public API. Units are SI throughout: metres, radians, seconds.
 
-Subpackages and modules beside it: ``timejerk.taskfile`` (TOML task files), ``timejerk.export``
+Subpackages and modules beside it: ``timejerk.taskfile`` (TOML task files), ``timejerk.io.export``
 (CSV, JSON, URScript), ``timejerk.plots`` (matplotlib), ``timejerk.paper`` (the paper's
 experiment: ``timejerk reproduce``), ``timejerk.testing`` (benchmark functions for the swarm).
 """
 
-from ._core import (
+from timejerk._core import (
     Arc,
     ArgumentError,
     BoundaryHandling,
@@ -46,7 +46,7 @@ from ._core import (
     __version__,
     sqp_minimize,
 )
-from .export import (
+from timejerk.io.export import (
     TrajectoryLimitError,
     export_csv,
     export_json,
@@ -54,23 +54,23 @@ from .export import (
     load_trajectory_json,
     read_trajectory_json,
 )
-from .pareto import ParetoPoint, pareto
-from .planning import optimize
-from .controller import certify_controller as _certify_controller
-from .retime import PositionLimitError, load_joint_path, retime
-from .ros import export_bag, export_ros_yaml
-from .taskfile import TaskFile, dump_task, load_task, load_task_file
+from timejerk.pareto import ParetoPoint, pareto
+from timejerk.planning import optimize
+from timejerk.certify.controller import certify_controller as _certify_controller
+from timejerk.retime import PositionLimitError, load_joint_path, retime
+from timejerk.io.ros import export_bag, export_ros_yaml
+from timejerk.taskfile import TaskFile, dump_task, load_task, load_task_file
 
 # The task-file methods of Task live here, above the core: the core does not import Python.
 Task.from_toml = staticmethod(load_task)
 Task.from_toml.__doc__ = ("Task.from_toml(path) -> Task: the task of a TOML task file (format: "
                           "timejerk.taskfile); ValueError naming the key for a malformed file.")
 Task.to_toml = dump_task
-# What a controller executes from a checked trajectory (timejerk.controller), likewise above it.
+# What a controller executes from a checked trajectory (timejerk.certify.controller), likewise above it.
 TrajectoryCheck.controller = property(
     lambda check: _certify_controller(check.trajectory),
     doc="What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots "
-        "(quintic): a timejerk.controller.ControllerCertificate, computed on access.")
+        "(quintic): a timejerk.certify.controller.ControllerCertificate, computed on access.")
 
 __all__ = [
     "Arc",

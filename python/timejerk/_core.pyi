@@ -1648,7 +1648,7 @@ class TrajectoryCheck:
     @property
     def controller(self):
         """
-        What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots (quintic): a timejerk.controller.ControllerCertificate, computed on access.
+        What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots (quintic): a timejerk.certify.controller.ControllerCertificate, computed on access.
         """
     @property
     def end_acceleration_step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

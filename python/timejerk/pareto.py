@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from . import _core
-from .planning import optimize, plan_method
+from timejerk import _core
+from timejerk.planning import optimize, plan_method
 
 
 @dataclasses.dataclass(frozen=True)

@@ -15,7 +15,7 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
-from . import _core
+from timejerk import _core
 
 # The SwarmOptions fields, in declaration order (the struct's bound properties); `method` comes
 # from the plan's method.

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
-from . import _core
+from timejerk import _core
 
 STYLE = {
     "uniform": {"color": "0.45", "label": "Uniform"},

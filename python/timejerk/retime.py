@@ -23,12 +23,12 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import _core
-from . import controller as ctl
-from ._files import shown
-from .joint_limits import JointLimits, joint_limits_of
-from .joint_limits import position_limits as joint_position_limits
-from .joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
+from timejerk import _core
+from timejerk.certify import controller as ctl
+from timejerk.io.files import shown
+from timejerk.io.joint_limits import JointLimits, joint_limits_of
+from timejerk.io.joint_limits import position_limits as joint_position_limits
+from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
 
 NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
@@ -54,7 +54,7 @@ MAX_WAYPOINTS = 100_001  # a task's N <= 100,000 intervals (Task.from_joint_path
 def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
                     max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                     duplicate_tolerance: float = DUPLICATE_TOLERANCE) -> JointPath:
-    """Waypoints of a CSV, JointTrajectory YAML or rosbag2 (see timejerk.joint_path)."""
+    """Waypoints of a CSV, JointTrajectory YAML or rosbag2 (see timejerk.io.joint_path)."""
     return read_joint_path(file, topic, max_joint_step, duplicate_tolerance)
 
 
@@ -116,7 +116,7 @@ def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vm
     n = len(names)
     file = joint_limits_of(joint_limits, names, urdf, velocity_scaling=velocity_scaling,
                            acceleration_scaling=acceleration_scaling)
-    from .joint_limits import scaling
+    from timejerk.io.joint_limits import scaling
 
     v_scale = file.velocity_scaling if file else scaling("velocity_scaling", velocity_scaling, 1)
     a_scale = file.acceleration_scaling if file else scaling("acceleration_scaling",
@@ -197,7 +197,7 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
     Neither wins everywhere on joint paths: on benchmarks/bench_retime.py SLSQP reaches 0.99x
     TOPP-RA's duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG
     1.02x on the Panda path where SLSQP stops in a local optimum at 1.6x."""
-    from .planning import optimize
+    from timejerk.planning import optimize
 
     runs = [optimize(task, method, sqp=_core.SqpOptions(
         algorithm=_core.SqpAlgorithm.auglag_lbfgs), **optimizer)]
@@ -243,12 +243,12 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     "hpso", "pso" or "uniform", and **optimizer: timejerk.optimize's other arguments (seed,
     iterations, ...). max_joint_step [rad]: the largest step allowed between neighbouring
     waypoints; reduce_tolerance [rad]: first drop waypoints within this of the polyline through
-    the rest (see timejerk.joint_path.reduce_waypoints). use_times: the file's own times
+    the rest (see timejerk.io.joint_path.reduce_waypoints). use_times: the file's own times
     (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
     S-curve; only the geometry is kept either way. topic: the bag's JointTrajectory or
     JointState topic (needed when a bag has several).
     """
-    from .planning import optimize
+    from timejerk.planning import optimize
 
     task, file, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
                                jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,

@@ -2,6 +2,6 @@
 Rosenbrock, Rastrigin, Ackley) with their usual boxes and known minima, evaluated in C++ without
 the GIL when passed to ``ParticleSwarm.minimize``. Not part of the planning API."""
 
-from ._core import BenchmarkFunction, BenchmarkFunctionKind
+from timejerk._core import BenchmarkFunction, BenchmarkFunctionKind
 
 __all__ = ["BenchmarkFunction", "BenchmarkFunctionKind"]

@@ -1,11 +1,11 @@
 // The structured errors: ArgumentError keeps its parts, junction and unreachable errors their
 // 0-based indices; the one Method enum and the options' validation at the entry points.
-#include "timejerk/errors.hpp"
-#include "timejerk/path.hpp"
-#include "timejerk/planner.hpp"
-#include "timejerk/swarm.hpp"
-#include "timejerk/task.hpp"
-#include "timejerk/validate.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/path/path.hpp"
+#include "timejerk/plan/planner.hpp"
+#include "timejerk/optimize/swarm.hpp"
+#include "timejerk/task/task.hpp"
+#include "timejerk/common/validate.hpp"
 
 #include <gtest/gtest.h>
 

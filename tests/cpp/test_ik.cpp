@@ -3,8 +3,8 @@
 // robot against the analytic solutions, and the errors.
 #include "test_robot_support.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/robot.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/kinematics/robot.hpp"
 
 #include <gtest/gtest.h>
 

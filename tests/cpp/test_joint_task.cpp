@@ -1,8 +1,8 @@
 // Joint-space tasks (Task::from_joint_path): given waypoints, no path, the S-curve baseline.
-#include "timejerk/check.hpp"
-#include "timejerk/planner.hpp"
-#include "timejerk/robot.hpp"
-#include "timejerk/task.hpp"
+#include "timejerk/plan/check.hpp"
+#include "timejerk/plan/planner.hpp"
+#include "timejerk/kinematics/robot.hpp"
+#include "timejerk/task/task.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 #include "test_support.hpp"
 
 #include "test_spline_support.hpp"
-#include "timejerk/errors.hpp"
-#include "timejerk/objective.hpp"
-#include "timejerk/spline.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/objective/objective.hpp"
+#include "timejerk/spline/spline.hpp"
 
 #include <gtest/gtest.h>
 

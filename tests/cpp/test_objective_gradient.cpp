@@ -3,9 +3,9 @@
 // and 7, with and without jmax. The reference maxima are located independently of the
 // objective: JointSpline's Bernstein coefficients, dense sampling, then Newton on p' = 0.
 #include "test_spline_support.hpp"
-#include "timejerk/bernstein.hpp"
-#include "timejerk/objective.hpp"
-#include "timejerk/spline.hpp"
+#include "timejerk/spline/bernstein.hpp"
+#include "timejerk/objective/objective.hpp"
+#include "timejerk/spline/spline.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // messages. (Random arcs, numeric arc length and finite differences are in test_path.py.)
 #include "test_support.hpp"
 
-#include "timejerk/path.hpp"
+#include "timejerk/path/path.hpp"
 
 #include <gtest/gtest.h>
 

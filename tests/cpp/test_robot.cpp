@@ -2,8 +2,8 @@
 // against finite differences and KDL, manipulability, limits, input errors, copies and threads.
 #include "test_robot_support.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/robot.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/kinematics/robot.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 
 #include "test_support.hpp"
 
-#include "timejerk/robot.hpp"
+#include "timejerk/kinematics/robot.hpp"
 
 #include <Eigen/Core>
 

@@ -2,7 +2,7 @@
 // and pose distances.
 #include "test_robot_support.hpp"
 
-#include "timejerk/kinematics_util.hpp"
+#include "timejerk/kinematics/kinematics_util.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // case boundaries. (The comparison with Ruckig on thousands of cases is in test_scurve.py.)
 #include "test_support.hpp"
 
-#include "timejerk/scurve.hpp"
+#include "timejerk/path/scurve.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 #include "test_support.hpp"
 
 #include "test_spline_support.hpp"
-#include "timejerk/errors.hpp"
-#include "timejerk/spline.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/spline/spline.hpp"
 
 #include <gtest/gtest.h>
 

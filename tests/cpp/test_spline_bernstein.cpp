@@ -1,7 +1,7 @@
 // Bernstein tools and the certified maximum: against explicit sums, numerical quadrature,
 // dense sampling and constructed maxima between samples.
 #include "test_spline_support.hpp"
-#include "timejerk/bernstein.hpp"
+#include "timejerk/spline/bernstein.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // a seeded RNG, the synthetic joint path of the benchmarks, dense sampling.
 #pragma once
 
-#include "random.hpp"
-#include "timejerk/spline.hpp"
+#include "optimize/random.hpp"
+#include "timejerk/spline/spline.hpp"
 
 #include <Eigen/Core>
 

@@ -1,9 +1,9 @@
 // The linear algebra under the spline: the block-tridiagonal factorisation against dense
 // solves, the Hermite tables against polynomials, the pieces against their own definition.
 #include "test_spline_support.hpp"
-#include "timejerk/block_tridiagonal.hpp"
-#include "timejerk/errors.hpp"
-#include "timejerk/spline_system.hpp"
+#include "timejerk/spline/block_tridiagonal.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/spline/spline_system.hpp"
 
 #include <gtest/gtest.h>
 

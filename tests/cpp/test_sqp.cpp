@@ -2,11 +2,11 @@
 // determinism, an infeasible start driven to feasibility, every NLopt algorithm, and option
 // validation. (SciPy SLSQP agreement is tested in tests/python/test_sqp.py.)
 #include "test_spline_support.hpp"
-#include "timejerk/check.hpp"
-#include "timejerk/objective.hpp"
-#include "timejerk/planner.hpp"
-#include "timejerk/sqp.hpp"
-#include "timejerk/task.hpp"
+#include "timejerk/plan/check.hpp"
+#include "timejerk/objective/objective.hpp"
+#include "timejerk/plan/planner.hpp"
+#include "timejerk/optimize/sqp.hpp"
+#include "timejerk/task/task.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // ParticleSwarm: determinism, convergence on standard functions, initialisation, movement.
 #include "test_swarm_support.hpp"
 
-#include "random.hpp"
-#include "timejerk/swarm.hpp"
-#include "timejerk/benchmark_functions.hpp"
+#include "optimize/random.hpp"
+#include "timejerk/optimize/swarm.hpp"
+#include "timejerk/optimize/benchmark_functions.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Breeding of the hybrid PSO: eq. (9) and (10) exactly, and the choice of pairs.
-#include "breeding.hpp"
+#include "optimize/breeding.hpp"
 
 #include <gtest/gtest.h>
 

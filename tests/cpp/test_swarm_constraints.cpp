@@ -2,8 +2,8 @@
 #include "test_support.hpp"
 #include "test_swarm_support.hpp"
 
-#include "timejerk/swarm.hpp"
-#include "timejerk/benchmark_functions.hpp"
+#include "timejerk/optimize/swarm.hpp"
+#include "timejerk/optimize/benchmark_functions.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Random: the standard's fixed mt19937_64 sequence and our portable conversions.
-#include "random.hpp"
+#include "optimize/random.hpp"
 
 #include <gtest/gtest.h>
 

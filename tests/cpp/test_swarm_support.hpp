@@ -1,7 +1,7 @@
 // Shared by the swarm tests: small, seeded, serial options.
 #pragma once
 
-#include "timejerk/swarm_options.hpp"
+#include "timejerk/optimize/swarm_options.hpp"
 
 #include <cstdint>
 

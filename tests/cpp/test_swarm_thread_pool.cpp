@@ -1,7 +1,7 @@
 // ThreadPool: every index exactly once, on the pool's workers, exceptions rethrown on the caller.
 #include "test_support.hpp"
 
-#include "thread_pool.hpp"
+#include "common/thread_pool.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Task (waypoints by IK), the planner (optimize) and the trajectory check, in C++.
 #include "test_support.hpp"
 
-#include "timejerk/check.hpp"
-#include "timejerk/errors.hpp"
-#include "timejerk/planner.hpp"
-#include "timejerk/task.hpp"
+#include "timejerk/plan/check.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/plan/planner.hpp"
+#include "timejerk/task/task.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // branch) against hand-computed FK, its limits and Jacobian, and the documented parse errors.
 #include "test_robot_support.hpp"
 
-#include "timejerk/errors.hpp"
-#include "timejerk/robot.hpp"
+#include "timejerk/common/errors.hpp"
+#include "timejerk/kinematics/robot.hpp"
 
 #include <gtest/gtest.h>
 

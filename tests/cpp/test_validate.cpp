@@ -1,6 +1,6 @@
 #include "test_support.hpp"
 
-#include "timejerk/validate.hpp"
+#include "timejerk/common/validate.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 import timejerk
-import timejerk.commands
+import timejerk.cli.commands
 from timejerk.cli import main
-from timejerk.export import load_trajectory_json
+from timejerk.io.export import load_trajectory_json
 from timejerk.taskfile import parse_task_file
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -150,7 +150,7 @@ def test_ctrl_c_during_plan_exits_130_without_a_traceback(capsys, small, tmp_pat
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(timejerk.commands, "optimize", interrupted)
+    monkeypatch.setattr(timejerk.cli.commands, "optimize", interrupted)
     code, out, err = run(capsys, "plan", small, "--out", tmp_path / "out", "--quiet")
     assert (code, out, err) == (130, "", "timejerk plan: interrupted\n")
     assert not (tmp_path / "out").exists()

@@ -1,4 +1,4 @@
-"""The executed-curve certificates of timejerk.controller against dense sampling of the
+"""The executed-curve certificates of timejerk.certify.controller against dense sampling of the
 controller's own formulas, closed forms and the C++ core's certified maxima."""
 
 import math
@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 from numpy.polynomial import polynomial as P
 
 import timejerk as tj
-from timejerk import _bernstein as bz
-from timejerk import controller as ctl
+from timejerk.certify import _bernstein as bz
+from timejerk.certify import controller as ctl
 
 
 @pytest.fixture(scope="module")

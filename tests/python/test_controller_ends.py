@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 import timejerk as tj
-from timejerk import checking
-from timejerk import controller as ctl
-from timejerk.joint_limits import parse_joint_limits, position_limits
-from timejerk.joint_path import DEFAULT_MAX_JOINT_STEP
+from timejerk.certify import check as checking
+from timejerk.certify import controller as ctl
+from timejerk.io.joint_limits import parse_joint_limits, position_limits
+from timejerk.io.joint_path import DEFAULT_MAX_JOINT_STEP
 
 Q = np.array([[0.0, 0.0], [0.2, -0.1], [0.5, -0.3], [0.6, -0.2], [0.9, 0.1]])
 

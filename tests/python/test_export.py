@@ -10,8 +10,8 @@ import pytest
 
 import timejerk
 from timejerk import Robot, Task, Trajectory
-from timejerk import export
-from timejerk.export import (TrajectoryLimitError, controller_period, export_all, export_csv,
+from timejerk.io import export
+from timejerk.io.export import (TrajectoryLimitError, controller_period, export_all, export_csv,
                              export_json, export_urscript, load_trajectory_json,
                              read_trajectory_json)
 

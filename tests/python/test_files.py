@@ -17,8 +17,10 @@ import pytest
 
 import timejerk
 import timejerk.cli
-from timejerk import Task, _files, export
-from timejerk.export import export_all, export_csv, load_trajectory_json, read_trajectory_json
+from timejerk import Task
+from timejerk.io import files as _files
+from timejerk.io import export
+from timejerk.io.export import export_all, export_csv, load_trajectory_json, read_trajectory_json
 from timejerk.taskfile import load_task_file
 
 TASKS = pathlib.Path(__file__).resolve().parents[2] / "examples" / "tasks"
@@ -220,7 +222,8 @@ def test_a_full_disk_leaves_no_file_at_all_on_a_first_run(tmp_path, result, monk
 SIGNAL_SCRIPT = textwrap.dedent("""
     import pathlib, sys, time
     import timejerk
-    from timejerk import _files, export
+    from timejerk.io import files as _files
+    from timejerk.io import export
     out = pathlib.Path(sys.argv[1])
     result = timejerk.optimize(timejerk.Task.paper().replace(intervals=20), particles=8,
                                iterations=4, seed=1)
@@ -291,7 +294,7 @@ def test_export_memory_stays_constant_at_10_khz(tmp_path):
     # before the rows were streamed, each held ~2 KB: 400+ MB here, growing with the count
     code = textwrap.dedent("""
         import resource, sys, timejerk
-        from timejerk import export
+        from timejerk.io import export
         task = timejerk.Task.paper().replace(intervals=20)
         trajectory = timejerk.Trajectory(task, task.uniform_dt)
         trajectory.check(1000.0)
@@ -342,7 +345,7 @@ def test_validate_a_task_whose_urdf_is_hostile(tmp_path, capsys):
 
 
 def test_a_directory_in_the_set_replaces_the_old_one_or_nothing(tmp_path, monkeypatch):
-    from timejerk import _files
+    from timejerk.io import files as _files
 
     bag, note = tmp_path / "bag", tmp_path / "note.txt"
     bag.mkdir()

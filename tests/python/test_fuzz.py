@@ -15,7 +15,8 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import timejerk
-from timejerk import JointSpline, Robot, Task, Trajectory, export
+from timejerk import JointSpline, Robot, Task, Trajectory
+from timejerk.io import export
 from timejerk.taskfile import parse_task_file
 
 TASKS = pathlib.Path(__file__).resolve().parents[2] / "examples" / "tasks"

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from timejerk.joint_limits import parse_joint_limits, read_joint_limits, urdf_joint_names
+from timejerk.io.joint_limits import parse_joint_limits, read_joint_limits, urdf_joint_names
 
 NAMES = ["panda_joint1", "panda_joint2", "panda_joint3"]
 FILE = """\

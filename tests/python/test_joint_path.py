@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import timejerk as tj
-from timejerk import ros
-from timejerk.joint_path import (clean_joint_path, read_joint_path, reduce_waypoints,
+from timejerk.io import ros
+from timejerk.io.joint_path import (clean_joint_path, read_joint_path, reduce_waypoints,
                                  reduction_error)
 
 

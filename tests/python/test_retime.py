@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import timejerk as tj
-from timejerk import controller as ctl
+from timejerk.certify import controller as ctl
 from timejerk.retime import resolve_limits
 
 ROBOTS = importlib.metadata.distribution("example-robot-data").locate_file(
@@ -193,7 +193,7 @@ def test_given_times_shape_the_baseline_and_are_checked(paper):
     with pytest.raises(ValueError, match="times"):
         tj.Task.from_joint_path(q, vmax=1.0, amax=2.0, times=times[:-1])
     # a file's times reach the task through retime (a timejerk CSV export has a t column)
-    path = tj.joint_path.clean_joint_path(q, None, times)
+    path = tj.io.joint_path.clean_joint_path(q, None, times)
     result = tj.retime(path, vmax=1.0, amax=2.0, method="uniform")
     got = result.trajectory.dt
     assert np.allclose(got / got.sum(), np.diff(times) / times[-1], rtol=1e-12)

@@ -10,7 +10,7 @@ import yaml
 from rosbags.rosbag2 import Writer
 
 import timejerk as tj
-from timejerk import ros
+from timejerk.io import ros
 from timejerk.cli import main
 
 UR10 = tj.Robot.ur10().joint_names
@@ -215,8 +215,8 @@ def test_messages_show_plain_numbers():
         tj.retime(tj.Task.paper().waypoints, tj.Robot.ur10(), amax=np.float64(-1.0))
     assert "got -1.0" in str(error.value) and "np." not in str(error.value)
     with pytest.raises(ValueError) as error:
-        tj.export.check_rate(np.float64(0.0))
+        tj.io.export.check_rate(np.float64(0.0))
     assert str(error.value).endswith("got 0.0")
     times = np.array([0.0, 2.0, 1.0])
     with pytest.raises(ValueError, match=r"\(2.0 -> 1.0\)"):
-        tj.joint_path.clean_joint_path(np.array([[0.0], [0.1], [0.2]]), times=times)
+        tj.io.joint_path.clean_joint_path(np.array([[0.0], [0.1], [0.2]]), times=times)

@@ -8,9 +8,9 @@ from rosbags.rosbag2 import Reader, Writer
 from rosbags.typesys import Stores, get_typestore
 
 import timejerk as tj
-from timejerk import controller as ctl
-from timejerk import ros
-from timejerk.joint_path import read_joint_path
+from timejerk.certify import controller as ctl
+from timejerk.io import ros
+from timejerk.io.joint_path import read_joint_path
 
 STORE = get_typestore(Stores.ROS2_HUMBLE)
 

@@ -15,7 +15,7 @@ import pytest
 
 import timejerk as tj
 from timejerk import _core, planning
-from timejerk.cli import build_parser
+from timejerk.cli.main import build_parser
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "python" / "timejerk"
@@ -86,7 +86,7 @@ def test_the_taskfile_schema_is_a_leaf_and_the_library_does_not_import_the_paper
     for module in ("timejerk.taskfile.path", "timejerk.taskfile.writer"):
         assert {m for m in graph[module] if m.startswith("timejerk.taskfile")} == \
             {"timejerk.taskfile.schema"}, module
-    library = [m for m in graph if not m.startswith("timejerk.paper") and m != "timejerk.cli"]
+    library = [m for m in graph if not m.startswith("timejerk.paper") and not m.startswith("timejerk.cli")]
     for module in library:
         assert not any(m.startswith("timejerk.paper") for m in graph[module]), module
 
@@ -256,7 +256,7 @@ BLOCK = ("import sys\n"
 def test_import_and_commands_work_without_scipy_and_pytest(tmp_path):
     task = ROOT / "examples" / "tasks" / "ur5_glue_seam.toml"
     code = BLOCK + (
-        "import timejerk, timejerk.taskfile, timejerk.export, timejerk.paper.reproduce\n"
+        "import timejerk, timejerk.taskfile, timejerk.io.export, timejerk.paper.reproduce\n"
         "from timejerk import cli\n"
         f"assert cli.main(['validate', {str(task)!r}]) == 0\n"
         f"assert cli.main(['plan', {str(task)!r}, '--particles', '8', '--iterations', '3',"

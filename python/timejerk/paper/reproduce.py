@@ -32,9 +32,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core
-from . import tables
-from ..planning import SWARM_OPTIONS, optimize, plan_options
+from timejerk import _core
+from timejerk.paper import tables
+from timejerk.planning import SWARM_OPTIONS, optimize, plan_options
 
 DEFAULT_INITS = ("box_with_baseline", "box", "around")
 BEYOND_METHODS = ("sqp", "hpso_sqp")  # the gradient planner (issue 11), not the paper's
@@ -202,7 +202,7 @@ def beyond_text(exp: Experiment) -> str:
 
 
 def runs_json(exp: Experiment) -> str:
-    from .. import __version__
+    from timejerk import __version__
 
     return json.dumps({
         "version": __version__, "python": platform.python_version(), "numpy": np.__version__,
@@ -268,7 +268,7 @@ def stats_text(exp: Experiment) -> tuple[str, str, str]:
 
 def write_figures(exp: Experiment, out: Path, joint: int) -> list[Path]:
     """Fig. 2-4, the 3-D path and (several modes) the initialisation figure; joint is 1-based."""
-    from .. import plots
+    from timejerk import plots
 
     seed, primary = FIGURE_SEED, exp.primary
     chosen = {"uniform": exp.results[("uniform", None, 0)],

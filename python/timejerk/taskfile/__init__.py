@@ -88,7 +88,7 @@ never the other way round.
 
 from __future__ import annotations
 
-from .reader import TaskFile, load_task, load_task_file, parse_task_file
-from .writer import dump_task
+from timejerk.taskfile.reader import TaskFile, load_task, load_task_file, parse_task_file
+from timejerk.taskfile.writer import dump_task
 
 __all__ = ["TaskFile", "dump_task", "load_task", "load_task_file", "parse_task_file"]

@@ -12,9 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core
-from ..rotations import rpy_to_quaternion
-from .schema import SEGMENT_KEYS, check_keys, number, rekeyed, vector
+from timejerk import _core
+from timejerk.rotations import rpy_to_quaternion
+from timejerk.taskfile.schema import SEGMENT_KEYS, check_keys, number, rekeyed, vector
 
 
 def parse_path(table: Any) -> _core.Path:

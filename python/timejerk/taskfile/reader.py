@@ -10,13 +10,13 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core
-from .._files import loads_toml, read_text
-from ..planning import method_names, optimize, plan_method, plan_options
-from .path import parse_path
-from .schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA, SETTING_TABLES,
+from timejerk import _core
+from timejerk.io.files import loads_toml, read_text
+from timejerk.planning import method_names, optimize, plan_method, plan_options
+from timejerk.taskfile.path import parse_path
+from timejerk.taskfile.schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA, SETTING_TABLES,
                      check_keys, integer, limit, number, rekeyed, string, vector)
-from .writer import dump_task
+from timejerk.taskfile.writer import dump_task
 
 
 @dataclasses.dataclass(frozen=True)
@@ -148,7 +148,7 @@ def _limit_file(table: dict[str, Any], settings: dict[str, Any], robot: _core.Ro
     amax / jmax first, then the file, then the URDF's velocities; both factors multiply."""
     if not any(key in table for key in LIMIT_FILE_KEYS):
         return {}
-    from ..retime import resolve_limits
+    from timejerk.retime import resolve_limits
 
     file = None
     if "joint_limits" in table:

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ..planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
+from timejerk.planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
 
 ROBOTS = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
 _FIRST = ("seed", "particles", "iterations", "threads")

@@ -18,9 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core
-from ..rotations import quaternion_to_rpy
-from .schema import OPTIMIZER_KEYS, ROBOTS
+from timejerk import _core
+from timejerk.rotations import quaternion_to_rpy
+from timejerk.taskfile.schema import OPTIMIZER_KEYS, ROBOTS
 
 
 def value(x: Any) -> str:

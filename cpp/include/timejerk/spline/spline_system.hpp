@@ -1,0 +1,145 @@
+// The collocation system of the rest-to-rest interpolating spline of odd degree k = 2m+1, and
+// the conversion of its solution into per-segment Bernstein coefficients.
+//
+// Hermite formulation. Segment j covers [t_j, t_j + h], h = dt[j], s = (t - t_j) / h, and is the
+// degree-k polynomial fixed by q and its first m derivatives at both ends (so the spline is C^m
+// by construction). The unknowns are the derivatives 1..m at the N-1 interior knots; rest
+// boundary conditions put derivatives 1..m at t_0 and t_N to zero:
+//   k = 7: v = a = j = 0,  k = 5: v = a = 0,  k = 3: v = 0 (the end accelerations of a cubic are
+//   whatever the data give: k = 3 cannot make them zero, and the cubic spline is only C^2).
+// The unknowns are fixed by minimising E = sum_j int (q^(m+1))^2 dt over them: its stationarity
+// conditions are exactly the continuity of the derivatives m+1..2m at the interior knots (by
+// integration by parts), so the minimiser is the C^(k-1) interpolating spline, and the Hessian
+// of E is a symmetric positive definite block-tridiagonal matrix with m x m blocks — factored
+// once per dt by block Cholesky and solved for all joints as multiple right-hand sides.
+#pragma once
+
+#include "timejerk/spline/bernstein.hpp"
+#include "timejerk/spline/block_tridiagonal.hpp"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <vector>
+
+namespace timejerk {
+
+/// Constant unit-interval matrices of the degree-k Hermite segment (k in {3, 5, 7}).
+/// "End data" of a segment on s in [0, 1] is d = [p(0), p'(0), ..., p^(m)(0), p(1), ..., p^(m)(1)].
+struct HermiteBasis {
+  int degree = 0;  ///< k
+  int order = 0;   ///< m = (k - 1) / 2
+  /// (k+1, 2m+2): Bernstein coefficients of p from the end data. Rows 0..m use the left data
+  /// only, rows m+1..k the right data only.
+  Eigen::MatrixXd to_bernstein;
+  /// (2m+2, 2m+2): int_0^1 (p^(m+1)(s))^2 ds = d^T energy d.
+  Eigen::MatrixXd energy;
+  /// (k-2, k-2): Gram matrix of the Bernstein polynomials of degree k-3 (the jerk's degree).
+  Eigen::MatrixXd jerk_gram;
+
+  /// The tables for `degree`, built once; invalid_argument unless degree is 3, 5 or 7.
+  static const HermiteBasis& get(int degree);
+};
+
+/// Throws invalid_argument naming `degree` unless it is 3, 5 or 7.
+void require_spline_degree(int degree);
+
+/// Waypoints (N+1, n) with N >= 1, n >= 1, all finite, and so are the increments between
+/// neighbouring rows (no overflow); else invalid_argument naming `waypoints`.
+void require_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints);
+
+/// The interval lengths a spline system accepts [s]: beyond them its entries (~dt^-k) overflow.
+inline constexpr double kMinIntervalLength = 1e-30, kMaxIntervalLength = 1e30;
+
+/// dt has `intervals` entries, all finite and in [kMinIntervalLength, kMaxIntervalLength];
+/// else invalid_argument naming `dt`.
+void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index intervals);
+
+/// Number of derivative orders (0..3) kept per segment by SplineSystem::pieces.
+inline constexpr int kPieceDerivatives = 4;
+
+/// Doubles needed for the pieces of N intervals and n joints: 4 * N * kBernsteinStride * n.
+/// Layout (joints innermost, so that loops over joints vectorise and certified_max_abs can scan
+/// all joints at once): `coefficients[((d * N + j) * kBernsteinStride + i) * n + p]` for
+/// derivative d in 0..3, segment j, Bernstein coefficient i < k + 1 - d and joint p, in rad,
+/// rad/s, rad/s^2, rad/s^3 (the time scaling h^-d is applied). The d = 0 coefficients are
+/// relative to the segment's first waypoint: q = waypoints(j, p) + p(s), which keeps the small
+/// in-segment motion accurate.
+inline std::size_t pieces_size(int intervals, int dof) {
+  return static_cast<std::size_t>(kPieceDerivatives) * intervals * kBernsteinStride * dof;
+}
+
+/// The spline's linear system for one vector of interval lengths, shared by all joints.
+class SplineSystem {
+ public:
+  explicit SplineSystem(int degree = 7);
+
+  /// Switches to another degree (keeps the storage); drops the assembled system.
+  void set_degree(int degree);
+
+  /// Assembles and factors the system for `dt` (N,) [s]. The caller validates dt (finite, > 0).
+  /// Throws timejerk::Error if the system is numerically singular (extreme dt ratios).
+  void assemble(const Eigen::Ref<const Eigen::VectorXd>& dt);
+
+  /// The waypoint increments y_{j+1} - y_j (N, n) [rad], the form in which the positions enter.
+  static void increments(const Eigen::Ref<const Eigen::MatrixXd>& waypoints, RowMatrixXd& out);
+
+  /// Knot derivatives of the spline with waypoint `increments` (N, n): `derivatives` becomes
+  /// ((N+1) m, n) row-major, row i*m + r-1 holding d^r q / dt^r at t_i [rad/s^r] for every joint;
+  /// the rows of t_0 and t_N are zero (rest). Requires assemble().
+  void solve(const RowMatrixXd& increments, RowMatrixXd& derivatives) const;
+
+  /// Bernstein coefficients of every joint's position and first three derivatives written to
+  /// `coefficients` (pieces_size(N, n) doubles, layout there), and int_0^T (q''')^2 dt
+  /// [rad^2/s^5] per joint to `jerk_integrals` (n,): h * c^T G c per segment (closed form), c the
+  /// jerk's coefficients and G the Bernstein Gram matrix of degree k-3.
+  /// With `hulls` (3 N n doubles) and `lowers` (3 n) it also writes, for d = 1..3, the hull
+  /// bounds and end values that maxima() starts from: hulls[((d-1) N + j) n + p] and
+  /// lowers[(d-1) n + p]. Throws timejerk::Error if a jerk integral is not finite: then some
+  /// coefficient overflowed (every coefficient enters the jerk), and the hull bounds and maxima
+  /// would silently drop the NaNs.
+  void pieces(const RowMatrixXd& increments, const RowMatrixXd& derivatives,
+              double* coefficients, double* jerk_integrals, double* hulls = nullptr,
+              double* lowers = nullptr) const;
+
+  /// The hot path of the objective: the jerk integrals and the hull scan of pieces() without
+  /// storing any coefficient; the few segments the maxima search refines are recomputed by
+  /// segment_coefficients(). Throws timejerk::Error as pieces() does.
+  void scan(const RowMatrixXd& increments, const RowMatrixXd& derivatives, double* jerk_integrals,
+            double* hulls, double* lowers) const;
+
+  /// Certified max of |q^(derivative)| (derivative in 1..3) per joint from a scan(): `hulls`
+  /// and `lowers` as scan() wrote them, `limits` (n,) in the derivative's unit or nullptr;
+  /// writes `results` (n,). The segments whose hull exceeds a value already attained (an end
+  /// value) are the candidates of the branch and bound (certified_max_abs's algorithm); each is
+  /// recomputed by segment_coefficients() only when reached. Thread-safe.
+  void maxima(const RowMatrixXd& increments, const RowMatrixXd& derivatives, const double* hulls,
+              const double* lowers, int derivative, const double* limits,
+              MaxAbsResult* results) const;
+
+  /// The k+1-d Bernstein coefficients of joint `joint`'s derivative d (0..3) on `segment`,
+  /// bit-identical to those pieces() writes.
+  void segment_coefficients(const RowMatrixXd& increments, const RowMatrixXd& derivatives,
+                            int segment, int joint, int derivative, double* out) const;
+
+  int degree() const { return basis_->degree; }
+  int order() const { return basis_->order; }
+  int intervals() const { return static_cast<int>(dt_.size()); }
+  const Eigen::VectorXd& dt() const { return dt_; }
+  /// The factored matrix: block row i-1 belongs to interior knot i, unknowns d^r q/dt^r, r=1..m.
+  const BlockTridiagonal& matrix() const { return matrix_; }
+
+ private:
+  void assemble_matrix(const Eigen::Ref<const Eigen::VectorXd>& dt);
+  // Writes the right-hand side into the interior rows of `derivatives` (zero end rows); returns n.
+  Eigen::Index rhs(const RowMatrixXd& increments, RowMatrixXd& derivatives) const;
+
+  const HermiteBasis* basis_;
+  Eigen::VectorXd dt_;
+  BlockTridiagonal matrix_;
+  std::vector<double> powers_;   // (N, 2m+2): h_j^-e
+  std::vector<double> weights_;  // (N, 2m): right-hand-side weights of y_{j+1} - y_j
+
+};
+
+}  // namespace timejerk

@@ -1,0 +1,144 @@
+// A planning task: a robot, a Cartesian path, the time scale that samples it, the joint limits
+// and the fitness weights; it solves and caches the joint waypoints. Or a joint-space task:
+// given joint waypoints, without a Cartesian path (and optionally without a robot).
+//
+// Data flow: path + time scale s(t) -> poses at s(t_i), t_i = i T_uniform / N -> joint
+// waypoints by IK with branch continuity (each waypoint is the IK solution closest to the
+// previous one, the first the one closest to initial_configuration) -> TimeJerkObjective.
+// A joint-space task starts at the waypoints.
+#pragma once
+
+#include "timejerk/objective/objective.hpp"
+#include "timejerk/path/path.hpp"
+#include "timejerk/kinematics/robot.hpp"
+#include "timejerk/path/scurve.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace timejerk {
+
+/// The largest TaskSettings::intervals (N).
+inline constexpr int kMaxIntervals = 100000;
+/// Default max_joint_step of a joint-space task [rad] (Task.from_joint_path, retime and
+/// load_joint_path): a guard against a branch flip in the joint path, not an IK branch check.
+inline constexpr double kJointPathMaxJointStep = 1.5707963267948966;  // pi / 2
+/// Consecutive joint-space waypoints within this of each other (every joint) are one [rad].
+inline constexpr double kDuplicateTolerance = 1e-12;
+
+/// The settings of a Task, plain data. Limits take one entry (broadcast to every joint) or one
+/// per joint.
+struct TaskSettings {
+  int intervals = 100;                    ///< N, the number of time intervals (N + 1 waypoints)
+  double duration = 20.0;                 ///< T_uniform, duration of the S-curve time scale [s]
+  double accel_fraction = 0.25;           ///< acceleration phase / duration of the S-curve [-]
+  double jerk_fraction = 1.0 / 3.0;       ///< jerk phase / acceleration phase [-]
+  Eigen::VectorXd vmax = Eigen::VectorXd::Constant(1, 1.0);  ///< joint velocity limit [rad/s]
+  Eigen::VectorXd amax = Eigen::VectorXd::Constant(1, 2.0);  ///< joint acceleration limit [rad/s^2]
+  std::optional<Eigen::VectorXd> jmax;    ///< optional joint jerk limit [rad/s^3]
+  double a = 0.9;                         ///< weight of the total time T in the fitness [1/s]
+  double b = 0.1;                         ///< weight of the jerk measure J in the fitness [s^3/rad]
+  /// degree of the joint splines, 3, 5 or 7. Degree 3 starts and ends at rest in velocity
+  /// only: its acceleration steps from 0 at both ends (unbounded jerk there; the controller
+  /// certificate reports it against jmax).
+  int degree = 7;
+  double max_joint_step = 0.25;           ///< largest joint change between neighbouring waypoints [rad]
+};
+
+/// An immutable planning task. Construction validates everything and solves the waypoints;
+/// a Task that exists is reachable along its whole path on one IK branch.
+class Task {
+ public:
+  /// Throws std::invalid_argument for malformed settings (naming the field) and
+  /// UnreachableError when a waypoint cannot be reached, lies outside the joint position
+  /// limits, or jumps more than max_joint_step from its neighbour (a singularity or a branch
+  /// change on the way); the message names the waypoint index, the joint and the jump.
+  Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSettings settings = {});
+
+  /// The paper's experiment on our own path (UR10; see paper_task.cpp for the geometry).
+  static Task paper();
+
+  /// A joint-space task: the waypoints (M, n) [rad] are given (no path, no IK). Consecutive
+  /// duplicates (within kDuplicateTolerance; a stream holding still) are merged, keeping the
+  /// first of each run (and its time), and at least 2 distinct waypoints must remain, so
+  /// intervals = distinct - 1 (settings.intervals is ignored, like the S-curve fractions).
+  /// The robot is optional: it gives the joint names and position limits every waypoint must
+  /// lie within. joint_names: empty for the robot's (or joint_1 .. joint_n without a robot). The baseline
+  /// timing (uniform_dt) is the S-curve time scale (settings' accel_fraction, jerk_fraction)
+  /// over the waypoints' cumulative distance sum_i max_j |dq_ij| / vmax_j, so that the motion
+  /// starts and ends smoothly however dense the waypoints; duration is its total T [s],
+  /// nullopt for the shortest one within the limits (kept up to date by with_settings).
+  /// Throws std::invalid_argument for a malformed waypoint, a waypoint outside the position
+  /// limits or a step above max_joint_step (naming the waypoint and the joint).
+  /// times (M,) [s]: the waypoints' given times, strictly increasing, which then shape the
+  /// baseline instead of the S-curve (scaled like it; only a start for the optimiser).
+  static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
+                              TaskSettings settings, std::vector<std::string> joint_names = {},
+                              std::optional<double> duration = std::nullopt,
+                              std::optional<Eigen::VectorXd> times = std::nullopt);
+
+  /// A copy with other settings; the waypoints are re-solved only when the sampling changed
+  /// (intervals, duration, S-curve fractions or max_joint_step).
+  Task with_settings(const TaskSettings& settings) const;
+
+  /// False for a joint-space task without a robot; robot() then throws std::logic_error.
+  bool has_robot() const { return robot_.has_value(); }
+  /// False for a joint-space task; path() then throws std::logic_error (likewise
+  /// initial_configuration(), time_scale() and arc_lengths() describe the Cartesian sampling).
+  bool has_path() const { return path_.has_value(); }
+  const Robot& robot() const;
+  const Path& path() const;
+  /// n, the number of joints.
+  int dof() const { return static_cast<int>(waypoints_.cols()); }
+  /// The joint names (the robot's, or given to from_joint_path).
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  const Eigen::VectorXd& initial_configuration() const { return initial_configuration_; }
+  const TaskSettings& settings() const { return settings_; }
+  /// vmax broadcast to (n,) [rad/s]; likewise amax [rad/s^2] and jmax [rad/s^3].
+  const Eigen::VectorXd& vmax() const { return vmax_; }
+  const Eigen::VectorXd& amax() const { return amax_; }
+  const std::optional<Eigen::VectorXd>& jmax() const { return jmax_; }
+
+  /// The S-curve s(t) over the path length and settings().duration.
+  const SCurve& time_scale() const;
+  /// (N,) the baseline interval lengths [s], summing to duration: all equal to duration / N
+  /// (the waypoints sample the S-curve at uniform times); for a joint-space task the S-curve
+  /// over its waypoints (see from_joint_path).
+  Eigen::VectorXd uniform_dt() const;
+  /// (N+1,) the baseline times: cumulative uniform_dt from 0 [s].
+  Eigen::VectorXd times() const;
+  /// (N+1,) the arc lengths s(t_i) of the waypoints [m].
+  const Eigen::VectorXd& arc_lengths() const { return arc_lengths_; }
+  /// (N+1, n) the joint waypoints [rad].
+  const Eigen::MatrixXd& waypoints() const { return waypoints_; }
+  /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
+  TimeJerkObjective objective() const;
+
+ private:
+  Task() = default;
+  void broadcast_limits();       // broadcasts and checks the limits of settings_
+  void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_
+  void check_joint_path() const;  // joint-space: waypoints within limits and steps
+  void merge_duplicates();          // joint-space: one waypoint per run of held ones
+  void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
+  void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
+
+  std::optional<Robot> robot_;
+  std::optional<Path> path_;
+  std::vector<std::string> joint_names_;
+  bool auto_duration_ = false;  // joint-space: duration follows the limits
+  Eigen::VectorXd shape_;       // joint-space: uniform_dt / duration (N,), sums to 1
+  std::optional<Eigen::VectorXd> given_times_;  // joint-space: the shape, when given
+  Eigen::VectorXd initial_configuration_;
+  TaskSettings settings_;
+  Eigen::VectorXd vmax_, amax_;
+  std::optional<Eigen::VectorXd> jmax_;
+  std::optional<SCurve> time_scale_;  // none for a joint-space task
+  Eigen::VectorXd arc_lengths_;
+  Eigen::MatrixXd waypoints_;
+};
+
+}  // namespace timejerk

@@ -1,0 +1,429 @@
+#include "timejerk/kinematics/urdf_chain.hpp"
+
+#include "timejerk/common/errors.hpp"
+
+#include <console_bridge/console.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/SVD>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+
+namespace timejerk {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// ---- reading and parsing ----
+
+// Hostile files: the XML parser (TinyXML) recurses once per nesting level and overflows the stack
+// around 40,000 levels, and reading a FIFO or /dev/zero never ends. So only regular files of at
+// most kMaxUrdfBytes are read (opened non-blocking, checked with fstat), and the text's element
+// nesting is bounded before the parser sees it. A URDF nests about 4 deep.
+constexpr std::size_t kMaxUrdfBytes = std::size_t{64} << 20;  // [B]
+constexpr int kMaxUrdfDepth = 200;
+
+std::string read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) invalid_argument("source: cannot read URDF file '", path, "'");
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } close_fd{fd};
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+    invalid_argument("source: URDF file '", path, "' is not a regular file");
+  if (static_cast<std::uintmax_t>(info.st_size) > kMaxUrdfBytes)
+    invalid_argument("source: URDF file '", path, "' has ", info.st_size, " bytes, more than the ",
+                     kMaxUrdfBytes, " allowed");
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {  // at most kMaxUrdfBytes + 1 even if the file grows meanwhile
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      invalid_argument("source: cannot read URDF file '", path, "'");
+    }
+    if (got == 0) break;
+    text.append(buffer, static_cast<std::size_t>(got));
+    if (text.size() > kMaxUrdfBytes)
+      invalid_argument("source: URDF file '", path, "' has more than the ", kMaxUrdfBytes,
+                       " bytes allowed");
+  }
+  return text;
+}
+
+// The deepest element nesting of `xml`, counted like an XML parser (comments, CDATA, processing
+// instructions, declarations and quoted attribute values skipped); stops early past `limit`.
+// Unclosed constructs count as open to the end, so the estimate is never below the parser's.
+int nesting_depth(const std::string& xml, int limit) {
+  int depth = 0, deepest = 0;
+  const auto skip_to = [&](std::size_t from, const char* end) {
+    const auto at = xml.find(end, from);
+    return at == std::string::npos ? xml.size() : at + std::char_traits<char>::length(end);
+  };
+  std::size_t i = 0;
+  while (i < xml.size()) {
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skip_to(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skip_to(i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0) {
+      i = skip_to(i + 2, ">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      depth = std::max(depth - 1, 0);
+      i = skip_to(i + 2, ">");
+    } else {  // a start tag: to its '>' outside quotes; "/>" closes it at once
+      std::size_t j = i + 1;
+      char quote = 0;
+      for (; j < xml.size(); ++j) {
+        if (quote) {
+          if (xml[j] == quote) quote = 0;
+        } else if (xml[j] == '"' || xml[j] == '\'') {
+          quote = xml[j];
+        } else if (xml[j] == '>') {
+          break;
+        }
+      }
+      const bool empty = j < xml.size() && xml[j - 1] == '/';
+      if (!empty && ++depth > deepest) {
+        deepest = depth;
+        if (deepest > limit) return deepest;
+      }
+      i = j + 1;
+    }
+  }
+  return deepest;
+}
+
+std::string load_source(const std::string& source) {
+  const auto first = source.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos)
+    invalid_argument("source must be a URDF file path or URDF XML text, got an empty string");
+  const bool is_text = source[first] == '<';
+  if (is_text && source.size() > kMaxUrdfBytes)
+    invalid_argument("source: the URDF text has ", source.size(), " bytes, more than the ",
+                     kMaxUrdfBytes, " allowed");
+  std::string text = is_text ? source : read_file(source);
+  if (nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth)
+    invalid_argument("source: ",
+                     is_text ? std::string("the URDF text") : "URDF file '" + source + "'",
+                     " nests elements more than ", kMaxUrdfDepth, " deep");
+  return text;
+}
+
+// Collects urdfdom's console_bridge messages so they end up in our exception, not on stderr.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;  // warnings stay silent
+    if (!errors.empty()) errors += "; ";
+    errors += text;
+  }
+  std::string errors;
+};
+
+urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml) {
+  // console_bridge's handler is process-global: serialise our swaps of it.
+  static std::mutex console_mutex;
+  std::lock_guard<std::mutex> lock(console_mutex);
+  CapturingHandler handler;
+  struct Restore {
+    ~Restore() { console_bridge::restorePreviousOutputHandler(); }
+  };
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    Restore restore;
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      handler.errors += e.what();
+    }
+  }
+  if (!model)
+    invalid_argument("source is not a valid URDF: ",
+                     handler.errors.empty() ? "urdfdom could not parse it" : handler.errors);
+  return model;
+}
+
+// ---- conversion to KDL ----
+
+KDL::Frame to_kdl(const urdf::Pose& pose) {
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  const double norm = std::sqrt(x * x + y * y + z * z + w * w);
+  return KDL::Frame(KDL::Rotation::Quaternion(x / norm, y / norm, z / norm, w / norm),
+                    KDL::Vector(pose.position.x, pose.position.y, pose.position.z));
+}
+
+const char* type_name(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "unknown";
+  }
+}
+
+Eigen::Matrix4d to_matrix(const KDL::Frame& f) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T(r, c) = f.M(r, c);
+    T(r, 3) = f.p(r);
+  }
+  return T;
+}
+
+KDL::Frame to_frame(const Eigen::Matrix4d& T) {
+  return KDL::Frame(KDL::Rotation(T(0, 0), T(0, 1), T(0, 2), T(1, 0), T(1, 1), T(1, 2), T(2, 0),
+                                  T(2, 1), T(2, 2)),
+                    KDL::Vector(T(0, 3), T(1, 3), T(2, 3)));
+}
+
+KDL::JntArray to_jnt(const Eigen::VectorXd& q) {
+  KDL::JntArray j(static_cast<unsigned int>(q.size()));
+  j.data = q;
+  return j;
+}
+
+}  // namespace
+
+// Everything KDL: the chain and solvers that reference it (so a copy rebuilds them).
+struct UrdfChain::Impl {
+  std::string robot_name;
+  std::vector<std::string> joint_names;
+  std::vector<JointType> joint_types;
+  Eigen::MatrixX2d position_limits;
+  Eigen::VectorXd velocity_limits;
+  KDL::Chain chain;
+
+  mutable std::mutex mutex;
+  std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
+  std::unique_ptr<KDL::ChainJntToJacSolver> jac;
+  std::unique_ptr<KDL::ChainIkSolverPos_LMA> lma;
+  std::unique_ptr<KDL::ChainIkSolverVel_pinv> vel;
+  std::unique_ptr<KDL::ChainIkSolverPos_NR_JL> nr_jl;
+
+  void make_solvers() {
+    fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(chain);
+    jac = std::make_unique<KDL::ChainJntToJacSolver>(chain);
+    Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
+    lma = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, weights, 1e-20, 500, 1e-15);
+    vel = std::make_unique<KDL::ChainIkSolverVel_pinv>(chain);
+    // NR_JL clamps to the limits; unlimited joints get a wide finite box.
+    KDL::JntArray lo(chain.getNrOfJoints()), hi(chain.getNrOfJoints());
+    for (unsigned int i = 0; i < chain.getNrOfJoints(); ++i) {
+      lo(i) = std::isfinite(position_limits(i, 0)) ? position_limits(i, 0) : -1e9;
+      hi(i) = std::isfinite(position_limits(i, 1)) ? position_limits(i, 1) : 1e9;
+    }
+    nr_jl = std::make_unique<KDL::ChainIkSolverPos_NR_JL>(chain, lo, hi, *fk, *vel, 500, 1e-12);
+  }
+
+  std::unique_ptr<Impl> clone() const {
+    auto copy = std::make_unique<Impl>();
+    copy->robot_name = robot_name;
+    copy->joint_names = joint_names;
+    copy->joint_types = joint_types;
+    copy->position_limits = position_limits;
+    copy->velocity_limits = velocity_limits;
+    {
+      std::lock_guard<std::mutex> lock(mutex);  // KDL joints' caches are mutable
+      copy->chain = chain;
+    }
+    copy->make_solvers();
+    return copy;
+  }
+
+  // Gauss-Newton steps with an exact pose error, keeping the best iterate: KDL's diff() rounds
+  // rotations below ~1e-6 rad to zero, so its solvers stop short of numeric_ik_tolerance.
+  // Returns the best residual max(position [m], rotation [rad]); the caller holds the lock.
+  double polish(KDL::JntArray& q, const Eigen::Matrix4d& pose) const {
+    const unsigned int n = chain.getNrOfJoints();
+    KDL::JntArray trial = q;
+    KDL::Jacobian J(n);
+    double best = std::numeric_limits<double>::infinity();
+    for (int iteration = 0; iteration < 30; ++iteration) {
+      KDL::Frame f;
+      if (fk->JntToCart(trial, f) < 0) break;
+      const Eigen::Matrix4d T = to_matrix(f);
+      Eigen::Matrix<double, 6, 1> e;
+      e.head<3>() = pose.topRightCorner<3, 1>() - T.topRightCorner<3, 1>();
+      e.tail<3>() =
+          rotation_vector(pose.topLeftCorner<3, 3>() * T.topLeftCorner<3, 3>().transpose());
+      const double residual = std::max(e.head<3>().norm(), e.tail<3>().norm());
+      if (!(residual < best)) break;  // no progress (or NaN): keep the best iterate
+      best = residual;
+      q = trial;
+      if (residual < 1e-14) break;
+      if (jac->JntToJac(trial, J) < 0) break;
+      // As a dynamic matrix: Eigen 3.4's JacobiSVD of a 6 x n (n < 6) fixed-row matrix resizes
+      // a fixed 6-vector workspace to n (an assertion failure in `make sanitize`'s debug build).
+      const Eigen::MatrixXd Jd = J.data;
+      trial.data += Jd.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(e);
+    }
+    return best;
+  }
+
+  // The IK result of one solver run, polished and moved into the limits, if it is one.
+  std::optional<Eigen::VectorXd> accept(KDL::JntArray& q, const Eigen::Matrix4d& pose,
+                                        const Eigen::VectorXd& seed) const {
+    if (!(polish(q, pose) <= numeric_ik_tolerance)) return std::nullopt;
+    return nearest_within_limits(q.data, seed, joint_types, position_limits);
+  }
+};
+
+UrdfChain::UrdfChain(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+UrdfChain::UrdfChain(const UrdfChain& other) : impl_(other.impl_->clone()) {}
+UrdfChain& UrdfChain::operator=(const UrdfChain& other) {
+  if (this != &other) impl_ = other.impl_->clone();
+  return *this;
+}
+UrdfChain::UrdfChain(UrdfChain&& other) noexcept = default;
+UrdfChain& UrdfChain::operator=(UrdfChain&& other) noexcept = default;
+UrdfChain::~UrdfChain() = default;
+
+UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
+                           const std::string& tip) {
+  const urdf::ModelInterfaceSharedPtr model = parse_model(load_source(source));
+  const std::string& robot = model->getName();
+  if (!model->getLink(base))
+    invalid_argument("base: no link named '", base, "' in URDF robot '", robot, "'");
+  if (!model->getLink(tip))
+    invalid_argument("tip: no link named '", tip, "' in URDF robot '", robot, "'");
+  if (base == tip) invalid_argument("tip must differ from base, both are '", base, "'");
+
+  // Walk up from the tip; urdfdom guarantees a tree, so this ends at the root or at the base.
+  std::vector<urdf::JointConstSharedPtr> path;
+  for (urdf::LinkConstSharedPtr link = model->getLink(tip); link->name != base;) {
+    if (!link->parent_joint)
+      invalid_argument("tip: link '", tip, "' is not below base link '", base, "' in URDF robot '",
+                       robot, "'");
+    path.push_back(link->parent_joint);
+    link = model->getLink(link->parent_joint->parent_link_name);
+  }
+
+  auto impl = std::make_unique<Impl>();
+  impl->robot_name = robot;
+  std::vector<std::array<double, 3>> limits;  // lower, upper, velocity
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    const urdf::Joint& j = **it;
+    const KDL::Frame origin = to_kdl(j.parent_to_joint_origin_transform);
+    if (j.type == urdf::Joint::FIXED) {
+      impl->chain.addSegment(KDL::Segment(j.child_link_name, KDL::Joint(j.name), origin));
+      continue;
+    }
+    if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS &&
+        j.type != urdf::Joint::PRISMATIC)
+      invalid_argument("source: joint '", j.name, "' has unsupported type ", type_name(j.type),
+                       " (supported: revolute, continuous, prismatic, fixed)");
+    if (j.mimic)
+      invalid_argument("source: joint '", j.name, "' mimics joint '", j.mimic->joint_name,
+                       "'; mimic joints are not supported");
+    const KDL::Vector axis(j.axis.x, j.axis.y, j.axis.z);
+    const double norm = axis.Norm();
+    if (!(norm > 1e-12) || !std::isfinite(norm))
+      invalid_argument("source: joint '", j.name, "' has axis (", j.axis.x, ", ", j.axis.y, ", ",
+                       j.axis.z, "), which is not a direction");
+    const bool prismatic = j.type == urdf::Joint::PRISMATIC;
+    const KDL::Joint joint(j.name, origin.p, origin.M * (axis / norm),
+                           prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
+    impl->chain.addSegment(KDL::Segment(j.child_link_name, joint, origin));
+
+    double lower = -inf, upper = inf, velocity = inf;
+    if (j.type != urdf::Joint::CONTINUOUS) {  // urdfdom requires <limit> for these
+      lower = j.limits->lower;
+      upper = j.limits->upper;
+      if (!(lower <= upper))
+        invalid_argument("source: joint '", j.name, "' has lower limit ", lower,
+                         " above its upper limit ", upper);
+    }
+    if (j.limits && j.limits->velocity != 0.0) velocity = j.limits->velocity;
+    if (!(velocity > 0.0))
+      invalid_argument("source: joint '", j.name, "' has velocity limit ", velocity,
+                       "; it must be > 0 (or 0 for unlimited)");
+    impl->joint_names.push_back(j.name);
+    impl->joint_types.push_back(prismatic ? JointType::prismatic
+                                : j.type == urdf::Joint::CONTINUOUS ? JointType::continuous
+                                                                    : JointType::revolute);
+    limits.push_back({lower, upper, velocity});
+  }
+  if (limits.empty())
+    invalid_argument("tip: no movable joint between base link '", base, "' and tip link '", tip,
+                     "'");
+
+  const auto n = static_cast<Eigen::Index>(limits.size());
+  impl->position_limits.resize(n, 2);
+  impl->velocity_limits.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& l = limits[static_cast<std::size_t>(i)];
+    impl->position_limits.row(i) << l[0], l[1];
+    impl->velocity_limits[i] = l[2];
+  }
+  impl->make_solvers();
+  return UrdfChain(std::move(impl));
+}
+
+int UrdfChain::dof() const { return static_cast<int>(impl_->joint_names.size()); }
+const std::string& UrdfChain::robot_name() const { return impl_->robot_name; }
+const std::vector<std::string>& UrdfChain::joint_names() const { return impl_->joint_names; }
+const std::vector<JointType>& UrdfChain::joint_types() const { return impl_->joint_types; }
+const Eigen::MatrixX2d& UrdfChain::position_limits() const { return impl_->position_limits; }
+const Eigen::VectorXd& UrdfChain::velocity_limits() const { return impl_->velocity_limits; }
+
+Eigen::Matrix4d UrdfChain::fk(const Eigen::VectorXd& q) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  KDL::Frame f;
+  if (impl_->fk->JntToCart(to_jnt(q), f) < 0) throw Error("KDL forward kinematics failed");
+  return to_matrix(f);
+}
+
+Eigen::MatrixXd UrdfChain::jacobian(const Eigen::VectorXd& q) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  KDL::Jacobian J(static_cast<unsigned int>(q.size()));
+  if (impl_->jac->JntToJac(to_jnt(q), J) < 0) throw Error("KDL Jacobian failed");
+  return J.data;
+}
+
+std::optional<Eigen::VectorXd> UrdfChain::ik(const Eigen::Matrix4d& pose,
+                                             const Eigen::VectorXd& seed) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const KDL::JntArray init = to_jnt(seed);
+  const KDL::Frame goal = to_frame(pose);
+  KDL::JntArray q(init.rows());
+  // LMA converges from far more seeds; NR_JL is the fallback when LMA's solution cannot be moved
+  // into the limits. Return codes are not trusted: the polished pose residual decides.
+  impl_->lma->CartToJnt(init, goal, q);
+  if (auto placed = impl_->accept(q, pose, seed)) return placed;
+  impl_->nr_jl->CartToJnt(init, goal, q);
+  if (auto placed = impl_->accept(q, pose, seed)) return placed;
+  return std::nullopt;
+}
+
+}  // namespace timejerk

@@ -1,0 +1,87 @@
+#include "timejerk/plan/check.hpp"
+
+#include "timejerk/common/validate.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace timejerk {
+namespace {
+
+// The arc length in [lo, hi] whose path point is closest to p, by golden-section search (the
+// distance is unimodal over a window a few waypoints wide: the path's radii of curvature are
+// far larger than the window).
+double closest_arc_length(const Path& path, const Eigen::Vector3d& p, double lo, double hi) {
+  constexpr double kInvPhi = 0.6180339887498949;
+  auto distance2 = [&](double s) { return (path.position(s) - p).squaredNorm(); };
+  double a = lo, b = hi;
+  double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
+  double fc = distance2(c), fd = distance2(d);
+  // 1e-12 m, or as close as rounding allows: beyond s ~ 8 km an ulp of s exceeds 1e-12 and the
+  // bracket stops shrinking, so the iterations are capped too (0.618^200 ~ 1e-42 of the window).
+  for (int iteration = 0; iteration < 200 && b - a > 1e-12; ++iteration) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc;
+      c = b - kInvPhi * (b - a), fc = distance2(c);
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + kInvPhi * (b - a), fd = distance2(d);
+    }
+  }
+  const double s = 0.5 * (a + b);
+  // The window's ends are candidates too (golden section only brackets interior minima).
+  double best = s, best_d = distance2(s);
+  for (double e : {lo, hi})
+    if (distance2(e) < best_d) best = e, best_d = distance2(e);
+  return best;
+}
+
+}  // namespace
+
+TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
+  require_positive(rate, "rate");
+  const Task& task = trajectory.task();
+  const TrajectorySamples samples = trajectory.sample(rate);
+  TrajectoryCheck out;
+  out.rate = rate;
+  out.sampled_max_velocity = samples.qd.cwiseAbs().colwise().maxCoeff().transpose();
+  out.sampled_max_acceleration = samples.qdd.cwiseAbs().colwise().maxCoeff().transpose();
+  out.sampled_max_jerk = samples.qddd.cwiseAbs().colwise().maxCoeff().transpose();
+  out.certified = task.objective().evaluate(trajectory.dt());
+  out.within_limits = out.certified.feasible;
+  // Outside [0, T] the robot is at rest: the spline's end accelerations are steps from 0.
+  const Eigen::MatrixXd ends = trajectory.spline().evaluate(
+      Eigen::Vector2d(0.0, trajectory.duration()), 2);
+  out.end_acceleration_step = ends.cwiseAbs().colwise().maxCoeff().transpose();
+  if (task.jmax() && (out.end_acceleration_step.array() > 1e-9 * task.amax().array()).any())
+    out.within_limits = false;
+  out.trajectory = std::make_shared<const Trajectory>(trajectory);
+  if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
+
+  const Eigen::VectorXd times = trajectory.times();
+  const Eigen::VectorXd& s = task.arc_lengths();
+  const int N = static_cast<int>(times.size()) - 1;
+  int i = 0;
+  for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+    const double t = samples.t[k];
+    while (i < N - 1 && t >= times[i + 1]) ++i;
+    const double lo = s[std::max(i - 1, 0)], hi = s[std::min(i + 2, N)];
+    const Eigen::Matrix4d pose = task.robot().fk(samples.q.row(k).transpose());
+    const Eigen::Vector3d p = pose.topRightCorner<3, 1>();
+    const double closest = closest_arc_length(task.path(), p, lo, hi);
+    const double deviation = (task.path().position(closest) - p).norm();
+    if (deviation > out.max_position_deviation) {
+      out.max_position_deviation = deviation;
+      out.worst_time = t;
+    }
+    const Eigen::Quaterniond executed(Eigen::Matrix3d(pose.topLeftCorner<3, 3>()));
+    out.max_orientation_deviation =
+        std::max(out.max_orientation_deviation,
+                 executed.angularDistance(task.path().orientation(closest)));
+  }
+  return out;
+}
+
+}  // namespace timejerk

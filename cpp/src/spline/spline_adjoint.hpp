@@ -1,0 +1,84 @@
+// Internal: exact derivatives with respect to dt of functions of the spline (the jerk integrals,
+// the value of |q^(d)| at a local peak), by the adjoint of the factored Hermite system.
+//
+// The knot derivatives x solve g(x, h) = A(h) x - r(h) = (1/2) grad_x E(x, h) = 0, E the
+// minimised energy (spline_system.hpp). For F(h, x(h)):
+//   dF/dh_i = dF/dh_i|_x - lambda^T dg/dh_i,   A lambda = grad_x F,
+// one solve of the already factored A for all functions at once (multiple right-hand sides),
+// and dg/dh_i involves segment i only (the only energy term with h_i). A peak of |q^(d)| at the
+// segment coordinate s* = (t* - t_j) / h_j is differentiated at fixed s* (envelope theorem: the
+// segment's domain [0, 1] in s does not move with h).
+#pragma once
+
+#include "timejerk/spline/spline_system.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace timejerk {
+
+/// A local maximum of |q^(d)| of one joint on one segment.
+struct SegmentPeak {
+  int derivative = 1;  ///< d in 1..3
+  int joint = 0;
+  int segment = 0;
+  double s = 0.0;      ///< argmax in segment coordinates [0, 1]
+  double value = 0.0;  ///< q^(d) at s (signed) [rad/s^d]; the peak is |value|
+};
+
+class SplineAdjoint {
+ public:
+  /// Precomputes the per-segment data for `system` (assembled, factored) and its solution.
+  /// The references must stay valid until the last call.
+  void prepare(const SplineSystem& system, const RowMatrixXd& increments,
+               const RowMatrixXd& derivatives);
+
+  /// The maximum of |q^(d)| of `joint` on `segment` (closed interval), located to ~1e-15 in s
+  /// by bracketing the roots of the derivative and polishing them (Newton with bisection
+  /// fallback). The first of equal candidates wins.
+  SegmentPeak segment_peak(int derivative, int joint, int segment) const;
+
+  /// Starts `columns` functions; column c belongs to joint joints[c].
+  void begin(const std::vector<int>& joints);
+  /// Column c is |value| at the peak.
+  void seed_peak(int column, const SegmentPeak& peak);
+  /// Columns 0..n-1 (which must belong to joints 0..n-1) are the jerk integrals
+  /// int_0^T (q_p''')^2 dt of their joints [rad^2/s^5].
+  void seed_jerk_integrals();
+  /// Solves the adjoint systems and writes d column / d dt_i to out[c * N + i] ((C, N)
+  /// row-major).
+  void finish(double* out);
+
+ private:
+  // The unscaled end data of a segment, (2m+2, n): u[e * n + p].
+  const double* u(int segment) const { return u_.data() + static_cast<std::size_t>(segment) * P_ * n_; }
+  int row(int segment, int e) const;              // derivatives row of end datum e, -1 if none
+  template <int M, int NJ>
+  void prepare_fixed(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
+  template <int M, int NJ>
+  void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
+  void contract(int C);
+  template <int M, int NJ>
+  void contract_grouped(int C);
+  double hp(int segment, int e) const { return hpow_[segment * kSpan + e + kOffset]; }
+
+  static constexpr int kOffset = 10, kSpan = 21;  // h^e for e in -10..10
+
+  const SplineSystem* system_ = nullptr;
+  const RowMatrixXd* increments_ = nullptr;
+  const RowMatrixXd* derivatives_ = nullptr;
+  int N_ = 0, n_ = 0, m_ = 0, k_ = 0, P_ = 0;
+  std::vector<double> u_;     // (N, 2m+2, n)
+  std::vector<double> hpow_;  // (N, kSpan)
+  std::vector<double> dg_;    // (N, 2m, n): d/dh of (1/2) dE_j/du_e for the unknown end data
+  std::vector<double> jerk_u_;  // (N, 2m+2, n): d I_j / d u_e (I_j: segment j's jerk integral)
+  std::vector<double> jerk_h_;  // (N, n): d I_j / d h at fixed u
+  std::vector<double> segment_;  // one segment's scaled end data and Tables::stacked times them
+  bool grouped_ = false;      // joints_[c] == c mod n
+  std::vector<int> joints_;
+  RowMatrixXd lambda_;        // ((N+1) m, C): seeds, then adjoint solutions
+  RowMatrixXd direct_;        // (N, C): partial derivatives at fixed x, then the gradients
+};
+
+}  // namespace timejerk

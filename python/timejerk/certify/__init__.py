@@ -1,0 +1,1 @@
+"""Certificates: the trajectory check, the controller model and the servoj stream."""

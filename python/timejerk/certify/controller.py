@@ -1,0 +1,531 @@
+"""What a robot controller executes from exported knots, certified over continuous time.
+
+ros2_controllers' joint_trajectory_controller (JTC) does not play our spline: it receives knots
+(time_from_start, positions, velocities, accelerations) and rebuilds the motion between each
+pair of neighbouring knots (``Trajectory::interpolate_between_points`` in
+joint_trajectory_controller/src/trajectory.cpp) as
+
+- ``quintic``: positions, velocities and accelerations given: the quintic matching all three at
+  both ends (coefficients c0 = p0, c1 = v0, c2 = a0 / 2, c3..c5 from the end state);
+- ``cubic``: positions and velocities only: the cubic matching p and v at both ends (its
+  acceleration jumps at the knots);
+- ``linear``: positions only: straight lines (velocity jumps at the knots).
+
+Times are ``builtin_interfaces/Duration`` (whole nanoseconds), so the knots here are at whole
+nanoseconds too and the controller's interval lengths are exactly ``(t1_ns - t0_ns) * 1e-9``.
+The first knot is at time 0 (the start at rest); after the last one the controller holds it.
+
+``certify_controller`` builds exactly that piecewise polynomial from the knots, converts every
+piece to Bernstein form and bounds |q'|, |q''|, |q'''| and its deviation from our trajectory
+with a branch and bound (upper bounds never below the true maxima). ``controller_knots``
+chooses the knots: our own waypoints, or a uniform ``rate_hz`` grid, refined by halving every
+interval whose executed curve breaks a limit (or ``max_deviation``) until every limit holds.
+
+``servoj_certificate`` does the same for a URScript ``servoj`` stream (one setpoint per
+controller period h): see its docstring for what UR's controller does between setpoints.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import math
+from typing import Any
+
+import numpy as np
+
+from timejerk.certify import _bernstein as bz
+from timejerk import _core
+
+NS = 1_000_000_000
+
+
+class Interpolation(enum.Enum):
+    """How JTC interpolates between knots, chosen by the fields a point carries."""
+
+    quintic = 2  # positions, velocities, accelerations
+    cubic = 1    # positions, velocities
+    linear = 0   # positions only
+
+
+class ControllerLimitError(_core.Error):
+    """The executed curve cannot be kept within the limits with the knots allowed."""
+
+
+def interpolation(value: str | Interpolation) -> Interpolation:
+    """Interpolation from its name; ValueError naming the value otherwise."""
+    if isinstance(value, Interpolation):
+        return value
+    if isinstance(value, str) and value in Interpolation.__members__:
+        return Interpolation[value]
+    raise ValueError(f"interpolation must be one of {', '.join(Interpolation.__members__)}, "
+                     f"got {value!r}")
+
+
+@dataclasses.dataclass(frozen=True)
+class Knots:
+    """Exported trajectory points: t_ns (K,) int64 time_from_start [ns]; q, qd, qdd (K, n) our
+    trajectory's position [rad], velocity [rad/s] and acceleration [rad/s^2] at t_ns * 1e-9."""
+
+    t_ns: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+
+    @property
+    def t(self) -> np.ndarray:
+        """(K,) knot times [s], exactly as the controller computes them."""
+        return self.t_ns * 1e-9
+
+    def __len__(self) -> int:
+        return len(self.t_ns)
+
+
+def _spline(x: Any) -> tuple[_core.JointSpline, _core.Trajectory | None]:
+    if isinstance(x, _core.Result):
+        x = x.trajectory
+    if isinstance(x, _core.Trajectory):
+        return x.spline, x
+    if isinstance(x, _core.JointSpline):
+        return x, None
+    raise TypeError(f"expected a timejerk Result, Trajectory or JointSpline, got "
+                    f"{type(x).__name__}")
+
+
+def _evaluate(spline: _core.JointSpline, t: np.ndarray, derivative: int) -> np.ndarray:
+    """Our trajectory at t (m,) [s], held at rest after its end."""
+    t = np.clip(np.asarray(t, dtype=float), 0.0, spline.duration)
+    return np.asarray(spline.evaluate(t, derivative)).reshape(len(t), spline.dof)
+
+
+def knots_at(x: Any, t_ns: np.ndarray) -> Knots:
+    """Knots of trajectory x at the given whole-nanosecond times (strictly increasing, from 0)."""
+    spline, _ = _spline(x)
+    t_ns = np.asarray(t_ns, dtype=np.int64)
+    if t_ns.ndim != 1 or len(t_ns) < 2 or t_ns[0] != 0 or np.any(np.diff(t_ns) <= 0):
+        raise ValueError("knot times must be (K,) whole nanoseconds, K >= 2, from 0, strictly "
+                         "increasing")
+    t = t_ns * 1e-9
+    return Knots(t_ns, *(_evaluate(spline, t, d) for d in range(3)))
+
+
+def default_times(x: Any, rate_hz: float | None = None) -> np.ndarray:
+    """Knot times [ns]: our waypoint times (rate_hz None), or 0, 1/rate_hz, ... and the end."""
+    spline, _ = _spline(x)
+    end = math.ceil(spline.duration * NS)  # never before the end: the controller then holds
+    if rate_hz is None:
+        t_ns = np.round(spline.times[:-1] * NS).astype(np.int64)
+    else:
+        if not (isinstance(rate_hz, (int, float)) and math.isfinite(rate_hz) and rate_hz > 0):
+            raise ValueError(f"rate_hz must be a number > 0, got {rate_hz!r}")
+        step = NS / float(rate_hz)
+        t_ns = np.round(np.arange(0, math.ceil(spline.duration * rate_hz)) * step)
+        t_ns = t_ns.astype(np.int64)
+    t_ns = np.unique(np.append(t_ns[t_ns < end], end))
+    return t_ns
+
+
+# ---- the executed curve ----
+
+def executed_bernstein(knots: Knots, mode: Interpolation = Interpolation.quintic
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """The executed positions as Bernstein pieces: h (K-1,) [s] and coefficients
+    (K-1, n, d+1) [rad] of degree 5 (quintic), 3 (cubic) or 1 (linear) on each knot interval."""
+    h = np.diff(knots.t_ns) * 1e-9
+    m = mode.value
+    state = np.stack([knots.q, knots.qd, knots.qdd][:m + 1], axis=-1)  # (K, n, m+1)
+    return h, bz.hermite_bernstein(h[:, None], state[:-1], state[1:])
+
+
+def jtc_sample(knots: Knots, t: np.ndarray, mode: Interpolation = Interpolation.quintic
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The controller's own evaluation at times t (m,) [s], transcribed from
+    ``Trajectory::interpolate_between_points`` (power basis, its coefficient formulas): positions,
+    velocities, accelerations (m, n). Before 0 / after the last knot: the first / last knot."""
+    t = np.asarray(t, dtype=float)
+    tk = knots.t
+    i = np.clip(np.searchsorted(tk, t, side="right") - 1, 0, len(tk) - 2)
+    T = (tk[i + 1] - tk[i])[:, None]
+    s = np.clip(t - tk[i], 0.0, None)[:, None]
+    after = (t >= tk[-1])[:, None]
+    s = np.where(after, T, s)
+    p0, v0, a0 = knots.q[i], knots.qd[i], knots.qdd[i]
+    p1, v1, a1 = knots.q[i + 1], knots.qd[i + 1], knots.qdd[i + 1]
+    if mode is Interpolation.linear:
+        c = [p0, (p1 - p0) / T]
+    elif mode is Interpolation.cubic:
+        c = [p0, v0, (-3.0 * p0 + 3.0 * p1 - 2.0 * v0 * T - v1 * T) / T**2,
+             (2.0 * p0 - 2.0 * p1 + v0 * T + v1 * T) / T**3]
+    else:
+        c = [p0, v0, 0.5 * a0,
+             (-20.0 * p0 + 20.0 * p1 - 3.0 * a0 * T**2 + a1 * T**2 - 12.0 * v0 * T
+              - 8.0 * v1 * T) / (2.0 * T**3),
+             (30.0 * p0 - 30.0 * p1 + 3.0 * a0 * T**2 - 2.0 * a1 * T**2 + 16.0 * v0 * T
+              + 14.0 * v1 * T) / (2.0 * T**4),
+             (-12.0 * p0 + 12.0 * p1 - a0 * T**2 + a1 * T**2 - 6.0 * v0 * T
+              - 6.0 * v1 * T) / (2.0 * T**5)]
+    pos = sum(ck * s**k for k, ck in enumerate(c))
+    vel = sum(k * ck * s**(k - 1) for k, ck in enumerate(c) if k >= 1)
+    acc = sum(k * (k - 1) * ck * s**(k - 2) for k, ck in enumerate(c) if k >= 2)
+    acc = acc if isinstance(acc, np.ndarray) else np.zeros_like(pos)
+    # past the end the controller holds the last point, at rest
+    return (np.where(after, knots.q[-1], pos), np.where(after, 0.0, vel),
+            np.where(after, 0.0, acc))
+
+
+def _ours_bernstein(spline: _core.JointSpline, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Our spline on sub-intervals [a, b] (P,) that lie within single spline pieces, as
+    Bernstein pieces (P, n, k+1): the degree-k Hermite interpolant of its own derivatives."""
+    m = (spline.degree - 1) // 2
+    start = np.stack([_evaluate(spline, a, d) for d in range(m + 1)], axis=-1)
+    end = np.stack([_evaluate(spline, b, d) for d in range(m + 1)], axis=-1)
+    return bz.hermite_bernstein((b - a)[:, None], start, end)
+
+
+def position_range(x: Any, rtol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
+    """Certified (lowest, highest) position (n,) [rad] of trajectory x over continuous time."""
+    spline, _ = _spline(x)
+    t = spline.times
+    b = _ours_bernstein(spline, t[:-1], t[1:])  # (N, n, k+1)
+    groups = np.tile(np.arange(spline.dof), len(b))
+    return bz.value_range(b.reshape(-1, b.shape[-1]), groups, spline.dof, rtol)
+
+
+def position_violations(lowest: np.ndarray, highest: np.ndarray, lower: np.ndarray | None,
+                        upper: np.ndarray | None, joint_names=None, what: str = "") -> list[str]:
+    """'joint 3 (elbow_joint) reaches 3.2 rad, 0.0584 rad above its upper limit 3.14159' for
+    every joint whose certified range leaves [lower, upper]."""
+    found = []
+    for j in range(len(lowest)):
+        name = f"joint {j + 1}" + (f" ({joint_names[j]})" if joint_names is not None else "")
+        if lower is not None and lowest[j] < lower[j]:
+            found.append(f"{name}{what} reaches {lowest[j]:.6g} rad, {lower[j] - lowest[j]:.3g} "
+                         f"rad below its lower limit {lower[j]:.6g}")
+        if upper is not None and highest[j] > upper[j]:
+            found.append(f"{name}{what} reaches {highest[j]:.6g} rad, {highest[j] - upper[j]:.3g}"
+                         f" rad above its upper limit {upper[j]:.6g}")
+    return found
+
+
+def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation,
+               rtol: float) -> np.ndarray:
+    """Certified max |ours - executed| per (knot interval, joint): (K-1, n) [rad]."""
+    tk = knots.t
+    cuts = np.unique(np.concatenate([tk, spline.times[(spline.times > 0)
+                                                     & (spline.times < tk[-1])]]))
+    a, b = cuts[:-1], cuts[1:]
+    keep = b - a > 1e-12
+    a, b = a[keep], b[keep]
+    interval = np.clip(np.searchsorted(tk, 0.5 * (a + b)) - 1, 0, len(tk) - 2)
+    ours = _ours_bernstein(spline, a, b)
+    # the executed piece restricted to [a, b]: its Hermite data at a and b
+    m = mode.value
+    pieces = executed_bernstein(knots, mode)
+    ends = [np.stack(_state_in(knots, pieces, interval, edge)[:m + 1], axis=-1)
+            for edge in (a, b)]
+    executed = bz.hermite_bernstein((b - a)[:, None], ends[0], ends[1])
+    degree = max(ours.shape[-1], executed.shape[-1]) - 1
+    diff = bz.elevate(ours, degree) - bz.elevate(executed, degree)
+    n = spline.dof
+    groups = (interval[:, None] * n + np.arange(n)).ravel()
+    upper, _ = bz.max_abs(diff.reshape(-1, degree + 1), groups, (len(tk) - 1) * n, rtol,
+                          atol=1e-15)
+    return upper.reshape(len(tk) - 1, n)
+
+
+def _state_in(knots: Knots, pieces: tuple[np.ndarray, np.ndarray], interval: np.ndarray,
+              t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The executed position, velocity, acceleration (P, n) at t (P,) on the given knot
+    intervals (P,) (their right ends included), from the Bernstein pieces."""
+    h, coeffs = pieces
+    b = coeffs[interval]  # (P, n, d+1)
+    hh = h[interval][:, None]
+    s = np.repeat((t - knots.t[interval]) / h[interval], b.shape[1])
+    P, n, _ = b.shape
+    out = []
+    for _d in range(3):
+        out.append(bz.value(b.reshape(P * n, -1), s).reshape(P, n) if b.shape[-1]
+                   else np.zeros((P, n)))
+        b = bz.derivative(b, hh) if b.shape[-1] > 1 else np.zeros((P, n, 0))
+    return out[0], out[1], out[2]
+
+
+def _jumps(c: np.ndarray) -> np.ndarray:
+    """(K+1, n) steps of a derivative with pieces c (K-1, n, k+1) at the start, at each interior
+    knot and at the end: the end coefficient left vs the start coefficient right, and the
+    controller holds still (0) before the first knot and after the last."""
+    start, end = np.abs(c[:1, :, 0]), np.abs(c[-1:, :, -1])
+    return np.concatenate([start, np.abs(c[1:, :, 0] - c[:-1, :, -1]), end])
+
+
+def _where(steps: np.ndarray) -> str:
+    """Where the largest of the (K+1,) steps of _jumps is."""
+    k = int(np.argmax(steps))
+    if k == 0:
+        return "at the start (from rest; a degree-3 spline starts with q'' != 0)"
+    if k == len(steps) - 1:
+        return "at the end (to rest; a degree-3 spline ends with q'' != 0)"
+    return f"at knot {k} (the interpolation does not carry this derivative)"
+
+
+class _Verdict:
+    """within_limits and its words, for the certificates below."""
+
+    violations: list[str]
+
+    @property
+    def within_limits(self) -> bool:
+        return not self.violations
+
+    def _verdict(self) -> str:
+        return "within limits" if self.within_limits else "EXCEEDS " + "; ".join(self.violations)
+
+
+@dataclasses.dataclass(frozen=True)
+class ControllerCertificate(_Verdict):
+    """What the controller executes from ``knots`` with ``interpolation``, certified over
+    continuous time: maxima (n,) of |q'| [rad/s], |q''| [rad/s^2], |q'''| [rad/s^3] of the
+    executed curve (upper bounds, never below the true maxima; within one piece for q''' and,
+    in cubic mode, q''), the largest jump of q'' (n,) [rad/s^2] in ``acceleration_jump`` and of
+    q' [rad/s] in ``velocity_jump`` at a knot or at the start and end, where the controller
+    holds still before and after (a step from or to rest: degree-3 splines, whose acceleration
+    is not 0 there, cubic knots, linear knots' velocity); a velocity jump is always a
+    violation, an acceleration jump when a jmax is given (a step is an unbounded jerk); its
+    deviation from our trajectory (n,) [rad], its certified
+    lowest and highest positions (n,) [rad], per-interval maxima (K-1, n) and the violations of
+    the limits it was checked against."""
+
+    interpolation: Interpolation
+    knots: Knots
+    max_velocity: np.ndarray
+    max_acceleration: np.ndarray
+    max_jerk: np.ndarray
+    velocity_jump: np.ndarray
+    acceleration_jump: np.ndarray
+    max_deviation: np.ndarray
+    position_min: np.ndarray
+    position_max: np.ndarray
+    interval_maxima: dict[str, np.ndarray]
+    violations: list[str]
+
+    def summary(self) -> str:
+        """One line for a report."""
+        state = self._verdict()
+        return (f"controller ({self.interpolation.name}, {len(self.knots)} knots): max deviation "
+                f"{self.max_deviation.max():.3g} rad, {state}")
+
+
+def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
+    def vec(name: str, value, fallback):
+        if value is None:
+            value = fallback
+        if value is None:
+            return None
+        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+        if not np.all(arr > 0):
+            raise ValueError(f"{name} must be > 0, got {value!r}")
+        return arr
+    task = trajectory.task if trajectory is not None else None
+    return (vec("vmax", vmax, None if task is None else task.vmax),
+            vec("amax", amax, None if task is None else task.amax),
+            vec("jmax", jmax, None if task is None else task.jmax))
+
+
+def _position_limits(trajectory: _core.Trajectory | None, lower, upper, n: int):
+    """The tighter of the robot's position limits and lower, upper (n,) [rad] (e.g.
+    joint_limits.yaml's); None where there are none."""
+    def vec(name: str, value):
+        if value is None:
+            return None
+        arr = np.array(np.broadcast_to(np.asarray(value, dtype=float), (n,)))
+        if np.any(np.isnan(arr)):
+            raise ValueError(f"{name} must be numbers [rad], got {value!r}")
+        return arr
+    lower, upper = vec("lower", lower), vec("upper", upper)
+    if trajectory is not None and trajectory.task.robot is not None:
+        limits = trajectory.task.robot.position_limits
+        lower = limits[:, 0] if lower is None else np.maximum(lower, limits[:, 0])
+        upper = limits[:, 1] if upper is None else np.minimum(upper, limits[:, 1])
+    return lower, upper
+
+
+def certify_controller(x: Any, knots: Knots | None = None,
+                       interpolation_mode: str | Interpolation = Interpolation.quintic,
+                       vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
+                       rtol: float = 1e-9, lower=None, upper=None) -> ControllerCertificate:
+    """Certificate of the curve JTC executes from ``knots`` (default: our waypoints) of x (a
+    Result, Trajectory or JointSpline), against vmax, amax, jmax (default: the task's; a
+    JointSpline needs them given), max_deviation [rad] (None: not a limit) and the position
+    limits lower, upper (n,) [rad] (e.g. joint_limits.yaml's; the robot's apply too, whichever
+    is tighter)."""
+    spline, trajectory = _spline(x)
+    mode = interpolation(interpolation_mode)
+    if knots is None:
+        knots = knots_at(spline, default_times(spline))
+    n = spline.dof
+    vmax, amax, jmax = _limits(trajectory, vmax, amax, jmax, n)
+    h, pos = executed_bernstein(knots, mode)
+    K1 = len(h)
+    groups = np.arange(K1 * n)
+    maxima: dict[str, np.ndarray] = {}
+    b = pos
+    for name in ("position", "velocity", "acceleration", "jerk"):
+        if name != "position":
+            b = bz.derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
+            bound, _ = bz.max_abs(b.reshape(K1 * n, -1), groups, K1 * n, rtol)
+            maxima[name] = bound.reshape(K1, n)
+    vel = bz.derivative(pos, h[:, None])
+    acc = bz.derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
+    velocity_jumps, acceleration_jumps = _jumps(vel), _jumps(acc)
+    velocity_jump, acceleration_jump = velocity_jumps.max(axis=0), acceleration_jumps.max(axis=0)
+    deviation = _deviation(spline, knots, mode, rtol)
+    maxima["deviation"] = deviation
+    lowest, highest = bz.value_range(pos.reshape(K1 * n, -1), np.tile(np.arange(n), K1), n, rtol)
+    lower, upper = _position_limits(trajectory, lower, upper, n)
+    found = position_violations(lowest, highest, lower, upper)
+    names = [f"joint {j + 1}" for j in range(n)]
+    checks = [("velocity", maxima["velocity"].max(axis=0), vmax, "vmax", "rad/s"),
+              ("acceleration", maxima["acceleration"].max(axis=0), amax, "amax", "rad/s^2"),
+              ("jerk", maxima["jerk"].max(axis=0), jmax, "jmax", "rad/s^3")]
+    for quantity, peak, lim, lname, unit in checks:
+        if lim is None:
+            continue
+        for j in np.flatnonzero(peak > lim):
+            found.append(f"{names[j]} {quantity} {peak[j]:.6g} {unit} > {lname} {lim[j]:.6g}")
+    for j in np.flatnonzero(velocity_jump > 1e-9 * (1 + np.abs(knots.qd).max())):
+        found.append(f"{names[j]} velocity jumps by {velocity_jump[j]:.3g} rad/s "
+                     f"{_where(velocity_jumps[:, j])} (unbounded acceleration)")
+    if jmax is not None:
+        for j in np.flatnonzero(acceleration_jump > 1e-9 * (1 + np.abs(knots.qdd).max())):
+            found.append(f"{names[j]} acceleration jumps by {acceleration_jump[j]:.3g} rad/s^2 "
+                         f"{_where(acceleration_jumps[:, j])} (unbounded jerk > jmax)")
+    peak_dev = deviation.max(axis=0)
+    if max_deviation is not None:
+        for j in np.flatnonzero(peak_dev > max_deviation):
+            found.append(f"{names[j]} deviates {peak_dev[j]:.3g} rad > max_deviation "
+                         f"{max_deviation:.3g}")
+    return ControllerCertificate(
+        mode, knots, maxima["velocity"].max(axis=0), maxima["acceleration"].max(axis=0),
+        maxima["jerk"].max(axis=0), velocity_jump, acceleration_jump, peak_dev, lowest, highest,
+        maxima, found)
+
+
+def controller_knots(x: Any, rate_hz: float | None = None,
+                     interpolation_mode: str | Interpolation = Interpolation.quintic,
+                     vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
+                     max_knots: int = 100_000, max_rounds: int = 24, lower=None,
+                     upper=None) -> ControllerCertificate:
+    """Knots whose executed curve keeps every limit: start from our waypoints (or the rate_hz
+    grid) and halve each interval whose executed curve exceeds a limit or max_deviation [rad],
+    until none does. ControllerLimitError when our trajectory itself exceeds a limit, or that
+    needs more than max_knots knots or max_rounds halvings (a trajectory that touches a limit:
+    plan with a small margin), or cannot help (velocity jumps of positions-only knots, a
+    degree-3 acceleration step at the start or end with a jmax, positions beyond lower, upper
+    (n,) [rad] or the robot's limits)."""
+    spline, trajectory = _spline(x)
+    mode = interpolation(interpolation_mode)
+    n = spline.dof
+    lims = _limits(trajectory, vmax, amax, jmax, n)
+    for d, (name, lim) in enumerate(zip(("vmax", "amax", "jmax"), lims), start=1):
+        ours = spline.max_abs(d)
+        if lim is not None and np.any(ours > lim):
+            j = int(np.argmax(ours / lim))
+            raise ControllerLimitError(f"the trajectory itself exceeds {name} on joint {j + 1} "
+                                       f"({ours[j]:.6g} > {lim[j]:.6g}): no knots can help")
+    t_ns = default_times(spline, rate_hz)
+    for halvings in range(max_rounds + 1):
+        cert = certify_controller(x, knots_at(spline, t_ns), mode, *lims, max_deviation,
+                                  lower=lower, upper=upper)
+        if cert.within_limits:
+            return cert
+        if halvings == max_rounds:
+            break
+        bad = np.zeros(len(t_ns) - 1, dtype=bool)
+        for key, lim in zip(("velocity", "acceleration", "jerk"), lims):
+            if lim is not None:
+                bad |= np.any(cert.interval_maxima[key] > lim, axis=1)
+        if max_deviation is not None:
+            bad |= np.any(cert.interval_maxima["deviation"] > max_deviation, axis=1)
+        gaps = np.diff(t_ns)
+        bad &= gaps >= 2
+        if not bad.any() or len(t_ns) + bad.sum() > max_knots:
+            raise ControllerLimitError(
+                f"the {mode.name} curve the controller executes keeps no knot spacing within the "
+                f"limits ({len(t_ns)} knots): " + "; ".join(cert.violations))
+        middle = t_ns[:-1][bad] + gaps[bad] // 2
+        t_ns = np.sort(np.concatenate([t_ns, middle]))
+    raise ControllerLimitError(
+        f"the {mode.name} curve the controller executes still breaks a limit after "
+        f"{max_rounds} halvings ({len(t_ns)} knots; the trajectory is too close to a limit: "
+        "plan with a small margin): " + "; ".join(cert.violations))
+
+
+@dataclasses.dataclass(frozen=True)
+class ServojCertificate(_Verdict):
+    """What a URScript servoj stream (export_urscript: one ``servoj(q, t=period)`` per
+    controller period h, the samples of ``Trajectory.sample(1 / h)``) asks of the controller.
+
+    UR's controller takes each servoj target as the position to reach at the end of the current
+    period (``t`` = h: the reference is the straight line from the previous target, "linear in
+    joint-space"), then smooths that reference with its lookahead filter (``lookahead_time``,
+    ``gain``; UR publishes no model of it, so it is not certified here). The reference itself is
+    exact: its velocity is constant per period, so its acceleration is a train of impulses and
+    what the controller sees are the divided differences of the samples. For samples of a smooth
+    q these lie within the range of q', q'', q''' (mean value theorem): ``max_velocity``,
+    ``max_acceleration``, ``max_jerk`` (n,) are the stream's exact first, second and third
+    differences over h, h^2, h^3. Costs: ``max_deviation`` (n,) [rad], the certified distance
+    of the straight-line reference from our trajectory (<= h^2 / 8 max |q''|), and
+    ``end_delay`` [s]: the last, shorter step is still played over a whole period, so the
+    stream ends up to one period after our duration."""
+
+    period: float
+    samples: int
+    max_velocity: np.ndarray
+    max_acceleration: np.ndarray
+    max_jerk: np.ndarray
+    max_deviation: np.ndarray
+    end_delay: float
+    violations: list[str]
+
+    def summary(self) -> str:
+        """One line for a report."""
+        state = self._verdict()
+        return (f"servoj ({self.samples} targets every {self.period * 1e3:g} ms): straight-line "
+                f"reference deviates {self.max_deviation.max():.3g} rad, ends "
+                f"{self.end_delay * 1e3:.3g} ms late, {state}")
+
+
+def servoj_certificate(x: Any, period: float, vmax=None, amax=None, jmax=None,
+                       rtol: float = 1e-9) -> ServojCertificate:
+    """Certificate of the servoj stream of x at the controller period [s] (0.008 CB-series,
+    0.002 e-series), against vmax, amax, jmax (default: the task's)."""
+    spline, trajectory = _spline(x)
+    if not (isinstance(period, (int, float)) and math.isfinite(period) and 0 < period <= 0.1):
+        raise ValueError(f"period must be in (0, 0.1] s, got {period!r}")
+    n = spline.dof
+    vmax, amax, jmax = _limits(trajectory, vmax, amax, jmax, n)
+    samples = (trajectory.sample(1.0 / period) if trajectory is not None else None)
+    q = samples.q if samples is not None else _evaluate(
+        spline, np.append(np.arange(0, spline.duration, period), spline.duration), 0)
+    count = len(q)
+    diffs = [np.diff(q, k, axis=0) / period**k for k in (1, 2, 3)]
+    peaks = [np.abs(d).max(axis=0) if len(d) else np.zeros(n) for d in diffs]
+    # the straight-line reference between the samples at their planned times, vs ours
+    t = samples.t if samples is not None else np.append(
+        np.arange(0, spline.duration, period), spline.duration)
+    t_ns = np.round(t * NS).astype(np.int64)
+    t_ns = np.unique(np.append(t_ns[t_ns < math.ceil(spline.duration * NS)],
+                               math.ceil(spline.duration * NS)))
+    line = knots_at(spline, t_ns)
+    deviation = _deviation(spline, line, Interpolation.linear, rtol).max(axis=0)
+    end_delay = max(0.0, (count - 1) * period - spline.duration)
+    found = []
+    for quantity, peak, lim, unit in (("velocity", peaks[0], vmax, "rad/s"),
+                                      ("acceleration", peaks[1], amax, "rad/s^2"),
+                                      ("jerk", peaks[2], jmax, "rad/s^3")):
+        if lim is not None:
+            for j in np.flatnonzero(peak > lim):
+                found.append(f"joint {j + 1} servoj {quantity} {peak[j]:.6g} {unit} > "
+                             f"{lim[j]:.6g}")
+    return ServojCertificate(float(period), count, peaks[0], peaks[1], peaks[2], deviation,
+                             end_delay, found)

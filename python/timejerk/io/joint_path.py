@@ -1,0 +1,243 @@
+"""Joint paths in: waypoints from NumPy, CSV, a ROS 2 JointTrajectory YAML or a rosbag2.
+
+``read_joint_path(file)`` returns a ``JointPath``: positions (M, n) [rad], joint names (or None
+for a CSV without header) and the file's times (M,) [s] or None. Given times are only a start
+for retiming; the geometry is what is kept.
+
+``clean_joint_path(q, ...)`` (applied by the reader) checks and tidies any waypoints:
+finite, at least two distinct; consecutive duplicates (every joint within
+``duplicate_tolerance`` [rad] of the previous kept waypoint) merged; a step larger than
+``max_joint_step`` [rad] between neighbours is a ValueError naming the waypoint (0-based, in
+the input) and the joint.
+
+Dense inputs (hundreds to thousands of points from a sampling planner) work as they are; to
+plan faster ``reduce_waypoints(q, tolerance)`` keeps a subset such that every dropped waypoint
+lies within ``tolerance`` [rad] (per joint) of the straight joint-space segment between the
+kept waypoints around it (Ramer-Douglas-Peucker in the max-norm): the polyline through the kept
+waypoints stays within ``tolerance`` of every input waypoint. It never drops the first or the
+last and never makes a segment longer than ``max_joint_step``.
+
+CSV: comma-separated numbers, one waypoint per row; an optional header row of joint names, and
+optionally a first column named ``t`` / ``time`` [s] (a timejerk CSV export's ``t,q1..qn,...``
+columns are read as times and positions, its derivatives ignored).
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import math
+import pathlib
+import stat
+from collections.abc import Sequence
+
+import numpy as np
+
+from timejerk import _core
+from timejerk.io.files import shown
+from timejerk.io.reading import read_file
+
+# [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
+# output (a few waypoints over a large motion) through
+DEFAULT_MAX_JOINT_STEP = _core.JOINT_PATH_MAX_JOINT_STEP  # [rad] pi/2, Task.from_joint_path's
+DUPLICATE_TOLERANCE = _core.DUPLICATE_TOLERANCE  # [rad]
+
+
+@dataclasses.dataclass(frozen=True)
+class JointPath:
+    """Waypoints (M, n) [rad], joint names (n,) or None, times (M,) [s] or None, and for each
+    waypoint its row in the source (``source_index`` (M,): duplicates merged away)."""
+
+    positions: np.ndarray
+    joint_names: list[str] | None
+    times: np.ndarray | None
+    source_index: np.ndarray
+    source: str = "array"
+
+    @property
+    def dof(self) -> int:
+        return self.positions.shape[1]
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+
+def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
+                     max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+                     duplicate_tolerance: float = DUPLICATE_TOLERANCE,
+                     source: str = "q") -> JointPath:
+    """Checked waypoints with consecutive duplicates merged (see the module docstring)."""
+    try:
+        q = np.array(q, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{source}: waypoints must be an (M, n) array of numbers") from None
+    if q.ndim != 2 or q.shape[0] < 2 or q.shape[1] < 1:
+        raise ValueError(f"{source}: waypoints must be (M, n) with M >= 2, n >= 1, got shape "
+                         f"{q.shape}")
+    bad = np.argwhere(~np.isfinite(q))
+    if len(bad):
+        i, j = bad[0]
+        raise ValueError(f"{source}: waypoint {i} joint {_joint(joint_names, j)} is {float(q[i, j])!r}")
+    if joint_names is not None:
+        joint_names = list(joint_names)
+        if len(joint_names) != q.shape[1]:
+            raise ValueError(f"{source}: {len(joint_names)} joint names for {q.shape[1]} "
+                             "columns")
+    if max_joint_step is not None and not (math.isfinite(max_joint_step) and max_joint_step > 0):
+        raise ValueError(f"max_joint_step must be > 0 [rad], got {shown(max_joint_step)}")
+    if times is not None:
+        times = np.asarray(times, dtype=float)
+        if times.shape != (len(q),) or not np.all(np.isfinite(times)):
+            raise ValueError(f"{source}: times must be ({len(q)},) finite numbers")
+        if np.any(np.diff(times) < 0):
+            k = int(np.flatnonzero(np.diff(times) < 0)[0]) + 1
+            raise ValueError(f"{source}: times decrease at waypoint {k} ({shown(times[k - 1])} -> "
+                             f"{shown(times[k])})")
+    keep = [0]
+    for i in range(1, len(q)):
+        if np.max(np.abs(q[i] - q[keep[-1]])) > duplicate_tolerance:
+            keep.append(i)
+    if len(keep) < 2:
+        raise ValueError(f"{source}: needs at least 2 distinct waypoints, all {len(q)} are the "
+                         "same")
+    keep_index = np.array(keep)
+    kept = q[keep_index]
+    if max_joint_step is not None:
+        steps = np.abs(np.diff(kept, axis=0))
+        if steps.max() > max_joint_step:
+            k, j = np.unravel_index(int(np.argmax(steps > max_joint_step)), steps.shape)
+            raise ValueError(
+                f"{source}: waypoint {keep_index[k + 1]} jumps {steps[k, j]:.6g} rad on joint "
+                f"{_joint(joint_names, j)} from waypoint {keep_index[k]} (max_joint_step "
+                f"{max_joint_step:g} rad); insert waypoints in between or raise max_joint_step")
+    return JointPath(kept, joint_names, None if times is None else times[keep_index],
+                     keep_index, source)
+
+
+def _joint(names: Sequence[str] | None, j: int) -> str:
+    return f"{j + 1} ({names[j]})" if names is not None else f"{j + 1}"
+
+
+def reduce_waypoints(q, tolerance: float, max_joint_step: float | None = None) -> np.ndarray:
+    """Indices of the waypoints (M, n) to keep so that every dropped one is within tolerance
+    [rad] per joint of the chord between its kept neighbours (see the module docstring)."""
+    q = np.asarray(q, dtype=float)
+    if not (math.isfinite(tolerance) and tolerance >= 0):
+        raise ValueError(f"tolerance must be >= 0 [rad], got {shown(tolerance)}")
+    keep = np.zeros(len(q), dtype=bool)
+    keep[[0, -1]] = True
+    stack = [(0, len(q) - 1)]
+    while stack:
+        lo, hi = stack.pop()
+        if hi - lo < 2:
+            continue
+        s = np.linspace(0.0, 1.0, hi - lo + 1)[1:-1, None]
+        chord = q[lo] + s * (q[hi] - q[lo])
+        gap = np.abs(q[lo + 1:hi] - chord).max(axis=1)
+        worst = int(np.argmax(gap))
+        too_long = max_joint_step is not None and np.abs(q[hi] - q[lo]).max() > max_joint_step
+        if gap[worst] > tolerance or too_long:
+            mid = lo + 1 + worst
+            keep[mid] = True
+            stack += [(lo, mid), (mid, hi)]
+    return np.flatnonzero(keep)
+
+
+def reduction_error(q, kept: np.ndarray) -> float:
+    """Max over the input waypoints of their max-norm distance [rad] from the chord of kept
+    waypoints, at the same parameter as reduce_waypoints uses (index fraction)."""
+    q = np.asarray(q, dtype=float)
+    worst = 0.0
+    for lo, hi in zip(kept[:-1], kept[1:]):
+        s = np.linspace(0.0, 1.0, hi - lo + 1)[:, None]
+        worst = max(worst, float(np.abs(q[lo:hi + 1] - (q[lo] + s * (q[hi] - q[lo]))).max()))
+    return worst
+
+
+# ---- files ----
+
+def _read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndarray | None]:
+    text = read_file(path, "joint path")
+    reader = csv.reader(io.StringIO(text))
+    rows = []  # (line number, cells), without blank and '#' comment lines
+    try:
+        for cells in reader:
+            if cells and any(c.strip() for c in cells) and not cells[0].lstrip().startswith("#"):
+                rows.append((reader.line_num, cells))
+    except csv.Error as error:  # a field beyond csv's limit, a NUL byte, ...
+        raise ValueError(f"{path}: line {reader.line_num + 1}: not valid CSV ({error})") from None
+    if not rows:
+        raise ValueError(f"{path}: no waypoints")
+    header = None
+    if not all(_is_number(c) for c in rows[0][1]):
+        header, rows = [c.strip() for c in rows[0][1]], rows[1:]
+    width = len(header) if header else len(rows[0][1])
+    values = []
+    for line, row in rows:
+        if len(row) != width:
+            raise ValueError(f"{path}: line {line} has {len(row)} columns, expected {width}")
+        bad = [c for c in row if not _is_number(c)]
+        if bad:
+            raise ValueError(f"{path}: line {line}: {bad[0].strip()!r} is not a number")
+        values.append([float(c) for c in row])
+    data = np.array(values, dtype=float).reshape(len(values), width)
+    times = None
+    if header and header[0].lower() in ("t", "time", "time_from_start"):
+        times, data, header = data[:, 0], data[:, 1:], header[1:]
+        exported = [h for h in header if h.startswith(("qd", "qdd", "qddd"))]
+        if exported:  # a timejerk export: positions q1..qn in the robot's joint order
+            data = data[:, :len(header) - len(exported)]
+            header = None
+    if header is not None:
+        if not all(header) or len(set(header)) != len(header):
+            raise ValueError(f"{path}: the header must name every column once, got {header}")
+    return data, header, times
+
+
+def _regular(path: pathlib.Path) -> None:
+    """ValueError unless `path` is a regular file, or a folder of regular files and folders
+    (a rosbag2): a FIFO or device would block or never end when opened."""
+    entries = [path]
+    if path.is_dir():
+        entries += list(path.iterdir())[:10_000]
+    for entry in entries:
+        mode = entry.stat().st_mode
+        if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):
+            raise ValueError(f"joint path: {str(entry)!r} is not a regular file")
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def read_joint_path(file: str | pathlib.Path, topic: str | None = None,
+                    max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+                    duplicate_tolerance: float = DUPLICATE_TOLERANCE) -> JointPath:
+    """Waypoints of a CSV (``.csv``), JointTrajectory YAML (``.yaml``/``.yml``) or rosbag2 (a
+    directory with metadata.yaml, or a ``.mcap`` / ``.db3`` file; `topic` picks the
+    JointTrajectory or JointState topic), cleaned by clean_joint_path. ValueError naming the
+    file and the key, line or value for a malformed file."""
+    from timejerk.io import ros
+
+    path = pathlib.Path(file)
+    if not path.exists():
+        raise ValueError(f"file: {path} does not exist")
+    suffix = path.suffix.lower()
+    _regular(path)
+    if path.is_dir() or suffix in (".mcap", ".db3"):
+        found = ros.read_bag(path, topic)
+        q, names, times = found.positions, found.joint_names, found.times
+    elif suffix in (".yaml", ".yml"):
+        found = ros.read_ros_yaml(path)
+        q, names, times = found.positions, found.joint_names, found.times
+    elif suffix in (".csv", ".txt"):
+        q, names, times = _read_csv(path)
+    else:
+        raise ValueError(f"file: {path} is not a .csv, .yaml/.yml, .mcap, .db3 or rosbag2 "
+                         "directory")
+    return clean_joint_path(q, names, times, max_joint_step, duplicate_tolerance, str(path))
