@@ -1,4 +1,4 @@
-"""Benchmark of the time-jerk objective (issue 4): microseconds per evaluate of the C++ core
+"""Benchmark of the time-jerk objective: microseconds per evaluate of the C++ core
 (benchmarks/cpp/bench_objective.cpp, one thread) for k = 3, 5, 7 and N = 25 ... 1600 with 6
 joints, the Python binding's evaluate / evaluate_batch, and the SciPy reference
 (tests/python/reference.py: reference_evaluate, 64 samples per interval for the maxima) on identical

@@ -9,7 +9,7 @@
    same limits; when toppra is installed): certified T against TOPP-RA's duration.
 5. examples/tasks/ur5_glue_seam.toml (per-joint limits, jmax) beside SciPy's SLSQP with finite
    differences on the same objective (log dt in [0.05, 2] x uniform, constraints
-   1 - max/limit >= 0 per joint and limited quantity), the reference of issue 11.
+   1 - max/limit >= 0 per joint and limited quantity), the reference of the SQP engine.
 6. timejerk.pareto(Task.paper(), points=20): wall time, monotonicity of the front.
 
     .venv/bin/python benchmarks/bench_sqp.py [--quick]
@@ -29,7 +29,7 @@ from timing import best_time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BINARY = ROOT / "build" / "cmake" / "bench_gradient"
-TARGET = 8.2075 * 1.0005  # SciPy SLSQP + finite differences on the same objective (issue 11)
+TARGET = 8.2075 * 1.0005  # SciPy SLSQP + finite differences on the same objective
 
 
 def main(quick: bool) -> None:

@@ -23,6 +23,7 @@ void bind_robot(py::module_& m);
 void bind_path(py::module_& m);
 void bind_scurve(py::module_& m);
 void bind_spline(py::module_& m);
+void bind_pieces(py::module_& m);
 void bind_objective(py::module_& m);
 void bind_optimizer(py::module_& m);
 void bind_task(py::module_& m);

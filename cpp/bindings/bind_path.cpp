@@ -66,11 +66,11 @@ Eigen::Quaterniond to_orientation(const py::handle& obj, const std::string& name
     const Eigen::Matrix3d R = to_matrix(obj, name, 3, 3);
     const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (err > 1e-6 || R.determinant() < 0.0)
-      invalid_argument(name, " must be a rotation matrix (orthonormal, det +1); R^T R deviates",
+      argument_error(name, "", "must be a rotation matrix (orthonormal, det +1); R^T R deviates",
                        " from I by ", err, " and det(R) = ", R.determinant());
     return Eigen::Quaterniond(R).normalized();
   }
-  invalid_argument(name, " must be a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w), ",
+  argument_error(name, "", "must be a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w), ",
                    "got an array of shape ", short_repr(py::tuple(arr.attr("shape"))));
 }
 
@@ -243,7 +243,7 @@ void bind_path(py::module_& m) {
                    "a ValueError. At a junction the later segment is used.")
       .def(py::init([](const SegmentIterable& segments) {
              if (py::isinstance<py::str>(segments) || !py::isinstance<py::iterable>(segments))
-               invalid_argument("segments must be an iterable of timejerk.Line and timejerk.Arc, "
+               argument_error("segments", "", "must be an iterable of timejerk.Line and timejerk.Arc, "
                                 "got ", short_repr(segments));
              std::vector<Segment> list;
              for (const py::handle item : segments) {
@@ -252,9 +252,7 @@ void bind_path(py::module_& m) {
                else if (py::isinstance<Arc>(item))
                  list.emplace_back(item.cast<Arc>());
                else
-                 invalid_argument("segment ", list.size() + 1, " (segments[", list.size(),
-                                  "]) must be a timejerk.Line or timejerk.Arc, got ",
-                                  short_repr(item));
+                 argument_error("segment", "", "", list.size() + 1, " (segments[", list.size(), "]) must be a timejerk.Line or timejerk.Arc, got ", short_repr(item));
              }
              py::gil_scoped_release release;
              return Path(std::move(list));

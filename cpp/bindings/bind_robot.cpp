@@ -28,8 +28,7 @@ std::string to_source(const py::handle& source) {
     const py::object path = py::module_::import("os").attr("fspath")(source);
     if (py::isinstance<py::str>(path)) return path.cast<std::string>();
   }
-  invalid_argument("source must be a URDF file path or URDF XML text (str or os.PathLike), got ",
-                   short_repr(source));
+  argument_error("source", "", "must be a URDF file path or URDF XML text (str or os.PathLike), got ", short_repr(source));
 }
 
 using Array = py::array_t<double, py::array::c_style>;
@@ -51,9 +50,7 @@ Array fk(const Robot& robot, const py::handle& q_obj) {
     return out;
   }
   if (arr.ndim() != 1)
-    invalid_argument("q must be a vector of ", robot.dof(), " joint values or an (m, ",
-                     robot.dof(), ") batch, got an array of shape ",
-                     short_repr(py::tuple(arr.attr("shape"))));
+    argument_error("q", "", "must be a vector of ", robot.dof(), " joint values or an (m, ", robot.dof(), ") batch, got an array of shape ", short_repr(py::tuple(arr.attr("shape"))));
   const Eigen::VectorXd q = to_vector(arr, "q", robot.dof());
   Array out({py::ssize_t{4}, py::ssize_t{4}});
   double* data = out.mutable_data();
@@ -108,7 +105,11 @@ an internal lock, so give each thread its own ``copy.copy(robot)`` for parallel 
       .def_static("ur3e", &Robot::ur3e, "The UR3e, from UR's DH table.")
       .def_static("ur5e", &Robot::ur5e, "The UR5e, from UR's DH table.")
       .def_static("ur10e", &Robot::ur10e, "The UR10e, from UR's DH table.")
-      .def_static("ur16e", &Robot::ur16e, "The UR16e, from UR's DH table.");
+      .def_static("ur16e", &Robot::ur16e, "The UR16e, from UR's DH table.")
+      .def_static("builtin_names", &Robot::builtin_names,
+                  "The names of the built-in arms (list of str): ur3 ... ur16e.")
+      .def_static("named", &Robot::named, py::arg("name"),
+                  "The built-in arm `name` (one of builtin_names()); ValueError otherwise.");
 
   robot.def_static(
       "from_urdf",

@@ -2,9 +2,133 @@
 #include "bind_common.hpp"
 
 #include "timejerk/common/errors.hpp"
+#include "timejerk/spline/pieces.hpp"
 #include "timejerk/spline/spline.hpp"
 
+#include <cmath>
+#include <vector>
+
 namespace timejerk::bindings {
+namespace {
+
+// Pieces (count, n_coef) as a C-contiguous float64 array, finite; ValueError naming `pieces`.
+py::array_t<double, py::array::c_style> as_pieces(const py::handle& obj) {
+  auto arr = as_array(obj, "pieces");
+  if (arr.ndim() != 2 || arr.shape(1) < 1 || arr.shape(1) > kBernsteinStride)
+    argument_error("pieces", "", "must be (count, degree + 1) with degree in 0..",
+                   kMaxBernsteinDegree, ", got shape ", short_repr(py::tuple(arr.attr("shape"))));
+  const double* c = arr.data();
+  for (py::ssize_t i = 0; i < arr.size(); ++i)
+    if (!std::isfinite(c[i])) argument_error("pieces", "", "must be finite, got ", c[i]);
+  return arr;
+}
+
+// groups (count,) integers, or none: each piece its own group. Sets group_count.
+std::vector<int> as_groups(const py::object& obj, py::ssize_t count, const py::object& size,
+                           int& group_count) {
+  std::vector<int> out;
+  if (obj.is_none()) {
+    if (!size.is_none()) argument_error("group_count", "", "needs groups");
+    group_count = static_cast<int>(count);
+    return out;
+  }
+  const py::array arr = py::array::ensure(obj);
+  if (!arr || (arr.dtype().kind() != 'i' && arr.dtype().kind() != 'u') || arr.ndim() != 1 ||
+      arr.shape(0) != count)
+    argument_error("groups", "", "must be (", count, ",) integers, got ", short_repr(obj));
+  const auto g = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(arr);
+  out.resize(count);
+  long long top = -1;
+  for (py::ssize_t k = 0; k < count; ++k) {
+    const long long v = g.data()[k];
+    if (v < 0 || v > 1'000'000'000) argument_error("groups", concat("[", k, "]"), "must be >= 0, got ", v);
+    out[k] = static_cast<int>(v);
+    top = std::max(top, v);
+  }
+  group_count = size.is_none() ? static_cast<int>(top + 1) : to_int(size, "group_count");
+  return out;
+}
+
+}  // namespace
+
+// The certified-range kernel (spline/pieces.hpp), one tolerance for every caller.
+void bind_pieces(py::module_& m) {
+  m.attr("CERTIFIED_RELATIVE_TOLERANCE") = kCertifiedRelativeTolerance;
+  m.def(
+      "certified_max_abs",
+      [](const ArrayLike& pieces, const py::object& groups, const py::object& group_count) {
+        const auto arr = as_pieces(pieces);
+        int G = 0;
+        const std::vector<int> g = as_groups(groups, arr.shape(0), group_count, G);
+        std::vector<MaxAbsResult> r;
+        {
+          py::gil_scoped_release release;
+          r = certified_max_abs(arr.data(), static_cast<int>(arr.shape(0)),
+                                static_cast<int>(arr.shape(1)), g.empty() ? nullptr : g.data(), G);
+        }
+        Eigen::VectorXd bound(G), lower(G);
+        for (int k = 0; k < G; ++k) bound[k] = r[k].bound, lower[k] = r[k].lower;
+        return py::make_tuple(bound, lower);
+      },
+      py::arg("pieces"), py::arg("groups") = py::none(), py::arg("group_count") = py::none(),
+      R"doc(
+Certified max |p| over [0, 1] of Bernstein pieces (count, degree + 1), degree 0..7, per group:
+groups (count,) integers (None: each piece its own group), group_count (default max + 1).
+Returns (bound, lower), each (group_count,) in the unit of p: bound is never below the true
+maximum, lower is attained, bound <= lower (1 + CERTIFIED_RELATIVE_TOLERANCE) + 1e-15 (a
+floor for rounding noise). Empty groups: 0.
+)doc");
+  m.def(
+      "certified_range",
+      [](const ArrayLike& pieces, const py::object& groups, const py::object& group_count) {
+        const auto arr = as_pieces(pieces);
+        int G = 0;
+        const std::vector<int> g = as_groups(groups, arr.shape(0), group_count, G);
+        std::vector<RangeResult> r;
+        {
+          py::gil_scoped_release release;
+          r = certified_range(arr.data(), static_cast<int>(arr.shape(0)),
+                              static_cast<int>(arr.shape(1)), g.empty() ? nullptr : g.data(), G);
+        }
+        Eigen::VectorXd lowest(G), highest(G);
+        for (int k = 0; k < G; ++k) lowest[k] = r[k].lowest, highest[k] = r[k].highest;
+        return py::make_tuple(lowest, highest);
+      },
+      py::arg("pieces"), py::arg("groups") = py::none(), py::arg("group_count") = py::none(),
+      R"doc(
+Certified range of Bernstein pieces (count, degree + 1), degree 0..7, per group (as
+certified_max_abs): (lowest, highest), each (group_count,) in the unit of p, with every piece of
+the group within [lowest, highest] over [0, 1], each end within CERTIFIED_RELATIVE_TOLERANCE of
+the group's coefficient span of a value attained. Empty groups: (inf, -inf).
+)doc");
+  m.def(
+      "bernstein_value",
+      [](const ArrayLike& pieces, const ArrayLike& s) {
+        const auto arr = as_pieces(pieces);
+        const Eigen::VectorXd at = to_vector(s, "s", arr.shape(0));
+        const int nc = static_cast<int>(arr.shape(1));
+        Eigen::VectorXd out(at.size());
+        for (Eigen::Index k = 0; k < at.size(); ++k)
+          out[k] = bernstein_value(arr.data() + k * nc, nc, at[k]);
+        return out;
+      },
+      py::arg("pieces"), py::arg("s"),
+      "p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per "
+      "piece (de Casteljau): (count,) in the unit of p.");
+  m.def(
+      "hermite_bernstein",
+      [](const ArrayLike& h, const ArrayLike& start, const ArrayLike& end) {
+        const Eigen::VectorXd hh = to_vector(h, "h", -1, true);
+        const Eigen::MatrixXd a = to_matrix(start, "start"), b = to_matrix(end, "end");
+        py::gil_scoped_release release;
+        return RowMatrixXd(hermite_bernstein(hh, a, b));
+      },
+      py::arg("h"), py::arg("start"), py::arg("end"), R"doc(
+Bernstein coefficients (count, 2m+2) on [0, 1] of the degree-(2m+1) polynomials matching the
+value and time derivatives 0..m at both ends of intervals of length h (count,) [s]: start, end
+(count, m+1) [unit/s^r], m in 0..3 (the quintic of a position, velocity, acceleration: m = 2).
+)doc");
+}
 
 void bind_spline(py::module_& m) {
   py::class_<JointSpline>(m, "JointSpline", R"doc(
@@ -63,6 +187,13 @@ time (Bernstein convex hulls with branch and bound), not sampled.
            "Certified max over [0, T] of |d^derivative q / dt^derivative| per joint (n,) "
            "[rad/s^d], derivative in 0..3: never below the true maximum, at most 1e-6 relative "
            "above it.")
+      .def("position_range",
+           [](const JointSpline& s) {
+             py::gil_scoped_release release;
+             return s.position_range();
+           },
+           "(n, 2) certified lowest and highest position per joint over [0, T] [rad] "
+           "(certified_range over the spline's pieces).")
       .def("bernstein",
            [](const JointSpline& s, const IntLike& joint, const IntLike& segment,
               const IntLike& derivative) {

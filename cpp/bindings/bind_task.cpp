@@ -1,7 +1,7 @@
 // timejerk.Task (the planning task and its waypoints), timejerk.Trajectory with its samples and
 // check, and the planner behind timejerk.optimize (PlanOptions, Result, _core.optimize).
-// Task.from_toml / to_toml are attached in Python (timejerk.taskfile): the core does not know
-// the layer above it.
+// Task files are read and written by timejerk.taskfile (load_task, dump_task): the core does not
+// know the layer above it.
 #include "bind_common.hpp"
 #include "bind_optimizer.hpp"
 #include "bind_swarm_options.hpp"
@@ -43,8 +43,12 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.amax = to_vector(value, "amax");
   } else if (name == "jmax") {
     s.jmax = value.is_none() ? std::nullopt : std::optional(to_vector(value, "jmax"));
+  } else if (name == "position_limits") {
+    s.position_limits = value.is_none()
+                            ? std::nullopt
+                            : std::optional<Eigen::MatrixX2d>(to_matrix(value, name, -1, 2, true));
   } else {
-    invalid_argument("unknown Task setting '", name, "'");
+    argument_message(name, "unknown Task setting '", name, "'");
   }
 }
 
@@ -53,7 +57,7 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
 template <typename T>
 T cast_or_raise(const py::handle& value, const std::string& name, const char* type) {
   if (!py::isinstance<T>(value))
-    invalid_argument(name, " must be a ", type, ", got ", short_repr(value));
+    argument_error(name, "", "must be a ", type, ", got ", short_repr(value));
   return value.cast<T>();
 }
 
@@ -83,7 +87,8 @@ std::string task_signature() {
                 ", duration=", f(d.duration), ", accel_fraction=", f(d.accel_fraction),
                 ",\n     jerk_fraction=", f(d.jerk_fraction), ", vmax=", f(d.vmax[0]),
                 ", amax=", f(d.amax[0]), ", jmax=None, a=", f(d.a), ", b=", f(d.b),
-                ", degree=", d.degree, ",\n     max_joint_step=", f(d.max_joint_step), ")");
+                ", degree=", d.degree, ",\n     max_joint_step=", f(d.max_joint_step),
+                ", position_limits=None)");
 }
 
 // Task.from_joint_path: vmax defaults to the robot's URDF velocity limits; amax is required
@@ -158,7 +163,9 @@ the joint and the jump, and the error's fields waypoint, joint and segment give 
 initial_configuration (n,) [rad] picks the IK branch; intervals N; duration T_uniform [s];
 accel_fraction, jerk_fraction: the S-curve's shape (see SCurve.with_duration); vmax [rad/s],
 amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or one per joint; a, b: the
-fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad].
+fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad];
+position_limits: None or (n, 2) lower, upper [rad] beside the robot's (the tighter applies, to
+the waypoints and to Trajectory.check; +-inf: none).
 )doc")
                .c_str())
       .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
@@ -169,7 +176,7 @@ A joint-space task: the waypoints are given (no Cartesian path, no IK).
 Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
                      vmax=..., amax=...,
                      jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=pi/2,
-                     accel_fraction=0.25, jerk_fraction=1/3)
+                     accel_fraction=0.25, jerk_fraction=1/3, position_limits=None)
 
 waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
 rad; a stream holding still) are merged, keeping the first of each run and its time, as
@@ -184,7 +191,8 @@ so that the motion starts and ends smoothly however dense the waypoints; times (
 waypoints' given times (strictly increasing), shape it instead. duration: its total T
 [s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
 T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
-jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_scale or
+jmax [rad/s^3] or None: one number or one per joint; position_limits: None or (n, 2) [rad]
+beside the robot's (e.g. joint_limits.yaml's; the tighter applies). The task has no path, time_scale or
 arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
 waypoint, one outside the position limits or a step larger than max_joint_step (naming the
 waypoint and the joint).
@@ -258,6 +266,10 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly("amax", &Task::amax, "(n,) joint acceleration limits [rad/s^2].")
       .def_property_readonly("jmax", [](const Task& t) { return optional_vector(t.jmax()); },
                              "(n,) joint jerk limits [rad/s^3], or None.")
+      .def_property_readonly("position_limits", &Task::position_limits,
+                             "(n, 2) the position limits that apply [rad]: the tighter of the "
+                             "robot's and the position_limits setting, +-inf where neither has "
+                             "one.")
       .def_property_readonly("a", [](const Task& t) { return t.settings().a; },
                              "Weight of the total time T in the fitness.")
       .def_property_readonly("b", [](const Task& t) { return t.settings().b; },
@@ -298,6 +310,7 @@ accel_fraction, jerk_fraction, max_joint_step).
 }
 
 void bind_trajectory(py::module_& m) {
+  m.attr("END_STEP_TOLERANCE") = kEndStepTolerance;
   py::class_<TrajectorySamples>(m, "TrajectorySamples",
                                 "A trajectory sampled at a fixed rate (Trajectory.sample).")
       .def_readonly("t", &TrajectorySamples::t, "(m,) sample times [s].")
@@ -307,10 +320,9 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("qddd", &TrajectorySamples::qddd, "(m, n) joint jerks [rad/s^3].")
       .def("__len__", [](const TrajectorySamples& s) { return s.t.size(); });
 
-  auto check =
-      py::class_<TrajectoryCheck>(m, "TrajectoryCheck",
+  py::class_<TrajectoryCheck>(m, "TrajectoryCheck",
                                   "What Trajectory.check found (the check made before every export).")
-      .def_readonly("rate", &TrajectoryCheck::rate, "Sampling rate [Hz].")
+      .def_readonly("rate_hz", &TrajectoryCheck::rate_hz, "Sampling rate [Hz].")
       .def_readonly("sampled_max_velocity", &TrajectoryCheck::sampled_max_velocity,
                     "(n,) max |q'| over the samples [rad/s].")
       .def_readonly("sampled_max_acceleration", &TrajectoryCheck::sampled_max_acceleration,
@@ -322,8 +334,15 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("end_acceleration_step", &TrajectoryCheck::end_acceleration_step,
                     "(n,) max |q''| at t = 0 and T [rad/s^2]: a step from rest (unbounded jerk; "
                     "nonzero for degree 3, whose spline clamps only the velocity).")
+      .def_readonly("position_range", &TrajectoryCheck::position_range,
+                    "(n, 2) certified lowest and highest position per joint over [0, T] [rad].")
+      .def_readonly("position_limits", &TrajectoryCheck::position_limits,
+                    "(n, 2) the position limits checked [rad] (Task.position_limits).")
+      .def_readonly("within_position_limits", &TrajectoryCheck::within_position_limits,
+                    "position_range lies within position_limits (part of within_limits).")
       .def_readonly("within_limits", &TrajectoryCheck::within_limits,
-                    "The certified maxima (hence every sample) are within the task's limits and, "
+                    "Every limit of the task holds: the certified maxima (hence every sample) "
+                    "within vmax, amax (and jmax), position_range within position_limits and, "
                     "with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).")
       .def_readonly("max_position_deviation", &TrajectoryCheck::max_position_deviation,
                     "Max distance of the executed tool position from the path [m] (0 for a "
@@ -376,11 +395,6 @@ deviation of the executed tool path FK(q(t)) from the task's Cartesian path betw
         return concat("Trajectory(duration=", t.duration(), ", intervals=", t.dt().size(),
                       ", degree=", t.degree(), ")");
       });
-  // after Trajectory, so that the signature names its type
-  check.def_property_readonly(
-      "trajectory", [](const TrajectoryCheck& c) { return *c.trajectory; },
-      "The Trajectory that was checked (TrajectoryCheck.controller, attached in Python, "
-      "certifies what a controller executes from it).");
 }
 
 void bind_planner(py::module_& m) {
@@ -441,7 +455,9 @@ void bind_planner(py::module_& m) {
       .def_readonly("swarm", &Result::swarm,
                     "The search's SwarmResult: x = dt, status, iterations, evaluations, "
                     "history, seed (uniform: x = the uniform dt, 1 evaluation).")
-      .def_property_readonly("dt", &Result::dt, "(N,) the best interval lengths [s] (= swarm.x).")
+      .def_property_readonly("dt", &Result::dt,
+                             "(N,) the planned interval lengths [s] (the trajectory's, for every "
+                             "method).")
       .def_readonly("evaluation", &Result::evaluation, "The Evaluation of dt.")
       .def_property_readonly("total_time", [](const Result& r) { return r.evaluation.total_time; },
                              "T = sum(dt) [s].")

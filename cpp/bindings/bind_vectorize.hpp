@@ -44,7 +44,7 @@ py::array_t<double> vectorize(const py::handle& arg, const std::string& name,
   const double* x = in.data();
   double* y = out.mutable_data();
   const py::ssize_t count = in.size();
-  std::string error;
+  std::string error, element;
   {
     py::gil_scoped_release release;
     for (py::ssize_t i = 0; i < count; ++i) {
@@ -52,13 +52,19 @@ py::array_t<double> vectorize(const py::handle& arg, const std::string& name,
         fill(x[i], y + i * block);
       } catch (const std::invalid_argument& e) {
         error = e.what();
+        element = index_text(i, shape);
         if (!shape.empty() && error.rfind(name + " ", 0) == 0)
-          error = name + index_text(i, shape) + error.substr(name.size());
+          error = name + element + error.substr(name.size());
         break;
       }
     }
   }
-  if (!error.empty()) throw std::invalid_argument(error);
+  if (!error.empty()) {  // the element of the batch that failed, in the message and the fields
+    const std::string head = name + (shape.empty() ? "" : element) + " ";
+    const bool named = error.rfind(head, 0) == 0;
+    throw ArgumentError(error, ArgumentError("", name, shape.empty() ? "" : element,
+                                             named ? error.substr(head.size()) : error));
+  }
   return out;
 }
 

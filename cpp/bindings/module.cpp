@@ -96,7 +96,8 @@ void check_python_signals() {
 
 PYBIND11_MODULE(_core, m) {
   using namespace timejerk::bindings;
-  m.doc() = "timejerk's C++ core: kinematics, path, S-curve, splines, objective and PSO/HPSO.";
+  m.doc() = "timejerk's C++ core: kinematics, path, S-curve, splines and their certified bounds, "
+            "objective, PSO/HPSO, the SQP planner and the trajectory check.";
   m.attr("__version__") = timejerk::version;
   bind_errors(m);
   timejerk::set_interrupt_check(&check_python_signals);
@@ -104,6 +105,7 @@ PYBIND11_MODULE(_core, m) {
   bind_path(m);
   bind_scurve(m);
   bind_spline(m);
+  bind_pieces(m);
   bind_objective(m);
   bind_sqp(m);  // before the planner, whose PlanOptions holds an SqpOptions
   bind_optimizer(m);

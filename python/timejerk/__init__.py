@@ -46,8 +46,8 @@ from timejerk._core import (
     __version__,
     sqp_minimize,
 )
+from timejerk.errors import ControllerLimitError, PositionLimitError, TrajectoryLimitError
 from timejerk.io.export import (
-    TrajectoryLimitError,
     export_csv,
     export_json,
     export_urscript,
@@ -56,28 +56,20 @@ from timejerk.io.export import (
 )
 from timejerk.pareto import ParetoPoint, pareto
 from timejerk.planning import optimize
-from timejerk.certify.controller import certify_controller as _certify_controller
-from timejerk.retime import PositionLimitError, load_joint_path, retime
+from timejerk.certify.controller import certify_controller
+from timejerk.retime import load_joint_path, retime
 from timejerk.io.ros import export_bag, export_ros_yaml
 from timejerk.taskfile import TaskFile, dump_task, load_task, load_task_file
-
-# The task-file methods of Task live here, above the core: the core does not import Python.
-Task.from_toml = staticmethod(load_task)
-Task.from_toml.__doc__ = ("Task.from_toml(path) -> Task: the task of a TOML task file (format: "
-                          "timejerk.taskfile); ValueError naming the key for a malformed file.")
-Task.to_toml = dump_task
-# What a controller executes from a checked trajectory (timejerk.certify.controller), likewise above it.
-TrajectoryCheck.controller = property(
-    lambda check: _certify_controller(check.trajectory),
-    doc="What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots "
-        "(quintic): a timejerk.certify.controller.ControllerCertificate, computed on access.")
 
 __all__ = [
     "Arc",
     "ArgumentError",
     "BoundaryHandling",
+    "certify_controller",
+    "ControllerLimitError",
     "ConstraintHandling",
     "CrossoverWeights",
+    "dump_task",
     "Error",
     "Evaluation",
     "EvaluationBatch",
@@ -92,6 +84,7 @@ __all__ = [
     "JointType",
     "Line",
     "load_joint_path",
+    "load_task",
     "load_task_file",
     "load_trajectory_json",
     "Method",

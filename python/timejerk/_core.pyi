@@ -1,5 +1,5 @@
 """
-timejerk's C++ core: kinematics, path, S-curve, splines, objective and PSO/HPSO.
+timejerk's C++ core: kinematics, path, S-curve, splines and their certified bounds, objective, PSO/HPSO, the SQP planner and the trajectory check.
 """
 from __future__ import annotations
 import collections.abc
@@ -7,9 +7,8 @@ import enum
 import numpy
 import numpy.typing
 import os
-import pathlib
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'hermite_bernstein', 'optimize', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -59,6 +58,11 @@ class Robot:
     an internal lock, so give each thread its own ``copy.copy(robot)`` for parallel speed.
     """
     @staticmethod
+    def builtin_names() -> list[str]:
+        """
+        The names of the built-in arms (list of str): ur3 ... ur16e.
+        """
+    @staticmethod
     def from_urdf(source: str | os.PathLike[str], base: str, tip: str) -> Robot:
         """
         The chain from link ``base`` to link ``tip`` of a URDF.
@@ -68,6 +72,11 @@ class Robot:
         (continuous joints: -inf, inf), velocities [rad/s] or [m/s] (0 or missing: inf). Raises
         ValueError for an unreadable file, malformed XML/URDF (including loops), an unknown link, a tip
         not below the base, or a floating, planar or mimic joint; urdfdom prints nothing.
+        """
+    @staticmethod
+    def named(name: str) -> Robot:
+        """
+        The built-in arm `name` (one of builtin_names()); ValueError otherwise.
         """
     @staticmethod
     def ur10() -> Robot:
@@ -557,6 +566,10 @@ class JointSpline:
     def max_abs(self, derivative: typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Certified max over [0, T] of |d^derivative q / dt^derivative| per joint (n,) [rad/s^d], derivative in 0..3: never below the true maximum, at most 1e-6 relative above it.
+        """
+    def position_range(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (n, 2) certified lowest and highest position per joint over [0, T] [rad] (certified_range over the spline's pieces).
         """
     @property
     def degree(self) -> int:
@@ -1422,7 +1435,7 @@ class Task:
         Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
                              vmax=..., amax=...,
                              jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=pi/2,
-                             accel_fraction=0.25, jerk_fraction=1/3)
+                             accel_fraction=0.25, jerk_fraction=1/3, position_limits=None)
         
         waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
         rad; a stream holding still) are merged, keeping the first of each run and its time, as
@@ -1437,15 +1450,11 @@ class Task:
         waypoints' given times (strictly increasing), shape it instead. duration: its total T
         [s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
         T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
-        jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_scale or
+        jmax [rad/s^3] or None: one number or one per joint; position_limits: None or (n, 2) [rad]
+        beside the robot's (e.g. joint_limits.yaml's; the tighter applies). The task has no path, time_scale or
         arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
         waypoint, one outside the position limits or a step larger than max_joint_step (naming the
         waypoint and the joint).
-        """
-    @staticmethod
-    def from_toml(path: str | pathlib.Path) -> _core.Task:
-        """
-        Task.from_toml(path) -> Task: the task of a TOML task file (format: timejerk.taskfile); ValueError naming the key for a malformed file.
         """
     @staticmethod
     def paper() -> Task:
@@ -1460,17 +1469,6 @@ class Task:
         Length 1.607 m, cruise speed 0.107 m/s; the uniform trajectory is feasible with its peak joint
         acceleration at about two thirds of amax.
         """
-    @staticmethod
-    def to_toml(task: _core.Task, *, optimizer: dict[str, typing.Any] | None = None, robot: dict[str, str] | None = None, header: str = '') -> str:
-        """
-        The task file text of `task`.
-        
-            optimizer: an ``[optimizer]`` table (timejerk.optimize keywords; None: no table, the
-            defaults apply). robot: the ``[robot]`` table without initial_configuration (required for a
-            URDF robot: ``{"urdf": path, "base": link, "tip": link}``; default ``{"model": name}``).
-            header: text written first as ``#`` comments.
-            
-        """
     def __copy__(self) -> Task:
         ...
     def __deepcopy__(self, memo: dict) -> Task:
@@ -1479,12 +1477,14 @@ class Task:
         """
         Task(robot, path, initial_configuration, *, intervals=100, duration=20.0, accel_fraction=0.25,
              jerk_fraction=0.3333333333333333, vmax=1.0, amax=2.0, jmax=None, a=0.9, b=0.1, degree=7,
-             max_joint_step=0.25)
+             max_joint_step=0.25, position_limits=None)
         
         initial_configuration (n,) [rad] picks the IK branch; intervals N; duration T_uniform [s];
         accel_fraction, jerk_fraction: the S-curve's shape (see SCurve.with_duration); vmax [rad/s],
         amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or one per joint; a, b: the
-        fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad].
+        fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad];
+        position_limits: None or (n, 2) lower, upper [rad] beside the robot's (the tighter applies, to
+        the waypoints and to Trajectory.check; +-inf: none).
         """
     def __repr__(self) -> str:
         ...
@@ -1576,6 +1576,11 @@ class Task:
         The Cartesian path (None for a joint-space task).
         """
     @property
+    def position_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (n, 2) the position limits that apply [rad]: the tighter of the robot's and the position_limits setting, +-inf where neither has one.
+        """
+    @property
     def robot(self) -> typing.Any:
         """
         The robot (None for a joint-space task without one).
@@ -1646,11 +1651,6 @@ class TrajectoryCheck:
         The Evaluation at dt: maxima certified over continuous time.
         """
     @property
-    def controller(self):
-        """
-        What ros2_controllers' joint_trajectory_controller executes from the waypoints as knots (quintic): a timejerk.certify.controller.ControllerCertificate, computed on access.
-        """
-    @property
     def end_acceleration_step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) max |q''| at t = 0 and T [rad/s^2]: a step from rest (unbounded jerk; nonzero for degree 3, whose spline clamps only the velocity).
@@ -1666,7 +1666,17 @@ class TrajectoryCheck:
         Max distance of the executed tool position from the path [m] (0 for a joint-space task: it has no path).
         """
     @property
-    def rate(self) -> float:
+    def position_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (n, 2) the position limits checked [rad] (Task.position_limits).
+        """
+    @property
+    def position_range(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (n, 2) certified lowest and highest position per joint over [0, T] [rad].
+        """
+    @property
+    def rate_hz(self) -> float:
         """
         Sampling rate [Hz].
         """
@@ -1686,14 +1696,14 @@ class TrajectoryCheck:
         (n,) max |q'| over the samples [rad/s].
         """
     @property
-    def trajectory(self) -> Trajectory:
-        """
-        The Trajectory that was checked (TrajectoryCheck.controller, attached in Python, certifies what a controller executes from it).
-        """
-    @property
     def within_limits(self) -> bool:
         """
-        The certified maxima (hence every sample) are within the task's limits and, with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).
+        Every limit of the task holds: the certified maxima (hence every sample) within vmax, amax (and jmax), position_range within position_limits and, with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).
+        """
+    @property
+    def within_position_limits(self) -> bool:
+        """
+        position_range lies within position_limits (part of within_limits).
         """
     @property
     def worst_time(self) -> float:
@@ -1827,7 +1837,7 @@ class Result:
     @property
     def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (N,) the best interval lengths [s] (= swarm.x).
+        (N,) the planned interval lengths [s] (the trajectory's, for every method).
         """
     @property
     def evaluation(self) -> Evaluation:
@@ -1909,6 +1919,31 @@ class Result:
         """
         Wall time of the whole plan (search, evaluation, trajectory) [s].
         """
+def bernstein_value(pieces: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per piece (de Casteljau): (count,) in the unit of p.
+    """
+def certified_max_abs(pieces: numpy.typing.ArrayLike, groups: typing.Any = None, group_count: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    Certified max |p| over [0, 1] of Bernstein pieces (count, degree + 1), degree 0..7, per group:
+    groups (count,) integers (None: each piece its own group), group_count (default max + 1).
+    Returns (bound, lower), each (group_count,) in the unit of p: bound is never below the true
+    maximum, lower is attained, bound <= lower (1 + CERTIFIED_RELATIVE_TOLERANCE) + 1e-15 (a
+    floor for rounding noise). Empty groups: 0.
+    """
+def certified_range(pieces: numpy.typing.ArrayLike, groups: typing.Any = None, group_count: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    Certified range of Bernstein pieces (count, degree + 1), degree 0..7, per group (as
+    certified_max_abs): (lowest, highest), each (group_count,) in the unit of p, with every piece of
+    the group within [lowest, highest] over [0, 1], each end within CERTIFIED_RELATIVE_TOLERANCE of
+    the group's coefficient span of a value attained. Empty groups: (inf, -inf).
+    """
+def hermite_bernstein(h: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Bernstein coefficients (count, 2m+2) on [0, 1] of the degree-(2m+1) polynomials matching the
+    value and time derivatives 0..m at both ends of intervals of length h (count,) [s]: start, end
+    (count, m+1) [unit/s^r], m in 0..3 (the quintic of a position, velocity, acceleration: m = 2).
+    """
 def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> Result:
     """
     The engine behind timejerk.optimize: minimise task's time-jerk objective over dt in
@@ -1923,6 +1958,8 @@ def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, op
     segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
     feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.
     """
+CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
 DUPLICATE_TOLERANCE: float = 1e-12
+END_STEP_TOLERANCE: float = 1e-09
 JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
 __version__: str

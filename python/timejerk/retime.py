@@ -7,11 +7,9 @@ through every waypoint, with its limits certified over continuous time, and its 
 certified to stay within the robot's (and joint_limits.yaml's) position limits between the
 waypoints too (else ``PositionLimitError`` naming the joint and by how much).
 
-Limits, per joint, from the first source that has one: the argument (one number or one per
-joint), MoveIt's joint_limits.yaml (``joint_limits=``), the URDF's ``<limit velocity>``
-(velocity only). The velocity and acceleration scaling factors (MoveIt's; default the file's
-``default_*_scaling_factor``, else 1) multiply the velocity and acceleration limits whatever
-their source; jerk limits are not scaled.
+Limits, per joint, resolved once by timejerk.limits.resolve (the argument, MoveIt's
+joint_limits.yaml (``joint_limits=``), the URDF, scaled like MoveIt) into the Task, whose
+limits the check and every export then use.
 """
 
 from __future__ import annotations
@@ -23,16 +21,14 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from timejerk import _core
-from timejerk.certify import controller as ctl
-from timejerk.io.files import shown
-from timejerk.io.joint_limits import JointLimits, joint_limits_of
-from timejerk.io.joint_limits import position_limits as joint_position_limits
+from timejerk import _core, limits
+from timejerk.errors import PositionLimitError, leaves
+from timejerk.io.joint_limits import JointLimits
 from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
+from timejerk.planning import optimize
 
-NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
-DEFAULT_METHOD = "sqp" if "sqp" in _core.Method.__members__ else "hpso"
+DEFAULT_METHOD = _core.PlanOptions().method.name  # the core's default
 
 
 class JointTask(NamedTuple):
@@ -42,10 +38,6 @@ class JointTask(NamedTuple):
     task: _core.Task
     limits: JointLimits | None
     timed: bool
-
-
-class PositionLimitError(_core.Error):
-    """The retimed trajectory leaves a joint's position limits between the waypoints."""
 
 
 MAX_WAYPOINTS = 100_001  # a task's N <= 100,000 intervals (Task.from_joint_path's bound)
@@ -93,61 +85,6 @@ def _ordered(path: JointPath, robot: _core.Robot | None) -> tuple[np.ndarray, li
     return path.positions[:, [index[name] for name in names]], names
 
 
-def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
-    if value is None:
-        return None
-    try:
-        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be one number or {n} numbers, got {shown(value)}") from None
-    if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
-        raise ValueError(f"{name} must be > 0, got {shown(value)}")
-    return arr
-
-
-def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None,
-                   amax=None, jmax=None, joint_limits: Any = None,
-                   velocity_scaling: float | None = None,
-                   acceleration_scaling: float | None = None, urdf: str | None = None
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, JointLimits | None]:
-    """(vmax, amax, jmax or None, the JointLimits read) per joint, from the sources in the
-    module docstring's order; ValueError naming the joint that has no velocity or
-    acceleration limit from any of them."""
-    n = len(names)
-    file = joint_limits_of(joint_limits, names, urdf, velocity_scaling=velocity_scaling,
-                           acceleration_scaling=acceleration_scaling)
-    from timejerk.io.joint_limits import scaling
-
-    v_scale = file.velocity_scaling if file else scaling("velocity_scaling", velocity_scaling, 1)
-    a_scale = file.acceleration_scaling if file else scaling("acceleration_scaling",
-                                                             acceleration_scaling, 1)
-    out = []
-    for quantity, given, scale, from_file, fallback in (
-            ("vmax", vmax, v_scale, None if file is None else file.vmax / v_scale,
-             None if robot is None else robot.velocity_limits),
-            ("amax", amax, a_scale, None if file is None else file.amax / a_scale, None),
-            ("jmax", jmax, 1.0, None if file is None else file.jmax, None)):
-        limit = np.full(n, math.inf)
-        given = _per_joint(quantity, given, n)
-        for source in (fallback, from_file, given):  # later sources win
-            if source is not None:
-                limit = np.where(np.isfinite(source), source, limit)
-        limit = limit * scale
-        if quantity != "jmax":
-            missing = np.flatnonzero(~np.isfinite(limit))
-            if len(missing):
-                j = missing[0]
-                raise ValueError(f"{quantity}: no {'velocity' if quantity == 'vmax' else 'acceleration'}"
-                                 f" limit for joint {j + 1} ({names[j]}): give {quantity} or "
-                                 f"has_{'velocity' if quantity == 'vmax' else 'acceleration'}"
-                                 "_limits in joint_limits.yaml")
-        out.append(limit)
-    jerk = out[2] if np.isfinite(out[2]).any() else None
-    if jerk is not None:
-        jerk = np.where(np.isfinite(jerk), jerk, NO_JERK_LIMIT)
-    return out[0], out[1], jerk, file
-
-
 def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vmax=None,
                amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
                joint_limits: Any = None, velocity_scaling: float | None = None,
@@ -173,14 +110,14 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                          "reduce_tolerance= (--reduce-tolerance on the command line) [rad]")
     if times is not None and not np.all(np.diff(times) > 0):
         times = None  # repeated stamps (a JointState stream): the S-curve shape instead
-    vmax, amax, jmax, file = resolve_limits(
+    resolved = limits.resolve(
         names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
     step = max_joint_step if max_joint_step is not None else math.inf
-    task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
-                                      amax=amax, jmax=jmax, a=a, b=b, degree=degree,
+    task = _core.Task.from_joint_path(positions, robot, names, duration, times,
+                                      **resolved.task_settings(), a=a, b=b, degree=degree,
                                       max_joint_step=step)
-    return JointTask(task, file, times is not None)
+    return JointTask(task, resolved.file, times is not None)
 
 
 def _is_sqp(method: Any) -> bool:
@@ -197,8 +134,6 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
     Neither wins everywhere on joint paths: on benchmarks/bench_retime.py SLSQP reaches 0.99x
     TOPP-RA's duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG
     1.02x on the Panda path where SLSQP stops in a local optimum at 1.6x."""
-    from timejerk.planning import optimize
-
     runs = [optimize(task, method, sqp=_core.SqpOptions(
         algorithm=_core.SqpAlgorithm.auglag_lbfgs), **optimizer)]
     if task.intervals <= SLSQP_MAX_INTERVALS:
@@ -206,21 +141,17 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
     return min(runs, key=lambda r: (not r.feasible, r.total_time))
 
 
-def position_limits(task: _core.Task, file: JointLimits | None) -> tuple[np.ndarray, np.ndarray]:
-    """(lower, upper) (n,) [rad]: the robot's and the file's, whichever is tighter."""
-    return joint_position_limits(task.joint_names, task.robot, file)
-
-
-def check_position_limits(result: Any, lower: np.ndarray, upper: np.ndarray,
-                          joint_names: Sequence[str] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """The certified (lowest, highest) positions of the trajectory; PositionLimitError naming
-    every joint that leaves [lower, upper] and by how much."""
-    lowest, highest = ctl.position_range(result)
-    found = ctl.position_violations(lowest, highest, lower, upper, joint_names)
-    if found:
+def check_position_limits(result: Any) -> _core.TrajectoryCheck:
+    """The trajectory's check (Trajectory.check); PositionLimitError naming every joint whose
+    certified position range leaves the task's position limits, and by how much."""
+    checked = result.trajectory.check()
+    if not checked.within_position_limits:
+        lohi, limits_ = checked.position_range, checked.position_limits
+        found = leaves(lohi[:, 0], lohi[:, 1], limits_[:, 0], limits_[:, 1],
+                       result.trajectory.task.joint_names)
         raise PositionLimitError("the retimed trajectory leaves its position limits between "
                                  "waypoints: " + "; ".join(found))
-    return lowest, highest
+    return checked
 
 
 def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_METHOD,
@@ -248,9 +179,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     S-curve; only the geometry is kept either way. topic: the bag's JointTrajectory or
     JointState topic (needed when a bag has several).
     """
-    from timejerk.planning import optimize
-
-    task, file, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
+    task, _, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
                                jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,
                                velocity_scaling=velocity_scaling,
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
@@ -260,8 +189,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
         result = _time_alone(task, method, optimizer)
     else:
         result = optimize(task, method, **optimizer)
-    lower, upper = position_limits(task, file)
-    check_position_limits(result, lower, upper, task.joint_names)
+    check_position_limits(result)
     return result
 
 

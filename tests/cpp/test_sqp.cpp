@@ -141,7 +141,7 @@ TEST(SqpPlanner, PlansThePaperTaskToTheOptimumCertifiedFeasible) {
   EXPECT_EQ(r.sqp.status, SqpStatus::converged) << r.sqp.message;
   EXPECT_TRUE(r.evaluation.feasible);
   EXPECT_TRUE(timejerk::check_trajectory(r.trajectory).within_limits);
-  // SciPy SLSQP with finite differences on the same objective: 8.2075 (issue 11).
+  // SciPy SLSQP with finite differences on the same objective: 8.2075.
   EXPECT_LT(r.evaluation.fitness, 8.2075 * 1.0005);
   EXPECT_EQ(r.swarm.evaluations, r.sqp.evaluations);
   EXPECT_EQ(r.swarm.history.size(), r.sqp.history.size());

@@ -170,7 +170,7 @@ def test_plan_the_paper_task_with_its_full_budget(capsys, tmp_path, paper):
     uniform = paper.objective.evaluate(paper.uniform_dt)
     assert meta["evaluations"] == 100 * 400 and meta["feasible"]
     assert meta["fitness"] < uniform.fitness and meta["total_time"] < 20.0
-    reference = timejerk.optimize(paper, seed=0)  # the file's [optimizer] is Table I, seed 0
+    reference = timejerk.optimize(paper, "hpso", seed=0)  # the file's [optimizer]: Table I, seed 0
     assert meta["fitness"] == reference.fitness
 
 

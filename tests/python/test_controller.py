@@ -1,5 +1,6 @@
 """The executed-curve certificates of timejerk.certify.controller against dense sampling of the
-controller's own formulas, closed forms and the C++ core's certified maxima."""
+controller's own formulas, closed forms and the C++ core's certified maxima; the core's
+certified-range kernel against closed forms and an independent NumPy branch and bound."""
 
 import math
 
@@ -9,9 +10,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.polynomial import polynomial as P
 
+import bernstein_reference as bz
 import timejerk as tj
-from timejerk.certify import _bernstein as bz
+from timejerk import _core
 from timejerk.certify import controller as ctl
+from timejerk.errors import leaves
+
+TOL = _core.CERTIFIED_RELATIVE_TOLERANCE
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +30,7 @@ def _random_spline(seed, degree=7, m=6, n=3):
     return tj.JointSpline(q, np.round(rng.uniform(0.3, 1.2, m - 1), 3), degree)  # whole ms
 
 
-# ---- Bernstein tools ----
+# ---- the certified-range kernel and the Bernstein tools ----
 
 @settings(max_examples=40, deadline=None)
 @given(st.integers(0, 2**32 - 1), st.sampled_from([1, 3, 5, 7]))
@@ -37,18 +42,20 @@ def test_hermite_bernstein_is_the_polynomial_with_those_end_derivatives(seed, de
     ders = [P.polyder(c, r) if r else c for r in range(m + 1)]
     start = np.array([P.polyval(0.0, d) for d in ders])
     end = np.array([P.polyval(h, d) for d in ders])
-    b = bz.hermite_bernstein(np.array(h), start, end)
+    b = np.asarray(_core.hermite_bernstein([h], start[None], end[None]))[0]
+    np.testing.assert_allclose(b, bz.hermite_bernstein(np.array(h), start, end),
+                               rtol=1e-12, atol=1e-12 * np.abs(b).max())
     s = np.linspace(0, 1, 33)
-    got = bz.value(np.tile(b, (len(s), 1)), s)
+    got = _core.bernstein_value(np.tile(b, (len(s), 1)), s)
     assert np.allclose(got, P.polyval(s * h, c), atol=1e-9 * (1 + np.abs(c).sum() * h**degree))
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.integers(0, 2**32 - 1), st.integers(2, 7))
-def test_max_abs_bounds_the_closed_form_maximum_tightly(seed, degree):
+@given(st.integers(0, 2**32 - 1), st.integers(1, 7))
+def test_max_abs_and_the_range_bound_the_closed_form_extrema_tightly(seed, degree):
     rng = np.random.default_rng(seed)
     b = rng.normal(size=(3, degree + 1))
-    upper, lower = bz.max_abs(b, np.zeros(3, dtype=int), 1, rtol=1e-10)
+    upper, lower = _core.certified_max_abs(b, np.zeros(3, dtype=int))
     # closed form: |p| is largest at an end or where p' = 0 (roots of the power form)
     truth = 0.0
     for row in b:
@@ -58,18 +65,52 @@ def test_max_abs_bounds_the_closed_form_maximum_tightly(seed, degree):
                 and 0 <= r.real <= 1] if degree > 1 else []
         truth = max(truth, *(abs(P.polyval(s, power)) for s in [0.0, 1.0, *crit]))
     assert upper[0] >= truth * (1 - 1e-12)
-    assert upper[0] <= truth * (1 + 1e-8) + 1e-14
+    assert upper[0] <= truth * (1 + TOL) + 1e-14
     assert lower[0] <= truth * (1 + 1e-12)
+    # the range: dense samples lie within it, its ends within the tolerance of the span
+    s = np.linspace(0, 1, 4001)
+    values = np.concatenate([_core.bernstein_value(np.repeat(row[None], len(s), 0), s)
+                             for row in b])
+    lowest, highest = _core.certified_range(b, np.zeros(3, dtype=int))
+    span = b.max() - b.min()
+    assert lowest[0] <= values.min() and highest[0] >= values.max()
+    ref_lo, ref_hi = bz.value_range(b, np.zeros(3, dtype=int), 1, rtol=1e-12)
+    assert ref_lo[0] - TOL * span - 1e-14 <= lowest[0] <= ref_lo[0] + 1e-12 * span
+    assert ref_hi[0] - 1e-12 * span <= highest[0] <= ref_hi[0] + TOL * span + 1e-14
 
 
-def test_split_and_elevate_keep_the_polynomial():
+def test_the_kernel_groups_pieces_and_checks_its_inputs():
+    rng = np.random.default_rng(7)
+    b = rng.normal(size=(500, 6))
+    groups = rng.integers(0, 9, 500)
+    upper, lower = _core.certified_max_abs(b, groups, 10)  # group 9 has no piece
+    ref_up, ref_low = bz.max_abs(b, groups, 10, rtol=1e-12)
+    assert np.all(upper >= ref_low) and np.all(upper <= ref_up * (1 + TOL) + 1e-14)
+    assert upper[9] == lower[9] == 0.0
+    each, _ = _core.certified_max_abs(b)  # no groups: one result per piece
+    assert each.shape == (500,)
+    np.testing.assert_array_equal([each[groups == g].max() for g in range(9)], upper[:9])
+    lo, hi = _core.certified_range(b, groups, 10)
+    assert lo[9] == math.inf and hi[9] == -math.inf
+    for bad, match in ((dict(pieces=np.zeros((2, 9))), "pieces"),
+                       (dict(pieces=[[0.0, np.nan]]), "pieces must be finite"),
+                       (dict(pieces=np.zeros((2, 3)), groups=[0, -1]), "groups"),
+                       (dict(pieces=np.zeros((2, 3)), groups=[0.0, 1.0]), "groups"),
+                       (dict(pieces=np.zeros((2, 3)), groups=[0, 3], group_count=2), "groups")):
+        with pytest.raises(tj.ArgumentError, match=match):
+            _core.certified_max_abs(**bad)
+    with pytest.raises(tj.ArgumentError, match="h"):
+        _core.hermite_bernstein([0.0], [[1.0]], [[2.0]])
+    with pytest.raises(tj.ArgumentError, match="start"):
+        _core.hermite_bernstein([1.0], np.zeros((1, 5)), np.zeros((1, 5)))
+
+
+def test_elevation_keeps_the_polynomial():
     rng = np.random.default_rng(3)
     b = rng.normal(size=(4, 6))
-    left, right = bz.split(b)
     s = rng.uniform(size=4)
-    assert np.allclose(bz.value(left, s), bz.value(b, s / 2), atol=1e-13)
-    assert np.allclose(bz.value(right, s), bz.value(b, 0.5 + s / 2), atol=1e-13)
-    assert np.allclose(bz.value(bz.elevate(b, 9), s), bz.value(b, s), atol=1e-13)
+    np.testing.assert_allclose(_core.bernstein_value(b, s), bz.value(b, s), atol=1e-14)
+    assert np.allclose(_core.bernstein_value(ctl._elevate(b, 7), s), bz.value(b, s), atol=1e-13)
 
 
 # ---- the executed curve ----
@@ -85,7 +126,8 @@ def test_bernstein_pieces_equal_the_controllers_own_formulas(paper, mode):
     b = pieces[i]
     n = b.shape[1]
     for derivative, reference in enumerate((p, v, a)):
-        got = bz.value(b.reshape(-1, b.shape[-1]), np.repeat(s, n)).reshape(-1, n) \
+        got = _core.bernstein_value(np.ascontiguousarray(b.reshape(-1, b.shape[-1])),
+                                    np.repeat(s, n)).reshape(-1, n) \
             if b.shape[-1] else np.zeros_like(reference)
         assert np.allclose(got, reference, atol=1e-10), (mode, derivative)
         b = bz.derivative(b, h[i][:, None]) if b.shape[-1] > 1 else b[..., :0]
@@ -127,10 +169,10 @@ def test_the_controller_replays_a_spline_of_its_own_degree_exactly(degree, mode)
 
 
 def test_cubic_knots_make_the_acceleration_jump_and_break_a_jerk_limit(paper):
-    cert = ctl.certify_controller(paper, interpolation_mode="cubic", jmax=100.0)
+    cert = ctl.certify_controller(paper, interpolation="cubic", jmax=100.0)
     assert np.all(cert.acceleration_jump > 1e-3)
     assert any("acceleration jumps" in v for v in cert.violations)
-    linear = ctl.certify_controller(paper, interpolation_mode="linear")
+    linear = ctl.certify_controller(paper, interpolation="linear")
     assert np.all(linear.velocity_jump > 1e-4) and not linear.within_limits
 
 
@@ -160,7 +202,7 @@ def test_controller_knots_with_a_rate_and_max_deviation(paper):
     with pytest.raises(ValueError, match="rate_hz"):
         ctl.controller_knots(paper, rate_hz=-1.0)
     with pytest.raises(ValueError, match="interpolation"):
-        ctl.certify_controller(paper, interpolation_mode="septic")
+        ctl.certify_controller(paper, interpolation="septic")
 
 
 def test_servoj_stream_differences_stay_within_the_certified_maxima(paper):
@@ -190,13 +232,20 @@ def test_position_ranges_are_certified_against_dense_samples(paper):
     q = paper.spline.evaluate(t, 0)
     lo, hi = ctl.position_range(paper)
     assert np.all(lo <= q.min(0)) and np.all(hi >= q.max(0))
-    assert np.allclose(lo, q.min(0), atol=1e-9) and np.allclose(hi, q.max(0), atol=1e-9)
+    span = hi - lo
+    assert np.all(lo >= q.min(0) - TOL * span - 1e-12) and np.all(hi <= q.max(0) + TOL * span + 1e-12)
+    # the spline's own pieces (JointSpline.position_range) and the reference agree
+    ref_lo, ref_hi = bz.value_range(
+        ctl._ours_bernstein(paper.spline, paper.times[:-1], paper.times[1:]).reshape(-1, 8),
+        np.tile(np.arange(6), paper.spline.intervals), 6, rtol=1e-12)
+    assert np.all(np.abs(lo - ref_lo) <= TOL * span + 1e-12)
+    assert np.all(np.abs(hi - ref_hi) <= TOL * span + 1e-12)
     cert = ctl.certify_controller(paper)
     assert np.all(cert.position_min <= q.min(0) + 1e-5) and np.all(cert.position_max >= hi - 1e-5)
     # a position limit inside the range names the joint and the excess
     upper = hi.copy()
     upper[2] = hi[2] - 0.01
-    found = ctl.position_violations(lo, hi, None, upper, ["a", "b", "elbow", "d", "e", "f"])
+    found = leaves(lo, hi, None, upper, ["a", "b", "elbow", "d", "e", "f"])
     assert found == [f"joint 3 (elbow) reaches {hi[2]:.6g} rad, 0.01 rad above its upper limit "
                      f"{upper[2]:.6g}"]
     cert = ctl.certify_controller(paper, upper=upper)

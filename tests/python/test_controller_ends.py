@@ -9,7 +9,13 @@ import pytest
 import timejerk as tj
 from timejerk.certify import check as checking
 from timejerk.certify import controller as ctl
-from timejerk.io.joint_limits import parse_joint_limits, position_limits
+from timejerk.io.joint_limits import parse_joint_limits
+from timejerk.limits import resolve
+
+
+def position_limits(names, robot, file):
+    limits = resolve(names, robot, vmax=1.0, amax=1.0, joint_limits=file).position_limits
+    return limits[:, 0], limits[:, 1]
 from timejerk.io.joint_path import DEFAULT_MAX_JOINT_STEP
 
 Q = np.array([[0.0, 0.0], [0.2, -0.1], [0.5, -0.3], [0.6, -0.2], [0.9, 0.1]])
@@ -138,13 +144,13 @@ def test_retime_cli_certifies_the_controller_against_joint_limits_yaml(tmp_path,
     seen = {}
     original = ctl.controller_knots
 
-    def spy(*args, **kwargs):
-        seen.update(kwargs)
-        return original(*args, **kwargs)
+    def spy(result, *args, **kwargs):
+        seen["limits"] = result.trajectory.task.position_limits  # what the certificate uses
+        return original(result, *args, **kwargs)
 
     monkeypatch.setattr(ctl, "controller_knots", spy)
     code = main(["retime", str(path), "--robot", "ur10", "--vmax", "1", "--amax", "2",
                  "--joint-limits", str(limits), "--method", "uniform", "--export", "none"])
     assert code == 0, capsys.readouterr()
-    assert seen["upper"][0] == upper and seen["lower"][0] == -6.0
-    assert np.array_equal(seen["upper"][1:], robot.position_limits[1:, 1])
+    assert seen["limits"][0, 1] == upper and seen["limits"][0, 0] == -6.0
+    assert np.array_equal(seen["limits"][1:, 1], robot.position_limits[1:, 1])

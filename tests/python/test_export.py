@@ -25,7 +25,7 @@ def task(paper):
 
 @pytest.fixture(scope="module")
 def result(task):
-    return timejerk.optimize(task, particles=16, iterations=12, seed=3)
+    return timejerk.optimize(task, "hpso", particles=16, iterations=12, seed=3)
 
 
 @pytest.fixture(scope="module")
@@ -52,7 +52,7 @@ def servoj_lines(path):
 def test_csv_rows_are_the_samples(tmp_path, result, rate):
     file = tmp_path / "t.csv"
     checked = export_csv(result, file, rate_hz=rate)
-    assert checked.within_limits and checked.rate == 1000.0
+    assert checked.within_limits and checked.rate_hz == 1000.0
     header, table = read_csv(file)
     assert header == ["t"] + [f"{k}{j}" for k in ("q", "qd", "qdd", "qddd") for j in range(1, 7)]
     samples = result.trajectory.sample(rate)

@@ -1,4 +1,4 @@
-"""Hostile values found by the reliability review (issue 9): overflowing norms, huge seeds,
+"""Hostile values found by the reliability review: overflowing norms, huge seeds,
 integers beyond C int, complex arrays, NaN objectives, overflowing boxes and S-curve limits,
 misleading messages, and Ctrl-C during task building. Each case failed before its fix."""
 

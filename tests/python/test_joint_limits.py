@@ -110,7 +110,7 @@ def test_task_files_take_joint_limits_yaml(tmp_path):
 
     import timejerk as tj
 
-    text = tj.Task.paper().to_toml()
+    text = tj.dump_task(tj.Task.paper())
     (tmp_path / "joint_limits.yaml").write_text("joint_limits:\n" + "".join(
         f"  {name}:\n    has_acceleration_limits: true\n    max_acceleration: {1.5 + j}\n"
         for j, name in enumerate(tj.Robot.ur10().joint_names)))
@@ -118,7 +118,7 @@ def test_task_files_take_joint_limits_yaml(tmp_path):
                         "acceleration_scaling = 0.5\n", 1)
     body = re.sub(r"\namax = .*\n", "\n", body, count=1)  # amax from the yaml
     (tmp_path / "task.toml").write_text(body)
-    task = tj.Task.from_toml(tmp_path / "task.toml")
+    task = tj.load_task(tmp_path / "task.toml")
     assert np.array_equal(task.vmax, np.full(6, 1.0))  # [limits] vmax, not scaled (factor 1)
     assert np.allclose(task.amax, 0.5 * (1.5 + np.arange(6)))
     assert task.jmax is None
@@ -131,7 +131,7 @@ def test_task_files_take_joint_limits_yaml(tmp_path):
 def test_task_file_joint_limits_errors_name_the_key(tmp_path):
     import timejerk as tj
 
-    text = tj.Task.paper().to_toml()
+    text = tj.dump_task(tj.Task.paper())
     bad = text.replace("[limits]\n", "[limits]\njoint_limit = \"x.yaml\"\n", 1)
     with pytest.raises(ValueError, match="did you mean `limits.joint_limits`"):
         tj.taskfile.parse_task_file(bad, tmp_path)

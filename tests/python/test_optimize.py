@@ -162,7 +162,7 @@ def test_result_trajectory_samples_and_check(paper):
     # Samples are the spline's values.
     np.testing.assert_array_equal(s.qdd, traj.spline.evaluate(s.t, 2))
     check = traj.check(1000)
-    assert check.within_limits and check.rate == 1000
+    assert check.within_limits and check.rate_hz == 1000
     for sampled, certified in ((check.sampled_max_velocity, r.evaluation.max_velocity),
                                (check.sampled_max_acceleration, r.evaluation.max_acceleration),
                                (check.sampled_max_jerk, r.evaluation.max_jerk)):

@@ -21,7 +21,7 @@ import pytest
 from matplotlib.image import imread
 
 import timejerk
-from timejerk.cli import main as cli
+from timejerk import cli
 from timejerk.paper import tables
 
 BUDGET = ["--particles", "20", "--iterations", "20"]

@@ -7,7 +7,13 @@ import pytest
 
 import timejerk as tj
 from timejerk.certify import controller as ctl
-from timejerk.retime import resolve_limits
+from timejerk.limits import resolve
+from timejerk.retime import joint_task
+
+
+def resolve_limits(*args, **kwargs):
+    r = resolve(*args, **kwargs)
+    return r.vmax, r.amax, r.jmax, r.file
 
 ROBOTS = importlib.metadata.distribution("example-robot-data").locate_file(
     "cmeel.prefix/share/example-robot-data/robots")
@@ -46,7 +52,7 @@ def test_a_joint_space_task_has_no_path_and_a_feasible_shortest_baseline(paper):
     assert check.within_limits and check.max_position_deviation == 0.0
     # at the limit, the quintics through the waypoints overshoot it a little; halving the
     # intervals where they do brings the executed curve within
-    assert check.controller.max_acceleration.max() > 2.0
+    assert tj.certify_controller(baseline).max_acceleration.max() > 2.0
     refined = ctl.controller_knots(baseline)
     assert refined.within_limits and len(refined.knots) > 101
     assert "joint path of 101 waypoints" in repr(task)
@@ -155,6 +161,32 @@ def test_positions_between_waypoints_are_certified_against_the_limits(panda):
     with pytest.raises(tj.PositionLimitError,
                        match=rf"joint {j + 1} \({panda.joint_names[j]}\) reaches .* rad above"):
         tj.retime(q, panda, amax=10.0, method="uniform", joint_limits=limits, urdf=PANDA_URDF)
+
+
+def test_a_joint_limits_yaml_position_limit_stops_export_bag(panda, tmp_path):
+    # The URDF does not have this limit: the file's, resolved once into the task, is what the
+    # check and the export see (no second resolution that would miss it).
+    q = panda_path(12)
+    free = tj.retime(q, panda, amax=10.0, method="uniform")
+    lo, hi = ctl.position_range(free)
+    j = int(np.argmax(hi - q.max(0)))
+    upper = q[:, j].max() + (hi[j] - q[:, j].max()) / 2
+    assert upper < panda.position_limits[j, 1]
+    limits = {"joint_limits": {panda.joint_names[j]: {
+        "has_position_limits": True, "min_position": -10.0, "max_position": upper}}}
+    task = joint_task(q, panda, amax=10.0, joint_limits=limits, urdf=PANDA_URDF).task
+    assert task.position_limits[j, 1] == upper and free.trajectory.task.position_limits[j, 1] > upper
+    planned = tj.optimize(task, "uniform")  # the planner does not bound positions: the check does
+    check = planned.trajectory.check()
+    assert not check.within_limits and not check.within_position_limits
+    assert check.position_range[j, 1] == hi[j] and check.position_limits[j, 1] == upper
+    with pytest.raises(tj.TrajectoryLimitError, match=rf"joint {j + 1} \({panda.joint_names[j]}\) "
+                                                      r"reaches .* rad above its upper limit"):
+        tj.export_bag(planned, tmp_path / "bag")
+    assert not (tmp_path / "bag").exists()
+    with pytest.raises(tj.TrajectoryLimitError, match="above its upper limit"):
+        tj.export_ros_yaml(planned, tmp_path / "t.yaml")
+    assert tj.export_bag(free, tmp_path / "free").controller.within_limits  # the same, without
 
 
 def test_named_columns_are_matched_to_the_robot(panda, tmp_path):

@@ -1,4 +1,4 @@
-"""The seams between the layers (issue 10): no import cycle, the core does not import Python, no
+"""The seams between the layers: no import cycle, the core does not import Python, no
 regular expression reads the core's messages, every default lives once, errors carry fields,
 ParticleSwarm never changes the caller's objects, and the runtime needs neither SciPy nor pytest.
 """
@@ -6,6 +6,7 @@ ParticleSwarm never changes the caller's objects, and the runtime needs neither 
 import ast
 import inspect
 import pathlib
+import re
 import subprocess
 import sys
 import tomllib
@@ -80,6 +81,127 @@ def test_the_import_graph_has_no_cycle():
             visit(node, [])
 
 
+# The layer of every module, lowest first: a module imports only modules of lower layers (no
+# import sideways within a layer, none upwards), except a package's __init__ re-exporting its own
+# modules. The order follows the data flow: errors and the core's types, file helpers, readers
+# and the planner, the certificates, the limits and the writers, joint paths and task files,
+# retiming, plots and the paper, the command line, and the re-exports of the package.
+LAYERS = [
+    ["timejerk.errors", "timejerk.rotations", "timejerk.testing"],
+    ["timejerk.io", "timejerk.io.files"],
+    ["timejerk.io.reading"],
+    ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
+     "timejerk.certify.check", "timejerk.certify.controller"],
+    ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto"],
+    # joint_path reads rosbag2 / ROS YAML through io.ros's message readers
+    ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer"],
+    ["timejerk.taskfile.reader"],
+    ["timejerk.taskfile", "timejerk.retime"],
+    ["timejerk.io.export"],  # every format at once, and the JSON's task file
+    ["timejerk.plots", "timejerk.paper.tables"],
+    ["timejerk.paper.reproduce"],
+    ["timejerk.paper", "timejerk.cli.common"],
+    ["timejerk.cli.commands", "timejerk.cli.retime"],
+    ["timejerk.cli.main"],
+    ["timejerk.cli"],
+    ["timejerk"],
+]
+
+
+def test_no_import_goes_against_the_layer_order():
+    graph = import_graph()
+    rank = {m: i for i, layer in enumerate(LAYERS) for m in layer}
+    assert set(graph) <= set(rank), f"modules without a layer: {sorted(set(graph) - set(rank))}"
+    wrong = []
+    for module, imported in sorted(graph.items()):
+        for other in sorted(imported):
+            own_package = other.startswith(module + ".") and _is_package(module)
+            if rank[other] >= rank[module] and not own_package:
+                wrong.append(f"{module} (layer {rank[module]}) imports {other} "
+                             f"(layer {rank[other]})")
+    assert not wrong, "\n".join(wrong)
+
+
+def _is_package(name: str) -> bool:
+    return (PACKAGE.parent.joinpath(*name.split(".")) / "__init__.py").exists()
+
+
+def test_no_private_name_is_imported_across_modules():
+    found = []
+    for file in PACKAGE.rglob("*.py"):
+        for node in ast.walk(ast.parse(file.read_text())):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("timejerk"):
+                for alias in node.names:
+                    if alias.name.startswith("_") and alias.name != "_core" and \
+                            not alias.name.startswith("__"):
+                        found.append(f"{file.relative_to(ROOT)}: {node.module}.{alias.name}")
+    assert not found, found
+
+
+# C++: the domain folders and what each may include (its own domain and the lower layers).
+CPP_LAYERS = [["common"], ["kinematics", "path", "spline"], ["objective"], ["task", "optimize"],
+              ["plan"]]
+CPP_EXTRA = {"dynamics": {"common", "kinematics"}}  # beside kinematics, built on it
+
+
+def _cpp_allowed() -> dict[str, set[str]]:
+    allowed = {}
+    for i, layer in enumerate(CPP_LAYERS):
+        below = {d for lower in CPP_LAYERS[:i] for d in lower}
+        if i >= 2:
+            below |= set(CPP_EXTRA)
+        for domain in layer:
+            allowed[domain] = below | {domain}
+    for domain, deps in CPP_EXTRA.items():
+        allowed[domain] = deps | {domain}
+    return allowed
+
+
+def test_no_cpp_include_goes_against_the_layer_order():
+    allowed = _cpp_allowed()
+    wrong, seen = [], set()
+    for root in (ROOT / "cpp" / "include" / "timejerk", ROOT / "cpp" / "src"):
+        for source in sorted(root.rglob("*.[ch]pp")):
+            domain = source.relative_to(root).parts[0]
+            assert domain in allowed, f"{source}: domain {domain!r} has no layer"
+            seen.add(domain)
+            for line in source.read_text().splitlines():
+                if not line.startswith('#include "'):
+                    continue
+                target = line.split('"')[1]
+                parts = target.split("/")
+                if parts[0] == "timejerk":
+                    parts = parts[1:]
+                if len(parts) < 2:
+                    continue  # beside its own .cpp
+                if parts[0] not in allowed[domain]:
+                    wrong.append(f"{source.relative_to(ROOT)} ({domain}) includes {target}")
+    assert seen >= {d for layer in CPP_LAYERS for d in layer}
+    assert not wrong, "\n".join(wrong)
+
+
+def test_the_cpp_layer_check_catches_an_upward_include():
+    allowed = _cpp_allowed()
+    assert "plan" not in allowed["spline"] and "task" not in allowed["optimize"]
+    assert "kinematics" not in allowed["path"] and "dynamics" in allowed["objective"]
+    assert allowed["dynamics"] == {"common", "kinematics", "dynamics"}
+
+
+# "iss" + "ue": the pattern must not find itself
+WORK_ITEM = re.compile(r"\b(?:[Ii]ss" + r"ues?\s*#?\d|[Ww]ork[ -]items?\b)")
+
+
+def test_no_work_item_is_named_in_the_product_or_its_docs():
+    files = [ROOT / "README.md"]
+    for folder in ("python", "cpp", "examples", "benchmarks", "tests"):
+        files += [f for f in (ROOT / folder).rglob("*") if f.is_file() and f.suffix in
+                  (".py", ".pyi", ".cpp", ".hpp", ".md", ".toml", ".txt", ".csv", ".yaml")]
+    found = [f"{f.relative_to(ROOT)}: {m.group(0)}" for f in files
+             for m in WORK_ITEM.finditer(f.read_text(errors="replace"))]
+    assert not found, found
+    assert WORK_ITEM.search("the gradient planner (" + "iss" + "ue 11; ...)")
+
+
 def test_the_taskfile_schema_is_a_leaf_and_the_library_does_not_import_the_paper():
     graph = import_graph()
     assert not {m for m in graph["timejerk.taskfile.schema"] if m.startswith("timejerk.taskfile")}
@@ -103,12 +225,22 @@ def test_each_module_imports_alone_in_a_fresh_interpreter():
     assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr
 
 
-def test_the_bindings_do_not_import_python(paper):
+def test_the_bindings_do_not_import_python_and_python_patches_no_core_class(paper):
     for source in (ROOT / "cpp").rglob("*.[ch]pp"):
         assert 'module_::import("timejerk' not in source.read_text(), source
-    # The task-file methods are attached above the core and stay public.
-    assert tj.Task.from_toml(ROOT / "examples" / "tasks" / "paper_ur10.toml").intervals == 100
-    assert paper.to_toml().startswith("[robot]")
+    # Task files and the controller certificate are functions of their own modules.
+    assert tj.load_task(ROOT / "examples" / "tasks" / "paper_ur10.toml").intervals == 100
+    assert tj.dump_task(paper).startswith("[robot]")
+    for cls in (tj.Task, tj.TrajectoryCheck):
+        assert not {"from_toml", "to_toml", "controller"} & set(vars(cls)), cls
+    for file in PACKAGE.rglob("*.py"):  # no assignment to an attribute of a core class
+        for node in ast.walk(ast.parse(file.read_text())):
+            if isinstance(node, ast.Assign):
+                for target in node.targets:
+                    if isinstance(target, ast.Attribute) and isinstance(target.value, ast.Name):
+                        assert target.value.id not in vars(_core) or \
+                            not isinstance(getattr(_core, target.value.id), type), \
+                            f"{file}: {target.value.id}.{target.attr} ="
 
 
 def test_no_regular_expression_reads_the_core_messages():
@@ -129,9 +261,16 @@ def test_optimize_without_arguments_is_plan_options_defaults(paper):
     signature = inspect.signature(tj.optimize)
     for p in signature.parameters.values():  # no number repeated in the signature
         assert p.default in (inspect.Parameter.empty, None, False), p
+    # The default method is the core's (sqp, beyond the paper); the swarm's defaults are
+    # SwarmOptions' (the paper's experiment names hpso and pso explicitly).
+    assert plan.method == tj.Method.sqp and defaults.method == tj.Method.hpso
     r = tj.optimize(paper)
     direct = _core.optimize(paper, plan)
-    assert r.method == plan.method == defaults.method == tj.Method.hpso
+    assert r.method == tj.Method.sqp
+    np.testing.assert_array_equal(r.dt, direct.dt)
+    np.testing.assert_array_equal(r.dt, r.trajectory.dt)  # Result.dt is the trajectory's
+    r = tj.optimize(paper, "hpso")
+    direct = _core.optimize(paper, tj.PlanOptions(method=tj.Method.hpso))
     assert r.iterations == defaults.iterations and r.seed == defaults.seed
     assert r.evaluations == defaults.particles * defaults.iterations
     np.testing.assert_array_equal(r.dt, direct.dt)
@@ -161,7 +300,7 @@ def test_options_are_set_by_name_and_enum_fields_take_names():
         tj.ParticleSwarm(method=tj.Method.uniform)
 
 
-# ---- ParticleSwarm(options, **kw) changes nothing of the caller's (issue 9, item 3) ----
+# ---- ParticleSwarm(options, **kw) changes nothing of the caller's ----
 
 def test_particle_swarm_keywords_do_not_change_the_shared_default():
     before = repr(tj.ParticleSwarm().options)
@@ -206,6 +345,27 @@ def test_argument_errors_carry_the_argument(paper):
     with pytest.raises(tj.ArgumentError) as info:
         paper.replace(vmax=[1, 1, 1, -1, 1, 1])
     assert (info.value.argument, info.value.element) == ("vmax", "[3]")
+
+
+def test_every_cpp_input_error_is_an_argument_error_with_fields(paper):
+    plain = re.compile(r"(?<![\w:&])invalid_argument\(|throw std::invalid_argument\(")
+    found = []
+    for source in sorted((ROOT / "cpp").rglob("*.[ch]pp")):
+        for number, line in enumerate(source.read_text().splitlines(), 1):
+            code = line.split("//")[0]
+            if plain.search(code) and "void invalid_argument(" not in code and \
+                    "throw std::invalid_argument(concat(parts...))" not in code:
+                found.append(f"{source.relative_to(ROOT)}:{number}: {line.strip()}")
+    assert not found, found
+    for call, argument in ((lambda: tj.JointSpline(np.zeros((3, 2)), [1.0, 1.0], 4), "degree"),
+                           (lambda: paper.replace(intervalls=3), "intervalls"),
+                           (lambda: tj.JointSpline(np.zeros((3, 2)), [1.0, 1.0]).evaluate(5.0),
+                            "t"),
+                           (lambda: tj.Robot.named("ur99"), "name"),
+                           (lambda: _core.certified_max_abs(np.zeros((1, 9))), "pieces")):
+        with pytest.raises(tj.ArgumentError) as info:
+            call()
+        assert info.value.argument == argument and info.value.reason, str(info.value)
 
 
 def test_junction_errors_carry_the_segment():

@@ -16,7 +16,7 @@ import timejerk
 from timejerk import Arc, Line, Path, Robot, Task
 from timejerk.rotations import quaternion_to_rpy, rpy_to_quaternion
 from timejerk import taskfile
-from timejerk.taskfile import TaskFile, dump_task, load_task_file, parse_task_file
+from timejerk.taskfile import TaskFile, dump_task, load_task, load_task_file, parse_task_file
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 TASKS = ROOT / "examples" / "tasks"
@@ -79,7 +79,7 @@ def quat_deg(rpy_deg):
 # ---- the paper's file ----
 
 def test_paper_file_equals_task_paper(paper):
-    from_file = Task.from_toml(TASKS / "paper_ur10.toml")
+    from_file = load_task(TASKS / "paper_ur10.toml")
     same_task(from_file, paper)
     assert np.array_equal(from_file.waypoints, paper.waypoints)  # in fact bit for bit
     optimizer = load_task_file(TASKS / "paper_ur10.toml").optimizer
@@ -108,12 +108,12 @@ def test_example_tasks_load_validate_and_round_trip(file):
 # ---- round trips ----
 
 def test_paper_round_trip_is_exact_and_idempotent(tmp_path, paper):
-    text = paper.to_toml()
+    text = dump_task(paper)
     file = tmp_path / "t.toml"
     file.write_text(text)
-    back = Task.from_toml(str(file))
+    back = load_task(str(file))
     same_task(back, paper, tol=0.0)
-    assert back.to_toml() == text
+    assert dump_task(back) == text
     assert "[optimizer]" not in text  # a bare Task has no optimiser settings
 
 
@@ -229,7 +229,7 @@ def test_urdf_robot_path_is_relative_to_the_task_file(tmp_path):
     assert np.abs(loaded.task.waypoints - builtin.waypoints).max() < 1e-7  # numeric IK
     same_task(parse_task_file(loaded.to_toml()).task, loaded.task)
     with pytest.raises(ValueError, match=r"^robot: task.robot \('ur10'\) comes from a URDF"):
-        loaded.task.to_toml()
+        dump_task(loaded.task)
     missing = text.replace(relative, "missing.urdf")
     with pytest.raises(ValueError, match="^robot.urdf: no such file 'missing.urdf' "):
         parse_task_file(missing, base_dir=tmp_path)
@@ -352,7 +352,7 @@ MESSAGES = [
     (BASE + "\n[optimizer]\nc1 = [1]\n", "optimizer.c1 must be a number, got [1]"),
     (BASE + "\n[optimizer]\nbox_lo = 3.0\n",
      "optimizer.box_hi must be > box_lo, got box_lo = 3, box_hi = 2"),
-    (BASE + "\n[optimizer]\nparticles = 10\nsubgroups = 20\n",
+    (BASE + '\n[optimizer]\nmethod = "hpso"\nparticles = 10\nsubgroups = 20\n',
      "optimizer.subgroups must be <= particles (10), got 20"),
     (BASE + "\n[optimizer]\nseed = 1.0\n", "optimizer.seed must be an integer, got 1.0"),
     (BASE + "\n[optimizer]\nseed = true\n", "optimizer.seed must be an integer, got True"),
@@ -399,6 +399,6 @@ def test_from_toml_keeps_the_exception_types(tmp_path):
     file = tmp_path / "bad.toml"
     file.write_text(COLLINEAR)
     with pytest.raises(ValueError, match=re.escape("path.segments[2].via is collinear with start and end")):
-        Task.from_toml(file)
+        load_task(file)
     with pytest.raises(FileNotFoundError):
-        Task.from_toml(tmp_path / "missing.toml")
+        load_task(tmp_path / "missing.toml")

@@ -5,9 +5,9 @@
 namespace timejerk {
 
 ThreadPool::ThreadPool(int threads) {
-  if (threads < 1) invalid_argument("threads must be >= 1, got ", threads);
+  if (threads < 1) argument_error("threads", "", "must be >= 1, got ", threads);
   if (threads > kMaxThreads)
-    invalid_argument("threads must be <= ", kMaxThreads, ", got ", threads);
+    argument_error("threads", "", "must be <= ", kMaxThreads, ", got ", threads);
   workers_.reserve(static_cast<std::size_t>(threads - 1));
   try {
     for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { work(w); });

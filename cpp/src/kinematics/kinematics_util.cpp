@@ -63,13 +63,13 @@ std::optional<Eigen::VectorXd> nearest_within_limits(const Eigen::VectorXd& q,
 void require_pose(const Eigen::Matrix4d& pose, const std::string& name) {
   require_finite(pose, name);
   if ((pose.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12)
-    invalid_argument(name, " must be a homogeneous transform: its last row must be (0, 0, 0, 1)",
+    argument_error(name, "", "must be a homogeneous transform: its last row must be (0, 0, 0, 1)",
                      ", got (", pose(3, 0), ", ", pose(3, 1), ", ", pose(3, 2), ", ", pose(3, 3),
                      ")");
   const Eigen::Matrix3d R = pose.topLeftCorner<3, 3>();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > 1e-6 || R.determinant() < 0.0)
-    invalid_argument(name, " must have a rotation block (orthonormal, det +1); R^T R deviates",
+    argument_error(name, "", "must have a rotation block (orthonormal, det +1); R^T R deviates",
                      " from I by ", err, " and det R = ", R.determinant());
 }
 

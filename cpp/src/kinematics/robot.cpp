@@ -60,6 +60,24 @@ Robot Robot::ur5e() { return builtin("ur5e", UrParameters::ur5e(), speeds(180, 1
 Robot Robot::ur10e() { return builtin("ur10e", UrParameters::ur10e(), speeds(120, 180, 180)); }
 Robot Robot::ur16e() { return builtin("ur16e", UrParameters::ur16e(), speeds(120, 180, 180)); }
 
+const std::vector<std::string>& Robot::builtin_names() {
+  static const std::vector<std::string> names = {"ur3",  "ur5",   "ur10", "ur3e",
+                                                 "ur5e", "ur10e", "ur16e"};
+  return names;
+}
+
+Robot Robot::named(const std::string& name) {
+  using Make = Robot (*)();
+  static const Make make[] = {&Robot::ur3,  &Robot::ur5,   &Robot::ur10, &Robot::ur3e,
+                              &Robot::ur5e, &Robot::ur10e, &Robot::ur16e};
+  const auto& names = builtin_names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return make[i]();
+  std::string choices;
+  for (const auto& n : names) choices += (choices.empty() ? "" : ", ") + n;
+  argument_error("name", "", "must be one of ", choices, ", got '", name, "'");
+}
+
 Robot Robot::from_urdf(const std::string& source, const std::string& base,
                        const std::string& tip) {
   UrdfChain chain = UrdfChain::parse(source, base, tip);
@@ -104,8 +122,7 @@ double Robot::manipulability(const Eigen::Ref<const Eigen::VectorXd>& q) const {
 Eigen::MatrixXd Robot::ik(const Eigen::Matrix4d& pose) const {
   require_pose(pose, "pose");
   if (!ur_)
-    invalid_argument("seed is required: robot '", name_,
-                     "' has no analytic IK, so ik() needs a seed for its numeric solver");
+    argument_error("seed", "", "is required: robot '", name_, "' has no analytic IK, so ik() needs a seed for its numeric solver");
   const UrIkSolutions s = ur_ik(*ur_, pose);
   if (s.count == 0) unreachable(pose, "no analytic IK solution (out of reach)");
   Eigen::MatrixXd out(s.count, 6);

@@ -42,30 +42,28 @@ constexpr int kMaxUrdfDepth = 200;
 
 std::string read_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) invalid_argument("source: cannot read URDF file '", path, "'");
+  if (fd < 0) argument_error_in("source", "cannot read URDF file '", path, "'");
   struct Close {
     int fd;
     ~Close() { ::close(fd); }
   } close_fd{fd};
   struct stat info {};
   if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
-    invalid_argument("source: URDF file '", path, "' is not a regular file");
+    argument_error_in("source", "URDF file '", path, "' is not a regular file");
   if (static_cast<std::uintmax_t>(info.st_size) > kMaxUrdfBytes)
-    invalid_argument("source: URDF file '", path, "' has ", info.st_size, " bytes, more than the ",
-                     kMaxUrdfBytes, " allowed");
+    argument_error_in("source", "URDF file '", path, "' has ", info.st_size, " bytes, more than the ", kMaxUrdfBytes, " allowed");
   std::string text;
   char buffer[1 << 16];
   for (;;) {  // at most kMaxUrdfBytes + 1 even if the file grows meanwhile
     const ssize_t got = ::read(fd, buffer, sizeof buffer);
     if (got < 0) {
       if (errno == EINTR) continue;
-      invalid_argument("source: cannot read URDF file '", path, "'");
+      argument_error_in("source", "cannot read URDF file '", path, "'");
     }
     if (got == 0) break;
     text.append(buffer, static_cast<std::size_t>(got));
     if (text.size() > kMaxUrdfBytes)
-      invalid_argument("source: URDF file '", path, "' has more than the ", kMaxUrdfBytes,
-                       " bytes allowed");
+      argument_error_in("source", "URDF file '", path, "' has more than the ", kMaxUrdfBytes, " bytes allowed");
   }
   return text;
 }
@@ -122,16 +120,13 @@ int nesting_depth(const std::string& xml, int limit) {
 std::string load_source(const std::string& source) {
   const auto first = source.find_first_not_of(" \t\r\n");
   if (first == std::string::npos)
-    invalid_argument("source must be a URDF file path or URDF XML text, got an empty string");
+    argument_error("source", "", "must be a URDF file path or URDF XML text, got an empty string");
   const bool is_text = source[first] == '<';
   if (is_text && source.size() > kMaxUrdfBytes)
-    invalid_argument("source: the URDF text has ", source.size(), " bytes, more than the ",
-                     kMaxUrdfBytes, " allowed");
+    argument_error_in("source", "the URDF text has ", source.size(), " bytes, more than the ", kMaxUrdfBytes, " allowed");
   std::string text = is_text ? source : read_file(source);
   if (nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth)
-    invalid_argument("source: ",
-                     is_text ? std::string("the URDF text") : "URDF file '" + source + "'",
-                     " nests elements more than ", kMaxUrdfDepth, " deep");
+    argument_error_in("source", "", is_text ? std::string("the URDF text") : "URDF file '" + source + "'", " nests elements more than ", kMaxUrdfDepth, " deep");
   return text;
 }
 
@@ -165,8 +160,7 @@ urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml) {
     }
   }
   if (!model)
-    invalid_argument("source is not a valid URDF: ",
-                     handler.errors.empty() ? "urdfdom could not parse it" : handler.errors);
+    argument_error("source", "", "is not a valid URDF: ", handler.errors.empty() ? "urdfdom could not parse it" : handler.errors);
   return model;
 }
 
@@ -314,17 +308,16 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
   const urdf::ModelInterfaceSharedPtr model = parse_model(load_source(source));
   const std::string& robot = model->getName();
   if (!model->getLink(base))
-    invalid_argument("base: no link named '", base, "' in URDF robot '", robot, "'");
+    argument_error_in("base", "no link named '", base, "' in URDF robot '", robot, "'");
   if (!model->getLink(tip))
-    invalid_argument("tip: no link named '", tip, "' in URDF robot '", robot, "'");
-  if (base == tip) invalid_argument("tip must differ from base, both are '", base, "'");
+    argument_error_in("tip", "no link named '", tip, "' in URDF robot '", robot, "'");
+  if (base == tip) argument_error("tip", "", "must differ from base, both are '", base, "'");
 
   // Walk up from the tip; urdfdom guarantees a tree, so this ends at the root or at the base.
   std::vector<urdf::JointConstSharedPtr> path;
   for (urdf::LinkConstSharedPtr link = model->getLink(tip); link->name != base;) {
     if (!link->parent_joint)
-      invalid_argument("tip: link '", tip, "' is not below base link '", base, "' in URDF robot '",
-                       robot, "'");
+      argument_error_in("tip", "link '", tip, "' is not below base link '", base, "' in URDF robot '", robot, "'");
     path.push_back(link->parent_joint);
     link = model->getLink(link->parent_joint->parent_link_name);
   }
@@ -341,16 +334,13 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
     }
     if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS &&
         j.type != urdf::Joint::PRISMATIC)
-      invalid_argument("source: joint '", j.name, "' has unsupported type ", type_name(j.type),
-                       " (supported: revolute, continuous, prismatic, fixed)");
+      argument_error_in("source", "joint '", j.name, "' has unsupported type ", type_name(j.type), " (supported: revolute, continuous, prismatic, fixed)");
     if (j.mimic)
-      invalid_argument("source: joint '", j.name, "' mimics joint '", j.mimic->joint_name,
-                       "'; mimic joints are not supported");
+      argument_error_in("source", "joint '", j.name, "' mimics joint '", j.mimic->joint_name, "'; mimic joints are not supported");
     const KDL::Vector axis(j.axis.x, j.axis.y, j.axis.z);
     const double norm = axis.Norm();
     if (!(norm > 1e-12) || !std::isfinite(norm))
-      invalid_argument("source: joint '", j.name, "' has axis (", j.axis.x, ", ", j.axis.y, ", ",
-                       j.axis.z, "), which is not a direction");
+      argument_error_in("source", "joint '", j.name, "' has axis (", j.axis.x, ", ", j.axis.y, ", ", j.axis.z, "), which is not a direction");
     const bool prismatic = j.type == urdf::Joint::PRISMATIC;
     const KDL::Joint joint(j.name, origin.p, origin.M * (axis / norm),
                            prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
@@ -361,13 +351,11 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
       lower = j.limits->lower;
       upper = j.limits->upper;
       if (!(lower <= upper))
-        invalid_argument("source: joint '", j.name, "' has lower limit ", lower,
-                         " above its upper limit ", upper);
+        argument_error_in("source", "joint '", j.name, "' has lower limit ", lower, " above its upper limit ", upper);
     }
     if (j.limits && j.limits->velocity != 0.0) velocity = j.limits->velocity;
     if (!(velocity > 0.0))
-      invalid_argument("source: joint '", j.name, "' has velocity limit ", velocity,
-                       "; it must be > 0 (or 0 for unlimited)");
+      argument_error_in("source", "joint '", j.name, "' has velocity limit ", velocity, "; it must be > 0 (or 0 for unlimited)");
     impl->joint_names.push_back(j.name);
     impl->joint_types.push_back(prismatic ? JointType::prismatic
                                 : j.type == urdf::Joint::CONTINUOUS ? JointType::continuous
@@ -375,8 +363,7 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
     limits.push_back({lower, upper, velocity});
   }
   if (limits.empty())
-    invalid_argument("tip: no movable joint between base link '", base, "' and tip link '", tip,
-                     "'");
+    argument_error_in("tip", "no movable joint between base link '", base, "' and tip link '", tip, "'");
 
   const auto n = static_cast<Eigen::Index>(limits.size());
   impl->position_limits.resize(n, 2);

@@ -96,11 +96,11 @@ EvaluationBatch TimeJerkObjective::evaluate_batch(const Eigen::Ref<const Eigen::
                                                   int threads) const {
   const int N = dimension(), n = dof();
   if (X.cols() != N)
-    invalid_argument("X must have shape (M, ", N, "), got (", X.rows(), ", ", X.cols(), ")");
+    argument_error("X", "", "must have shape (M, ", N, "), got (", X.rows(), ", ", X.cols(), ")");
   require_positive(X, "X");
-  if (threads < 1) invalid_argument("threads must be >= 1, got ", threads);
+  if (threads < 1) argument_error("threads", "", "must be >= 1, got ", threads);
   if (threads > kMaxThreads)
-    invalid_argument("threads must be <= ", kMaxThreads, ", got ", threads);
+    argument_error("threads", "", "must be <= ", kMaxThreads, ", got ", threads);
   const Eigen::Index M = X.rows();
   EvaluationBatch out;
   out.total_time.resize(M);

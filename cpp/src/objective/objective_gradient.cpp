@@ -77,7 +77,7 @@ void TimeJerkObjective::limit_constraints(const Eigen::Ref<const Eigen::VectorXd
                                           LimitConstraints& constraints) const {
   require_intervals(dt, dimension());
   if (!(options.fraction >= 0.0 && options.fraction <= 1.0))
-    invalid_argument("fraction must be in [0, 1], got ", options.fraction);
+    argument_error("fraction", "", "must be in [0, 1], got ", options.fraction);
   evaluate_into(dt, out);
   const int N = dimension(), n = dof(), Q = limited_quantities();
   const int per = options.per_joint ? n : 1;

@@ -51,12 +51,11 @@ std::string to_string(BenchmarkFunctionKind value) {
 BenchmarkFunction::BenchmarkFunction(BenchmarkFunctionKind kind, int dimension, double cost)
     : kind_(kind), dimension_(dimension), cost_(cost) {
   if (to_string(kind) == "invalid")
-    invalid_argument("kind is not a valid BenchmarkFunctionKind, got ", static_cast<int>(kind));
+    argument_error("kind", "", "is not a valid BenchmarkFunctionKind, got ", static_cast<int>(kind));
   const int min_dimension = kind == BenchmarkFunctionKind::rosenbrock ? 2 : 1;
   if (dimension < min_dimension)
-    invalid_argument("dimension of ", to_string(kind), " must be >= ", min_dimension, ", got ",
-                     dimension);
-  if (!(cost >= 0.0 && cost <= 1.0)) invalid_argument("cost must be in [0, 1] s, got ", cost);
+    argument_message("dimension", "dimension of ", to_string(kind), " must be >= ", min_dimension, ", got ", dimension);
+  if (!(cost >= 0.0 && cost <= 1.0)) argument_error("cost", "", "must be in [0, 1] s, got ", cost);
 }
 
 Eigen::VectorXd BenchmarkFunction::lo() const {
@@ -74,7 +73,7 @@ Eigen::VectorXd BenchmarkFunction::minimizer() const {
 
 double BenchmarkFunction::operator()(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   if (x.size() != dimension_)
-    invalid_argument("x must have ", dimension_, " entries, got ", x.size());
+    argument_error("x", "", "must have ", dimension_, " entries, got ", x.size());
   busy_wait(cost_);
   const Eigen::Index n = x.size();
   double f = 0.0;

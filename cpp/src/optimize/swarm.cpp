@@ -17,19 +17,17 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 void validate_box(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
-  if (lo.size() < 1) invalid_argument("lo must have at least 1 entry, got 0");
+  if (lo.size() < 1) argument_error("lo", "", "must have at least 1 entry, got 0");
   if (hi.size() != lo.size())
-    invalid_argument("hi must have as many entries as lo (", lo.size(), "), got ", hi.size());
+    argument_error("hi", "", "must have as many entries as lo (", lo.size(), "), got ", hi.size());
   for (Eigen::Index j = 0; j < lo.size(); ++j) {
-    if (!std::isfinite(lo[j])) invalid_argument("lo[", j, "] must be finite, got ", lo[j]);
-    if (!std::isfinite(hi[j])) invalid_argument("hi[", j, "] must be finite, got ", hi[j]);
+    if (!std::isfinite(lo[j])) argument_error("lo", concat("[", j, "]"), "must be finite, got ", lo[j]);
+    if (!std::isfinite(hi[j])) argument_error("hi", concat("[", j, "]"), "must be finite, got ", hi[j]);
     if (!(lo[j] < hi[j]))
-      invalid_argument("lo[", j, "] must be < hi[", j, "], got lo[", j, "] = ", lo[j], ", hi[", j,
-                       "] = ", hi[j]);
+      argument_error("lo", concat("[", j, "]"), "must be < hi[", j, "], got lo[", j, "] = ", lo[j], ", hi[", j, "] = ", hi[j]);
     // The box width sets positions and velocities: an infinite one gave x = [inf].
     if (!std::isfinite(hi[j] - lo[j]))
-      invalid_argument("hi[", j, "] - lo[", j, "] must be finite, got ", hi[j], " - ", lo[j],
-                       " (overflows)");
+      argument_error("hi", concat("[", j, "]"), "- lo[", j, "] must be finite, got ", hi[j], " - ", lo[j], " (overflows)");
   }
 }
 
@@ -37,15 +35,13 @@ void validate_baseline(const std::optional<Eigen::VectorXd>& baseline, Initializ
                        const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   if (init == Initialization::box) return;
   if (!baseline)
-    invalid_argument("baseline is required with initialization=", to_string(init),
-                     " (use Initialization::box without one)");
+    argument_error("baseline", "", "is required with initialization=", to_string(init), " (use Initialization::box without one)");
   const Eigen::VectorXd& b = *baseline;
   if (b.size() != lo.size())
-    invalid_argument("baseline must have as many entries as lo (", lo.size(), "), got ", b.size());
+    argument_error("baseline", "", "must have as many entries as lo (", lo.size(), "), got ", b.size());
   for (Eigen::Index j = 0; j < b.size(); ++j)
     if (!(b[j] >= lo[j] && b[j] <= hi[j]))
-      invalid_argument("baseline[", j, "] must be in [lo[", j, "], hi[", j, "]] = [", lo[j], ", ",
-                       hi[j], "], got ", b[j]);
+      argument_error("baseline", concat("[", j, "]"), "must be in [lo[", j, "], hi[", j, "]] = [", lo[j], ", ", hi[j], "], got ", b[j]);
 }
 
 // A NaN fitness ranks last and counts as infeasible (an all-NaN objective gave fitness inf,
@@ -53,8 +49,7 @@ void validate_baseline(const std::optional<Eigen::VectorXd>& baseline, Initializ
 PointValue checked(PointValue v, std::size_t particle) {
   if (std::isnan(v.fitness)) v = PointValue{inf, inf};
   if (!(v.violation >= 0.0))
-    invalid_argument("the objective returned violation ", v.violation,
-                     " (must be >= 0) for particle ", particle);
+    argument_message("objective", "the objective returned violation ", v.violation, " (must be >= 0) for particle ", particle);
   return v;
 }
 
@@ -105,7 +100,7 @@ SwarmResult ParticleSwarm::minimize(const SwarmObjective& f, const Eigen::Vector
                                     const Eigen::VectorXd& hi,
                                     const std::optional<Eigen::VectorXd>& baseline,
                                     const IterationCallback& callback) const {
-  if (!f) invalid_argument("f must be a callable objective, got an empty function");
+  if (!f) argument_error("f", "", "must be a callable objective, got an empty function");
   // Pointers, not copies: copying f could copy state that is not safe to copy here (e.g. a
   // Python object without the GIL).
   const std::vector<const SwarmObjective*> objectives(static_cast<std::size_t>(options_.threads),
@@ -117,13 +112,13 @@ SwarmResult ParticleSwarm::minimize(const SwarmObjectiveFactory& make_objective,
                                     const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                                     const std::optional<Eigen::VectorXd>& baseline,
                                     const IterationCallback& callback) const {
-  if (!make_objective) invalid_argument("make_objective must be callable, got an empty function");
+  if (!make_objective) argument_error("make_objective", "", "must be callable, got an empty function");
   validate_box(lo, hi);  // before making objectives, which may be expensive
   std::vector<SwarmObjective> made;
   made.reserve(static_cast<std::size_t>(options_.threads));
   for (int w = 0; w < options_.threads; ++w) {
     made.push_back(make_objective());
-    if (!made.back()) invalid_argument("make_objective returned an empty objective");
+    if (!made.back()) argument_error("make_objective", "", "returned an empty objective");
   }
   std::vector<const SwarmObjective*> objectives;
   for (const auto& f : made) objectives.push_back(&f);

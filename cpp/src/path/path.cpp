@@ -49,7 +49,7 @@ void check_junction(const Segment& before, const Segment& after, std::size_t k) 
 }  // namespace
 
 Path::Path(std::vector<Segment> segments) : segments_(std::move(segments)) {
-  if (segments_.empty()) invalid_argument("segments must hold at least one Line or Arc, got none");
+  if (segments_.empty()) argument_error("segments", "", "must hold at least one Line or Arc, got none");
   starts_.reserve(segments_.size());
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     if (i > 0) check_junction(segments_[i - 1], segments_[i], i);
@@ -60,7 +60,7 @@ Path::Path(std::vector<Segment> segments) : segments_(std::move(segments)) {
 
 std::pair<std::size_t, double> Path::locate(double s) const {
   if (!(s >= -kPointTolerance && s <= length_ + kPointTolerance))
-    invalid_argument("s must be in [0, ", length_, "] m (the path length), got ", s);
+    argument_error("s", "", "must be in [0, ", length_, "] m (the path length), got ", s);
   if (s >= length_) return {segments_.size() - 1, timejerk::length(segments_.back())};
   // The last segment that begins at or before s.
   const auto it = std::upper_bound(starts_.begin(), starts_.end(), s);

@@ -99,7 +99,7 @@ std::array<double, 3> SCurve::first_half(double tau) const {
 }
 
 SCurve::State SCurve::evaluate(double t) const {
-  if (std::isnan(t)) invalid_argument("t must not be NaN");
+  if (std::isnan(t)) argument_error("t", "", "must not be NaN");
   if (t >= duration_) return {distance(), 0.0, 0.0, 0.0};
   if (t < 0.0) return {0.0, 0.0, 0.0, 0.0};
 

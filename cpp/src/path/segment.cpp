@@ -16,7 +16,7 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 // s clamped to [0, length]; NaN is an error (a clamp would hide it).
 double clamp_arc_length(double s, double length) {
-  if (std::isnan(s)) invalid_argument("s must not be NaN");
+  if (std::isnan(s)) argument_error("s", "", "must not be NaN");
   return std::clamp(s, 0.0, length);
 }
 
@@ -27,7 +27,7 @@ constexpr double kMaxCoordinate = 1e6;  // [m]
 void require_point(const Eigen::Vector3d& p, const char* kind, const char* name) {
   require_finite(p, concat(kind, ": ", name));
   if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
-    invalid_argument(kind, ": ", name, " must have coordinates within +-", kMaxCoordinate,
+    argument_error(concat(kind, ": ", name), "", "must have coordinates within +-", kMaxCoordinate,
                      " m, got (", p.x(), ", ", p.y(), ", ", p.z(), ")");
 }
 

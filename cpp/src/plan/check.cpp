@@ -45,7 +45,7 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   const Task& task = trajectory.task();
   const TrajectorySamples samples = trajectory.sample(rate);
   TrajectoryCheck out;
-  out.rate = rate;
+  out.rate_hz = rate;
   out.sampled_max_velocity = samples.qd.cwiseAbs().colwise().maxCoeff().transpose();
   out.sampled_max_acceleration = samples.qdd.cwiseAbs().colwise().maxCoeff().transpose();
   out.sampled_max_jerk = samples.qddd.cwiseAbs().colwise().maxCoeff().transpose();
@@ -55,9 +55,15 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   const Eigen::MatrixXd ends = trajectory.spline().evaluate(
       Eigen::Vector2d(0.0, trajectory.duration()), 2);
   out.end_acceleration_step = ends.cwiseAbs().colwise().maxCoeff().transpose();
-  if (task.jmax() && (out.end_acceleration_step.array() > 1e-9 * task.amax().array()).any())
+  if (task.jmax() &&
+      (out.end_acceleration_step.array() > kEndStepTolerance * task.amax().array()).any())
     out.within_limits = false;
-  out.trajectory = std::make_shared<const Trajectory>(trajectory);
+  out.position_range = trajectory.spline().position_range();
+  out.position_limits = task.position_limits();
+  out.within_position_limits =
+      (out.position_range.col(0).array() >= out.position_limits.col(0).array()).all() &&
+      (out.position_range.col(1).array() <= out.position_limits.col(1).array()).all();
+  out.within_limits = out.within_limits && out.within_position_limits;
   if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
 
   const Eigen::VectorXd times = trajectory.times();

@@ -17,7 +17,7 @@ double binomial(int n, int k) {
 }
 
 Eigen::MatrixXd bernstein_gram(int degree) {
-  if (degree < 0) invalid_argument("degree must be >= 0, got ", degree);
+  if (degree < 0) argument_error("degree", "", "must be >= 0, got ", degree);
   const int n = degree;
   Eigen::MatrixXd gram(n + 1, n + 1);
   for (int i = 0; i <= n; ++i)
@@ -116,11 +116,11 @@ void search(const Layout& L, const double* limits, MaxAbsResult* results,
 }
 
 void check(int segments, int n_coef, const MaxAbsOptions& options) {
-  if (segments < 0) invalid_argument("segments must be >= 0, got ", segments);
+  if (segments < 0) argument_error("segments", "", "must be >= 0, got ", segments);
   if (n_coef < 1 || n_coef > kBernsteinStride)
-    invalid_argument("n_coef must be in 1..", kBernsteinStride, ", got ", n_coef);
+    argument_error("n_coef", "", "must be in 1..", kBernsteinStride, ", got ", n_coef);
   if (!(options.relative_tolerance > 0.0))
-    invalid_argument("relative_tolerance must be > 0, got ", options.relative_tolerance);
+    argument_error("relative_tolerance", "", "must be > 0, got ", options.relative_tolerance);
 }
 
 void dispatch(int n_coef, const Layout& L, const double* limits, MaxAbsResult* results,
@@ -155,8 +155,8 @@ MaxAbsResult certified_max_abs(const double* coefficients, std::ptrdiff_t stride
                                int n_coef, double limit, const MaxAbsOptions& options) {
   check(segments, n_coef, options);
   if (segments > 1 && stride < n_coef)
-    invalid_argument("stride must be >= n_coef = ", n_coef, ", got ", stride);
-  if (std::isnan(limit)) invalid_argument("limit must not be nan");
+    argument_error("stride", "", "must be >= n_coef = ", n_coef, ", got ", stride);
+  if (std::isnan(limit)) argument_error("limit", "", "must not be nan");
   MaxAbsResult result;
   dispatch(n_coef, Layout{coefficients, stride, 1, segments}, &limit, &result, options);
   return result;
@@ -166,8 +166,8 @@ MaxAbsResult refine_max_abs(const double* coefficients, const double* hulls, int
                             int n_coef, double lower, double limit,
                             const MaxAbsOptions& options) {
   check(count, n_coef, options);
-  if (std::isnan(limit)) invalid_argument("limit must not be nan");
-  if (!(lower >= 0.0)) invalid_argument("lower must be >= 0, got ", lower);
+  if (std::isnan(limit)) argument_error("limit", "", "must not be nan");
+  if (!(lower >= 0.0)) argument_error("lower", "", "must be >= 0, got ", lower);
   const auto fetch = [&](int k, double* c) {
     std::copy(coefficients + k * kBernsteinStride, coefficients + k * kBernsteinStride + n_coef, c);
   };
@@ -178,10 +178,10 @@ void certified_max_abs(const double* coefficients, int segments, int n_coef, int
                        const double* limits, MaxAbsResult* results,
                        const MaxAbsOptions& options) {
   check(segments, n_coef, options);
-  if (columns < 1) invalid_argument("columns must be >= 1, got ", columns);
+  if (columns < 1) argument_error("columns", "", "must be >= 1, got ", columns);
   if (limits)
     for (int p = 0; p < columns; ++p)
-      if (std::isnan(limits[p])) invalid_argument("limits[", p, "] must not be nan");
+      if (std::isnan(limits[p])) argument_error("limits", concat("[", p, "]"), "must not be nan");
   const Layout L{coefficients, static_cast<std::ptrdiff_t>(kBernsteinStride) * columns, columns,
                  segments};
   dispatch(n_coef, L, limits, results, options);

@@ -228,8 +228,8 @@ void BlockTridiagonal::resize(int block_size, int blocks) {
 
 void BlockTridiagonal::reshape(int block_size, int blocks) {
   if (block_size < 1 || block_size > kMaxBlockSize)
-    invalid_argument("block_size must be in 1..", kMaxBlockSize, ", got ", block_size);
-  if (blocks < 0) invalid_argument("blocks must be >= 0, got ", blocks);
+    argument_error("block_size", "", "must be in 1..", kMaxBlockSize, ", got ", block_size);
+  if (blocks < 0) argument_error("blocks", "", "must be >= 0, got ", blocks);
   m_ = block_size;
   blocks_ = blocks;
   factored_ = false;
@@ -277,7 +277,7 @@ void BlockTridiagonal::solve(double* rhs, int columns) const {
 
 void BlockTridiagonal::solve(Eigen::Ref<RowMatrixXd> rhs) const {
   if (rhs.rows() != size())
-    invalid_argument("rhs must have ", size(), " rows, got ", rhs.rows());
+    argument_error("rhs", "", "must have ", size(), " rows, got ", rhs.rows());
   if (rhs.cols() > 1 && rhs.outerStride() != rhs.cols()) {
     RowMatrixXd copy = rhs;  // non-contiguous view: solve a packed copy
     solve(copy.data(), static_cast<int>(copy.cols()));
@@ -302,7 +302,7 @@ Eigen::MatrixXd BlockTridiagonal::dense() const {
 
 Eigen::MatrixXd BlockTridiagonal::schur_inverse(int i) const {
   if (!factored_) throw Error("BlockTridiagonal::schur_inverse called before factor()");
-  if (i < 0 || i >= blocks_) invalid_argument("block index must be in [0, ", blocks_, "), got ", i);
+  if (i < 0 || i >= blocks_) argument_message("i", "block index must be in [0, ", blocks_, "), got ", i);
   return Eigen::Map<const RowMatrixXd>(inv_.data() + static_cast<std::size_t>(i) * m_ * m_, m_, m_);
 }
 

@@ -125,7 +125,7 @@ MaxAbsResult branch_and_bound(int count, const double* hulls, Fetch&& fetch, dou
   for (;;) {
     const double top = heap.empty() ? 0.0 : heap.front().upper;
     bound = std::max({top, frozen, lower * (1.0 + kBernsteinRoundingMargin)});
-    result.converged = bound <= lower * (1.0 + tol);
+    result.converged = bound <= lower * (1.0 + tol) + options.absolute_tolerance;
     result.decided = !has_limit || bound <= limit || lower > limit;
     if ((result.converged && result.decided) || heap.empty() ||
         result.splits >= options.max_splits)

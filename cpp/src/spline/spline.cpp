@@ -1,4 +1,5 @@
 #include "timejerk/spline/spline.hpp"
+#include "timejerk/spline/pieces.hpp"
 
 #include "timejerk/common/errors.hpp"
 #include "timejerk/spline/spline_system.hpp"
@@ -49,11 +50,11 @@ int JointSpline::locate(double t) const {
 Eigen::MatrixXd JointSpline::evaluate(const Eigen::Ref<const Eigen::VectorXd>& t,
                                       int derivative) const {
   if (derivative < 0 || derivative > degree_)
-    invalid_argument("derivative must be in 0..", degree_, ", got ", derivative);
+    argument_error("derivative", "", "must be in 0..", degree_, ", got ", derivative);
   const double T = duration();
   for (Eigen::Index i = 0; i < t.size(); ++i)
     if (!(t[i] >= 0.0 && t[i] <= T))  // also rejects nan
-      invalid_argument("t", t.size() > 1 ? concat("[", i, "]") : "", " must be in [0, T = ", T,
+      argument_error("t", t.size() > 1 ? concat("[", i, "]") : "", "must be in [0, T = ", T,
                        "], got ", t[i]);
   const int stored = std::min(derivative, kPieceDerivatives - 1);
   const int n_coef = degree_ + 1 - derivative;
@@ -80,7 +81,7 @@ Eigen::MatrixXd JointSpline::evaluate(const Eigen::Ref<const Eigen::VectorXd>& t
 
 Eigen::VectorXd JointSpline::max_abs(int derivative) const {
   if (derivative < 0 || derivative > 3)
-    invalid_argument("derivative must be in 0..3, got ", derivative);
+    argument_error("derivative", "", "must be in 0..3, got ", derivative);
   const int N = intervals(), n = dof();
   std::vector<MaxAbsResult> results(n);
   if (derivative > 0) {  // the objective's routine: the same bits as Evaluation's maxima
@@ -101,13 +102,33 @@ Eigen::VectorXd JointSpline::max_abs(int derivative) const {
   return out;
 }
 
+Eigen::MatrixX2d JointSpline::position_range() const {
+  const int N = intervals(), n = dof(), nc = degree_ + 1;
+  std::vector<double> pieces(static_cast<std::size_t>(N) * n * nc);
+  std::vector<int> groups(static_cast<std::size_t>(N) * n);
+  const double* c = piece(0, 0, 0);
+  for (int j = 0; j < N; ++j)
+    for (int p = 0; p < n; ++p) {
+      const std::size_t row = static_cast<std::size_t>(j) * n + p;
+      groups[row] = p;
+      for (int i = 0; i < nc; ++i)  // the position pieces are relative to the segment's start
+        pieces[row * nc + i] =
+            c[(static_cast<std::size_t>(j) * kBernsteinStride + i) * n + p] + waypoints_(j, p);
+    }
+  const std::vector<RangeResult> ranges =
+      certified_range(pieces.data(), N * n, nc, groups.data(), n);
+  Eigen::MatrixX2d out(n, 2);
+  for (int p = 0; p < n; ++p) out.row(p) << ranges[p].lowest, ranges[p].highest;
+  return out;
+}
+
 Eigen::VectorXd JointSpline::bernstein(int joint, int segment, int derivative) const {
   if (joint < 0 || joint >= dof())
-    invalid_argument("joint must be in [0, ", dof(), "), got ", joint);
+    argument_error("joint", "", "must be in [0, ", dof(), "), got ", joint);
   if (segment < 0 || segment >= intervals())
-    invalid_argument("segment must be in [0, ", intervals(), "), got ", segment);
+    argument_error("segment", "", "must be in [0, ", intervals(), "), got ", segment);
   if (derivative < 0 || derivative > 3)
-    invalid_argument("derivative must be in 0..3, got ", derivative);
+    argument_error("derivative", "", "must be in 0..3, got ", derivative);
   const double* c = piece(joint, derivative, segment);
   Eigen::VectorXd out(degree_ + 1 - derivative);
   for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = c[i * dof()];

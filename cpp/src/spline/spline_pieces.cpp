@@ -245,11 +245,10 @@ void maxima_of(int d, const Eigen::VectorXd& dt, const RowMatrixXd& increments,
 
 void check_shapes(int N, const RowMatrixXd& increments, const RowMatrixXd& derivatives, int m) {
   if (increments.rows() != N)
-    invalid_argument("increments must have ", N, " rows, got ", increments.rows());
+    argument_error("increments", "", "must have ", N, " rows, got ", increments.rows());
   if (derivatives.rows() != static_cast<Eigen::Index>(N + 1) * m ||
       derivatives.cols() != increments.cols())
-    invalid_argument("derivatives must have shape (", (N + 1) * m, ", ", increments.cols(),
-                     "), got (", derivatives.rows(), ", ", derivatives.cols(), ")");
+    argument_error("derivatives", "", "must have shape (", (N + 1) * m, ", ", increments.cols(), "), got (", derivatives.rows(), ", ", derivatives.cols(), ")");
 }
 
 // A NaN or inf jerk integral means an overflowed coefficient somewhere in that joint (each
@@ -268,7 +267,7 @@ void SplineSystem::pieces(const RowMatrixXd& increments, const RowMatrixXd& deri
                           double* coefficients, double* jerk_integrals, double* hulls,
                           double* lowers) const {
   check_shapes(intervals(), increments, derivatives, order());
-  if (!hulls != !lowers) invalid_argument("pieces: give both hulls and lowers, or neither");
+  if (!hulls != !lowers) argument_error_in("pieces", "give both hulls and lowers, or neither");
   double* c = coefficients;
   double* J = jerk_integrals;
   switch (degree()) {
@@ -295,11 +294,11 @@ void SplineSystem::segment_coefficients(const RowMatrixXd& increments,
                                         const RowMatrixXd& derivatives, int segment, int joint,
                                         int derivative, double* out) const {
   if (segment < 0 || segment >= intervals())
-    invalid_argument("segment must be in [0, ", intervals(), "), got ", segment);
+    argument_error("segment", "", "must be in [0, ", intervals(), "), got ", segment);
   if (joint < 0 || joint >= increments.cols())
-    invalid_argument("joint must be in [0, ", increments.cols(), "), got ", joint);
+    argument_error("joint", "", "must be in [0, ", increments.cols(), "), got ", joint);
   if (derivative < 0 || derivative > 3)
-    invalid_argument("derivative must be in 0..3, got ", derivative);
+    argument_error("derivative", "", "must be in 0..3, got ", derivative);
   switch (degree()) {
     case 3: return one_segment<3>(dt_, increments, derivatives, segment, joint, derivative, out);
     case 5: return one_segment<5>(dt_, increments, derivatives, segment, joint, derivative, out);
@@ -312,7 +311,7 @@ void SplineSystem::maxima(const RowMatrixXd& increments, const RowMatrixXd& deri
                           const double* limits, MaxAbsResult* results) const {
   check_shapes(intervals(), increments, derivatives, order());
   if (derivative < 1 || derivative > 3)
-    invalid_argument("derivative must be in 1..3, got ", derivative);
+    argument_error("derivative", "", "must be in 1..3, got ", derivative);
   const int N = intervals(), n = static_cast<int>(increments.cols()), d = derivative;
   const double* hull = hulls + static_cast<std::size_t>(d - 1) * N * n;
   const double* lower = lowers + static_cast<std::size_t>(d - 1) * n;

@@ -46,21 +46,20 @@ HermiteBasis make_basis(int k) {
 
 void require_spline_degree(int degree) {
   if (degree != 3 && degree != 5 && degree != 7)
-    invalid_argument("degree must be 3, 5 or 7, got ", degree);
+    argument_error("degree", "", "must be 3, 5 or 7, got ", degree);
 }
 
 void require_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints) {
   if (waypoints.rows() < 2 || waypoints.cols() < 1)
-    invalid_argument("waypoints must have shape (N+1, n) with N >= 1 and n >= 1, got (",
-                     waypoints.rows(), ", ", waypoints.cols(), ")");
+    argument_error("waypoints", "", "must have shape (N+1, n) with N >= 1 and n >= 1, got (", waypoints.rows(), ", ", waypoints.cols(), ")");
   require_finite(waypoints, "waypoints");
   // The spline sees the positions only through these differences: an overflow would turn into
   // NaN coefficients.
   for (Eigen::Index j = 0; j + 1 < waypoints.rows(); ++j)
     for (Eigen::Index p = 0; p < waypoints.cols(); ++p)
       if (!std::isfinite(waypoints(j + 1, p) - waypoints(j, p)))
-        invalid_argument("waypoints[", j + 1, ", ", p, "] - waypoints[", j, ", ", p,
-                         "] must be finite, got ", waypoints(j + 1, p) - waypoints(j, p));
+        argument_error("waypoints", concat("[", j + 1, ", ", p, "]"), "- waypoints[", j, ", ", p,
+                       "] must be finite, got ", waypoints(j + 1, p) - waypoints(j, p));
 }
 
 void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index intervals) {
@@ -70,8 +69,7 @@ void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index
   // failed with a misleading "dt differ by too many orders of magnitude" for equal dt = 1e-300.
   for (Eigen::Index j = 0; j < dt.size(); ++j)
     if (!(dt[j] >= kMinIntervalLength && dt[j] <= kMaxIntervalLength))
-      invalid_argument("dt[", j, "] must be in [", kMinIntervalLength, ", ", kMaxIntervalLength,
-                       "] s, got ", dt[j]);
+      argument_error("dt", concat("[", j, "]"), "must be in [", kMinIntervalLength, ", ", kMaxIntervalLength, "] s, got ", dt[j]);
 }
 
 const HermiteBasis& HermiteBasis::get(int degree) {
@@ -185,7 +183,7 @@ void SplineSystem::increments(const Eigen::Ref<const Eigen::MatrixXd>& waypoints
 Eigen::Index SplineSystem::rhs(const RowMatrixXd& increments, RowMatrixXd& derivatives) const {
   const int m = basis_->order, N = intervals();
   if (increments.rows() != N)
-    invalid_argument("increments must have ", N, " rows, got ", increments.rows());
+    argument_error("increments", "", "must have ", N, " rows, got ", increments.rows());
   const Eigen::Index n = increments.cols();
   derivatives.resize(static_cast<Eigen::Index>(N + 1) * m, n);
   const bool six = n == 6;  // the common arm: a compile-time joint count

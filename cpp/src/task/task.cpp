@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -175,8 +176,9 @@ void Task::check_joint_path() const {
       if (!std::isfinite(q(i, j)))
         argument_error("waypoints", concat("[", i, ", ", j, "]"), "(waypoint ", i, ", joint ",
                        j + 1, " ", joint_names_[j], ") must be finite, got ", q(i, j));
-  if (robot_) {
-    const Eigen::MatrixX2d limits = robot_->position_limits();
+  {
+    check_position_settings();
+    const Eigen::MatrixX2d limits = position_limits();
     for (Eigen::Index i = 0; i < q.rows(); ++i)
       for (Eigen::Index j = 0; j < q.cols(); ++j)
         if (q(i, j) < limits(j, 0) || q(i, j) > limits(j, 1))
@@ -231,6 +233,20 @@ const SCurve& Task::time_scale() const {
   return *time_scale_;
 }
 
+Eigen::MatrixX2d Task::position_limits() const {
+  const Eigen::Index n = dof();
+  Eigen::MatrixX2d out(n, 2);
+  out.col(0).setConstant(-std::numeric_limits<double>::infinity());
+  out.col(1).setConstant(std::numeric_limits<double>::infinity());
+  if (robot_) out = robot_->position_limits();
+  if (settings_.position_limits) {
+    const Eigen::MatrixX2d& given = *settings_.position_limits;
+    out.col(0) = out.col(0).cwiseMax(given.col(0));
+    out.col(1) = out.col(1).cwiseMin(given.col(1));
+  }
+  return out;
+}
+
 void Task::broadcast_limits() {
   const Eigen::Index n = dof();
   vmax_ = broadcast(settings_.vmax, n, "vmax");
@@ -242,6 +258,20 @@ void Task::broadcast_limits() {
     jmax_ = broadcast(*settings_.jmax, n, "jmax");
     require_positive(*jmax_, "jmax");
   }
+  check_position_settings();
+}
+
+void Task::check_position_settings() const {
+  if (!settings_.position_limits) return;
+  const Eigen::MatrixX2d& given = *settings_.position_limits;
+  if (given.rows() != dof())
+    argument_error("position_limits", "", "must be (", dof(), ", 2) [rad], got (", given.rows(),
+                   ", 2)");
+  for (Eigen::Index j = 0; j < given.rows(); ++j)
+    if (std::isnan(given(j, 0)) || std::isnan(given(j, 1)) || !(given(j, 0) < given(j, 1)))
+      argument_error("position_limits", concat("[", j, "]"), "(joint ", j + 1, " ",
+                     joint_names_[j], ") must be lower < upper [rad], got [", given(j, 0), ", ",
+                     given(j, 1), "]");
 }
 
 Task Task::with_settings(const TaskSettings& settings) const {
@@ -264,6 +294,8 @@ Task Task::with_settings(const TaskSettings& settings) const {
   if (!same_sampling(settings_, settings)) {
     copy.time_scale_ = make_time_scale(*path_, settings);
     copy.solve_waypoints();
+  } else if (settings.position_limits) {
+    copy.check_joint_path();  // the same waypoints against the new position limits
   }
   return copy;
 }
@@ -296,7 +328,7 @@ void Task::solve_waypoints() {
   const auto segment = [this](double s) { return static_cast<int>(path_->locate(s).first); };
   const int n = robot_->dof();
   const Eigen::VectorXd t = times();
-  const Eigen::MatrixX2d limits = robot_->position_limits();
+  const Eigen::MatrixX2d limits = position_limits();
   arc_lengths_.resize(N + 1);
   waypoints_.resize(N + 1, n);
   Eigen::VectorXd previous = initial_configuration_;

@@ -17,7 +17,9 @@ The first knot is at time 0 (the start at rest); after the last one the controll
 
 ``certify_controller`` builds exactly that piecewise polynomial from the knots, converts every
 piece to Bernstein form and bounds |q'|, |q''|, |q'''| and its deviation from our trajectory
-with a branch and bound (upper bounds never below the true maxima). ``controller_knots``
+with the core's certified-range kernel (``_core.certified_max_abs`` and ``certified_range``,
+the branch and bound of the planner's splines, with its one tolerance
+``CERTIFIED_RELATIVE_TOLERANCE``; upper bounds never below the true maxima). ``controller_knots``
 chooses the knots: our own waypoints, or a uniform ``rate_hz`` grid, refined by halving every
 interval whose executed curve breaks a limit (or ``max_deviation``) until every limit holds.
 
@@ -34,8 +36,8 @@ from typing import Any
 
 import numpy as np
 
-from timejerk.certify import _bernstein as bz
 from timejerk import _core
+from timejerk.errors import ControllerLimitError, exceeds, joint_label, leaves
 
 NS = 1_000_000_000
 
@@ -48,11 +50,7 @@ class Interpolation(enum.Enum):
     linear = 0   # positions only
 
 
-class ControllerLimitError(_core.Error):
-    """The executed curve cannot be kept within the limits with the knots allowed."""
-
-
-def interpolation(value: str | Interpolation) -> Interpolation:
+def as_interpolation(value: str | Interpolation) -> Interpolation:
     """Interpolation from its name; ValueError naming the value otherwise."""
     if isinstance(value, Interpolation):
         return value
@@ -125,6 +123,42 @@ def default_times(x: Any, rate_hz: float | None = None) -> np.ndarray:
     return t_ns
 
 
+# ---- Bernstein pieces (exact algebra; the certified bounds are the core's) ----
+
+def _hermite(h: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """_core.hermite_bernstein over pieces (P, n, m+1) of intervals h (P,) [s]: (P, n, 2m+2)."""
+    P, n, m1 = start.shape
+    out = _core.hermite_bernstein(np.repeat(h, n), start.reshape(P * n, m1),
+                                  end.reshape(P * n, m1))
+    return np.asarray(out).reshape(P, n, 2 * m1)
+
+
+def _derivative(b: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """Bernstein coefficients of d/dt of pieces b (..., d+1) of length h (...,) [s]."""
+    d = b.shape[-1] - 1
+    return d * np.diff(b, axis=-1) / np.asarray(h, dtype=float)[..., None]
+
+
+def _elevate(b: np.ndarray, degree: int) -> np.ndarray:
+    """The same polynomials (..., d+1) written with degree >= d Bernstein coefficients."""
+    while b.shape[-1] - 1 < degree:
+        d = b.shape[-1] - 1
+        i = np.arange(1, d + 1) / (d + 1)
+        inner = i * b[..., :-1] + (1 - i) * b[..., 1:]
+        b = np.concatenate([b[..., :1], inner, b[..., -1:]], axis=-1)
+    return b
+
+
+def _max_abs(b: np.ndarray, groups: np.ndarray | None = None, count: int | None = None
+             ) -> np.ndarray:
+    """The core's certified max |p| of pieces b (..., d+1): per group, or per piece (b's shape
+    without its last axis) without groups."""
+    flat = np.ascontiguousarray(b.reshape(-1, b.shape[-1]))
+    if groups is None:
+        return np.asarray(_core.certified_max_abs(flat)[0]).reshape(b.shape[:-1])
+    return np.asarray(_core.certified_max_abs(flat, groups, count)[0])
+
+
 # ---- the executed curve ----
 
 def executed_bernstein(knots: Knots, mode: Interpolation = Interpolation.quintic
@@ -134,7 +168,7 @@ def executed_bernstein(knots: Knots, mode: Interpolation = Interpolation.quintic
     h = np.diff(knots.t_ns) * 1e-9
     m = mode.value
     state = np.stack([knots.q, knots.qd, knots.qdd][:m + 1], axis=-1)  # (K, n, m+1)
-    return h, bz.hermite_bernstein(h[:, None], state[:-1], state[1:])
+    return h, _hermite(h, state[:-1], state[1:])
 
 
 def jtc_sample(knots: Knots, t: np.ndarray, mode: Interpolation = Interpolation.quintic
@@ -179,36 +213,18 @@ def _ours_bernstein(spline: _core.JointSpline, a: np.ndarray, b: np.ndarray) -> 
     m = (spline.degree - 1) // 2
     start = np.stack([_evaluate(spline, a, d) for d in range(m + 1)], axis=-1)
     end = np.stack([_evaluate(spline, b, d) for d in range(m + 1)], axis=-1)
-    return bz.hermite_bernstein((b - a)[:, None], start, end)
+    return _hermite(b - a, start, end)
 
 
-def position_range(x: Any, rtol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
-    """Certified (lowest, highest) position (n,) [rad] of trajectory x over continuous time."""
+def position_range(x: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Certified (lowest, highest) position (n,) [rad] of trajectory x over continuous time
+    (``JointSpline.position_range``: the core's kernel over the spline's own pieces)."""
     spline, _ = _spline(x)
-    t = spline.times
-    b = _ours_bernstein(spline, t[:-1], t[1:])  # (N, n, k+1)
-    groups = np.tile(np.arange(spline.dof), len(b))
-    return bz.value_range(b.reshape(-1, b.shape[-1]), groups, spline.dof, rtol)
+    lohi = np.asarray(spline.position_range())
+    return lohi[:, 0].copy(), lohi[:, 1].copy()
 
 
-def position_violations(lowest: np.ndarray, highest: np.ndarray, lower: np.ndarray | None,
-                        upper: np.ndarray | None, joint_names=None, what: str = "") -> list[str]:
-    """'joint 3 (elbow_joint) reaches 3.2 rad, 0.0584 rad above its upper limit 3.14159' for
-    every joint whose certified range leaves [lower, upper]."""
-    found = []
-    for j in range(len(lowest)):
-        name = f"joint {j + 1}" + (f" ({joint_names[j]})" if joint_names is not None else "")
-        if lower is not None and lowest[j] < lower[j]:
-            found.append(f"{name}{what} reaches {lowest[j]:.6g} rad, {lower[j] - lowest[j]:.3g} "
-                         f"rad below its lower limit {lower[j]:.6g}")
-        if upper is not None and highest[j] > upper[j]:
-            found.append(f"{name}{what} reaches {highest[j]:.6g} rad, {highest[j] - upper[j]:.3g}"
-                         f" rad above its upper limit {upper[j]:.6g}")
-    return found
-
-
-def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation,
-               rtol: float) -> np.ndarray:
+def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation) -> np.ndarray:
     """Certified max |ours - executed| per (knot interval, joint): (K-1, n) [rad]."""
     tk = knots.t
     cuts = np.unique(np.concatenate([tk, spline.times[(spline.times > 0)
@@ -223,13 +239,12 @@ def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation,
     pieces = executed_bernstein(knots, mode)
     ends = [np.stack(_state_in(knots, pieces, interval, edge)[:m + 1], axis=-1)
             for edge in (a, b)]
-    executed = bz.hermite_bernstein((b - a)[:, None], ends[0], ends[1])
+    executed = _hermite(b - a, ends[0], ends[1])
     degree = max(ours.shape[-1], executed.shape[-1]) - 1
-    diff = bz.elevate(ours, degree) - bz.elevate(executed, degree)
+    diff = _elevate(ours, degree) - _elevate(executed, degree)
     n = spline.dof
     groups = (interval[:, None] * n + np.arange(n)).ravel()
-    upper, _ = bz.max_abs(diff.reshape(-1, degree + 1), groups, (len(tk) - 1) * n, rtol,
-                          atol=1e-15)
+    upper = _max_abs(diff, groups, (len(tk) - 1) * n)
     return upper.reshape(len(tk) - 1, n)
 
 
@@ -244,9 +259,10 @@ def _state_in(knots: Knots, pieces: tuple[np.ndarray, np.ndarray], interval: np.
     P, n, _ = b.shape
     out = []
     for _d in range(3):
-        out.append(bz.value(b.reshape(P * n, -1), s).reshape(P, n) if b.shape[-1]
+        out.append(np.asarray(_core.bernstein_value(np.ascontiguousarray(b.reshape(P * n, -1)),
+                                                    s)).reshape(P, n) if b.shape[-1]
                    else np.zeros((P, n)))
-        b = bz.derivative(b, hh) if b.shape[-1] > 1 else np.zeros((P, n, 0))
+        b = _derivative(b, hh) if b.shape[-1] > 1 else np.zeros((P, n, 0))
     return out[0], out[1], out[2]
 
 
@@ -332,8 +348,9 @@ def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
 
 
 def _position_limits(trajectory: _core.Trajectory | None, lower, upper, n: int):
-    """The tighter of the robot's position limits and lower, upper (n,) [rad] (e.g.
-    joint_limits.yaml's); None where there are none."""
+    """The tighter of the task's position limits (Task.position_limits: the robot's and
+    joint_limits.yaml's, resolved once by timejerk.limits) and lower, upper (n,) [rad]; None
+    where there are none."""
     def vec(name: str, value):
         if value is None:
             return None
@@ -342,56 +359,48 @@ def _position_limits(trajectory: _core.Trajectory | None, lower, upper, n: int):
             raise ValueError(f"{name} must be numbers [rad], got {value!r}")
         return arr
     lower, upper = vec("lower", lower), vec("upper", upper)
-    if trajectory is not None and trajectory.task.robot is not None:
-        limits = trajectory.task.robot.position_limits
+    if trajectory is not None:
+        limits = np.asarray(trajectory.task.position_limits)
         lower = limits[:, 0] if lower is None else np.maximum(lower, limits[:, 0])
         upper = limits[:, 1] if upper is None else np.minimum(upper, limits[:, 1])
     return lower, upper
 
 
 def certify_controller(x: Any, knots: Knots | None = None,
-                       interpolation_mode: str | Interpolation = Interpolation.quintic,
+                       interpolation: str | Interpolation = Interpolation.quintic,
                        vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
-                       rtol: float = 1e-9, lower=None, upper=None) -> ControllerCertificate:
+                       lower=None, upper=None) -> ControllerCertificate:
     """Certificate of the curve JTC executes from ``knots`` (default: our waypoints) of x (a
     Result, Trajectory or JointSpline), against vmax, amax, jmax (default: the task's; a
     JointSpline needs them given), max_deviation [rad] (None: not a limit) and the position
-    limits lower, upper (n,) [rad] (e.g. joint_limits.yaml's; the robot's apply too, whichever
-    is tighter)."""
+    limits lower, upper (n,) [rad] beside the task's (Task.position_limits: the robot's and
+    joint_limits.yaml's), whichever is tighter."""
     spline, trajectory = _spline(x)
-    mode = interpolation(interpolation_mode)
+    mode = as_interpolation(interpolation)
     if knots is None:
         knots = knots_at(spline, default_times(spline))
     n = spline.dof
     vmax, amax, jmax = _limits(trajectory, vmax, amax, jmax, n)
     h, pos = executed_bernstein(knots, mode)
     K1 = len(h)
-    groups = np.arange(K1 * n)
     maxima: dict[str, np.ndarray] = {}
     b = pos
-    for name in ("position", "velocity", "acceleration", "jerk"):
-        if name != "position":
-            b = bz.derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
-            bound, _ = bz.max_abs(b.reshape(K1 * n, -1), groups, K1 * n, rtol)
-            maxima[name] = bound.reshape(K1, n)
-    vel = bz.derivative(pos, h[:, None])
-    acc = bz.derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
+    for name in ("velocity", "acceleration", "jerk"):
+        b = _derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
+        maxima[name] = _max_abs(b)  # (K1, n): per knot interval
+    vel = _derivative(pos, h[:, None])
+    acc = _derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
     velocity_jumps, acceleration_jumps = _jumps(vel), _jumps(acc)
     velocity_jump, acceleration_jump = velocity_jumps.max(axis=0), acceleration_jumps.max(axis=0)
-    deviation = _deviation(spline, knots, mode, rtol)
+    deviation = _deviation(spline, knots, mode)
     maxima["deviation"] = deviation
-    lowest, highest = bz.value_range(pos.reshape(K1 * n, -1), np.tile(np.arange(n), K1), n, rtol)
+    lowest, highest = (np.asarray(v) for v in _core.certified_range(
+        np.ascontiguousarray(pos.reshape(K1 * n, -1)), np.tile(np.arange(n), K1), n))
     lower, upper = _position_limits(trajectory, lower, upper, n)
-    found = position_violations(lowest, highest, lower, upper)
-    names = [f"joint {j + 1}" for j in range(n)]
-    checks = [("velocity", maxima["velocity"].max(axis=0), vmax, "vmax", "rad/s"),
-              ("acceleration", maxima["acceleration"].max(axis=0), amax, "amax", "rad/s^2"),
-              ("jerk", maxima["jerk"].max(axis=0), jmax, "jmax", "rad/s^3")]
-    for quantity, peak, lim, lname, unit in checks:
-        if lim is None:
-            continue
-        for j in np.flatnonzero(peak > lim):
-            found.append(f"{names[j]} {quantity} {peak[j]:.6g} {unit} > {lname} {lim[j]:.6g}")
+    found = leaves(lowest, highest, lower, upper)
+    names = [joint_label(j) for j in range(n)]
+    for quantity, lim in (("velocity", vmax), ("acceleration", amax), ("jerk", jmax)):
+        found += exceeds(quantity, maxima[quantity].max(axis=0), lim)
     for j in np.flatnonzero(velocity_jump > 1e-9 * (1 + np.abs(knots.qd).max())):
         found.append(f"{names[j]} velocity jumps by {velocity_jump[j]:.3g} rad/s "
                      f"{_where(velocity_jumps[:, j])} (unbounded acceleration)")
@@ -411,7 +420,7 @@ def certify_controller(x: Any, knots: Knots | None = None,
 
 
 def controller_knots(x: Any, rate_hz: float | None = None,
-                     interpolation_mode: str | Interpolation = Interpolation.quintic,
+                     interpolation: str | Interpolation = Interpolation.quintic,
                      vmax=None, amax=None, jmax=None, max_deviation: float | None = None,
                      max_knots: int = 100_000, max_rounds: int = 24, lower=None,
                      upper=None) -> ControllerCertificate:
@@ -423,7 +432,7 @@ def controller_knots(x: Any, rate_hz: float | None = None,
     degree-3 acceleration step at the start or end with a jmax, positions beyond lower, upper
     (n,) [rad] or the robot's limits)."""
     spline, trajectory = _spline(x)
-    mode = interpolation(interpolation_mode)
+    mode = as_interpolation(interpolation)
     n = spline.dof
     lims = _limits(trajectory, vmax, amax, jmax, n)
     for d, (name, lim) in enumerate(zip(("vmax", "amax", "jmax"), lims), start=1):
@@ -495,8 +504,8 @@ class ServojCertificate(_Verdict):
                 f"{self.end_delay * 1e3:.3g} ms late, {state}")
 
 
-def servoj_certificate(x: Any, period: float, vmax=None, amax=None, jmax=None,
-                       rtol: float = 1e-9) -> ServojCertificate:
+def servoj_certificate(x: Any, period: float, vmax=None, amax=None, jmax=None
+                       ) -> ServojCertificate:
     """Certificate of the servoj stream of x at the controller period [s] (0.008 CB-series,
     0.002 e-series), against vmax, amax, jmax (default: the task's)."""
     spline, trajectory = _spline(x)
@@ -517,15 +526,11 @@ def servoj_certificate(x: Any, period: float, vmax=None, amax=None, jmax=None,
     t_ns = np.unique(np.append(t_ns[t_ns < math.ceil(spline.duration * NS)],
                                math.ceil(spline.duration * NS)))
     line = knots_at(spline, t_ns)
-    deviation = _deviation(spline, line, Interpolation.linear, rtol).max(axis=0)
+    deviation = _deviation(spline, line, Interpolation.linear).max(axis=0)
     end_delay = max(0.0, (count - 1) * period - spline.duration)
     found = []
-    for quantity, peak, lim, unit in (("velocity", peaks[0], vmax, "rad/s"),
-                                      ("acceleration", peaks[1], amax, "rad/s^2"),
-                                      ("jerk", peaks[2], jmax, "rad/s^3")):
-        if lim is not None:
-            for j in np.flatnonzero(peak > lim):
-                found.append(f"joint {j + 1} servoj {quantity} {peak[j]:.6g} {unit} > "
-                             f"{lim[j]:.6g}")
+    for quantity, peak, lim in (("velocity", peaks[0], vmax), ("acceleration", peaks[1], amax),
+                                ("jerk", peaks[2], jmax)):
+        found += exceeds(quantity, peak, lim, what=" servoj")
     return ServojCertificate(float(period), count, peaks[0], peaks[1], peaks[2], deviation,
                              end_delay, found)

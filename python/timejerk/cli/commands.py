@@ -19,20 +19,16 @@ import argparse
 import dataclasses
 import math
 import pathlib
-import sys
 from typing import Any
 
 import numpy as np
 
 from timejerk import _core
+from timejerk.certify.controller import certify_controller
+from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line
 from timejerk.io.export import FORMATS, check_folder, check_rate, export_all, servo_period, violations
 from timejerk.planning import optimize, plan_options
 from timejerk.taskfile import TaskFile, load_task_file
-
-
-def _fail(command: str, message: str) -> int:
-    print(f"timejerk {command}: {message}", file=sys.stderr)
-    return 1
 
 
 def _load(command: str, path: str) -> TaskFile | str:
@@ -43,30 +39,6 @@ def _load(command: str, path: str) -> TaskFile | str:
         return f"cannot read {path}: {error.strerror or error}"
     except (ValueError, _core.Error) as error:
         return f"{path}: {error}"
-
-
-def _peak(values: np.ndarray, limits: np.ndarray | None, unit: str) -> str:
-    """'0.98 rad/s (98% of the limit, joint 1)' for the joint nearest its limit."""
-    if limits is None:
-        j = int(np.argmax(values))
-        return f"{values[j]:.4g} {unit} (joint {j + 1}; no limit)"
-    ratio = values / limits
-    j = int(np.argmax(ratio))
-    return f"{values[j]:.4g} {unit} ({100 * ratio[j]:.1f}% of the limit, joint {j + 1})"
-
-
-def _peaks(ev: _core.Evaluation, task: _core.Task) -> list[tuple[str, str]]:
-    rows = [("max |qd|", _peak(ev.max_velocity, task.vmax, "rad/s")),
-            ("max |qdd|", _peak(ev.max_acceleration, task.amax, "rad/s^2"))]
-    if task.jmax is not None:
-        rows.append(("max |qddd|", _peak(ev.max_jerk, task.jmax, "rad/s^3")))
-    return rows
-
-
-def _print_rows(rows: list[tuple[str, str]]) -> None:
-    width = max(len(key) for key, _ in rows)
-    for key, text in rows:
-        print(f"  {key:<{width}}  {text}")
 
 
 def _describe(task: _core.Task) -> list[tuple[str, str]]:
@@ -85,26 +57,26 @@ def validate(args: argparse.Namespace) -> int:
     """`timejerk validate TASK.toml`: 0 when the task is valid and reachable, else 1."""
     loaded = _load("validate", args.task)
     if isinstance(loaded, str):
-        return _fail("validate", loaded)
+        return fail("validate", loaded)
     task = loaded.task
     uniform = task.objective.evaluate(task.uniform_dt)
     rows = _describe(task)
     rows.append(("uniform", f"{'feasible' if uniform.feasible else 'NOT feasible'}: "
                             f"T = {uniform.total_time:g} s, J = {uniform.jerk:.6g} rad/s^3, "
                             f"fitness {uniform.fitness:.6g}"))
-    rows += [(f"  {key}", text) for key, text in _peaks(uniform, task)]
+    rows += [(f"  {key}", text) for key, text in peak_rows(uniform, task)]
     settings = ", ".join(f"{k} = {v}" for k, v in loaded.optimizer.items()) or "defaults"
     rows.append(("optimizer", settings))
     print(f"{args.task}: valid")
-    _print_rows(rows)
+    print_rows(rows)
     if not uniform.feasible:
         print("  note: the uniform trajectory exceeds a limit; the optimiser may still find a "
               "feasible timing (up to box_hi x the uniform interval)")
     return 0
 
 
-# `timejerk plan`'s method when neither the task file nor --method names one.
-PLAN_DEFAULT_METHOD = "sqp"
+# `timejerk plan`'s method when neither the task file nor --method names one: the core's.
+PLAN_DEFAULT_METHOD = _core.PlanOptions().method.name
 
 
 def _overrides(args: argparse.Namespace) -> dict[str, Any]:
@@ -112,24 +84,15 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     return {name: getattr(args, name) for name in names if getattr(args, name, None) is not None}
 
 
-def _formats(text: str) -> list[str] | str:
-    formats = [f.strip().lower() for f in text.split(",") if f.strip()]
-    if formats == ["none"]:
-        return []
-    unknown = [f for f in formats if f not in FORMATS]
-    if unknown:
-        return f"--export: unknown format {unknown[0]!r} (csv, json, urscript, yaml, bag or none)"
-    return list(dict.fromkeys(formats))
-
-
 def plan(args: argparse.Namespace) -> int:
     """`timejerk plan TASK.toml`: optimise, check, export; 0 on success, else 1."""
-    formats = _formats(args.export)
-    if isinstance(formats, str):
-        return _fail("plan", formats)
+    try:
+        formats = parse_formats(args.export, tuple(FORMATS))
+    except ValueError as error:
+        return fail("plan", str(error))
     loaded = _load("plan", args.task)
     if isinstance(loaded, str):
-        return _fail("plan", loaded)
+        return fail("plan", loaded)
     task = loaded.task
     try:  # the export settings, before the optimiser runs
         if "csv" in formats:
@@ -139,13 +102,13 @@ def plan(args: argparse.Namespace) -> int:
         if "urscript" in formats:
             servo_period(task, args.period)
     except ValueError as error:
-        return _fail("plan", f"export: {error}")
+        return fail("plan", f"export: {error}")
     # A task file that names no method is planned with the gradient planner (beyond the paper).
     settings = {"method": PLAN_DEFAULT_METHOD, **loaded.optimizer, **_overrides(args)}
     try:
         result = optimize(task, progress=not args.quiet, **settings)
     except ValueError as error:
-        return _fail("plan", f"optimizer: {error}")
+        return fail("plan", f"optimizer: {error}")
     uniform = task.objective.evaluate(task.uniform_dt)
     ev = result.evaluation
     particles = plan_options(**settings).swarm.particles
@@ -163,22 +126,21 @@ def plan(args: argparse.Namespace) -> int:
             ("J", f"{ev.jerk:.6g} rad/s^3 ({_change(ev.jerk, uniform.jerk)})"),
             ("fitness", f"{ev.fitness:.7g} ({_change(ev.fitness, uniform.fitness)})"),
             ("feasible", "yes" if ev.feasible else "NO")]
-    rows += _peaks(ev, task)
+    rows += peak_rows(ev, task)
     checked = result.trajectory.check(1000.0)
     rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
-    rows.append(("executed", checked.controller.summary() + " (waypoints as "
+    rows.append(("executed", certify_controller(result).summary() + " (waypoints as "
                                "joint_trajectory_controller knots)"))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")
-    _print_rows(rows)
-    found = violations(checked, task)
-    if not checked.within_limits or found:
-        return _fail("plan", "the trajectory exceeds its limits (" + ("; ".join(found) or
-                     "certified maxima") + "); nothing written")
+    print_rows(rows)
+    if not checked.within_limits:
+        return fail("plan", "the trajectory exceeds its limits (" +
+                     "; ".join(violations(checked, task)) + "); nothing written")
     if not formats:
         return 0
     stem = pathlib.Path(args.task).stem
@@ -187,7 +149,7 @@ def plan(args: argparse.Namespace) -> int:
         report = export_all(result, args.out, stem, formats, rate_hz=args.rate,
                             period=args.period, task_toml=ran.to_toml())
     except (ValueError, OSError, _core.Error) as error:
-        return _fail("plan", f"export: {error}")
+        return fail("plan", f"export: {error}")
     for fmt, file in report.files.items():
         count = report.samples[fmt]
         detail = {"csv": f"{count} samples at {args.rate:g} Hz",
@@ -197,18 +159,6 @@ def plan(args: argparse.Namespace) -> int:
                   "bag": f"rosbag2, mcap, {count} knots"}[fmt]
         print(f"  wrote {file} ({detail})")
     return 0
-
-
-def servoj_line(result: Any, period: float | None) -> str:
-    """The servoj certificate of the URScript export (timejerk.certify.controller.servoj_certificate)
-    as one report line."""
-    from timejerk.certify.controller import servoj_certificate
-
-    task = result.trajectory.task
-    try:
-        return servoj_certificate(result, servo_period(task, period)).summary()
-    except (ValueError, _core.Error) as error:
-        return f"FAILED: {error}"
 
 
 def _change(value: float, reference: float) -> str:
@@ -248,12 +198,12 @@ def pareto(args: argparse.Namespace) -> int:
 
     loaded = _load("pareto", args.task)
     if isinstance(loaded, str):
-        return _fail("pareto", loaded)
+        return fail("pareto", loaded)
     try:
         check_folder(args.out, "--out")
         front = sweep(loaded.task, points=args.points)
     except ValueError as error:
-        return _fail("pareto", str(error))
+        return fail("pareto", str(error))
     task = loaded.task
     uniform = task.objective.evaluate(task.uniform_dt)
     marks = {"uniform": (uniform.total_time, uniform.jerk)}
@@ -278,7 +228,7 @@ def pareto(args: argparse.Namespace) -> int:
                           f"{r.fitness:.17g},{int(r.feasible)},{r.evaluations},"
                           f"{r.status.name}\n")
     except OSError as error:
-        return _fail("pareto", str(error))
+        return fail("pareto", str(error))
     print(f"{args.task}: {len(front)} Pareto points, T {front[0].total_time:.4g} .. "
           f"{front[-1].total_time:.4g} s, J {front[0].jerk:.4g} .. {front[-1].jerk:.4g}"
           + (f"; TOPP-RA time alone {topp:.4g} s" if topp is not None else "")

@@ -22,7 +22,7 @@ from collections.abc import Sequence
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from timejerk import PlanOptions, __version__
+    from timejerk._core import PlanOptions, __version__
 
     plan_defaults = PlanOptions()
     d = plan_defaults.swarm
@@ -55,7 +55,8 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("task", help="the task file (TOML)")
     plan.add_argument("--method", choices=tuple(type(plan_defaults.method).__members__) +
                       ("hpso+sqp",), default=None,
-                      help="overrides [optimizer].method (default: the task file's, else sqp)")
+                      help="overrides [optimizer].method (default: the task file's, else "
+                           f"{plan_defaults.method.name})")
     plan.add_argument("--seed", type=int, default=None, help="overrides [optimizer].seed")
     plan.add_argument("--particles", type=int, default=None,
                       help=f"overrides [optimizer].particles (default {d.particles})")

@@ -20,18 +20,18 @@ fails a check (then nothing is written).
 from __future__ import annotations
 
 import argparse
-import math
 import pathlib
-import sys
 from typing import Any
-
-import numpy as np
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
+from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line
+from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
+from timejerk.io.ros import check_knot_rate
+from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
 
 FORMATS = ("csv", "json", "yaml", "bag", "urscript")
-BUILTIN = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
+BUILTIN = tuple(_core.Robot.builtin_names())
 
 
 def add_parser(sub: Any) -> None:
@@ -52,14 +52,14 @@ def add_parser(sub: Any) -> None:
                    help="MoveIt's velocity scaling factor in (0, 1]")
     p.add_argument("--acceleration-scaling", type=float, default=None,
                    help="MoveIt's acceleration scaling factor in (0, 1]")
-    p.add_argument("--method", default=None, help="sqp (default where available), hpso, pso, "
+    p.add_argument("--method", default=None, help=f"{DEFAULT_METHOD} (default), hpso, pso, "
                                                   "uniform")
     p.add_argument("--a", type=float, default=0.9, help="weight of T (default 0.9)")
     p.add_argument("--b", type=float, default=0.1, help="weight of J (default 0.1; 0: time alone)")
     p.add_argument("--degree", type=int, default=7, help="spline degree 3, 5 or 7 (default 7)")
     p.add_argument("--seed", type=int, default=None, help="swarm seed")
     p.add_argument("--iterations", type=int, default=None, help="swarm iterations")
-    p.add_argument("--max-joint-step", type=float, default=math.pi / 2,
+    p.add_argument("--max-joint-step", type=float, default=_core.JOINT_PATH_MAX_JOINT_STEP,
                    help="largest step between waypoints [rad] (default pi/2)")
     p.add_argument("--reduce-tolerance", type=float, default=None,
                    help="first drop waypoints within this of the polyline through the rest "
@@ -77,11 +77,6 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
-def _fail(message: str) -> int:
-    print(f"timejerk retime: {message}", file=sys.stderr)
-    return 1
-
-
 def _limit(text: str | None, name: str) -> Any:
     if text is None:
         return None
@@ -97,7 +92,7 @@ def _robot(args: argparse.Namespace) -> _core.Robot | None:
     if args.robot and args.urdf:
         raise ValueError("give --robot or --urdf, not both")
     if args.robot:
-        return getattr(_core.Robot, args.robot)()
+        return _core.Robot.named(args.robot)
     if args.urdf:
         if not (args.base and args.tip):
             raise ValueError("--urdf needs --base and --tip (the chain's links)")
@@ -105,67 +100,37 @@ def _robot(args: argparse.Namespace) -> _core.Robot | None:
     return None
 
 
-def _formats(text: str) -> list[str]:
-    formats = [f.strip().lower() for f in text.split(",") if f.strip()]
-    if formats == ["none"]:
-        return []
-    unknown = [f for f in formats if f not in FORMATS]
-    if unknown:
-        raise ValueError(f"--export: unknown format {unknown[0]!r} ({', '.join(FORMATS)} or none)")
-    return list(dict.fromkeys(formats))
-
-
 def _inputs(args: argparse.Namespace) -> list[str]:
     return [f for f in (args.path, args.joint_limits, args.urdf) if f]
 
 
-def run(args: argparse.Namespace) -> int:
-    """`timejerk retime`: 0 on success, else 1."""
-    from timejerk.cli.commands import servoj_line
-    from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
-    from timejerk.io.joint_limits import position_limits
-    from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
-    from timejerk.io.ros import check_knot_rate
+def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
+    """Checks every setting, then retimes the path (the Result); raises what the caller reports."""
+    if args.knot_rate is not None:
+        check_rate(args.knot_rate, "--knot-rate")
+    if formats:
+        check_folder(args.out, "--out")
+    robot = _robot(args)
+    if "urscript" in formats and (args.period is not None or robot is not None):
+        servo_period(robot_task(robot), args.period)
+    limits = {name: _limit(getattr(args, name), name) for name in ("vmax", "amax", "jmax")}
+    optimizer = {k: getattr(args, k) for k in ("seed", "iterations") if getattr(args, k) is not None}
+    result = retime(args.path, robot, method=args.method or DEFAULT_METHOD, **limits, a=args.a,
+                    b=args.b, degree=args.degree, joint_limits=args.joint_limits,
+                    velocity_scaling=args.velocity_scaling,
+                    acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
+                    max_joint_step=args.max_joint_step, topic=args.topic,
+                    reduce_tolerance=args.reduce_tolerance, progress=not args.quiet, **optimizer)
+    check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
+    if "urscript" in formats:
+        servo_period(result.trajectory.task, args.period)
+    return result
 
-    try:  # every setting before the optimiser runs
-        formats = _formats(args.export)
-        if args.knot_rate is not None:
-            check_rate(args.knot_rate, "--knot-rate")
-        if formats:
-            check_folder(args.out, "--out")
-        robot = _robot(args)
-        if "urscript" in formats and (args.period is not None or robot is not None):
-            servo_period(robot_task(robot), args.period)
-        limits = {name: _limit(getattr(args, name), name) for name in ("vmax", "amax", "jmax")}
-        optimizer = {k: getattr(args, k) for k in ("seed", "iterations")
-                     if getattr(args, k) is not None}
-        method = args.method or DEFAULT_METHOD
-        result = retime(args.path, robot, method=method, **limits, a=args.a, b=args.b,
-                        degree=args.degree, joint_limits=args.joint_limits,
-                        velocity_scaling=args.velocity_scaling,
-                        acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
-                        max_joint_step=args.max_joint_step, topic=args.topic,
-                        reduce_tolerance=args.reduce_tolerance,
-                        progress=not args.quiet, **optimizer)
-        check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
-        if "urscript" in formats:
-            servo_period(result.trajectory.task, args.period)
-    except PositionLimitError as error:
-        return _fail(str(error) + "; nothing written")
-    except (ValueError, OSError, _core.Error) as error:
-        return _fail(str(error))
-    task = result.trajectory.task
-    ev = result.evaluation
-    checked = result.trajectory.check(1000.0)
-    lowest, highest = ctl.position_range(result)
-    try:
-        lower, upper = position_limits(task.joint_names, task.robot, args.joint_limits, args.urdf)
-        certificate = ctl.controller_knots(result, args.knot_rate, lower=lower, upper=upper)
-    except (ValueError, _core.Error) as error:
-        certificate = None
-        controller_line = f"FAILED: {error}"
-    else:
-        controller_line = certificate.summary()
+
+def _rows(args: argparse.Namespace, result: Any, checked: _core.TrajectoryCheck,
+          controller_line: str, formats: list[str]) -> list[tuple[str, str]]:
+    """The report of a retimed path."""
+    task, ev = result.trajectory.task, result.evaluation
     rows = [("path", f"{args.path}: {task.intervals + 1} waypoints x {task.dof} joints"
                      f" ({', '.join(task.joint_names)})"),
             ("robot", task.robot.name if task.robot is not None else "none (no position limits)"),
@@ -173,42 +138,54 @@ def run(args: argparse.Namespace) -> int:
                        f"{result.wall_time:.3g} s"),
             ("T", f"{ev.total_time:.6g} s (baseline {task.duration:.6g} s)"),
             ("J", f"{ev.jerk:.6g} rad/s^3"), ("feasible", "yes" if ev.feasible else "NO")]
-    for label, values, lim, unit in (("max |qd|", ev.max_velocity, task.vmax, "rad/s"),
-                                     ("max |qdd|", ev.max_acceleration, task.amax, "rad/s^2"),
-                                     ("max |qddd|", ev.max_jerk, task.jmax, "rad/s^3")):
-        if lim is None:
-            continue
-        j = int(np.argmax(values / lim))
-        rows.append((label, f"{values[j]:.4g} {unit} ({100 * values[j] / lim[j]:.1f}% of the "
-                            f"limit, joint {j + 1})"))
+    rows += peak_rows(ev, task)
     rows.append(("positions", "certified range " + ", ".join(
-        f"[{lo:.4g}, {hi:.4g}]" for lo, hi in zip(lowest, highest)) + " rad"))
+        f"[{lo:.4g}, {hi:.4g}]" for lo, hi in checked.position_range) + " rad"))
     rows.append(("controller", controller_line))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
-    width = max(len(key) for key, _ in rows)
-    print(f"{args.path}: retimed")
-    for key, text in rows:
-        print(f"  {key:<{width}}  {text}")
-    found = violations(checked, task)
-    if not checked.within_limits or found or certificate is None:
-        return _fail("the trajectory fails a check (" + ("; ".join(found) or
-                     "controller certificate") + "); nothing written")
-    if not formats:
-        return 0
+    return rows
+
+
+def _export(args: argparse.Namespace, result: Any, formats: list[str]) -> int:
+    """Writes the exports and lists them; 0, or 1 when an export fails."""
     stem = pathlib.Path(args.path).stem or "path"
     try:
         report = export_all(result, args.out, stem, formats, period=args.period,
                             knot_rate=args.knot_rate, storage=args.storage,
                             inputs=_inputs(args))
     except (ValueError, OSError, _core.Error) as error:
-        return _fail(f"export: {error}")
+        return fail("retime", f"export: {error}")
     unit = {"yaml": "knots", "bag": f"knots, rosbag2, {args.storage}", "csv": "samples",
             "urscript": "servoj targets"}
     for fmt, file in report.files.items():
         count = report.samples[fmt]
         print(f"  wrote {file}" + (f" ({count} {unit[fmt]})" if count is not None else ""))
     return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    """`timejerk retime`: 0 on success, else 1."""
+    try:  # every setting before the optimiser runs
+        formats = parse_formats(args.export, FORMATS)
+        result = _plan(args, formats)
+    except PositionLimitError as error:
+        return fail("retime", str(error) + "; nothing written")
+    except (ValueError, OSError, _core.Error) as error:
+        return fail("retime", str(error))
+    checked = result.trajectory.check(1000.0)
+    try:  # against the task's limits: those of the run (timejerk.limits resolved them once)
+        certificate = ctl.controller_knots(result, args.knot_rate)
+    except (ValueError, _core.Error) as error:
+        certificate, controller_line = None, f"FAILED: {error}"
+    else:
+        controller_line = certificate.summary()
+    print(f"{args.path}: retimed")
+    print_rows(_rows(args, result, checked, controller_line, formats))
+    if not checked.within_limits or certificate is None:
+        found = violations(checked, result.trajectory.task) or ["controller certificate"]
+        return fail("retime", f"the trajectory fails a check ({'; '.join(found)}); nothing written")
+    return _export(args, result, formats) if formats else 0
 
 
 def robot_task(robot: _core.Robot | None) -> Any:

@@ -48,10 +48,12 @@ from typing import Any
 import numpy as np
 
 from timejerk import _core
-from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, _trajectory, check, check_rate,
+from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, trajectory_of, check, check_rate,
                        violations)
-from timejerk.io.files import (_output_folder, atomic_write_set, check_folder, loads_json, read_text,
-                     shown)
+from timejerk.errors import shown
+from timejerk.io.files import atomic_write_set, check_folder, loads_json, output_folder, read_text
+from timejerk.io import ros
+from timejerk.taskfile import dump_task, parse_task_file
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -144,7 +146,7 @@ def _task_text(task: _core.Task, task_toml: str | None) -> str | None:
     if task.path is None:  # a joint-space task has no task file: the spline is rebuildable
         return None
     try:
-        return task.to_toml()
+        return dump_task(task)
     except ValueError:  # a URDF robot without its table: the spline is still rebuildable
         return None
 
@@ -163,7 +165,7 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
         "limits": {"vmax": task.vmax.tolist(), "amax": task.amax.tolist(),
                    "jmax": None if task.jmax is None else task.jmax.tolist()},
         "result": _result(x, checked),
-        "check": {"rate_hz": checked.rate, "within_limits": checked.within_limits,
+        "check": {"rate_hz": checked.rate_hz, "within_limits": checked.within_limits,
                   "max_position_deviation_mm": 1e3 * checked.max_position_deviation,
                   "max_orientation_deviation_deg": math.degrees(
                       checked.max_orientation_deviation),
@@ -240,14 +242,14 @@ def _write(files: dict[str, pathlib.Path], chunks: dict[str, Any]) -> None:
 
 def _single(path: str | pathlib.Path, chunks: Iterable[str]) -> None:
     path = pathlib.Path(path)
-    _output_folder(path.parent, "path")
+    output_folder(path.parent, "path")
     _write({"file": path}, {"file": chunks})
 
 
 def export_csv(x: Any, path: str | pathlib.Path, rate_hz: float = 500.0) -> _core.TrajectoryCheck:
     """Checks, then writes the samples at rate_hz [Hz] (at most MAX_RATE_HZ) as CSV; returns
     the check."""
-    trajectory = _trajectory(x)
+    trajectory = trajectory_of(x)
     sample_count(trajectory, rate_hz)
     checked = check(trajectory)
     _single(path, _csv_chunks(trajectory, rate_hz))
@@ -258,7 +260,7 @@ def export_json(x: Any, path: str | pathlib.Path, task_toml: str | None = None
                 ) -> _core.TrajectoryCheck:
     """Checks, then writes the JSON record. task_toml: the task file's text (default
     ``task.to_toml()``; a URDF task needs its TaskFile's ``to_toml()``, else ``task`` is null)."""
-    trajectory = _trajectory(x)
+    trajectory = trajectory_of(x)
     checked = check(trajectory)
     _single(path, [_json_text(x, trajectory, checked, task_toml)])
     return checked
@@ -268,7 +270,7 @@ def export_urscript(x: Any, path: str | pathlib.Path, period: float | None = Non
                     lookahead_time: float = LOOKAHEAD_TIME, gain: float = GAIN
                     ) -> _core.TrajectoryCheck:
     """Checks, then writes the URScript program (period [s]: default from the robot's name)."""
-    trajectory = _trajectory(x)
+    trajectory = trajectory_of(x)
     period = servo_period(trajectory.task, period, lookahead_time, gain)
     sample_count(trajectory, 1.0 / period, "1 / period")
     checked = check(trajectory)
@@ -300,7 +302,7 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
         raise ValueError(f"export format must be one of {', '.join(FORMATS)}, got {unknown[0]!r}")
-    trajectory = _trajectory(x)
+    trajectory = trajectory_of(x)
     samples: dict[str, int | None] = {"json": None}
     if "csv" in formats:
         samples["csv"] = sample_count(trajectory, rate_hz)
@@ -309,7 +311,6 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         samples["urscript"] = sample_count(trajectory, 1.0 / period, "1 / period")
     ros_formats = [f for f in formats if f in ("yaml", "bag")]
     if ros_formats:
-        from timejerk.io import ros
 
         if storage not in ros.STORAGES:
             raise ValueError(f"storage must be one of {', '.join(ros.STORAGES)}, got {storage!r}")
@@ -333,7 +334,7 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         chunks["bag"] = ros.bag_builder(ros.joint_trajectory_message(
             list(trajectory.task.joint_names), ros_report.controller.knots,
             ros_report.controller.interpolation), storage=storage)
-    _output_folder(directory)
+    output_folder(directory)
     _write(files, chunks)
     return ExportReport(checked, files, {fmt: samples[fmt] for fmt in formats})
 
@@ -421,7 +422,6 @@ def load_trajectory_json(path: str | pathlib.Path) -> _core.Trajectory:
     the stored dt. timejerk.Error when the re-solved waypoints differ from the stored ones by
     more than 1e-12 rad (another timejerk version?): ``read_trajectory_json(path).spline()``
     is then the exact stored trajectory."""
-    from timejerk.taskfile import parse_task_file
 
     record = read_trajectory_json(path)
     if record.task_toml is None and isinstance(record.metadata.get("joint_space"), dict):

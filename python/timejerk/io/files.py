@@ -40,6 +40,8 @@ import tomllib
 from collections.abc import Iterator, Sequence
 from typing import IO, Any
 
+from timejerk.errors import shown  # noqa: F401  (the message formatter, also imported from here)
+
 MAX_TEXT_BYTES = 16 * 1024 * 1024  # [B] task files (a few kB); callers may pass more
 MAX_DEPTH = 64                     # arrays/tables: the task file needs 4, a JSON record 3
 
@@ -304,13 +306,6 @@ def _fsync_folder(folder: pathlib.Path) -> None:
         os.close(fd)
 
 
-def shown(value: Any) -> str:
-    """repr of value for an error message, numpy scalars and arrays as plain Python numbers and
-    lists (``1.0``, not ``np.float64(1.0)``)."""
-    item = getattr(value, "tolist", None)
-    return repr(item() if callable(item) and type(value).__module__ == "numpy" else value)
-
-
 def check_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
     """pathlib.Path(directory); ValueError naming `name` when it, or a parent, is not a folder."""
     out = pathlib.Path(directory)
@@ -322,7 +317,7 @@ def check_folder(directory: str | pathlib.Path, name: str = "directory") -> path
     return out
 
 
-def _output_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
+def output_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:
     """The folder the exports go to, made if missing; ValueError when a file is in the way."""
     out = check_folder(directory, name)
     try:

@@ -196,20 +196,6 @@ def joint_limits_of(joint_limits: Any, joint_names: Sequence[str], urdf: str | N
     return read_joint_limits(joint_limits, joint_names, other_joints=other, **kwargs)
 
 
-def position_limits(joint_names: Sequence[str], robot: Any = None, joint_limits: Any = None,
-                    urdf: str | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """(lower, upper) (n,) [rad]: the tighter of the robot's (URDF) position limits and those
-    of joint_limits (see joint_limits_of; +-inf where neither gives one)."""
-    n = len(joint_names)
-    lower, upper = np.full(n, -math.inf), np.full(n, math.inf)
-    if robot is not None:
-        lower, upper = np.asarray(robot.position_limits, dtype=float).T.copy()
-    file = joint_limits_of(joint_limits, joint_names, urdf)
-    if file is not None:
-        lower, upper = np.maximum(lower, file.lower), np.minimum(upper, file.upper)
-    return lower, upper
-
-
 def urdf_joint_names(urdf: str | pathlib.Path) -> list[str]:
     """Every joint name of a URDF file or XML text (for ``other_joints``)."""
     import xml.etree.ElementTree as ET

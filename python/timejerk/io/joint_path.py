@@ -35,7 +35,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from timejerk import _core
-from timejerk.io.files import shown
+from timejerk.errors import shown
 from timejerk.io.reading import read_file
 
 # [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner

@@ -33,8 +33,8 @@ import yaml
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
-from timejerk.certify.check import _trajectory, check, check_rate
-from timejerk.io.files import _output_folder, atomic_write_set
+from timejerk.certify.check import check, check_rate, trajectory_of
+from timejerk.io.files import output_folder, atomic_write_set
 
 TRAJECTORY = "trajectory_msgs/msg/JointTrajectory"
 JOINT_STATE = "sensor_msgs/msg/JointState"
@@ -51,7 +51,7 @@ _MESSAGE_KEYS = ("header", "joint_names", "points")
 def _atomic_write(path: pathlib.Path, text: str) -> None:
     """Writes text to path all-or-nothing (timejerk.io.files.atomic_write_set); the folder is
     made when missing."""
-    _output_folder(path.parent, "path")
+    output_folder(path.parent, "path")
     with atomic_write_set([path]) as (stream,):
         stream.write(text)
 
@@ -62,7 +62,7 @@ def _atomic_directory(path: pathlib.Path, build: Callable[[pathlib.Path], None])
     path = pathlib.Path(path)
     if os.path.lexists(path):
         raise FileExistsError(f"path: {path} exists already (a bag is never overwritten)")
-    _output_folder(path.parent, "path")
+    output_folder(path.parent, "path")
     with atomic_write_set([path], directories=[path]) as (target,):
         build(target)
 
@@ -90,8 +90,8 @@ def _names(trajectory: _core.Trajectory, joint_names: Sequence[str] | None) -> l
 
 def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolation,
              max_deviation: float | None) -> tuple[_core.Trajectory, RosExport]:
-    trajectory = _trajectory(x)
-    mode = ctl.interpolation(interpolation)
+    trajectory = trajectory_of(x)
+    mode = ctl.as_interpolation(interpolation)
     check_knot_rate(trajectory, rate_hz)
     checked = check(trajectory)
     certificate = ctl.controller_knots(trajectory, rate_hz, mode, max_deviation=max_deviation)

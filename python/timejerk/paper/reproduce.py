@@ -37,7 +37,7 @@ from timejerk.paper import tables
 from timejerk.planning import SWARM_OPTIONS, optimize, plan_options
 
 DEFAULT_INITS = ("box_with_baseline", "box", "around")
-BEYOND_METHODS = ("sqp", "hpso_sqp")  # the gradient planner (issue 11), not the paper's
+BEYOND_METHODS = ("sqp", "hpso_sqp")  # the gradient planner, beyond the paper
 FIGURE_SEED = 0
 INIT_NOTES = {
     "box_with_baseline": "uniform random in the box, the uniform dt as particle 0 (the default: "
@@ -190,7 +190,7 @@ def beyond_text(exp: Experiment) -> str:
                      "yes" if r["feasible"] else "NO", r["status"], str(r["evaluations"]),
                      f"{r['wall_time']:.3f}"])
     return "\n\n".join([
-        "**Beyond the paper: the gradient planner** (issue 11; not in the paper: SQP with exact "
+        "**Beyond the paper: the gradient planner** (not in the paper: SQP with exact "
         "adjoint gradients through the spline system, NLopt; SQP from the uniform dt, HPSO+SQP "
         f"from HPSO's best at the budget above, seed {FIGURE_SEED})",
         tables.markdown(["Method", "T [s]", "J [rad/s^3]", "Fitness", "Fitness vs Uniform",
@@ -202,10 +202,8 @@ def beyond_text(exp: Experiment) -> str:
 
 
 def runs_json(exp: Experiment) -> str:
-    from timejerk import __version__
-
     return json.dumps({
-        "version": __version__, "python": platform.python_version(), "numpy": np.__version__,
+        "version": _core.__version__, "python": platform.python_version(), "numpy": np.__version__,
         "platform": platform.platform(), "paper": tables.PAPER, "settings": exp.settings,
         "runs": [_plain(r) for r in exp.records],
     }, indent=1, allow_nan=False)

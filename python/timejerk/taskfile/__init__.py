@@ -1,4 +1,4 @@
-"""Task files: a planning task in TOML (``Task.from_toml``, ``Task.to_toml``, ``load_task_file``).
+"""Task files: a planning task in TOML (``load_task``, ``dump_task``, ``load_task_file``).
 
 A task file holds one task and, optionally, how to optimise it. Units: metres, radians
 (``*_deg`` keys take degrees), seconds; positions in the robot's base frame::
@@ -75,8 +75,8 @@ key (0-based indices, as in TOML arrays) and the value, e.g. ``limits.vmax[3] mu
 ``timejerk.UnreachableError`` naming the segment and the waypoint.
 
 API: ``load_task_file(path) -> TaskFile`` (the Task, the ``[optimizer]`` settings and the robot
-table), ``parse_task_file(text, base_dir)``, ``load_task(path) -> Task`` (= ``Task.from_toml``),
-``dump_task(task, ...) -> str`` (= ``Task.to_toml()``; every number in shortest round-trip form,
+table), ``parse_task_file(text, base_dir)``, ``load_task(path) -> Task`` (``tj.load_task``),
+``dump_task(task, ...) -> str`` (``tj.dump_task``; every number in shortest round-trip form,
 so the file reads back to the same task; a URDF robot needs its ``[robot]`` table, which
 ``TaskFile.to_toml()`` supplies).
 

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from timejerk import _core
+from timejerk import _core, limits
 from timejerk.io.files import loads_toml, read_text
 from timejerk.planning import method_names, optimize, plan_method, plan_options
 from timejerk.taskfile.path import parse_path
@@ -54,7 +54,7 @@ def load_task_file(path: str | pathlib.Path) -> TaskFile:
 
 
 def load_task(path: str | pathlib.Path) -> _core.Task:
-    """The Task of a task file (what ``Task.from_toml`` returns)."""
+    """The Task of a task file (what ``load_task`` returns)."""
     return load_task_file(path).task
 
 
@@ -143,13 +143,12 @@ def _settings(doc: dict[str, Any], dof: int) -> dict[str, Any]:
 
 def _limit_file(table: dict[str, Any], settings: dict[str, Any], robot: _core.Robot,
                 robot_table: dict[str, str], base_dir: pathlib.Path) -> dict[str, Any]:
-    """vmax, amax, jmax from `limits.joint_limits` (MoveIt's joint_limits.yaml, relative to the
-    task file) and the scaling factors, as timejerk.retime resolves them: [limits]' own vmax /
-    amax / jmax first, then the file, then the URDF's velocities; both factors multiply."""
+    """vmax, amax, jmax (and the file's position limits) from `limits.joint_limits` (MoveIt's
+    joint_limits.yaml, relative to the task file) and the scaling factors, resolved by
+    timejerk.limits: [limits]' own vmax / amax / jmax first, then the file, then the URDF's
+    velocities; both factors multiply."""
     if not any(key in table for key in LIMIT_FILE_KEYS):
         return {}
-    from timejerk.retime import resolve_limits
-
     file = None
     if "joint_limits" in table:
         file = base_dir / string(table["joint_limits"], "limits.joint_limits")
@@ -159,11 +158,15 @@ def _limit_file(table: dict[str, Any], settings: dict[str, Any], robot: _core.Ro
             scales[key] = number(table[key], f"limits.{key}")
     given = {key: settings[key] for key in ("vmax", "amax", "jmax") if key in settings}
     try:
-        vmax, amax, jmax, _ = resolve_limits(robot.joint_names, robot, joint_limits=file,
-                                             urdf=robot_table.get("urdf"), **given, **scales)
+        resolved = limits.resolve(robot.joint_names, robot, joint_limits=file,
+                                  urdf=robot_table.get("urdf"), **given, **scales)
     except ValueError as error:
         raise ValueError(f"limits: {error}") from None
-    return {"vmax": vmax, "amax": amax, "jmax": jmax}
+    out = {"vmax": resolved.vmax, "amax": resolved.amax, "jmax": resolved.jmax}
+    if resolved.file is not None and (np.isfinite(resolved.file.lower).any()
+                                      or np.isfinite(resolved.file.upper).any()):
+        out["position_limits"] = resolved.position_limits  # the file's, beside the robot's
+    return out
 
 
 def _optimizer(table: dict[str, Any]) -> dict[str, Any]:

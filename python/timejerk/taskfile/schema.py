@@ -13,9 +13,10 @@ from typing import Any
 
 import numpy as np
 
+from timejerk import _core
 from timejerk.planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
 
-ROBOTS = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
+ROBOTS = tuple(_core.Robot.builtin_names())  # the core's built-in arms
 _FIRST = ("seed", "particles", "iterations", "threads")
 OPTIMIZER_KEYS = ("method",) + PLAN_OPTIONS + tuple(k for k in _FIRST if k in SWARM_OPTIONS) + \
     tuple(sorted(set(SWARM_OPTIONS) - set(_FIRST)))

@@ -1,7 +1,7 @@
-"""Writes a Task as a task file (``Task.to_toml()``); the format is described in
+"""Writes a Task as a task file (``dump_task``); the format is described in
 ``timejerk.taskfile``.
 
-Every number is written in its shortest round-trip form (``repr``), so ``Task.from_toml`` reads
+Every number is written in its shortest round-trip form (``repr``), so ``load_task`` reads
 the file back to the same settings and, up to the last bits of re-normalised quaternions and
 re-projected arc centres, the same geometry (the waypoints agree to ~1e-15 rad). Arcs are written
 by centre, axis and angle (``angle_deg`` when that is exact), falling back to the via-point form

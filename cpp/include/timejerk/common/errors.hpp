@@ -85,6 +85,22 @@ template <typename... Parts>
   throw_argument_error(name, element, concat(reason...));
 }
 
+/// Throw ArgumentError for `name` with the message "name: reason..." (a problem found inside the
+/// value, e.g. "source: joint 'x' has ...").
+template <typename... Parts>
+[[noreturn]] void argument_error_in(const std::string& name, const Parts&... reason) {
+  const std::string r = concat(reason...);
+  throw ArgumentError(concat(name, ": ", r), ArgumentError("", name, "", r));
+}
+
+/// Throw ArgumentError for `argument` whose message is `parts...` as written (a sentence that
+/// does not start with the argument's name).
+template <typename... Parts>
+[[noreturn]] void argument_message(const std::string& argument, const Parts&... parts) {
+  const std::string m = concat(parts...);
+  throw ArgumentError(m, ArgumentError("", argument, "", m));
+}
+
 /// Throw std::invalid_argument (ValueError in Python) with a message built from `parts`.
 template <typename... Parts>
 [[noreturn]] void invalid_argument(const Parts&... parts) {

@@ -39,6 +39,10 @@ class Robot {
   static Robot ur5e();
   static Robot ur10e();
   static Robot ur16e();
+  /// The names of the built-in arms, in the order above ("ur3" ... "ur16e").
+  static const std::vector<std::string>& builtin_names();
+  /// The built-in arm of that name; ArgumentError naming `name` and the choices otherwise.
+  static Robot named(const std::string& name);
 
   /// The chain from link `base` to link `tip` of a URDF (`source`: a file path, or XML text if
   /// it starts with '<'); named after the URDF's <robot name>. See UrdfChain::parse for the

@@ -14,7 +14,7 @@ enum class Method {
   uniform,  ///< no search: the uniform dt (the paper's "Uniform" row); not a swarm method.
   pso,      ///< standard PSO (the paper's Algorithm 1): one swarm, global best.
   hpso,     ///< hybrid PSO: subgroups with their own best (eq. 7) plus breeding (eq. 9, 10).
-  // Beyond the paper (issue 11): the gradient planner (sqp.hpp).
+  // Beyond the paper: the gradient planner (sqp.hpp).
   sqp,       ///< SQP (NLopt) with exact adjoint gradients from the uniform dt (or a start).
   hpso_sqp,  ///< HPSO at the given budget, then SQP from its best ("hpso+sqp" in task files).
 };

@@ -8,27 +8,34 @@
 
 #include <Eigen/Core>
 
-#include <memory>
-
 namespace timejerk {
+
+/// An end acceleration step above this fraction of amax breaks a jmax (a step is an unbounded
+/// jerk); below it, it is the rounding of a spline that ends at rest.
+inline constexpr double kEndStepTolerance = 1e-9;
 
 /// What check() found: sampled and certified maxima against the task's limits, and how far the
 /// executed tool path strays from the task's path.
 struct TrajectoryCheck {
-  double rate = 0.0;                   ///< sampling rate [Hz]
+  double rate_hz = 0.0;                ///< sampling rate [Hz]
   Eigen::VectorXd sampled_max_velocity, sampled_max_acceleration, sampled_max_jerk;  ///< (n,)
   Evaluation certified;                ///< the objective at dt (certified maxima over continuous time)
   /// (n,) max |q''| at t = 0 and t = T [rad/s^2]: the robot holds still before and after, so this
   /// is a step in acceleration (an unbounded jerk). 0 for degrees 5 and 7 (they start and end at
   /// rest in velocity and acceleration); degree 3 clamps only the velocity.
   Eigen::VectorXd end_acceleration_step;
-  /// the certified maxima (hence every sample) within the limits and, with a jmax, no
-  /// end_acceleration_step (above 1e-9 amax)
+  /// (n, 2) certified lowest and highest position per joint over [0, T] [rad]
+  /// (JointSpline::position_range), and the position limits they are checked against (n, 2)
+  /// [rad] (Task::position_limits: the robot's and the task's, +-inf where none)
+  Eigen::MatrixX2d position_range, position_limits;
+  bool within_position_limits = false;  ///< position_range within position_limits
+  /// every limit of the task holds: the certified maxima (hence every sample) within vmax, amax
+  /// (and jmax), the certified position range within position_limits and, with a jmax, no
+  /// end_acceleration_step (above kEndStepTolerance amax)
   bool within_limits = false;
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]
-  std::shared_ptr<const Trajectory> trajectory;  ///< what was checked (for the controller certificate)
 };
 
 /// Samples `trajectory` at `rate` [Hz] (> 0; default 1 kHz). Each sample's tool position is

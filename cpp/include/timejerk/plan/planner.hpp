@@ -1,5 +1,6 @@
-// optimize(): a Task's time-jerk objective minimised over the interval lengths dt by the particle
-// swarm (PSO or HPSO), or the uniform baseline.
+// optimize(): a Task's time-jerk objective minimised over the interval lengths dt by the gradient
+// planner (SQP, the default; beyond the paper), the particle swarm (PSO or HPSO, the paper's),
+// HPSO polished by the SQP, or the uniform baseline.
 //
 // The search box for dt is [box_lo, box_hi] x the uniform interval T_uniform / N (the paper
 // gives none; the default [0.25, 2] lets an interval shrink to a quarter or double). The
@@ -22,7 +23,9 @@ namespace timejerk {
 
 /// Options of optimize(), plain data.
 struct PlanOptions {
-  Method method = Method::hpso;  ///< uniform, pso, hpso, sqp or hpso_sqp
+  /// uniform, pso, hpso, sqp or hpso_sqp; default sqp (beyond the paper: the gradient planner;
+  /// the paper's experiment names hpso and pso explicitly)
+  Method method = Method::sqp;
   SwarmOptions swarm;   ///< particles, iterations, seed, threads, ... (its `method` is set from `method`)
   double box_lo = 0.25;  ///< lower bound of every dt_i, in uniform intervals [-], > 0
   double box_hi = 2.0;   ///< upper bound of every dt_i, in uniform intervals [-], > box_lo
@@ -54,7 +57,8 @@ struct Result {
   Evaluation evaluation;  ///< the objective at dt: T, J, fitness, certified maxima, feasibility
   double wall_time = 0.0;  ///< of the whole plan (search, evaluation, trajectory) [s]
   Trajectory trajectory;   ///< the joint trajectory through the task's waypoints at dt
-  const Eigen::VectorXd& dt() const { return swarm.x; }  ///< (N,) the best interval lengths [s]
+  /// (N,) the planned interval lengths [s]: the trajectory's, whichever method planned it
+  const Eigen::VectorXd& dt() const { return trajectory.dt(); }
 };
 
 /// Plans `task` with `options`; `callback` is called once per swarm iteration (false cancels:

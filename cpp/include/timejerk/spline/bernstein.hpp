@@ -40,6 +40,9 @@ void bernstein_split(const double* coefficients, int n_coef, double* left, doubl
 struct MaxAbsOptions {
   /// Stop once the certified bound is within this relative distance of a value attained by |p|.
   double relative_tolerance = 1e-6;
+  /// ... or within this absolute distance (unit of p): a floor for maxima that are rounding
+  /// noise (a deviation that is 0 up to rounding), which no relative tolerance reaches.
+  double absolute_tolerance = 0.0;
   /// Work cap: at most this many subdivisions per call. At the cap the (still certified, but
   /// looser) bound is returned; compared with a limit it can only err towards "infeasible".
   int max_splits = 2000;

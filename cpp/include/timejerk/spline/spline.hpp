@@ -47,6 +47,11 @@ class JointSpline {
   /// true maximum and at most MaxAbsOptions{}.relative_tolerance (1e-6) relative above it.
   Eigen::VectorXd max_abs(int derivative) const;
 
+  /// (n, 2) certified lowest and highest position per joint over [0, T] [rad] (the range
+  /// kernel of pieces.hpp over the spline's own pieces): never inside the true range, at most
+  /// kCertifiedRelativeTolerance of the joint's coefficient span outside it.
+  Eigen::MatrixX2d position_range() const;
+
   /// Bernstein coefficients of joint `joint`'s d-th derivative on segment j (k+1-d entries,
   /// d in 0..3; d = 0 relative to waypoints(j, joint)), in rad/s^d.
   Eigen::VectorXd bernstein(int joint, int segment, int derivative) const;

@@ -46,6 +46,10 @@ struct TaskSettings {
   /// certificate reports it against jmax).
   int degree = 7;
   double max_joint_step = 0.25;           ///< largest joint change between neighbouring waypoints [rad]
+  /// optional (n, 2) lower and upper position limits [rad] beside the robot's (e.g. MoveIt's
+  /// joint_limits.yaml): the tighter of both applies, to the waypoints and to the trajectory's
+  /// check; +-inf entries: no limit from this source.
+  std::optional<Eigen::MatrixX2d> position_limits;
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -101,6 +105,9 @@ class Task {
   const Eigen::VectorXd& vmax() const { return vmax_; }
   const Eigen::VectorXd& amax() const { return amax_; }
   const std::optional<Eigen::VectorXd>& jmax() const { return jmax_; }
+  /// (n, 2) the position limits that apply [rad]: the tighter of the robot's and
+  /// settings().position_limits, +-inf where neither has one.
+  Eigen::MatrixX2d position_limits() const;
 
   /// The S-curve s(t) over the path length and settings().duration.
   const SCurve& time_scale() const;
@@ -121,7 +128,8 @@ class Task {
   Task() = default;
   void broadcast_limits();       // broadcasts and checks the limits of settings_
   void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_
-  void check_joint_path() const;  // joint-space: waypoints within limits and steps
+  void check_joint_path() const;  // waypoints finite, within the position limits, steps
+  void check_position_settings() const;  // settings_.position_limits: (n, 2), lower < upper
   void merge_duplicates();          // joint-space: one waypoint per run of held ones
   void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints

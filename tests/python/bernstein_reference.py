@@ -1,4 +1,6 @@
-"""Certified bounds of many polynomial pieces at once, in NumPy (Bernstein form).
+"""An independent NumPy reference for the core's certified-range kernel (Bernstein form): the
+tests compare ``_core.certified_max_abs`` / ``certified_range`` / ``hermite_bernstein`` with it,
+and benchmarks/bench_certify.py times the kernel against it on the controller's pieces.
 
 A polynomial p(s) = sum_i b_i B_i^d(s) on s in [0, 1] lies in the convex hull of its
 coefficients b_i, so min(b) <= p <= max(b), with equality at the ends (b_0 = p(0), b_d = p(1)).
@@ -7,8 +9,7 @@ splits only the halves whose hull can still exceed the best value found, until u
 bound agree within the tolerance. The upper bound is never below the true maximum (up to the
 rounding of the conversions, ~1e-15 relative, which ``margin`` covers).
 
-Used for what the controller executes between exported knots (timejerk.certify.controller); the C++
-core has its own branch and bound for the planner's splines.
+A vectorised breadth-first branch and bound: every round splits all the pieces still open.
 """
 
 from __future__ import annotations

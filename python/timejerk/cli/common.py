@@ -1,0 +1,68 @@
+"""What the commands share: the error line, the --export list, the report rows (peaks against
+the limits) and the servoj line."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from timejerk import _core
+from timejerk.certify.controller import servoj_certificate
+from timejerk.io.export import servo_period
+
+
+def fail(command: str, message: str) -> int:
+    """Prints 'timejerk COMMAND: message' to stderr; the exit code 1."""
+    print(f"timejerk {command}: {message}", file=sys.stderr)
+    return 1
+
+
+def parse_formats(text: str, allowed: Sequence[str]) -> list[str]:
+    """The comma-separated --export list (none: []), each once; ValueError naming an unknown
+    format."""
+    formats = [f.strip().lower() for f in text.split(",") if f.strip()]
+    if formats == ["none"]:
+        return []
+    unknown = [f for f in formats if f not in allowed]
+    if unknown:
+        raise ValueError(f"--export: unknown format {unknown[0]!r} ({', '.join(allowed)} or none)")
+    return list(dict.fromkeys(formats))
+
+
+def peak(values: np.ndarray, limits: np.ndarray | None, unit: str) -> str:
+    """'0.98 rad/s (98.0% of the limit, joint 1)' for the joint nearest its limit."""
+    if limits is None:
+        j = int(np.argmax(values))
+        return f"{values[j]:.4g} {unit} (joint {j + 1}; no limit)"
+    ratio = values / limits
+    j = int(np.argmax(ratio))
+    return f"{values[j]:.4g} {unit} ({100 * ratio[j]:.1f}% of the limit, joint {j + 1})"
+
+
+def peak_rows(ev: _core.Evaluation, task: _core.Task) -> list[tuple[str, str]]:
+    """The certified peaks of ev against the task's limits (jerk only with a jmax)."""
+    rows = [("max |qd|", peak(ev.max_velocity, task.vmax, "rad/s")),
+            ("max |qdd|", peak(ev.max_acceleration, task.amax, "rad/s^2"))]
+    if task.jmax is not None:
+        rows.append(("max |qddd|", peak(ev.max_jerk, task.jmax, "rad/s^3")))
+    return rows
+
+
+def print_rows(rows: list[tuple[str, str]]) -> None:
+    """The report rows, keys aligned."""
+    width = max(len(key) for key, _ in rows)
+    for key, text in rows:
+        print(f"  {key:<{width}}  {text}")
+
+
+def servoj_line(result: Any, period: float | None) -> str:
+    """The servoj certificate of the URScript export (timejerk.certify.controller) as one
+    report line."""
+    task = result.trajectory.task
+    try:
+        return servoj_certificate(result, servo_period(task, period)).summary()
+    except (ValueError, _core.Error) as error:
+        return f"FAILED: {error}"

@@ -1,0 +1,81 @@
+"""The errors of timejerk and the one place that words a broken limit.
+
+``Error`` (the base of every timejerk error), ``ArgumentError`` (a ``ValueError`` naming the
+argument) and ``UnreachableError`` come from the core; the limit errors below are raised above
+it: ``TrajectoryLimitError`` (an export's check), ``PositionLimitError`` (a retimed trajectory
+leaves its position limits) and ``ControllerLimitError`` (no knots keep what a controller
+executes within the limits).
+
+``exceeds`` and ``leaves`` build every "joint j ... > limit" message, for the trajectory's check,
+the controller and servoj certificates and the command line alike. They only word a verdict;
+the verdict itself is the core's (``TrajectoryCheck.within_limits``) or the certificate's.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from timejerk._core import ArgumentError, Error, UnreachableError
+
+__all__ = ["ArgumentError", "ControllerLimitError", "Error", "PositionLimitError",
+           "TrajectoryLimitError", "UnreachableError", "exceeds", "joint_label", "leaves", "shown"]
+
+
+class TrajectoryLimitError(Error):
+    """The trajectory exceeds a joint limit; nothing was written."""
+
+
+class PositionLimitError(Error):
+    """The retimed trajectory leaves a joint's position limits between the waypoints."""
+
+
+class ControllerLimitError(Error):
+    """The executed curve cannot be kept within the limits with the knots allowed."""
+
+
+UNITS = {"velocity": "rad/s", "acceleration": "rad/s^2", "jerk": "rad/s^3"}
+LIMIT_NAMES = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax"}
+
+
+def shown(value: Any) -> str:
+    """repr of value for an error message, numpy scalars and arrays as plain Python numbers and
+    lists (``1.0``, not ``np.float64(1.0)``)."""
+    item = getattr(value, "tolist", None)
+    return repr(item() if callable(item) and type(value).__module__ == "numpy" else value)
+
+
+def joint_label(j: int, joint_names: Sequence[str] | None = None) -> str:
+    """'joint 3' or 'joint 3 (elbow_joint)' for the 0-based index j."""
+    return f"joint {j + 1}" + (f" ({joint_names[j]})" if joint_names is not None else "")
+
+
+def exceeds(quantity: str, peaks: Sequence[float], limits: Sequence[float] | None,
+            joint_names: Sequence[str] | None = None, what: str = "",
+            limit_name: str | None = None) -> list[str]:
+    """'joint 2 acceleration 2.13 rad/s^2 > amax 2' for every joint whose peak (n,) is not
+    within its limit (n,) (none without limits); quantity: velocity, acceleration or jerk;
+    what: a qualifier after the joint (' servoj'); limit_name: default vmax, amax, jmax."""
+    if limits is None:
+        return []
+    name = LIMIT_NAMES[quantity] if limit_name is None else limit_name
+    unit = UNITS[quantity]
+    return [f"{joint_label(j, joint_names)}{what} {quantity} {peaks[j]:.6g} {unit} > {name} "
+            f"{limits[j]:.6g}" for j in range(len(peaks)) if not peaks[j] <= limits[j]]
+
+
+def leaves(lowest: Sequence[float], highest: Sequence[float], lower: Sequence[float] | None,
+           upper: Sequence[float] | None, joint_names: Sequence[str] | None = None,
+           what: str = "") -> list[str]:
+    """'joint 3 (elbow_joint) reaches 3.2 rad, 0.0584 rad above its upper limit 3.14159' for
+    every joint whose certified range [lowest, highest] (n,) leaves [lower, upper] (n,)."""
+    found = []
+    for j in range(len(lowest)):
+        name = joint_label(j, joint_names)
+        if lower is not None and lowest[j] < lower[j]:
+            found.append(f"{name}{what} reaches {lowest[j]:.6g} rad, {lower[j] - lowest[j]:.3g} "
+                         f"rad below its lower limit {lower[j]:.6g}")
+        if upper is not None and highest[j] > upper[j]:
+            found.append(f"{name}{what} reaches {highest[j]:.6g} rad, {highest[j] - upper[j]:.3g}"
+                         f" rad above its upper limit {upper[j]:.6g}")
+    return found

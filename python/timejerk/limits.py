@@ -1,0 +1,105 @@
+"""One limit resolution: arguments -> MoveIt's joint_limits.yaml -> the URDF, resolved once.
+
+``resolve`` gives the one ``Limits`` value a run uses: the planner (its Task's vmax, amax, jmax
+and position_limits settings), the trajectory's check and every export read the limits from that
+Task, so a run cannot certify with one set of limits and export with another.
+
+Per joint, from the first source that has one: the argument (one number or one per joint), the
+joint_limits.yaml (``joint_limits=``), the URDF's ``<limit velocity>`` (velocity only). The
+velocity and acceleration scaling factors (MoveIt's; default the file's
+``default_*_scaling_factor``, else 1) multiply the velocity and acceleration limits whatever
+their source; jerk limits are not scaled. Position limits: the tighter of the robot's (URDF) and
+the file's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from timejerk import _core
+from timejerk.errors import shown
+from timejerk.io.joint_limits import JointLimits, joint_limits_of, scaling
+
+NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
+
+__all__ = ["Limits", "NO_JERK_LIMIT", "resolve"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Limits:
+    """The resolved limits of n joints: vmax [rad/s], amax [rad/s^2] (n,), jmax [rad/s^3] (n,)
+    or None, position_limits (n, 2) lower, upper [rad] (+-inf where no source has one), and the
+    joint_limits.yaml read (or None)."""
+
+    vmax: np.ndarray
+    amax: np.ndarray
+    jmax: np.ndarray | None
+    position_limits: np.ndarray
+    file: JointLimits | None
+
+    def task_settings(self) -> dict[str, Any]:
+        """The Task settings that carry these limits (vmax, amax, jmax, position_limits)."""
+        return {"vmax": self.vmax, "amax": self.amax, "jmax": self.jmax,
+                "position_limits": self.position_limits}
+
+
+def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
+    if value is None:
+        return None
+    try:
+        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be one number or {n} numbers, got {shown(value)}") from None
+    if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
+        raise ValueError(f"{name} must be > 0, got {shown(value)}")
+    return arr
+
+
+def resolve(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None, amax=None,
+            jmax=None, joint_limits: Any = None, velocity_scaling: float | None = None,
+            acceleration_scaling: float | None = None, urdf: str | None = None) -> Limits:
+    """The Limits of the joints `names` from the sources in the module docstring's order;
+    ValueError naming the joint that has no velocity or acceleration limit from any of them.
+    joint_limits: a joint_limits.yaml path, its parsed dict or a JointLimits; urdf: the robot's
+    URDF, whose other joints (a gripper's) the file may list."""
+    n = len(names)
+    file = joint_limits_of(joint_limits, names, urdf, velocity_scaling=velocity_scaling,
+                           acceleration_scaling=acceleration_scaling)
+    v_scale = file.velocity_scaling if file else scaling("velocity_scaling", velocity_scaling, 1)
+    a_scale = file.acceleration_scaling if file else scaling("acceleration_scaling",
+                                                             acceleration_scaling, 1)
+    out = []
+    for quantity, given, scale, from_file, fallback in (
+            ("vmax", vmax, v_scale, None if file is None else file.vmax / v_scale,
+             None if robot is None else robot.velocity_limits),
+            ("amax", amax, a_scale, None if file is None else file.amax / a_scale, None),
+            ("jmax", jmax, 1.0, None if file is None else file.jmax, None)):
+        limit = np.full(n, math.inf)
+        given = _per_joint(quantity, given, n)
+        for source in (fallback, from_file, given):  # later sources win
+            if source is not None:
+                limit = np.where(np.isfinite(source), source, limit)
+        limit = limit * scale
+        if quantity != "jmax":
+            missing = np.flatnonzero(~np.isfinite(limit))
+            if len(missing):
+                j = missing[0]
+                kind = "velocity" if quantity == "vmax" else "acceleration"
+                raise ValueError(f"{quantity}: no {kind} limit for joint {j + 1} ({names[j]}): "
+                                 f"give {quantity} or has_{kind}_limits in joint_limits.yaml")
+        out.append(limit)
+    jerk = out[2] if np.isfinite(out[2]).any() else None
+    if jerk is not None:
+        jerk = np.where(np.isfinite(jerk), jerk, NO_JERK_LIMIT)
+    position = np.column_stack([np.full(n, -math.inf), np.full(n, math.inf)])
+    if robot is not None:
+        position = np.array(robot.position_limits, dtype=float)
+    if file is not None:
+        position[:, 0] = np.maximum(position[:, 0], file.lower)
+        position[:, 1] = np.minimum(position[:, 1], file.upper)
+    return Limits(out[0], out[1], jerk, position, file)
