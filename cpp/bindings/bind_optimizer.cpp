@@ -29,18 +29,21 @@ PointValue to_point_value(const py::handle& r) {
     const double v = PyFloat_AsDouble(h.ptr());
     if (v == -1.0 && PyErr_Occurred()) {
       PyErr_Clear();
-      argument_error("objective", "", "must return a float or (fitness, violation), got ", short_repr(r));
+      argument_error("objective", "", "must return a float or (fitness, violation), got ",
+                     short_repr(r));
     }
     return v;
   };
   if (py::isinstance<py::tuple>(r) || py::isinstance<py::list>(r)) {
     const py::sequence pair = py::reinterpret_borrow<py::sequence>(r);
     if (pair.size() != 2)
-      argument_error("objective", "", "must return a float or (fitness, violation), got ", short_repr(r));
+      argument_error("objective", "", "must return a float or (fitness, violation), got ",
+                     short_repr(r));
     return {number(pair[0]), number(pair[1])};
   }
   if (py::isinstance<py::str>(r) || r.is_none())
-    argument_error("objective", "", "must return a float or (fitness, violation), got ", short_repr(r));
+    argument_error("objective", "", "must return a float or (fitness, violation), got ",
+                   short_repr(r));
   return number(r);
 }
 
@@ -199,7 +202,8 @@ IterationCallback python_callback(const py::handle& callback) {
 
 SwarmObjective python_objective(const py::handle& objective) {
   if (!PyCallable_Check(objective.ptr()))
-    argument_error("objective", "", "must be callable or a BenchmarkFunction, got ", short_repr(objective));
+    argument_error("objective", "", "must be callable or a BenchmarkFunction, got ",
+                   short_repr(objective));
   return [objective](const Eigen::Ref<const Eigen::VectorXd>& x) {
     py::gil_scoped_acquire gil;
     return to_point_value(objective(py::array_t<double>(x.size(), x.data())));

@@ -243,8 +243,9 @@ void bind_path(py::module_& m) {
                    "a ValueError. At a junction the later segment is used.")
       .def(py::init([](const SegmentIterable& segments) {
              if (py::isinstance<py::str>(segments) || !py::isinstance<py::iterable>(segments))
-               argument_error("segments", "", "must be an iterable of timejerk.Line and timejerk.Arc, "
-                                "got ", short_repr(segments));
+               argument_error("segments", "", "must be an iterable of timejerk.Line and "
+                              "timejerk.Arc, "
+                              "got ", short_repr(segments));
              std::vector<Segment> list;
              for (const py::handle item : segments) {
                if (py::isinstance<Line>(item))
@@ -252,7 +253,9 @@ void bind_path(py::module_& m) {
                else if (py::isinstance<Arc>(item))
                  list.emplace_back(item.cast<Arc>());
                else
-                 argument_error("segment", "", "", list.size() + 1, " (segments[", list.size(), "]) must be a timejerk.Line or timejerk.Arc, got ", short_repr(item));
+                 argument_error("segment", "", "", list.size() + 1, " (segments[", list.size(),
+                                "]) must be a timejerk.Line or timejerk.Arc, got ",
+                                short_repr(item));
              }
              py::gil_scoped_release release;
              return Path(std::move(list));

@@ -28,7 +28,9 @@ std::string to_source(const py::handle& source) {
     const py::object path = py::module_::import("os").attr("fspath")(source);
     if (py::isinstance<py::str>(path)) return path.cast<std::string>();
   }
-  argument_error("source", "", "must be a URDF file path or URDF XML text (str or os.PathLike), got ", short_repr(source));
+  argument_error("source", "",
+                 "must be a URDF file path or URDF XML text (str or os.PathLike), got ",
+                 short_repr(source));
 }
 
 using Array = py::array_t<double, py::array::c_style>;
@@ -50,7 +52,9 @@ Array fk(const Robot& robot, const py::handle& q_obj) {
     return out;
   }
   if (arr.ndim() != 1)
-    argument_error("q", "", "must be a vector of ", robot.dof(), " joint values or an (m, ", robot.dof(), ") batch, got an array of shape ", short_repr(py::tuple(arr.attr("shape"))));
+    argument_error("q", "", "must be a vector of ", robot.dof(), " joint values or an (m, ",
+                   robot.dof(), ") batch, got an array of shape ",
+                   short_repr(py::tuple(arr.attr("shape"))));
   const Eigen::VectorXd q = to_vector(arr, "q", robot.dof());
   Array out({py::ssize_t{4}, py::ssize_t{4}});
   double* data = out.mutable_data();

@@ -41,7 +41,8 @@ std::vector<int> as_groups(const py::object& obj, py::ssize_t count, const py::o
   long long top = -1;
   for (py::ssize_t k = 0; k < count; ++k) {
     const long long v = g.data()[k];
-    if (v < 0 || v > 1'000'000'000) argument_error("groups", concat("[", k, "]"), "must be >= 0, got ", v);
+    if (v < 0 || v > 1'000'000'000) argument_error("groups", concat("[", k, "]"),
+                                                   "must be >= 0, got ", v);
     out[k] = static_cast<int>(v);
     top = std::max(top, v);
   }

@@ -1451,7 +1451,8 @@ class Task:
         [s]; None: the shortest within the limits (closed form: the spline's maxima scale as T^-1, T^-2,
         T^-3), recomputed by replace() when the limits change. vmax [rad/s], amax [rad/s^2] (required),
         jmax [rad/s^3] or None: one number or one per joint; position_limits: None or (n, 2) [rad]
-        beside the robot's (e.g. joint_limits.yaml's; the tighter applies). The task has no path, time_scale or
+        beside the robot's (e.g. joint_limits.yaml's; the tighter applies). The task has no path,
+        time_scale or
         arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
         waypoint, one outside the position limits or a step larger than max_joint_step (naming the
         waypoint and the joint).

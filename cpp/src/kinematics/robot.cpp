@@ -122,7 +122,8 @@ double Robot::manipulability(const Eigen::Ref<const Eigen::VectorXd>& q) const {
 Eigen::MatrixXd Robot::ik(const Eigen::Matrix4d& pose) const {
   require_pose(pose, "pose");
   if (!ur_)
-    argument_error("seed", "", "is required: robot '", name_, "' has no analytic IK, so ik() needs a seed for its numeric solver");
+    argument_error("seed", "", "is required: robot '", name_,
+                   "' has no analytic IK, so ik() needs a seed for its numeric solver");
   const UrIkSolutions s = ur_ik(*ur_, pose);
   if (s.count == 0) unreachable(pose, "no analytic IK solution (out of reach)");
   Eigen::MatrixXd out(s.count, 6);

@@ -51,7 +51,8 @@ std::string read_file(const std::string& path) {
   if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
     argument_error_in("source", "URDF file '", path, "' is not a regular file");
   if (static_cast<std::uintmax_t>(info.st_size) > kMaxUrdfBytes)
-    argument_error_in("source", "URDF file '", path, "' has ", info.st_size, " bytes, more than the ", kMaxUrdfBytes, " allowed");
+    argument_error_in("source", "URDF file '", path, "' has ", info.st_size,
+                      " bytes, more than the ", kMaxUrdfBytes, " allowed");
   std::string text;
   char buffer[1 << 16];
   for (;;) {  // at most kMaxUrdfBytes + 1 even if the file grows meanwhile
@@ -63,7 +64,8 @@ std::string read_file(const std::string& path) {
     if (got == 0) break;
     text.append(buffer, static_cast<std::size_t>(got));
     if (text.size() > kMaxUrdfBytes)
-      argument_error_in("source", "URDF file '", path, "' has more than the ", kMaxUrdfBytes, " bytes allowed");
+      argument_error_in("source", "URDF file '", path, "' has more than the ", kMaxUrdfBytes,
+                        " bytes allowed");
   }
   return text;
 }
@@ -123,10 +125,13 @@ std::string load_source(const std::string& source) {
     argument_error("source", "", "must be a URDF file path or URDF XML text, got an empty string");
   const bool is_text = source[first] == '<';
   if (is_text && source.size() > kMaxUrdfBytes)
-    argument_error_in("source", "the URDF text has ", source.size(), " bytes, more than the ", kMaxUrdfBytes, " allowed");
+    argument_error_in("source", "the URDF text has ", source.size(), " bytes, more than the ",
+                      kMaxUrdfBytes, " allowed");
   std::string text = is_text ? source : read_file(source);
   if (nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth)
-    argument_error_in("source", "", is_text ? std::string("the URDF text") : "URDF file '" + source + "'", " nests elements more than ", kMaxUrdfDepth, " deep");
+    argument_error_in("source", "",
+                      is_text ? std::string("the URDF text") : "URDF file '" + source + "'",
+                      " nests elements more than ", kMaxUrdfDepth, " deep");
   return text;
 }
 
@@ -160,7 +165,8 @@ urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml) {
     }
   }
   if (!model)
-    argument_error("source", "", "is not a valid URDF: ", handler.errors.empty() ? "urdfdom could not parse it" : handler.errors);
+    argument_error("source", "", "is not a valid URDF: ",
+                   handler.errors.empty() ? "urdfdom could not parse it" : handler.errors);
   return model;
 }
 
@@ -317,7 +323,8 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
   std::vector<urdf::JointConstSharedPtr> path;
   for (urdf::LinkConstSharedPtr link = model->getLink(tip); link->name != base;) {
     if (!link->parent_joint)
-      argument_error_in("tip", "link '", tip, "' is not below base link '", base, "' in URDF robot '", robot, "'");
+      argument_error_in("tip", "link '", tip, "' is not below base link '", base,
+                        "' in URDF robot '", robot, "'");
     path.push_back(link->parent_joint);
     link = model->getLink(link->parent_joint->parent_link_name);
   }
@@ -334,13 +341,16 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
     }
     if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS &&
         j.type != urdf::Joint::PRISMATIC)
-      argument_error_in("source", "joint '", j.name, "' has unsupported type ", type_name(j.type), " (supported: revolute, continuous, prismatic, fixed)");
+      argument_error_in("source", "joint '", j.name, "' has unsupported type ", type_name(j.type),
+                        " (supported: revolute, continuous, prismatic, fixed)");
     if (j.mimic)
-      argument_error_in("source", "joint '", j.name, "' mimics joint '", j.mimic->joint_name, "'; mimic joints are not supported");
+      argument_error_in("source", "joint '", j.name, "' mimics joint '", j.mimic->joint_name,
+                        "'; mimic joints are not supported");
     const KDL::Vector axis(j.axis.x, j.axis.y, j.axis.z);
     const double norm = axis.Norm();
     if (!(norm > 1e-12) || !std::isfinite(norm))
-      argument_error_in("source", "joint '", j.name, "' has axis (", j.axis.x, ", ", j.axis.y, ", ", j.axis.z, "), which is not a direction");
+      argument_error_in("source", "joint '", j.name, "' has axis (", j.axis.x, ", ", j.axis.y, ", ",
+                        j.axis.z, "), which is not a direction");
     const bool prismatic = j.type == urdf::Joint::PRISMATIC;
     const KDL::Joint joint(j.name, origin.p, origin.M * (axis / norm),
                            prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
@@ -351,11 +361,13 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
       lower = j.limits->lower;
       upper = j.limits->upper;
       if (!(lower <= upper))
-        argument_error_in("source", "joint '", j.name, "' has lower limit ", lower, " above its upper limit ", upper);
+        argument_error_in("source", "joint '", j.name, "' has lower limit ", lower,
+                          " above its upper limit ", upper);
     }
     if (j.limits && j.limits->velocity != 0.0) velocity = j.limits->velocity;
     if (!(velocity > 0.0))
-      argument_error_in("source", "joint '", j.name, "' has velocity limit ", velocity, "; it must be > 0 (or 0 for unlimited)");
+      argument_error_in("source", "joint '", j.name, "' has velocity limit ", velocity,
+                        "; it must be > 0 (or 0 for unlimited)");
     impl->joint_names.push_back(j.name);
     impl->joint_types.push_back(prismatic ? JointType::prismatic
                                 : j.type == urdf::Joint::CONTINUOUS ? JointType::continuous
@@ -363,7 +375,8 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
     limits.push_back({lower, upper, velocity});
   }
   if (limits.empty())
-    argument_error_in("tip", "no movable joint between base link '", base, "' and tip link '", tip, "'");
+    argument_error_in("tip", "no movable joint between base link '", base, "' and tip link '", tip,
+                      "'");
 
   const auto n = static_cast<Eigen::Index>(limits.size());
   impl->position_limits.resize(n, 2);

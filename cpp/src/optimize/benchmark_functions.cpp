@@ -51,10 +51,12 @@ std::string to_string(BenchmarkFunctionKind value) {
 BenchmarkFunction::BenchmarkFunction(BenchmarkFunctionKind kind, int dimension, double cost)
     : kind_(kind), dimension_(dimension), cost_(cost) {
   if (to_string(kind) == "invalid")
-    argument_error("kind", "", "is not a valid BenchmarkFunctionKind, got ", static_cast<int>(kind));
+    argument_error("kind", "", "is not a valid BenchmarkFunctionKind, got ",
+                   static_cast<int>(kind));
   const int min_dimension = kind == BenchmarkFunctionKind::rosenbrock ? 2 : 1;
   if (dimension < min_dimension)
-    argument_message("dimension", "dimension of ", to_string(kind), " must be >= ", min_dimension, ", got ", dimension);
+    argument_message("dimension", "dimension of ", to_string(kind), " must be >= ", min_dimension,
+                     ", got ", dimension);
   if (!(cost >= 0.0 && cost <= 1.0)) argument_error("cost", "", "must be in [0, 1] s, got ", cost);
 }
 

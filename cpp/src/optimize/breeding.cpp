@@ -42,7 +42,8 @@ void breed(const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::Ref<Eigen::VectorX
            Eigen::Ref<Eigen::VectorXd> v2) {
   const Eigen::Index n = x1.size();
   if (p.size() != n || v1.size() != n || x2.size() != n || v2.size() != n)
-    argument_error_in("breed", "p, x1, v1, x2, v2 must have the same size, got ", p.size(), ", ", n, ", ", v1.size(), ", ", x2.size(), ", ", v2.size());
+    argument_error_in("breed", "p, x1, v1, x2, v2 must have the same size, got ", p.size(), ", ", n,
+                      ", ", v1.size(), ", ", x2.size(), ", ", v2.size());
   for (Eigen::Index j = 0; j < n; ++j) {  // eq. (10)
     const double a = x1[j], b = x2[j];
     x1[j] = p[j] * a + (1.0 - p[j]) * b;

@@ -21,13 +21,17 @@ void validate_box(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   if (hi.size() != lo.size())
     argument_error("hi", "", "must have as many entries as lo (", lo.size(), "), got ", hi.size());
   for (Eigen::Index j = 0; j < lo.size(); ++j) {
-    if (!std::isfinite(lo[j])) argument_error("lo", concat("[", j, "]"), "must be finite, got ", lo[j]);
-    if (!std::isfinite(hi[j])) argument_error("hi", concat("[", j, "]"), "must be finite, got ", hi[j]);
+    if (!std::isfinite(lo[j])) argument_error("lo", concat("[", j, "]"), "must be finite, got ",
+                                              lo[j]);
+    if (!std::isfinite(hi[j])) argument_error("hi", concat("[", j, "]"), "must be finite, got ",
+                                              hi[j]);
     if (!(lo[j] < hi[j]))
-      argument_error("lo", concat("[", j, "]"), "must be < hi[", j, "], got lo[", j, "] = ", lo[j], ", hi[", j, "] = ", hi[j]);
+      argument_error("lo", concat("[", j, "]"), "must be < hi[", j, "], got lo[", j, "] = ", lo[j],
+                     ", hi[", j, "] = ", hi[j]);
     // The box width sets positions and velocities: an infinite one gave x = [inf].
     if (!std::isfinite(hi[j] - lo[j]))
-      argument_error("hi", concat("[", j, "]"), "- lo[", j, "] must be finite, got ", hi[j], " - ", lo[j], " (overflows)");
+      argument_error("hi", concat("[", j, "]"), "- lo[", j, "] must be finite, got ", hi[j], " - ",
+                     lo[j], " (overflows)");
   }
 }
 
@@ -35,13 +39,16 @@ void validate_baseline(const std::optional<Eigen::VectorXd>& baseline, Initializ
                        const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   if (init == Initialization::box) return;
   if (!baseline)
-    argument_error("baseline", "", "is required with initialization=", to_string(init), " (use Initialization::box without one)");
+    argument_error("baseline", "", "is required with initialization=", to_string(init),
+                   " (use Initialization::box without one)");
   const Eigen::VectorXd& b = *baseline;
   if (b.size() != lo.size())
-    argument_error("baseline", "", "must have as many entries as lo (", lo.size(), "), got ", b.size());
+    argument_error("baseline", "", "must have as many entries as lo (", lo.size(), "), got ",
+                   b.size());
   for (Eigen::Index j = 0; j < b.size(); ++j)
     if (!(b[j] >= lo[j] && b[j] <= hi[j]))
-      argument_error("baseline", concat("[", j, "]"), "must be in [lo[", j, "], hi[", j, "]] = [", lo[j], ", ", hi[j], "], got ", b[j]);
+      argument_error("baseline", concat("[", j, "]"), "must be in [lo[", j, "], hi[", j, "]] = [",
+                     lo[j], ", ", hi[j], "], got ", b[j]);
 }
 
 // A NaN fitness ranks last and counts as infeasible (an all-NaN objective gave fitness inf,
@@ -49,7 +56,8 @@ void validate_baseline(const std::optional<Eigen::VectorXd>& baseline, Initializ
 PointValue checked(PointValue v, std::size_t particle) {
   if (std::isnan(v.fitness)) v = PointValue{inf, inf};
   if (!(v.violation >= 0.0))
-    argument_message("objective", "the objective returned violation ", v.violation, " (must be >= 0) for particle ", particle);
+    argument_message("objective", "the objective returned violation ", v.violation,
+                     " (must be >= 0) for particle ", particle);
   return v;
 }
 
@@ -112,7 +120,8 @@ SwarmResult ParticleSwarm::minimize(const SwarmObjectiveFactory& make_objective,
                                     const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                                     const std::optional<Eigen::VectorXd>& baseline,
                                     const IterationCallback& callback) const {
-  if (!make_objective) argument_error("make_objective", "", "must be callable, got an empty function");
+  if (!make_objective) argument_error("make_objective", "",
+                                      "must be callable, got an empty function");
   validate_box(lo, hi);  // before making objectives, which may be expensive
   std::vector<SwarmObjective> made;
   made.reserve(static_cast<std::size_t>(options_.threads));

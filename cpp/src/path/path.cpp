@@ -49,7 +49,8 @@ void check_junction(const Segment& before, const Segment& after, std::size_t k) 
 }  // namespace
 
 Path::Path(std::vector<Segment> segments) : segments_(std::move(segments)) {
-  if (segments_.empty()) argument_error("segments", "", "must hold at least one Line or Arc, got none");
+  if (segments_.empty()) argument_error("segments", "",
+                                        "must hold at least one Line or Arc, got none");
   starts_.reserve(segments_.size());
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     if (i > 0) check_junction(segments_[i - 1], segments_[i], i);

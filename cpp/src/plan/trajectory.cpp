@@ -15,7 +15,8 @@ TrajectorySamples Trajectory::sample(double rate) const {
   require_positive(rate, "rate");
   const double T = duration();
   const double count = std::floor(T * rate);
-  if (count > 1e8) argument_error("rate", "", "gives more than 1e8 samples: ", rate, " Hz over ", T, " s");
+  if (count > 1e8) argument_error("rate", "", "gives more than 1e8 samples: ", rate, " Hz over ", T,
+                                  " s");
   // k / rate for k = 0..K, then T itself, unless the last grid point is T up to rounding
   // (within 1e-6 of a period): then it becomes T, so no near-duplicate end sample appears.
   // With K = 0 the grid point is t = 0 itself, which stays (T is appended).

@@ -302,7 +302,8 @@ Eigen::MatrixXd BlockTridiagonal::dense() const {
 
 Eigen::MatrixXd BlockTridiagonal::schur_inverse(int i) const {
   if (!factored_) throw Error("BlockTridiagonal::schur_inverse called before factor()");
-  if (i < 0 || i >= blocks_) argument_message("i", "block index must be in [0, ", blocks_, "), got ", i);
+  if (i < 0 || i >= blocks_) argument_message("i", "block index must be in [0, ", blocks_,
+                                              "), got ", i);
   return Eigen::Map<const RowMatrixXd>(inv_.data() + static_cast<std::size_t>(i) * m_ * m_, m_, m_);
 }
 

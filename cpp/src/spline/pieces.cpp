@@ -126,8 +126,9 @@ std::vector<MaxAbsResult> certified_max_abs(const double* pieces, int count, int
   }
   const Packed p = pack(pieces, count, n_coef, groups, group_count);
   for (int g = 0; g < group_count; ++g)
-    out[g] = certified_max_abs(p.coefficients.data() + static_cast<std::size_t>(p.first[g]) * n_coef,
-                               n_coef, p.first[g + 1] - p.first[g], n_coef, inf, options);
+    out[g] = certified_max_abs(
+        p.coefficients.data() + static_cast<std::size_t>(p.first[g]) * n_coef, n_coef,
+        p.first[g + 1] - p.first[g], n_coef, inf, options);
   return out;
 }
 
@@ -178,4 +179,5 @@ Eigen::MatrixXd hermite_bernstein(const Eigen::Ref<const Eigen::VectorXd>& h,
 }  // namespace timejerk
 
 // One tolerance: the planner's spline maxima (MaxAbsOptions' default) and the kernel's agree.
-static_assert(timejerk::MaxAbsOptions{}.relative_tolerance == timejerk::kCertifiedRelativeTolerance);
+static_assert(timejerk::MaxAbsOptions{}.relative_tolerance ==
+              timejerk::kCertifiedRelativeTolerance);

@@ -248,7 +248,8 @@ void check_shapes(int N, const RowMatrixXd& increments, const RowMatrixXd& deriv
     argument_error("increments", "", "must have ", N, " rows, got ", increments.rows());
   if (derivatives.rows() != static_cast<Eigen::Index>(N + 1) * m ||
       derivatives.cols() != increments.cols())
-    argument_error("derivatives", "", "must have shape (", (N + 1) * m, ", ", increments.cols(), "), got (", derivatives.rows(), ", ", derivatives.cols(), ")");
+    argument_error("derivatives", "", "must have shape (", (N + 1) * m, ", ", increments.cols(),
+                   "), got (", derivatives.rows(), ", ", derivatives.cols(), ")");
 }
 
 // A NaN or inf jerk integral means an overflowed coefficient somewhere in that joint (each

@@ -51,7 +51,8 @@ void require_spline_degree(int degree) {
 
 void require_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints) {
   if (waypoints.rows() < 2 || waypoints.cols() < 1)
-    argument_error("waypoints", "", "must have shape (N+1, n) with N >= 1 and n >= 1, got (", waypoints.rows(), ", ", waypoints.cols(), ")");
+    argument_error("waypoints", "", "must have shape (N+1, n) with N >= 1 and n >= 1, got (",
+                   waypoints.rows(), ", ", waypoints.cols(), ")");
   require_finite(waypoints, "waypoints");
   // The spline sees the positions only through these differences: an overflow would turn into
   // NaN coefficients.
@@ -69,7 +70,8 @@ void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index
   // failed with a misleading "dt differ by too many orders of magnitude" for equal dt = 1e-300.
   for (Eigen::Index j = 0; j < dt.size(); ++j)
     if (!(dt[j] >= kMinIntervalLength && dt[j] <= kMaxIntervalLength))
-      argument_error("dt", concat("[", j, "]"), "must be in [", kMinIntervalLength, ", ", kMaxIntervalLength, "] s, got ", dt[j]);
+      argument_error("dt", concat("[", j, "]"), "must be in [", kMinIntervalLength, ", ",
+                     kMaxIntervalLength, "] s, got ", dt[j]);
 }
 
 const HermiteBasis& HermiteBasis::get(int degree) {
