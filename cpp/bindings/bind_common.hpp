@@ -20,6 +20,7 @@ namespace py = pybind11;
 // of earlier ones in their signatures).
 void bind_errors(py::module_& m);
 void bind_robot(py::module_& m);
+void bind_dynamics(py::module_& m);
 void bind_path(py::module_& m);
 void bind_scurve(py::module_& m);
 void bind_spline(py::module_& m);

@@ -3,6 +3,7 @@
 // Task.from_toml / to_toml are attached in Python (timejerk.taskfile): the core does not know
 // the layer above it.
 #include "bind_common.hpp"
+#include "bind_dynamics.hpp"
 #include "bind_optimizer.hpp"
 #include "bind_swarm_options.hpp"
 
@@ -43,6 +44,21 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.amax = to_vector(value, "amax");
   } else if (name == "jmax") {
     s.jmax = value.is_none() ? std::nullopt : std::optional(to_vector(value, "jmax"));
+  } else if (name == "torque_max") {  // None: no torque limits; "robot": its effort limits
+    if (value.is_none()) s.torque_max.reset();
+    else if (py::isinstance<py::str>(value) && value.cast<std::string>() == "robot")
+      s.torque_max = Eigen::VectorXd();
+    else s.torque_max = to_vector(value, "torque_max");
+  } else if (name == "payload") {
+    s.dynamics.payload = to_payload(value);
+  } else if (name == "gravity") {
+    s.dynamics.gravity = to_vector(value, "gravity", 3);
+  } else if (name == "viscous") {
+    s.dynamics.viscous = value.is_none() ? Eigen::VectorXd() : to_vector(value, "viscous");
+  } else if (name == "coulomb") {
+    s.dynamics.coulomb = value.is_none() ? Eigen::VectorXd() : to_vector(value, "coulomb");
+  } else if (name == "torque_samples") {
+    s.torque_samples = to_int(value, name);
   } else {
     invalid_argument("unknown Task setting '", name, "'");
   }
@@ -258,6 +274,31 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly("amax", &Task::amax, "(n,) joint acceleration limits [rad/s^2].")
       .def_property_readonly("jmax", [](const Task& t) { return optional_vector(t.jmax()); },
                              "(n,) joint jerk limits [rad/s^3], or None.")
+      .def_property_readonly(
+          "torque_max",
+          [](const Task& t) -> py::object {
+            return t.torque() ? py::cast(t.torque_max()) : py::none();
+          },
+          "(n,) joint torque limits used [N m] (the robot's effort limits when set to "
+          "'robot'), or None without torque limits. Checked at torque_samples points per "
+          "interval by the planners, not certified between them.")
+      .def_property_readonly(
+          "payload", [](const Task& t) { return t.settings().dynamics.payload; },
+          "The Payload at the flange of the torque limits.")
+      .def_property_readonly(
+          "gravity", [](const Task& t) { return Eigen::Vector3d(t.settings().dynamics.gravity); },
+          "(3,) gravity in the base frame [m/s^2] of the torque limits.")
+      .def_property_readonly(
+          "viscous", [](const Task& t) { return optional_vector(
+              t.torque() ? std::optional(t.torque()->dynamics().settings().viscous) : std::nullopt); },
+          "(n,) viscous friction [N m s/rad] of the torque limits (empty: none), or None.")
+      .def_property_readonly(
+          "coulomb", [](const Task& t) { return optional_vector(
+              t.torque() ? std::optional(t.torque()->dynamics().settings().coulomb) : std::nullopt); },
+          "(n,) Coulomb friction [N m] of the torque limits (empty: none), or None.")
+      .def_property_readonly(
+          "torque_samples", [](const Task& t) { return t.settings().torque_samples; },
+          "Samples per interval of the torque constraint.")
       .def_property_readonly("a", [](const Task& t) { return t.settings().a; },
                              "Weight of the total time T in the fitness.")
       .def_property_readonly("b", [](const Task& t) { return t.settings().b; },
@@ -331,7 +372,14 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("max_orientation_deviation", &TrajectoryCheck::max_orientation_deviation,
                     "Max rotation angle of the executed tool from the path's orientation [rad].")
       .def_readonly("worst_time", &TrajectoryCheck::worst_time,
-                    "Time of the largest position deviation [s].");
+                    "Time of the largest position deviation [s].")
+      .def_readonly("torque_ratio", &TrajectoryCheck::torque_ratio,
+                    "(n,) peak |tau| / torque_max over the samples (empty without torque "
+                    "limits); sampled at `rate`, not certified between samples.")
+      .def_readonly("torque_time", &TrajectoryCheck::torque_time,
+                    "(n,) time of each joint's torque peak [s] (empty without torque limits).")
+      .def_readonly("torque_peak", &TrajectoryCheck::torque_peak,
+                    "(n,) the torque at that peak, signed [N m] (empty without torque limits).");
 
   py::class_<Trajectory>(m, "Trajectory", R"doc(
 The joint trajectory of a planned task: the JointSpline through its waypoints at the interval

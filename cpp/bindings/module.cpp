@@ -101,6 +101,7 @@ PYBIND11_MODULE(_core, m) {
   bind_errors(m);
   timejerk::set_interrupt_check(&check_python_signals);
   bind_robot(m);
+  bind_dynamics(m);
   bind_path(m);
   bind_scurve(m);
   bind_spline(m);

@@ -148,13 +148,26 @@ def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vm
     return out[0], out[1], jerk, file
 
 
+TORQUE_KEYS = ("torque_max", "payload", "gravity", "viscous", "coulomb", "torque_samples")
+
+
+def torque_settings(**given: Any) -> dict[str, Any]:
+    """The Task settings of the torque limits among `given` (None values dropped); TypeError for
+    an unknown keyword."""
+    unknown = sorted(set(given) - set(TORQUE_KEYS))
+    if unknown:
+        raise TypeError(f"unexpected keyword argument '{unknown[0]}'")
+    return {key: value for key, value in given.items() if value is not None}
+
+
 def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vmax=None,
                amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
                joint_limits: Any = None, velocity_scaling: float | None = None,
                acceleration_scaling: float | None = None, urdf: str | None = None,
                max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                reduce_tolerance: float | None = None, duration: float | None = None,
-               use_times: bool = True, topic: str | None = None) -> JointTask:
+               use_times: bool = True, topic: str | None = None,
+               **torque: Any) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline."""
     path = _as_path(q, joint_names, max_joint_step, topic)
@@ -179,7 +192,7 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     step = max_joint_step if max_joint_step is not None else math.inf
     task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
                                       amax=amax, jmax=jmax, a=a, b=b, degree=degree,
-                                      max_joint_step=step)
+                                      max_joint_step=step, **torque_settings(**torque))
     return JointTask(task, file, times is not None)
 
 
@@ -229,7 +242,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            acceleration_scaling: float | None = None, urdf: str | None = None,
            max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
            reduce_tolerance: float | None = None, use_times: bool = True,
-           topic: str | None = None, **optimizer: Any) -> _core.Result:
+           topic: str | None = None, torque_max: Any = None, payload: Any = None,
+           gravity: Any = None, viscous: Any = None, coulomb: Any = None,
+           **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
     q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
@@ -246,7 +261,13 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     the rest (see timejerk.io.joint_path.reduce_waypoints). use_times: the file's own times
     (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
     S-curve; only the geometry is kept either way. topic: the bag's JointTrajectory or
-    JointState topic (needed when a bag has several).
+    JointState topic (needed when a bag has several). torque_max [N m]: joint torque limits
+    (one number, one per joint, or "robot" for the robot's published effort limits; needs a
+    robot), with payload (a Payload or {"mass": kg, "center_of_mass": [m] in the flange frame}),
+    gravity (3,) [m/s^2] in the base frame (default (0, 0, -9.81)), viscous [N m s/rad] and
+    coulomb [N m] friction per joint (tau += viscous qd + coulomb sign(qd)); the torques come
+    from the robot's inverse dynamics and are checked at the task's torque_samples points per
+    interval (not certified between them).
     """
     from timejerk.planning import optimize
 
@@ -255,7 +276,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                velocity_scaling=velocity_scaling,
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
-                               use_times=use_times, topic=topic)
+                               use_times=use_times, topic=topic, torque_max=torque_max,
+                               payload=payload, gravity=gravity, viscous=viscous,
+                               coulomb=coulomb)
     if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
         result = _time_alone(task, method, optimizer)
     else:

@@ -1,5 +1,7 @@
 #include "timejerk/kinematics/robot.hpp"
 
+#include "ur_inertia.hpp"
+
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
 
@@ -48,6 +50,9 @@ Robot Robot::builtin(const std::string& name, const UrParameters& parameters,
     r.position_limits_.row(5) << -inf, inf;
   }
   r.velocity_limits_ = velocity_limits;
+  r.effort_limits_ = ur_effort_limits(name);
+  r.segments_ = ur_segments(name, parameters);
+  for (std::size_t i = 0; i < 6; ++i) r.segments_[i].type = r.joint_types_[i];
   r.ur_ = parameters;
   return r;
 }
@@ -69,6 +74,8 @@ Robot Robot::from_urdf(const std::string& source, const std::string& base,
   r.joint_types_ = chain.joint_types();
   r.position_limits_ = chain.position_limits();
   r.velocity_limits_ = chain.velocity_limits();
+  r.effort_limits_ = chain.effort_limits();
+  r.segments_ = chain.segments();
   r.chain_ = std::move(chain);
   return r;
 }

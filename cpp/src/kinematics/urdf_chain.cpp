@@ -12,6 +12,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <fcntl.h>
@@ -207,6 +208,53 @@ KDL::Frame to_frame(const Eigen::Matrix4d& T) {
                     KDL::Vector(T(0, 3), T(1, 3), T(2, 3)));
 }
 
+Eigen::Matrix4d to_matrix(const urdf::Pose& pose) { return to_matrix(to_kdl(pose)); }
+
+// A link's <inertial> in its own frame (zero mass when it has none).
+Inertial link_inertial(const urdf::Link& link) {
+  Inertial out;
+  if (!link.inertial) return out;
+  const urdf::Inertial& i = *link.inertial;
+  Inertial body;
+  body.mass = i.mass;
+  body.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+  return body.transformed(to_matrix(i.origin));  // the inertial frame sits at the centre of mass
+}
+
+// The rest position of a joint locked beyond the tip: 0 clamped into its position limits.
+double rest_position(const urdf::Joint& j) {
+  if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::PRISMATIC) return 0.0;
+  if (!j.limits) return 0.0;
+  return std::min(std::max(0.0, j.limits->lower), j.limits->upper);
+}
+
+// Everything rigidly attached below `link` (its descendants, every joint locked at its rest
+// position: fixed joints as they are, revolute and prismatic ones at rest_position, floating and
+// planar ones at their origin), in the frame of `link`, added into `total`.
+void lump_subtree(const urdf::ModelInterface& model, const urdf::Link& link,
+                  const Eigen::Matrix4d& to_root, Inertial& total, int depth,
+                  const std::string& skip = std::string()) {
+  if (depth > 10000) invalid_argument("source: the links below the tip nest too deep");
+  for (const urdf::JointSharedPtr& j : link.child_joints) {
+    if (!skip.empty() && j->child_link_name == skip) continue;  // the chain goes on there
+    Eigen::Matrix4d T = to_root * to_matrix(j->parent_to_joint_origin_transform);
+    const double q = rest_position(*j);
+    if (q != 0.0) {
+      const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+      Eigen::Matrix4d motion = Eigen::Matrix4d::Identity();
+      if (j->type == urdf::Joint::PRISMATIC)
+        motion.topRightCorner<3, 1>() = q * axis.normalized();
+      else
+        motion.topLeftCorner<3, 3>() = Eigen::AngleAxisd(q, axis.normalized()).toRotationMatrix();
+      T = T * motion;
+    }
+    const urdf::LinkConstSharedPtr child = model.getLink(j->child_link_name);
+    if (!child) continue;
+    total = total.combined(link_inertial(*child).transformed(T));
+    lump_subtree(model, *child, T, total, depth + 1);
+  }
+}
+
 KDL::JntArray to_jnt(const Eigen::VectorXd& q) {
   KDL::JntArray j(static_cast<unsigned int>(q.size()));
   j.data = q;
@@ -222,6 +270,8 @@ struct UrdfChain::Impl {
   std::vector<JointType> joint_types;
   Eigen::MatrixX2d position_limits;
   Eigen::VectorXd velocity_limits;
+  Eigen::VectorXd effort_limits;
+  std::vector<ChainSegment> segments;
   KDL::Chain chain;
 
   mutable std::mutex mutex;
@@ -253,6 +303,8 @@ struct UrdfChain::Impl {
     copy->joint_types = joint_types;
     copy->position_limits = position_limits;
     copy->velocity_limits = velocity_limits;
+    copy->effort_limits = effort_limits;
+    copy->segments = segments;
     {
       std::lock_guard<std::mutex> lock(mutex);  // KDL joints' caches are mutable
       copy->chain = chain;
@@ -331,12 +383,18 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
 
   auto impl = std::make_unique<Impl>();
   impl->robot_name = robot;
-  std::vector<std::array<double, 3>> limits;  // lower, upper, velocity
+  std::vector<std::array<double, 4>> limits;  // lower, upper, velocity, effort
   for (auto it = path.rbegin(); it != path.rend(); ++it) {
     const urdf::Joint& j = **it;
     const KDL::Frame origin = to_kdl(j.parent_to_joint_origin_transform);
+    ChainSegment segment;
+    segment.joint_name = j.name;
+    segment.origin = to_matrix(j.parent_to_joint_origin_transform);
+    segment.inertial = link_inertial(*model->getLink(j.child_link_name));
     if (j.type == urdf::Joint::FIXED) {
       impl->chain.addSegment(KDL::Segment(j.child_link_name, KDL::Joint(j.name), origin));
+      segment.movable = false;
+      impl->segments.push_back(std::move(segment));
       continue;
     }
     if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS &&
@@ -356,7 +414,7 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
                            prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
     impl->chain.addSegment(KDL::Segment(j.child_link_name, joint, origin));
 
-    double lower = -inf, upper = inf, velocity = inf;
+    double lower = -inf, upper = inf, velocity = inf, effort = inf;
     if (j.type != urdf::Joint::CONTINUOUS) {  // urdfdom requires <limit> for these
       lower = j.limits->lower;
       upper = j.limits->upper;
@@ -368,23 +426,44 @@ UrdfChain UrdfChain::parse(const std::string& source, const std::string& base,
     if (!(velocity > 0.0))
       invalid_argument("source: joint '", j.name, "' has velocity limit ", velocity,
                        "; it must be > 0 (or 0 for unlimited)");
+    // effort="0" (or none, allowed for continuous joints) means: not given.
+    if (j.limits && j.limits->effort != 0.0) effort = j.limits->effort;
+    if (!(effort > 0.0))
+      invalid_argument("source: joint '", j.name, "' has effort limit ", effort,
+                       "; it must be > 0 (or 0 for unlimited)");
     impl->joint_names.push_back(j.name);
     impl->joint_types.push_back(prismatic ? JointType::prismatic
                                 : j.type == urdf::Joint::CONTINUOUS ? JointType::continuous
                                                                     : JointType::revolute);
-    limits.push_back({lower, upper, velocity});
+    segment.type = impl->joint_types.back();
+    segment.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z) / norm;
+    impl->segments.push_back(std::move(segment));
+    limits.push_back({lower, upper, velocity, effort});
   }
   if (limits.empty())
     invalid_argument("tip: no movable joint between base link '", base, "' and tip link '", tip,
                      "'");
 
+  // What the tip carries (a hand and its fingers at rest) loads the tip; likewise bodies that
+  // branch off a chain link (an ee_link beside tool0) load that link.
+  for (std::size_t i = 0; i < impl->segments.size(); ++i) {
+    const std::string& child = path[path.size() - 1 - i]->child_link_name;
+    const std::string next = i + 1 < impl->segments.size()
+                                 ? path[path.size() - 2 - i]->child_link_name
+                                 : std::string();
+    lump_subtree(*model, *model->getLink(child), Eigen::Matrix4d::Identity(),
+                 impl->segments[i].inertial, 0, next);
+  }
+
   const auto n = static_cast<Eigen::Index>(limits.size());
   impl->position_limits.resize(n, 2);
   impl->velocity_limits.resize(n);
+  impl->effort_limits.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& l = limits[static_cast<std::size_t>(i)];
     impl->position_limits.row(i) << l[0], l[1];
     impl->velocity_limits[i] = l[2];
+    impl->effort_limits[i] = l[3];
   }
   impl->make_solvers();
   return UrdfChain(std::move(impl));
@@ -396,6 +475,8 @@ const std::vector<std::string>& UrdfChain::joint_names() const { return impl_->j
 const std::vector<JointType>& UrdfChain::joint_types() const { return impl_->joint_types; }
 const Eigen::MatrixX2d& UrdfChain::position_limits() const { return impl_->position_limits; }
 const Eigen::VectorXd& UrdfChain::velocity_limits() const { return impl_->velocity_limits; }
+const Eigen::VectorXd& UrdfChain::effort_limits() const { return impl_->effort_limits; }
+const std::vector<ChainSegment>& UrdfChain::segments() const { return impl_->segments; }
 
 Eigen::Matrix4d UrdfChain::fk(const Eigen::VectorXd& q) const {
   std::lock_guard<std::mutex> lock(impl_->mutex);

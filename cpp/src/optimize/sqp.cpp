@@ -19,6 +19,7 @@ namespace {
 // (NLopt asks for them separately at the same point), cached by the point.
 struct Problem {
   const TimeJerkObjective* objective = nullptr;
+  const TorqueConstraint* torque = nullptr;  // optional: N more rows after the objective's
   const SqpOptions* options = nullptr;
   LimitConstraintOptions constraint_options;
   double reference = 1.0, scale = 1.0;
@@ -28,7 +29,7 @@ struct Problem {
   bool cached = false;
   Eigen::VectorXd dt;
   Evaluation e;
-  LimitConstraints c;
+  LimitConstraints c, torque_rows;
 
   SqpResult* result = nullptr;
   double best = std::numeric_limits<double>::infinity();
@@ -47,6 +48,7 @@ struct Problem {
     cached = false;
     for (int i = 0; i < N; ++i) dt[i] = reference * std::exp(x[i]);
     objective->limit_constraints(dt, constraint_options, e, c);
+    if (torque) append_torque();
     cached = true;
     ++result->evaluations;
     // Acceptance by the certified bounds: the best feasible point, else the least violation.
@@ -58,6 +60,20 @@ struct Problem {
       keep();
     }
     result->history.push_back({result->evaluations, e.fitness, e.violation, best});
+  }
+
+  // The torque rows after the objective's; they join the acceptance test and the violation.
+  void append_torque() {
+    torque->evaluate(*objective, dt, constraint_options.fraction, torque_rows);
+    const Eigen::Index rows = c.value.size(), extra = torque_rows.value.size();
+    c.value.conservativeResize(rows + extra);
+    c.value.tail(extra) = torque_rows.value;
+    c.jacobian.conservativeResize(rows + extra, N);
+    c.jacobian.bottomRows(extra) = torque_rows.jacobian;
+    c.with_gradient += torque_rows.with_gradient;
+    const double excess = torque_rows.value.cwiseMax(0.0).sum();
+    e.violation += excess;
+    e.feasible = e.feasible && excess == 0.0;
   }
 
   void keep() {
@@ -142,7 +158,8 @@ void validate(const SqpOptions& o) {
 }
 
 SqpResult sqp_minimize(const TimeJerkObjective& objective,
-                       const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options) {
+                       const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
+                       const TorqueConstraint* torque) {
   validate(options);
   const int N = objective.dimension();
   require_size(start, N, "start");
@@ -150,6 +167,10 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   SqpResult result;
   Problem P;
   P.objective = &objective;
+  P.torque = torque;
+  if (torque && torque->dynamics().dof() != objective.dof())
+    argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
+                   objective.dof());
   P.options = &options;
   P.constraint_options.fraction = options.gradient_fraction;
   P.constraint_options.per_joint = options.per_joint;
@@ -179,7 +200,7 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   opt.set_lower_bounds(std::vector<double>(N, lo));
   opt.set_upper_bounds(std::vector<double>(N, hi));
   opt.set_min_objective(objective_callback, &P);
-  const int rows = objective.constraint_count(options.per_joint);
+  const int rows = objective.constraint_count(options.per_joint) + (torque ? N : 0);
   opt.add_inequality_mconstraint(constraint_callback, &P, std::vector<double>(rows, 0.0));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);

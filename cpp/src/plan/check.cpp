@@ -57,6 +57,26 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   out.end_acceleration_step = ends.cwiseAbs().colwise().maxCoeff().transpose();
   if (task.jmax() && (out.end_acceleration_step.array() > 1e-9 * task.amax().array()).any())
     out.within_limits = false;
+  if (const TorqueConstraint* torque = task.torque()) {
+    const int n = task.dof();
+    out.torque_ratio.setZero(n);
+    out.torque_time.setZero(n);
+    out.torque_peak.setZero(n);
+    for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+      const Eigen::VectorXd tau = torque->dynamics().inverse_dynamics(
+          samples.q.row(k).transpose(), samples.qd.row(k).transpose(),
+          samples.qdd.row(k).transpose());
+      for (int p = 0; p < n; ++p) {
+        const double r = std::abs(tau[p]) / torque->torque_max()[p];
+        if (r > out.torque_ratio[p]) {
+          out.torque_ratio[p] = r;
+          out.torque_time[p] = samples.t[k];
+          out.torque_peak[p] = tau[p];
+        }
+      }
+    }
+    if (out.torque_ratio.maxCoeff() > 1.0) out.within_limits = false;
+  }
   out.trajectory = std::make_shared<const Trajectory>(trajectory);
   if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
 

@@ -32,16 +32,20 @@ namespace {
 // The swarm's search over dt in the box; an interval vector the spline system cannot solve
 // (timejerk::Error: dt ratios beyond ~1e7, far outside any sane box) ranks last instead of
 // ending the run.
-SwarmResult search(const TimeJerkObjective& objective, const Eigen::VectorXd& uniform,
-                   const PlanOptions& options, const IterationCallback& callback) {
+SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* torque,
+                   const Eigen::VectorXd& uniform, const PlanOptions& options,
+                   const IterationCallback& callback) {
   SwarmOptions swarm = options.swarm;
   swarm.method = options.method == Method::hpso_sqp ? Method::hpso : options.method;
   const ParticleSwarm optimizer(swarm);
   return optimizer.minimize(
-      [&objective](const Eigen::Ref<const Eigen::VectorXd>& dt) {
+      [&objective, torque](const Eigen::Ref<const Eigen::VectorXd>& dt) {
         try {
           const Evaluation e = objective.evaluate(dt);
-          return PointValue(e.fitness, e.violation);
+          if (!torque) return PointValue(e.fitness, e.violation);
+          LimitConstraints rows;  // the torque excesses join the violation
+          torque->evaluate(objective, dt, 1.0, rows);
+          return PointValue(e.fitness, e.violation + rows.value.cwiseMax(0.0).sum());
         } catch (const Error&) {
           return PointValue(std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::infinity());
@@ -65,7 +69,7 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
     run.evaluations = options.method == Method::uniform ? 1 : 0;
     run.seed = options.swarm.seed;
   } else {
-    run = search(objective, uniform, options, callback);
+    run = search(objective, task.torque(), uniform, options, callback);
   }
   if (is_sqp_method(options.method) && run.status != SwarmStatus::cancelled) {
     SqpOptions sqp_options = options.sqp;
@@ -75,7 +79,7 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
     sqp_options.reference_interval = uniform.maxCoeff();
     const Eigen::VectorXd& from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
-    sqp = sqp_minimize(objective, from, sqp_options);
+    sqp = sqp_minimize(objective, from, sqp_options, task.torque());
     run.x = sqp.dt;
     run.evaluations += sqp.evaluations;
     for (const SqpIteration& it : sqp.history) run.history.push_back(it.best_fitness);
@@ -85,6 +89,13 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
   result.sqp = std::move(sqp);
   result.method = options.method;
   result.evaluation = objective.evaluate(run.x);
+  if (task.torque()) {  // sampled torque limits join the acceptance (as in the planners)
+    LimitConstraints rows;
+    task.torque()->evaluate(objective, run.x, 1.0, rows);
+    const double excess = rows.value.cwiseMax(0.0).sum();
+    result.evaluation.violation += excess;
+    result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
+  }
   run.fitness = result.evaluation.fitness;  // the search saw the same (uniform: no search)
   run.violation = result.evaluation.violation;
   run.feasible = result.evaluation.feasible;

@@ -280,6 +280,37 @@ void SplineAdjoint::begin(const std::vector<int>& joints) {
   direct_.setZero(N_, C);
 }
 
+double SplineAdjoint::segment_value(int derivative, int joint, int segment, double s) const {
+  const Tables& t = tables(k_);
+  const Eigen::MatrixXd& M = t.mono[derivative];
+  const int nc = static_cast<int>(M.rows());
+  const double* us = u(segment) + joint;
+  double v = 0.0;
+  for (int e = 1; e < P_; ++e) {
+    const double w = us[static_cast<std::size_t>(e) * n_] * hp(segment, t.order[e] - derivative);
+    if (w != 0.0) v += w * horner(M.col(e).data(), nc, s);
+  }
+  return v;
+}
+
+void SplineAdjoint::seed_value(int column, int derivative, int joint, int segment, double s,
+                               double weight) {
+  const Tables& t = tables(k_);
+  const Eigen::MatrixXd& M = t.mono[derivative];
+  const int nc = static_cast<int>(M.rows());
+  const int P = 2 * m_ + 2, j = segment, d = derivative;
+  double direct = 0.0;
+  for (int e = 0; e < P; ++e) {
+    const double a = horner(M.col(e).data(), nc, s);
+    if (a == 0.0) continue;
+    const int x = t.order[e] - d;
+    direct += weight * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + joint];
+    const int r = row(j, e);
+    if (r >= 0) lambda_(r, column) += weight * a * hp(j, x);
+  }
+  direct_(j, column) += direct;
+}
+
 void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak) {
   const Tables& t = tables(k_);
   const Eigen::MatrixXd& M = t.mono[peak.derivative];

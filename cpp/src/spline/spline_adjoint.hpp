@@ -39,6 +39,13 @@ class SplineAdjoint {
   /// fallback). The first of equal candidates wins.
   SegmentPeak segment_peak(int derivative, int joint, int segment) const;
 
+  /// q^(d) of `joint` at segment coordinate `s` in [0, 1] of `segment`, d in 0..3 [rad/s^d];
+  /// for d = 0 relative to the segment's first waypoint.
+  double segment_value(int derivative, int joint, int segment, double s) const;
+  /// Adds `weight` times q_joint^(d)(s) on `segment` (d in 0..3, s fixed as dt changes) to
+  /// column `column`, which must belong to `joint` (seed_peak is the case weight = sign).
+  void seed_value(int column, int derivative, int joint, int segment, double s, double weight);
+
   /// Starts `columns` functions; column c belongs to joint joints[c].
   void begin(const std::vector<int>& joints);
   /// Column c is |value| at the peak.

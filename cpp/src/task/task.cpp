@@ -242,6 +242,28 @@ void Task::broadcast_limits() {
     jmax_ = broadcast(*settings_.jmax, n, "jmax");
     require_positive(*jmax_, "jmax");
   }
+  torque_.reset();
+  if (settings_.torque_max) {
+    if (!robot_)
+      argument_error("torque_max", "", "needs a robot (its inverse dynamics); this joint-space "
+                     "task has none");
+    Eigen::VectorXd limit = *settings_.torque_max;
+    if (limit.size() == 0) {
+      limit = robot_->effort_limits();
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!std::isfinite(limit[i]))
+          argument_error("torque_max", "", "was left to the robot, but robot '", robot_->name(),
+                         "' gives no effort limit for joint '",
+                         robot_->joint_names()[static_cast<std::size_t>(i)], "'");
+    } else {
+      limit = broadcast(limit, n, "torque_max");
+      require_positive(limit, "torque_max");
+    }
+    if (settings_.torque_samples < 2 || settings_.torque_samples > 1000)
+      argument_error("torque_samples", "", "must be in [2, 1000], got ", settings_.torque_samples);
+    torque_ = std::make_shared<const TorqueConstraint>(Dynamics(*robot_, settings_.dynamics),
+                                                       limit, settings_.torque_samples);
+  }
 }
 
 Task Task::with_settings(const TaskSettings& settings) const {

@@ -165,6 +165,10 @@ def plan(args: argparse.Namespace) -> int:
             ("feasible", "yes" if ev.feasible else "NO")]
     rows += _peaks(ev, task)
     checked = result.trajectory.check(1000.0)
+    if checked.torque_ratio.size:
+        from timejerk.cli.retime import torque_row
+
+        rows.append(torque_row(checked, task))
     rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "

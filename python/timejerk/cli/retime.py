@@ -48,6 +48,17 @@ def add_parser(sub: Any) -> None:
     for name, unit in (("vmax", "rad/s"), ("amax", "rad/s^2"), ("jmax", "rad/s^3")):
         p.add_argument(f"--{name}", default=None,
                        help=f"{name} [{unit}]: one number or a comma-separated one per joint")
+    p.add_argument("--torque-max", default=None,
+                   help="joint torque limit [N m]: one number, comma-separated per joint, or "
+                        "'robot' (its published effort limits); needs --robot or --urdf")
+    p.add_argument("--payload-mass", type=float, default=None,
+                   help="payload at the flange [kg] (with --torque-max)")
+    p.add_argument("--payload-com", default=None,
+                   help="payload centre of mass x,y,z in the flange frame [m] (default 0,0,0)")
+    p.add_argument("--gravity", default=None,
+                   help="gravity x,y,z in the base frame [m/s^2] (default 0,0,-9.81)")
+    p.add_argument("--viscous", default=None, help="viscous friction [N m s/rad] per joint")
+    p.add_argument("--coulomb", default=None, help="Coulomb friction [N m] per joint")
     p.add_argument("--velocity-scaling", type=float, default=None,
                    help="MoveIt's velocity scaling factor in (0, 1]")
     p.add_argument("--acceleration-scaling", type=float, default=None,
@@ -91,6 +102,46 @@ def _limit(text: str | None, name: str) -> Any:
         raise ValueError(f"--{name} must be a number or comma-separated numbers, got {text!r}") \
             from None
     return values[0] if len(values) == 1 else values
+
+
+def _vector3(text: str | None, name: str) -> list[float] | None:
+    if text is None:
+        return None
+    values = _limit(text, name)
+    if not isinstance(values, list) or len(values) != 3:
+        raise ValueError(f"--{name} must be three comma-separated numbers x,y,z, got {text!r}")
+    return values
+
+
+def torque_arguments(args: argparse.Namespace) -> dict[str, Any]:
+    """timejerk.retime's torque keywords from --torque-max, --payload-mass, --payload-com,
+    --gravity, --viscous and --coulomb."""
+    out: dict[str, Any] = {}
+    if args.torque_max is not None:
+        out["torque_max"] = "robot" if args.torque_max.strip() == "robot" else \
+            _limit(args.torque_max, "torque-max")
+    if args.payload_mass is not None or args.payload_com is not None:
+        com = _vector3(args.payload_com, "payload-com") or [0.0, 0.0, 0.0]
+        out["payload"] = {"mass": args.payload_mass if args.payload_mass is not None else 0.0,
+                          "center_of_mass": com}
+    if args.gravity is not None:
+        out["gravity"] = _vector3(args.gravity, "gravity")
+    for key in ("viscous", "coulomb"):
+        if getattr(args, key) is not None:
+            out[key] = _limit(getattr(args, key), key)
+    if out and "torque_max" not in out:
+        raise ValueError("--payload-mass, --payload-com, --gravity, --viscous and --coulomb "
+                         "shape the torque limits: give --torque-max too")
+    return out
+
+
+def torque_row(checked: Any, task: Any) -> tuple[str, str]:
+    """The printed row of the sampled torque peak: the joint nearest its limit, where."""
+    ratio = np.asarray(checked.torque_ratio)
+    j = int(np.argmax(ratio))
+    return ("max |tau|", f"{abs(checked.torque_peak[j]):.4g} N m ({100 * ratio[j]:.1f}% of the "
+                         f"limit {task.torque_max[j]:.4g}, joint {j + 1}, at t = "
+                         f"{checked.torque_time[j]:.4g} s; sampled at {checked.rate:.4g} Hz)")
 
 
 def _robot(args: argparse.Namespace) -> _core.Robot | None:
@@ -140,7 +191,8 @@ def run(args: argparse.Namespace) -> int:
         optimizer = {k: getattr(args, k) for k in ("seed", "iterations")
                      if getattr(args, k) is not None}
         method = args.method or DEFAULT_METHOD
-        result = retime(args.path, robot, method=method, **limits, a=args.a, b=args.b,
+        torque = torque_arguments(args)
+        result = retime(args.path, robot, method=method, **limits, **torque, a=args.a, b=args.b,
                         degree=args.degree, joint_limits=args.joint_limits,
                         velocity_scaling=args.velocity_scaling,
                         acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
@@ -181,6 +233,8 @@ def run(args: argparse.Namespace) -> int:
         j = int(np.argmax(values / lim))
         rows.append((label, f"{values[j]:.4g} {unit} ({100 * values[j] / lim[j]:.1f}% of the "
                             f"limit, joint {j + 1})"))
+    if checked.torque_ratio.size:
+        rows.append(torque_row(checked, task))
     rows.append(("positions", "certified range " + ", ".join(
         f"[{lo:.4g}, {hi:.4g}]" for lo, hi in zip(lowest, highest)) + " rad"))
     rows.append(("controller", controller_line))

@@ -15,7 +15,8 @@ from timejerk.io.files import loads_toml, read_text
 from timejerk.planning import method_names, optimize, plan_method, plan_options
 from timejerk.taskfile.path import parse_path
 from timejerk.taskfile.schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA, SETTING_TABLES,
-                     check_keys, integer, limit, number, rekeyed, string, vector)
+                     check_keys, friction, integer, limit, number, payload, rekeyed, string,
+                     torque_max, vector)
 from timejerk.taskfile.writer import dump_task
 
 
@@ -134,6 +135,14 @@ def _settings(doc: dict[str, Any], dof: int) -> dict[str, Any]:
                 continue
             if key in ("vmax", "amax", "jmax"):
                 settings[key] = limit(value, where, dof)
+            elif key == "torque_max":
+                settings[key] = torque_max(value, where, dof)
+            elif key == "payload":
+                settings[key] = payload(value, where)
+            elif key == "gravity":
+                settings[key] = vector(value, where, 3)
+            elif key in ("viscous", "coulomb"):
+                settings[key] = friction(value, where, dof)
             elif key in INTEGER_SETTINGS:
                 settings[key] = integer(value, where)
             else:
@@ -206,6 +215,8 @@ def _task(robot: _core.Robot, path: _core.Path, q0: np.ndarray,
     except _core.ArgumentError as error:
         if error.argument in SETTING_TABLES:
             raise rekeyed(error, f"{SETTING_TABLES[error.argument]}.{error.argument}") from None
+        if error.argument.startswith("payload."):
+            raise rekeyed(error, f"limits.{error.argument}") from None
         if error.argument == "initial_configuration":
             raise rekeyed(error, "robot.initial_configuration") from None
         raise

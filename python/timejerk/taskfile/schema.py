@@ -24,7 +24,10 @@ OPTIMIZER_KEYS = ("method",) + PLAN_OPTIONS + tuple(k for k in _FIRST if k in SW
 SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction": "timing",
                   "jerk_fraction": "timing", "vmax": "limits", "amax": "limits",
                   "jmax": "limits", "max_joint_step": "limits", "a": "objective",
-                  "b": "objective", "degree": "objective"}
+                  "b": "objective", "degree": "objective",
+                  # the torque limits (beyond the paper): inverse dynamics of the robot
+                  "torque_max": "limits", "payload": "limits", "gravity": "limits",
+                  "viscous": "limits", "coulomb": "limits", "torque_samples": "limits"}
 # [limits] keys that are not Task settings: MoveIt's joint_limits.yaml and scaling factors
 LIMIT_FILE_KEYS = ("joint_limits", "velocity_scaling", "acceleration_scaling")
 SCHEMA: dict[str, tuple[str, ...]] = {
@@ -36,7 +39,8 @@ SCHEMA: dict[str, tuple[str, ...]] = {
        for table in ("timing", "limits", "objective")},
     "optimizer": OPTIMIZER_KEYS,
 }
-INTEGER_SETTINGS = ("intervals", "degree")
+INTEGER_SETTINGS = ("intervals", "degree", "torque_samples")
+PAYLOAD_KEYS = ("mass", "center_of_mass", "inertia")
 SEGMENT_KEYS = ("type", "start", "end", "via", "center", "axis", "angle", "angle_deg",
                 "orientation", "rpy", "rpy_deg", "end_orientation", "end_rpy", "end_rpy_deg")
 
@@ -112,3 +116,60 @@ def limit(value: Any, where: str, dof: int) -> np.ndarray:
         if not item > 0:
             raise ValueError(f"{where}[{i}] must be > 0, got {item!r}")
     return v
+
+
+def argument_error(key: str, reason: str) -> Exception:
+    """A timejerk.ArgumentError about `key`: ``<key> <reason>``."""
+    from timejerk import _core
+
+    error = _core.ArgumentError(f"{key} {reason}")
+    error.argument, error.reason = key, reason
+    return error
+
+
+def torque_max(value: Any, where: str, dof: int) -> Any:
+    """`torque_max`: "robot" (the robot's effort limits) or a joint limit [N m]."""
+    if value == "robot":
+        return value
+    return limit(value, where, dof)
+
+
+def friction(value: Any, where: str, dof: int) -> np.ndarray:
+    """Viscous or Coulomb friction: one number or `dof`, each finite and >= 0."""
+    v = np.atleast_1d(np.asarray(number(value, where) if _is_number(value)
+                                 else vector(value, where), dtype=float))
+    if v.size not in (1, dof):
+        raise argument_error(where, f"must be one number or {dof} (one per joint), got {v.size}")
+    for i, item in enumerate(v):
+        if not item >= 0:
+            raise argument_error(f"{where}[{i}]" if v.size > 1 else where,
+                                 f"must be >= 0, got {item!r}")
+    return v
+
+
+def payload(value: Any, where: str) -> dict[str, Any]:
+    """The payload table {mass [kg] >= 0, center_of_mass [m] (3 finite numbers, flange frame),
+    inertia (optional: 3 rows of 3, about the centre of mass [kg m^2])}; ArgumentError naming
+    the key."""
+    if not isinstance(value, dict):
+        raise argument_error(where, f"must be a table {{mass, center_of_mass}}, got {value!r}")
+    check_keys(value, where, PAYLOAD_KEYS)
+    if "mass" not in value:
+        raise argument_error(f"{where}.mass", "is required [kg]")
+    mass = value["mass"]
+    if not _is_number(mass) or not math.isfinite(mass) or mass < 0:
+        raise argument_error(f"{where}.mass", f"must be a finite number >= 0 [kg], got {mass!r}")
+    out: dict[str, Any] = {"mass": float(mass)}
+    com = value.get("center_of_mass", [0.0, 0.0, 0.0])
+    if not isinstance(com, list) or len(com) != 3 or not all(
+            _is_number(x) and math.isfinite(x) for x in com):
+        raise argument_error(f"{where}.center_of_mass",
+                             f"must be 3 finite numbers [m] (flange frame), got {com!r}")
+    out["center_of_mass"] = np.asarray(com, dtype=float)
+    if "inertia" in value:
+        rows = value["inertia"]
+        if not isinstance(rows, list) or len(rows) != 3:
+            raise argument_error(f"{where}.inertia", f"must be 3 rows of 3 numbers, got {rows!r}")
+        out["inertia"] = np.array([vector(r, f"{where}.inertia[{i}]", 3)
+                                   for i, r in enumerate(rows)])
+    return out

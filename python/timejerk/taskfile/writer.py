@@ -127,6 +127,30 @@ def _robot_lines(task: _core.Task, robot: dict[str, str] | None) -> list[str]:
     return lines
 
 
+def torque_lines(task: _core.Task) -> list[str]:
+    """The [limits] lines of the task's torque limits (none without them)."""
+    if task.torque_max is None:
+        return []
+    lines = [_line("torque_max", _limit(task.torque_max), "[N m]"),
+             _line("torque_samples", task.torque_samples, "torque samples per interval")]
+    if not np.array_equal(task.gravity, [0.0, 0.0, -9.81]):
+        lines.append(_line("gravity", np.asarray(task.gravity), "[m/s^2] base frame"))
+    p = task.payload
+    if p.mass > 0:
+        com = ", ".join(repr(float(x)) for x in p.center_of_mass)
+        text = f"payload = {{ mass = {float(p.mass)!r}, center_of_mass = [{com}]"
+        if np.any(p.inertia):
+            rows = ", ".join("[" + ", ".join(repr(float(x)) for x in row) + "]"
+                             for row in np.asarray(p.inertia))
+            text += f", inertia = [{rows}]"
+        lines.append(text + " }  # [kg], [m] flange frame")
+    for key, unit in (("viscous", "[N m s/rad]"), ("coulomb", "[N m]")):
+        value = getattr(task, key)
+        if value is not None and len(value):
+            lines.append(_line(key, _limit(np.asarray(value)), unit))
+    return lines
+
+
 def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
               robot: dict[str, str] | None = None, header: str = "") -> str:
     """The task file text of `task`.
@@ -154,8 +178,9 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
               _line("amax", _limit(task.amax), "[rad/s^2]")]
     if task.jmax is not None:
         lines.append(_line("jmax", _limit(task.jmax), "[rad/s^3]"))
-    lines += [_line("max_joint_step", task.max_joint_step, "[rad] between waypoints"),
-              "", "[objective]",
+    lines.append(_line("max_joint_step", task.max_joint_step, "[rad] between waypoints"))
+    lines += torque_lines(task)
+    lines += ["", "[objective]",
               _line("a", task.a, "fitness = a T + b J"),
               _line("b", task.b),
               _line("degree", task.degree, "joint spline degree")]

@@ -13,6 +13,7 @@
 // object across threads is safe but serialises the calls; copy it per thread for parallelism.
 #pragma once
 
+#include "timejerk/kinematics/chain_model.hpp"
 #include "timejerk/kinematics/kinematics_util.hpp"
 #include "timejerk/kinematics/ur_kinematics.hpp"
 #include "timejerk/kinematics/urdf_chain.hpp"
@@ -54,6 +55,14 @@ class Robot {
   Eigen::MatrixX2d position_limits() const { return position_limits_; }
   /// (dof,): maximum joint speed [rad/s] or [m/s]; +inf when unlimited.
   Eigen::VectorXd velocity_limits() const { return velocity_limits_; }
+  /// (dof,): the joint torque [N m] (prismatic: force [N]) limit the maker publishes: for the
+  /// built-in arms UR's (ur_description's joint_limits.yaml), for a URDF its <limit effort>;
+  /// +inf where none is given.
+  Eigen::VectorXd effort_limits() const { return effort_limits_; }
+  /// The chain with its mass properties, base to flange (chain_model.hpp): the built-in arms'
+  /// from UR's published parameters (ur_inertia.cpp), a URDF's from its <inertial> elements
+  /// (what hangs below the tip lumped into the tip).
+  const std::vector<ChainSegment>& segments() const { return segments_; }
   /// True for the built-in UR arms: ik(pose) returns all solutions in closed form.
   bool has_analytic_ik() const { return ur_.has_value(); }
   /// The DH lengths of a built-in arm, nullopt for a URDF robot.
@@ -106,6 +115,8 @@ class Robot {
   std::vector<JointType> joint_types_;
   Eigen::MatrixX2d position_limits_;
   Eigen::VectorXd velocity_limits_;
+  Eigen::VectorXd effort_limits_;
+  std::vector<ChainSegment> segments_;
   std::optional<UrParameters> ur_;     // set for the built-in arms
   std::optional<UrdfChain> chain_;     // set for URDF robots
 };

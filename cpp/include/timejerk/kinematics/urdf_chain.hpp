@@ -11,6 +11,7 @@
 // For parallel throughput give each thread its own copy (copies are deep and independent).
 #pragma once
 
+#include "timejerk/kinematics/chain_model.hpp"
 #include "timejerk/kinematics/kinematics_util.hpp"
 
 #include <Eigen/Core>
@@ -55,6 +56,12 @@ class UrdfChain {
   const std::vector<JointType>& joint_types() const;     ///< per movable joint
   const Eigen::MatrixX2d& position_limits() const;       ///< (dof, 2) [rad] or [m]
   const Eigen::VectorXd& velocity_limits() const;        ///< (dof,) [rad/s] or [m/s]
+  /// (dof,) <limit effort> [N m] or [N]; +inf where missing or 0.
+  const Eigen::VectorXd& effort_limits() const;
+  /// Every joint from base to tip with its child link's <inertial> (chain_model.hpp); the tip's
+  /// includes the links below it (fixed joints, movable ones locked at 0 clamped into their
+  /// limits).
+  const std::vector<ChainSegment>& segments() const;
 
   /// Base -> tip transform at `q` (dof entries, [rad] or [m]; not validated here).
   Eigen::Matrix4d fk(const Eigen::VectorXd& q) const;

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/objective/torque_constraint.hpp"
 
 #include <Eigen/Core>
 
@@ -94,8 +95,12 @@ void validate(const SqpOptions& options);
 /// Minimises objective.fitness from `start` (N,) [s] (finite, > 0; clamped into the box).
 /// Deterministic: the same inputs give bit-identical results. Throws std::invalid_argument for
 /// bad arguments and timejerk::Error if the objective cannot be evaluated at the start.
+/// `torque` (optional): joint torque limits, N more constraint rows (sampled, see
+/// torque_constraint.hpp); a point is then accepted only when its torque rows are <= 0 too, and
+/// its violation adds their excesses.
 SqpResult sqp_minimize(const TimeJerkObjective& objective,
                        const Eigen::Ref<const Eigen::VectorXd>& start,
-                       const SqpOptions& options = {});
+                       const SqpOptions& options = {},
+                       const TorqueConstraint* torque = nullptr);
 
 }  // namespace timejerk

@@ -25,6 +25,11 @@ struct TrajectoryCheck {
   /// the certified maxima (hence every sample) within the limits and, with a jmax, no
   /// end_acceleration_step (above 1e-9 amax)
   bool within_limits = false;
+  /// With torque limits (Task::torque(), else empty), from the samples at `rate`, per joint:
+  /// the peak |tau| / torque_max [-], its time [s] and the torque there (signed) [N m]. Sampled,
+  /// not certified: between samples the torque may exceed this peak (see benchmarks/README.md
+  /// for the measured excess between samples); within_limits also needs every ratio <= 1.
+  Eigen::VectorXd torque_ratio, torque_time, torque_peak;
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]

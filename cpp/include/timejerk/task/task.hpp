@@ -9,12 +9,14 @@
 #pragma once
 
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/objective/torque_constraint.hpp"
 #include "timejerk/path/path.hpp"
 #include "timejerk/kinematics/robot.hpp"
 #include "timejerk/path/scurve.hpp"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +48,12 @@ struct TaskSettings {
   /// certificate reports it against jmax).
   int degree = 7;
   double max_joint_step = 0.25;           ///< largest joint change between neighbouring waypoints [rad]
+  /// Optional joint torque limit [N m] (one entry or one per joint; an empty vector: the
+  /// robot's published effort limits). Needs a robot. Checked at torque_samples points per
+  /// interval by the planner (torque_constraint.hpp), not certified over continuous time.
+  std::optional<Eigen::VectorXd> torque_max;
+  DynamicsSettings dynamics;  ///< gravity, payload and friction of the torque limits
+  int torque_samples = 16;    ///< samples per interval of the torque constraint, in [2, 1000]
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -116,6 +124,12 @@ class Task {
   const Eigen::MatrixXd& waypoints() const { return waypoints_; }
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
+  /// The torque limits as planner constraints, or nullptr without settings().torque_max.
+  const TorqueConstraint* torque() const { return torque_.get(); }
+  /// The torque limits used (n,) [N m] (empty without them).
+  Eigen::VectorXd torque_max() const {
+    return torque_ ? torque_->torque_max() : Eigen::VectorXd();
+  }
 
  private:
   Task() = default;
@@ -136,6 +150,7 @@ class Task {
   TaskSettings settings_;
   Eigen::VectorXd vmax_, amax_;
   std::optional<Eigen::VectorXd> jmax_;
+  std::shared_ptr<const TorqueConstraint> torque_;
   std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;

@@ -1,0 +1,78 @@
+// timejerk::Dynamics: the inverse dynamics of a Robot's chain (Orocos KDL's recursive
+// Newton-Euler ChainIdSolver_RNE, its mass matrix by ChainDynParam), with a payload at the flange,
+// gravity and an optional joint friction model.
+//
+//   tau = M(q) q'' + C(q, q') q' + g(q) + viscous .* q' + coulomb .* sign(q')     [N m] or [N]
+// M the joint-space mass matrix [kg m^2], C q' the Coriolis and centrifugal torques, g the
+// gravity torques for the gravity vector in the base frame; the friction is a per-joint viscous
+// term [N m s/rad] and a Coulomb term [N m] with sign(0) = 0 (the torque the motor must supply).
+// The robot's mass properties come from Robot::segments() (UR's published parameters or the
+// URDF's <inertial> elements, what hangs below the tip lumped into it); the payload is a
+// rigid body fixed to the flange (the tip link) frame.
+//
+// Thread-safety: KDL's solvers keep scratch state, so every method locks an internal mutex; a
+// Dynamics may be shared across threads (calls then run one at a time) or copied per thread.
+#pragma once
+
+#include "timejerk/kinematics/robot.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace timejerk {
+
+/// A rigid load fixed to the flange.
+struct Payload {
+  double mass = 0.0;                                         ///< [kg], finite and >= 0
+  Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  ///< in the flange frame [m], finite
+  /// about the centre of mass, flange axes [kg m^2]; symmetric, finite (zero: a point mass)
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+
+/// What the dynamics take beyond the robot: plain data, validated by Dynamics' constructor.
+struct DynamicsSettings {
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  ///< in the base frame [m/s^2]
+  Payload payload;
+  Eigen::VectorXd viscous;  ///< (n,), one entry broadcast, or empty for none [N m s/rad], >= 0
+  Eigen::VectorXd coulomb;  ///< (n,), one entry broadcast, or empty for none [N m], >= 0
+};
+
+class Dynamics {
+ public:
+  /// Throws std::invalid_argument naming the field (payload.mass, payload.center_of_mass,
+  /// payload.inertia, gravity, viscous, coulomb) for a non-finite, negative or mis-sized value.
+  explicit Dynamics(const Robot& robot, DynamicsSettings settings = {});
+  Dynamics(const Dynamics& other);
+  Dynamics& operator=(const Dynamics& other);
+  Dynamics(Dynamics&&) noexcept;
+  Dynamics& operator=(Dynamics&&) noexcept;
+  ~Dynamics();
+
+  int dof() const;
+  const DynamicsSettings& settings() const;  ///< friction broadcast to (n,) (or empty)
+
+  /// tau (n,) [N m] at joint position q [rad], velocity qd [rad/s], acceleration qdd [rad/s^2]
+  /// (each (n,), finite; else std::invalid_argument naming it).
+  Eigen::VectorXd inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                   const Eigen::Ref<const Eigen::VectorXd>& qdd) const;
+
+  /// The joint-space mass matrix M(q) (n, n) [kg m^2], symmetric positive definite.
+  Eigen::MatrixXd mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+  /// tau and its partial derivatives at (q, qd, qdd), unchecked sizes (the planner's path):
+  /// dtau/dq (n, n) by central differences of RNE (step 1e-6 rad; error ~1e-9 relative),
+  /// dtau/dqd (n, n) exact (tau is quadratic in qd: its central difference is exact up to
+  /// rounding) plus the viscous term (the Coulomb step has derivative 0 off q' = 0),
+  /// dtau/dqdd = M(q).
+  void partials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                Eigen::VectorXd& tau, Eigen::MatrixXd& dq, Eigen::MatrixXd& dqd,
+                Eigen::MatrixXd& mass) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace timejerk

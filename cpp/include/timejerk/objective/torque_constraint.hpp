@@ -1,0 +1,55 @@
+// Joint torque limits as constraints of the gradient planner over the interval lengths dt: the
+// inverse dynamics (Dynamics, KDL's recursive Newton-Euler) of the objective's joint spline
+//   tau(t) = ID(q(t), q'(t), q''(t)),   |tau_p(t)| <= torque_max_p.
+//
+// Checked at samples, not certified over continuous time: each interval j is sampled at
+// `samples` equally spaced segment coordinates s = 0, 1/(S-1), ..., 1 (ends included), and
+// row j of the constraint is
+//   c_j = max over the joints p and the samples of interval j of |tau_p| / torque_max_p - 1.
+// Its gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q)
+// (KDL's ChainDynParam), dtau/dq' and dtau/dq by differences of RNE (Dynamics::partials), and
+// dq^(d)(s)/ddt from the adjoint of the factored spline system (one right-hand side per joint
+// and active row). Rows below `fraction` of their limit get no gradient (zero row).
+//
+// Plugs into a gradient engine beside TimeJerkObjective::limit_constraints: call it at the same
+// dt on the same thread (it re-evaluates the objective's spline there) and append its rows.
+#pragma once
+
+#include "timejerk/dynamics/dynamics.hpp"
+#include "timejerk/objective/objective.hpp"
+
+#include <Eigen/Core>
+
+namespace timejerk {
+
+/// The sampled peaks of |tau| / torque_max per joint, where they occur.
+struct TorquePeaks {
+  Eigen::VectorXd ratio;  ///< (n,) max over the samples of |tau_p| / torque_max_p [-]
+  Eigen::VectorXd time;   ///< (n,) the time of that sample [s]
+  Eigen::VectorXd torque; ///< (n,) tau_p there (signed) [N m]
+};
+
+class TorqueConstraint {
+ public:
+  /// `torque_max` (n,) or one entry broadcast, finite and > 0 [N m]; `samples` per interval
+  /// in [2, 1000]. Throws std::invalid_argument naming the argument.
+  TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max, int samples = 16);
+
+  int samples() const { return samples_; }
+  const Eigen::VectorXd& torque_max() const { return torque_max_; }
+  const Dynamics& dynamics() const { return dynamics_; }
+
+  /// The N rows c_j (see the file comment) at `dt` (N,) [s] for `objective`'s waypoints, and
+  /// their Jacobian (N, N) [1/s] for the rows at or above `fraction` (in [0, 1]); `peaks`, when
+  /// given, receives the per-joint peaks. Thread-safe like TimeJerkObjective::evaluate (the
+  /// Dynamics serialises its KDL calls).
+  void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+                double fraction, LimitConstraints& out, TorquePeaks* peaks = nullptr) const;
+
+ private:
+  Dynamics dynamics_;
+  Eigen::VectorXd torque_max_;
+  int samples_;
+};
+
+}  // namespace timejerk

@@ -1,0 +1,197 @@
+#include "timejerk/dynamics/dynamics.hpp"
+
+#include "timejerk/common/errors.hpp"
+#include "timejerk/common/validate.hpp"
+
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+
+#include <cmath>
+#include <mutex>
+
+namespace timejerk {
+namespace {
+
+KDL::Frame to_frame(const Eigen::Matrix4d& T) {
+  return KDL::Frame(KDL::Rotation(T(0, 0), T(0, 1), T(0, 2), T(1, 0), T(1, 1), T(1, 2), T(2, 0),
+                                  T(2, 1), T(2, 2)),
+                    KDL::Vector(T(0, 3), T(1, 3), T(2, 3)));
+}
+
+KDL::RigidBodyInertia to_kdl(const Inertial& b) {
+  const Eigen::Matrix3d& I = b.inertia;
+  return KDL::RigidBodyInertia(
+      b.mass, KDL::Vector(b.center_of_mass.x(), b.center_of_mass.y(), b.center_of_mass.z()),
+      KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+}
+
+// The KDL chain of `segments` (the URDF conventions of chain_model.hpp), the payload added to the
+// last segment's body.
+KDL::Chain make_chain(const std::vector<ChainSegment>& segments, const Payload& payload) {
+  KDL::Chain chain;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const ChainSegment& s = segments[i];
+    Inertial body = s.inertial;
+    if (i + 1 == segments.size() && payload.mass > 0.0) {
+      Inertial load{payload.mass, payload.center_of_mass, payload.inertia};
+      body = body.combined(load);
+    }
+    const KDL::Frame origin = to_frame(s.origin);
+    KDL::Joint joint(s.joint_name);
+    if (s.movable) {
+      const KDL::Vector axis = origin.M * KDL::Vector(s.axis.x(), s.axis.y(), s.axis.z());
+      joint = KDL::Joint(s.joint_name, origin.p, axis,
+                         s.type == JointType::prismatic ? KDL::Joint::TransAxis
+                                                        : KDL::Joint::RotAxis);
+    }
+    chain.addSegment(KDL::Segment(s.joint_name, joint, origin, to_kdl(body)));
+  }
+  return chain;
+}
+
+Eigen::VectorXd broadcast(const Eigen::VectorXd& v, int n, const char* name) {
+  if (v.size() == 0) return v;
+  if (v.size() != 1 && v.size() != n)
+    argument_error(name, "", "must have 1 or ", n, " entries (one per joint), got ", v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!(std::isfinite(v[i]) && v[i] >= 0.0))
+      argument_error(name, concat("[", i, "]"), "must be finite and >= 0, got ", v[i]);
+  return v.size() == 1 ? Eigen::VectorXd::Constant(n, v[0]) : v;
+}
+
+}  // namespace
+
+struct Dynamics::Impl {
+  std::vector<ChainSegment> segments;
+  DynamicsSettings settings;
+  KDL::Chain chain;
+  mutable std::mutex mutex;
+  std::unique_ptr<KDL::ChainIdSolver_RNE> rne;
+  std::unique_ptr<KDL::ChainDynParam> param;
+  mutable KDL::JntArray q, qd, qdd, tau;
+  mutable KDL::Wrenches f_ext;
+
+  void build() {
+    chain = make_chain(segments, settings.payload);
+    const KDL::Vector g(settings.gravity.x(), settings.gravity.y(), settings.gravity.z());
+    rne = std::make_unique<KDL::ChainIdSolver_RNE>(chain, g);
+    param = std::make_unique<KDL::ChainDynParam>(chain, g);
+    const unsigned int n = chain.getNrOfJoints();
+    q = qd = qdd = tau = KDL::JntArray(n);
+    f_ext.assign(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  }
+
+  // RNE without friction; the caller holds the lock.
+  void rigid(const Eigen::VectorXd& qv, const Eigen::VectorXd& qdv, const Eigen::VectorXd& qddv,
+             Eigen::VectorXd& out) const {
+    q.data = qv;
+    qd.data = qdv;
+    qdd.data = qddv;
+    if (rne->CartToJnt(q, qd, qdd, f_ext, tau) < 0) throw Error("KDL inverse dynamics failed");
+    out = tau.data;
+  }
+
+  void friction(const Eigen::VectorXd& qdv, Eigen::VectorXd& out) const {
+    if (settings.viscous.size()) out.array() += settings.viscous.array() * qdv.array();
+    if (settings.coulomb.size())
+      for (Eigen::Index i = 0; i < out.size(); ++i)
+        out[i] += settings.coulomb[i] * ((qdv[i] > 0.0) - (qdv[i] < 0.0));
+  }
+
+  Eigen::MatrixXd mass(const Eigen::VectorXd& qv) const {
+    KDL::JntSpaceInertiaMatrix M(static_cast<unsigned int>(qv.size()));
+    q.data = qv;
+    if (param->JntToMass(q, M) < 0) throw Error("KDL mass matrix failed");
+    return M.data;
+  }
+};
+
+Dynamics::Dynamics(const Robot& robot, DynamicsSettings settings)
+    : impl_(std::make_unique<Impl>()) {
+  const int n = robot.dof();
+  require_finite(settings.gravity, "gravity");
+  const Payload& p = settings.payload;
+  if (!(std::isfinite(p.mass) && p.mass >= 0.0))
+    argument_error("payload.mass", "", "must be finite and >= 0 [kg], got ", p.mass);
+  require_finite(p.center_of_mass, "payload.center_of_mass");
+  if (!p.inertia.allFinite() || !p.inertia.isApprox(p.inertia.transpose(), 1e-12))
+    argument_error("payload.inertia", "", "must be a finite symmetric 3x3 matrix [kg m^2]");
+  settings.viscous = broadcast(settings.viscous, n, "viscous");
+  settings.coulomb = broadcast(settings.coulomb, n, "coulomb");
+  impl_->segments = robot.segments();
+  impl_->settings = std::move(settings);
+  impl_->build();
+}
+
+Dynamics::Dynamics(const Dynamics& other) : impl_(std::make_unique<Impl>()) {
+  impl_->segments = other.impl_->segments;
+  impl_->settings = other.impl_->settings;
+  impl_->build();
+}
+Dynamics& Dynamics::operator=(const Dynamics& other) {
+  if (this != &other) *this = Dynamics(other);
+  return *this;
+}
+Dynamics::Dynamics(Dynamics&&) noexcept = default;
+Dynamics& Dynamics::operator=(Dynamics&&) noexcept = default;
+Dynamics::~Dynamics() = default;
+
+int Dynamics::dof() const { return static_cast<int>(impl_->chain.getNrOfJoints()); }
+const DynamicsSettings& Dynamics::settings() const { return impl_->settings; }
+
+Eigen::VectorXd Dynamics::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                           const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                           const Eigen::Ref<const Eigen::VectorXd>& qdd) const {
+  const int n = dof();
+  require_size(q, n, "q");
+  require_size(qd, n, "qd");
+  require_size(qdd, n, "qdd");
+  require_finite(q, "q");
+  require_finite(qd, "qd");
+  require_finite(qdd, "qdd");
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  Eigen::VectorXd tau;
+  impl_->rigid(q, qd, qdd, tau);
+  impl_->friction(qd, tau);
+  return tau;
+}
+
+Eigen::MatrixXd Dynamics::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  require_size(q, dof(), "q");
+  require_finite(q, "q");
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->mass(q);
+}
+
+void Dynamics::partials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                        const Eigen::VectorXd& qdd, Eigen::VectorXd& tau, Eigen::MatrixXd& dq,
+                        Eigen::MatrixXd& dqd, Eigen::MatrixXd& mass) const {
+  const Eigen::Index n = q.size();
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->rigid(q, qd, qdd, tau);
+  dq.resize(n, n);
+  dqd.resize(n, n);
+  Eigen::VectorXd x = q, v = qd, plus, minus;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double h = 1e-6 * (1.0 + std::abs(q[i]));
+    x[i] = q[i] + h;
+    impl_->rigid(x, qd, qdd, plus);
+    x[i] = q[i] - h;
+    impl_->rigid(x, qd, qdd, minus);
+    x[i] = q[i];
+    dq.col(i) = (plus - minus) / (2.0 * h);
+    const double w = 1.0 + std::abs(qd[i]);  // any step: exact for a quadratic
+    v[i] = qd[i] + w;
+    impl_->rigid(q, v, qdd, plus);
+    v[i] = qd[i] - w;
+    impl_->rigid(q, v, qdd, minus);
+    v[i] = qd[i];
+    dqd.col(i) = (plus - minus) / (2.0 * w);
+  }
+  if (impl_->settings.viscous.size()) dqd.diagonal() += impl_->settings.viscous;
+  impl_->friction(qd, tau);
+  mass = impl_->mass(q);
+}
+
+}  // namespace timejerk

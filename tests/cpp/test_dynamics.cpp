@@ -1,0 +1,215 @@
+// The dynamics domain: the built-in arms' chains against their closed-form kinematics, KDL's
+// RNE against its own mass matrix, the payload and friction terms, the argument errors, and the
+// torque constraint's Jacobian against finite differences of the whole constraint.
+#include "timejerk/dynamics/dynamics.hpp"
+#include "timejerk/objective/torque_constraint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace timejerk {
+namespace {
+
+Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale = 3.0) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = u(rng);
+  return q;
+}
+
+TEST(Dynamics, BuiltinSegmentsReproduceTheClosedFormKinematics) {
+  std::mt19937 rng(7);
+  for (const Robot& r : {Robot::ur3(), Robot::ur5(), Robot::ur10(), Robot::ur3e(), Robot::ur5e(),
+                         Robot::ur10e(), Robot::ur16e()}) {
+    ASSERT_EQ(r.segments().size(), 6u) << r.name();
+    for (int trial = 0; trial < 200; ++trial) {
+      const Eigen::VectorXd q = random_q(rng, 6);
+      Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+      for (int i = 0; i < 6; ++i) T = T * segment_pose(r.segments()[static_cast<std::size_t>(i)], q[i]);
+      EXPECT_LT((T - r.fk(q)).cwiseAbs().maxCoeff(), 1e-12) << r.name();
+    }
+    EXPECT_TRUE((r.effort_limits().array() > 0.0).all());
+  }
+  EXPECT_DOUBLE_EQ(Robot::ur5e().effort_limits()[0], 150.0);
+  EXPECT_DOUBLE_EQ(Robot::ur10e().effort_limits()[5], 54.0);
+}
+
+TEST(Dynamics, RneMatchesItsMassMatrixAndGravity) {
+  std::mt19937 rng(11);
+  const Dynamics d(Robot::ur10e());
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd q = random_q(rng, 6), qd = random_q(rng, 6, 2.0),
+                          qdd = random_q(rng, 6, 5.0);
+    const Eigen::MatrixXd M = d.mass_matrix(q);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+    const Eigen::VectorXd lhs = d.inverse_dynamics(q, qd, qdd) - d.inverse_dynamics(q, qd, zero);
+    EXPECT_LT((lhs - M * qdd).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + (M * qdd).norm()));
+  }
+  // Gravity: the base joint carries no gravity torque (its axis is vertical); a payload
+  // increases the shoulder's holding torque by m g r at the stretched-out pose.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd g0 = d.inverse_dynamics(q, zero, zero);
+  EXPECT_NEAR(g0[0], 0.0, 1e-9);
+  DynamicsSettings s;
+  s.payload.mass = 5.0;
+  const Dynamics loaded(Robot::ur10e(), s);
+  const Eigen::VectorXd g5 = loaded.inverse_dynamics(q, zero, zero);
+  const Eigen::Matrix4d flange = Robot::ur10e().fk(q);
+  // Moment arm about the shoulder axis (horizontal, through the shoulder): the flange's
+  // horizontal distance from it.
+  const double arm = std::abs(flange(0, 3));
+  EXPECT_NEAR(std::abs(g5[1] - g0[1]), 5.0 * 9.81 * arm, 1e-9);
+}
+
+TEST(Dynamics, FrictionModel) {
+  DynamicsSettings s;
+  s.viscous = Eigen::VectorXd::Constant(1, 2.0);
+  s.coulomb = Eigen::VectorXd::LinSpaced(6, 1.0, 6.0);
+  const Dynamics f(Robot::ur5e(), s), rigid(Robot::ur5e());
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.3), qd(6), qdd = Eigen::VectorXd::Zero(6);
+  qd << 1.0, -2.0, 0.0, 0.5, -0.5, 3.0;
+  const Eigen::VectorXd diff = f.inverse_dynamics(q, qd, qdd) - rigid.inverse_dynamics(q, qd, qdd);
+  for (int i = 0; i < 6; ++i) {
+    const double sign = (qd[i] > 0) - (qd[i] < 0);
+    EXPECT_NEAR(diff[i], 2.0 * qd[i] + s.coulomb[i] * sign, 1e-12);
+  }
+}
+
+TEST(Dynamics, BadSettingsNameTheField) {
+  const auto message = [](const DynamicsSettings& s) {
+    try {
+      Dynamics d(Robot::ur5e(), s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  DynamicsSettings s;
+  s.payload.mass = -1.0;
+  EXPECT_EQ(message(s).rfind("payload.mass", 0), 0u) << message(s);
+  s = {};
+  s.payload.center_of_mass[1] = std::nan("");
+  EXPECT_EQ(message(s).rfind("payload.center_of_mass", 0), 0u) << message(s);
+  s = {};
+  s.gravity[2] = INFINITY;
+  EXPECT_EQ(message(s).rfind("gravity", 0), 0u) << message(s);
+  s = {};
+  s.viscous = Eigen::VectorXd::Constant(2, 1.0);
+  EXPECT_EQ(message(s).rfind("viscous", 0), 0u) << message(s);
+  s = {};
+  s.coulomb = Eigen::VectorXd::Constant(1, -1.0);
+  EXPECT_EQ(message(s).rfind("coulomb", 0), 0u) << message(s);
+}
+
+TEST(Dynamics, PartialsMatchFiniteDifferences) {
+  std::mt19937 rng(3);
+  DynamicsSettings s;
+  s.viscous = Eigen::VectorXd::Constant(1, 0.7);
+  s.payload.mass = 2.0;
+  s.payload.center_of_mass << 0.01, 0.02, 0.05;
+  const Dynamics d(Robot::ur5e(), s);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = random_q(rng, 6), qd = random_q(rng, 6, 2.0),
+                          qdd = random_q(rng, 6, 5.0);
+    Eigen::VectorXd tau;
+    Eigen::MatrixXd dq, dqd, M;
+    d.partials(q, qd, qdd, tau, dq, dqd, M);
+    EXPECT_LT((tau - d.inverse_dynamics(q, qd, qdd)).norm(), 1e-12);
+    for (int i = 0; i < 6; ++i) {
+      const double h = 1e-5;
+      Eigen::VectorXd a = q, b = q;
+      a[i] += h;
+      b[i] -= h;
+      const Eigen::VectorXd fd = (d.inverse_dynamics(a, qd, qdd) - d.inverse_dynamics(b, qd, qdd)) / (2 * h);
+      EXPECT_LT((fd - dq.col(i)).norm(), 1e-6 * (1.0 + fd.norm()));
+      Eigen::VectorXd va = qd, vb = qd;
+      va[i] += h;
+      vb[i] -= h;
+      const Eigen::VectorXd fv = (d.inverse_dynamics(q, va, qdd) - d.inverse_dynamics(q, vb, qdd)) / (2 * h);
+      EXPECT_LT((fv - dqd.col(i)).norm(), 1e-6 * (1.0 + fv.norm()));
+    }
+  }
+}
+
+// A smooth joint path of a UR5e, N intervals.
+Eigen::MatrixXd joint_path(int N) {
+  Eigen::MatrixXd W(N + 1, 6);
+  for (int i = 0; i <= N; ++i) {
+    const double s = static_cast<double>(i) / N;
+    for (int k = 0; k < 6; ++k) W(i, k) = 0.8 * std::sin(1.0 + k + 2.5 * s * (1 + 0.3 * k)) - 0.4 * k * s;
+  }
+  return W;
+}
+
+TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
+  for (int degree : {5, 7}) {
+    const int N = 12;
+    const TimeJerkObjective objective(joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+                                      Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
+                                      degree);
+    DynamicsSettings s;
+    s.payload.mass = 3.0;
+    s.viscous = Eigen::VectorXd::Constant(1, 0.5);
+    const TorqueConstraint torque(Dynamics(Robot::ur5e(), s), Robot::ur5e().effort_limits(), 9);
+    std::mt19937 rng(degree);
+    std::uniform_real_distribution<double> u(0.08, 0.2);
+    Eigen::VectorXd dt(N);
+    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    LimitConstraints c;
+    torque.evaluate(objective, dt, 0.0, c);
+    ASSERT_EQ(c.with_gradient, N);
+    int compared = 0;
+    for (int i = 0; i < N; ++i) {
+      const double h = 1e-6 * dt[i];
+      Eigen::VectorXd a = dt, b = dt;
+      a[i] += h;
+      b[i] -= h;
+      LimitConstraints ca, cb;
+      torque.evaluate(objective, a, 1.0, ca);
+      torque.evaluate(objective, b, 1.0, cb);
+      const Eigen::VectorXd fd = (ca.value - cb.value) / (2 * h);
+      for (int j = 0; j < N; ++j) {
+        // A row whose argmax sample (or joint) switches within +-h is not differentiable there.
+        const double one_sided = (ca.value[j] - c.value[j]) / h, other = (c.value[j] - cb.value[j]) / h;
+        if (std::abs(one_sided - other) > 1e-4 * (1.0 + std::abs(fd[j]))) continue;
+        EXPECT_NEAR(c.jacobian(j, i), fd[j], 1e-5 * (1.0 + std::abs(fd[j])))
+            << "degree " << degree << " row " << j << " dt " << i;
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, N * N * 9 / 10);
+  }
+}
+
+TEST(TorqueConstraint, PeaksAndRowsAgreeWithDirectSampling) {
+  const int N = 8;
+  const TimeJerkObjective objective(joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+                                    Eigen::VectorXd::Constant(1, 10.0));
+  const Dynamics dyn(Robot::ur5e());
+  const TorqueConstraint torque(dyn, Robot::ur5e().effort_limits(), 5);
+  const Eigen::VectorXd dt = Eigen::VectorXd::Constant(N, 0.15);
+  LimitConstraints c;
+  TorquePeaks peaks;
+  torque.evaluate(objective, dt, 0.5, c, &peaks);
+  EXPECT_EQ(peaks.ratio.size(), 6);
+  EXPECT_NEAR(peaks.ratio.maxCoeff(), c.value.maxCoeff() + 1.0, 1e-12);
+  for (int p = 0; p < 6; ++p) {
+    EXPECT_GE(peaks.time[p], 0.0);
+    EXPECT_LE(peaks.time[p], dt.sum() + 1e-12);
+    EXPECT_NEAR(std::abs(peaks.torque[p]) / Robot::ur5e().effort_limits()[p], peaks.ratio[p], 1e-12);
+  }
+  EXPECT_THROW(TorqueConstraint(dyn, Eigen::VectorXd::Constant(1, -1.0)), std::invalid_argument);
+  EXPECT_THROW(TorqueConstraint(dyn, Eigen::VectorXd::Constant(3, 1.0)), std::invalid_argument);
+  EXPECT_THROW(TorqueConstraint(dyn, Eigen::VectorXd::Constant(1, 1.0), 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace timejerk
