@@ -200,6 +200,42 @@ def joint_figure(trajectories: Mapping[str, _core.Trajectory], joint: int = 1,
     return fig
 
 
+def torque_figure(trajectory: _core.Trajectory, rate_hz: float = 1000.0) -> Figure:
+    """tau_j(t) [N m] of every joint, from the task's inverse dynamics (its gravity, payload and
+    friction) at samples of `rate_hz`, against the task's torque limits (dashed at +-limit).
+    ValueError for a task without torque limits."""
+    task = trajectory.task
+    if task.torque_max is None:
+        raise ValueError("trajectory: its task has no torque limits (torque_max)")
+    dynamics = _core.Dynamics(task.robot, gravity=task.gravity, payload=task.payload,
+                              viscous=task.viscous if len(task.viscous) else None,
+                              coulomb=task.coulomb if len(task.coulomb) else None)
+    samples = trajectory.sample(rate_hz)
+    tau = dynamics.inverse_dynamics(samples.q, samples.qd, samples.qdd)
+    n = task.dof
+    cols = 2 if n > 3 else 1
+    rows = -(-n // cols)
+    fig = Figure(figsize=(11.0, 2.2 * rows + 1.0), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(rows, cols, sharex=True)).ravel()
+    for j in range(n):
+        ax = axes[j]
+        limit = float(task.torque_max[j])
+        ax.plot(samples.t, tau[:, j], linewidth=1.2)
+        ax.axhline(limit, label="limit", **LIMIT_STYLE)
+        ax.axhline(-limit, **LIMIT_STYLE)
+        peak = np.max(np.abs(tau[:, j]))
+        ax.set_ylabel(f"tau {j + 1} [N m]")
+        ax.set_title(f"{task.joint_names[j]}: peak {100 * peak / limit:.0f} % of {limit:g} N m",
+                     fontsize="small")
+        ax.grid(alpha=0.3)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    for ax in axes[max(n - cols, 0):n]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle(f"Joint torques (payload {task.payload.mass:g} kg, sampled at {rate_hz:g} Hz)")
+    return fig
+
+
 def path_figure(task: _core.Task, axis_every: int = 10, axis_length: float = 0.05,
                 show_base: bool = True) -> Figure:
     """3-D view of the task's Cartesian path (base frame, [m]) with its N + 1 waypoints at

@@ -164,7 +164,7 @@ TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
     Eigen::VectorXd dt(N);
     for (int i = 0; i < N; ++i) dt[i] = u(rng);
     LimitConstraints c;
-    torque.evaluate(objective, dt, 0.0, c);
+    torque.evaluate(objective, dt, 0.0, c);  // every row with its gradient
     ASSERT_EQ(c.with_gradient, N);
     int compared = 0;
     for (int i = 0; i < N; ++i) {
@@ -173,8 +173,8 @@ TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
       a[i] += h;
       b[i] -= h;
       LimitConstraints ca, cb;
-      torque.evaluate(objective, a, 1.0, ca);
-      torque.evaluate(objective, b, 1.0, cb);
+      torque.evaluate(objective, a, 0.0, ca);
+      torque.evaluate(objective, b, 0.0, cb);
       const Eigen::VectorXd fd = (ca.value - cb.value) / (2 * h);
       for (int j = 0; j < N; ++j) {
         // A row whose argmax sample (or joint) switches within +-h is not differentiable there.

@@ -4,6 +4,7 @@
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -51,26 +52,77 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     peaks->torque.setZero(n);
   }
   Eigen::VectorXd q(n), qd(n), qdd(n);
+  const auto state = [&](int j, double s) {
+    for (int k = 0; k < n; ++k) {
+      q[k] = W(j, k) + ws.adjoint.segment_value(0, k, j, s);
+      qd[k] = ws.adjoint.segment_value(1, k, j, s);
+      qdd[k] = ws.adjoint.segment_value(2, k, j, s);
+    }
+  };
+  const auto value_at = [&](int j, double s, int p) {
+    state(j, s);
+    return dynamics_.inverse_dynamics(q, qd, qdd)[p];
+  };
+  Eigen::MatrixXd tau(samples_, n);  // one interval's samples
   double t0 = 0.0;
   for (int j = 0; j < N; ++j) {
     Row& row = rows[static_cast<std::size_t>(j)];
+    const auto consider = [&](int p, double s, double value) {
+      const double r = std::abs(value) / torque_max_[p];
+      if (r > row.ratio) row = Row{r, p, s};
+      if (peaks && r > peaks->ratio[p]) {
+        peaks->ratio[p] = r;
+        peaks->time[p] = t0 + s * dt[j];
+        peaks->torque[p] = value;
+      }
+    };
+    const double step = 1.0 / (samples_ - 1);
     for (int l = 0; l < samples_; ++l) {
-      const double s = static_cast<double>(l) / (samples_ - 1);
-      for (int k = 0; k < n; ++k) {
-        q[k] = W(j, k) + ws.adjoint.segment_value(0, k, j, s);
-        qd[k] = ws.adjoint.segment_value(1, k, j, s);
-        qdd[k] = ws.adjoint.segment_value(2, k, j, s);
+      state(j, l * step);
+      tau.row(l) = dynamics_.inverse_dynamics(q, qd, qdd).transpose();
+      for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));
+    }
+    // Each joint's sampled peak inside the interval (at or above kRefine of its limit),
+    // refined to the vertex of the parabola through it and its neighbours; the row's peak is
+    // then polished to the local maximum of |tau_p(s)| by Newton steps on central differences,
+    // where its fixed-s gradient is exact (envelope theorem). The excess between samples
+    // shrinks from O(step^2) to the polish tolerance.
+    constexpr double kRefine = 0.5;
+    const double row_sampled = row.ratio;
+    for (int p = 0; p < n; ++p) {
+      int l = 0;
+      tau.col(p).cwiseAbs().maxCoeff(&l);
+      if (l == 0 || l == samples_ - 1) continue;  // at a knot: the neighbour samples it too
+      if (std::abs(tau(l, p)) / torque_max_[p] < kRefine) continue;
+      const double a = std::abs(tau(l - 1, p)), b = std::abs(tau(l, p)),
+                   c = std::abs(tau(l + 1, p));
+      const double curvature = a - 2.0 * b + c;
+      if (!(curvature < 0.0)) continue;
+      const double offset = std::clamp(0.5 * (a - c) / curvature, -1.0, 1.0);
+      const double s = (l + offset) * step;
+      state(j, s);
+      const Eigen::VectorXd refined = dynamics_.inverse_dynamics(q, qd, qdd);
+      for (int k = 0; k < n; ++k) consider(k, s, refined[k]);
+    }
+    if (row.ratio > row_sampled && row.s > 0.0 && row.s < 1.0) {
+      const int p = row.joint;
+      const double sign = row.ratio > 0.0 && value_at(j, row.s, p) < 0.0 ? -1.0 : 1.0;
+      const double lo = std::max(0.0, row.s - step), hi = std::min(1.0, row.s + step);
+      constexpr double delta = 1e-4;
+      double s = row.s;
+      for (int it = 0; it < 4; ++it) {
+        const double f0 = sign * value_at(j, s, p), fp = sign * value_at(j, s + delta, p),
+                     fm = sign * value_at(j, s - delta, p);
+        const double g = (fp - fm) / (2.0 * delta), H = (fp - 2.0 * f0 + fm) / (delta * delta);
+        if (!(H < 0.0)) break;
+        const double next = std::clamp(s - g / H, lo, hi);
+        const bool done = std::abs(next - s) < 1e-12;
+        s = next;
+        if (done) break;
       }
-      const Eigen::VectorXd tau = dynamics_.inverse_dynamics(q, qd, qdd);
-      for (int p = 0; p < n; ++p) {
-        const double r = std::abs(tau[p]) / torque_max_[p];
-        if (r > row.ratio) row = Row{r, p, s};
-        if (peaks && r > peaks->ratio[p]) {
-          peaks->ratio[p] = r;
-          peaks->time[p] = t0 + s * dt[j];
-          peaks->torque[p] = tau[p];
-        }
-      }
+      state(j, s);
+      const Eigen::VectorXd polished = dynamics_.inverse_dynamics(q, qd, qdd);
+      consider(p, s, polished[p]);
     }
     t0 += dt[j];
   }
@@ -87,19 +139,15 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
   out.with_gradient = static_cast<int>(active.size());
   if (active.empty()) return;
   ws.adjoint.begin(columns);
-  Eigen::VectorXd tau;
+  Eigen::VectorXd torque;
   Eigen::MatrixXd dq, dqd, mass;
   for (std::size_t a = 0; a < active.size(); ++a) {
     const int j = active[a];
     const Row& row = rows[static_cast<std::size_t>(j)];
-    for (int k = 0; k < n; ++k) {
-      q[k] = W(j, k) + ws.adjoint.segment_value(0, k, j, row.s);
-      qd[k] = ws.adjoint.segment_value(1, k, j, row.s);
-      qdd[k] = ws.adjoint.segment_value(2, k, j, row.s);
-    }
-    dynamics_.partials(q, qd, qdd, tau, dq, dqd, mass);
+    state(j, row.s);
+    dynamics_.partials(q, qd, qdd, torque, dq, dqd, mass);
     const int p = row.joint;
-    const double scale = (tau[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p];
+    const double scale = (torque[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p];
     for (int k = 0; k < n; ++k) {
       const int c = static_cast<int>(a) * n + k;
       ws.adjoint.seed_value(c, 0, k, j, row.s, scale * dq(p, k));

@@ -149,6 +149,20 @@ def _task_text(task: _core.Task, task_toml: str | None) -> str | None:
         return None
 
 
+def dynamics_record(task: _core.Task) -> dict[str, Any]:
+    """The torque limits' parameters of `task`: torque_max [N m], gravity [m/s^2], payload
+    (mass [kg], center_of_mass [m], inertia [kg m^2]), viscous [N m s/rad] and coulomb [N m]
+    friction (empty: none), samples per interval, and the model they enter."""
+    p = task.payload
+    return {"model": "tau = M(q) qdd + C(q, qd) qd + g(q) + viscous qd + coulomb sign(qd) "
+                     "(KDL recursive Newton-Euler)",
+            "torque_max": task.torque_max.tolist(), "gravity": list(map(float, task.gravity)),
+            "payload": {"mass": float(p.mass), "center_of_mass": list(map(float, p.center_of_mass)),
+                        "inertia": np.asarray(p.inertia).tolist()},
+            "viscous": list(map(float, task.viscous)), "coulomb": list(map(float, task.coulomb)),
+            "torque_samples": task.torque_samples}
+
+
 def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCheck,
                task_toml: str | None) -> str:
     task = trajectory.task
@@ -173,6 +187,11 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                   "sampled_max_jerk": checked.sampled_max_jerk.tolist()},
         "task": _task_text(task, task_toml),
     }
+    if task.torque_max is not None:  # the dynamics the torque limits were planned with
+        record["limits"]["dynamics"] = dynamics_record(task)
+        record["check"].update(torque_ratio=checked.torque_ratio.tolist(),
+                               torque_time=checked.torque_time.tolist(),
+                               torque_peak=checked.torque_peak.tolist())
     if task.path is None:  # a joint-space task (timejerk.retime): rebuilt from these fields
         record["joint_space"] = {"a": task.a, "b": task.b,
                                  "max_joint_step": task.max_joint_step}

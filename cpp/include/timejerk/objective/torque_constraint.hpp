@@ -5,7 +5,12 @@
 // Checked at samples, not certified over continuous time: each interval j is sampled at
 // `samples` equally spaced segment coordinates s = 0, 1/(S-1), ..., 1 (ends included), and
 // row j of the constraint is
-//   c_j = max over the joints p and the samples of interval j of |tau_p| / torque_max_p - 1.
+//   c_j = max over the joints p and the samples of interval j of |tau_p| / torque_max_p - 1,
+// where each joint's largest interior sample (at or above half its limit) is refined to the
+// vertex of the parabola through it and its neighbours (one more RNE per joint), and the row's
+// peak is then polished to the local maximum in s (Newton steps on central differences, a few
+// RNE more): the constraint follows |tau| between samples to O(step^3) and better, and its
+// fixed-s gradient is exact there (envelope theorem). Still not a certified bound.
 // Its gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q)
 // (KDL's ChainDynParam), dtau/dq' and dtau/dq by differences of RNE (Dynamics::partials), and
 // dq^(d)(s)/ddt from the adjoint of the factored spline system (one right-hand side per joint

@@ -1,0 +1,205 @@
+"""Torque limits: timejerk's sampled torque constraints beside TOPP-RA's JointTorqueConstraint.
+
+Same joint paths for both: M waypoints of a smooth joint-space sweep of the example-robot-data
+UR5 (base_link -> tool0) and Panda (panda_link0 -> panda_link8, hand and fingers locked at rest)
+URDFs, their velocity and effort limits, an acceleration limit loose enough not to bind
+(AMAX), time alone (a = 1, b = 0). TOPP-RA (toppra 0.6, TOPPRA + ParametrizeConstAccel) gets a
+cubic spline through the same waypoints, JointVelocityConstraint, JointAccelerationConstraint
+and JointTorqueConstraint with pinocchio's rnea as its inverse dynamics (of pinocchio's model of
+the whole URDF with the other joints locked, which timejerk's chain reproduces to 1e-9: see
+tests/python/test_dynamics.py). Both trajectories are sampled at 10 kHz and their peak
+|tau| / tau_max reported: TOPP-RA enforces its constraints at its grid points only, timejerk at
+torque_samples points per interval (not certified between them either).
+
+Then: the same with a jerk limit (timejerk only; v, a, j certified over continuous time), a 5 kg
+payload on a built-in UR10e (UR's published mass properties and torque limits) against
+MoveIt's 5 rad/s^2 acceleration guess for UR arms on the same path, and the cost of the torque
+constraints (wall time with / without them) at M = 100 and M = 1000 waypoints.
+
+Usage: python benchmarks/bench_torque.py
+"""
+
+import importlib.metadata
+import logging
+import time
+
+import numpy as np
+
+import timejerk as tj
+
+RATE = 10_000.0  # [Hz]
+AMAX = 30.0  # [rad/s^2], does not bind on these paths (the torques do)
+ROBOTS = importlib.metadata.distribution("example-robot-data").locate_file(
+    "cmeel.prefix/share/example-robot-data/robots")
+CASES = {
+    "UR5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0",
+            [0.0, -1.9, 1.6, -1.2, -1.6, 0.0], [2.4, -0.9, 0.4, -2.4, -0.6, 1.5]),
+    "Panda": ("panda_description/urdf/panda.urdf", "panda_link0", "panda_link8",
+              [-1.2, -0.6, 0.3, -2.4, -0.4, 1.6, 0.2], [1.3, 0.7, -0.5, -1.0, 0.8, 2.8, 1.4]),
+}
+
+
+def sweep(start, end, m: int) -> np.ndarray:
+    """m waypoints from start to end with a sideways bow on every joint (a smooth path)."""
+    s = np.linspace(0.0, 1.0, m)[:, None]
+    start, end = np.asarray(start), np.asarray(end)
+    bow = 0.25 * np.sin(np.pi * s) * np.cos(np.arange(start.size))[None, :]
+    return start + (end - start) * s + bow
+
+
+def pin_model(path: str, joint_names):
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(path)
+    reference = np.clip(pin.neutral(model), model.lowerPositionLimit, model.upperPositionLimit)
+    lock = [model.getJointId(n) for n in model.names[1:] if n not in joint_names]
+    return pin.buildReducedModel(model, lock, reference) if lock else model
+
+
+def torque_peak(model, t, q, qd, qdd, tau_max) -> float:
+    import pinocchio as pin
+
+    data = model.createData()
+    worst = 0.0
+    for k in range(len(t)):
+        tau = pin.rnea(model, data, q[k], qd[k], qdd[k])
+        worst = max(worst, float(np.max(np.abs(tau) / tau_max)))
+    return worst
+
+
+def toppra_plan(model, waypoints, vmax, amax, tau_max, grid: int | None):
+    import pinocchio as pin
+    import toppra
+    import toppra.algorithm
+    import toppra.constraint
+
+    data = model.createData()
+
+    def inverse_dynamics(q, v, a):
+        return pin.rnea(model, data, q, v, a)
+
+    n = waypoints.shape[1]
+    path = toppra.SplineInterpolator(np.linspace(0.0, 1.0, len(waypoints)), waypoints)
+    constraints = [
+        toppra.constraint.JointVelocityConstraint(np.column_stack([-vmax, vmax])),
+        toppra.constraint.JointAccelerationConstraint(np.column_stack([-amax, amax])),
+        toppra.constraint.JointTorqueConstraint(inverse_dynamics,
+                                                np.column_stack([-tau_max, tau_max]),
+                                                np.zeros(n)),
+    ]
+    extra = {} if grid is None else {"gridpoints": np.linspace(0.0, 1.0, grid + 1)}
+    start = time.perf_counter()
+    instance = toppra.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel",
+                                       **extra)
+    trajectory = instance.compute_trajectory()
+    elapsed = time.perf_counter() - start
+    t = np.arange(0.0, trajectory.duration, 1.0 / RATE)
+    return trajectory, elapsed, (t, trajectory(t), trajectory(t, 1), trajectory(t, 2))
+
+
+def ours(waypoints, robot, vmax, amax, torque=True, jmax=None, **dynamics):
+    settings = dict(vmax=vmax, amax=amax, a=1.0, b=0.0)
+    if jmax is not None:
+        settings["jmax"] = jmax
+    if torque:
+        settings.update(torque_max="robot", **dynamics)
+    start = time.perf_counter()
+    result = tj.retime(waypoints, robot, method="sqp", **settings)
+    elapsed = time.perf_counter() - start
+    return result, elapsed
+
+
+def section_toppra() -> None:
+    print("== against TOPP-RA (time alone, torque + velocity limits, 10 kHz samples)")
+    print(f"{'robot':6} {'planner':34} {'T [s]':>8} {'ratio':>6} {'compute':>9} "
+          f"{'peak |tau|/tau_max':>19}")
+    for name, (file, base, tip, q0, q1) in CASES.items():
+        path = str(ROBOTS / file)
+        robot = tj.Robot.from_urdf(path, base, tip)
+        model = pin_model(path, robot.joint_names)
+        waypoints = sweep(q0, q1, 101)
+        vmax, tau_max = robot.velocity_limits, robot.effort_limits
+        amax = np.full(robot.dof, AMAX)
+        result, elapsed = ours(waypoints, robot, vmax, amax)
+        samples = result.trajectory.sample(RATE)
+        peak = torque_peak(model, samples.t, samples.q, samples.qd, samples.qdd, tau_max)
+        rows = [("timejerk SQP, 16 samples/interval", result.total_time, elapsed, peak,
+                 result.feasible)]
+        for grid in (None, 100, 400):
+            trajectory, t_elapsed, (t, q, qd, qdd) = toppra_plan(model, waypoints, vmax, amax,
+                                                                 tau_max, grid)
+            rows.append((f"TOPP-RA, grid {'default' if grid is None else grid}",
+                         trajectory.duration, t_elapsed,
+                         torque_peak(model, t, q, qd, qdd, tau_max), True))
+        reference = rows[1][1]
+        for label, T, seconds, ratio, ok in rows:
+            print(f"{name:6} {label:34} {T:8.4f} {T / reference:6.3f} {seconds * 1e3:7.1f}ms "
+                  f"{ratio:19.4f}{'' if ok else '  (NOT feasible)'}")
+        for jmax in (200.0, 50.0):
+            result, elapsed = ours(waypoints, robot, vmax, amax, jmax=np.full(robot.dof, jmax))
+            samples = result.trajectory.sample(RATE)
+            peak = torque_peak(model, samples.t, samples.q, samples.qd, samples.qdd, tau_max)
+            ev = result.evaluation
+            certified = max((ev.max_velocity / vmax).max(), (ev.max_acceleration / amax).max(),
+                            (ev.max_jerk / jmax).max())
+            print(f"{name:6} {'timejerk SQP + jmax ' + format(jmax, 'g') + ' rad/s^3':34} "
+                  f"{result.total_time:8.4f} {result.total_time / reference:6.3f} "
+                  f"{elapsed * 1e3:7.1f}ms {peak:19.4f}  (v, a, j certified: max ratio "
+                  f"{certified:.4f}; feasible {result.feasible})")
+
+
+def section_payload() -> None:
+    print("== UR10e (UR's published parameters): payload and MoveIt's 5 rad/s^2 guess")
+    robot = tj.Robot.ur10e()
+    waypoints = sweep([0.0, -2.0, 1.8, -1.4, -1.6, 0.0], [2.2, -1.0, 0.6, -2.2, -0.8, 1.2], 101)
+    vmax, amax = robot.velocity_limits, np.full(6, AMAX)
+    rows = []
+    for label, kwargs in (("torque limits, no payload", {}),
+                          ("torque limits, 5 kg payload", {"payload": {
+                              "mass": 5.0, "center_of_mass": [0.0, 0.0, 0.05]}})):
+        result, elapsed = ours(waypoints, robot, vmax, amax, **kwargs)
+        check = result.trajectory.check(RATE)
+        rows.append((label, result.total_time, elapsed, float(check.torque_ratio.max()),
+                     result.feasible))
+    moveit, elapsed = ours(waypoints, robot, vmax, np.full(6, 5.0), torque=False)
+    # the 5 rad/s^2 plan's torques with the 5 kg payload
+    dyn = tj.Dynamics(robot, payload={"mass": 5.0, "center_of_mass": [0.0, 0.0, 0.05]})
+    s = moveit.trajectory.sample(RATE)
+    tau = dyn.inverse_dynamics(s.q, s.qd, s.qdd)
+    rows.append(("amax 5 rad/s^2 (MoveIt), no torque limits", moveit.total_time, elapsed,
+                 float(np.max(np.abs(tau) / robot.effort_limits)), moveit.feasible))
+    print(f"{'plan':44} {'T [s]':>8} {'compute':>9} {'peak |tau|/tau_max (5 kg)':>26}")
+    for label, T, seconds, ratio, ok in rows:
+        print(f"{label:44} {T:8.4f} {seconds * 1e3:7.1f}ms {ratio:26.4f}"
+              f"{'' if ok else '  (NOT feasible)'}")
+    print(f"5 kg torque-limited plan vs 5 rad/s^2: {rows[1][1] / rows[2][1]:.3f} x the duration")
+
+
+def section_cost() -> None:
+    print("== cost: the same plan with / without torque limits (UR5e built-in, time alone)")
+    robot = tj.Robot.ur5e()
+    for m in (100, 1000):
+        waypoints = sweep([0.0, -1.9, 1.6, -1.2, -1.6, 0.0], [2.4, -0.9, 0.4, -2.4, -0.6, 1.5],
+                          m)
+        vmax, amax = robot.velocity_limits, np.full(6, AMAX)
+        times = {}
+        for torque in (False, True):
+            best = np.inf
+            for _ in range(3 if m == 100 else 1):
+                result, elapsed = ours(waypoints, robot, vmax, amax, torque=torque)
+                best = min(best, elapsed)
+            times[torque] = (best, result.total_time, result.evaluations)
+        (t0, T0, e0), (t1, T1, e1) = times[False], times[True]
+        print(f"M = {m:5}: without {t0:8.3f} s (T {T0:.4f} s, {e0} evaluations), with torque "
+              f"{t1:8.3f} s (T {T1:.4f} s, {e1} evaluations): {t1 / t0:.2f} x")
+
+
+def main() -> None:
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    section_toppra()
+    section_payload()
+    section_cost()
+
+
+if __name__ == "__main__":
+    main()
