@@ -9,7 +9,7 @@ import numpy.typing
 import os
 import pathlib
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -133,6 +133,10 @@ class Robot:
         Raises UnreachableError (message with the position) when there is no solution, ValueError for a
         malformed pose or seed.
         """
+    def inverse_dynamics(self, q: numpy.typing.ArrayLike, qd: numpy.typing.ArrayLike, qdd: numpy.typing.ArrayLike, payload: typing.Any = None, gravity: numpy.typing.ArrayLike = None) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint torques tau [N m] (KDL's recursive Newton-Euler) at q [rad], qd [rad/s], qdd [rad/s^2]: each (n,) -> (n,), or (k, n) -> (k, n). payload: a Payload or dict {mass [kg], center_of_mass (3,) [m] in the flange frame} (None: none); gravity (3,) in the base frame [m/s^2] (None: (0, 0, -9.81)). No friction (see Dynamics).
+        """
     def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Geometric Jacobian (6, dof) at q (dof,): rows 0-2 flange-origin linear velocity [m/s],
@@ -143,10 +147,19 @@ class Robot:
         Yoshikawa's manipulability sqrt(det(J J^T)) at q (dof,); for dof < 6 sqrt(det(J^T J)).
         0 at singular configurations; [m^3] for a 6R arm.
         """
+    def mass_matrix(self, q: numpy.typing.ArrayLike, payload: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The joint-space mass matrix M(q) (n, n) [kg m^2] at q (n,) [rad].
+        """
     @property
     def dof(self) -> int:
         """
         Number of movable joints.
+        """
+    @property
+    def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (dof,) published joint torque limits [N m] (or force [N]); inf where none is given (URDF <limit effort>, or UR's for the built-in arms).
         """
     @property
     def has_analytic_ik(self) -> bool:
@@ -177,6 +190,70 @@ class Robot:
     def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (dof,) joint speed limits [rad/s] or [m/s] (inf: unlimited).
+        """
+class Payload:
+    """
+    A rigid load fixed to the flange (the tip link frame).
+    """
+    def __init__(self, mass: typing.SupportsFloat | typing.SupportsIndex = 0.0, center_of_mass: numpy.typing.ArrayLike = (0.0, 0.0, 0.0), inertia: numpy.typing.ArrayLike = None) -> None:
+        """
+        mass [kg] >= 0; center_of_mass (3,) in the flange frame [m]; inertia (3, 3) about the centre of mass [kg m^2] (None: a point mass).
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def center_of_mass(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) flange frame [m]
+        """
+    @property
+    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        (3, 3) about the centre of mass [kg m^2]
+        """
+    @property
+    def mass(self) -> float:
+        """
+        [kg]
+        """
+class Dynamics:
+    """
+    Inverse dynamics of a robot (Orocos KDL's recursive Newton-Euler):
+    tau = M(q) qdd + C(q, qd) qd + g(q) + viscous * qd + coulomb * sign(qd) [N m].
+    Gravity in the base frame [m/s^2]; the payload fixed to the flange; viscous [N m s/rad] and coulomb [N m] friction per joint (one entry or n; None for none).
+    """
+    def __init__(self, robot: Robot, *, gravity: numpy.typing.ArrayLike = None, payload: typing.Any = None, viscous: numpy.typing.ArrayLike = None, coulomb: numpy.typing.ArrayLike = None) -> None:
+        ...
+    def inverse_dynamics(self, q: numpy.typing.ArrayLike, qd: numpy.typing.ArrayLike, qdd: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint torques tau [N m] at q [rad], qd [rad/s], qdd [rad/s^2]: each (n,) -> (n,), or (k, n) -> (k, n).
+        """
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The joint-space mass matrix M(q) (n, n) [kg m^2] at q (n,) [rad].
+        """
+    @property
+    def coulomb(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) Coulomb friction [N m] (empty: none)
+        """
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) gravity in the base frame [m/s^2]
+        """
+    @property
+    def payload(self) -> Payload:
+        """
+        the Payload
+        """
+    @property
+    def viscous(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) viscous friction [N m s/rad] (empty: none)
         """
 class Line:
     """
@@ -1521,6 +1598,11 @@ class Task:
         Weight of the jerk measure J in the fitness.
         """
     @property
+    def coulomb(self) -> typing.Any:
+        """
+        (n,) Coulomb friction [N m] of the torque limits (empty: none), or None.
+        """
+    @property
     def degree(self) -> int:
         """
         Degree of the joint splines (3, 5 or 7).
@@ -1534,6 +1616,11 @@ class Task:
     def duration(self) -> float:
         """
         T_uniform, the duration of the S-curve time scale [s].
+        """
+    @property
+    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) gravity in the base frame [m/s^2] of the torque limits.
         """
     @property
     def initial_configuration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1576,6 +1663,11 @@ class Task:
         The Cartesian path (None for a joint-space task).
         """
     @property
+    def payload(self) -> Payload:
+        """
+        The Payload at the flange of the torque limits.
+        """
+    @property
     def robot(self) -> typing.Any:
         """
         The robot (None for a joint-space task without one).
@@ -1591,9 +1683,24 @@ class Task:
         (N+1,) baseline times: cumulative uniform_dt from 0 [s].
         """
     @property
+    def torque_max(self) -> typing.Any:
+        """
+        (n,) joint torque limits used [N m] (the robot's effort limits when set to 'robot'), or None without torque limits. Checked at torque_samples points per interval by the planners, not certified between them.
+        """
+    @property
+    def torque_samples(self) -> int:
+        """
+        Samples per interval of the torque constraint.
+        """
+    @property
     def uniform_dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (N,) the baseline dt, summing to duration [s]: all equal to duration / N (joint-space: the S-curve over the waypoints).
+        """
+    @property
+    def viscous(self) -> typing.Any:
+        """
+        (n,) viscous friction [N m s/rad] of the torque limits (empty: none), or None.
         """
     @property
     def vmax(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1684,6 +1791,21 @@ class TrajectoryCheck:
     def sampled_max_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) max |q'| over the samples [rad/s].
+        """
+    @property
+    def torque_peak(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) the torque at that peak, signed [N m] (empty without torque limits).
+        """
+    @property
+    def torque_ratio(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) peak |tau| / torque_max over the samples (empty without torque limits); sampled at `rate`, not certified between samples.
+        """
+    @property
+    def torque_time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) time of each joint's torque peak [s] (empty without torque limits).
         """
     @property
     def trajectory(self) -> Trajectory:
