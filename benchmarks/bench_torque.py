@@ -28,7 +28,8 @@ import numpy as np
 import timejerk as tj
 
 RATE = 10_000.0  # [Hz]
-AMAX = 30.0  # [rad/s^2], does not bind on these paths (the torques do)
+AMAX = 200.0  # [rad/s^2], barely binds on these paths (the torques and speeds do)
+SAMPLES = 16  # torque samples per interval (Task setting torque_samples, its default)
 ROBOTS = importlib.metadata.distribution("example-robot-data").locate_file(
     "cmeel.prefix/share/example-robot-data/robots")
 CASES = {
@@ -98,13 +99,15 @@ def toppra_plan(model, waypoints, vmax, amax, tau_max, grid: int | None):
 
 
 def ours(waypoints, robot, vmax, amax, torque=True, jmax=None, **dynamics):
+    """Time alone by the SQP planner (NLopt AUGLAG + L-BFGS, from the baseline timing)."""
     settings = dict(vmax=vmax, amax=amax, a=1.0, b=0.0)
     if jmax is not None:
         settings["jmax"] = jmax
     if torque:
-        settings.update(torque_max="robot", **dynamics)
+        settings.update(torque_max="robot", torque_samples=SAMPLES, **dynamics)
     start = time.perf_counter()
-    result = tj.retime(waypoints, robot, method="sqp", **settings)
+    task = tj.Task.from_joint_path(waypoints, robot, **settings)
+    result = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.auglag_lbfgs))
     elapsed = time.perf_counter() - start
     return result, elapsed
 
@@ -123,9 +126,9 @@ def section_toppra() -> None:
         result, elapsed = ours(waypoints, robot, vmax, amax)
         samples = result.trajectory.sample(RATE)
         peak = torque_peak(model, samples.t, samples.q, samples.qd, samples.qdd, tau_max)
-        rows = [("timejerk SQP, 16 samples/interval", result.total_time, elapsed, peak,
+        rows = [(f"timejerk SQP, {SAMPLES} samples/interval", result.total_time, elapsed, peak,
                  result.feasible)]
-        for grid in (None, 100, 400):
+        for grid in (None, 400):
             trajectory, t_elapsed, (t, q, qd, qdd) = toppra_plan(model, waypoints, vmax, amax,
                                                                  tau_max, grid)
             rows.append((f"TOPP-RA, grid {'default' if grid is None else grid}",
@@ -135,7 +138,7 @@ def section_toppra() -> None:
         for label, T, seconds, ratio, ok in rows:
             print(f"{name:6} {label:34} {T:8.4f} {T / reference:6.3f} {seconds * 1e3:7.1f}ms "
                   f"{ratio:19.4f}{'' if ok else '  (NOT feasible)'}")
-        for jmax in (200.0, 50.0):
+        for jmax in (1000.0,):
             result, elapsed = ours(waypoints, robot, vmax, amax, jmax=np.full(robot.dof, jmax))
             samples = result.trajectory.sample(RATE)
             peak = torque_peak(model, samples.t, samples.q, samples.qd, samples.qdd, tau_max)
@@ -185,7 +188,7 @@ def section_cost() -> None:
         times = {}
         for torque in (False, True):
             best = np.inf
-            for _ in range(3 if m == 100 else 1):
+            for _ in range(2 if m == 100 else 1):
                 result, elapsed = ours(waypoints, robot, vmax, amax, torque=torque)
                 best = min(best, elapsed)
             times[torque] = (best, result.total_time, result.evaluations)

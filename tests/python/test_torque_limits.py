@@ -165,3 +165,17 @@ def test_torque_figure_draws_the_limits():
     assert limits == [150.0]
     with pytest.raises(ValueError, match="no torque limits"):
         torque_figure(tj.retime(q, robot, amax=10.0).trajectory)
+
+
+def test_plan_prints_the_torque_row(tmp_path, capsys):
+    from timejerk.cli import main
+
+    text = _with_limits('torque_max = "robot"\n'
+                        'payload = { mass = 3.0, center_of_mass = [0.0, 0.0, 0.1] }')
+    file = tmp_path / "task.toml"
+    file.write_text(text)
+    code = main(["plan", str(file), "--method", "sqp", "--export", "none", "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    row = next(line for line in out.splitlines() if "max |tau|" in line)
+    assert "% of the limit 150" in row and "sampled at 1000 Hz" in row

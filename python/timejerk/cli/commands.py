@@ -166,8 +166,6 @@ def plan(args: argparse.Namespace) -> int:
     rows += _peaks(ev, task)
     checked = result.trajectory.check(1000.0)
     if checked.torque_ratio.size:
-        from timejerk.cli.retime import torque_row
-
         rows.append(torque_row(checked, task))
     rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
@@ -201,6 +199,15 @@ def plan(args: argparse.Namespace) -> int:
                   "bag": f"rosbag2, mcap, {count} knots"}[fmt]
         print(f"  wrote {file} ({detail})")
     return 0
+
+
+def torque_row(checked: Any, task: Any) -> tuple[str, str]:
+    """The printed row of the sampled torque peak: the joint nearest its limit, where."""
+    ratio = np.asarray(checked.torque_ratio)
+    j = int(np.argmax(ratio))
+    return ("max |tau|", f"{abs(checked.torque_peak[j]):.4g} N m ({100 * ratio[j]:.1f}% of the "
+                         f"limit {task.torque_max[j]:.4g}, joint {j + 1}, at t = "
+                         f"{checked.torque_time[j]:.4g} s; sampled at {checked.rate:.4g} Hz)")
 
 
 def servoj_line(result: Any, period: float | None) -> str:

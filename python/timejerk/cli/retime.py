@@ -135,15 +135,6 @@ def torque_arguments(args: argparse.Namespace) -> dict[str, Any]:
     return out
 
 
-def torque_row(checked: Any, task: Any) -> tuple[str, str]:
-    """The printed row of the sampled torque peak: the joint nearest its limit, where."""
-    ratio = np.asarray(checked.torque_ratio)
-    j = int(np.argmax(ratio))
-    return ("max |tau|", f"{abs(checked.torque_peak[j]):.4g} N m ({100 * ratio[j]:.1f}% of the "
-                         f"limit {task.torque_max[j]:.4g}, joint {j + 1}, at t = "
-                         f"{checked.torque_time[j]:.4g} s; sampled at {checked.rate:.4g} Hz)")
-
-
 def _robot(args: argparse.Namespace) -> _core.Robot | None:
     if args.robot and args.urdf:
         raise ValueError("give --robot or --urdf, not both")
@@ -172,7 +163,7 @@ def _inputs(args: argparse.Namespace) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """`timejerk retime`: 0 on success, else 1."""
-    from timejerk.cli.commands import servoj_line
+    from timejerk.cli.commands import servoj_line, torque_row
     from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
     from timejerk.io.joint_limits import position_limits
     from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
