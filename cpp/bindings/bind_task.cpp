@@ -280,8 +280,8 @@ accel_fraction, jerk_fraction, max_joint_step).
             return t.torque() ? py::cast(t.torque_max()) : py::none();
           },
           "(n,) joint torque limits used [N m] (the robot's effort limits when set to "
-          "'robot'), or None without torque limits. Checked at torque_samples points per "
-          "interval by the planners, not certified between them.")
+          "'robot'), or None without torque limits. Checked by the planners at torque_samples "
+          "points per interval, each interval's peak refined between them; not certified.")
       .def_property_readonly(
           "payload", [](const Task& t) { return t.settings().dynamics.payload; },
           "The Payload at the flange of the torque limits.")
@@ -289,12 +289,18 @@ accel_fraction, jerk_fraction, max_joint_step).
           "gravity", [](const Task& t) { return Eigen::Vector3d(t.settings().dynamics.gravity); },
           "(3,) gravity in the base frame [m/s^2] of the torque limits.")
       .def_property_readonly(
-          "viscous", [](const Task& t) { return optional_vector(
-              t.torque() ? std::optional(t.torque()->dynamics().settings().viscous) : std::nullopt); },
+          "viscous",
+          [](const Task& t) {
+            if (!t.torque()) return optional_vector(std::nullopt);
+            return optional_vector(t.torque()->dynamics().settings().viscous);
+          },
           "(n,) viscous friction [N m s/rad] of the torque limits (empty: none), or None.")
       .def_property_readonly(
-          "coulomb", [](const Task& t) { return optional_vector(
-              t.torque() ? std::optional(t.torque()->dynamics().settings().coulomb) : std::nullopt); },
+          "coulomb",
+          [](const Task& t) {
+            if (!t.torque()) return optional_vector(std::nullopt);
+            return optional_vector(t.torque()->dynamics().settings().coulomb);
+          },
           "(n,) Coulomb friction [N m] of the torque limits (empty: none), or None.")
       .def_property_readonly(
           "torque_samples", [](const Task& t) { return t.settings().torque_samples; },

@@ -1685,7 +1685,7 @@ class Task:
     @property
     def torque_max(self) -> typing.Any:
         """
-        (n,) joint torque limits used [N m] (the robot's effort limits when set to 'robot'), or None without torque limits. Checked at torque_samples points per interval by the planners, not certified between them.
+        (n,) joint torque limits used [N m] (the robot's effort limits when set to 'robot'), or None without torque limits. Checked by the planners at torque_samples points per interval, each interval's peak refined between them; not certified.
         """
     @property
     def torque_samples(self) -> int:
