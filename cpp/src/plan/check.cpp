@@ -64,6 +64,26 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
       (out.position_range.col(0).array() >= out.position_limits.col(0).array()).all() &&
       (out.position_range.col(1).array() <= out.position_limits.col(1).array()).all();
   out.within_limits = out.within_limits && out.within_position_limits;
+  if (const TorqueConstraint* torque = task.torque()) {
+    const int n = task.dof();
+    out.torque_ratio.setZero(n);
+    out.torque_time.setZero(n);
+    out.torque_peak.setZero(n);
+    for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+      const Eigen::VectorXd tau = torque->dynamics().inverse_dynamics(
+          samples.q.row(k).transpose(), samples.qd.row(k).transpose(),
+          samples.qdd.row(k).transpose());
+      for (int p = 0; p < n; ++p) {
+        const double r = std::abs(tau[p]) / torque->torque_max()[p];
+        if (r > out.torque_ratio[p]) {
+          out.torque_ratio[p] = r;
+          out.torque_time[p] = samples.t[k];
+          out.torque_peak[p] = tau[p];
+        }
+      }
+    }
+    if (out.torque_ratio.maxCoeff() > 1.0) out.within_limits = false;
+  }
   if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
 
   const Eigen::VectorXd times = trajectory.times();

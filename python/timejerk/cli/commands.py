@@ -25,7 +25,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.certify.controller import certify_controller
-from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line
+from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
 from timejerk.io.export import FORMATS, check_folder, check_rate, export_all, servo_period, violations
 from timejerk.planning import optimize, plan_options
 from timejerk.taskfile import TaskFile, load_task_file
@@ -128,6 +128,8 @@ def plan(args: argparse.Namespace) -> int:
             ("feasible", "yes" if ev.feasible else "NO")]
     rows += peak_rows(ev, task)
     checked = result.trajectory.check(1000.0)
+    if checked.torque_ratio.size:
+        rows.append(torque_row(checked, task))
     rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "

@@ -66,3 +66,12 @@ def servoj_line(result: Any, period: float | None) -> str:
         return servoj_certificate(result, servo_period(task, period)).summary()
     except (ValueError, _core.Error) as error:
         return f"FAILED: {error}"
+
+
+def torque_row(checked: _core.TrajectoryCheck, task: _core.Task) -> tuple[str, str]:
+    """The printed row of the sampled torque peak: the joint nearest its limit, where."""
+    ratio = np.asarray(checked.torque_ratio)
+    j = int(np.argmax(ratio))
+    return ("max |tau|", f"{abs(checked.torque_peak[j]):.4g} N m ({100 * ratio[j]:.1f}% of the "
+                         f"limit {task.torque_max[j]:.4g}, joint {j + 1}, at t = "
+                         f"{checked.torque_time[j]:.4g} s; sampled at {checked.rate_hz:.4g} Hz)")

@@ -25,7 +25,7 @@ from typing import Any
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
-from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line
+from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
 from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
 from timejerk.io.ros import check_knot_rate
 from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
@@ -48,6 +48,17 @@ def add_parser(sub: Any) -> None:
     for name, unit in (("vmax", "rad/s"), ("amax", "rad/s^2"), ("jmax", "rad/s^3")):
         p.add_argument(f"--{name}", default=None,
                        help=f"{name} [{unit}]: one number or a comma-separated one per joint")
+    p.add_argument("--torque-max", default=None,
+                   help="joint torque limit [N m]: one number, comma-separated per joint, or "
+                        "'robot' (its published effort limits); needs --robot or --urdf")
+    p.add_argument("--payload-mass", type=float, default=None,
+                   help="payload at the flange [kg] (with --torque-max)")
+    p.add_argument("--payload-com", default=None,
+                   help="payload centre of mass x,y,z in the flange frame [m] (default 0,0,0)")
+    p.add_argument("--gravity", default=None,
+                   help="gravity x,y,z in the base frame [m/s^2] (default 0,0,-9.81)")
+    p.add_argument("--viscous", default=None, help="viscous friction [N m s/rad] per joint")
+    p.add_argument("--coulomb", default=None, help="Coulomb friction [N m] per joint")
     p.add_argument("--velocity-scaling", type=float, default=None,
                    help="MoveIt's velocity scaling factor in (0, 1]")
     p.add_argument("--acceleration-scaling", type=float, default=None,
@@ -88,6 +99,37 @@ def _limit(text: str | None, name: str) -> Any:
     return values[0] if len(values) == 1 else values
 
 
+def _vector3(text: str | None, name: str) -> list[float] | None:
+    if text is None:
+        return None
+    values = _limit(text, name)
+    if not isinstance(values, list) or len(values) != 3:
+        raise ValueError(f"--{name} must be three comma-separated numbers x,y,z, got {text!r}")
+    return values
+
+
+def torque_arguments(args: argparse.Namespace) -> dict[str, Any]:
+    """timejerk.retime's torque keywords from --torque-max, --payload-mass, --payload-com,
+    --gravity, --viscous and --coulomb."""
+    out: dict[str, Any] = {}
+    if args.torque_max is not None:
+        out["torque_max"] = "robot" if args.torque_max.strip() == "robot" else \
+            _limit(args.torque_max, "torque-max")
+    if args.payload_mass is not None or args.payload_com is not None:
+        com = _vector3(args.payload_com, "payload-com") or [0.0, 0.0, 0.0]
+        out["payload"] = {"mass": args.payload_mass if args.payload_mass is not None else 0.0,
+                          "center_of_mass": com}
+    if args.gravity is not None:
+        out["gravity"] = _vector3(args.gravity, "gravity")
+    for key in ("viscous", "coulomb"):
+        if getattr(args, key) is not None:
+            out[key] = _limit(getattr(args, key), key)
+    if out and "torque_max" not in out:
+        raise ValueError("--payload-mass, --payload-com, --gravity, --viscous and --coulomb "
+                         "shape the torque limits: give --torque-max too")
+    return out
+
+
 def _robot(args: argparse.Namespace) -> _core.Robot | None:
     if args.robot and args.urdf:
         raise ValueError("give --robot or --urdf, not both")
@@ -115,8 +157,9 @@ def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
         servo_period(robot_task(robot), args.period)
     limits = {name: _limit(getattr(args, name), name) for name in ("vmax", "amax", "jmax")}
     optimizer = {k: getattr(args, k) for k in ("seed", "iterations") if getattr(args, k) is not None}
-    result = retime(args.path, robot, method=args.method or DEFAULT_METHOD, **limits, a=args.a,
-                    b=args.b, degree=args.degree, joint_limits=args.joint_limits,
+    result = retime(args.path, robot, method=args.method or DEFAULT_METHOD, **limits,
+                    **torque_arguments(args), a=args.a, b=args.b, degree=args.degree,
+                    joint_limits=args.joint_limits,
                     velocity_scaling=args.velocity_scaling,
                     acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
                     max_joint_step=args.max_joint_step, topic=args.topic,
@@ -139,6 +182,8 @@ def _rows(args: argparse.Namespace, result: Any, checked: _core.TrajectoryCheck,
             ("T", f"{ev.total_time:.6g} s (baseline {task.duration:.6g} s)"),
             ("J", f"{ev.jerk:.6g} rad/s^3"), ("feasible", "yes" if ev.feasible else "NO")]
     rows += peak_rows(ev, task)
+    if checked.torque_ratio.size:
+        rows.append(torque_row(checked, task))
     rows.append(("positions", "certified range " + ", ".join(
         f"[{lo:.4g}, {hi:.4g}]" for lo, hi in checked.position_range) + " rad"))
     rows.append(("controller", controller_line))
