@@ -18,6 +18,34 @@ void float_field(py::class_<SqpOptions>& cls, const char* name, double SqpOption
       [member, name](SqpOptions& o, const FloatLike& v) { o.*member = to_double(v, name); }, doc);
 }
 
+// SqpOptions.algorithm from a member or its name (as SwarmOptions' enum fields take them).
+SqpAlgorithm to_algorithm(const py::handle& value) {
+  static const std::pair<const char*, SqpAlgorithm> names[] = {
+      {"slsqp", SqpAlgorithm::slsqp}, {"mma", SqpAlgorithm::mma}, {"ccsaq", SqpAlgorithm::ccsaq},
+      {"auglag_lbfgs", SqpAlgorithm::auglag_lbfgs}, {"automatic", SqpAlgorithm::automatic}};
+  if (py::isinstance<py::str>(value)) {
+    const std::string given = value.cast<std::string>();
+    for (const auto& [name, algorithm] : names)
+      if (given == name) return algorithm;
+  } else {
+    try {
+      return value.cast<SqpAlgorithm>();
+    } catch (const py::cast_error&) {
+    }
+  }
+  throw ArgumentError("SqpOptions.", "algorithm", "",
+                      concat("must be one of slsqp, mma, ccsaq, auglag_lbfgs, automatic, got ",
+                             short_repr(value)));
+}
+
+// SqpOptions.per_joint: True or False only (not 'yes', not 1).
+bool to_flag(const py::handle& value, const char* name) {
+  if (!py::isinstance<py::bool_>(value))
+    throw ArgumentError("SqpOptions.", name, "",
+                        concat("must be True or False, got ", short_repr(value)));
+  return value.cast<bool>();
+}
+
 }  // namespace
 
 void bind_sqp(py::module_& m) {
@@ -59,7 +87,10 @@ void bind_sqp(py::module_& m) {
            "SqpOptions(**fields): the defaults with the given fields set by name.")
       .def("validate", [](const SqpOptions& o) { validate(o); },
            "The checks sqp_minimize makes first; ArgumentError naming the field.")
-      .def_readwrite("algorithm", &SqpOptions::algorithm, "SqpAlgorithm (default automatic).");
+      .def_property(
+          "algorithm", [](const SqpOptions& o) { return o.algorithm; },
+          [](SqpOptions& o, const py::object& v) { o.algorithm = to_algorithm(v); },
+          "SqpAlgorithm or its name: slsqp, mma, ccsaq, auglag_lbfgs or automatic (default).");
   float_field(options, "reference_interval", &SqpOptions::reference_interval,
               "The uniform interval the box is relative to [s]; 0: mean of the start.");
   float_field(options, "box_lo", &SqpOptions::box_lo,
@@ -80,9 +111,10 @@ void bind_sqp(py::module_& m) {
               "The constraint model's limits are (1 - margin) x limit, in [0, 0.5).");
   float_field(options, "gradient_fraction", &SqpOptions::gradient_fraction,
               "Constraint rows below this fraction of their limit carry no gradient.");
-  options.def_readwrite("per_joint", &SqpOptions::per_joint,
-                        "One constraint per (quantity, segment, joint) instead of per "
-                        "(quantity, segment).");
+  options.def_property(
+      "per_joint", [](const SqpOptions& o) { return o.per_joint; },
+      [](SqpOptions& o, const py::object& v) { o.per_joint = to_flag(v, "per_joint"); },
+      "One constraint per (quantity, segment, joint) instead of per (quantity, segment).");
 
   py::class_<SqpIteration>(m, "SqpIteration", "One objective+gradient evaluation of a run.")
       .def_readonly("evaluation", &SqpIteration::evaluation, "1-based evaluation count.")

@@ -821,10 +821,10 @@ class SqpOptions:
     @property
     def algorithm(self) -> SqpAlgorithm:
         """
-        SqpAlgorithm (default automatic).
+        SqpAlgorithm or its name: slsqp, mma, ccsaq, auglag_lbfgs or automatic (default).
         """
     @algorithm.setter
-    def algorithm(self, arg0: SqpAlgorithm) -> None:
+    def algorithm(self, arg1: typing.Any) -> None:
         ...
     @property
     def box_hi(self) -> float:
@@ -888,7 +888,7 @@ class SqpOptions:
         One constraint per (quantity, segment, joint) instead of per (quantity, segment).
         """
     @per_joint.setter
-    def per_joint(self, arg0: bool) -> None:
+    def per_joint(self, arg1: typing.Any) -> None:
         ...
     @property
     def reference_interval(self) -> float:

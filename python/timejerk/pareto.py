@@ -44,10 +44,14 @@ class ParetoPoint:
         return self.result.jerk
 
 
+MAX_POINTS = 1000  # points of one front: each is a gradient solve (tens of ms to seconds)
+
+
 def weights(points: int, w_max: float = 0.9) -> list[tuple[float, float]]:
     """(a, b) = (1 - w, w) for `points` values of w from 0 (time alone) to w_max, in order."""
-    if isinstance(points, bool) or not isinstance(points, numbers.Integral) or points < 2:
-        raise ValueError(f"points must be an integer >= 2, got {points!r}")
+    if isinstance(points, bool) or not isinstance(points, numbers.Integral) or \
+            not 2 <= points <= MAX_POINTS:
+        raise ValueError(f"points must be an integer in [2, {MAX_POINTS}], got {points!r}")
     if not (isinstance(w_max, numbers.Real) and 0.0 < w_max < 1.0):
         raise ValueError(f"w_max must be in (0, 1), got {w_max!r}")
     return [(1.0 - w, w) for w in np.linspace(0.0, float(w_max), int(points))]

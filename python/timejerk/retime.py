@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
@@ -25,7 +26,6 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
-from timejerk.io.files import shown
 from timejerk.io.joint_limits import JointLimits, joint_limits_of
 from timejerk.io.joint_limits import position_limits as joint_position_limits
 from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
@@ -96,13 +96,30 @@ def _ordered(path: JointPath, robot: _core.Robot | None) -> tuple[np.ndarray, li
 def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
     if value is None:
         return None
-    try:
-        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be one number or {n} numbers, got {shown(value)}") from None
-    if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
-        raise ValueError(f"{name} must be > 0, got {shown(value)}")
-    return arr
+    from timejerk.io.values import limit_array
+
+    return limit_array(value, name, n)
+
+
+def _in_range(quantity: str, limit: np.ndarray, names: Sequence[str], scale: float) -> None:
+    """ValueError naming the joint whose (scaled) limit is outside values.LIMIT_RANGE."""
+    from timejerk.io.values import check_limit
+
+    detail = f" (after the scaling factor {scale:g})" if scale != 1 else ""
+    for j, value in enumerate(limit.tolist()):
+        check_limit(value, f"{quantity} of joint {j + 1} ({names[j]})", quantity, detail)
+
+
+def check_weights(a: Any, b: Any) -> tuple[float, float]:
+    """(a, b) as floats: finite, >= 0, not both 0 (the fitness a T + b J would be 0 for every
+    timing); ValueError naming them."""
+    from timejerk.io.values import number
+
+    a, b = number(a, "a", nonnegative=True), number(b, "b", nonnegative=True)
+    if a == 0 and b == 0:
+        raise ValueError("a and b are both 0: the fitness a T + b J is 0 for every timing; "
+                         "give a > 0 (time) or b > 0 (jerk)")
+    return a, b
 
 
 def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None,
@@ -133,6 +150,7 @@ def resolve_limits(names: Sequence[str], robot: _core.Robot | None = None, *, vm
             if source is not None:
                 limit = np.where(np.isfinite(source), source, limit)
         limit = limit * scale
+        _in_range(quantity, limit, names, scale)
         if quantity != "jmax":
             missing = np.flatnonzero(~np.isfinite(limit))
             if len(missing):
@@ -157,6 +175,12 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                use_times: bool = True, topic: str | None = None) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline."""
+    from timejerk.io.values import optional_number
+
+    a, b = check_weights(a, b)
+    max_joint_step = optional_number(max_joint_step, "max_joint_step", positive=True, unit="rad")
+    reduce_tolerance = optional_number(reduce_tolerance, "reduce_tolerance", nonnegative=True,
+                                       unit="rad")
     path = _as_path(q, joint_names, max_joint_step, topic)
     positions, names = _ordered(path, robot)
     if names is None:
@@ -176,7 +200,7 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     vmax, amax, jmax, file = resolve_limits(
         names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
-    step = max_joint_step if max_joint_step is not None else math.inf
+    step = max_joint_step if max_joint_step is not None else sys.float_info.max  # no bound
     task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
                                       amax=amax, jmax=jmax, a=a, b=b, degree=degree,
                                       max_joint_step=step)

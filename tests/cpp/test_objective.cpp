@@ -208,6 +208,9 @@ TEST(TimeJerkObjective, RejectsMalformedInputNamingIt) {
             "b must be finite, got nan");
   EXPECT_EQ(message_of([&] { make(constant(1.0), constant(1.0), std::nullopt, 0.9, 0.1, 6); }),
             "degree must be 3, 5 or 7, got 6");
+  EXPECT_EQ(message_of([&] { make(constant(1.0), constant(1.0), std::nullopt, 0.0, 0.0, 7); }),
+            "a and b are both 0: the fitness a T + b J is 0 for every timing; give a > 0 "
+            "(time) or b > 0 (jerk)");
   EXPECT_NE(message_of([&] { TimeJerkObjective(Q.topRows(1), constant(1.0), constant(1.0)); })
                 .find("waypoints must have shape (N+1, n)"),
             std::string::npos);

@@ -68,7 +68,7 @@ def test_ros2_parameter_nesting_and_defaults():
      "has_velocity_limits must be true or false"),
     ({"joint_limits": {"panda_joint1": {"has_velocity_limits": True}}}, "max_velocity is missing"),
     ({"joint_limits": {"panda_joint1": {"has_jerk_limits": True, "max_jerk": -1}}},
-     r"panda_joint1.max_jerk must be a finite number > 0, got -1"),
+     r"panda_joint1.max_jerk must be > 0, got -1"),
     ({"joint_limits": {"panda_joint1": {"has_position_limits": True, "min_position": 1,
                                         "max_position": 0}}}, "must be below max_position"),
     ({"default_velocity_scaling_factor": 1.5}, r"default_velocity_scaling_factor must be a "

@@ -60,11 +60,11 @@ def test_a_jump_names_the_waypoint_and_the_joint():
 
 
 @pytest.mark.parametrize("text, match", [
-    ("a,b\n0,0\n1,x\n", r"line 3: 'x' is not a number"),
+    ("a,b\n0,0\n1,x\n", r"line 3 column 2: 'x' is not a number"),
     ("a,b\n0,0\n1\n", "line 3 has 1 columns, expected 2"),
     ("a,a\n0,0\n1,1\n", "header must name every column once"),
     ("0,0\n0,0\n", "at least 2 distinct"),
-    ("0,nan\n1,1\n", "waypoint 0 joint 2 is nan"),
+    ("0,nan\n1,1\n", "line 1 column 2: 'nan' is not a number"),
     ("t,a\n1,0\n0,1\n", "times decrease at waypoint 1"),
     ("", "no waypoints"),
 ])

@@ -30,6 +30,11 @@ TimeJerkObjective::TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd 
   }
   require_nonnegative(a, "a");
   require_nonnegative(b, "b");
+  // a = b = 0 makes the fitness 0 for every timing: the optimiser would return any start
+  if (a == 0.0 && b == 0.0)
+    throw ArgumentError("a and b are both 0: the fitness a T + b J is 0 for every timing; give "
+                        "a > 0 (time) or b > 0 (jerk)",
+                        ArgumentError("", "b", "", "must be > 0 when a = 0, got 0"));
   SplineSystem::increments(waypoints_, increments_);
 }
 

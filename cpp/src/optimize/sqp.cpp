@@ -3,6 +3,7 @@
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/interrupt.hpp"
 #include "timejerk/common/validate.hpp"
+#include "timejerk/spline/spline_system.hpp"
 
 #include <nlopt.hpp>
 
@@ -125,6 +126,12 @@ void validate(const SqpOptions& o) {
     argument_error("box_hi", "", "must be finite and > box_lo = ", o.box_lo, ", got ", o.box_hi);
   if (!(o.reference_interval >= 0.0) || !std::isfinite(o.reference_interval))
     argument_error("reference_interval", "", "must be finite and >= 0, got ", o.reference_interval);
+  // the box [box_lo, box_hi] x reference_interval must stay within the spline's interval range
+  if (o.reference_interval > 0.0 &&
+      !(o.reference_interval * o.box_lo >= kMinIntervalLength &&
+        o.reference_interval * o.box_hi <= kMaxIntervalLength))
+    argument_error("reference_interval", "", "x [box_lo, box_hi] must stay within [",
+                   kMinIntervalLength, ", ", kMaxIntervalLength, "] s, got ", o.reference_interval);
   if (!(o.ftol_rel >= 0.0)) argument_error("ftol_rel", "", "must be >= 0, got ", o.ftol_rel);
   if (!(o.xtol_rel >= 0.0)) argument_error("xtol_rel", "", "must be >= 0, got ", o.xtol_rel);
   if (o.max_evaluations < 1)

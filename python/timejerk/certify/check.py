@@ -14,6 +14,8 @@ from timejerk import _core
 from timejerk.io.files import shown
 
 MAX_RATE_HZ = 10_000.0  # [Hz] export sample rates: 20x the fastest UR controller (500 Hz)
+# samples of one check (~200 B each: 400 MB, a few seconds); 2000 s at the usual 1 kHz
+MAX_CHECK_SAMPLES = 2_000_000
 
 __all__ = ["TrajectoryLimitError", "check", "violations"]
 
@@ -57,12 +59,35 @@ def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
 def check(x: Any, rate_hz: float = 1000.0) -> _core.TrajectoryCheck:
     """``Trajectory.check(rate_hz)``; TrajectoryLimitError naming every violation if not within."""
     trajectory = _trajectory(x)
+    check_samples(trajectory, rate_hz)
     result = trajectory.check(rate_hz)
     found = violations(result, trajectory.task)
     if not result.within_limits or found:
         raise TrajectoryLimitError("the trajectory exceeds its limits (" + (
             "; ".join(found) or "certified maxima") + "): not exported")
     return result
+
+
+def check_samples(trajectory: _core.Trajectory, rate_hz: float, name: str = "rate_hz") -> int:
+    """The sample count of ``trajectory.check(rate_hz)``, computed before any work; ValueError
+    naming `name` beyond MAX_CHECK_SAMPLES, saying how far to lower the rate."""
+    rate = check_rate(rate_hz, name)
+    duration = trajectory.duration
+    count = math.floor(duration * rate) + 2
+    if count > MAX_CHECK_SAMPLES:
+        most = (MAX_CHECK_SAMPLES - 2) / duration
+        raise ValueError(f"the trajectory lasts {duration:.6g} s: its check at {rate:g} Hz needs "
+                         f"{count:.3g} samples, more than the {MAX_CHECK_SAMPLES:g} allowed; lower "
+                         f"the check rate ({name}) to {most:.3g} Hz or less, or raise the limits")
+    return count
+
+
+def checked(x: Any, rate_hz: float = 1000.0, name: str = "rate_hz") -> _core.TrajectoryCheck:
+    """``Trajectory.check(rate_hz)`` with the sample count bounded first (check_samples), with
+    no verdict: the caller reports it (a CLI prints the result first)."""
+    trajectory = _trajectory(x)
+    check_samples(trajectory, rate_hz, name)
+    return trajectory.check(rate_hz)
 
 
 def check_rate(rate_hz: float, name: str = "rate_hz") -> float:

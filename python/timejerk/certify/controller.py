@@ -109,6 +109,21 @@ def knots_at(x: Any, t_ns: np.ndarray) -> Knots:
     return Knots(t_ns, *(_evaluate(spline, t, d) for d in range(3)))
 
 
+MIN_KNOT_RATE_HZ = 1e-3  # [Hz] a knot at least every 1000 s: 1 / rate stays a whole-ns step
+
+
+def knot_rate(rate_hz: Any, name: str = "rate_hz") -> float:
+    """rate_hz when it is a knot rate in [MIN_KNOT_RATE_HZ, MAX_RATE_HZ] [Hz]; else a ValueError
+    naming `name`."""
+    from timejerk.certify.check import check_rate
+
+    rate = check_rate(rate_hz, name)
+    if rate < MIN_KNOT_RATE_HZ:
+        raise ValueError(f"{name} must be at least {MIN_KNOT_RATE_HZ:g} Hz (one knot per "
+                         f"{1 / MIN_KNOT_RATE_HZ:g} s), got {rate_hz!r}")
+    return rate
+
+
 def default_times(x: Any, rate_hz: float | None = None) -> np.ndarray:
     """Knot times [ns]: our waypoint times (rate_hz None), or 0, 1/rate_hz, ... and the end."""
     spline, _ = _spline(x)
@@ -116,8 +131,7 @@ def default_times(x: Any, rate_hz: float | None = None) -> np.ndarray:
     if rate_hz is None:
         t_ns = np.round(spline.times[:-1] * NS).astype(np.int64)
     else:
-        if not (isinstance(rate_hz, (int, float)) and math.isfinite(rate_hz) and rate_hz > 0):
-            raise ValueError(f"rate_hz must be a number > 0, got {rate_hz!r}")
+        rate_hz = knot_rate(rate_hz)
         step = NS / float(rate_hz)
         t_ns = np.round(np.arange(0, math.ceil(spline.duration * rate_hz)) * step)
         t_ns = t_ns.astype(np.int64)
@@ -422,8 +436,17 @@ def controller_knots(x: Any, rate_hz: float | None = None,
     plan with a small margin), or cannot help (velocity jumps of positions-only knots, a
     degree-3 acceleration step at the start or end with a jmax, positions beyond lower, upper
     (n,) [rad] or the robot's limits)."""
+    from timejerk.io.values import integer, optional_number
+
     spline, trajectory = _spline(x)
     mode = interpolation(interpolation_mode)
+    max_deviation = optional_number(max_deviation, "max_deviation", positive=True, unit="rad")
+    max_knots = integer(max_knots, "max_knots", 2, 10_000_000)
+    if rate_hz is not None:
+        rate = knot_rate(rate_hz)
+        if math.ceil(spline.duration * rate) + 1 > max_knots:
+            raise ValueError(f"rate_hz {rate:g} Hz over {spline.duration:.6g} s gives more than "
+                             f"max_knots = {max_knots} knots; lower the rate")
     n = spline.dof
     lims = _limits(trajectory, vmax, amax, jmax, n)
     for d, (name, lim) in enumerate(zip(("vmax", "amax", "jmax"), lims), start=1):

@@ -164,7 +164,9 @@ def plan(args: argparse.Namespace) -> int:
             ("fitness", f"{ev.fitness:.7g} ({_change(ev.fitness, uniform.fitness)})"),
             ("feasible", "yes" if ev.feasible else "NO")]
     rows += _peaks(ev, task)
-    checked = result.trajectory.check(1000.0)
+    from timejerk.certify.check import checked as check_trajectory
+
+    checked = check_trajectory(result, 1000.0, "the 1 kHz check")  # bounded, once per run
     rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "
@@ -185,7 +187,7 @@ def plan(args: argparse.Namespace) -> int:
     ran = dataclasses.replace(loaded, optimizer=settings)  # the JSON's task file reruns this plan
     try:
         report = export_all(result, args.out, stem, formats, rate_hz=args.rate,
-                            period=args.period, task_toml=ran.to_toml())
+                            period=args.period, task_toml=ran.to_toml(), checked=checked)
     except (ValueError, OSError, _core.Error) as error:
         return _fail("plan", f"export: {error}")
     for fmt, file in report.files.items():

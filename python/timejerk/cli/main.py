@@ -8,7 +8,7 @@ a joint path.
                     [--joint-limits joint_limits.yaml] [--vmax V --amax A --jmax J] ...
                     [--out DIR] [--export csv,json,yaml,bag]
 
-Each subcommand lives in its own module (paper/reproduce.py, commands.py, retime_command.py);
+Each subcommand lives in its own module (paper/reproduce.py, cli/commands.py, cli/retime.py);
 this file only parses. Defaults of the swarm budget are SwarmOptions()'s.
 Exit codes: 0 success, 1 a failed check or an invalid task, 2 bad command-line usage, 130
 interrupted (Ctrl-C).
@@ -18,7 +18,23 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from collections.abc import Sequence
+from typing import Any
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line (exit 2), the usage itself on --help."""
+
+    def error(self, message: str) -> Any:
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see {self.prog} "
+                     "--help)\n")
+
+
+def _one_line_warning(message: Any, category: Any, filename: str, lineno: int, file: Any = None,
+                      line: Any = None) -> None:
+    """A warning as one line on stderr, without the source line."""
+    print(f"timejerk: warning: {' '.join(str(message).split())}", file=sys.stderr)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -27,7 +43,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan_defaults = PlanOptions()
     d = plan_defaults.swarm
 
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="timejerk", description="Time-jerk optimal trajectory planning for robot arms.")
     parser.add_argument("--version", action="version", version=f"timejerk {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -91,6 +107,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    warnings.showwarning = _one_line_warning
     args = build_parser().parse_args(argv)
     if args.command == "reproduce":
         from timejerk.paper.reproduce import run
@@ -105,6 +122,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"timejerk {args.command}: interrupted", file=sys.stderr)
         return 130
+    except (ValueError, OSError, _core_error()) as error:  # one line, never a traceback
+        print(f"timejerk {args.command}: {' '.join(str(error).split())}", file=sys.stderr)
+        return 1
+    except (MemoryError, RecursionError) as error:
+        print(f"timejerk {args.command}: out of {'memory' if isinstance(error, MemoryError) else 'stack'}"
+              f": the input is too large", file=sys.stderr)
+        return 1
+
+
+def _core_error() -> type:
+    from timejerk import _core
+
+    return _core.Error
 
 
 if __name__ == "__main__":

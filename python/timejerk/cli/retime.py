@@ -70,6 +70,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--knot-rate", type=float, default=None,
                    help="start the exported knots from this uniform rate [Hz] instead of the "
                         "waypoints (refined until the controller's curve keeps the limits)")
+    p.add_argument("--check-rate", type=float, default=1000.0,
+                   help="sample rate of the check beside the certified maxima [Hz] (default "
+                        "1000; lower it for very long trajectories)")
     p.add_argument("--out", default="results", help="output directory (default results/)")
     p.add_argument("--export", default="csv,json,yaml,bag",
                    help="comma-separated: csv, json, yaml, bag, urscript, or none")
@@ -78,7 +81,7 @@ def add_parser(sub: Any) -> None:
 
 
 def _fail(message: str) -> int:
-    print(f"timejerk retime: {message}", file=sys.stderr)
+    print(f"timejerk retime: {' '.join(message.split())}", file=sys.stderr)  # one line
     return 1
 
 
@@ -101,7 +104,15 @@ def _robot(args: argparse.Namespace) -> _core.Robot | None:
     if args.urdf:
         if not (args.base and args.tip):
             raise ValueError("--urdf needs --base and --tip (the chain's links)")
-        return _core.Robot.from_urdf(args.urdf, args.base, args.tip)
+        try:
+            return _core.Robot.from_urdf(args.urdf, args.base, args.tip)
+        except ValueError as error:  # the core names its argument "source"
+            message = str(error)
+            for prefix in ("source: ", "source "):
+                if message.startswith(prefix):
+                    message = message[len(prefix):]
+                    break
+            raise ValueError(f"--urdf {args.urdf!r}: {message}") from None
     return None
 
 
@@ -120,7 +131,15 @@ def _inputs(args: argparse.Namespace) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    """`timejerk retime`: 0 on success, else 1."""
+    """`timejerk retime`: 0 on success, else 1 (one line on stderr, whatever failed)."""
+    try:
+        return _run(args)
+    except (ValueError, OSError, _core.Error) as error:
+        return _fail(str(error))
+
+
+def _run(args: argparse.Namespace) -> int:
+    from timejerk.certify.check import check_samples, checked as check_trajectory
     from timejerk.cli.commands import servoj_line
     from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
     from timejerk.io.joint_limits import position_limits
@@ -130,7 +149,8 @@ def run(args: argparse.Namespace) -> int:
     try:  # every setting before the optimiser runs
         formats = _formats(args.export)
         if args.knot_rate is not None:
-            check_rate(args.knot_rate, "--knot-rate")
+            ctl.knot_rate(args.knot_rate, "--knot-rate")
+        check_rate(args.check_rate, "--check-rate")
         if formats:
             check_folder(args.out, "--out")
         robot = _robot(args)
@@ -148,6 +168,7 @@ def run(args: argparse.Namespace) -> int:
                         reduce_tolerance=args.reduce_tolerance,
                         progress=not args.quiet, **optimizer)
         check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
+        check_samples(result.trajectory, args.check_rate, "--check-rate")
         if "urscript" in formats:
             servo_period(result.trajectory.task, args.period)
     except PositionLimitError as error:
@@ -156,7 +177,7 @@ def run(args: argparse.Namespace) -> int:
         return _fail(str(error))
     task = result.trajectory.task
     ev = result.evaluation
-    checked = result.trajectory.check(1000.0)
+    checked = check_trajectory(result, args.check_rate, "--check-rate")  # the run's one check
     lowest, highest = ctl.position_range(result)
     try:
         lower, upper = position_limits(task.joint_names, task.robot, args.joint_limits, args.urdf)
@@ -200,7 +221,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         report = export_all(result, args.out, stem, formats, period=args.period,
                             knot_rate=args.knot_rate, storage=args.storage,
-                            inputs=_inputs(args))
+                            inputs=_inputs(args), checked=checked)
     except (ValueError, OSError, _core.Error) as error:
         return _fail(f"export: {error}")
     unit = {"yaml": "knots", "bag": f"knots, rosbag2, {args.storage}", "csv": "samples",

@@ -289,13 +289,15 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
                formats: Iterable[str] = ("csv", "json", "urscript"), rate_hz: float = 500.0,
                period: float | None = None, task_toml: str | None = None,
                knot_rate: float | None = None, storage: str = "mcap",
-               inputs: Iterable[str | pathlib.Path] = ()) -> ExportReport:
+               inputs: Iterable[str | pathlib.Path] = (),
+               checked: _core.TrajectoryCheck | None = None) -> ExportReport:
     """One check, then ``directory/stem.csv``, ``.json``, ``.script``, ``.yaml`` and the rosbag2
     directory ``stem_bag`` (storage "mcap" or "sqlite3") for the given formats; the YAML and
     the bag carry the same controller knots (from knot_rate [Hz] when given). Every setting is
     checked before the first byte is written, and the files appear together or not at all (a
     failed run leaves the previous ones untouched). ValueError when an output would replace
-    one of `inputs` (the files the run read)."""
+    one of `inputs` (the files the run read). checked: the trajectory's check when the caller
+    made it already (checked once per run; held to the same verdict)."""
     formats = list(dict.fromkeys(formats))
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
@@ -316,7 +318,12 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         ros.check_knot_rate(trajectory, knot_rate, "knot_rate")
     files = {fmt: check_folder(directory) / f"{stem}{FORMATS[fmt]}" for fmt in formats}
     _not_inputs(files.values(), inputs)
-    checked = check(trajectory)
+    if checked is None:
+        checked = check(trajectory)
+    else:
+        from timejerk.io.ros import _verified
+
+        _verified(trajectory, checked)
     chunks: dict[str, Any] = {}
     for fmt in formats:
         if fmt == "csv":
@@ -326,7 +333,7 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         elif fmt == "urscript":
             chunks[fmt] = _urscript_chunks(trajectory, period, LOOKAHEAD_TIME, GAIN)
     if ros_formats:  # a ROS 2 JointTrajectory, knots for the controller (one set for both)
-        text, ros_report = ros.yaml_text(trajectory, knot_rate)
+        text, ros_report = ros.yaml_text(trajectory, knot_rate, checked=checked)
         for fmt in ros_formats:
             samples[fmt] = len(ros_report.controller.knots)
         chunks["yaml"] = [text]

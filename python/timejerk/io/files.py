@@ -30,6 +30,7 @@ import errno
 import json
 import os
 import pathlib
+import reprlib
 import shutil
 import signal
 import stat
@@ -183,12 +184,10 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
             mode = _file_mode()
             for target in targets:
                 if os.path.abspath(target) in directory_targets:
-                    scratch = pathlib.Path(tempfile.mkdtemp(prefix=f".{target.name}.",
-                                                            suffix=".tmp", dir=target.parent))
+                    scratch = pathlib.Path(_scratch(tempfile.mkdtemp, target))
                     temporaries.append((scratch, scratch / target.name))
                     continue
-                fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                                            dir=target.parent)
+                fd, name = _scratch(tempfile.mkstemp, target)
                 if os.path.abspath(target) in binary_targets:
                     stream: IO[Any] = os.fdopen(fd, "wb")
                 else:
@@ -222,6 +221,15 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
                         stream.close()
                     with contextlib.suppress(OSError):
                         temporary.unlink()
+
+
+def _scratch(make: Any, target: pathlib.Path) -> Any:
+    """make(...) of a temporary beside `target`; its OSError names the target (a read-only
+    folder), not the temporary name the user never chose."""
+    try:
+        return make(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    except OSError as error:
+        raise OSError(error.errno, f"cannot write {target}: {error.strerror}") from None
 
 
 def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
@@ -304,11 +312,29 @@ def _fsync_folder(folder: pathlib.Path) -> None:
         os.close(fd)
 
 
+MAX_SHOWN = 120  # [characters] of one value quoted in a message (a file's value may be huge)
+
+_SHORT = reprlib.Repr()
+_SHORT.maxlevel, _SHORT.maxlist, _SHORT.maxtuple, _SHORT.maxdict = 3, 12, 12, 8
+_SHORT.maxstring, _SHORT.maxother, _SHORT.maxlong = MAX_SHOWN, MAX_SHOWN, 40
+
+
 def shown(value: Any) -> str:
     """repr of value for an error message, numpy scalars and arrays as plain Python numbers and
-    lists (``1.0``, not ``np.float64(1.0)``)."""
-    item = getattr(value, "tolist", None)
-    return repr(item() if callable(item) and type(value).__module__ == "numpy" else value)
+    lists (``1.0``, not ``np.float64(1.0)``), at most MAX_SHOWN characters whatever the value's
+    size (long lists, strings and integers are cut with '...'; the work is bounded too)."""
+    if type(value).__module__ == "numpy" and callable(getattr(value, "tolist", None)):
+        if getattr(value, "size", 1) > 64:
+            value = value.ravel()[:16]
+        value = value.tolist()
+    if isinstance(value, float):
+        text = repr(value)
+    else:
+        try:
+            text = _SHORT.repr(value)
+        except Exception:  # a hostile __repr__
+            text = f"<{type(value).__name__}>"
+    return text if len(text) <= MAX_SHOWN else text[:MAX_SHOWN - 3] + "..."
 
 
 def check_folder(directory: str | pathlib.Path, name: str = "directory") -> pathlib.Path:

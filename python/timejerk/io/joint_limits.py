@@ -35,7 +35,9 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-import yaml
+
+from timejerk.io.files import shown
+from timejerk.io.values import check_limit, number
 
 JOINT_KEYS = (
     "has_position_limits", "min_position", "max_position",
@@ -47,6 +49,8 @@ JOINT_KEYS = (
     "angle_wraps", "has_soft_limits", "k_position", "k_velocity", "soft_lower_limit",
     "soft_upper_limit",
 )
+MAX_BYTES = 16 * 1024 * 1024       # [B] a joint_limits.yaml is a few kB
+MAX_URDF_BYTES = 64 * 1024 * 1024  # [B] as the core's URDF reader
 TOP_KEYS = ("joint_limits", "default_velocity_scaling_factor",
             "default_acceleration_scaling_factor", "cartesian_limits")
 
@@ -86,22 +90,19 @@ def scaling(name: str, value: Any, default: float) -> float:
     """A scaling factor in (0, 1]; None -> default."""
     if value is None:
         value = default
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value <= 1:
-        raise ValueError(f"{name} must be a number in (0, 1], got {value!r}")
-    return float(value)
+    x = number(value, name)
+    if not 0 < x <= 1:
+        raise ValueError(f"{name} must be a number in (0, 1], got {shown(value)}")
+    return x
 
 
 def _number(where: str, value: Any, positive: bool = True) -> float:
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-    if not ok or (positive and value <= 0):
-        raise ValueError(f"{where} must be a finite number{' > 0' if positive else ''}, got "
-                         f"{value!r}")
-    return float(value)
+    return number(value, where, positive=positive)
 
 
 def _flag(where: str, value: Any) -> bool:
     if not isinstance(value, bool):
-        raise ValueError(f"{where} must be true or false, got {value!r}")
+        raise ValueError(f"{where} must be true or false, got {shown(value)}")
     return value
 
 
@@ -120,7 +121,7 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
         raise ValueError(f"{source}: must be a mapping with a 'joint_limits' key")
     for key in data:
         if key not in TOP_KEYS:
-            raise ValueError(f"{source}: unknown key {key!r}{_near(str(key), TOP_KEYS)}")
+            raise ValueError(f"{source}: unknown key {shown(key)}{_near(str(key)[:100], TOP_KEYS)}")
     v_scale = scaling("velocity_scaling", velocity_scaling,
                       scaling(f"{source}: default_velocity_scaling_factor",
                               data.get("default_velocity_scaling_factor", 1.0), 1.0))
@@ -136,17 +137,18 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
     out = {key: np.full(n, math.inf) for key in ("vmax", "amax", "jmax", "upper")}
     out["lower"] = np.full(n, -math.inf)
     for name, entry in joints.items():
-        where = f"{source}: joint_limits.{name}"
+        where = f"{source}: joint_limits.{str(name)[:100]}"
         if name not in index:
             if name in other_joints:
                 continue
-            raise ValueError(f"{source}: joint_limits has unknown joint {name!r}"
-                             f"{_near(str(name), names)} (joints: {', '.join(names)})")
+            raise ValueError(f"{source}: joint_limits has unknown joint {shown(name)}"
+                             f"{_near(str(name)[:100], names)} (joints: {', '.join(names)})")
         if not isinstance(entry, dict):
-            raise ValueError(f"{where} must be a mapping of limits, got {entry!r}")
+            raise ValueError(f"{where} must be a mapping of limits, got {shown(entry)}")
         for key in entry:
             if key not in JOINT_KEYS:
-                raise ValueError(f"{where}: unknown key {key!r}{_near(str(key), JOINT_KEYS)}")
+                raise ValueError(f"{where}: unknown key {shown(key)}"
+                                 f"{_near(str(key)[:100], JOINT_KEYS)}")
         j = index[name]
         for flag, key, target, scale in (("has_velocity_limits", "max_velocity", "vmax", v_scale),
                                          ("has_acceleration_limits", "max_acceleration", "amax",
@@ -155,7 +157,8 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
             if _flag(f"{where}.{flag}", entry.get(flag, False)):
                 if key not in entry:
                     raise ValueError(f"{where}: {flag} is true but {key} is missing")
-                out[target][j] = scale * _number(f"{where}.{key}", entry[key])
+                given = check_limit(_number(f"{where}.{key}", entry[key]), f"{where}.{key}", target)
+                out[target][j] = scale * given
         if _flag(f"{where}.has_position_limits", entry.get("has_position_limits", False)):
             for key in ("min_position", "max_position"):
                 if key not in entry:
@@ -176,11 +179,10 @@ def read_joint_limits(path: str | pathlib.Path, joint_names: Sequence[str], **kw
     from timejerk.io.reading import read_file
 
     path = pathlib.Path(path)
-    text = read_file(path, "joint_limits", 16 * 1024 * 1024)
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise ValueError(f"{path}: not valid YAML: {error}") from None
+    from timejerk.io.yaml_document import load_yaml
+
+    text = read_file(path, "joint_limits", MAX_BYTES)
+    data = load_yaml(text, str(path))
     return parse_joint_limits(data, joint_names, source=str(path), **kwargs)
 
 
@@ -214,9 +216,13 @@ def urdf_joint_names(urdf: str | pathlib.Path) -> list[str]:
     """Every joint name of a URDF file or XML text (for ``other_joints``)."""
     import xml.etree.ElementTree as ET
 
+    from timejerk.io.reading import read_file
+
     text = str(urdf)
+    if not text.lstrip().startswith("<"):  # a file: regular (a FIFO would block), bounded
+        text = read_file(urdf, "urdf", MAX_URDF_BYTES)
     try:
-        root = ET.fromstring(text) if text.lstrip().startswith("<") else ET.parse(text).getroot()
-    except (ET.ParseError, OSError) as error:
-        raise ValueError(f"urdf: cannot read joints: {error}") from None
+        root = ET.fromstring(text)
+    except ET.ParseError as error:
+        raise ValueError(f"urdf: {shown(str(urdf))}: cannot read joints: {error}") from None
     return [j.get("name") for j in root.iter("joint") if j.get("name")]

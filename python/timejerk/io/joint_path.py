@@ -24,10 +24,7 @@ columns are read as times and positions, its derivatives ignored).
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
-import math
 import pathlib
 import stat
 from collections.abc import Sequence
@@ -36,7 +33,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.io.files import shown
-from timejerk.io.reading import read_file
+from timejerk.io.values import number, real_array
 
 # [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
 # output (a few waypoints over a large motion) through
@@ -68,10 +65,7 @@ def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
                      duplicate_tolerance: float = DUPLICATE_TOLERANCE,
                      source: str = "q") -> JointPath:
     """Checked waypoints with consecutive duplicates merged (see the module docstring)."""
-    try:
-        q = np.array(q, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{source}: waypoints must be an (M, n) array of numbers") from None
+    q = _waypoints(q, source)
     if q.ndim != 2 or q.shape[0] < 2 or q.shape[1] < 1:
         raise ValueError(f"{source}: waypoints must be (M, n) with M >= 2, n >= 1, got shape "
                          f"{q.shape}")
@@ -80,16 +74,16 @@ def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
         i, j = bad[0]
         raise ValueError(f"{source}: waypoint {i} joint {_joint(joint_names, j)} is {float(q[i, j])!r}")
     if joint_names is not None:
-        joint_names = list(joint_names)
-        if len(joint_names) != q.shape[1]:
-            raise ValueError(f"{source}: {len(joint_names)} joint names for {q.shape[1]} "
-                             "columns")
-    if max_joint_step is not None and not (math.isfinite(max_joint_step) and max_joint_step > 0):
-        raise ValueError(f"max_joint_step must be > 0 [rad], got {shown(max_joint_step)}")
+        joint_names = _joint_names(joint_names, q.shape[1], source)
+    if max_joint_step is not None:
+        max_joint_step = number(max_joint_step, "max_joint_step", positive=True, unit="rad")
+    duplicate_tolerance = number(duplicate_tolerance, "duplicate_tolerance", nonnegative=True,
+                                 unit="rad")
     if times is not None:
-        times = np.asarray(times, dtype=float)
-        if times.shape != (len(q),) or not np.all(np.isfinite(times)):
-            raise ValueError(f"{source}: times must be ({len(q)},) finite numbers")
+        times = real_array(times, f"{source}: times")
+        if times.shape != (len(q),):
+            raise ValueError(f"{source}: times must be ({len(q)},) finite numbers, got shape "
+                             f"{times.shape}")
         if np.any(np.diff(times) < 0):
             k = int(np.flatnonzero(np.diff(times) < 0)[0]) + 1
             raise ValueError(f"{source}: times decrease at waypoint {k} ({shown(times[k - 1])} -> "
@@ -115,6 +109,45 @@ def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
                      keep_index, source)
 
 
+def _waypoints(q, source: str) -> np.ndarray:
+    """q as a float array; bool, complex, string and ragged inputs are a ValueError (never cast
+    to 0/1 rad or to their real part)."""
+    if isinstance(q, np.ndarray) and q.dtype.kind in "iuf":
+        return np.array(q, dtype=float)
+    try:
+        kind = np.asarray(q).dtype.kind if not isinstance(q, (str, bytes)) else "U"
+        if kind in "iuf" and not isinstance(q, np.ndarray):  # a list: True among floats?
+            if any(isinstance(x, (bool, np.bool_)) for x in np.asarray(q, dtype=object).flat):
+                kind = "b"
+    except ValueError:  # ragged
+        kind = "O"
+    if kind not in "iufO":
+        what = {"b": "booleans", "c": "complex numbers"}.get(kind, "no numbers")
+        raise ValueError(f"{source}: waypoints must be an (M, n) array of real numbers, got "
+                         f"{what} {shown(q)}")
+    try:
+        return real_array(q, f"{source}: waypoints")
+    except ValueError:
+        raise ValueError(f"{source}: waypoints must be an (M, n) array of numbers, got "
+                         f"{shown(q)}") from None
+
+
+def _joint_names(names: Sequence[str], n: int, source: str) -> list[str]:
+    """The names as a list: n distinct non-empty strings, else a ValueError naming them."""
+    if isinstance(names, str):
+        raise ValueError(f"{source}: joint_names must be a list of {n} names, got {shown(names)}")
+    names = list(names)
+    if len(names) != n:
+        raise ValueError(f"{source}: {len(names)} joint names for {n} columns")
+    if not all(isinstance(name, str) and name for name in names):
+        raise ValueError(f"{source}: joint_names must be non-empty strings, got {shown(names)}")
+    twice = [name for k, name in enumerate(names) if name in names[:k]]
+    if twice:
+        raise ValueError(f"{source}: joint_names must be distinct; {shown(twice[0])} appears "
+                         "twice")
+    return names
+
+
 def _joint(names: Sequence[str] | None, j: int) -> str:
     return f"{j + 1} ({names[j]})" if names is not None else f"{j + 1}"
 
@@ -122,9 +155,17 @@ def _joint(names: Sequence[str] | None, j: int) -> str:
 def reduce_waypoints(q, tolerance: float, max_joint_step: float | None = None) -> np.ndarray:
     """Indices of the waypoints (M, n) to keep so that every dropped one is within tolerance
     [rad] per joint of the chord between its kept neighbours (see the module docstring)."""
-    q = np.asarray(q, dtype=float)
-    if not (math.isfinite(tolerance) and tolerance >= 0):
-        raise ValueError(f"tolerance must be >= 0 [rad], got {shown(tolerance)}")
+    q = _waypoints(q, "reduce_waypoints: q")
+    if q.ndim != 2 or q.shape[0] < 1 or q.shape[1] < 1:
+        raise ValueError(f"reduce_waypoints: q must be (M, n) waypoints with M >= 1, n >= 1, got "
+                         f"shape {q.shape}")
+    bad = np.argwhere(~np.isfinite(q))
+    if len(bad):
+        raise ValueError(f"reduce_waypoints: q waypoint {bad[0][0]} joint {bad[0][1] + 1} is "
+                         f"{float(q[tuple(bad[0])])!r}")
+    tolerance = number(tolerance, "tolerance", nonnegative=True, unit="rad")
+    if max_joint_step is not None:
+        max_joint_step = number(max_joint_step, "max_joint_step", positive=True, unit="rad")
     keep = np.zeros(len(q), dtype=bool)
     keep[[0, -1]] = True
     stack = [(0, len(q) - 1)]
@@ -158,41 +199,9 @@ def reduction_error(q, kept: np.ndarray) -> float:
 # ---- files ----
 
 def _read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndarray | None]:
-    text = read_file(path, "joint path")
-    reader = csv.reader(io.StringIO(text))
-    rows = []  # (line number, cells), without blank and '#' comment lines
-    try:
-        for cells in reader:
-            if cells and any(c.strip() for c in cells) and not cells[0].lstrip().startswith("#"):
-                rows.append((reader.line_num, cells))
-    except csv.Error as error:  # a field beyond csv's limit, a NUL byte, ...
-        raise ValueError(f"{path}: line {reader.line_num + 1}: not valid CSV ({error})") from None
-    if not rows:
-        raise ValueError(f"{path}: no waypoints")
-    header = None
-    if not all(_is_number(c) for c in rows[0][1]):
-        header, rows = [c.strip() for c in rows[0][1]], rows[1:]
-    width = len(header) if header else len(rows[0][1])
-    values = []
-    for line, row in rows:
-        if len(row) != width:
-            raise ValueError(f"{path}: line {line} has {len(row)} columns, expected {width}")
-        bad = [c for c in row if not _is_number(c)]
-        if bad:
-            raise ValueError(f"{path}: line {line}: {bad[0].strip()!r} is not a number")
-        values.append([float(c) for c in row])
-    data = np.array(values, dtype=float).reshape(len(values), width)
-    times = None
-    if header and header[0].lower() in ("t", "time", "time_from_start"):
-        times, data, header = data[:, 0], data[:, 1:], header[1:]
-        exported = [h for h in header if h.startswith(("qd", "qdd", "qddd"))]
-        if exported:  # a timejerk export: positions q1..qn in the robot's joint order
-            data = data[:, :len(header) - len(exported)]
-            header = None
-    if header is not None:
-        if not all(header) or len(set(header)) != len(header):
-            raise ValueError(f"{path}: the header must name every column once, got {header}")
-    return data, header, times
+    from timejerk.io.joint_csv import read_csv
+
+    return read_csv(path)
 
 
 def _regular(path: pathlib.Path) -> None:
@@ -207,14 +216,6 @@ def _regular(path: pathlib.Path) -> None:
             raise ValueError(f"joint path: {str(entry)!r} is not a regular file")
 
 
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
-
-
 def read_joint_path(file: str | pathlib.Path, topic: str | None = None,
                     max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                     duplicate_tolerance: float = DUPLICATE_TOLERANCE) -> JointPath:
@@ -227,7 +228,7 @@ def read_joint_path(file: str | pathlib.Path, topic: str | None = None,
     path = pathlib.Path(file)
     if not path.exists():
         raise ValueError(f"file: {path} does not exist")
-    suffix = path.suffix.lower()
+    suffix = path.suffix.lower() or (path.name.lower() if path.name.startswith(".") else "")
     _regular(path)
     if path.is_dir() or suffix in (".mcap", ".db3"):
         found = ros.read_bag(path, topic)

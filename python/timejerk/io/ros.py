@@ -34,7 +34,8 @@ import yaml
 from timejerk import _core
 from timejerk.certify import controller as ctl
 from timejerk.certify.check import _trajectory, check, check_rate
-from timejerk.io.files import _output_folder, atomic_write_set
+from timejerk.io.files import _output_folder, atomic_write_set, shown
+from timejerk.io.values import integer, number
 
 TRAJECTORY = "trajectory_msgs/msg/JointTrajectory"
 JOINT_STATE = "sensor_msgs/msg/JointState"
@@ -42,6 +43,9 @@ DEFAULT_TOPIC = "/joint_trajectory_controller/joint_trajectory"
 STORAGES = ("mcap", "sqlite3")
 BAG_VERSION = 9
 MAX_KNOTS = 100_000  # controller_knots' default max_knots: a longer --knot-rate grid is refused
+MAX_POINTS = 100_001  # waypoints read from one message or topic (a task's N <= 100,000)
+MAX_JOINTS = 512
+MAX_DURATION_SEC = 2**31 - 1  # builtin_interfaces/Duration.sec is an int32 [s]
 _POINT_KEYS = ("positions", "velocities", "accelerations", "effort", "time_from_start")
 _MESSAGE_KEYS = ("header", "joint_names", "points")
 
@@ -88,12 +92,29 @@ def _names(trajectory: _core.Trajectory, joint_names: Sequence[str] | None) -> l
     return names
 
 
+def _verified(trajectory: _core.Trajectory, checked: _core.TrajectoryCheck
+              ) -> _core.TrajectoryCheck:
+    """A check the caller already made (one per run), held to the same verdict as check()."""
+    from timejerk.certify.check import TrajectoryLimitError, violations
+
+    found = violations(checked, trajectory.task)
+    if not checked.within_limits or found:
+        raise TrajectoryLimitError("the trajectory exceeds its limits (" + (
+            "; ".join(found) or "certified maxima") + "): not exported")
+    return checked
+
+
 def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolation,
-             max_deviation: float | None) -> tuple[_core.Trajectory, RosExport]:
+             max_deviation: float | None, checked: _core.TrajectoryCheck | None = None
+             ) -> tuple[_core.Trajectory, RosExport]:
     trajectory = _trajectory(x)
     mode = ctl.interpolation(interpolation)
     check_knot_rate(trajectory, rate_hz)
-    checked = check(trajectory)
+    if max_deviation is not None:  # before any work (a negative one refined without end)
+        from timejerk.io.values import number
+
+        number(max_deviation, "max_deviation", positive=True, unit="rad")
+    checked = check(trajectory) if checked is None else _verified(trajectory, checked)
     certificate = ctl.controller_knots(trajectory, rate_hz, mode, max_deviation=max_deviation)
     return trajectory, RosExport(checked, certificate)
 
@@ -104,7 +125,7 @@ def check_knot_rate(trajectory: _core.Trajectory, rate_hz: float | None,
     uniform grid over the trajectory has at most MAX_KNOTS knots (checked before any work)."""
     if rate_hz is None:
         return
-    rate = check_rate(rate_hz, name)
+    rate = ctl.knot_rate(rate_hz, name)
     count = math.floor(trajectory.duration * rate) + 2
     if count > MAX_KNOTS:
         raise ValueError(f"{name} {rate:g} Hz over {trajectory.duration:.6g} s gives {count} "
@@ -146,10 +167,11 @@ def export_ros_yaml(x: Any, path: str | pathlib.Path, rate_hz: float | None = No
 
 def yaml_text(x: Any, rate_hz: float | None = None,
               interpolation: str | ctl.Interpolation = "quintic",
-              joint_names: Sequence[str] | None = None, max_deviation: float | None = None
-              ) -> tuple[str, RosExport]:
-    """The checked JointTrajectory YAML text (as export_ros_yaml writes it) and its report."""
-    trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation)
+              joint_names: Sequence[str] | None = None, max_deviation: float | None = None,
+              checked: _core.TrajectoryCheck | None = None) -> tuple[str, RosExport]:
+    """The checked JointTrajectory YAML text (as export_ros_yaml writes it) and its report
+    (checked: the trajectory's check when the caller made it already)."""
+    trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation, checked)
     msg = joint_trajectory_message(_names(trajectory, joint_names), report.controller.knots,
                                    report.controller.interpolation)
     return yaml.safe_dump(msg, default_flow_style=None, sort_keys=False, width=1 << 16), report
@@ -192,8 +214,7 @@ def export_bag(x: Any, path: str | pathlib.Path, topic: str = DEFAULT_TOPIC,
     if not (isinstance(topic, str) and topic.startswith("/") and len(topic) > 1):
         raise ValueError(f"topic must be an absolute ROS name like {DEFAULT_TOPIC!r}, got "
                          f"{topic!r}")
-    if isinstance(timestamp_ns, bool) or not isinstance(timestamp_ns, int) or timestamp_ns < 0:
-        raise ValueError(f"timestamp_ns must be an integer >= 0, got {timestamp_ns!r}")
+    integer(timestamp_ns, "timestamp_ns", 0, 2**63 - 1)  # rosbag2 stores an int64 [ns]
     trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation)
     msg = joint_trajectory_message(_names(trajectory, joint_names), report.controller.knots,
                                    report.controller.interpolation)
@@ -231,9 +252,9 @@ class RosJointPath:
 
 
 def _unknown(where: str, key: str, allowed: Sequence[str]) -> ValueError:
-    near = difflib.get_close_matches(key, allowed, n=1)
+    near = difflib.get_close_matches(key[:100], allowed, n=1)
     hint = f"; did you mean {near[0]!r}?" if near else f" (allowed: {', '.join(allowed)})"
-    return ValueError(f"{where}: unknown key {key!r}{hint}")
+    return ValueError(f"{where}: unknown key {shown(key)}{hint}")
 
 
 def _duration(where: str, value: Any) -> float:
@@ -241,27 +262,27 @@ def _duration(where: str, value: Any) -> float:
         for key in value:
             if key not in ("sec", "nanosec"):
                 raise _unknown(where, key, ("sec", "nanosec"))
-        sec, nsec = value.get("sec", 0), value.get("nanosec", 0)
-        if not all(isinstance(v, int) and not isinstance(v, bool) for v in (sec, nsec)) \
-                or not 0 <= nsec < ctl.NS:
-            raise ValueError(f"{where}: sec and nanosec must be integers (0 <= nanosec < 1e9), "
-                             f"got {value!r}")
+        # builtin_interfaces/Duration: int32 sec, uint32 nanosec; a path starts at >= 0
+        sec = integer(value.get("sec", 0), f"{where}.sec", 0, MAX_DURATION_SEC)
+        nsec = integer(value.get("nanosec", 0), f"{where}.nanosec", 0, ctl.NS - 1)
         return sec + nsec * 1e-9
-    raise ValueError(f"{where}: must be {{sec: ..., nanosec: ...}}, got {value!r}")
+    raise ValueError(f"{where}: must be {{sec: ..., nanosec: ...}}, got {shown(value)}")
 
 
 def _vector(where: str, value: Any, n: int) -> list[float]:
-    if not isinstance(value, list) or len(value) != n or not all(
-            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-            for v in value):
-        raise ValueError(f"{where}: must be a list of {n} finite numbers, got {value!r}")
-    return [float(v) for v in value]
+    if not isinstance(value, list) or len(value) != n:
+        raise ValueError(f"{where}: must be a list of {n} finite numbers, got {shown(value)}")
+    return [number(v, f"{where}[{k}]") for k, v in enumerate(value)]
+
+
+def _type(value: Any) -> str:
+    return "a list" if isinstance(value, list) else type(value).__name__
 
 
 def joint_path_from_message(msg: Any, where: str) -> RosJointPath:
     """Positions of a JointTrajectory given as plain data (YAML); ValueError naming the key."""
     if not isinstance(msg, dict):
-        raise ValueError(f"{where}: must be a JointTrajectory mapping, got {type(msg).__name__}")
+        raise ValueError(f"{where}: must be a JointTrajectory mapping, got {_type(msg)}")
     for wrapper in ("trajectory", "joint_trajectory"):  # action goal, moveit RobotTrajectory
         if wrapper in msg and "points" not in msg:
             return joint_path_from_message(msg[wrapper], f"{where}: {wrapper}")
@@ -271,17 +292,25 @@ def joint_path_from_message(msg: Any, where: str) -> RosJointPath:
     names = msg.get("joint_names")
     if not isinstance(names, list) or not names or not all(isinstance(s, str) and s
                                                            for s in names):
-        raise ValueError(f"{where}: joint_names must be a non-empty list of names, got {names!r}")
+        raise ValueError(f"{where}: joint_names must be a non-empty list of names, got "
+                         f"{shown(names)}")
+    if len(names) > MAX_JOINTS:
+        raise ValueError(f"{where}: joint_names has {len(names)} names, more than the "
+                         f"{MAX_JOINTS} allowed")
     if len(set(names)) != len(names):
-        raise ValueError(f"{where}: joint_names has duplicates: {names!r}")
+        twice = [name for k, name in enumerate(names) if name in names[:k]]
+        raise ValueError(f"{where}: joint_names has duplicates: {shown(twice[0])} appears twice")
     points = msg.get("points")
     if not isinstance(points, list) or not points:
-        raise ValueError(f"{where}: points must be a non-empty list, got {points!r}")
+        raise ValueError(f"{where}: points must be a non-empty list, got {shown(points)}")
+    if len(points) > MAX_POINTS:
+        raise ValueError(f"{where}: points has {len(points)} entries, more than the {MAX_POINTS} "
+                         "waypoints a task takes")
     positions, times = [], []
     for i, point in enumerate(points):
         at = f"{where}: points[{i}]"
         if not isinstance(point, dict):
-            raise ValueError(f"{at}: must be a mapping, got {point!r}")
+            raise ValueError(f"{at}: must be a mapping, got {shown(point)}")
         for key in point:
             if key not in _POINT_KEYS:
                 raise _unknown(at, str(key), _POINT_KEYS)
@@ -299,18 +328,18 @@ def read_ros_yaml(path: str | pathlib.Path) -> RosJointPath:
     path = pathlib.Path(path)
     from timejerk.io.reading import read_file
 
+    from timejerk.io.yaml_document import load_yaml
+
     text = read_file(path, "joint path")
-    try:
-        msg = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise ValueError(f"{path}: not valid YAML: {error}") from None
-    return joint_path_from_message(msg, str(path))
+    return joint_path_from_message(load_yaml(text, str(path)), str(path))
 
 
 def read_bag(path: str | pathlib.Path, topic: str | None = None) -> RosJointPath:
     """A rosbag2 (directory, or a bare .mcap / .db3 file): the JointTrajectory message on
     `topic`, or the stream of JointState messages on it (times from the header stamps, else
-    the bag's). Without `topic`, the bag must have exactly one such topic."""
+    the bag's). Without `topic`, the bag must have exactly one such topic. At most MAX_POINTS
+    JointState messages are read (refused at the first one past the cap); undecodable CDR is a
+    ValueError naming the topic and the message."""
     from rosbags.rosbag2 import Reader
 
     path = pathlib.Path(path)
@@ -318,49 +347,89 @@ def read_bag(path: str | pathlib.Path, topic: str | None = None) -> RosJointPath
         reader = Reader(path)
         reader.open()
     except Exception as error:  # rosbags raises its own errors and FileNotFoundError
-        raise ValueError(f"{path}: not a readable rosbag2: {error}") from None
+        raise ValueError(f"{path}: not a readable rosbag2: {_short(error)}") from None
     try:
-        usable = [c for c in reader.connections if c.msgtype in (TRAJECTORY, JOINT_STATE)]
+        connections = list(reader.connections)
+        usable = [c for c in connections if c.msgtype in (TRAJECTORY, JOINT_STATE)]
+        if not usable:
+            found = ", ".join(sorted({f"{c.topic} ({c.msgtype})" for c in connections})[:20])
+            raise ValueError(f"{path}: no {TRAJECTORY} or {JOINT_STATE} topic; the bag has "
+                             f"{found or 'no topics'}")
         if topic is not None:
             chosen = [c for c in usable if c.topic == topic]
             if not chosen:
-                raise ValueError(f"{path}: topic {topic!r} has no JointTrajectory or JointState"
-                                 f" messages; topics: {sorted({c.topic for c in usable})}")
+                raise ValueError(f"{path}: topic {shown(topic)} has no JointTrajectory or "
+                                 f"JointState messages; topics: "
+                                 f"{sorted({c.topic for c in usable})}")
         else:
             if len({c.topic for c in usable}) != 1:
                 raise ValueError(f"{path}: choose the topic (topic=, --topic) from "
                                  f"{sorted({c.topic for c in usable})} (JointTrajectory or "
                                  "JointState topics)")
             chosen = usable
-        store = _typestore()
-        messages = [(c.msgtype, stamp, store.deserialize_cdr(raw, c.msgtype))
-                    for c, stamp, raw in reader.messages(connections=chosen)]
+        if len({c.msgtype for c in chosen}) != 1:
+            raise ValueError(f"{path}: topic {chosen[0].topic} mixes JointTrajectory and "
+                             "JointState messages")
+        where = f"{path}: {chosen[0].topic}"
+        cap = 1 if chosen[0].msgtype == TRAJECTORY else MAX_POINTS
+        messages = _messages(reader, chosen, where, cap)
     finally:
         reader.close()
-    where = f"{path}: {chosen[0].topic}"
+    if not messages:
+        raise ValueError(f"{where}: the topic holds no messages")
     if chosen[0].msgtype == TRAJECTORY:
-        if len(messages) != 1:
-            raise ValueError(f"{where}: holds {len(messages)} JointTrajectory messages; "
-                             "expected one")
         m = messages[0][2]
         plain = {"joint_names": list(m.joint_names), "points": [
             {"positions": p.positions.tolist(),
              "time_from_start": {"sec": int(p.time_from_start.sec),
                                  "nanosec": int(p.time_from_start.nanosec)}}
-            for p in m.points]}
+            for p in m.points[:MAX_POINTS + 1]]}
         return joint_path_from_message(plain, where)
     return _joint_states(messages, where)
 
 
+def _short(error: BaseException, limit: int = 200) -> str:
+    text = " ".join(str(error).split()) or type(error).__name__
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _messages(reader: Any, chosen: list, where: str, cap: int) -> list:
+    """(msgtype, bag time [ns], message) of the chosen connections, at most `cap` (ValueError
+    at the first past it); undecodable CDR is a ValueError naming the message."""
+    store = _typestore()
+    out: list = []
+    try:
+        for k, (c, stamp, raw) in enumerate(reader.messages(connections=chosen)):
+            if len(out) == cap:
+                kind = "JointTrajectory message; expected one" if cap == 1 else \
+                    f"JointState messages, more than the {cap} waypoints a task takes"
+                raise ValueError(f"{where}: holds more than {cap} {kind}")
+            try:
+                out.append((c.msgtype, stamp, store.deserialize_cdr(raw, c.msgtype)))
+            except Exception as error:  # rosbags' SerdeError, struct.error, MemoryError, ...
+                raise ValueError(f"{where}: message {k} is not a valid {c.msgtype} "
+                                 f"({_short(error)})") from None
+    except ValueError:
+        raise
+    except Exception as error:  # a corrupt storage file
+        raise ValueError(f"{where}: cannot read the messages ({_short(error)})") from None
+    return out
+
+
 def _joint_states(messages: list, where: str) -> RosJointPath:
     names = list(messages[0][2].name)
+    if not names or len(names) > MAX_JOINTS or len(set(names)) != len(names):
+        raise ValueError(f"{where}: message 0 must name 1 to {MAX_JOINTS} distinct joints, got "
+                         f"{shown(names)}")
     rows, stamps, bag_times = [], [], []
     for k, (_, stamp, m) in enumerate(messages):
         index = {name: i for i, name in enumerate(m.name)}
         missing = [name for name in names if name not in index]
         if missing or len(m.position) != len(m.name):
-            raise ValueError(f"{where}: message {k} lacks positions of {missing or m.name}")
-        rows.append([float(m.position[index[name]]) for name in names])
+            raise ValueError(f"{where}: message {k} lacks positions of "
+                             f"{shown(missing or list(m.name))}")
+        rows.append([number(float(m.position[index[name]]), f"{where}: message {k} position of "
+                            f"{name}") for name in names])
         stamps.append(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)
         bag_times.append(stamp * 1e-9)
     t = np.array(stamps if any(stamps) else bag_times)
