@@ -504,3 +504,20 @@ def test_yaml_reader_caps():
         load_yaml("!!python/object/apply:os.system ['true']", "f")
     with pytest.raises(ValueError, match="expected a single document"):
         load_yaml("a: 1\n---\nb: 2\n", "f")
+
+
+def test_the_check_runs_once_per_run(seam, tmp_path, capsys, monkeypatch):
+    calls = []
+    check = tj.Trajectory.check
+
+    def counted(self, rate_hz=1000.0):
+        calls.append(rate_hz)
+        return check(self, rate_hz)
+
+    monkeypatch.setattr(tj.Trajectory, "check", counted)
+    code = main(["retime", str(seam), "--robot", "ur10", "--method", "uniform", "--quiet",
+                 "--vmax", "1", "--amax", "1", "--out", str(tmp_path / "out"),
+                 "--export", "csv,json,yaml,bag"])
+    assert code == 0, capsys.readouterr().err
+    assert calls == [1000.0]  # run(), export_all and yaml_text each checked before
+    assert len(list((tmp_path / "out").iterdir())) == 4

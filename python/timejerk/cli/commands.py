@@ -132,6 +132,7 @@ def plan(args: argparse.Namespace) -> int:
         return _fail("plan", loaded)
     task = loaded.task
     try:  # the export settings, before the optimiser runs
+        check_rate(getattr(args, "check_rate", 1000.0), "--check-rate")
         if "csv" in formats:
             check_rate(args.rate, "--rate")
         if formats:
@@ -166,8 +167,9 @@ def plan(args: argparse.Namespace) -> int:
     rows += _peaks(ev, task)
     from timejerk.certify.check import checked as check_trajectory
 
-    checked = check_trajectory(result, 1000.0, "the 1 kHz check")  # bounded, once per run
-    rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
+    rate = getattr(args, "check_rate", 1000.0)
+    checked = check_trajectory(result, rate, "--check-rate")  # bounded, once per run
+    rows.append(("check", f"{'1 kHz' if rate == 1000 else f'{rate:g} Hz'}: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))

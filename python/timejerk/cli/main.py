@@ -88,6 +88,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--period", type=float, default=None,
                       help="URScript servoj period [s] (default from the robot: 0.008 CB-series, "
                            "0.002 e-series)")
+    plan.add_argument("--check-rate", type=float, default=1000.0,
+                      help="sample rate of the check beside the certified maxima [Hz] (default "
+                           "1000; lower it for very long trajectories)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
 
     par = sub.add_parser("pareto", help="the time-jerk Pareto front of a task file (beyond the "
@@ -107,7 +110,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    warnings.showwarning = _one_line_warning
     args = build_parser().parse_args(argv)
     if args.command == "reproduce":
         from timejerk.paper.reproduce import run
@@ -117,6 +119,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         from timejerk.cli.commands import pareto as run_pareto, plan as run_plan, validate as run_validate
 
         run = {"plan": run_plan, "pareto": run_pareto}.get(args.command, run_validate)
+    shown_before, warnings.showwarning = warnings.showwarning, _one_line_warning
     try:
         return run(args)
     except KeyboardInterrupt:
@@ -129,6 +132,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"timejerk {args.command}: out of {'memory' if isinstance(error, MemoryError) else 'stack'}"
               f": the input is too large", file=sys.stderr)
         return 1
+    finally:
+        warnings.showwarning = shown_before
 
 
 def _core_error() -> type:

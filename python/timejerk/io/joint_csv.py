@@ -1,7 +1,7 @@
 """The CSV joint-path reader: one waypoint per row, bounded while it reads.
 
 - Blank lines and lines starting with ``#`` are skipped.
-- The first row is a header when every cell is recognisably a name (``JOINT_NAME``: a letter or
+- The first row is a header when every cell is recognisably a name (``is_joint_name``: a letter or
   ``_`` first, then letters, digits, ``_ . / : -``; no number). A first row that mixes names and
   numbers, or holds a cell that is neither (``1.3x``, a NUL byte), is a ValueError naming the
   line and column, never silently a header.
@@ -17,7 +17,7 @@ from __future__ import annotations
 import csv
 import io
 import pathlib
-import re
+import string
 
 import numpy as np
 
@@ -27,9 +27,15 @@ from timejerk.io.values import cell, is_cell_number
 
 MAX_ROWS = 100_001     # a task's waypoint cap (N <= 100,000 intervals)
 MAX_COLUMNS = 512      # t + 4 x 127 joints of an export; far beyond any arm
-JOINT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_./:\-]{0,255}")
+_NAME_FIRST = string.ascii_letters + "_"
+_NAME_REST = _NAME_FIRST + string.digits + "./:-"
 TIME_COLUMNS = ("t", "time", "time_from_start")
-_ROW = re.compile(r"[0-9eE+\-., \t]*")  # a row that float() reads exactly as cell() does
+_ROW = string.digits + "eE+-., \t"  # the characters of a row float() reads as cell() does
+
+
+def is_joint_name(text: str) -> bool:
+    """A letter or _ first, then letters, digits, _ . / : - (at most 256 characters)."""
+    return 0 < len(text) <= 256 and text[0] in _NAME_FIRST and not text.strip(_NAME_REST)
 
 
 def _header(path: pathlib.Path, line: int, cells: list[str]) -> list[str] | None:
@@ -44,7 +50,7 @@ def _header(path: pathlib.Path, line: int, cells: list[str]) -> list[str] | None
                          "a number (a header row names every column, a data row holds only "
                          "numbers)")
     for column, text in enumerate(names, start=1):
-        if not JOINT_NAME.fullmatch(text):
+        if not is_joint_name(text):
             raise ValueError(f"{path}: line {line} column {column}: {shown(text)} is neither a "
                              "number nor a joint name (a header row names every column, a data "
                              "row holds only numbers)")
@@ -79,7 +85,7 @@ def read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndarr
                 raise ValueError(f"{path}: more than {MAX_ROWS} waypoint rows (line {line}); "
                                  "thin the path first (a task takes at most 100,000 intervals)")
             try:  # the fast path: only digits, signs, points, exponents; float() in C
-                if not _ROW.fullmatch(",".join(cells)):
+                if ",".join(cells).strip(_ROW):
                     raise ValueError
                 values.append(list(map(float, cells)))
             except ValueError:  # the cell to blame, by the one number reader

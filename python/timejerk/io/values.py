@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import numbers
-import re
+import string
 from typing import Any
 
 import numpy as np
@@ -27,8 +27,6 @@ import numpy as np
 from timejerk.io.files import shown
 
 FLOAT_MAX = 1.7976931348623157e308
-# a CSV cell: a decimal number (what float() reads, minus nan/inf/underscores/hex)
-_DECIMAL = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 _MAX_CELL = 64  # characters of one CSV number: 17 significant digits need ~25
 
 
@@ -94,7 +92,7 @@ def cell(text: str, where: str) -> float:
     """The number of a CSV cell; ValueError naming `where` for text that is not a finite
     decimal number."""
     stripped = text.strip()
-    if len(stripped) > _MAX_CELL or not _DECIMAL.fullmatch(stripped):
+    if len(stripped) > _MAX_CELL or not is_decimal(stripped):
         raise ValueError(f"{where}: {shown(stripped)} is not a number")
     return number(float(stripped), where)
 
@@ -102,9 +100,30 @@ def cell(text: str, where: str) -> float:
 def is_cell_number(text: str) -> bool:
     """Whether a CSV cell reads as a number by ``cell`` (finite, decimal)."""
     stripped = text.strip()
-    if len(stripped) > _MAX_CELL or not _DECIMAL.fullmatch(stripped):
+    if len(stripped) > _MAX_CELL or not is_decimal(stripped):
         return False
     return math.isfinite(float(stripped))
+
+
+def is_decimal(text: str) -> bool:
+    """Whether text is a decimal number: [+-] digits [. digits] [(e|E) [+-] digits], at least one
+    digit in the mantissa (what float() reads, minus nan, inf, underscores and spaces)."""
+    mantissa, _, exponent = text.replace("E", "e").partition("e")
+    if _ and not _signed_digits(exponent):
+        return False
+    if mantissa[:1] in ("+", "-"):
+        mantissa = mantissa[1:]
+    whole, dot, fraction = mantissa.partition(".")
+    return bool(whole or fraction) and _digits(whole) and _digits(fraction)
+
+
+def _digits(text: str) -> bool:
+    return not text.strip(string.digits) and text.isascii()
+
+
+def _signed_digits(text: str) -> bool:
+    text = text[1:] if text[:1] in ("+", "-") else text
+    return bool(text) and _digits(text)
 
 
 def real_array(value: Any, where: str, ndim: int | None = None) -> np.ndarray:
