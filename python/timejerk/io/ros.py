@@ -33,7 +33,7 @@ import yaml
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
-from timejerk.certify.check import _trajectory, check, check_rate
+from timejerk.certify.check import _trajectory, check
 from timejerk.io.files import _output_folder, atomic_write_set, shown
 from timejerk.io.values import integer, number
 
@@ -111,8 +111,6 @@ def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolati
     mode = ctl.interpolation(interpolation)
     check_knot_rate(trajectory, rate_hz)
     if max_deviation is not None:  # before any work (a negative one refined without end)
-        from timejerk.io.values import number
-
         number(max_deviation, "max_deviation", positive=True, unit="rad")
     checked = check(trajectory) if checked is None else _verified(trajectory, checked)
     certificate = ctl.controller_knots(trajectory, rate_hz, mode, max_deviation=max_deviation)
