@@ -23,6 +23,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.planning import optimize, plan_method
+from timejerk.io.files import shown
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,9 +52,9 @@ def weights(points: int, w_max: float = 0.9) -> list[tuple[float, float]]:
     """(a, b) = (1 - w, w) for `points` values of w from 0 (time alone) to w_max, in order."""
     if isinstance(points, bool) or not isinstance(points, numbers.Integral) or \
             not 2 <= points <= MAX_POINTS:
-        raise ValueError(f"points must be an integer in [2, {MAX_POINTS}], got {points!r}")
+        raise ValueError(f"points must be an integer in [2, {MAX_POINTS}], got {shown(points)}")
     if not (isinstance(w_max, numbers.Real) and 0.0 < w_max < 1.0):
-        raise ValueError(f"w_max must be in (0, 1), got {w_max!r}")
+        raise ValueError(f"w_max must be in (0, 1), got {shown(w_max)}")
     return [(1.0 - w, w) for w in np.linspace(0.0, float(w_max), int(points))]
 
 
@@ -71,7 +72,7 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
         raise TypeError(f"task must be a timejerk.Task, got {type(task).__name__}")
     first = plan_method(method)
     if first not in (_core.Method.sqp, _core.Method.hpso_sqp):
-        raise ValueError(f"method must be 'sqp' or 'hpso+sqp', got {method!r}")
+        raise ValueError(f"method must be 'sqp' or 'hpso+sqp', got {shown(method)}")
     if "start" in options:
         raise ValueError("start is set by the sweep (each point starts from its neighbour)")
     grid = weights(points, w_max)

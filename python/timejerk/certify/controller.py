@@ -36,6 +36,7 @@ import numpy as np
 
 from timejerk.certify import _bernstein as bz
 from timejerk import _core
+from timejerk.io.files import shown
 
 NS = 1_000_000_000
 
@@ -337,7 +338,7 @@ def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
             return None
         arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
         if not np.all(arr > 0):
-            raise ValueError(f"{name} must be > 0, got {value!r}")
+            raise ValueError(f"{name} must be > 0, got {shown(value)}")
         return arr
     task = trajectory.task if trajectory is not None else None
     return (vec("vmax", vmax, None if task is None else task.vmax),
@@ -353,7 +354,7 @@ def _position_limits(trajectory: _core.Trajectory | None, lower, upper, n: int):
             return None
         arr = np.array(np.broadcast_to(np.asarray(value, dtype=float), (n,)))
         if np.any(np.isnan(arr)):
-            raise ValueError(f"{name} must be numbers [rad], got {value!r}")
+            raise ValueError(f"{name} must be numbers [rad], got {shown(value)}")
         return arr
     lower, upper = vec("lower", lower), vec("upper", upper)
     if trajectory is not None and trajectory.task.robot is not None:

@@ -29,6 +29,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
+from timejerk.io.files import shown
 
 FORMATS = ("csv", "json", "yaml", "bag", "urscript")
 BUILTIN = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
@@ -91,7 +92,7 @@ def _limit(text: str | None, name: str) -> Any:
     try:
         values = [float(v) for v in text.split(",")]
     except ValueError:
-        raise ValueError(f"--{name} must be a number or comma-separated numbers, got {text!r}") \
+        raise ValueError(f"--{name} must be a number or comma-separated numbers, got {shown(text)}") \
             from None
     return values[0] if len(values) == 1 else values
 
@@ -122,7 +123,7 @@ def _formats(text: str) -> list[str]:
         return []
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
-        raise ValueError(f"--export: unknown format {unknown[0]!r} ({', '.join(FORMATS)} or none)")
+        raise ValueError(f"--export: unknown format {shown(unknown[0])} ({', '.join(FORMATS)} or none)")
     return list(dict.fromkeys(formats))
 
 

@@ -86,9 +86,9 @@ def _names(trajectory: _core.Trajectory, joint_names: Sequence[str] | None) -> l
     names = list(trajectory.task.joint_names if joint_names is None else joint_names)
     if len(names) != trajectory.task.dof or not all(isinstance(s, str) and s for s in names):
         raise ValueError(f"joint_names must be {trajectory.task.dof} non-empty strings, got "
-                         f"{joint_names!r}")
+                         f"{shown(joint_names)}")
     if len(set(names)) != len(names):
-        raise ValueError(f"joint_names must be distinct, got {names!r}")
+        raise ValueError(f"joint_names must be distinct, got {shown(names)}")
     return names
 
 
@@ -208,10 +208,10 @@ def export_bag(x: Any, path: str | pathlib.Path, topic: str = DEFAULT_TOPIC,
     (which must not exist) with one JointTrajectory message on `topic` at bag time
     timestamp_ns [ns]; storage "mcap" or "sqlite3"."""
     if storage not in STORAGES:
-        raise ValueError(f"storage must be one of {', '.join(STORAGES)}, got {storage!r}")
+        raise ValueError(f"storage must be one of {', '.join(STORAGES)}, got {shown(storage)}")
     if not (isinstance(topic, str) and topic.startswith("/") and len(topic) > 1):
         raise ValueError(f"topic must be an absolute ROS name like {DEFAULT_TOPIC!r}, got "
-                         f"{topic!r}")
+                         f"{shown(topic)}")
     integer(timestamp_ns, "timestamp_ns", 0, 2**63 - 1)  # rosbag2 stores an int64 [ns]
     trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation)
     msg = joint_trajectory_message(_names(trajectory, joint_names), report.controller.knots,
