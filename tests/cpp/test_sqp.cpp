@@ -2,6 +2,7 @@
 // determinism, an infeasible start driven to feasibility, every NLopt algorithm, and option
 // validation. (SciPy SLSQP agreement is tested in tests/python/test_sqp.py.)
 #include "test_spline_support.hpp"
+#include "timejerk/common/errors.hpp"
 #include "timejerk/plan/check.hpp"
 #include "timejerk/objective/objective.hpp"
 #include "timejerk/plan/planner.hpp"
@@ -177,6 +178,17 @@ TEST(SqpPlanner, ValidatesTheStartAndTheSqpOptions) {
   options.start.resize(0);
   options.sqp.max_evaluations = 0;
   EXPECT_THROW(timejerk::validate(options), std::invalid_argument);
+  // a reference interval whose box leaves the spline's interval range is named up front
+  timejerk::SqpOptions sqp;
+  sqp.reference_interval = 1e300;
+  try {
+    timejerk::validate(sqp);
+    ADD_FAILURE() << "reference_interval 1e300 accepted";
+  } catch (const timejerk::ArgumentError& e) {
+    EXPECT_EQ(e.argument(), "reference_interval");
+  }
+  sqp.reference_interval = 1.0;
+  EXPECT_NO_THROW(timejerk::validate(sqp));
 }
 
 }  // namespace
