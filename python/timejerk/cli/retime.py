@@ -5,7 +5,7 @@
                     [--velocity-scaling S] [--acceleration-scaling S] [--method sqp]
                     [--a 0.9 --b 0.1] [--topic /t] [--reduce-tolerance R] [--knot-rate HZ]
                     [--out DIR] [--export csv,json,yaml,bag,urscript] [--period S]
-                    [--storage mcap|sqlite3]
+                    [--storage mcap|sqlite3] [--check-rate HZ]
 
 Reads the path (timejerk.io.joint_path), builds the joint-space task (limits from the arguments,
 joint_limits.yaml and the URDF, scaled like MoveIt), retimes it (timejerk.retime), prints the
@@ -14,7 +14,8 @@ joint_trajectory_controller executes from the exported knots, then writes DIR/<s
 .json, .yaml (a JointTrajectory message), the bag directory DIR/<stem>_bag and, on request,
 the URScript DIR/<stem>.script (its servoj certificate reported), all together or none; an
 output never replaces the input. Exit code 0; 1 for an invalid input or a trajectory that
-fails a check (then nothing is written).
+fails a check (then nothing is written), with one line on stderr whatever failed; the
+trajectory is checked once per run (--check-rate [Hz], the sample count bounded first).
 """
 
 from __future__ import annotations

@@ -181,7 +181,10 @@ def check_limit(value: float, where: str, quantity: str, detail: str = "") -> fl
 def limit_array(value: Any, name: str, n: int) -> np.ndarray:
     """(n,) limits [rad/s^k] of one number or n numbers: real (bool, complex, strings refused),
     > 0, +inf allowed (no limit), NaN refused; ValueError naming `name` and the value."""
-    kind = np.asarray(value).dtype.kind if not isinstance(value, (str, bytes)) else "U"
+    try:
+        kind = np.asarray(value).dtype.kind if not isinstance(value, (str, bytes)) else "U"
+    except ValueError:  # ragged
+        kind = "O"
     if kind not in "iufO":
         what = {"b": "booleans", "c": "complex numbers"}.get(kind, "no numbers")
         raise ValueError(f"{name} must be one number or {n} numbers, got {what} {shown(value)}")
