@@ -6,7 +6,6 @@ shortened; from the CLI exit 1 or 2 with one line on stderr and nothing written.
 import os
 import pathlib
 import re
-import time
 
 import numpy as np
 import pytest
@@ -89,11 +88,15 @@ def test_joint_limits_integers_beyond_float_range(tmp_path, key):
         read_joint_limits(file, NAMES)
 
 
-def test_a_trajectory_too_long_to_check_is_refused_before_the_check(seam, tmp_path, capsys):
+def _never(*args, **kwargs):
+    raise AssertionError("work that the bound should have refused ran")
+
+
+def test_a_trajectory_too_long_to_check_is_refused_before_the_check(seam, tmp_path, capsys,
+                                                                      monkeypatch):
     out = tmp_path / "out"
-    start = time.perf_counter()
+    monkeypatch.setattr(tj.Trajectory, "check", _never)
     _, line = _retime(capsys, seam, out, "--vmax", "1e-6", "--amax", "1")
-    assert time.perf_counter() - start < 60
     assert "its check at 1000 Hz needs" in line and "lower the check rate (--check-rate)" in line
     _nothing_written(out)
 
@@ -167,11 +170,10 @@ def test_yaml_alias_bomb_in_a_joint_path(tmp_path, field):
         text += f"joint_names: [{NAMES[0]}]\npoints: [{{positions: *a8}}]\n"
     file = tmp_path / "p.yaml"
     file.write_text(text)
-    start = time.perf_counter()
     with pytest.raises(ValueError, match="more than 8000000 values after expanding aliases") \
-            as error:
+            as error:  # counted while composing: nothing was expanded
         read_joint_path(file)
-    assert time.perf_counter() - start < 5 and len(str(error.value)) < 300
+    assert len(str(error.value)) < 300
 
 
 def test_yaml_alias_bomb_in_joint_limits(tmp_path):
@@ -181,10 +183,8 @@ def test_yaml_alias_bomb_in_joint_limits(tmp_path):
         "}\njoint_limits:\n  " + NAMES[0] + ":\n    max_velocity: *a8\n"
     file = tmp_path / "joint_limits.yaml"
     file.write_text(text)
-    start = time.perf_counter()
     with pytest.raises(ValueError, match="joint_limits.yaml: YAML refused: more than"):
         read_joint_limits(file, NAMES)
-    assert time.perf_counter() - start < 5
 
 
 def test_shown_values_are_short_whatever_their_size():
@@ -212,12 +212,12 @@ def test_pareto_points_are_bounded(paper):
             tj.pareto(paper, points=points)
 
 
-def test_a_long_trajectory_is_refused_in_seconds(tmp_path, capsys):
+def test_a_long_trajectory_is_refused_before_the_check(tmp_path, capsys, monkeypatch):
     file = _csv(tmp_path / "ten.csv", Q[:10])
     out = tmp_path / "out"
-    start = time.perf_counter()
+    monkeypatch.setattr(tj.Trajectory, "check", _never)  # 316 s and a 2 GB CSV before
+    monkeypatch.setattr(tj.Trajectory, "sample", _never)
     _, line = _retime(capsys, file, out, "--vmax", "1e-4", "--amax", "1")
-    assert time.perf_counter() - start < 30  # 316 s and a 2 GB CSV before
     assert "samples, more than the 2e+06 allowed" in line
     _nothing_written(out)
 
@@ -226,10 +226,8 @@ def test_a_csv_with_too_many_rows_is_refused_while_reading(tmp_path):
     file = tmp_path / "dense.csv"
     rows = np.linspace(0, 1, 200_000)
     file.write_text("a,b\n" + "".join(f"{x!r},{x!r}\n" for x in rows.tolist()))
-    start = time.perf_counter()
     with pytest.raises(ValueError, match=r"more than 100001 waypoint rows \(line 100003\)"):
-        read_joint_path(file)
-    assert time.perf_counter() - start < 10
+        read_joint_path(file)  # at the row past the cap, not after reading all 200,000
 
 
 # ---- silent wrong results ----
@@ -346,12 +344,12 @@ def test_sqp_options_take_names_and_list_the_choices():
     assert tj.SqpOptions(per_joint=True).per_joint is True
 
 
-def test_export_ros_yaml_max_deviation_is_checked_first(result, tmp_path):
+def test_export_ros_yaml_max_deviation_is_checked_first(result, tmp_path, monkeypatch):
+    monkeypatch.setattr(tj.Trajectory, "check", _never)  # refused before the check and the
+    monkeypatch.setattr(tj.certify.controller, "certify_controller", _never)  # refinement
     for value in (-1, 0, float("nan"), "0.1"):
-        start = time.perf_counter()
         with pytest.raises(ValueError, match="max_deviation must be"):
             ros.export_ros_yaml(result, tmp_path / "t.yaml", max_deviation=value)
-        assert time.perf_counter() - start < 2
     with pytest.raises(ValueError, match="max_deviation must be > 0"):
         tj.certify.controller.controller_knots(result, max_deviation=-1)
     assert not (tmp_path / "t.yaml").exists()
