@@ -4,6 +4,7 @@ YAML, joint_limits.yaml and of rosbag2 bags written with rosbags (their CDR payl
 storage files) are a ValueError or a valid result, never another exception, and every message is
 one bounded line. The counts are listed in the README's "Guarantees"."""
 
+import atexit
 import pathlib
 import re
 import shutil
@@ -94,6 +95,7 @@ def _write(folder: pathlib.Path, name: str, text: str) -> pathlib.Path:
 
 
 SCRATCH = pathlib.Path(tempfile.mkdtemp(prefix="timejerk-fuzz-readers-"))
+atexit.register(shutil.rmtree, SCRATCH, True)
 
 
 def test_the_seeds_are_valid():
