@@ -235,6 +235,54 @@ def test_json_reader_names_a_malformed_field(tmp_path, result, field, value, mes
         read_trajectory_json(file)
 
 
+HUGE = 10 ** 400  # a JSON integer beyond float range
+
+
+@pytest.mark.parametrize("field, change, message", [
+    ("dt", lambda v: [True] + v[1:], "dt[0] must be a number, got a boolean True"),
+    ("dt", lambda v: v[:-1] + [HUGE], "dt[{last}] must be a number within float range"),
+    ("dt", lambda v: v[:-1] + [float("nan")], "dt[{last}] must be finite, got nan"),
+    ("dt", lambda v: v[:-1] + ["0.1"], "dt must hold numbers, got str"),
+    ("waypoints", lambda v: [v[0][:2] + [HUGE] + v[0][3:]] + v[1:],
+     "waypoints element 2 must be a number within float range"),
+    ("waypoints", lambda v: v[:1] + [[False] + v[1][1:]] + v[2:],
+     "waypoints[1, 0] must be a number, got a boolean False"),
+])
+def test_json_reader_reads_every_number_through_the_one_reader(tmp_path, result, field, change,
+                                                               message):
+    file = tmp_path / "t.json"
+    export_json(result, file)
+    record = json.loads(file.read_text())
+    record[field] = change(record[field])
+    file.write_text(json.dumps(record))
+    message = message.replace("{last}", str(len(record["dt"]) - 1))
+    with pytest.raises(ValueError, match=re.escape(f"{file}: {message}")):
+        read_trajectory_json(file)
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("a", True, "joint_space.a must be a number, got a boolean True"),
+    ("b", HUGE, "joint_space.b must be a number within float range"),
+    ("max_joint_step", -1, "joint_space.max_joint_step must be > 0 [rad], got -1"),
+    ("vmax", [1.0, True], "limits.vmax must be one number or 2 numbers"),
+    ("jmax", [0.0, 3.0], "limits.jmax must be > 0, got [0.0, 3.0]"),
+    ("jmax", [5.0, 3.0], None),  # a well-formed change reads back
+])
+def test_joint_space_json_fields_go_through_the_one_reader(tmp_path, key, value, message):
+    task = Task.from_joint_path(np.array([[0.0, 0.0], [0.5, 0.2], [1.0, 0.3]]), None,
+                                ["j1", "j2"], vmax=[1.0, 1.0], amax=[2.0, 2.0])
+    file = tmp_path / "j.json"
+    export_json(Trajectory(task, task.uniform_dt), file)
+    record = json.loads(file.read_text())
+    (record["limits"] if key in ("vmax", "amax", "jmax") else record["joint_space"])[key] = value
+    file.write_text(json.dumps(record))
+    if message is None:
+        np.testing.assert_array_equal(load_trajectory_json(file).task.jmax, value)
+        return
+    with pytest.raises(ValueError, match=re.escape(f"{file}: {message}")):
+        load_trajectory_json(file)
+
+
 def test_json_reader_names_a_file_that_is_not_text(tmp_path):
     file = tmp_path / "t.json"
     file.write_bytes(b"\xff\xfe{}")

@@ -259,6 +259,16 @@ def test_complex_and_boolean_waypoints_and_limits_are_refused():
         clean_joint_path(Q + 1j)
     with pytest.raises(ValueError, match="got booleans"):
         clean_joint_path(np.ones((3, 6), dtype=bool))
+    mixed = Q.tolist()  # NumPy would promote the boolean to 1.0 in a list of floats
+    mixed[2][4] = True
+    with pytest.raises(ValueError, match="got booleans"):
+        clean_joint_path(mixed)
+    from timejerk.io.values import real_array
+
+    with pytest.raises(ValueError, match=re.escape("x[2, 4] must be a number, got a boolean True")):
+        real_array(mixed, "x")
+    with pytest.raises(ValueError, match=re.escape("x[1] must be a number, got a boolean False")):
+        real_array([0.5, False], "x")
     with pytest.raises(ValueError, match="vmax must be one number or 6 numbers, got booleans"):
         tj.retime(Q, UR10, vmax=True, amax=1, method="uniform")
     with pytest.raises(ValueError, match="amax must be one number or 6 numbers, got complex"):

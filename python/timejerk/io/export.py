@@ -52,6 +52,7 @@ from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, _trajecto
                        violations)
 from timejerk.io.files import (_output_folder, atomic_write_set, check_folder, loads_json, read_text,
                      shown)
+from timejerk.io.values import limit_array, number, real_array
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -367,10 +368,20 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         space, limits = meta["joint_space"], meta["limits"]
         name = meta.get("robot")
         robot = getattr(_core.Robot, name)() if name in CB_SERIES + E_SERIES[:4] else None
+        if not isinstance(limits, dict):
+            raise TypeError("'limits'")
+        n = record.waypoints.shape[1]
+        # every number through the one reader (key path in the message), as retime reads them
+        bounds = {key: None if key == "jmax" and limits[key] is None else
+                  limit_array(limits[key], f"{where}: limits.{key}", n)
+                  for key in ("vmax", "amax", "jmax")}
+        weights = {key: number(space[key], f"{where}: joint_space.{key}", nonnegative=True)
+                   for key in ("a", "b")}
+        step = number(space["max_joint_step"], f"{where}: joint_space.max_joint_step",
+                      positive=True, unit="rad")
         task = _core.Task.from_joint_path(
-            record.waypoints, robot, list(meta["joint_names"]), vmax=limits["vmax"],
-            amax=limits["amax"], jmax=limits["jmax"], a=space["a"], b=space["b"],
-            degree=record.degree, max_joint_step=space["max_joint_step"])
+            record.waypoints, robot, list(meta["joint_names"]), **bounds, **weights,
+            degree=record.degree, max_joint_step=step)
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None
@@ -406,12 +417,13 @@ def read_trajectory_json(path: str | pathlib.Path) -> TrajectoryRecord:
     if record.get("format_version") != JSON_FORMAT_VERSION:
         raise ValueError(f"{path}: format_version must be {JSON_FORMAT_VERSION}, got "
                          f"{record.get('format_version')!r}")
-    try:
-        waypoints = np.asarray(record["waypoints"], dtype=float)
-        dt = np.asarray(record["dt"], dtype=float)
-        degree = record["degree"]
-    except (KeyError, TypeError, ValueError) as error:
-        raise ValueError(f"{path}: missing or malformed field {error}") from None
+    missing = [key for key in ("waypoints", "dt", "degree") if key not in record]
+    if missing:
+        raise ValueError(f"{path}: missing or malformed field {missing[0]!r}")
+    # every number through the one reader: finite, within float range, no booleans
+    waypoints = real_array(record["waypoints"], f"{path}: waypoints")
+    dt = real_array(record["dt"], f"{path}: dt")
+    degree = record["degree"]
     if isinstance(degree, bool) or not isinstance(degree, int):
         raise ValueError(f"{path}: degree must be an integer (3, 5 or 7), got {degree!r}")
     if waypoints.ndim != 2 or dt.ndim != 1 or len(waypoints) != len(dt) + 1:

@@ -139,6 +139,14 @@ def real_array(value: Any, where: str, ndim: int | None = None) -> np.ndarray:
     kind = arr.dtype.kind
     if kind == "b":
         raise ValueError(f"{where} must hold numbers, got booleans {shown(value)}")
+    if kind in "iuf" and not isinstance(value, np.ndarray) and arr.size:
+        # NumPy promotes a list mixing booleans and numbers ([true, 0.5]) to numbers: look
+        flags = np.array(value, dtype=object).ravel().tolist()
+        found = next((k for k, x in enumerate(flags) if isinstance(x, (bool, np.bool_))), None)
+        if found is not None:
+            index = np.unravel_index(found, arr.shape) if arr.ndim else ()
+            raise ValueError(f"{where}{list(map(int, index)) if index else ''} must be a "
+                             f"number, got a boolean {flags[found]}")
     if kind == "c":
         raise ValueError(f"{where} must hold real numbers, got complex {shown(value)}")
     if kind == "O":  # a list mixing types: each element through number()

@@ -1,18 +1,21 @@
 """The task file's schema, the leaf of ``timejerk.taskfile``: the known tables and keys, the robot
-names, the readers of numbers, vectors and limits (each ValueError names the key), and the
+names, the readers of numbers, vectors and limits (each ValueError names the key; every number
+goes through ``timejerk.io.values``, the one reader of numbers of every file format), and the
 mapping of the core's structured errors (``timejerk.ArgumentError`` fields) to keys.
 
-It imports nothing of the subpackage; ``path``, ``reader`` and ``writer`` import it.
+It imports nothing of the subpackage (only ``timejerk.io.values`` / ``timejerk.io.files``,
+which import nothing of timejerk); ``path``, ``reader`` and ``writer`` import it.
 """
 
 from __future__ import annotations
 
 import difflib
-import math
 from typing import Any
 
 import numpy as np
 
+from timejerk.io import values
+from timejerk.io.files import shown
 from timejerk.planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
 
 ROBOTS = ("ur3", "ur5", "ur10", "ur3e", "ur5e", "ur10e", "ur16e")
@@ -61,21 +64,16 @@ def _join(where: str, key: str) -> str:
     return f"{where}.{key}" if where else key
 
 
-def _is_number(x: Any) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool)
-
-
 def number(value: Any, where: str) -> float:
-    """A finite number (TOML integer or float) as float."""
-    if not _is_number(value) or not math.isfinite(value):
-        raise ValueError(f"{where} must be a finite number, got {value!r}")
-    return float(value)
+    """A finite number (TOML integer or float) within float range, as float; bool refused
+    (``timejerk.io.values.number``, the reader of every number of every file)."""
+    return values.number(value, where)
 
 
 def integer(value: Any, where: str) -> int:
-    if not isinstance(value, int) or isinstance(value, bool):
-        raise ValueError(f"{where} must be an integer, got {value!r}")
-    return value
+    """A TOML integer (not a bool) within the core's int range (the core checks the setting's
+    own range)."""
+    return values.integer(value, where, lo=-2**31, hi=2**31 - 1)
 
 
 def string(value: Any, where: str) -> str:
@@ -85,30 +83,26 @@ def string(value: Any, where: str) -> str:
 
 
 def vector(value: Any, where: str, size: int | None = None) -> np.ndarray:
-    """A list of finite numbers (exactly `size` of them when given)."""
+    """A list of finite numbers (exactly `size` of them when given), each read by ``number``."""
     if not isinstance(value, list):
         expected = f"a list of {size} numbers" if size else "a list of numbers"
-        raise ValueError(f"{where} must be {expected}, got {value!r}")
-    for i, item in enumerate(value):
-        if not _is_number(item) or not math.isfinite(item):
-            raise ValueError(f"{where}[{i}] must be a finite number, got {item!r}")
-    if size is not None and len(value) != size:
-        raise ValueError(f"{where} must have {size} entries, got {len(value)}")
-    return np.asarray(value, dtype=float)
+        raise ValueError(f"{where} must be {expected}, got {shown(value)}")
+    items = [number(item, f"{where}[{i}]") for i, item in enumerate(value)]
+    if size is not None and len(items) != size:
+        raise ValueError(f"{where} must have {size} entries, got {len(items)}")
+    return np.asarray(items, dtype=float)
 
 
 def limit(value: Any, where: str, dof: int) -> np.ndarray:
-    """A joint limit: one number or `dof`, each > 0."""
-    if _is_number(value):
-        if not number(value, where) > 0:
-            raise ValueError(f"{where} must be > 0, got {value!r}")
-        return np.array([float(value)])
+    """A joint limit: one number or `dof`, each finite and > 0."""
     if not isinstance(value, list):
-        raise ValueError(f"{where} must be a number or a list of {dof} numbers, got {value!r}")
+        if isinstance(value, (dict, str)) or value is None:
+            raise ValueError(f"{where} must be a number or a list of {dof} numbers, got "
+                             f"{shown(value)}")
+        return np.array([values.number(value, where, positive=True)])
     v = vector(value, where)
     if v.size != dof:
         raise ValueError(f"{where} must be one number or {dof} (one per joint), got {v.size}")
     for i, item in enumerate(value):
-        if not item > 0:
-            raise ValueError(f"{where}[{i}] must be > 0, got {item!r}")
+        values.number(item, f"{where}[{i}]", positive=True)
     return v
