@@ -49,6 +49,11 @@ class PositionLimitError(_core.Error):
 
 
 MAX_WAYPOINTS = 100_001  # a task's N <= 100,000 intervals (Task.from_joint_path's bound)
+# The planners' waypoint cap, checked before the Task is built: their time grows faster than N
+# (the gradient planner's 1000 evaluations: ~35 s at 1,001 waypoints, ~4.6 min at 4,001 on a
+# shared 2-core machine; a swarm's 40,000 evaluations are O(N) each), so ~1e5 waypoints would
+# run for hours. method "uniform" (one evaluation) takes up to MAX_WAYPOINTS.
+MAX_PLANNED_WAYPOINTS = 5_001
 
 
 def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
@@ -172,9 +177,11 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                acceleration_scaling: float | None = None, urdf: str | None = None,
                max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                reduce_tolerance: float | None = None, duration: float | None = None,
-               use_times: bool = True, topic: str | None = None) -> JointTask:
+               use_times: bool = True, topic: str | None = None,
+               max_waypoints: int = MAX_WAYPOINTS) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
-    whether the path's own times shaped its baseline."""
+    whether the path's own times shaped its baseline. max_waypoints: the most waypoints (after
+    reduce_tolerance) the task may have, else a ValueError before any work on them."""
     from timejerk.io.values import optional_number
 
     a, b = check_weights(a, b)
@@ -191,10 +198,18 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
         positions = positions[kept]
         times = None if times is None else times[kept]
-    if len(positions) > MAX_WAYPOINTS:
-        raise ValueError(f"{path.source}: {len(positions)} waypoints, more than the "
-                         f"{MAX_WAYPOINTS} a task takes; drop nearly collinear ones with "
-                         "reduce_tolerance= (--reduce-tolerance on the command line) [rad]")
+    if len(positions) > min(max_waypoints, MAX_WAYPOINTS):
+        kept = "" if reduce_tolerance is None else f" (after reduce_tolerance {reduce_tolerance:g})"
+        if max_waypoints < MAX_WAYPOINTS:
+            cap = (f"the {max_waypoints} the planners take (their time grows faster than the "
+                   "waypoint count)")
+            other = f"; method 'uniform' times up to {MAX_WAYPOINTS}"
+        else:
+            cap, other = f"the {MAX_WAYPOINTS} a task takes", ""
+        raise ValueError(f"{path.source}: {len(positions)} waypoints{kept}, more than {cap}; "
+                         "drop nearly collinear ones with a larger reduce_tolerance= "
+                         "(--reduce-tolerance [rad] on the command line, e.g. 1e-4) or give a "
+                         f"coarser path{other}")
     if times is not None and not np.all(np.diff(times) > 0):
         times = None  # repeated stamps (a JointState stream): the S-curve shape instead
     vmax, amax, jmax, file = resolve_limits(
@@ -210,6 +225,11 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
 def _is_sqp(method: Any) -> bool:
     name = method.name if isinstance(method, _core.Method) else str(method).lower()
     return name == "sqp"  # (hpso+sqp polishes a swarm's best: one run)
+
+
+def _is_uniform(method: Any) -> bool:
+    name = method.name if isinstance(method, _core.Method) else str(method).lower()
+    return name == "uniform"  # one evaluation, no optimiser
 
 
 SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999
@@ -270,7 +290,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     the rest (see timejerk.io.joint_path.reduce_waypoints). use_times: the file's own times
     (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
     S-curve; only the geometry is kept either way. topic: the bag's JointTrajectory or
-    JointState topic (needed when a bag has several).
+    JointState topic (needed when a bag has several). At most MAX_PLANNED_WAYPOINTS (5,001)
+    waypoints after reduce_tolerance reach an optimising method (MAX_WAYPOINTS for "uniform"),
+    checked before the task is built: a ValueError saying how to lower the count otherwise.
     """
     from timejerk.planning import optimize
 
@@ -279,7 +301,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                velocity_scaling=velocity_scaling,
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
-                               use_times=use_times, topic=topic)
+                               use_times=use_times, topic=topic,
+                               max_waypoints=MAX_WAYPOINTS if _is_uniform(method)
+                               else MAX_PLANNED_WAYPOINTS)
     if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
         result = _time_alone(task, method, optimizer)
     else:

@@ -230,6 +230,54 @@ def test_a_csv_with_too_many_rows_is_refused_while_reading(tmp_path):
         read_joint_path(file)  # at the row past the cap, not after reading all 200,000
 
 
+def _dense(count):
+    """(count, 6) waypoints on a circle in joints 1-2 [rad]: each is 0.3 (2 pi / count)^2 / 8
+    (> 1e-9 rad) off the chord of its neighbours, so reduce_tolerance 1e-9 keeps them all."""
+    angle = np.linspace(0.0, 2 * np.pi, count)
+    q = np.tile(Q[0], (count, 1))
+    q[:, 0] += 0.3 * np.cos(angle)
+    q[:, 1] += 0.3 * np.sin(angle)
+    return q
+
+
+def test_the_waypoints_reaching_a_planner_are_capped_before_the_work(tmp_path, capsys,
+                                                                    monkeypatch):
+    import importlib
+
+    from timejerk import planning
+
+    cap = importlib.import_module("timejerk.retime").MAX_PLANNED_WAYPOINTS
+    assert cap == 5001
+    calls = []
+    optimize = planning.optimize
+    monkeypatch.setattr(planning, "optimize", lambda *a, **k: calls.append(1) or optimize(*a, **k))
+    q = _dense(cap + 1)
+    assert len(reduce_waypoints(q, 1e-9)) == cap + 1
+    for method in ("sqp", "hpso", tj.Method.pso):
+        with pytest.raises(ValueError, match=re.escape(
+                f"q: {cap + 1} waypoints (after reduce_tolerance 1e-09), more than the {cap} the "
+                "planners take") + ".*--reduce-tolerance.*coarser path; method 'uniform' times "
+                "up to 100001"):
+            tj.retime(q, UR10, method=method, vmax=1, amax=1, reduce_tolerance=1e-9)
+    assert calls == []  # refused before the planner (and before the Task) was built
+    # the cap counts the waypoints kept: a coarser tolerance brings the same path under it
+    kept = reduce_waypoints(q, 1e-5)
+    assert 10 < len(kept) < cap
+    result = tj.retime(q, UR10, method="pso", particles=4, iterations=2, vmax=1, amax=1,
+                       reduce_tolerance=1e-5)
+    assert calls == [1] and result.trajectory.waypoints.shape == (len(kept), 6)
+    # one evaluation, no optimiser: "uniform" takes the task's own cap
+    result = tj.retime(q, UR10, method="uniform", vmax=1, amax=1)
+    assert result.trajectory.waypoints.shape == (cap + 1, 6) and calls == [1, 1]
+    # the CLI: one line that says how to lower the count, nothing written
+    file, out = _csv(tmp_path / "dense.csv", q), tmp_path / "out"
+    _, line = _cli(capsys, "retime", file, "--robot", "ur10", "--vmax", "1", "--amax", "1",
+                   "--reduce-tolerance", "1e-9", "--quiet", "--out", out)
+    assert f"{cap + 1} waypoints (after reduce_tolerance 1e-09), more than the {cap}" in line
+    assert "--reduce-tolerance" in line and calls == [1, 1]
+    _nothing_written(out)
+
+
 # ---- silent wrong results ----
 
 def test_a_malformed_first_row_is_not_a_header(tmp_path, capsys):
