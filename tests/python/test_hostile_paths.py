@@ -3,6 +3,7 @@ hung, returned a silently wrong result or named the wrong thing before its fix. 
 now a ValueError (or a timejerk.Error) naming the argument, key path or file and the value,
 shortened; from the CLI exit 1 or 2 with one line on stderr and nothing written."""
 
+import dataclasses
 import os
 import pathlib
 import re
@@ -577,3 +578,46 @@ def test_the_check_runs_once_per_run(seam, tmp_path, capsys, monkeypatch):
     assert code == 0, capsys.readouterr().err
     assert calls == [1000.0]  # run(), export_all and yaml_text each checked before
     assert len(list((tmp_path / "out").iterdir())) == 4
+
+
+def test_the_controller_knots_are_refined_once_per_run(seam, tmp_path, capsys, monkeypatch):
+    from timejerk.certify import controller as ctl
+
+    calls = []
+    refine = ctl.controller_knots
+
+    def counted(*args, **kwargs):
+        calls.append(args[1:2])
+        return refine(*args, **kwargs)
+
+    monkeypatch.setattr(ctl, "controller_knots", counted)
+    out = tmp_path / "out"
+    code = main(["retime", str(seam), "--robot", "ur10", "--method", "uniform", "--vmax", "1",
+                 "--amax", "1", "--knot-rate", "20", "--out", str(out),
+                 "--export", "yaml,bag"])
+    printed = capsys.readouterr().out
+    assert code == 0, printed
+    assert calls == [(20.0,)]  # the printed certificate's and the exports' knots (twice before)
+    knots = int(printed.split("controller (quintic, ")[1].split(" knots")[0])
+    assert f"seam.yaml ({knots} knots)" in printed and f"seam_bag ({knots} knots" in printed
+    assert ros.read_ros_yaml(out / "seam.yaml").positions.shape[0] == knots
+
+
+def test_a_certificate_handed_to_the_export_is_held_to_its_verdict(tmp_path):
+    from timejerk.certify import controller as ctl
+    from timejerk.io.export import export_all
+
+    result = tj.retime(Q, UR10, method="uniform", vmax=1, amax=1)
+    good = ctl.controller_knots(result)
+    text, report = ros.yaml_text(result, certificate=good)
+    assert report.controller is good and text == ros.yaml_text(result)[0]
+    cubic = ctl.controller_knots(result, interpolation_mode="cubic")
+    with pytest.raises(ValueError, match="certificate: its knots are cubic, the export quintic"):
+        export_all(result, tmp_path / "a", "x", ["yaml"], certificate=cubic)
+    other = ctl.controller_knots(tj.retime(Q[:5], UR10, method="uniform", vmax=1, amax=1))
+    with pytest.raises(ValueError, match="certificate: its knots do not span this trajectory"):
+        export_all(result, tmp_path / "b", "x", ["bag"], certificate=other)
+    failed = dataclasses.replace(good, violations=["velocity of joint 1"])
+    with pytest.raises(ctl.ControllerLimitError, match="velocity of joint 1"):
+        export_all(result, tmp_path / "c", "x", ["yaml"], certificate=failed)
+    assert not any((tmp_path / d).exists() for d in "abc")

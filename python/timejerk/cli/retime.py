@@ -223,7 +223,8 @@ def _run(args: argparse.Namespace) -> int:
     try:
         report = export_all(result, args.out, stem, formats, period=args.period,
                             knot_rate=args.knot_rate, storage=args.storage,
-                            inputs=_inputs(args), checked=checked)
+                            inputs=_inputs(args), checked=checked,
+                            certificate=certificate)  # the knots refined once, above
     except (ValueError, OSError, _core.Error) as error:
         return _fail(f"export: {error}")
     unit = {"yaml": "knots", "bag": f"knots, rosbag2, {args.storage}", "csv": "samples",

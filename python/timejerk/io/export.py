@@ -291,14 +291,17 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
                period: float | None = None, task_toml: str | None = None,
                knot_rate: float | None = None, storage: str = "mcap",
                inputs: Iterable[str | pathlib.Path] = (),
-               checked: _core.TrajectoryCheck | None = None) -> ExportReport:
+               checked: _core.TrajectoryCheck | None = None,
+               certificate: Any = None) -> ExportReport:
     """One check, then ``directory/stem.csv``, ``.json``, ``.script``, ``.yaml`` and the rosbag2
     directory ``stem_bag`` (storage "mcap" or "sqlite3") for the given formats; the YAML and
     the bag carry the same controller knots (from knot_rate [Hz] when given). Every setting is
     checked before the first byte is written, and the files appear together or not at all (a
     failed run leaves the previous ones untouched). ValueError when an output would replace
     one of `inputs` (the files the run read). checked: the trajectory's check when the caller
-    made it already (checked once per run; held to the same verdict)."""
+    made it already (checked once per run; held to the same verdict). certificate: likewise
+    the ``controller.controller_knots`` certificate of the YAML's and bag's knots (refined once
+    per run; held to within limits, quintic knots spanning the trajectory)."""
     formats = list(dict.fromkeys(formats))
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
@@ -334,7 +337,8 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         elif fmt == "urscript":
             chunks[fmt] = _urscript_chunks(trajectory, period, LOOKAHEAD_TIME, GAIN)
     if ros_formats:  # a ROS 2 JointTrajectory, knots for the controller (one set for both)
-        text, ros_report = ros.yaml_text(trajectory, knot_rate, checked=checked)
+        text, ros_report = ros.yaml_text(trajectory, knot_rate, checked=checked,
+                                         certificate=certificate)
         for fmt in ros_formats:
             samples[fmt] = len(ros_report.controller.knots)
         chunks["yaml"] = [text]

@@ -104,8 +104,31 @@ def _verified(trajectory: _core.Trajectory, checked: _core.TrajectoryCheck
     return checked
 
 
+def _held(trajectory: _core.Trajectory, certificate: ctl.ControllerCertificate,
+          mode: ctl.Interpolation) -> ctl.ControllerCertificate:
+    """A controller certificate the caller already made (one refinement per run), held to what
+    controller_knots would have returned: within limits, the same interpolation, knots from 0
+    to the trajectory's end."""
+    if not isinstance(certificate, ctl.ControllerCertificate):
+        raise ValueError(f"certificate must be a ControllerCertificate (controller_knots), got "
+                         f"{shown(certificate)}")
+    if certificate.interpolation != mode:
+        raise ValueError(f"certificate: its knots are {certificate.interpolation.name}, the "
+                         f"export {mode.name}")
+    t_ns = certificate.knots.t_ns
+    end = int(round(trajectory.duration * 1e9))
+    if len(t_ns) < 2 or int(t_ns[0]) != 0 or abs(int(t_ns[-1]) - end) > 1:
+        raise ValueError("certificate: its knots do not span this trajectory "
+                         f"(0 to {end} ns)")
+    if not certificate.within_limits:
+        raise ctl.ControllerLimitError("the controller certificate of the knots fails (" +
+                                       "; ".join(certificate.violations) + "): not exported")
+    return certificate
+
+
 def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolation,
-             max_deviation: float | None, checked: _core.TrajectoryCheck | None = None
+             max_deviation: float | None, checked: _core.TrajectoryCheck | None = None,
+             certificate: ctl.ControllerCertificate | None = None
              ) -> tuple[_core.Trajectory, RosExport]:
     trajectory = _trajectory(x)
     mode = ctl.interpolation(interpolation)
@@ -113,7 +136,10 @@ def _prepare(x: Any, rate_hz: float | None, interpolation: str | ctl.Interpolati
     if max_deviation is not None:  # before any work (a negative one refined without end)
         number(max_deviation, "max_deviation", positive=True, unit="rad")
     checked = check(trajectory) if checked is None else _verified(trajectory, checked)
-    certificate = ctl.controller_knots(trajectory, rate_hz, mode, max_deviation=max_deviation)
+    if certificate is None:
+        certificate = ctl.controller_knots(trajectory, rate_hz, mode, max_deviation=max_deviation)
+    else:
+        certificate = _held(trajectory, certificate, mode)
     return trajectory, RosExport(checked, certificate)
 
 
@@ -166,10 +192,12 @@ def export_ros_yaml(x: Any, path: str | pathlib.Path, rate_hz: float | None = No
 def yaml_text(x: Any, rate_hz: float | None = None,
               interpolation: str | ctl.Interpolation = "quintic",
               joint_names: Sequence[str] | None = None, max_deviation: float | None = None,
-              checked: _core.TrajectoryCheck | None = None) -> tuple[str, RosExport]:
+              checked: _core.TrajectoryCheck | None = None,
+              certificate: ctl.ControllerCertificate | None = None) -> tuple[str, RosExport]:
     """The checked JointTrajectory YAML text (as export_ros_yaml writes it) and its report
-    (checked: the trajectory's check when the caller made it already)."""
-    trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation, checked)
+    (checked: the trajectory's check when the caller made it already; certificate: likewise
+    its ``controller_knots``, whose knots are then exported as they are)."""
+    trajectory, report = _prepare(x, rate_hz, interpolation, max_deviation, checked, certificate)
     msg = joint_trajectory_message(_names(trajectory, joint_names), report.controller.knots,
                                    report.controller.interpolation)
     return yaml.safe_dump(msg, default_flow_style=None, sort_keys=False, width=1 << 16), report
