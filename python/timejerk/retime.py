@@ -50,8 +50,8 @@ class PositionLimitError(_core.Error):
 
 MAX_WAYPOINTS = 100_001  # a task's N <= 100,000 intervals (Task.from_joint_path's bound)
 # The planners' waypoint cap, checked before the Task is built: their time grows faster than N
-# (the gradient planner's 1000 evaluations: ~35 s at 1,001 waypoints, ~4.6 min at 4,001 on a
-# shared 2-core machine; a swarm's 40,000 evaluations are O(N) each), so ~1e5 waypoints would
+# (20 gradient-planner evaluations: 0.7 s at 1,001 waypoints, 5.5 s at 4,001 on a busy 2-core
+# machine, of the 1,000 it may run; a swarm runs 40,000 evaluations of O(N)), so ~1e5 would
 # run for hours. method "uniform" (one evaluation) takes up to MAX_WAYPOINTS.
 MAX_PLANNED_WAYPOINTS = 5_001
 
