@@ -13,6 +13,7 @@ the verdict itself is the core's (``TrajectoryCheck.within_limits``) or the cert
 
 from __future__ import annotations
 
+import reprlib
 from collections.abc import Sequence
 from typing import Any
 
@@ -38,11 +39,29 @@ UNITS = {"velocity": "rad/s", "acceleration": "rad/s^2", "jerk": "rad/s^3"}
 LIMIT_NAMES = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax"}
 
 
+MAX_SHOWN = 120  # [characters] of one value quoted in a message (a file's value may be huge)
+
+_SHORT = reprlib.Repr()
+_SHORT.maxlevel, _SHORT.maxlist, _SHORT.maxtuple, _SHORT.maxdict = 3, 12, 12, 8
+_SHORT.maxstring, _SHORT.maxother, _SHORT.maxlong = MAX_SHOWN, MAX_SHOWN, 40
+
+
 def shown(value: Any) -> str:
     """repr of value for an error message, numpy scalars and arrays as plain Python numbers and
-    lists (``1.0``, not ``np.float64(1.0)``)."""
-    item = getattr(value, "tolist", None)
-    return repr(item() if callable(item) and type(value).__module__ == "numpy" else value)
+    lists (``1.0``, not ``np.float64(1.0)``), at most MAX_SHOWN characters whatever the value's
+    size (long lists, strings and integers are cut with '...'; the work is bounded too)."""
+    if type(value).__module__ == "numpy" and callable(getattr(value, "tolist", None)):
+        if getattr(value, "size", 1) > 64:
+            value = value.ravel()[:16]
+        value = value.tolist()
+    if isinstance(value, float):
+        text = repr(value)
+    else:
+        try:
+            text = _SHORT.repr(value)
+        except Exception:  # a hostile __repr__
+            text = f"<{type(value).__name__}>"
+    return text if len(text) <= MAX_SHOWN else text[:MAX_SHOWN - 3] + "..."
 
 
 def joint_label(j: int, joint_names: Sequence[str] | None = None) -> str:

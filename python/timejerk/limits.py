@@ -22,8 +22,8 @@ from typing import Any
 import numpy as np
 
 from timejerk import _core
-from timejerk.errors import shown
 from timejerk.io.joint_limits import JointLimits, joint_limits_of, scaling
+from timejerk.io.values import check_limit, limit_array, number
 
 NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
 
@@ -49,15 +49,24 @@ class Limits:
 
 
 def _per_joint(name: str, value: Any, n: int) -> np.ndarray | None:
-    if value is None:
-        return None
-    try:
-        arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be one number or {n} numbers, got {shown(value)}") from None
-    if not np.all(arr > 0):  # inf is allowed (no limit), NaN and <= 0 not
-        raise ValueError(f"{name} must be > 0, got {shown(value)}")
-    return arr
+    return None if value is None else limit_array(value, name, n)
+
+
+def _in_range(quantity: str, limit: np.ndarray, names: Sequence[str], scale: float) -> None:
+    """ValueError naming the joint whose (scaled) limit is outside values.LIMIT_RANGE."""
+    detail = f" (after the scaling factor {scale:g})" if scale != 1 else ""
+    for j, value in enumerate(limit.tolist()):
+        check_limit(value, f"{quantity} of joint {j + 1} ({names[j]})", quantity, detail)
+
+
+def check_weights(a: Any, b: Any) -> tuple[float, float]:
+    """(a, b) as floats: finite, >= 0, not both 0 (the fitness a T + b J would be 0 for every
+    timing); ValueError naming them."""
+    a, b = number(a, "a", nonnegative=True), number(b, "b", nonnegative=True)
+    if a == 0 and b == 0:
+        raise ValueError("a and b are both 0: the fitness a T + b J is 0 for every timing; "
+                         "give a > 0 (time) or b > 0 (jerk)")
+    return a, b
 
 
 def resolve(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None, amax=None,
@@ -85,6 +94,7 @@ def resolve(names: Sequence[str], robot: _core.Robot | None = None, *, vmax=None
             if source is not None:
                 limit = np.where(np.isfinite(source), source, limit)
         limit = limit * scale
+        _in_range(quantity, limit, names, scale)
         if quantity != "jmax":
             missing = np.flatnonzero(~np.isfinite(limit))
             if len(missing):

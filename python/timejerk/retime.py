@@ -14,8 +14,8 @@ limits the check and every export then use.
 
 from __future__ import annotations
 
-import math
 import os
+import sys
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
@@ -23,6 +23,7 @@ import numpy as np
 
 from timejerk import _core, limits
 from timejerk.errors import PositionLimitError, leaves
+from timejerk.limits import check_weights
 from timejerk.io.joint_limits import JointLimits
 from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
@@ -41,6 +42,11 @@ class JointTask(NamedTuple):
 
 
 MAX_WAYPOINTS = 100_001  # a task's N <= 100,000 intervals (Task.from_joint_path's bound)
+# The planners' waypoint cap, checked before the Task is built: their time grows faster than N
+# (20 gradient-planner evaluations: 0.7 s at 1,001 waypoints, 5.5 s at 4,001 on a busy 2-core
+# machine, of the 1,000 it may run; a swarm runs 40,000 evaluations of O(N)), so ~1e5 would
+# run for hours. method "uniform" (one evaluation) takes up to MAX_WAYPOINTS.
+MAX_PLANNED_WAYPOINTS = 5_001
 
 
 def load_joint_path(file: str | os.PathLike[str], topic: str | None = None,
@@ -104,9 +110,16 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
                reduce_tolerance: float | None = None, duration: float | None = None,
                use_times: bool = True, topic: str | None = None,
-               **torque: Any) -> JointTask:
+               max_waypoints: int = MAX_WAYPOINTS, **torque: Any) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
-    whether the path's own times shaped its baseline."""
+    whether the path's own times shaped its baseline. max_waypoints: the most waypoints (after
+    reduce_tolerance) the task may have, else a ValueError before any work on them."""
+    from timejerk.io.values import optional_number
+
+    a, b = check_weights(a, b)
+    max_joint_step = optional_number(max_joint_step, "max_joint_step", positive=True, unit="rad")
+    reduce_tolerance = optional_number(reduce_tolerance, "reduce_tolerance", nonnegative=True,
+                                       unit="rad")
     path = _as_path(q, joint_names, max_joint_step, topic)
     positions, names = _ordered(path, robot)
     if names is None:
@@ -117,16 +130,24 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
         positions = positions[kept]
         times = None if times is None else times[kept]
-    if len(positions) > MAX_WAYPOINTS:
-        raise ValueError(f"{path.source}: {len(positions)} waypoints, more than the "
-                         f"{MAX_WAYPOINTS} a task takes; drop nearly collinear ones with "
-                         "reduce_tolerance= (--reduce-tolerance on the command line) [rad]")
+    if len(positions) > min(max_waypoints, MAX_WAYPOINTS):
+        kept = "" if reduce_tolerance is None else f" (after reduce_tolerance {reduce_tolerance:g})"
+        if max_waypoints < MAX_WAYPOINTS:
+            cap = (f"the {max_waypoints} the planners take (their time grows faster than the "
+                   "waypoint count)")
+            other = f"; method 'uniform' times up to {MAX_WAYPOINTS}"
+        else:
+            cap, other = f"the {MAX_WAYPOINTS} a task takes", ""
+        raise ValueError(f"{path.source}: {len(positions)} waypoints{kept}, more than {cap}; "
+                         "drop nearly collinear ones with a larger reduce_tolerance= "
+                         "(--reduce-tolerance [rad] on the command line, e.g. 1e-4) or give a "
+                         f"coarser path{other}")
     if times is not None and not np.all(np.diff(times) > 0):
         times = None  # repeated stamps (a JointState stream): the S-curve shape instead
     resolved = limits.resolve(
         names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
-    step = max_joint_step if max_joint_step is not None else math.inf
+    step = max_joint_step if max_joint_step is not None else sys.float_info.max  # no bound
     task = _core.Task.from_joint_path(positions, robot, names, duration, times,
                                       **resolved.task_settings(), a=a, b=b, degree=degree,
                                       max_joint_step=step, **torque_settings(**torque))
@@ -136,6 +157,11 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
 def _is_sqp(method: Any) -> bool:
     name = method.name if isinstance(method, _core.Method) else str(method).lower()
     return name == "sqp"  # (hpso+sqp polishes a swarm's best: one run)
+
+
+def _is_uniform(method: Any) -> bool:
+    name = method.name if isinstance(method, _core.Method) else str(method).lower()
+    return name == "uniform"  # one evaluation, no optimiser
 
 
 SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999
@@ -154,17 +180,16 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
     return min(runs, key=lambda r: (not r.feasible, r.total_time))
 
 
-def check_position_limits(result: Any) -> _core.TrajectoryCheck:
-    """The trajectory's check (Trajectory.check); PositionLimitError naming every joint whose
-    certified position range leaves the task's position limits, and by how much."""
-    checked = result.trajectory.check()
-    if not checked.within_position_limits:
-        lohi, limits_ = checked.position_range, checked.position_limits
-        found = leaves(lohi[:, 0], lohi[:, 1], limits_[:, 0], limits_[:, 1],
-                       result.trajectory.task.joint_names)
+def check_position_limits(result: Any) -> None:
+    """PositionLimitError naming every joint whose certified position range (the spline's own,
+    over continuous time; no sampling) leaves the task's position limits, and by how much."""
+    trajectory = result.trajectory
+    lohi, limits_ = trajectory.spline.position_range(), trajectory.task.position_limits
+    found = leaves(lohi[:, 0], lohi[:, 1], limits_[:, 0], limits_[:, 1],
+                   trajectory.task.joint_names)
+    if found:
         raise PositionLimitError("the retimed trajectory leaves its position limits between "
                                  "waypoints: " + "; ".join(found))
-    return checked
 
 
 def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_METHOD,
@@ -199,6 +224,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     coulomb [N m] friction per joint (tau += viscous qd + coulomb sign(qd)); the torques come
     from the robot's inverse dynamics and are checked at the task's torque_samples points per
     interval (not certified between them).
+    JointState topic (needed when a bag has several). At most MAX_PLANNED_WAYPOINTS (5,001)
+    waypoints after reduce_tolerance reach an optimising method (MAX_WAYPOINTS for "uniform"),
+    checked before the task is built: a ValueError saying how to lower the count otherwise.
     """
     task, _, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
                                jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,
@@ -207,7 +235,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
                                use_times=use_times, topic=topic, torque_max=torque_max,
                                payload=payload, gravity=gravity, viscous=viscous,
-                               coulomb=coulomb)
+                               coulomb=coulomb,
+                               max_waypoints=MAX_WAYPOINTS if _is_uniform(method)
+                               else MAX_PLANNED_WAYPOINTS)
     if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
         result = _time_alone(task, method, optimizer)
     else:

@@ -88,8 +88,9 @@ def test_the_import_graph_has_no_cycle():
 # retiming, plots and the paper, the command line, and the re-exports of the package.
 LAYERS = [
     ["timejerk.errors", "timejerk.rotations", "timejerk.testing"],
-    ["timejerk.io", "timejerk.io.files"],
-    ["timejerk.io.reading"],
+    ["timejerk.io", "timejerk.io.files", "timejerk.io.yaml_document"],
+    ["timejerk.io.reading", "timejerk.io.values"],
+    ["timejerk.io.joint_csv"],
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
      "timejerk.certify.check", "timejerk.certify.controller"],
     ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto"],

@@ -8,16 +8,16 @@ position limits included); ``violations`` only words it (timejerk.errors).
 from __future__ import annotations
 
 import math
-import numbers
 from typing import Any
 
 from timejerk import _core
 from timejerk.errors import TrajectoryLimitError, exceeds, joint_label, leaves
-from timejerk.errors import shown
+from timejerk.io.values import MAX_RATE_HZ, check_rate  # noqa: F401  (re-exported)
 
-MAX_RATE_HZ = 10_000.0  # [Hz] export sample rates: 20x the fastest UR controller (500 Hz)
+# samples of one check (~200 B each: 400 MB, a few seconds); 2000 s at the usual 1 kHz
+MAX_CHECK_SAMPLES = 2_000_000
 
-__all__ = ["TrajectoryLimitError", "check", "check_rate", "trajectory_of", "violations"]
+__all__ = ["TrajectoryLimitError", "check", "check_rate", "held", "trajectory_of", "violations"]
 
 
 def trajectory_of(x: Any) -> _core.Trajectory:
@@ -59,7 +59,13 @@ END_STEP_TOLERANCE = _core.END_STEP_TOLERANCE
 def check(x: Any, rate_hz: float = 1000.0) -> _core.TrajectoryCheck:
     """``Trajectory.check(rate_hz)``; TrajectoryLimitError naming every violation if not within."""
     trajectory = trajectory_of(x)
-    result = trajectory.check(rate_hz)
+    check_samples(trajectory, rate_hz)
+    return held(trajectory, trajectory.check(rate_hz))
+
+
+def held(trajectory: _core.Trajectory, result: _core.TrajectoryCheck) -> _core.TrajectoryCheck:
+    """`result` (a check of `trajectory` already made: one per run) when within its limits;
+    TrajectoryLimitError naming every violation otherwise (the verdict of check())."""
     if not result.within_limits:
         raise TrajectoryLimitError("the trajectory exceeds its limits (" +
                                    "; ".join(violations(result, trajectory.task)) +
@@ -67,10 +73,23 @@ def check(x: Any, rate_hz: float = 1000.0) -> _core.TrajectoryCheck:
     return result
 
 
-def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
-    """rate_hz itself when finite and in (0, MAX_RATE_HZ] [Hz]; else ValueError naming `name`."""
-    if isinstance(rate_hz, bool) or not isinstance(rate_hz, numbers.Real):
-        raise ValueError(f"{name} must be a number [Hz], got {shown(rate_hz)}")
-    if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
-        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {shown(rate_hz)}")
-    return float(rate_hz)
+def check_samples(trajectory: _core.Trajectory, rate_hz: float, name: str = "rate_hz") -> int:
+    """The sample count of ``trajectory.check(rate_hz)``, computed before any work; ValueError
+    naming `name` beyond MAX_CHECK_SAMPLES, saying how far to lower the rate."""
+    rate = check_rate(rate_hz, name)
+    duration = trajectory.duration
+    count = math.floor(duration * rate) + 2
+    if count > MAX_CHECK_SAMPLES:
+        most = (MAX_CHECK_SAMPLES - 2) / duration
+        raise ValueError(f"the trajectory lasts {duration:.6g} s: its check at {rate:g} Hz needs "
+                         f"{count:.3g} samples, more than the {MAX_CHECK_SAMPLES:g} allowed; lower "
+                         f"the check rate ({name}) to {most:.3g} Hz or less, or raise the limits")
+    return count
+
+
+def checked(x: Any, rate_hz: float = 1000.0, name: str = "rate_hz") -> _core.TrajectoryCheck:
+    """``Trajectory.check(rate_hz)`` with the sample count bounded first (check_samples), with
+    no verdict: the caller reports it (a CLI prints the result first)."""
+    trajectory = trajectory_of(x)
+    check_samples(trajectory, rate_hz, name)
+    return trajectory.check(rate_hz)

@@ -95,6 +95,7 @@ def plan(args: argparse.Namespace) -> int:
         return fail("plan", loaded)
     task = loaded.task
     try:  # the export settings, before the optimiser runs
+        check_rate(getattr(args, "check_rate", 1000.0), "--check-rate")
         if "csv" in formats:
             check_rate(args.rate, "--rate")
         if formats:
@@ -127,10 +128,13 @@ def plan(args: argparse.Namespace) -> int:
             ("fitness", f"{ev.fitness:.7g} ({_change(ev.fitness, uniform.fitness)})"),
             ("feasible", "yes" if ev.feasible else "NO")]
     rows += peak_rows(ev, task)
-    checked = result.trajectory.check(1000.0)
+    from timejerk.certify.check import checked as check_trajectory
+
+    rate = getattr(args, "check_rate", 1000.0)
+    checked = check_trajectory(result, rate, "--check-rate")  # bounded, once per run
     if checked.torque_ratio.size:
         rows.append(torque_row(checked, task))
-    rows.append(("check", f"1 kHz: {'within limits' if checked.within_limits else 'FAILED'}; "
+    rows.append(("check", f"{'1 kHz' if rate == 1000 else f'{rate:g} Hz'}: {'within limits' if checked.within_limits else 'FAILED'}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
@@ -149,7 +153,7 @@ def plan(args: argparse.Namespace) -> int:
     ran = dataclasses.replace(loaded, optimizer=settings)  # the JSON's task file reruns this plan
     try:
         report = export_all(result, args.out, stem, formats, rate_hz=args.rate,
-                            period=args.period, task_toml=ran.to_toml())
+                            period=args.period, task_toml=ran.to_toml(), checked=checked)
     except (ValueError, OSError, _core.Error) as error:
         return fail("plan", f"export: {error}")
     for fmt, file in report.files.items():

@@ -5,7 +5,7 @@
                     [--velocity-scaling S] [--acceleration-scaling S] [--method sqp]
                     [--a 0.9 --b 0.1] [--topic /t] [--reduce-tolerance R] [--knot-rate HZ]
                     [--out DIR] [--export csv,json,yaml,bag,urscript] [--period S]
-                    [--storage mcap|sqlite3]
+                    [--storage mcap|sqlite3] [--check-rate HZ]
 
 Reads the path (timejerk.io.joint_path), builds the joint-space task (limits from the arguments,
 joint_limits.yaml and the URDF, scaled like MoveIt), retimes it (timejerk.retime), prints the
@@ -14,7 +14,8 @@ joint_trajectory_controller executes from the exported knots, then writes DIR/<s
 .json, .yaml (a JointTrajectory message), the bag directory DIR/<stem>_bag and, on request,
 the URScript DIR/<stem>.script (its servoj certificate reported), all together or none; an
 output never replaces the input. Exit code 0; 1 for an invalid input or a trajectory that
-fails a check (then nothing is written).
+fails a check (then nothing is written), with one line on stderr whatever failed; the
+trajectory is checked once per run (--check-rate [Hz], the sample count bounded first).
 """
 
 from __future__ import annotations
@@ -25,10 +26,12 @@ from typing import Any
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
+from timejerk.certify.check import check_samples, checked as check_trajectory
 from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
 from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
 from timejerk.io.ros import check_knot_rate
 from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
+from timejerk.errors import shown
 
 FORMATS = ("csv", "json", "yaml", "bag", "urscript")
 BUILTIN = tuple(_core.Robot.builtin_names())
@@ -81,6 +84,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--knot-rate", type=float, default=None,
                    help="start the exported knots from this uniform rate [Hz] instead of the "
                         "waypoints (refined until the controller's curve keeps the limits)")
+    p.add_argument("--check-rate", type=float, default=1000.0,
+                   help="sample rate of the check beside the certified maxima [Hz] (default "
+                        "1000; lower it for very long trajectories)")
     p.add_argument("--out", default="results", help="output directory (default results/)")
     p.add_argument("--export", default="csv,json,yaml,bag",
                    help="comma-separated: csv, json, yaml, bag, urscript, or none")
@@ -94,7 +100,7 @@ def _limit(text: str | None, name: str) -> Any:
     try:
         values = [float(v) for v in text.split(",")]
     except ValueError:
-        raise ValueError(f"--{name} must be a number or comma-separated numbers, got {text!r}") \
+        raise ValueError(f"--{name} must be a number or comma-separated numbers, got {shown(text)}") \
             from None
     return values[0] if len(values) == 1 else values
 
@@ -138,7 +144,15 @@ def _robot(args: argparse.Namespace) -> _core.Robot | None:
     if args.urdf:
         if not (args.base and args.tip):
             raise ValueError("--urdf needs --base and --tip (the chain's links)")
-        return _core.Robot.from_urdf(args.urdf, args.base, args.tip)
+        try:
+            return _core.Robot.from_urdf(args.urdf, args.base, args.tip)
+        except ValueError as error:  # the core names its argument "source"
+            message = str(error)
+            for prefix in ("source: ", "source "):
+                if message.startswith(prefix):
+                    message = message[len(prefix):]
+                    break
+            raise ValueError(f"--urdf {args.urdf!r}: {message}") from None
     return None
 
 
@@ -149,7 +163,8 @@ def _inputs(args: argparse.Namespace) -> list[str]:
 def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
     """Checks every setting, then retimes the path (the Result); raises what the caller reports."""
     if args.knot_rate is not None:
-        check_rate(args.knot_rate, "--knot-rate")
+        ctl.knot_rate(args.knot_rate, "--knot-rate")
+    check_rate(args.check_rate, "--check-rate")
     if formats:
         check_folder(args.out, "--out")
     robot = _robot(args)
@@ -165,6 +180,7 @@ def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
                     max_joint_step=args.max_joint_step, topic=args.topic,
                     reduce_tolerance=args.reduce_tolerance, progress=not args.quiet, **optimizer)
     check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
+    check_samples(result.trajectory, args.check_rate, "--check-rate")
     if "urscript" in formats:
         servo_period(result.trajectory.task, args.period)
     return result
@@ -192,13 +208,15 @@ def _rows(args: argparse.Namespace, result: Any, checked: _core.TrajectoryCheck,
     return rows
 
 
-def _export(args: argparse.Namespace, result: Any, formats: list[str]) -> int:
+def _export(args: argparse.Namespace, result: Any, formats: list[str],
+            checked: _core.TrajectoryCheck, certificate: Any) -> int:
     """Writes the exports and lists them; 0, or 1 when an export fails."""
     stem = pathlib.Path(args.path).stem or "path"
     try:
         report = export_all(result, args.out, stem, formats, period=args.period,
                             knot_rate=args.knot_rate, storage=args.storage,
-                            inputs=_inputs(args))
+                            inputs=_inputs(args), checked=checked,
+                            certificate=certificate)  # the knots refined once, above
     except (ValueError, OSError, _core.Error) as error:
         return fail("retime", f"export: {error}")
     unit = {"yaml": "knots", "bag": f"knots, rosbag2, {args.storage}", "csv": "samples",
@@ -210,7 +228,14 @@ def _export(args: argparse.Namespace, result: Any, formats: list[str]) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    """`timejerk retime`: 0 on success, else 1."""
+    """`timejerk retime`: 0 on success, else 1 (one line on stderr, whatever failed)."""
+    try:
+        return _run(args)
+    except (ValueError, OSError, _core.Error) as error:
+        return fail("retime", str(error))
+
+
+def _run(args: argparse.Namespace) -> int:
     try:  # every setting before the optimiser runs
         formats = parse_formats(args.export, FORMATS)
         result = _plan(args, formats)
@@ -218,7 +243,7 @@ def run(args: argparse.Namespace) -> int:
         return fail("retime", str(error) + "; nothing written")
     except (ValueError, OSError, _core.Error) as error:
         return fail("retime", str(error))
-    checked = result.trajectory.check(1000.0)
+    checked = check_trajectory(result, args.check_rate, "--check-rate")  # the run's one check
     try:  # against the task's limits: those of the run (timejerk.limits resolved them once)
         certificate = ctl.controller_knots(result, args.knot_rate)
     except (ValueError, _core.Error) as error:
@@ -230,7 +255,7 @@ def run(args: argparse.Namespace) -> int:
     if not checked.within_limits or certificate is None:
         found = violations(checked, result.trajectory.task) or ["controller certificate"]
         return fail("retime", f"the trajectory fails a check ({'; '.join(found)}); nothing written")
-    return _export(args, result, formats) if formats else 0
+    return _export(args, result, formats, checked, certificate) if formats else 0
 
 
 def robot_task(robot: _core.Robot | None) -> Any:

@@ -48,12 +48,14 @@ from typing import Any
 import numpy as np
 
 from timejerk import _core
-from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, trajectory_of, check, check_rate,
+from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, check, check_rate, held,
+                                     trajectory_of,
                        violations)
 from timejerk.errors import shown
 from timejerk.io.files import atomic_write_set, check_folder, loads_json, output_folder, read_text
 from timejerk.io import ros
 from timejerk.taskfile import dump_task, parse_task_file
+from timejerk.io.values import limit_array, number, real_array
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -310,13 +312,18 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
                formats: Iterable[str] = ("csv", "json", "urscript"), rate_hz: float = 500.0,
                period: float | None = None, task_toml: str | None = None,
                knot_rate: float | None = None, storage: str = "mcap",
-               inputs: Iterable[str | pathlib.Path] = ()) -> ExportReport:
+               inputs: Iterable[str | pathlib.Path] = (),
+               checked: _core.TrajectoryCheck | None = None,
+               certificate: Any = None) -> ExportReport:
     """One check, then ``directory/stem.csv``, ``.json``, ``.script``, ``.yaml`` and the rosbag2
     directory ``stem_bag`` (storage "mcap" or "sqlite3") for the given formats; the YAML and
     the bag carry the same controller knots (from knot_rate [Hz] when given). Every setting is
     checked before the first byte is written, and the files appear together or not at all (a
     failed run leaves the previous ones untouched). ValueError when an output would replace
-    one of `inputs` (the files the run read)."""
+    one of `inputs` (the files the run read). checked: the trajectory's check when the caller
+    made it already (checked once per run; held to the same verdict). certificate: likewise
+    the ``controller.controller_knots`` certificate of the YAML's and bag's knots (refined once
+    per run; held to within limits, quintic knots spanning the trajectory)."""
     formats = list(dict.fromkeys(formats))
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
@@ -336,7 +343,7 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         ros.check_knot_rate(trajectory, knot_rate, "knot_rate")
     files = {fmt: check_folder(directory) / f"{stem}{FORMATS[fmt]}" for fmt in formats}
     _not_inputs(files.values(), inputs)
-    checked = check(trajectory)
+    checked = check(trajectory) if checked is None else held(trajectory, checked)
     chunks: dict[str, Any] = {}
     for fmt in formats:
         if fmt == "csv":
@@ -346,7 +353,8 @@ def export_all(x: Any, directory: str | pathlib.Path, stem: str,
         elif fmt == "urscript":
             chunks[fmt] = _urscript_chunks(trajectory, period, LOOKAHEAD_TIME, GAIN)
     if ros_formats:  # a ROS 2 JointTrajectory, knots for the controller (one set for both)
-        text, ros_report = ros.yaml_text(trajectory, knot_rate)
+        text, ros_report = ros.yaml_text(trajectory, knot_rate, checked=checked,
+                                         certificate=certificate)
         for fmt in ros_formats:
             samples[fmt] = len(ros_report.controller.knots)
         chunks["yaml"] = [text]
@@ -380,10 +388,20 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         space, limits = meta["joint_space"], meta["limits"]
         name = meta.get("robot")
         robot = getattr(_core.Robot, name)() if name in CB_SERIES + E_SERIES[:4] else None
+        if not isinstance(limits, dict):
+            raise TypeError("'limits'")
+        n = record.waypoints.shape[1]
+        # every number through the one reader (key path in the message), as retime reads them
+        bounds = {key: None if key == "jmax" and limits[key] is None else
+                  limit_array(limits[key], f"{where}: limits.{key}", n)
+                  for key in ("vmax", "amax", "jmax")}
+        weights = {key: number(space[key], f"{where}: joint_space.{key}", nonnegative=True)
+                   for key in ("a", "b")}
+        step = number(space["max_joint_step"], f"{where}: joint_space.max_joint_step",
+                      positive=True, unit="rad")
         task = _core.Task.from_joint_path(
-            record.waypoints, robot, list(meta["joint_names"]), vmax=limits["vmax"],
-            amax=limits["amax"], jmax=limits["jmax"], a=space["a"], b=space["b"],
-            degree=record.degree, max_joint_step=space["max_joint_step"])
+            record.waypoints, robot, list(meta["joint_names"]), **bounds, **weights,
+            degree=record.degree, max_joint_step=step)
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None
@@ -419,12 +437,13 @@ def read_trajectory_json(path: str | pathlib.Path) -> TrajectoryRecord:
     if record.get("format_version") != JSON_FORMAT_VERSION:
         raise ValueError(f"{path}: format_version must be {JSON_FORMAT_VERSION}, got "
                          f"{record.get('format_version')!r}")
-    try:
-        waypoints = np.asarray(record["waypoints"], dtype=float)
-        dt = np.asarray(record["dt"], dtype=float)
-        degree = record["degree"]
-    except (KeyError, TypeError, ValueError) as error:
-        raise ValueError(f"{path}: missing or malformed field {error}") from None
+    missing = [key for key in ("waypoints", "dt", "degree") if key not in record]
+    if missing:
+        raise ValueError(f"{path}: missing or malformed field {missing[0]!r}")
+    # every number through the one reader: finite, within float range, no booleans
+    waypoints = real_array(record["waypoints"], f"{path}: waypoints")
+    dt = real_array(record["dt"], f"{path}: dt")
+    degree = record["degree"]
     if isinstance(degree, bool) or not isinstance(degree, int):
         raise ValueError(f"{path}: degree must be an integer (3, 5 or 7), got {degree!r}")
     if waypoints.ndim != 2 or dt.ndim != 1 or len(waypoints) != len(dt) + 1:

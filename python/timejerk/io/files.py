@@ -40,7 +40,7 @@ import tomllib
 from collections.abc import Iterator, Sequence
 from typing import IO, Any
 
-from timejerk.errors import shown  # noqa: F401  (the message formatter, also imported from here)
+from timejerk.errors import MAX_SHOWN, shown  # noqa: F401  (the message formatter, also imported from here)
 
 MAX_TEXT_BYTES = 16 * 1024 * 1024  # [B] task files (a few kB); callers may pass more
 MAX_DEPTH = 64                     # arrays/tables: the task file needs 4, a JSON record 3
@@ -185,12 +185,10 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
             mode = _file_mode()
             for target in targets:
                 if os.path.abspath(target) in directory_targets:
-                    scratch = pathlib.Path(tempfile.mkdtemp(prefix=f".{target.name}.",
-                                                            suffix=".tmp", dir=target.parent))
+                    scratch = pathlib.Path(_scratch(tempfile.mkdtemp, target))
                     temporaries.append((scratch, scratch / target.name))
                     continue
-                fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                                            dir=target.parent)
+                fd, name = _scratch(tempfile.mkstemp, target)
                 if os.path.abspath(target) in binary_targets:
                     stream: IO[Any] = os.fdopen(fd, "wb")
                 else:
@@ -224,6 +222,15 @@ def atomic_write_set(paths: Sequence[str | os.PathLike[str]], encoding: str = "u
                         stream.close()
                     with contextlib.suppress(OSError):
                         temporary.unlink()
+
+
+def _scratch(make: Any, target: pathlib.Path) -> Any:
+    """make(...) of a temporary beside `target`; its OSError names the target (a read-only
+    folder), not the temporary name the user never chose."""
+    try:
+        return make(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    except OSError as error:
+        raise OSError(error.errno, f"cannot write {target}: {error.strerror}") from None
 
 
 def _replace_all(pairs: Sequence[tuple[pathlib.Path, pathlib.Path]]) -> None:
