@@ -27,6 +27,8 @@ void bind_sqp(py::module_& m) {
       .value("ccsaq", SqpAlgorithm::ccsaq, "NLOPT_LD_CCSAQ: conservative quadratic approximations.")
       .value("auglag_lbfgs", SqpAlgorithm::auglag_lbfgs,
              "NLOPT_AUGLAG with NLOPT_LD_LBFGS subproblems (fastest on Task.paper()).")
+      .value("lagrangian", SqpAlgorithm::lagrangian,
+             "Our augmented Lagrangian, O(N) per iteration (dense paths; time alone).")
       .value("automatic", SqpAlgorithm::automatic,
              "Default: auglag_lbfgs when b > 0, slsqp for time alone (b = 0).")
       .finalize();

@@ -19,6 +19,7 @@ struct ObjectiveWorkspace {
   std::vector<MaxAbsResult> maxima;
   SplineAdjoint adjoint;  // the gradient path only
   std::vector<int> columns;
+  std::vector<SegmentPeak> peaks;  // penalized_limits: the located peak of each row
   RowMatrixXd gradients;
 };
 

@@ -1,5 +1,7 @@
 #include "timejerk/optimize/sqp.hpp"
 
+#include "lagrangian.hpp"
+
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/interrupt.hpp"
 #include "timejerk/common/validate.hpp"
@@ -136,7 +138,8 @@ void validate(const SqpOptions& o) {
     argument_error("gradient_fraction", "", "must be in [0, 1], got ", o.gradient_fraction);
   switch (o.algorithm) {
     case SqpAlgorithm::slsqp: case SqpAlgorithm::mma: case SqpAlgorithm::ccsaq:
-    case SqpAlgorithm::auglag_lbfgs: case SqpAlgorithm::automatic: break;
+    case SqpAlgorithm::auglag_lbfgs: case SqpAlgorithm::lagrangian:
+    case SqpAlgorithm::automatic: break;
     default: argument_error("algorithm", "", "must be an SqpAlgorithm, got ", static_cast<int>(o.algorithm));
   }
 }
@@ -147,6 +150,10 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   const int N = objective.dimension();
   require_size(start, N, "start");
   require_positive(start, "start");
+  SqpAlgorithm algorithm = options.algorithm;
+  if (algorithm == SqpAlgorithm::automatic)
+    algorithm = objective.b() > 0.0 ? SqpAlgorithm::auglag_lbfgs : SqpAlgorithm::slsqp;
+  if (algorithm == SqpAlgorithm::lagrangian) return lagrangian_minimize(objective, start, options);
   SqpResult result;
   Problem P;
   P.objective = &objective;
@@ -165,9 +172,6 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   P.scale = std::max(std::abs(P.e.fitness), 1e-300);
   P.cached = true;
 
-  SqpAlgorithm algorithm = options.algorithm;
-  if (algorithm == SqpAlgorithm::automatic)
-    algorithm = objective.b() > 0.0 ? SqpAlgorithm::auglag_lbfgs : SqpAlgorithm::slsqp;
   result.algorithm = algorithm;
   nlopt::opt opt(algorithm_of(algorithm), static_cast<unsigned>(N));
   if (algorithm == SqpAlgorithm::auglag_lbfgs) {

@@ -280,12 +280,12 @@ void SplineAdjoint::begin(const std::vector<int>& joints) {
   direct_.setZero(N_, C);
 }
 
-void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak) {
+void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak, double weight) {
   const Tables& t = tables(k_);
   const Eigen::MatrixXd& M = t.mono[peak.derivative];
   const int nc = static_cast<int>(M.rows());
   const int P = 2 * m_ + 2, j = peak.segment, d = peak.derivative;
-  const double sign = peak.value >= 0.0 ? 1.0 : -1.0;
+  const double sign = peak.value >= 0.0 ? weight : -weight;
   double direct = 0.0;
   for (int e = 0; e < P; ++e) {
     const double a = horner(M.col(e).data(), nc, peak.s);  // H_e^(d)(s*)
@@ -298,7 +298,11 @@ void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak) {
   direct_(j, column) += direct;
 }
 
-void SplineAdjoint::seed_jerk_integrals() {
+void SplineAdjoint::seed_jerk_integrals(const double* weights) {
+  if (weights) {
+    seed_weighted_jerk(weights);
+    return;
+  }
   const int C = static_cast<int>(joints_.size());
   const int n = n_, m = m_, P = P_;
   const double* ju_all = jerk_u_.data();
@@ -316,6 +320,25 @@ void SplineAdjoint::seed_jerk_integrals() {
     const double* jh = jh_all + static_cast<std::size_t>(j) * n;
     double* d = direct + static_cast<std::size_t>(j) * C;
     for (int p = 0; p < n; ++p) d[p] += jh[p];
+  }
+}
+
+// seed_jerk_integrals with per-joint weights (a separate loop: the unweighted one stays
+// bit-identical to its history).
+void SplineAdjoint::seed_weighted_jerk(const double* weights) {
+  const int C = static_cast<int>(joints_.size());
+  const int n = n_, m = m_, P = P_;
+  for (int j = 0; j < N_; ++j) {
+    for (int e = 1; e < P; ++e) {
+      if (e == m + 1) continue;
+      const int r = e <= m ? j * m + e - 1 : (j + 1) * m + (e - m - 2);
+      const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P + e) * n;
+      double* l = lambda_.data() + static_cast<std::size_t>(r) * C;
+      for (int p = 0; p < n; ++p) l[p] += weights[p] * ju[p];
+    }
+    const double* jh = jerk_h_.data() + static_cast<std::size_t>(j) * n;
+    double* d = direct_.data() + static_cast<std::size_t>(j) * C;
+    for (int p = 0; p < n; ++p) d[p] += weights[p] * jh[p];
   }
 }
 

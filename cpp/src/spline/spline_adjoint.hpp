@@ -41,11 +41,12 @@ class SplineAdjoint {
 
   /// Starts `columns` functions; column c belongs to joint joints[c].
   void begin(const std::vector<int>& joints);
-  /// Column c is |value| at the peak.
-  void seed_peak(int column, const SegmentPeak& peak);
-  /// Columns 0..n-1 (which must belong to joints 0..n-1) are the jerk integrals
-  /// int_0^T (q_p''')^2 dt of their joints [rad^2/s^5].
-  void seed_jerk_integrals();
+  /// Column c gains weight x |value| at the peak (columns are sums of weighted functions of
+  /// their joint: one solve serves a whole weighted sum).
+  void seed_peak(int column, const SegmentPeak& peak, double weight = 1.0);
+  /// Columns 0..n-1 (which must belong to joints 0..n-1) gain the jerk integrals
+  /// int_0^T (q_p''')^2 dt of their joints [rad^2/s^5], times weights[p] (nullptr: 1).
+  void seed_jerk_integrals(const double* weights = nullptr);
   /// Solves the adjoint systems and writes d column / d dt_i to out[c * N + i] ((C, N)
   /// row-major).
   void finish(double* out);
@@ -59,6 +60,7 @@ class SplineAdjoint {
   template <int M, int NJ>
   void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
   void contract(int C);
+  void seed_weighted_jerk(const double* weights);
   template <int M, int NJ>
   void contract_grouped(int C);
   double hp(int segment, int e) const { return hpow_[segment * kSpan + e + kOffset]; }

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <optional>
 
 namespace timejerk {
@@ -60,6 +61,26 @@ struct LimitConstraintOptions {
   bool per_joint = false;  ///< one row per (x, j, p) instead of per (x, j)
 };
 
+/// A penalty of the limit constraints for TimeJerkObjective::penalized_limits: given the
+/// constraint values c (count,) [-] it returns P(c) and writes weights = dP/dc (count,). The
+/// augmented Lagrangian's PHR term, a log barrier or a plain multiplier sum w . c all fit.
+using LimitPenalty = std::function<double(const Eigen::VectorXd& c, Eigen::VectorXd& weights)>;
+
+/// The value and gradient of L(dt) = fitness(dt) + P(c(dt)) (TimeJerkObjective::
+/// penalized_limits); O(N) memory: no Jacobian is formed.
+struct PenalizedLimits {
+  double value = 0.0;           ///< fitness + P(c)
+  double penalty = 0.0;         ///< P(c)
+  Eigen::VectorXd gradient;     ///< (N,) dL/ddt_i [1/s]
+  /// (count,) c per (quantity x, segment j, joint p), row (x * N + j) * n + p: the located peak
+  /// of |q_p^(x)| on segment j over its limit, minus 1 (as LimitConstraints with per_joint).
+  /// Rows whose hull ratio is below the fraction hold the hull ratio - 1 (an upper bound) and
+  /// carry no gradient: their weight is ignored.
+  Eigen::VectorXd constraints;
+  Eigen::VectorXd weights;      ///< (count,) dP/dc as the penalty returned it
+  int located = 0;              ///< rows whose peak was located
+};
+
 /// evaluate() for M rows of dt at once: row r of every array belongs to X.row(r).
 struct EvaluationBatch {
   Eigen::VectorXd total_time, jerk, fitness, violation;                 ///< (M,)
@@ -97,6 +118,16 @@ class TimeJerkObjective {
   void limit_constraints(const Eigen::Ref<const Eigen::VectorXd>& dt,
                          const LimitConstraintOptions& options, Evaluation& out,
                          LimitConstraints& constraints) const;
+
+  /// evaluate(dt) into `out` (certified maxima; no gradient fields) and L = fitness + P(c) with
+  /// its exact gradient into `result`, where c are the per-joint segment peaks of the limited
+  /// quantities (PenalizedLimits::constraints) and P = penalty(c). The gradient of the whole
+  /// sum comes from one adjoint solve with n right-hand sides, each joint's peaks and jerk
+  /// integral seeded with their weights: O(N) time and memory per call (3 N n peak rows at most;
+  /// rows below `fraction` of their limit are not located). Thread-safe like evaluate().
+  void penalized_limits(const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                        const LimitPenalty& penalty, Evaluation& out,
+                        PenalizedLimits& result) const;
 
   /// Number of limited quantities (2, or 3 with jmax) and rows of limit_constraints().
   int limited_quantities() const { return jmax_ ? 3 : 2; }

@@ -32,6 +32,12 @@ enum class SqpAlgorithm {
   /// optimum in ~1.5x its evaluations but ~6x faster (SLSQP's dense QP over the 2N constraint
   /// rows costs ~1.5 ms per iteration at N = 100; benchmarks/README.md).
   auglag_lbfgs,
+  /// Our augmented Lagrangian (not NLopt's AUGLAG): O(N) time and memory per iteration, for
+  /// dense paths. Starts scaled onto the limits (for time alone also a forward-backward pass
+  /// over the knots and a per-interval tightening), then the PHR augmented Lagrangian of the
+  /// per-(quantity, segment, joint) peaks with NLopt's L-BFGS on the subproblems, the gradient
+  /// of the whole Lagrangian from one weighted adjoint solve (no constraint Jacobian).
+  lagrangian,
   /// The default: auglag_lbfgs when the fitness weighs the jerk (b > 0); slsqp for time alone
   /// (b = 0), where the objective is linear, every limit binds, and AUGLAG's penalty
   /// subproblems stall far from the optimum (8.45 s against SLSQP's 5.40 s on Task.paper()).

@@ -1,0 +1,162 @@
+"""The O(N) augmented-Lagrangian engine (SqpAlgorithm.lagrangian) on dense joint paths, beside
+TOPP-RA in the same run.
+
+1. One smooth 6-joint path (tests/python/reference.py's synthetic_waypoints) sampled at M = 100, 1000,
+   10000 waypoints, time alone (a = 1, b = 0), vmax 1 rad/s, amax 2 rad/s^2. TOPP-RA (toppra,
+   `TOPPRA` + `ParametrizeConstAccel`, a cubic spline through the same waypoints over their
+   normalised chord length, grid 4M intervals capped at 20000) is timed with its Python driver
+   (interpolator, constraints, solve, trajectory). timejerk's wall time includes building the
+   objective. Each solve runs in a fresh child process, which reports its peak RSS growth
+   (ru_maxrss) during the solve, for memory against M.
+2. The same paths with a binding jerk limit (half the certified max jerk of the unlimited
+   result's largest joint, at most 20 rad/s^3): certified, and its wall time against the
+   unlimited case.
+3. Task.paper(): the sqp planner (a = 0.9, b = 0.1) with the default `automatic` and with
+   `lagrangian`; time alone on its waypoints with `lagrangian` beside TOPP-RA; pareto 20 points.
+
+Usage: python benchmarks/bench_dense.py [--quick]   (--quick: M = 100 and 1000 only)
+"""
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+
+CHILD = r"""
+import json, logging, resource, sys, time
+import numpy as np
+import timejerk as tj
+from timejerk import _core
+def synthetic_waypoints(intervals, dof=6):
+    # tests/python/reference.py's smooth rest-to-rest path (benchmarks/cpp/bench_objective.cpp)
+    A = np.array([1.5, -1.0, 2.0, -0.5, 1.0, -2.0])
+    tau = np.arange(intervals + 1)[:, None] / intervals
+    p = np.arange(dof)[None, :]
+    sigma = tau - np.sin(2 * np.pi * tau) / (2 * np.pi)
+    bump = np.sin(np.pi * tau) ** 2
+    return (0.1 * p + A[p % 6] * sigma
+            + (0.5 + 0.05 * (p % 6)) * bump * np.sin((p + 4) * np.pi * tau + 0.3 * p))
+kind, m, jmax = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
+q = synthetic_waypoints(m - 1, 6)
+vmax, amax = np.full(6, 1.0), np.full(6, 2.0)
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+if kind == "toppra":
+    import toppra, toppra.algorithm, toppra.constraint
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    start = time.perf_counter()
+    chord = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(q, axis=0)).max(axis=1))])
+    path = toppra.SplineInterpolator(chord / chord[-1], q)
+    grid = np.linspace(0.0, 1.0, min(4 * m, 20000) + 1)
+    inst = toppra.algorithm.TOPPRA(
+        [toppra.constraint.JointVelocityConstraint(np.column_stack([-vmax, vmax])),
+         toppra.constraint.JointAccelerationConstraint(np.column_stack([-amax, amax]))],
+        path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
+    traj = inst.compute_trajectory()
+    wall = time.perf_counter() - start
+    out = {"T": float(traj.duration), "wall": wall, "feasible": True, "jerk": 0.0}
+else:
+    start = time.perf_counter()
+    obj = _core.TimeJerkObjective(q, vmax, amax, None if jmax <= 0 else np.full(6, jmax),
+                                  a=1.0, b=0.0)
+    dt0 = np.full(m - 1, 1.0 / (m - 1))
+    opts = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian, max_evaluations=3000)
+    r = _core.sqp_minimize(obj, dt0, opts)
+    wall = time.perf_counter() - start
+    ev = r.evaluation
+    out = {"T": float(ev.total_time), "wall": wall, "feasible": bool(r.feasible),
+           "jerk": float(ev.max_jerk.max()), "evaluations": r.evaluations,
+           "status": str(r.status.name), "ratio": float(max((ev.max_velocity / vmax).max(),
+                                                          (ev.max_acceleration / amax).max()))}
+out["rss_mb"] = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024.0
+print(json.dumps(out))
+"""
+
+
+def child(kind: str, m: int, jmax: float = 0.0) -> dict:
+    done = subprocess.run([sys.executable, "-c", CHILD, kind, str(m), str(jmax)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{kind} M = {m} failed:\n{done.stderr}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def dense(ms) -> None:
+    print("1-2. Smooth 6-joint path, M waypoints, time alone (vmax 1, amax 2)")
+    print(f"{'M':>6} {'TOPP-RA T':>10} {'wall':>8} {'RSS MB':>7} | {'lagrangian T':>12} "
+          f"{'T/TOPP-RA':>9} {'wall':>8} {'wall/TOPP':>9} {'evals':>6} {'RSS MB':>7} | "
+          f"{'jmax':>6} {'T':>8} {'wall':>8} {'x unlim.':>8} {'cert.':>5}")
+    durations = {}
+    for m in ms:
+        ref = child("toppra", m)
+        ours = child("lagrangian", m)
+        jmax = min(20.0, 0.5 * ours["jerk"])
+        jerk = child("lagrangian", m, jmax)
+        durations[m] = ours["T"]
+        print(f"{m:6d} {ref['T']:10.4f} {ref['wall']:7.3f}s {ref['rss_mb']:7.1f} | "
+              f"{ours['T']:12.4f} {ours['T'] / ref['T']:9.4f} {ours['wall']:7.3f}s "
+              f"{ours['wall'] / ref['wall']:9.2f} {ours['evaluations']:6d} {ours['rss_mb']:7.1f}"
+              f" | {jmax:6.2f} {jerk['T']:8.4f} {jerk['wall']:7.3f}s "
+              f"{jerk['wall'] / ours['wall']:8.2f} {'yes' if jerk['feasible'] else 'NO':>5}")
+    if 1000 in durations and 10000 in durations:
+        change = abs(durations[10000] / durations[1000] - 1.0)
+        print(f"duration change M = 1000 -> 10000: {100 * change:.3f} %")
+
+
+def paper() -> None:
+    import logging
+
+    import numpy as np
+    import toppra
+    import toppra.algorithm
+    import toppra.constraint
+
+    import timejerk as tj
+    from timejerk import _core
+
+    print("\n3. Task.paper()")
+    task = tj.Task.paper()
+    for name, algorithm in (("automatic", _core.SqpAlgorithm.automatic),
+                            ("lagrangian", _core.SqpAlgorithm.lagrangian)):
+        start = time.perf_counter()
+        r = tj.optimize(task, "sqp", sqp=_core.SqpOptions(algorithm=algorithm))
+        wall = time.perf_counter() - start
+        print(f"sqp {name:11} fitness {r.fitness:.5f}  wall {wall * 1e3:7.1f} ms  "
+              f"evaluations {r.sqp.evaluations}  feasible {r.feasible}")
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    q = task.waypoints
+    start = time.perf_counter()
+    chord = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(q, axis=0)).max(axis=1))])
+    inst = toppra.algorithm.TOPPRA(
+        [toppra.constraint.JointVelocityConstraint(np.column_stack([-task.vmax, task.vmax])),
+         toppra.constraint.JointAccelerationConstraint(np.column_stack([-task.amax, task.amax]))],
+        toppra.SplineInterpolator(chord / chord[-1], q), parametrizer="ParametrizeConstAccel")
+    t_ref = inst.compute_trajectory().duration
+    wall_ref = time.perf_counter() - start
+    start = time.perf_counter()
+    obj = _core.TimeJerkObjective(q, task.vmax, task.amax, a=1.0, b=0.0)
+    r = _core.sqp_minimize(obj, np.full(task.intervals, task.uniform_dt()[0])
+                           if hasattr(task, "uniform_dt") else np.full(task.intervals, 0.1),
+                           _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian))
+    wall = time.perf_counter() - start
+    print(f"time alone on its waypoints: TOPP-RA {t_ref:.4f} s in {wall_ref * 1e3:.1f} ms; "
+          f"lagrangian {r.evaluation.total_time:.4f} s = {r.evaluation.total_time / t_ref:.4f}x "
+          f"in {wall * 1e3:.1f} ms, certified {r.feasible}")
+    start = time.perf_counter()
+    front = tj.pareto(task, points=20)
+    wall = time.perf_counter() - start
+    print(f"pareto 20 points: {wall:.3f} s ({len(front)} points)")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--skip-paper", action="store_true")
+    args = parser.parse_args()
+    dense((100, 1000) if args.quick else (100, 1000, 10000))
+    if not args.skip_paper:
+        paper()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,422 @@
+// The augmented-Lagrangian engine (SqpAlgorithm::lagrangian): every iteration costs O(N) time
+// and memory in the number of intervals N.
+//
+//   1. Start. The given start, scaled uniformly onto the limits (a uniform time scale s scales
+//      the spline exactly: |q'| by 1/s, |q''| by 1/s^2, |q'''| by 1/s^3, and the fitness knows
+//      T and J in closed form), and for time alone (b = 0) also a forward-backward pass over
+//      the knots (TOPP on the knot polyline), scaled the same way; the better is kept.
+//   2. Time alone only: tightening. Each interval is scaled by its own largest peak ratio
+//      (peak / limit)^(1/d) over its joints and limited quantities (a Jacobi fixed point of
+//      "every interval touches a limit", which the time-optimal timing satisfies), damped, then
+//      the whole dt is scaled back onto the certified limits; a step is kept only if the
+//      certified duration drops.
+//   3. Polish: the PHR augmented Lagrangian of the per-(quantity, segment, joint) constraints
+//      c + margin <= 0, c = peak / limit - 1, minimised by NLopt's L-BFGS (bound constrained,
+//      in z = log(dt / reference)) with the gradient of the whole Lagrangian from one adjoint
+//      solve (TimeJerkObjective::penalized_limits); multipliers updated, the penalty raised
+//      when the violation does not fall. Each subproblem's end point is scaled onto the limits
+//      and certified.
+// Acceptance is by the certified bounds only, as in the NLopt engines: the result is the best
+// certified-feasible point evaluated, whatever phase produced it.
+#include "lagrangian.hpp"
+
+#include "timejerk/common/errors.hpp"
+#include "timejerk/common/interrupt.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+namespace timejerk {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Uniform scales land this far inside the limits: the certified bounds are at most 1e-6
+// relative above the true maxima, so 3e-6 keeps the scaled point certified feasible.
+constexpr double kScalePad = 3e-6;
+constexpr int kInnerEvaluations = 40;  // per augmented-Lagrangian subproblem
+
+struct Budget {};  // thrown when max_evaluations or max_time is reached
+
+struct Run {
+  const TimeJerkObjective& objective;
+  const SqpOptions& options;
+  SqpResult& result;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  double best = kInf, least_violation = kInf;
+  bool out_of_budget = false;
+  Evaluation e;
+  PenalizedLimits pl;
+
+  void check_budget() {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (result.evaluations >= options.max_evaluations ||
+        (options.max_time > 0.0 && elapsed >= options.max_time)) {
+      out_of_budget = true;
+      throw Budget{};
+    }
+    poll_interrupt();
+  }
+
+  // One evaluation of the certified objective and the penalized limits at dt, tracked.
+  void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty) {
+    check_budget();
+    objective.penalized_limits(dt, fraction, penalty, e, pl);
+    ++result.evaluations;
+    if (e.feasible && e.fitness < best) {
+      best = e.fitness;
+      keep(dt);
+    } else if (!std::isfinite(best) && e.violation < least_violation) {
+      least_violation = e.violation;
+      keep(dt);
+    }
+    result.history.push_back({result.evaluations, e.fitness, e.violation, best});
+  }
+
+  void keep(const Eigen::VectorXd& dt) {
+    result.dt = dt;
+    result.evaluation = e;
+    result.feasible = e.feasible;
+  }
+
+  // The uniform factor s that puts the certified maxima of e on their limits (s < 1 shrinks).
+  double limit_scale() const {
+    double s = 0.0;
+    const int n = objective.dof();
+    for (int p = 0; p < n; ++p) {
+      s = std::max(s, e.max_velocity[p] / objective.vmax()[p]);
+      s = std::max(s, std::sqrt(e.max_acceleration[p] / objective.amax()[p]));
+      if (objective.jmax()) s = std::max(s, std::cbrt(e.max_jerk[p] / (*objective.jmax())[p]));
+    }
+    return s * (1.0 + kScalePad);
+  }
+
+  // dt (evaluated last, e holds its maxima) scaled onto the limits and evaluated; for b > 0 the
+  // scale only grows (shrinking trades J for T, which the polish decides).
+  Eigen::VectorXd scaled(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& none) {
+    double s = limit_scale();
+    if (objective.b() > 0.0 && e.feasible) s = std::max(s, 1.0);
+    if (!(s > 0.0) || !std::isfinite(s)) return dt;
+    Eigen::VectorXd out = dt * s;
+    evaluate(out, fraction, none);
+    for (int retry = 0; retry < 3 && !e.feasible; ++retry) {  // round-off at the limit
+      out *= 1.0 + 1e-5;
+      evaluate(out, fraction, none);
+    }
+    return out;
+  }
+};
+
+// Phase 2: per-interval tightening for time alone; `x` certified feasible. A damped Jacobi
+// iteration y <- y * rho^gamma, rho_j the largest (peak / limit)^(1/d) of interval j over its
+// joints and limited quantities, towards "every interval touches a limit" (which the
+// time-optimal timing satisfies). Each iterate is judged by its duration after the uniform
+// scale onto the certified limits, s T(y) (exact: time scaling is exact), one evaluation per
+// iterate; the iteration is not monotone, so the best iterate is kept and certified at the
+// end. Stops after `patience` iterates without a gain of 1e-6.
+Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
+                        double gamma, int patience) {
+  const TimeJerkObjective& obj = run.objective;
+  const int N = obj.dimension(), n = obj.dof(), Q = obj.limited_quantities();
+  const LimitPenalty none;
+  run.evaluate(x, fraction, none);
+  Eigen::VectorXd y = x, rho(N), smooth(N), best_y = x;
+  // Per-step factors within [0.8, 1.25] and half the log-ratio from the neighbours: on the
+  // 6-joint M = 1000 path of benchmarks/bench_dense.py these reach 1.023x TOPP-RA after the
+  // polish where unsmoothed steps in [0.5, 2] stop at 1.054x.
+  constexpr double kClampLo = 0.8, smoothing = 0.5;
+  double best = run.limit_scale() * run.e.total_time;
+  int since = 0;
+  for (int it = 0; it < iterations && since < patience; ++it) {
+    const Eigen::VectorXd& c = run.pl.constraints;
+    for (int j = 0; j < N; ++j) {
+      double r = 0.0;
+      for (int q = 0; q < Q; ++q)
+        for (int p = 0; p < n; ++p) {
+          const double ratio =
+              std::max(1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p], 0.0);
+          r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
+        }
+      rho[j] = std::log(std::clamp(r, kClampLo, 1.0 / kClampLo));
+    }
+    // Smoothed over neighbours (1/4, 1/2, 1/4 in log): an interval's peak also depends on its
+    // neighbours' lengths, and the odd-even mode of the plain Jacobi step does not settle.
+    for (int j = 0; j < N; ++j) {
+      const double l = rho[std::max(j - 1, 0)], r = rho[std::min(j + 1, N - 1)];
+      smooth[j] = std::exp(gamma * (smoothing * 0.5 * (l + r) + (1.0 - smoothing) * rho[j]));
+    }
+    y = y.cwiseProduct(smooth);
+    run.evaluate(y, fraction, none);
+    const double fy = run.limit_scale() * run.e.total_time;
+    if (fy < best * (1.0 - 1e-6)) {
+      since = 0;
+    } else {
+      ++since;
+    }
+    if (fy < best) {
+      best = fy;
+      best_y = y;
+    }
+  }
+  run.evaluate(best_y, fraction, none);
+  return run.scaled(best_y, fraction, none);
+}
+
+// Phase 3 state: the PHR augmented Lagrangian and NLopt's L-BFGS on it.
+struct Polish {
+  Run* run = nullptr;
+  double reference = 1.0, scale = 1.0, mu = 1.0, margin = 0.0, fraction = 0.5;
+  Eigen::VectorXd lambda, dt;
+  std::exception_ptr error;
+  LimitPenalty penalty;
+
+  Polish() {
+    penalty = [this](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+      double value = 0.0;
+      if (lambda.size() != c.size()) lambda.setZero(c.size());
+      for (Eigen::Index m = 0; m < c.size(); ++m) {
+        const double g = c[m] + margin, t = lambda[m] + mu * g;
+        if (t > 0.0) {
+          value += lambda[m] * g + 0.5 * mu * g * g;
+          w[m] = scale * t;
+        } else {
+          value -= 0.5 * lambda[m] * lambda[m] / mu;
+        }
+      }
+      return scale * value;
+    };
+  }
+};
+
+double polish_callback(unsigned n, const double* x, double* grad, void* data) {
+  auto& P = *static_cast<Polish*>(data);
+  try {
+    for (unsigned i = 0; i < n; ++i) P.dt[i] = P.reference * std::exp(x[i]);
+    P.run->evaluate(P.dt, P.fraction, P.penalty);
+    if (grad)
+      for (unsigned i = 0; i < n; ++i) grad[i] = P.run->pl.gradient[i] * P.dt[i] / P.scale;
+    return P.run->pl.value / P.scale;
+  } catch (...) {
+    P.error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
+  const Eigen::MatrixXd& q = objective.waypoints();
+  const int N = objective.dimension(), n = objective.dof();
+  const Eigen::VectorXd &vmax = objective.vmax(), &amax = objective.amax();
+  // Knot arc lengths (Euclidean chords) and finite-difference path derivatives q'(s), q''(s).
+  Eigen::VectorXd s(N + 1), ds(N);
+  s[0] = 0.0;
+  for (int i = 0; i < N; ++i) {
+    ds[i] = std::max((q.row(i + 1) - q.row(i)).norm(), 1e-12);
+    s[i + 1] = s[i] + ds[i];
+  }
+  Eigen::MatrixXd d1(N + 1, n), d2(N + 1, n);
+  for (int i = 0; i <= N; ++i) {
+    const int a = std::max(i - 1, 0), b = std::min(i + 1, N);
+    d1.row(i) = (q.row(b) - q.row(a)) / (s[b] - s[a]);
+    if (i > 0 && i < N) {
+      const Eigen::RowVectorXd fwd = (q.row(i + 1) - q.row(i)) / ds[i];
+      const Eigen::RowVectorXd bwd = (q.row(i) - q.row(i - 1)) / ds[i - 1];
+      d2.row(i) = 2.0 * (fwd - bwd) / (ds[i] + ds[i - 1]);
+    } else {
+      d2.row(i).setZero();
+    }
+  }
+  // The admissible path accelerations u at knot i and squared speed x: [lo, hi] (lo > hi: x
+  // too high for the acceleration limits).
+  auto bounds = [&](int i, double x, double& lo, double& hi) {
+    lo = -kInf;
+    hi = kInf;
+    for (int p = 0; p < n; ++p) {
+      const double a = d1(i, p), b = d2(i, p) * x;
+      if (std::abs(a) < 1e-12) {
+        if (std::abs(b) > amax[p]) { lo = kInf; hi = -kInf; }
+        continue;
+      }
+      double u1 = (amax[p] - b) / a, u2 = (-amax[p] - b) / a;
+      if (u1 < u2) std::swap(u1, u2);
+      lo = std::max(lo, u2);
+      hi = std::min(hi, u1);
+    }
+  };
+  // Maximum velocity curve: the velocity limits, and the acceleration limits by bisection.
+  Eigen::VectorXd mvc(N + 1);
+  for (int i = 0; i <= N; ++i) {
+    double x = kInf;
+    for (int p = 0; p < n; ++p)
+      if (std::abs(d1(i, p)) > 1e-12) x = std::min(x, std::pow(vmax[p] / std::abs(d1(i, p)), 2));
+    double lo, hi;
+    if (!std::isfinite(x)) x = 1e12;
+    bounds(i, x, lo, hi);
+    if (lo > hi) {
+      double a = 0.0, b = x;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (a + b);
+        bounds(i, mid, lo, hi);
+        (lo <= hi ? a : b) = mid;
+      }
+      x = a;
+    }
+    mvc[i] = x;
+  }
+  mvc[0] = mvc[N] = 0.0;  // rest at both ends
+  Eigen::VectorXd x = mvc;
+  for (int i = 0; i < N; ++i) {  // forward: the fastest acceleration from x_i
+    double lo, hi;
+    bounds(i, x[i], lo, hi);
+    const double u = lo <= hi ? std::max(hi, 0.0) : 0.0;
+    x[i + 1] = std::min(x[i + 1], x[i] + 2.0 * ds[i] * u);
+  }
+  for (int i = N; i > 0; --i) {  // backward: the hardest braking into x_i
+    double lo, hi;
+    bounds(i, x[i], lo, hi);
+    const double u = lo <= hi ? std::min(lo, 0.0) : 0.0;
+    x[i - 1] = std::min(x[i - 1], x[i] - 2.0 * ds[i - 1] * u);
+  }
+  // A standing knot pair (no chord) or a stop gets no speed-based length: it takes the
+  // longest moving interval; lengths stay within 1e4 of each other (the spline system's
+  // conditioning).
+  Eigen::VectorXd dt(N);
+  const double tiny = 1e-9 * std::max(s[N], 1e-12);
+  double longest = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const double v = std::sqrt(std::max(x[i], 0.0)) + std::sqrt(std::max(x[i + 1], 0.0));
+    dt[i] = v > 0.0 && ds[i] > tiny ? 2.0 * ds[i] / v : kInf;
+    if (std::isfinite(dt[i])) longest = std::max(longest, dt[i]);
+  }
+  if (!(longest > 0.0)) longest = 1.0;
+  for (int i = 0; i < N; ++i) dt[i] = std::clamp(dt[i], 1e-4 * longest, longest);
+  return dt;
+}
+
+SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
+                              const Eigen::Ref<const Eigen::VectorXd>& start,
+                              const SqpOptions& options) {
+  const int N = objective.dimension();
+  SqpResult result;
+  result.algorithm = SqpAlgorithm::lagrangian;
+  Run run{objective, options, result};
+  const LimitPenalty none;
+  // Rows below 0.9 of their limit are not located (their PHR weight is zero unless their
+  // multiplier is large): half the cost per evaluation at M = 1000, the same result.
+  const double fraction = std::max(options.gradient_fraction, 0.9);
+  const bool time_alone = !(objective.b() > 0.0);
+  std::string stop;
+  bool converged = false;
+  try {
+    // 1. Starts, scaled onto the limits.
+    const double reference0 =
+        options.reference_interval > 0.0 ? options.reference_interval : start.mean();
+    Eigen::VectorXd x = start.cwiseMax(options.box_lo * reference0).cwiseMin(options.box_hi * reference0);
+    run.evaluate(x, fraction, none);
+    x = run.scaled(x, fraction, none);
+    double fx = run.e.feasible ? run.e.fitness : kInf;
+    if (time_alone) {
+      try {
+        Eigen::VectorXd y = forward_backward_start(objective);
+        run.evaluate(y, fraction, none);
+        y = run.scaled(y, fraction, none);
+        if (run.e.feasible && run.e.fitness < fx) {
+          x = y;
+          fx = run.e.fitness;
+        }
+      } catch (const Error&) {  // a spline the double precision cannot hold: skip this start
+      }
+      // 2. Tightening.
+      if (std::isfinite(fx)) x = tighten(run, x, fraction, 400, 1.0, 15);
+    }
+    if (result.feasible) x = result.dt;
+    // 3. Polish.
+    Polish P;
+    P.run = &run;
+    P.reference = x.mean();
+    P.scale = std::max(std::abs(run.best < kInf ? run.best : result.evaluation.fitness), 1e-300);
+    P.margin = options.margin;
+    P.fraction = fraction;
+    P.mu = 100.0 / N;  // multipliers ~ 1/N each (dT/dz_i = dt_i)
+    P.dt.resize(N);
+    P.lambda.setZero(static_cast<Eigen::Index>(objective.limited_quantities()) * N *
+                     objective.dof());
+    // The box is relative to the given reference interval, else to the scaled start (the
+    // given start may be far off the limits), and always holds the start.
+    const double box_reference = options.reference_interval > 0.0 ? reference0 : P.reference;
+    std::vector<double> z(N);
+    for (int i = 0; i < N; ++i) z[i] = std::log(x[i] / P.reference);
+    const double lo = std::min(std::log(options.box_lo * box_reference / P.reference),
+                               *std::min_element(z.begin(), z.end()));
+    const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
+                               *std::max_element(z.begin(), z.end()));
+    double previous_violation = kInf, previous_best = run.best;
+    for (int outer = 0; outer < 30; ++outer) {
+      nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
+      opt.set_lower_bounds(std::vector<double>(N, lo));
+      opt.set_upper_bounds(std::vector<double>(N, hi));
+      opt.set_min_objective(polish_callback, &P);
+      opt.set_ftol_rel(std::max(options.ftol_rel, 1e-12));
+      opt.set_xtol_rel(options.xtol_rel);
+      // Short subproblems: the multipliers, not the subproblem's last digits, carry the
+      // progress (the peaks switch between located maxima: L-BFGS creeps near the end).
+      opt.set_maxeval(kInnerEvaluations);
+      double f = 0.0;
+      try {
+        opt.optimize(z, f);
+      } catch (const nlopt::forced_stop&) {
+      } catch (const nlopt::roundoff_limited&) {
+      } catch (const std::runtime_error& err) {
+        stop = err.what();
+      }
+      if (P.error) std::rethrow_exception(P.error);
+      // The subproblem's end point: its constraints, then scaled onto the limits.
+      for (int i = 0; i < N; ++i) P.dt[i] = P.reference * std::exp(z[i]);
+      run.evaluate(P.dt, fraction, none);
+      const Eigen::VectorXd c = run.pl.constraints;
+      run.scaled(P.dt, fraction, none);
+      // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
+      double violation = 0.0;
+      for (Eigen::Index m = 0; m < c.size(); ++m) {
+        const double g = c[m] + P.margin;
+        violation = std::max(violation, std::abs(std::max(g, -P.lambda[m] / P.mu)));
+        P.lambda[m] = std::max(0.0, P.lambda[m] + P.mu * g);
+      }
+      const double gain = previous_best - run.best;
+      if (violation < 1e-6 && std::isfinite(run.best) &&
+          gain <= options.ftol_rel * std::abs(run.best)) {
+        converged = true;
+        break;
+      }
+      previous_best = run.best;
+      if (violation > 0.25 * previous_violation) P.mu *= 3.0;
+      previous_violation = violation;
+    }
+    if (!converged && stop.empty()) stop = "outer iterations exhausted";
+  } catch (const Budget&) {
+  }
+  if (!result.feasible) {
+    result.status = SqpStatus::infeasible;
+    result.message = concat("no certified-feasible point in ", result.evaluations,
+                            " evaluations; least violation ", result.evaluation.violation);
+  } else if (run.out_of_budget) {
+    result.status = SqpStatus::max_evaluations;
+    result.message = concat("stopped at ", result.evaluations, " evaluations");
+  } else if (converged) {
+    result.status = SqpStatus::converged;
+    result.message = concat("converged in ", result.evaluations, " evaluations");
+  } else {
+    result.status = SqpStatus::stalled;
+    result.message = concat("the solver stopped early (", stop, ") after ", result.evaluations,
+                            " evaluations; best feasible kept");
+  }
+  return result;
+}
+
+}  // namespace timejerk

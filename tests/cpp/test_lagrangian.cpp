@@ -1,0 +1,195 @@
+// TimeJerkObjective::penalized_limits (the gradient of fitness + a penalty of every per-joint
+// segment peak, one weighted adjoint solve) against central finite differences and against
+// limit_constraints' per-joint Jacobian; the lagrangian engine of sqp_minimize against SLSQP on
+// small problems, from several starts, certified, deterministic.
+#include "test_spline_support.hpp"
+#include "timejerk/objective/objective.hpp"
+#include "timejerk/optimize/sqp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+
+namespace {
+
+using timejerk::Evaluation;
+using timejerk::LimitConstraintOptions;
+using timejerk::LimitConstraints;
+using timejerk::PenalizedLimits;
+using timejerk::SqpAlgorithm;
+using timejerk::SqpOptions;
+using timejerk::SqpStatus;
+using timejerk::TimeJerkObjective;
+
+TimeJerkObjective problem(int N, int dof, int degree, bool jerk, double a = 0.9, double b = 0.1) {
+  std::optional<Eigen::VectorXd> jmax;
+  if (jerk) jmax = Eigen::VectorXd::Constant(dof, 8.0);
+  return TimeJerkObjective(timejerk::testing::synthetic_waypoints(N, dof),
+                           Eigen::VectorXd::Constant(dof, 1.0), Eigen::VectorXd::Constant(dof, 2.0),
+                           jmax, a, b, degree);
+}
+
+// A fixed linear penalty sum_m w_m c_m (random w >= 0 on every row).
+timejerk::LimitPenalty linear(const Eigen::VectorXd& w) {
+  return [w](const Eigen::VectorXd& c, Eigen::VectorXd& out) {
+    out = w;
+    return w.dot(c);
+  };
+}
+
+TEST(PenalizedLimits, GradientMatchesFiniteDifferences) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(0.5, 1.6), W(0.0, 1.0);
+  for (int degree : {3, 5, 7})
+    for (bool jerk : {false, true})
+      for (int trial = 0; trial < 3; ++trial) {
+        const int N = 9, dof = 3;
+        const TimeJerkObjective obj = problem(N, dof, degree, jerk);
+        Eigen::VectorXd dt(N);
+        for (int i = 0; i < N; ++i) dt[i] = 0.6 * U(rng);
+        const int count = obj.limited_quantities() * N * dof;
+        Eigen::VectorXd w(count);
+        for (int m = 0; m < count; ++m) w[m] = W(rng);
+        Evaluation e;
+        PenalizedLimits pl;
+        obj.penalized_limits(dt, 0.0, linear(w), e, pl);
+        ASSERT_EQ(pl.constraints.size(), count);
+        ASSERT_EQ(pl.located, count);
+        EXPECT_NEAR(pl.value, e.fitness + w.dot(pl.constraints), 1e-12 * std::abs(pl.value));
+        for (int i = 0; i < N; ++i) {
+          const double h = 1e-6 * dt[i];
+          Eigen::VectorXd up = dt, down = dt;
+          up[i] += h;
+          down[i] -= h;
+          PenalizedLimits a, b;
+          Evaluation ea, eb;
+          obj.penalized_limits(up, 0.0, linear(w), ea, a);
+          obj.penalized_limits(down, 0.0, linear(w), eb, b);
+          const double fd = (a.value - b.value) / (2 * h);
+          EXPECT_NEAR(pl.gradient[i], fd, 1e-5 * (1.0 + std::abs(fd)))
+              << "degree " << degree << " jerk " << jerk << " i " << i;
+        }
+      }
+}
+
+TEST(PenalizedLimits, AgreesWithTheConstraintJacobian) {
+  const int N = 14, dof = 4;
+  const TimeJerkObjective obj = problem(N, dof, 7, true);
+  const Eigen::VectorXd dt = Eigen::VectorXd::LinSpaced(N, 0.4, 0.9);
+  Evaluation e, e2;
+  LimitConstraints lc;
+  LimitConstraintOptions o;
+  o.fraction = 0.0;
+  o.per_joint = true;
+  obj.limit_constraints(dt, o, e, lc);
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(lc.value.size(), 0.1, 2.0);
+  PenalizedLimits pl;
+  obj.penalized_limits(dt, 0.0, linear(w), e2, pl);
+  ASSERT_EQ(pl.constraints.size(), lc.value.size());
+  for (Eigen::Index m = 0; m < lc.value.size(); ++m) EXPECT_EQ(pl.constraints[m], lc.value[m]);
+  const Eigen::VectorXd expected = e.fitness_gradient + lc.jacobian.transpose() * w;
+  for (int i = 0; i < N; ++i)
+    EXPECT_NEAR(pl.gradient[i], expected[i], 1e-9 * (1.0 + std::abs(expected[i])));
+  EXPECT_EQ(e2.fitness, e.fitness);
+  EXPECT_EQ(e2.feasible, e.feasible);
+}
+
+TEST(PenalizedLimits, RowsBelowTheFractionCarryNoGradient) {
+  const int N = 10, dof = 3;
+  const TimeJerkObjective obj = problem(N, dof, 7, false, 1.0, 0.0);
+  const Eigen::VectorXd dt = Eigen::VectorXd::Constant(N, 3.0);  // slow: every peak small
+  Evaluation e;
+  PenalizedLimits pl;
+  const Eigen::VectorXd w = Eigen::VectorXd::Ones(2 * N * dof);
+  obj.penalized_limits(dt, 0.99, linear(w), e, pl);
+  EXPECT_EQ(pl.located, 0);
+  for (int i = 0; i < N; ++i) EXPECT_DOUBLE_EQ(pl.gradient[i], 1.0);  // dT/ddt_i only
+  for (Eigen::Index m = 0; m < pl.constraints.size(); ++m) EXPECT_LT(pl.constraints[m], -0.01);
+}
+
+SqpOptions lagrangian_options() {
+  SqpOptions o;
+  o.algorithm = SqpAlgorithm::lagrangian;
+  o.max_evaluations = 3000;
+  return o;
+}
+
+void expect_certified(const TimeJerkObjective& obj, const timejerk::SqpResult& r) {
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_NE(r.status, SqpStatus::infeasible);
+  EXPECT_EQ(r.algorithm, SqpAlgorithm::lagrangian);
+  const Evaluation check = obj.evaluate(r.dt);  // independent re-evaluation
+  EXPECT_TRUE(check.feasible);
+  EXPECT_EQ(check.fitness, r.evaluation.fitness);
+  EXPECT_EQ(static_cast<int>(r.history.size()), r.evaluations);
+  for (std::size_t i = 1; i < r.history.size(); ++i)
+    EXPECT_LE(r.history[i].best_fitness, r.history[i - 1].best_fitness);
+}
+
+TEST(Lagrangian, MatchesSlsqpOnSmallProblems) {
+  for (bool jerk : {false, true})
+    for (double b : {0.0, 0.1}) {
+      const TimeJerkObjective obj = problem(12, 3, 7, jerk, b > 0 ? 0.9 : 1.0, b);
+      const Eigen::VectorXd start = Eigen::VectorXd::Constant(12, 2.5);
+      SqpOptions slsqp;
+      slsqp.algorithm = SqpAlgorithm::slsqp;
+      slsqp.max_evaluations = 2000;
+      const auto ref = timejerk::sqp_minimize(obj, start, slsqp);
+      const auto r = timejerk::sqp_minimize(obj, start, lagrangian_options());
+      expect_certified(obj, r);
+      ASSERT_TRUE(ref.feasible);
+      // Same optimum within 0.5 % (a different local method; never far worse).
+      EXPECT_LE(r.evaluation.fitness, ref.evaluation.fitness * 1.005)
+          << "jerk " << jerk << " b " << b << ": " << r.message;
+    }
+}
+
+TEST(Lagrangian, TimeAloneFromTenStartsAgrees) {
+  for (bool jerk : {false, true}) {
+    const int N = 30;
+    const TimeJerkObjective obj = problem(N, 6, 7, jerk, 1.0, 0.0);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> U(0.3, 3.0);
+    std::vector<double> T;
+    for (int s = 0; s < 10; ++s) {
+      Eigen::VectorXd start(N);
+      for (int i = 0; i < N; ++i) start[i] = U(rng);
+      const auto r = timejerk::sqp_minimize(obj, start, lagrangian_options());
+      expect_certified(obj, r);
+      T.push_back(r.evaluation.total_time);
+    }
+    const double best = *std::min_element(T.begin(), T.end());
+    for (double t : T) EXPECT_LE(t, 1.005 * best) << "jerk " << jerk;
+  }
+}
+
+TEST(Lagrangian, IsDeterministicAndRespectsTheBudget) {
+  const TimeJerkObjective obj = problem(20, 4, 7, true, 1.0, 0.0);
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(20, 1.0);
+  const auto a = timejerk::sqp_minimize(obj, start, lagrangian_options());
+  const auto b = timejerk::sqp_minimize(obj, start, lagrangian_options());
+  ASSERT_EQ(a.dt.size(), b.dt.size());
+  for (Eigen::Index i = 0; i < a.dt.size(); ++i) EXPECT_EQ(a.dt[i], b.dt[i]);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  SqpOptions few = lagrangian_options();
+  few.max_evaluations = 7;
+  const auto c = timejerk::sqp_minimize(obj, start, few);
+  EXPECT_LE(c.evaluations, 7);
+  EXPECT_EQ(c.status, SqpStatus::max_evaluations);
+  expect_certified(obj, c);
+}
+
+TEST(Lagrangian, ForwardBackwardStartIsPositiveAndFinite) {
+  const TimeJerkObjective obj = problem(50, 6, 7, false, 1.0, 0.0);
+  Eigen::MatrixXd q = obj.waypoints();
+  q.row(20) = q.row(19);  // a standing pair of knots
+  const TimeJerkObjective standing(q, obj.vmax(), obj.amax(), std::nullopt, 1.0, 0.0, 7);
+  const auto r = timejerk::sqp_minimize(standing, Eigen::VectorXd::Constant(50, 0.5),
+                                        lagrangian_options());
+  expect_certified(standing, r);
+}
+
+}  // namespace
