@@ -135,8 +135,7 @@ def paper() -> None:
     wall_ref = time.perf_counter() - start
     start = time.perf_counter()
     obj = _core.TimeJerkObjective(q, task.vmax, task.amax, a=1.0, b=0.0)
-    r = _core.sqp_minimize(obj, np.full(task.intervals, task.uniform_dt()[0])
-                           if hasattr(task, "uniform_dt") else np.full(task.intervals, 0.1),
+    r = _core.sqp_minimize(obj, np.asarray(task.uniform_dt),
                            _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian))
     wall = time.perf_counter() - start
     print(f"time alone on its waypoints: TOPP-RA {t_ref:.4f} s in {wall_ref * 1e3:.1f} ms; "

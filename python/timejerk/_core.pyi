@@ -790,6 +790,7 @@ class SqpAlgorithm(enum.Enum):
     auglag_lbfgs: typing.ClassVar[SqpAlgorithm]
     automatic: typing.ClassVar[SqpAlgorithm]
     ccsaq: typing.ClassVar[SqpAlgorithm]
+    lagrangian: typing.ClassVar[SqpAlgorithm]
     mma: typing.ClassVar[SqpAlgorithm]
     slsqp: typing.ClassVar[SqpAlgorithm]
     @classmethod

@@ -192,17 +192,20 @@ SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 
 
 
 def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
-    """Time alone (b = 0) with the gradient planner: the best feasible of its automatic choice
-    (SLSQP, up to SLSQP_MAX_INTERVALS intervals) and AUGLAG+LBFGS, both from the baseline.
+    """Time alone (b = 0) with the gradient planner: up to SLSQP_MAX_INTERVALS intervals the
+    best feasible of its automatic choice (SLSQP) and AUGLAG+LBFGS, both from the baseline;
+    above, the automatic choice alone (the O(N) lagrangian engine; both NLopt engines form a
+    dense constraint Jacobian per evaluation).
     Neither wins everywhere on joint paths: on benchmarks/bench_retime.py SLSQP reaches 0.99x
     TOPP-RA's duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG
     1.02x on the Panda path where SLSQP stops in a local optimum at 1.6x."""
     from timejerk.planning import optimize
 
+    if task.intervals > SLSQP_MAX_INTERVALS:  # automatic: the O(N) lagrangian engine
+        return optimize(task, method, **optimizer)
     runs = [optimize(task, method, sqp=_core.SqpOptions(
         algorithm=_core.SqpAlgorithm.auglag_lbfgs), **optimizer)]
-    if task.intervals <= SLSQP_MAX_INTERVALS:
-        runs.append(optimize(task, method, **optimizer))
+    runs.append(optimize(task, method, **optimizer))
     return min(runs, key=lambda r: (not r.feasible, r.total_time))
 
 

@@ -192,4 +192,29 @@ TEST(Lagrangian, ForwardBackwardStartIsPositiveAndFinite) {
   expect_certified(standing, r);
 }
 
+TEST(Lagrangian, DurationConvergesInTheSampling) {
+  // One smooth 6-joint path sampled at 101 and 401 waypoints: the same motion, so time alone
+  // must give nearly the same certified duration (1 %; measured 0.7 %).
+  std::vector<double> T;
+  for (int N : {100, 400}) {
+    const TimeJerkObjective obj = problem(N, 6, 7, false, 1.0, 0.0);
+    const auto r = timejerk::sqp_minimize(obj, Eigen::VectorXd::Constant(N, 1.0 / N),
+                                          lagrangian_options());
+    expect_certified(obj, r);
+    T.push_back(r.evaluation.total_time);
+  }
+  EXPECT_NEAR(T[1] / T[0], 1.0, 0.01);
+}
+
+TEST(Lagrangian, AutomaticPicksItAboveThreeHundredIntervals) {
+  const TimeJerkObjective obj = problem(301, 2, 7, false, 1.0, 0.0);
+  SqpOptions o;
+  o.max_evaluations = 5;
+  EXPECT_EQ(timejerk::sqp_minimize(obj, Eigen::VectorXd::Constant(301, 0.05), o).algorithm,
+            SqpAlgorithm::lagrangian);
+  const TimeJerkObjective small = problem(300, 2, 7, false, 1.0, 0.0);
+  EXPECT_EQ(timejerk::sqp_minimize(small, Eigen::VectorXd::Constant(300, 0.05), o).algorithm,
+            SqpAlgorithm::slsqp);
+}
+
 }  // namespace

@@ -109,6 +109,10 @@ void constraint_callback(unsigned m, double* out, unsigned n, const double* x, d
   });
 }
 
+// Above this many intervals `automatic` runs the O(N) lagrangian engine: the NLopt engines
+// form the dense (rows, N) constraint Jacobian every evaluation (SLSQP also a dense QP).
+constexpr int kLagrangianIntervals = 300;
+
 nlopt::algorithm algorithm_of(SqpAlgorithm a) {
   switch (a) {
     case SqpAlgorithm::mma: return nlopt::LD_MMA;
@@ -152,7 +156,9 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
   if (algorithm == SqpAlgorithm::automatic)
-    algorithm = objective.b() > 0.0 ? SqpAlgorithm::auglag_lbfgs : SqpAlgorithm::slsqp;
+    algorithm = N > kLagrangianIntervals ? SqpAlgorithm::lagrangian
+                : objective.b() > 0.0    ? SqpAlgorithm::auglag_lbfgs
+                                         : SqpAlgorithm::slsqp;
   if (algorithm == SqpAlgorithm::lagrangian) return lagrangian_minimize(objective, start, options);
   SqpResult result;
   Problem P;

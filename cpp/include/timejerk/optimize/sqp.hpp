@@ -38,9 +38,11 @@ enum class SqpAlgorithm {
   /// per-(quantity, segment, joint) peaks with NLopt's L-BFGS on the subproblems, the gradient
   /// of the whole Lagrangian from one weighted adjoint solve (no constraint Jacobian).
   lagrangian,
-  /// The default: auglag_lbfgs when the fitness weighs the jerk (b > 0); slsqp for time alone
-  /// (b = 0), where the objective is linear, every limit binds, and AUGLAG's penalty
-  /// subproblems stall far from the optimum (8.45 s against SLSQP's 5.40 s on Task.paper()).
+  /// The default: lagrangian above 300 intervals (the NLopt engines' dense constraint
+  /// Jacobian costs O(N^2) per evaluation there); up to 300, auglag_lbfgs when the fitness
+  /// weighs the jerk (b > 0) and slsqp for time alone (b = 0), where the objective is linear,
+  /// every limit binds, and AUGLAG's penalty subproblems stall far from the optimum (8.45 s
+  /// against SLSQP's 5.40 s on Task.paper()).
   automatic,
 };
 
