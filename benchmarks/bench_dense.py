@@ -12,7 +12,8 @@ TOPP-RA in the same run.
    result's largest joint, at most 20 rad/s^3): certified, and its wall time against the
    unlimited case.
 3. Task.paper(): the sqp planner (a = 0.9, b = 0.1) with the default `automatic` and with
-   `lagrangian`; time alone on its waypoints with `lagrangian` beside TOPP-RA; pareto 20 points.
+   `lagrangian`; time alone on its waypoints with `lagrangian` beside TOPP-RA (grid 4M);
+   pareto 20 points.
 
 Usage: python benchmarks/bench_dense.py [--quick]   (--quick: M = 100 and 1000 only)
 """
@@ -130,7 +131,8 @@ def paper() -> None:
     inst = toppra.algorithm.TOPPRA(
         [toppra.constraint.JointVelocityConstraint(np.column_stack([-task.vmax, task.vmax])),
          toppra.constraint.JointAccelerationConstraint(np.column_stack([-task.amax, task.amax]))],
-        toppra.SplineInterpolator(chord / chord[-1], q), parametrizer="ParametrizeConstAccel")
+        toppra.SplineInterpolator(chord / chord[-1], q),
+        gridpoints=np.linspace(0.0, 1.0, 4 * len(q) + 1), parametrizer="ParametrizeConstAccel")
     t_ref = inst.compute_trajectory().duration
     wall_ref = time.perf_counter() - start
     start = time.perf_counter()
