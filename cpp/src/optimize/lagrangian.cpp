@@ -38,7 +38,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Uniform scales land this far inside the limits: the certified bounds are at most 1e-6
 // relative above the true maxima, so 3e-6 keeps the scaled point certified feasible.
 constexpr double kScalePad = 3e-6;
-constexpr int kInnerEvaluations = 40;  // per augmented-Lagrangian subproblem
+// Per augmented-Lagrangian subproblem. On bench_dense.py's M = 1000 path: 20 / 40 / 80 / 120
+// evaluations end at 12.04 / 11.85 / 11.78 / 11.75 s (TOPP-RA 11.585) in 707 / 695 / 1292 /
+// 1562 evaluations; 80 is the least that meets 1.02x there.
+constexpr int kInnerEvaluations = 80;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
