@@ -36,7 +36,10 @@ enum class SqpAlgorithm {
   /// dense paths. Starts scaled onto the limits (for time alone also a forward-backward pass
   /// over the knots and a per-interval tightening), then the PHR augmented Lagrangian of the
   /// per-(quantity, segment, joint) peaks with NLopt's L-BFGS on the subproblems, the gradient
-  /// of the whole Lagrangian from one weighted adjoint solve (no constraint Jacobian).
+  /// of the whole Lagrangian from one weighted adjoint solve (no constraint Jacobian). Its rows
+  /// are located from max(gradient_fraction, 0.9) of their limit; without a
+  /// reference_interval its box is relative to the start scaled onto the limits; per_joint
+  /// does not apply (its rows are always per joint).
   lagrangian,
   /// The default: lagrangian above 300 intervals (the NLopt engines' dense constraint
   /// Jacobian costs O(N^2) per evaluation there); up to 300, auglag_lbfgs when the fitness
