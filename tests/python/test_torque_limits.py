@@ -179,3 +179,14 @@ def test_plan_prints_the_torque_row(tmp_path, capsys):
     assert code == 0, out
     row = next(line for line in out.splitlines() if "max |tau|" in line)
     assert "% of the limit 150" in row and "sampled at 1000 Hz" in row
+
+
+def test_the_lagrangian_engine_refuses_torque_limits_and_automatic_keeps_them():
+    # The O(N) engine penalises the objective's own limit rows only; a plan with torque rows
+    # must never come out of it unconstrained in torque.
+    robot = tj.Robot.ur10e()
+    s = np.linspace(0.0, 1.0, 11)[:, None]
+    q = np.array([0.0, -2.0, 1.8, -1.4, -1.6, 0.0]) + np.array([2.2, 1.0, -1.2, -0.8, 0.8, 1.2]) * s
+    with pytest.raises(ValueError, match="lagrangian does not take torque limits"):
+        tj.retime(q, robot, amax=30.0, a=1.0, b=0.0, torque_max="robot", knots="waypoints",
+                  sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian))

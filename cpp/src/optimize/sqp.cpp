@@ -1,5 +1,7 @@
 #include "timejerk/optimize/sqp.hpp"
 
+#include "lagrangian.hpp"
+
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/interrupt.hpp"
 #include "timejerk/common/validate.hpp"
@@ -124,6 +126,10 @@ void constraint_callback(unsigned m, double* out, unsigned n, const double* x, d
   });
 }
 
+// Above this many intervals `automatic` runs the O(N) lagrangian engine: the NLopt engines
+// form the dense (rows, N) constraint Jacobian every evaluation (SLSQP also a dense QP).
+constexpr int kLagrangianIntervals = 300;
+
 nlopt::algorithm algorithm_of(SqpAlgorithm a) {
   switch (a) {
     case SqpAlgorithm::mma: return nlopt::LD_MMA;
@@ -159,7 +165,8 @@ void validate(const SqpOptions& o) {
     argument_error("gradient_fraction", "", "must be in [0, 1], got ", o.gradient_fraction);
   switch (o.algorithm) {
     case SqpAlgorithm::slsqp: case SqpAlgorithm::mma: case SqpAlgorithm::ccsaq:
-    case SqpAlgorithm::auglag_lbfgs: case SqpAlgorithm::automatic: break;
+    case SqpAlgorithm::auglag_lbfgs: case SqpAlgorithm::lagrangian:
+    case SqpAlgorithm::automatic: break;
     default: argument_error("algorithm", "", "must be an SqpAlgorithm, got ", static_cast<int>(o.algorithm));
   }
 }
@@ -171,6 +178,19 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   const int N = objective.dimension();
   require_size(start, N, "start");
   require_positive(start, "start");
+  SqpAlgorithm algorithm = options.algorithm;
+  // The lagrangian engine penalises the objective's own limit rows only: with torque rows the
+  // NLopt engines, which take them as constraints, plan instead.
+  if (algorithm == SqpAlgorithm::automatic)
+    algorithm = N > kLagrangianIntervals && !torque ? SqpAlgorithm::lagrangian
+                : objective.b() > 0.0               ? SqpAlgorithm::auglag_lbfgs
+                                                    : SqpAlgorithm::slsqp;
+  if (algorithm == SqpAlgorithm::lagrangian) {
+    if (torque)
+      argument_error("algorithm", "", "lagrangian does not take torque limits; use automatic, "
+                     "auglag_lbfgs or slsqp");
+    return lagrangian_minimize(objective, start, options);
+  }
   SqpResult result;
   Problem P;
   P.objective = &objective;
@@ -193,9 +213,6 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   P.scale = std::max(std::abs(P.e.fitness), 1e-300);
   P.cached = true;
 
-  SqpAlgorithm algorithm = options.algorithm;
-  if (algorithm == SqpAlgorithm::automatic)
-    algorithm = objective.b() > 0.0 ? SqpAlgorithm::auglag_lbfgs : SqpAlgorithm::slsqp;
   result.algorithm = algorithm;
   nlopt::opt opt(algorithm_of(algorithm), static_cast<unsigned>(N));
   if (algorithm == SqpAlgorithm::auglag_lbfgs) {
