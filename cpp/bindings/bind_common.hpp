@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace timejerk::bindings {
 
@@ -67,6 +68,18 @@ py::array_t<double, py::array::c_style> as_array(const py::handle& obj, const st
 /// Accepts a list, tuple or 1-D array; a 0-d value only when `size` is 1 or -1.
 Eigen::VectorXd to_vector(const py::handle& obj, const std::string& name, Eigen::Index size = -1,
                           bool allow_nonfinite = false);
+
+/// Flags from None (empty) or a sequence/array of bools of `size` entries (nonzero: set).
+inline std::vector<unsigned char> to_flags(const py::handle& obj, const std::string& name,
+                                           Eigen::Index size) {
+  std::vector<unsigned char> flags;
+  if (obj.is_none()) return flags;
+  const Eigen::VectorXd v = to_vector(obj, name, size);
+  flags.reserve(static_cast<std::size_t>(v.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i) flags.push_back(v[i] != 0.0 ? 1 : 0);
+  return flags;
+}
+
 
 /// A (rows, cols) matrix (-1: any), finite unless `allow_nonfinite`.
 Eigen::MatrixXd to_matrix(const py::handle& obj, const std::string& name, Eigen::Index rows = -1,

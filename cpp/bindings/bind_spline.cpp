@@ -17,15 +17,26 @@ velocity and acceleration; k = 3: only the velocity (a cubic spline cannot also 
 accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
 time (Bernstein convex hulls with branch and bound), not sampled.
 )doc")
-      .def(py::init([](const ArrayLike& waypoints, const ArrayLike& dt, const IntLike& degree_obj) {
+      .def(py::init([](const ArrayLike& waypoints, const ArrayLike& dt, const IntLike& degree_obj,
+                       const py::object& rest) {
              const int degree = to_int(degree_obj, "degree");
              const Eigen::MatrixXd Q = to_matrix(waypoints, "waypoints");
              const Eigen::VectorXd h = to_vector(dt, "dt", -1, true);
+             std::vector<unsigned char> flags = to_flags(rest, "rest", Q.rows());
              py::gil_scoped_release release;
-             return JointSpline(Q, h, degree);
+             return JointSpline(Q, h, degree, std::move(flags));
            }),
            py::arg("waypoints"), py::arg("dt"), py::arg("degree") = 7,
-           "waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7.")
+           py::arg("rest") = py::none(),
+           "waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; "
+           "rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero).")
+      .def_property_readonly("rest", [](const JointSpline& s) {
+             Eigen::Array<bool, Eigen::Dynamic, 1> out(s.intervals() + 1);
+             for (Eigen::Index i = 0; i < out.size(); ++i)
+               out[i] = i == 0 || i + 1 == out.size() ||
+                        (!s.rest().empty() && s.rest()[static_cast<std::size_t>(i)] != 0);
+             return out;
+           }, "(N+1,) bools: True at the knots where the spline stops (the ends always).")
       .def_property_readonly("degree", &JointSpline::degree, "Spline degree k.")
       .def_property_readonly("dof", &JointSpline::dof, "Number of joints n.")
       .def_property_readonly("intervals", &JointSpline::intervals, "Number of intervals N.")

@@ -7,12 +7,15 @@
 #include "bind_swarm_options.hpp"
 
 #include "timejerk/plan/check.hpp"
+#include "timejerk/plan/path_deviation.hpp"
 #include "timejerk/common/errors.hpp"
 #include "timejerk/plan/planner.hpp"
 #include "timejerk/task/task.hpp"
 
 #include <pybind11/native_enum.h>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,8 +93,20 @@ std::string task_signature() {
 // (a URDF has no acceleration limits).
 Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
                      const py::object& joint_names, const py::object& duration,
-                     const py::object& times, const py::kwargs& settings) {
+                     const py::object& times, const py::object& rest,
+                     const py::object& waypoint_indices, const py::kwargs& settings) {
   Eigen::MatrixXd q = to_matrix(waypoints, "waypoints");
+  std::vector<unsigned char> flags = to_flags(rest, "rest", q.rows());
+  std::vector<int> indices;
+  if (!waypoint_indices.is_none()) {
+    const Eigen::VectorXd v = to_vector(waypoint_indices, "waypoint_indices");
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (!(v[i] >= 0 && v[i] < static_cast<double>(q.rows())) || v[i] != std::floor(v[i]))
+        argument_error("waypoint_indices", concat("[", i, "]"), "must be a row index in [0, ",
+                       q.rows(), "), got ", v[i]);
+      indices.push_back(static_cast<int>(v[i]));
+    }
+  }
   std::optional<Robot> r;
   if (!robot.is_none()) r = cast_or_raise<Robot>(robot, "robot", "timejerk.Robot or None");
   std::vector<std::string> names;
@@ -106,7 +121,7 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
     }
   }
   TaskSettings s;
-  s.max_joint_step = kJointPathMaxJointStep;
+  s.max_joint_step = std::numeric_limits<double>::infinity();  // a joint path's steps are the user's
   bool has_vmax = false, has_amax = false;
   for (const auto& [key, value] : settings) {
     const auto name = key.cast<std::string>();
@@ -133,7 +148,7 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
   if (!times.is_none()) t = to_vector(times, "times", q.rows());
   py::gil_scoped_release release;
   return Task::from_joint_path(std::move(q), std::move(r), std::move(s), std::move(names), T,
-                               std::move(t));
+                               std::move(t), std::move(flags), std::move(indices));
 }
 
 void bind_task_class(py::module_& m) {
@@ -163,19 +178,21 @@ fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad].
                .c_str())
       .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
                   py::arg("robot") = py::none(), py::arg("joint_names") = py::none(),
-                  py::arg("duration") = py::none(), py::arg("times") = py::none(), R"doc(
+                  py::arg("duration") = py::none(), py::arg("times") = py::none(),
+                  py::arg("rest") = py::none(), py::arg("waypoint_indices") = py::none(), R"doc(
 A joint-space task: the waypoints are given (no Cartesian path, no IK).
 
-Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
+Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None,
+                     rest=None, waypoint_indices=None, *,
                      vmax=..., amax=...,
-                     jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=pi/2,
+                     jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=inf,
                      accel_fraction=0.25, jerk_fraction=1/3)
 
 waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
 rad; a stream holding still) are merged, keeping the first of each run and its time, as
 load_joint_path does; at least 2 distinct waypoints must remain (ValueError otherwise): N =
-distinct - 1 intervals. max_joint_step: default JOINT_PATH_MAX_JOINT_STEP (pi/2, as retime and
-load_joint_path). robot (optional): its joint names, its
+distinct - 1 intervals. max_joint_step [rad]: no guard by default (a joint path's steps are
+the user's); JOINT_PATH_MAX_JOINT_STEP (pi/2) catches a branch flip in recorded data. robot (optional): its joint names, its
 position limits (every waypoint must lie within them) and its URDF velocity limits as the
 default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
 uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
@@ -188,6 +205,12 @@ jmax [rad/s^3] or None: one number or one per joint. The task has no path, time_
 arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
 waypoint, one outside the position limits or a step larger than max_joint_step (naming the
 waypoint and the joint).
+
+Knot layout (knots apart from the user's waypoints; timejerk.retime builds it): rest (M,)
+bools, True where the trajectory stops (derivatives 1..m zero at that row; the ends always
+rest), None for the ends only; waypoint_indices: the rows that are the user's waypoints,
+strictly increasing from 0 to M-1 (None: every row). Either requires rows without consecutive
+duplicates (ValueError).
 )doc")
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
@@ -281,6 +304,15 @@ accel_fraction, jerk_fraction, max_joint_step).
           [](const Task& t) { return t.has_path() ? py::cast(t.arc_lengths()) : py::none(); },
           "(N+1,) arc lengths s(t_i) of the waypoints [m] (None for a joint-space task).")
       .def_property_readonly("waypoints", &Task::waypoints, "(N+1, n) joint waypoints [rad].")
+      .def_property_readonly("rest", [](const Task& t) {
+             Eigen::Array<bool, Eigen::Dynamic, 1> out(t.waypoints().rows());
+             for (Eigen::Index i = 0; i < out.size(); ++i)
+               out[i] = i == 0 || i + 1 == out.size() ||
+                        (!t.rest().empty() && t.rest()[static_cast<std::size_t>(i)] != 0);
+             return out;
+           }, "(N+1,) bools: True at the knots where the trajectory stops (the ends always).")
+      .def_property_readonly("waypoint_indices", &Task::waypoint_indices,
+                             "The knot indices of the user's waypoints (first 0, last N).")
       .def_property_readonly("objective", &Task::objective,
                              "The TimeJerkObjective of these waypoints, limits, weights, degree.")
       .def("__copy__", [](const Task& t) { return t; })
@@ -331,7 +363,10 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("max_orientation_deviation", &TrajectoryCheck::max_orientation_deviation,
                     "Max rotation angle of the executed tool from the path's orientation [rad].")
       .def_readonly("worst_time", &TrajectoryCheck::worst_time,
-                    "Time of the largest position deviation [s].");
+                    "Time of the largest position deviation [s].")
+      .def_readonly("max_joint_deviation", &TrajectoryCheck::max_joint_deviation,
+                    "A joint-space task: the certified max distance in joint space of q(t) from "
+                    "the polyline of its waypoints [rad] (0 for a Cartesian task).");
 
   py::class_<Trajectory>(m, "Trajectory", R"doc(
 The joint trajectory of a planned task: the JointSpline through its waypoints at the interval
@@ -496,6 +531,35 @@ The engine behind timejerk.optimize: minimise task's time-jerk objective over dt
 [box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
 or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
 GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
+)doc");
+
+  py::class_<PathDeviation>(m, "PathDeviation",
+                            "What path_deviation found (distances in joint space [rad]).")
+      .def_readonly("max_deviation", &PathDeviation::max_deviation,
+                    "Certified max distance from the polyline [rad].")
+      .def_readonly("per_segment", &PathDeviation::per_segment,
+                    "(M-1,) certified max per waypoint segment [rad].")
+      .def_readonly("attained", &PathDeviation::attained,
+                    "(M-1,) the largest distance at an evaluated point [rad] (a lower bound).")
+      .def_readonly("worst_time", &PathDeviation::worst_time,
+                    "Time of the largest attained distance [s].")
+      .def("__repr__", [](const PathDeviation& d) {
+        return concat("PathDeviation(max_deviation=", d.max_deviation, ")");
+      });
+  m.def(
+      "path_deviation",
+      [](const JointSpline& spline, const std::vector<int>& waypoint_indices, double rtol,
+         double atol) {
+        py::gil_scoped_release release;
+        return path_deviation(spline, waypoint_indices, rtol, atol);
+      },
+      py::arg("spline"), py::arg("waypoint_indices"), py::arg("rtol") = 1e-6,
+      py::arg("atol") = 1e-12, R"doc(
+Certified deviation of the JointSpline from the polyline through its knots waypoint_indices (M,)
+(strictly increasing, 0 .. N): between waypoints i and i+1 the Euclidean distance in joint
+space [rad] from q(t) to the segment [w_i, w_{i+1}], bounded over continuous time by the convex
+hulls of the Bernstein pieces with de Casteljau halving (never below the true maximum, at most
+rtol relative plus atol [rad] above it).
 )doc");
 }
 

@@ -25,6 +25,7 @@ from timejerk._core import (
     Method,
     ParticleSwarm,
     Path,
+    PathDeviation,
     PlanOptions,
     Result,
     Robot,
@@ -44,6 +45,7 @@ from timejerk._core import (
     TrajectorySamples,
     UnreachableError,
     __version__,
+    path_deviation,
     sqp_minimize,
 )
 from timejerk.io.export import (
@@ -96,10 +98,12 @@ __all__ = [
     "load_trajectory_json",
     "Method",
     "optimize",
+    "path_deviation",
     "pareto",
     "ParetoPoint",
     "ParticleSwarm",
     "Path",
+    "PathDeviation",
     "PlanOptions",
     "PositionLimitError",
     "read_trajectory_json",

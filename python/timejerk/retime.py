@@ -30,6 +30,7 @@ from timejerk.io.joint_limits import JointLimits, joint_limits_of
 from timejerk.io.joint_limits import position_limits as joint_position_limits
 from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
+from timejerk.knots import DEFAULT_PATH_TOLERANCE
 
 NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
 DEFAULT_METHOD = "sqp" if "sqp" in _core.Method.__members__ else "hpso"
@@ -152,11 +153,16 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
                joint_limits: Any = None, velocity_scaling: float | None = None,
                acceleration_scaling: float | None = None, urdf: str | None = None,
-               max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+               max_joint_step: float | None = None,
                reduce_tolerance: float | None = None, duration: float | None = None,
-               use_times: bool = True, topic: str | None = None) -> JointTask:
+               use_times: bool = True, topic: str | None = None, knots: str = "waypoints",
+               flowing: frozenset[int] = frozenset(),
+               corner_offset: dict[int, float] | None = None) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
-    whether the path's own times shaped its baseline."""
+    whether the path's own times shaped its baseline. knots "waypoints": one spline interval
+    per waypoint pair; "auto": the planner's knots (timejerk.knots.layout; `flowing` and
+    `corner_offset` there)."""
+    check_knots(knots)
     path = _as_path(q, joint_names, max_joint_step, topic)
     positions, names = _ordered(path, robot)
     if names is None:
@@ -177,10 +183,43 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
     step = max_joint_step if max_joint_step is not None else math.inf
+    if knots == "auto":
+        from timejerk import knots as kn
+
+        lay = kn.layout(positions, vmax, amax, jmax, flowing=set(flowing),
+                        corner_offset=corner_offset)
+        task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
+                                          rest=lay.rest, waypoint_indices=lay.waypoint_indices,
+                                          vmax=vmax, amax=amax, jmax=jmax, a=a, b=b,
+                                          degree=degree, max_joint_step=step)
+        return JointTask(task, file, False)
     task = _core.Task.from_joint_path(positions, robot, names, duration, times, vmax=vmax,
                                       amax=amax, jmax=jmax, a=a, b=b, degree=degree,
                                       max_joint_step=step)
     return JointTask(task, file, times is not None)
+
+
+KNOTS = ("auto", "waypoints")
+
+
+def check_knots(knots: Any) -> str:
+    """knots itself when "auto" or "waypoints"; else ValueError naming it."""
+    if knots not in KNOTS:
+        raise ValueError(f"knots must be 'auto' or 'waypoints', got {shown(knots)}")
+    return knots
+
+
+def check_path_tolerance(path_tolerance: Any) -> float:
+    """path_tolerance [rad] as a float when finite and >= 0; else ValueError naming it."""
+    try:
+        value = float(path_tolerance)
+    except (TypeError, ValueError):
+        raise ValueError(f"path_tolerance must be a number >= 0 [rad], got "
+                         f"{shown(path_tolerance)}") from None
+    if isinstance(path_tolerance, bool) or not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"path_tolerance must be finite and >= 0 [rad], got "
+                         f"{shown(path_tolerance)}")
+    return value
 
 
 def _is_sqp(method: Any) -> bool:
@@ -206,6 +245,15 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
     return min(runs, key=lambda r: (not r.feasible, r.total_time))
 
 
+def plan_task(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
+    """optimize(task, method, **optimizer), time alone (b = 0) with the SQP by _time_alone."""
+    from timejerk.planning import optimize
+
+    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
+        return _time_alone(task, method, optimizer)
+    return optimize(task, method, **optimizer)
+
+
 def position_limits(task: _core.Task, file: JointLimits | None) -> tuple[np.ndarray, np.ndarray]:
     """(lower, upper) (n,) [rad]: the robot's and the file's, whichever is tighter."""
     return joint_position_limits(task.joint_names, task.robot, file)
@@ -227,9 +275,10 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            joint_names=None, vmax=None, amax=None, jmax=None, a: float = 0.9, b: float = 0.1,
            degree: int = 7, joint_limits: Any = None, velocity_scaling: float | None = None,
            acceleration_scaling: float | None = None, urdf: str | None = None,
-           max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+           max_joint_step: float | None = None,
            reduce_tolerance: float | None = None, use_times: bool = True,
-           topic: str | None = None, **optimizer: Any) -> _core.Result:
+           topic: str | None = None, path_tolerance: float = DEFAULT_PATH_TOLERANCE,
+           knots: str = "auto", **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
     q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
@@ -247,19 +296,36 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     (strictly increasing) shape the baseline timing the optimiser starts from, instead of the
     S-curve; only the geometry is kept either way. topic: the bag's JointTrajectory or
     JointState topic (needed when a bag has several).
+
+    knots: "auto" (default): the planner chooses the spline's knots apart from the waypoints
+    (timejerk.knots): the trajectory passes through every waypoint and between waypoints i and
+    i+1 stays within path_tolerance [rad] (Euclidean distance in joint space from the segment
+    [w_i, w_{i+1}], certified over continuous time: check().max_joint_deviation). The default
+    path_tolerance 0 stops at every corner and stays on the polyline (up to 1e-9 rad of
+    rounding); > 0 lets corners be passed without stopping where the certified deviation stays
+    within it. "waypoints": one spline interval per waypoint pair (the behaviour before the
+    planner chose knots; path_tolerance is not used), for reproducing.
     """
     from timejerk.planning import optimize
 
+    check_knots(knots)
+    path_tolerance = check_path_tolerance(path_tolerance)
+    if knots == "auto":
+        from timejerk.knots import retime_auto
+
+        return retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,
+                           amax=amax, jmax=jmax, a=a, b=b, degree=degree,
+                           joint_limits=joint_limits, velocity_scaling=velocity_scaling,
+                           acceleration_scaling=acceleration_scaling, urdf=urdf,
+                           max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
+                           topic=topic, path_tolerance=path_tolerance, optimizer=optimizer)
     task, file, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
                                jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,
                                velocity_scaling=velocity_scaling,
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
                                use_times=use_times, topic=topic)
-    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
-        result = _time_alone(task, method, optimizer)
-    else:
-        result = optimize(task, method, **optimizer)
+    result = plan_task(task, method, optimizer)
     lower, upper = position_limits(task, file)
     check_position_limits(result, lower, upper, task.joint_names)
     return result

@@ -15,8 +15,9 @@
 namespace timejerk {
 TimeJerkObjective::TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd vmax,
                                      Eigen::VectorXd amax, std::optional<Eigen::VectorXd> jmax,
-                                     double a, double b, int degree)
-    : waypoints_(std::move(waypoints)), a_(a), b_(b), degree_(degree) {
+                                     double a, double b, int degree,
+                                     std::vector<unsigned char> rest)
+    : waypoints_(std::move(waypoints)), a_(a), b_(b), degree_(degree), rest_(std::move(rest)) {
   require_spline_degree(degree);
   require_waypoints(waypoints_);
   const Eigen::Index n = waypoints_.cols();
@@ -30,6 +31,9 @@ TimeJerkObjective::TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd 
   }
   require_nonnegative(a, "a");
   require_nonnegative(b, "b");
+  if (!rest_.empty() && rest_.size() != static_cast<std::size_t>(waypoints_.rows()))
+    invalid_argument("rest must have ", waypoints_.rows(), " entries (one per waypoint), got ",
+                     rest_.size());
   SplineSystem::increments(waypoints_, increments_);
 }
 
@@ -51,7 +55,7 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
                                       Evaluation& out) const {
   const int N = dimension(), n = dof();
   ObjectiveWorkspace& ws = objective_workspace(degree_);
-  ws.system.assemble(dt);
+  ws.system.assemble(dt, rest_);
   ws.system.solve(increments_, ws.derivatives);
   // No coefficient is stored: the scan gives the jerk integrals and the hull bounds, and the
   // maxima recompute only the segments they refine.

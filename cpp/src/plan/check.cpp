@@ -1,6 +1,7 @@
 #include "timejerk/plan/check.hpp"
 
 #include "timejerk/common/validate.hpp"
+#include "timejerk/plan/path_deviation.hpp"
 
 #include <Eigen/Geometry>
 
@@ -58,7 +59,11 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   if (task.jmax() && (out.end_acceleration_step.array() > 1e-9 * task.amax().array()).any())
     out.within_limits = false;
   out.trajectory = std::make_shared<const Trajectory>(trajectory);
-  if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
+  if (!task.has_path()) {  // a joint-space task: its polyline in joint space
+    out.max_joint_deviation =
+        path_deviation(trajectory.spline(), task.waypoint_indices()).max_deviation;
+    return out;
+  }
 
   const Eigen::VectorXd times = trajectory.times();
   const Eigen::VectorXd& s = task.arc_lengths();

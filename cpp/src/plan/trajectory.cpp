@@ -9,7 +9,7 @@ namespace timejerk {
 
 Trajectory::Trajectory(const Task& task, const Eigen::Ref<const Eigen::VectorXd>& dt)
     : task_(std::make_shared<const Task>(task)),
-      spline_(task.waypoints(), dt, task.settings().degree) {}
+      spline_(task.waypoints(), dt, task.settings().degree, task.rest()) {}
 
 TrajectorySamples Trajectory::sample(double rate) const {
   require_positive(rate, "rate");

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace timejerk {
 JointSpline::JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
-                         const Eigen::Ref<const Eigen::VectorXd>& dt, int degree)
-    : degree_(degree) {
+                         const Eigen::Ref<const Eigen::VectorXd>& dt, int degree,
+                         std::vector<unsigned char> rest)
+    : degree_(degree), rest_(std::move(rest)) {
   require_spline_degree(degree);
   require_waypoints(waypoints);
   require_intervals(dt, waypoints.rows() - 1);
@@ -21,7 +23,7 @@ JointSpline::JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
   for (int j = 0; j < N; ++j) times_[j + 1] = times_[j] + dt_[j];
 
   system_ = SplineSystem(degree);
-  system_.assemble(dt_);
+  system_.assemble(dt_, rest_);
   SplineSystem::increments(waypoints_, increments_);
   system_.solve(increments_, derivatives_);
   coefficients_.assign(pieces_size(N, dof()), 0.0);

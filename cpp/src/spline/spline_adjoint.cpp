@@ -363,6 +363,7 @@ void SplineAdjoint::finish(double* out) {
   // The end knots hold no unknowns: their seeds do not enter.
   lambda_.topRows(m_).setZero();
   lambda_.bottomRows(m_).setZero();
+  system_->zero_rest_rows(lambda_.data(), C);  // a rest knot's derivatives are fixed: no seed
   system_->matrix().solve(lambda_.data() + static_cast<std::size_t>(m_) * C, C);
   // g_c[j] = direct - sum over the unknowns q of segment j of lambda[row, c] dg[j, q, p(c)],
   // accumulated in direct_ (N, C) row by row, then transposed to out (C, N).

@@ -171,8 +171,37 @@ void SplineSystem::assemble_matrix(const Eigen::Ref<const Eigen::VectorXd>& dt) 
 }
 
 void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt) {
+  rest_.clear();
   assemble_matrix(dt);
   matrix_.factor();
+}
+
+void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
+                            const std::vector<unsigned char>& rest) {
+  if (!rest.empty() && rest.size() != static_cast<std::size_t>(dt.size()) + 1)
+    invalid_argument("rest must have ", dt.size() + 1, " entries (one per knot), got ",
+                     rest.size());
+  assemble_matrix(dt);
+  rest_.assign(rest.begin(), rest.end());
+  const int m = basis_->order, N = intervals();
+  for (int i = 1; i < N && !rest_.empty(); ++i) {
+    if (!rest_[i]) continue;
+    // Block row i-1 belongs to knot i: the identity, uncoupled from its neighbours.
+    double* D = matrix_.diagonal(i - 1);
+    for (int r = 0; r < m * m; ++r) D[r] = 0.0;
+    for (int r = 0; r < m; ++r) D[r * m + r] = 1.0;
+    if (i >= 2) std::fill(matrix_.upper(i - 2), matrix_.upper(i - 2) + m * m, 0.0);
+    if (i + 1 < N) std::fill(matrix_.upper(i - 1), matrix_.upper(i - 1) + m * m, 0.0);
+  }
+  matrix_.factor();
+}
+
+void SplineSystem::zero_rest_rows(double* x, int columns) const {
+  const int m = basis_->order, N = intervals();
+  for (int i = 1; i < N && !rest_.empty(); ++i)
+    if (rest_[i])
+      std::fill(x + static_cast<std::size_t>(i) * m * columns,
+                x + static_cast<std::size_t>(i + 1) * m * columns, 0.0);
 }
 
 void SplineSystem::increments(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
@@ -203,6 +232,7 @@ Eigen::Index SplineSystem::rhs(const RowMatrixXd& increments, RowMatrixXd& deriv
 void SplineSystem::solve(const RowMatrixXd& increments, RowMatrixXd& derivatives) const {
   const int m = order();
   const Eigen::Index n = rhs(increments, derivatives);
+  zero_rest_rows(derivatives.data(), static_cast<int>(n));
   matrix_.solve(derivatives.data() + static_cast<std::size_t>(m) * n, static_cast<int>(n));
 }
 

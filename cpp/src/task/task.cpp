@@ -19,7 +19,9 @@ const TaskSettings& checked(const TaskSettings& s) {
   if (s.intervals < 1 || s.intervals > kMaxIntervals)
     argument_error("intervals", "", "must be in [1, ", kMaxIntervals, "], got ", s.intervals);
   require_positive(s.duration, "duration");
-  require_positive(s.max_joint_step, "max_joint_step");
+  if (!(s.max_joint_step > 0.0))  // inf: no guard (a joint path's default)
+    argument_error("max_joint_step", "", "must be > 0 [rad] (inf: no guard), got ",
+                   s.max_joint_step);
   require_nonnegative(s.a, "a");
   require_nonnegative(s.b, "b");
   if (s.degree != 3 && s.degree != 5 && s.degree != 7)
@@ -57,7 +59,9 @@ Task::Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSe
 Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                            TaskSettings settings, std::vector<std::string> joint_names,
                            std::optional<double> duration,
-                           std::optional<Eigen::VectorXd> times) {
+                           std::optional<Eigen::VectorXd> times,
+                           std::vector<unsigned char> rest,
+                           std::vector<int> waypoint_indices) {
   if (waypoints.rows() < 2 || waypoints.cols() < 1)
     argument_error("waypoints", "", "must be (M, n) with M >= 2 and n >= 1, got (",
                    waypoints.rows(), ", ", waypoints.cols(), ")");
@@ -89,7 +93,21 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
                        "] = ", (*times)[i - 1], ", got ", (*times)[i]);
     }
   }
+  const auto M = static_cast<std::size_t>(waypoints.rows());
+  if (!rest.empty() && rest.size() != M)
+    argument_error("rest", "", "must have one flag per waypoint row (", M, "), got ",
+                   rest.size());
+  if (!waypoint_indices.empty()) {
+    if (waypoint_indices.front() != 0 || waypoint_indices.back() != static_cast<int>(M) - 1)
+      argument_error("waypoint_indices", "", "must start at 0 and end at ", M - 1);
+    for (std::size_t i = 1; i < waypoint_indices.size(); ++i)
+      if (!(waypoint_indices[i] > waypoint_indices[i - 1]))
+        argument_error("waypoint_indices", concat("[", i, "]"), "must be greater than ",
+                       waypoint_indices[i - 1], ", got ", waypoint_indices[i]);
+  }
   Task task;
+  task.rest_ = std::move(rest);
+  task.waypoint_indices_ = std::move(waypoint_indices);
   task.given_times_ = std::move(times);
   task.robot_ = std::move(robot);
   task.joint_names_ = std::move(joint_names);
@@ -120,6 +138,9 @@ void Task::merge_duplicates() {
     argument_error("waypoints", "", "must hold at least 2 distinct waypoints, all ", q.rows(),
                    " are the same");
   if (static_cast<Eigen::Index>(keep.size()) == q.rows()) return;
+  if (!rest_.empty() || !waypoint_indices_.empty())
+    argument_error("waypoints", "", "hold consecutive duplicates (within ", kDuplicateTolerance,
+                   " rad), which a knot layout (rest, waypoint_indices) cannot have");
   Eigen::MatrixXd kept(static_cast<Eigen::Index>(keep.size()), q.cols());
   Eigen::VectorXd kept_times(kept.rows());
   for (Eigen::Index k = 0; k < kept.rows(); ++k) {
@@ -201,7 +222,7 @@ void Task::check_joint_path() const {
 // certified maxima carry a relative tolerance, so c is then raised until evaluate() agrees.
 void Task::shortest_uniform_duration() {
   const TimeJerkObjective unit(waypoints_, vmax_, amax_, jmax_, settings_.a, settings_.b,
-                               settings_.degree);
+                               settings_.degree, rest_);
   const Evaluation e = unit.evaluate(shape_);
   double c = 0.0;
   for (int j = 0; j < dof(); ++j) {
@@ -288,7 +309,14 @@ Eigen::VectorXd Task::times() const {
 
 TimeJerkObjective Task::objective() const {
   return TimeJerkObjective(waypoints_, vmax_, amax_, jmax_, settings_.a, settings_.b,
-                           settings_.degree);
+                           settings_.degree, rest_);
+}
+
+std::vector<int> Task::waypoint_indices() const {
+  if (!waypoint_indices_.empty()) return waypoint_indices_;
+  std::vector<int> all(static_cast<std::size_t>(waypoints_.rows()));
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return all;
 }
 
 void Task::solve_waypoints() {

@@ -59,8 +59,15 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--degree", type=int, default=7, help="spline degree 3, 5 or 7 (default 7)")
     p.add_argument("--seed", type=int, default=None, help="swarm seed")
     p.add_argument("--iterations", type=int, default=None, help="swarm iterations")
-    p.add_argument("--max-joint-step", type=float, default=math.pi / 2,
-                   help="largest step between waypoints [rad] (default pi/2)")
+    p.add_argument("--max-joint-step", type=float, default=None,
+                   help="largest step between waypoints [rad] (default: no guard; pi/2 "
+                        "catches a branch flip in recorded data)")
+    p.add_argument("--path-tolerance", type=float, default=0.0,
+                   help="largest distance [rad] in joint space from the polyline of the "
+                        "waypoints (default 0: stop at every corner, stay on the polyline)")
+    p.add_argument("--knots", choices=("auto", "waypoints"), default="auto",
+                   help="auto (default): the planner chooses the knots; waypoints: one spline "
+                        "interval per waypoint pair")
     p.add_argument("--reduce-tolerance", type=float, default=None,
                    help="first drop waypoints within this of the polyline through the rest "
                         "[rad] (dense paths)")
@@ -146,6 +153,7 @@ def run(args: argparse.Namespace) -> int:
                         acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
                         max_joint_step=args.max_joint_step, topic=args.topic,
                         reduce_tolerance=args.reduce_tolerance,
+                        path_tolerance=args.path_tolerance, knots=args.knots,
                         progress=not args.quiet, **optimizer)
         check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
         if "urscript" in formats:
@@ -166,8 +174,11 @@ def run(args: argparse.Namespace) -> int:
         controller_line = f"FAILED: {error}"
     else:
         controller_line = certificate.summary()
-    rows = [("path", f"{args.path}: {task.intervals + 1} waypoints x {task.dof} joints"
-                     f" ({', '.join(task.joint_names)})"),
+    rows = [("path", f"{args.path}: {len(task.waypoint_indices)} waypoints x {task.dof} joints"
+                     f" ({', '.join(task.joint_names)}), {task.intervals + 1} knots "
+                     f"({args.knots})"),
+            ("deviation", f"{checked.max_joint_deviation:.3g} rad from the polyline (certified;"
+                          f" path tolerance {args.path_tolerance:g} rad)"),
             ("robot", task.robot.name if task.robot is not None else "none (no position limits)"),
             ("method", f"{result.method.name}, {result.evaluations} evaluations, "
                        f"{result.wall_time:.3g} s"),

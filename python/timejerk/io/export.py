@@ -174,8 +174,14 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
         "task": _task_text(task, task_toml),
     }
     if task.path is None:  # a joint-space task (timejerk.retime): rebuilt from these fields
+        step = task.max_joint_step
         record["joint_space"] = {"a": task.a, "b": task.b,
-                                 "max_joint_step": task.max_joint_step}
+                                 "max_joint_step": step if math.isfinite(step) else None}
+        rest = np.asarray(task.rest, dtype=bool)
+        if rest[1:-1].any() or len(task.waypoint_indices) != len(rest):  # knots of the planner
+            record["joint_space"]["rest"] = np.flatnonzero(rest).tolist()
+            record["joint_space"]["waypoint_indices"] = list(task.waypoint_indices)
+        record["check"]["max_joint_deviation"] = checked.max_joint_deviation
     return json.dumps(record, indent=1) + "\n"
 
 
@@ -360,10 +366,16 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         space, limits = meta["joint_space"], meta["limits"]
         name = meta.get("robot")
         robot = getattr(_core.Robot, name)() if name in CB_SERIES + E_SERIES[:4] else None
+        rest = None
+        if "rest" in space:
+            rest = np.zeros(len(record.waypoints), dtype=bool)
+            rest[np.asarray(space["rest"], dtype=int)] = True
+        step = space["max_joint_step"]
         task = _core.Task.from_joint_path(
-            record.waypoints, robot, list(meta["joint_names"]), vmax=limits["vmax"],
+            record.waypoints, robot, list(meta["joint_names"]), rest=rest,
+            waypoint_indices=space.get("waypoint_indices"), vmax=limits["vmax"],
             amax=limits["amax"], jmax=limits["jmax"], a=space["a"], b=space["b"],
-            degree=record.degree, max_joint_step=space["max_joint_step"])
+            degree=record.degree, max_joint_step=math.inf if step is None else step)
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None

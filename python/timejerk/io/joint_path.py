@@ -38,9 +38,10 @@ from timejerk import _core
 from timejerk.io.files import shown
 from timejerk.io.reading import read_file
 
-# [rad]: catches a 2 pi wrap-around or a pi branch flip in recorded data, lets sparse planner
-# output (a few waypoints over a large motion) through
-DEFAULT_MAX_JOINT_STEP = _core.JOINT_PATH_MAX_JOINT_STEP  # [rad] pi/2, Task.from_joint_path's
+# [rad]: no guard by default (a joint path's steps are the user's: a base turning 180 deg in
+# one step is a valid sparse path); JOINT_PATH_MAX_JOINT_STEP (pi/2) given explicitly catches
+# a 2 pi wrap-around or a pi branch flip in recorded data
+DEFAULT_MAX_JOINT_STEP: float | None = None
 DUPLICATE_TOLERANCE = _core.DUPLICATE_TOLERANCE  # [rad]
 
 

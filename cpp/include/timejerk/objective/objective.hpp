@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <vector>
 
 namespace timejerk {
 
@@ -71,10 +72,12 @@ class TimeJerkObjective {
  public:
   /// `waypoints` (N+1, n) [rad]; `vmax` [rad/s], `amax` [rad/s^2] and the optional `jmax`
   /// [rad/s^3]: (n,) or one entry broadcast, finite and > 0; weights `a` [1/s], `b` [s^3/rad]
-  /// finite and >= 0; `degree` in {3, 5, 7}. Throws std::invalid_argument naming the argument.
+  /// finite and >= 0; `degree` in {3, 5, 7}; `rest` (N+1,) rest-knot flags (nonzero: the
+  /// spline stops at that knot, see SplineSystem::assemble) or empty for none. Throws
+  /// std::invalid_argument naming the argument.
   TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd vmax, Eigen::VectorXd amax,
                     std::optional<Eigen::VectorXd> jmax = std::nullopt, double a = 0.9,
-                    double b = 0.1, int degree = 7);
+                    double b = 0.1, int degree = 7, std::vector<unsigned char> rest = {});
 
   /// N, the length of dt.
   int dimension() const { return static_cast<int>(waypoints_.rows()) - 1; }
@@ -116,6 +119,8 @@ class TimeJerkObjective {
   double a() const { return a_; }
   double b() const { return b_; }
   int degree() const { return degree_; }
+  /// The rest-knot flags ((N+1,) or empty).
+  const std::vector<unsigned char>& rest() const { return rest_; }
 
  private:
   void evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& dt, Evaluation& out) const;
@@ -131,6 +136,7 @@ class TimeJerkObjective {
   std::optional<Eigen::VectorXd> jmax_;
   double a_, b_;
   int degree_;
+  std::vector<unsigned char> rest_;
 };
 
 }  // namespace timejerk

@@ -28,6 +28,9 @@ struct TrajectoryCheck {
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]
+  /// A joint-space task: the certified max distance [rad] in joint space of q(t) from the
+  /// polyline of the user's waypoints (path_deviation.hpp); 0 for a Cartesian task.
+  double max_joint_deviation = 0.0;
   std::shared_ptr<const Trajectory> trajectory;  ///< what was checked (for the controller certificate)
 };
 

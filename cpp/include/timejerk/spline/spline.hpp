@@ -23,8 +23,11 @@ class JointSpline {
   /// `degree` in {3, 5, 7}. Throws std::invalid_argument naming the offending argument, and
   /// timejerk::Error when the spline cannot be computed in double precision (see
   /// TimeJerkObjective::evaluate).
+  /// `rest` (N+1,) rest-knot flags (nonzero: derivatives 1..m are zero there, the spline stops
+  /// at that knot), or empty for none.
   JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
-              const Eigen::Ref<const Eigen::VectorXd>& dt, int degree = 7);
+              const Eigen::Ref<const Eigen::VectorXd>& dt, int degree = 7,
+              std::vector<unsigned char> rest = {});
 
   int degree() const { return degree_; }
   int dof() const { return static_cast<int>(waypoints_.cols()); }
@@ -35,6 +38,8 @@ class JointSpline {
   Eigen::VectorXd times() const { return times_; }
   const Eigen::VectorXd& dt() const { return dt_; }
   const Eigen::MatrixXd& waypoints() const { return waypoints_; }
+  /// The rest-knot flags ((N+1,) or empty).
+  const std::vector<unsigned char>& rest() const { return rest_; }
 
   /// d^derivative q / dt^derivative at the times `t` (m,) [s] within [0, T]: (m, n) in rad/s^d.
   /// `derivative` in 0..k. At a knot the right-hand segment is used (the last segment at T).
@@ -56,6 +61,7 @@ class JointSpline {
   int locate(double t) const;
 
   int degree_;
+  std::vector<unsigned char> rest_;
   Eigen::MatrixXd waypoints_;
   Eigen::VectorXd dt_, times_, jerk_integral_;
   SplineSystem system_;                // the factored system (kept for the maxima)

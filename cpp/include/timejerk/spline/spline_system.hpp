@@ -81,6 +81,20 @@ class SplineSystem {
   /// Throws timejerk::Error if the system is numerically singular (extreme dt ratios).
   void assemble(const Eigen::Ref<const Eigen::VectorXd>& dt);
 
+  /// The same with rest knots: `rest` (N+1,) flags (nonzero: the knot's derivatives 1..m are
+  /// fixed at zero, so the spline stops there), or empty for none; the end flags are ignored
+  /// (the ends always rest). A rest knot's unknowns drop out: its block row becomes the
+  /// identity with zero right-hand side and no coupling, so the system decouples into
+  /// independent rest-to-rest splines. invalid_argument unless rest is empty or (N+1,).
+  void assemble(const Eigen::Ref<const Eigen::VectorXd>& dt, const std::vector<unsigned char>& rest);
+
+  /// The rest flags of the last assemble() ((N+1,) or empty).
+  const std::vector<unsigned char>& rest() const { return rest_; }
+
+  /// Zeroes the rows of the interior rest knots in `x`, ((N+1) m, columns) row-major: the
+  /// right-hand side of a solve with the factored matrix (the adjoint's seeds too).
+  void zero_rest_rows(double* x, int columns) const;
+
   /// The waypoint increments y_{j+1} - y_j (N, n) [rad], the form in which the positions enter.
   static void increments(const Eigen::Ref<const Eigen::MatrixXd>& waypoints, RowMatrixXd& out);
 
@@ -139,6 +153,7 @@ class SplineSystem {
   BlockTridiagonal matrix_;
   std::vector<double> powers_;   // (N, 2m+2): h_j^-e
   std::vector<double> weights_;  // (N, 2m): right-hand-side weights of y_{j+1} - y_j
+  std::vector<unsigned char> rest_;  // (N+1,) rest-knot flags, or empty
 
 };
 

@@ -75,10 +75,18 @@ class Task {
   /// limits or a step above max_joint_step (naming the waypoint and the joint).
   /// times (M,) [s]: the waypoints' given times, strictly increasing, which then shape the
   /// baseline instead of the S-curve (scaled like it; only a start for the optimiser).
+  ///
+  /// Knot layout (beyond the paper: knots apart from the user's waypoints). `rest` (M,):
+  /// nonzero flags the knots where the trajectory stops (derivatives 1..m zero; empty for none
+  /// but the ends); `waypoint_indices`: the rows of `waypoints` that are the user's waypoints,
+  /// strictly increasing from 0 to M-1 (empty: every row). Either needs rows without
+  /// duplicates (invalid_argument otherwise), so that the indices keep their meaning.
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                               TaskSettings settings, std::vector<std::string> joint_names = {},
                               std::optional<double> duration = std::nullopt,
-                              std::optional<Eigen::VectorXd> times = std::nullopt);
+                              std::optional<Eigen::VectorXd> times = std::nullopt,
+                              std::vector<unsigned char> rest = {},
+                              std::vector<int> waypoint_indices = {});
 
   /// A copy with other settings; the waypoints are re-solved only when the sampling changed
   /// (intervals, duration, S-curve fractions or max_joint_step).
@@ -114,6 +122,11 @@ class Task {
   const Eigen::VectorXd& arc_lengths() const { return arc_lengths_; }
   /// (N+1, n) the joint waypoints [rad].
   const Eigen::MatrixXd& waypoints() const { return waypoints_; }
+  /// (N+1,) rest-knot flags (nonzero: the trajectory stops at that knot), or empty: only the
+  /// ends rest.
+  const std::vector<unsigned char>& rest() const { return rest_; }
+  /// The knot indices of the user's waypoints (strictly increasing, first 0, last N).
+  std::vector<int> waypoint_indices() const;
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
 
@@ -139,6 +152,8 @@ class Task {
   std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;
+  std::vector<unsigned char> rest_;   // joint-space knot layout: rest flags (N+1,) or empty
+  std::vector<int> waypoint_indices_;  // the user's waypoints among the knots, or empty: all
 };
 
 }  // namespace timejerk

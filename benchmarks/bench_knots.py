@@ -1,0 +1,151 @@
+"""Knots chosen by the planner (`timejerk.retime(..., knots="auto")`) on sparse joint paths.
+
+1. 2-waypoint rest-to-rest moves, 1-7 joints, random distances and v/a/j limits: time alone
+   (a = 1, b = 0) against the straight line's time optimum (bang-bang without jmax; with jmax
+   the 1-DoF S-curve in the line parameter with each joint's limits scaled onto the line,
+   equal to Ruckig's to 1e-9), and the wall time per move; knots="waypoints" (one septic piece)
+   beside it on the first moves.
+2. Polylines with corners and reversals: path_tolerance 0 against the stop-at-each-corner
+   optimum, and path_tolerance > 0 (strictly faster, certified deviation within it).
+3. Drake's KinematicTrajectoryOptimization (optional: `pip install drake`) on the same
+   2-waypoint moves and on a 6-joint path of M = 100 waypoints, same v/a/j limits, duration and
+   wall time side by side (skipped if drake does not import).
+
+Usage: python benchmarks/bench_knots.py [--moves 1000] [--quick]
+"""
+
+import argparse
+import math
+import time
+
+import numpy as np
+
+import timejerk as tj
+from timejerk import knots as kn
+
+
+def random_move(rng, jerk):
+    n = int(rng.integers(1, 8))
+    q0 = rng.uniform(-2, 2, n)
+    q1 = q0 + rng.uniform(-3, 3, n)
+    vmax = rng.uniform(0.5, 4.0, n)
+    amax = rng.uniform(1.0, 30.0, n)
+    jmax = rng.uniform(20.0, 1000.0, n) if jerk else None
+    return np.vstack([q0, q1]), vmax, amax, jmax
+
+
+def line_optimum(W, vmax, amax, jmax):
+    v, a, j = kn.line_limits(W[1] - W[0], vmax, amax, jmax)
+    return kn.optimal_duration(1.0, v, a, j)
+
+
+def moves(count, rng, jerk):
+    ratios, walls, old = [], [], []
+    for k in range(count):
+        W, vmax, amax, jmax = random_move(rng, jerk)
+        optimum = line_optimum(W, vmax, amax, jmax)
+        start = time.perf_counter()
+        result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
+        walls.append(time.perf_counter() - start)
+        assert result.feasible
+        ratios.append(result.total_time / optimum)
+        if k < 20:
+            before = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0,
+                               knots="waypoints")
+            old.append(before.total_time / optimum)
+    return np.array(ratios), np.array(walls), np.array(old)
+
+
+POLYLINES = {
+    "3 joints, 5 corners + reversal": np.array(
+        [[0.0, 0.0, 0.0], [0.8, 0.2, -0.3], [0.8, 1.0, 0.1], [0.2, 0.4, 0.4],
+         [0.9, 0.5, 0.4], [0.1, 0.5, 0.4]]),
+    "7 joints, back and forth 4x": np.array(
+        [np.zeros(7), np.full(7, 0.6), np.zeros(7), np.full(7, 0.6), np.zeros(7)])
+    + np.linspace(0, 0.1, 5)[:, None],
+}
+POLY_LIMITS = dict(vmax=1.5, amax=4.0, jmax=40.0)
+
+
+def polylines():
+    rows = []
+    for name, W in POLYLINES.items():
+        n = W.shape[1]
+        lim = {k: np.full(n, v) for k, v in POLY_LIMITS.items()}
+        optimum = sum(line_optimum(W[i:i + 2], lim["vmax"], lim["amax"], lim["jmax"])
+                      for i in range(len(W) - 1))
+        for tol in (0.0, 0.01, 0.05):
+            start = time.perf_counter()
+            r = tj.retime(W, **lim, a=1.0, b=0.0, path_tolerance=tol)
+            wall = time.perf_counter() - start
+            dev = r.trajectory.check(1000.0).max_joint_deviation
+            rows.append((name, tol, r.total_time / optimum, dev, wall, r.feasible))
+    return rows
+
+
+def drake_moves(count, rng):
+    try:
+        from pydrake.all import BsplineTrajectory, KinematicTrajectoryOptimization, Solve
+    except ImportError:
+        return None
+    rows = []
+    for _ in range(count):
+        W, vmax, amax, jmax = random_move(rng, True)
+        n = W.shape[1]
+        optimum = line_optimum(W, vmax, amax, jmax)
+        start = time.perf_counter()
+        trajopt = KinematicTrajectoryOptimization(n, 20)
+        prog = trajopt.get_mutable_prog()
+        trajopt.AddDurationCost(1.0)
+        trajopt.AddPathPositionConstraint(W[0], W[0], 0)
+        trajopt.AddPathPositionConstraint(W[1], W[1], 1)
+        trajopt.AddVelocityBounds(-vmax, vmax)
+        trajopt.AddAccelerationBounds(-amax, amax)
+        trajopt.AddJerkBounds(-jmax, jmax)
+        for s in (0.0, 1.0):
+            trajopt.AddPathVelocityConstraint(np.zeros(n), np.zeros(n), s)
+        trajopt.AddDurationConstraint(0.01, 100.0)
+        guess = BsplineTrajectory  # noqa: F841 (default initial guess)
+        result = Solve(prog)
+        wall = time.perf_counter() - start
+        if not result.is_success():
+            rows.append((math.nan, wall))
+            continue
+        rows.append((trajopt.ReconstructTrajectory(result).end_time() / optimum, wall))
+    return np.array(rows)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--moves", type=int, default=1000)
+    parser.add_argument("--quick", action="store_true")
+    args = parser.parse_args()
+    count = 50 if args.quick else args.moves
+    rng = np.random.default_rng(16)
+    print(f"1. {count} random 2-waypoint rest-to-rest moves (1-7 joints), time alone")
+    for jerk in (True, False):
+        ratios, walls, old = moves(count if jerk else count // 2, rng, jerk)
+        label = "with jmax (vs S-curve)" if jerk else "without jmax (vs bang-bang)"
+        print(f"   {label}: T / optimum max {ratios.max():.4f}, median {np.median(ratios):.4f},"
+              f" {np.mean(ratios <= 1.01) * 100:.1f} % within 1 %; wall median "
+              f"{1e3 * np.median(walls):.2f} ms, max {1e3 * walls.max():.2f} ms, "
+              f"{np.mean(walls <= 5e-3) * 100:.1f} % <= 5 ms")
+        print(f"      knots='waypoints' on the first {len(old)}: T / optimum median "
+              f"{np.median(old):.3f}, max {old.max():.3f}")
+    print("2. polylines (v 1.5, a 4, j 40 on every joint), time alone")
+    print(f"   {'path':<32} {'tol':>6} {'T/stop-opt':>10} {'deviation':>10} {'wall':>8}")
+    for name, tol, ratio, dev, wall, ok in polylines():
+        print(f"   {name:<32} {tol:6.3f} {ratio:10.4f} {dev:10.3g} {wall:7.3f}s"
+              + ("" if ok else "  INFEASIBLE"))
+    drake = drake_moves(10 if args.quick else 50, np.random.default_rng(16))
+    if drake is None:
+        print("3. Drake: not installed (pip install drake), skipped")
+    else:
+        print(f"3. Drake KinematicTrajectoryOptimization (20 control points), "
+              f"{len(drake)} moves: T / optimum median {np.nanmedian(drake[:, 0]):.4f}, "
+              f"failed {int(np.isnan(drake[:, 0]).sum())}; wall median "
+              f"{np.median(drake[:, 1]):.3f} s")
+
+
+if __name__ == "__main__":
+    main()

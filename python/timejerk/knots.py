@@ -1,0 +1,313 @@
+"""Knots apart from the user's waypoints: the knot layout of a joint path (beyond the paper).
+
+A joint path's geometry is the user's polyline through the waypoints W (M, n) [rad]. The
+trajectory passes through every waypoint, in order; the planner chooses the spline's knots:
+
+- On a straight stretch between two rest knots, with every knot on the line and zero end
+  derivatives, the interpolating spline is exactly q(t) = w + d s(t), s the scalar spline
+  through the knots' line parameters (interpolation is linear in the data): it stays on the
+  line. So each stretch is a rest-to-rest 1-DoF move along the line, with each joint's limits
+  scaled onto it (``line_limits``). Its knots are placed where the stretch's time-optimal
+  profile (the S-curve, or bang-bang without jmax) is at evenly spaced times, so that the knots
+  crowd where the motion needs them; the user's waypoints on the stretch are knots too.
+- A corner (a change of direction) is a rest knot at path tolerance 0: a C^1 curve through a
+  corner of the polyline stays on it only if it stops there.
+- At path tolerance > 0 a corner may be passed without stopping: two extra knots on the
+  neighbouring segments, within the tolerance of the corner, confine the curve near it; the
+  certified deviation (``timejerk.certify.deviation``) decides, and a corner whose neighbourhood
+  leaves the tolerance stops after all.
+
+``layout`` returns the KnotLayout: knots (K+1, n) [rad], the knots' baseline times (K+1,) [s],
+the rest flags (K+1,) and the indices of the waypoints among the knots.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from timejerk import _core
+
+#: Intervals per straight rest-to-rest stretch of a sparse path (measured in
+#: benchmarks/bench_knots.py: enough for a degree-7 spline to come within 1 % of the stretch's
+#: time optimum).
+KNOTS_PER_STRETCH = 24
+#: Below this turning angle [rad] consecutive segments are one straight stretch.
+COLLINEAR_ANGLE = 1e-9
+#: The default path tolerance of a joint path [rad] (1 mrad: about 1 mm at 1 m from the axis):
+#: corners are passed without stopping where the certified deviation stays within it. 0 stops
+#: at every corner (the only way a smooth motion turns a corner exactly), which a densely
+#: sampled curve, a corner at every waypoint, would pay for at every waypoint.
+DEFAULT_PATH_TOLERANCE = 1e-3
+
+
+class KnotLayout(NamedTuple):
+    """A joint path's knots: knots (K+1, n) [rad], times (K+1,) [s] (a baseline timing, the
+    time-optimal profile of each stretch), rest (K+1,) bools (True where the trajectory stops;
+    the ends always), waypoint_indices (M,) ints (the knot index of every input waypoint)."""
+
+    knots: np.ndarray
+    times: np.ndarray
+    rest: np.ndarray
+    waypoint_indices: np.ndarray
+
+
+def line_limits(direction: np.ndarray, vmax: np.ndarray, amax: np.ndarray,
+                jmax: np.ndarray | None) -> tuple[float, float, float | None]:
+    """Limits of the line parameter s of q = w + direction s, s in [0, 1]: (v, a, j or None)
+    [1/s, 1/s^2, 1/s^3], the largest with |direction_j| s^(r) within every joint's limit
+    (min over the moving joints of limit_j / |direction_j|)."""
+    d = np.abs(np.asarray(direction, dtype=float))
+    moving = d > 0
+    if not moving.any():
+        raise ValueError("direction must be nonzero")
+
+    def scaled(limit: np.ndarray) -> float:
+        return float(np.min(np.asarray(limit, dtype=float)[moving] / d[moving]))
+
+    return scaled(vmax), scaled(amax), None if jmax is None else scaled(jmax)
+
+
+def optimal_duration(distance: float, v: float, a: float, j: float | None) -> float:
+    """The minimum rest-to-rest duration [s] of a 1-DoF move over `distance` under v, a and j
+    (None: bang-bang in the acceleration, the limit of the S-curve as j grows)."""
+    D = abs(distance)
+    if D == 0.0:
+        return 0.0
+    if j is None:
+        return D / v + v / a if D >= v * v / a else 2.0 * math.sqrt(D / a)
+    return _core.SCurve(D, v, a, j).duration
+
+
+def _profile(v: float, a: float, j: float | None) -> _core.SCurve:
+    # Without jmax the bang-bang profile, as an S-curve whose jerk phases are 1e-6 of the
+    # acceleration time (the knots need only its positions).
+    if j is None:
+        ta = v / a if 1.0 >= v * v / a else math.sqrt(1.0 / a)
+        j = a / (1e-6 * ta)
+    return _core.SCurve(1.0, v, a, j)
+
+
+def _stretches(W: np.ndarray) -> list[tuple[int, int]]:
+    """(first, last) waypoint indices of the maximal straight runs of segments that keep their
+    direction (a reversal or a corner ends a run)."""
+    M = len(W)
+    breaks = [0]
+    for i in range(1, M - 1):
+        u, w = W[i] - W[i - 1], W[i + 1] - W[i]
+        cos = float(u @ w) / (np.linalg.norm(u) * np.linalg.norm(w))
+        if not cos >= math.cos(COLLINEAR_ANGLE):
+            breaks.append(i)
+    breaks.append(M - 1)
+    return list(zip(breaks[:-1], breaks[1:]))
+
+
+def layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray | None,
+           knots_per_stretch: int = KNOTS_PER_STRETCH,
+           flowing: set[int] | None = None,
+           corner_offset: dict[int, float] | None = None) -> KnotLayout:
+    """The knot layout of the polyline W (M, n) [rad] (no consecutive duplicates) under the
+    joint limits (n,) [rad/s, rad/s^2, rad/s^3 or None].
+
+    Every straight stretch gets `knots_per_stretch` intervals placed evenly in time along its
+    time-optimal rest-to-rest profile (the waypoints on it are knots as well; a stretch of more
+    waypoints than that keeps them as its knots). Corners are rest knots, except the waypoint
+    indices in `flowing`: there the trajectory may pass without stopping, and knots at
+    corner_offset[i] [rad] from corner i on both neighbouring segments (if that is less than a
+    third of the gap to the next knot) confine it."""
+    W = np.asarray(W, dtype=float)
+    flowing = flowing or set()
+    stretches = _stretches(W)
+    budget = _budget(W, stretches, vmax, amax, jmax, knots_per_stretch, flowing)
+    rows: list[np.ndarray] = [W[:1]]
+    times: list[np.ndarray] = [np.zeros(1)]
+    rest: list[np.ndarray] = [np.ones(1, dtype=bool)]
+    index = np.zeros(len(W), dtype=int)
+    t0 = 0.0
+    for (first, last), count in zip(stretches, budget):
+        d = W[last] - W[first]
+        length = float(np.linalg.norm(d))
+        lim = line_limits(d, vmax, amax, jmax)
+        profile = _profile(*lim)
+        T = optimal_duration(1.0, *lim)
+        # the waypoints' line parameters, and their times on the profile (by bisection of s(t))
+        s_way = np.array([float((W[i] - W[first]) @ d) / length ** 2
+                          for i in range(first, last + 1)])
+        t_even = np.linspace(0.0, T, count + 1)
+        s_even = np.asarray(profile.evaluate(t_even))[:, 0] if count else np.zeros(0)
+        t_way = _times_of(profile, s_way, T)
+        if last - first >= count:  # dense: the waypoints are the knots
+            s_all, t_all, is_way = s_way, t_way, np.ones(len(s_way), dtype=bool)
+        else:
+            s_all = np.concatenate([s_even[1:-1], s_way])
+            t_all = np.concatenate([t_even[1:-1], t_way])
+            is_way = np.concatenate([np.zeros(len(s_even) - 2, dtype=bool),
+                                     np.ones(len(s_way), dtype=bool)])
+            order = np.lexsort((~is_way, t_all))
+            s_all, t_all, is_way = s_all[order], t_all[order], is_way[order]
+            # drop the profile knots too close to a waypoint (a duplicate knot has no timing)
+            keep = np.ones(len(s_all), dtype=bool)
+            gap = 0.25 / count
+            for k in np.flatnonzero(~is_way):
+                near = np.abs(s_all[is_way] - s_all[k]) * length < 1e-9
+                near |= np.abs(t_all[is_way] - t_all[k]) < gap * T
+                keep[k] = not near.any()
+            s_all, t_all, is_way = s_all[keep], t_all[keep], is_way[keep]
+        way_pos = np.flatnonzero(is_way)
+        base = sum(len(r) for r in rows) - 1  # knot index of W[first]
+        index[first:last + 1] = base + way_pos
+        rows.append(W[first] + np.outer(s_all[1:], d))
+        times.append(t0 + t_all[1:])
+        flags = np.zeros(len(s_all) - 1, dtype=bool)
+        flags[-1] = True  # a corner (or the end): rest unless it flows
+        rest.append(flags)
+        t0 += T
+    knots = np.concatenate(rows)
+    knot_times = np.concatenate(times)
+    flags = np.concatenate(rest)
+    for i in flowing:
+        if 0 < i < len(W) - 1:
+            flags[index[i]] = False
+    knots, knot_times, flags, index = _corner_knots(knots, knot_times, flags, index, W,
+                                                    flowing, corner_offset)
+    return KnotLayout(knots, knot_times, flags, index)
+
+
+def _budget(W, stretches, vmax, amax, jmax, per_group: int, flowing: set[int]) -> list[int]:
+    """Intervals per stretch: each group of stretches between two rest knots shares
+    `per_group`, in proportion to each stretch's rest-to-rest time optimum (at least 1; a
+    dense path keeps one interval per waypoint pair)."""
+    durations = []
+    for first, last in stretches:
+        d = W[last] - W[first]
+        durations.append(optimal_duration(1.0, *line_limits(d, vmax, amax, jmax)))
+    out = [1] * len(stretches)
+    group: list[int] = []
+    for k, (first, last) in enumerate(stretches):
+        group.append(k)
+        if last == len(W) - 1 or last not in flowing:  # a rest knot closes the group
+            total = sum(durations[g] for g in group)
+            for g in group:
+                out[g] = max(1, int(round(per_group * durations[g] / total)))
+            group = []
+    return out
+
+
+def _times_of(profile: _core.SCurve, s: np.ndarray, T: float) -> np.ndarray:
+    """The times [s] at which the monotone profile reaches the line parameters s (bisection)."""
+    lo = np.zeros(len(s))
+    hi = np.full(len(s), T)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        below = np.asarray(profile.evaluate(mid))[:, 0] < s
+        lo = np.where(below, mid, lo)
+        hi = np.where(below, hi, mid)
+    out = 0.5 * (lo + hi)
+    out[s <= 0.0] = 0.0
+    out[s >= 1.0] = T
+    return out
+
+
+def _corner_knots(knots, times, rest, index, W, flowing, offset):
+    """Inserts, around every flowing corner i, a knot at offset[i] [rad] before and after it on
+    its segments (when the neighbouring knots are farther away)."""
+    if not flowing or not offset:
+        return knots, times, rest, index
+    k_rows, k_times, k_rest = list(knots), list(times), list(rest)
+    for i in sorted(flowing):
+        if not 0 < i < len(W) - 1 or not offset.get(i, 0.0) > 0:
+            continue
+        k = index[i]
+        for side in (-1, 1):
+            nb = k + side
+            gap = float(np.linalg.norm(knots[nb] - knots[k]))
+            if gap <= 3 * offset[i]:
+                continue
+            f = offset[i] / gap
+            pos = knots[k] + f * (knots[nb] - knots[k])
+            t = times[k] + f * (times[nb] - times[k])
+            k_rows.append(pos)
+            k_times.append(t)
+            k_rest.append(False)
+    order = np.argsort(np.asarray(k_times), kind="stable")
+    new_knots = np.asarray(k_rows)[order]
+    new_times = np.asarray(k_times)[order]
+    new_rest = np.asarray(k_rest)[order]
+    position = np.empty(len(order), dtype=int)
+    position[order] = np.arange(len(order))
+    return new_knots, new_times, new_rest, position[index]
+
+
+#: Rounds of corner choice at path tolerance > 0 (each plans once).
+CORNER_ROUNDS = 4
+#: Up to this many corners, a path tolerance > 0 also plans the stop-at-every-corner layout
+#: and keeps it if it is better (a dense path's corners at every waypoint would make it slow).
+COMPARE_CORNERS = 20
+
+
+def corners(W: np.ndarray) -> list[int]:
+    """The interior waypoints of W (M, n) where the direction changes (rest knots at path
+    tolerance 0)."""
+    return [first for first, _ in _stretches(np.asarray(W, dtype=float))[1:]]
+
+
+def retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_args):
+    """timejerk.retime with knots="auto" (see there). At path tolerance 0 every corner is a rest
+    knot. At path_tolerance > 0 corners are passed without stopping: each round plans with the
+    candidate corners flowing (knots at corner_offset, first path_tolerance, from them),
+    certifies the deviation per segment, and makes the corners next to a segment beyond the
+    tolerance rest knots (halving the offset). The result is the best feasible plan whose
+    certified deviation is within the tolerance; with few corners the stop-at-every-corner plan
+    competes."""
+    from timejerk.retime import (check_position_limits, joint_task, plan_task,
+                                 position_limits)
+
+    def plan(flowing=frozenset(), offset=None):
+        jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
+                           corner_offset=offset, **task_args)
+        return jt, plan_task(jt.task, method, optimizer)
+
+    def within(jt, result):
+        deviation = _core.path_deviation(result.trajectory.spline, jt.task.waypoint_indices)
+        return deviation.per_segment <= max(path_tolerance, ON_POLYLINE)
+
+    found = []
+    if path_tolerance > 0:
+        path = joint_task(q, robot, knots="waypoints", use_times=False,
+                             **task_args).task.waypoints
+        flowing = set(corners(path))
+        offset: dict[int, float] = {}
+        for _ in range(CORNER_ROUNDS if flowing else 0):
+            jt, result = plan(frozenset(flowing), dict(offset))
+            ok = within(jt, result)
+            if result.feasible and ok.all():
+                found.append((jt, result))
+                break
+            # a corner next to a segment beyond the tolerance: knots near it, then nearer,
+            # then a stop
+            for i in {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
+                                                                np.flatnonzero(~ok)}:
+                if i not in flowing:
+                    continue
+                if i not in offset:
+                    offset[i] = path_tolerance
+                elif offset[i] > path_tolerance / 3:
+                    offset[i] *= 0.25
+                else:
+                    flowing.discard(i)
+            if not flowing:
+                break
+        if not found or len(corners(path)) <= COMPARE_CORNERS:
+            found.append(plan())
+    else:
+        found.append(plan())
+    jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
+    lower, upper = position_limits(jt.task, jt.limits)
+    check_position_limits(best, lower, upper, jt.task.joint_names)
+    return best
+
+
+#: Path tolerance 0 holds up to this rounding [rad].
+ON_POLYLINE = 1e-9
