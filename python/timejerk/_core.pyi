@@ -9,7 +9,7 @@ import numpy.typing
 import os
 import pathlib
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'optimize', 'path_deviation', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -536,9 +536,9 @@ class JointSpline:
     accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
     time (Bernstein convex hulls with branch and bound), not sampled.
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7.
+        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero).
         """
     def __repr__(self) -> str:
         ...
@@ -582,6 +582,11 @@ class JointSpline:
     def intervals(self) -> int:
         """
         Number of intervals N.
+        """
+    @property
+    def rest(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
+        """
+        (N+1,) bools: True at the knots where the spline stops (the ends always).
         """
     @property
     def times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -724,9 +729,9 @@ class TimeJerkObjective:
     maxima certified over continuous time; feasible iff every certified maximum is within its limit.
     violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 iff feasible).
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7.
+        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero).
         """
     def __repr__(self) -> str:
         ...
@@ -1415,20 +1420,21 @@ class Task:
     the joint and the jump, and the error's fields waypoint, joint and segment give them 0-based.
     """
     @staticmethod
-    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, times: typing.Any = None, **kwargs) -> Task:
+    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, times: typing.Any = None, rest: typing.Any = None, waypoint_indices: typing.Any = None, **kwargs) -> Task:
         """
         A joint-space task: the waypoints are given (no Cartesian path, no IK).
         
-        Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None, *,
+        Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None,
+                             rest=None, waypoint_indices=None, *,
                              vmax=..., amax=...,
-                             jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=pi/2,
+                             jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=inf,
                              accel_fraction=0.25, jerk_fraction=1/3)
         
         waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
         rad; a stream holding still) are merged, keeping the first of each run and its time, as
         load_joint_path does; at least 2 distinct waypoints must remain (ValueError otherwise): N =
-        distinct - 1 intervals. max_joint_step: default JOINT_PATH_MAX_JOINT_STEP (pi/2, as retime and
-        load_joint_path). robot (optional): its joint names, its
+        distinct - 1 intervals. max_joint_step [rad]: no guard by default (a joint path's steps are
+        the user's); JOINT_PATH_MAX_JOINT_STEP (pi/2) catches a branch flip in recorded data. robot (optional): its joint names, its
         position limits (every waypoint must lie within them) and its URDF velocity limits as the
         default vmax. joint_names: default the robot's, else joint_1 .. joint_n. The baseline timing
         uniform_dt (what method "uniform" returns and the swarms search around) is the S-curve time scale
@@ -1441,6 +1447,12 @@ class Task:
         arc_lengths (None); initial_configuration is the first waypoint. ValueError for a malformed
         waypoint, one outside the position limits or a step larger than max_joint_step (naming the
         waypoint and the joint).
+        
+        Knot layout (knots apart from the user's waypoints; timejerk.retime builds it): rest (M,)
+        bools, True where the trajectory stops (derivatives 1..m zero at that row; the ends always
+        rest), None for the ends only; waypoint_indices: the rows that are the user's waypoints,
+        strictly increasing from 0 to M-1 (None: every row). Either requires rows without consecutive
+        duplicates (ValueError).
         """
     @staticmethod
     def from_toml(path: str | pathlib.Path) -> _core.Task:
@@ -1576,6 +1588,11 @@ class Task:
         The Cartesian path (None for a joint-space task).
         """
     @property
+    def rest(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
+        """
+        (N+1,) bools: True at the knots where the trajectory stops (the ends always).
+        """
+    @property
     def robot(self) -> typing.Any:
         """
         The robot (None for a joint-space task without one).
@@ -1599,6 +1616,11 @@ class Task:
     def vmax(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) joint velocity limits [rad/s].
+        """
+    @property
+    def waypoint_indices(self) -> list[int]:
+        """
+        The knot indices of the user's waypoints (first 0, last N).
         """
     @property
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
@@ -1654,6 +1676,11 @@ class TrajectoryCheck:
     def end_acceleration_step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) max |q''| at t = 0 and T [rad/s^2]: a step from rest (unbounded jerk; nonzero for degree 3, whose spline clamps only the velocity).
+        """
+    @property
+    def max_joint_deviation(self) -> float:
+        """
+        A joint-space task: the certified max distance in joint space of q(t) from the polyline of its waypoints [rad] (0 for a Cartesian task).
         """
     @property
     def max_orientation_deviation(self) -> float:
@@ -1909,12 +1936,46 @@ class Result:
         """
         Wall time of the whole plan (search, evaluation, trajectory) [s].
         """
+class PathDeviation:
+    """
+    What path_deviation found (distances in joint space [rad]).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (M-1,) the largest distance at an evaluated point [rad] (a lower bound).
+        """
+    @property
+    def max_deviation(self) -> float:
+        """
+        Certified max distance from the polyline [rad].
+        """
+    @property
+    def per_segment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (M-1,) certified max per waypoint segment [rad].
+        """
+    @property
+    def worst_time(self) -> float:
+        """
+        Time of the largest attained distance [s].
+        """
 def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> Result:
     """
     The engine behind timejerk.optimize: minimise task's time-jerk objective over dt in
     [box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
     or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
     GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
+    """
+def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-06, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> PathDeviation:
+    """
+    Certified deviation of the JointSpline from the polyline through its knots waypoint_indices (M,)
+    (strictly increasing, 0 .. N): between waypoints i and i+1 the Euclidean distance in joint
+    space [rad] from q(t) to the segment [w_i, w_{i+1}], bounded over continuous time by the convex
+    hulls of the Bernstein pieces with de Casteljau halving (never below the true maximum, at most
+    rtol relative plus atol [rad] above it).
     """
 def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, options: SqpOptions = ...) -> SqpResult:
     """

@@ -36,11 +36,11 @@ from timejerk import _core
 KNOTS_PER_STRETCH = 24
 #: Below this turning angle [rad] consecutive segments are one straight stretch.
 COLLINEAR_ANGLE = 1e-9
-#: The default path tolerance of a joint path [rad] (1 mrad: about 1 mm at 1 m from the axis):
-#: corners are passed without stopping where the certified deviation stays within it. 0 stops
+#: The default path tolerance of a joint path [rad] (10 mrad: about 1 cm at 1 m from the
+#: axis): corners are passed without stopping where the certified deviation stays within it. 0 stops
 #: at every corner (the only way a smooth motion turns a corner exactly), which a densely
 #: sampled curve, a corner at every waypoint, would pay for at every waypoint.
-DEFAULT_PATH_TOLERANCE = 1e-3
+DEFAULT_PATH_TOLERANCE = 0.01
 
 
 class KnotLayout(NamedTuple):
@@ -241,7 +241,7 @@ def _corner_knots(knots, times, rest, index, W, flowing, offset):
 
 
 #: Rounds of corner choice at path tolerance > 0 (each plans once).
-CORNER_ROUNDS = 4
+CORNER_ROUNDS = 6
 #: Up to this many corners, a path tolerance > 0 also plans the stop-at-every-corner layout
 #: and keeps it if it is better (a dense path's corners at every waypoint would make it slow).
 COMPARE_CORNERS = 20
@@ -299,6 +299,15 @@ def retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_ar
                     flowing.discard(i)
             if not flowing:
                 break
+        else:
+            if flowing:  # the corners still failing stop; the others keep flowing
+                jt, result = plan(frozenset(flowing), dict(offset))
+                ok = within(jt, result)
+                bad = {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
+                                                              np.flatnonzero(~ok)}
+                jt, result = plan(frozenset(flowing - bad), dict(offset))
+                if result.feasible and within(jt, result).all():
+                    found.append((jt, result))
         if not found or len(corners(path)) <= COMPARE_CORNERS:
             found.append(plan())
     else:

@@ -2,12 +2,19 @@
 
 import importlib.metadata
 
+import math
+
 import numpy as np
 import pytest
 
 import timejerk as tj
 from timejerk.certify import controller as ctl
 from timejerk.retime import resolve_limits
+
+
+def retime_at_waypoints(*args, **kwargs):
+    """retime with one spline interval per waypoint pair (what these tests are about)."""
+    return tj.retime(*args, knots="waypoints", **kwargs)
 
 ROBOTS = importlib.metadata.distribution("example-robot-data").locate_file(
     "cmeel.prefix/share/example-robot-data/robots")
@@ -91,7 +98,8 @@ def test_waypoints_outside_limits_or_jumping_name_the_joint(paper):
                                          r"at 3.3 rad is outside its position limits .* by 0.158"):
         tj.Task.from_joint_path(q, tj.Robot.ur10(), amax=2.0)
     with pytest.raises(ValueError, match=r"\(waypoint 7, joint 3 joint_3\) jumps"):
-        tj.Task.from_joint_path(q, vmax=1.0, amax=2.0)
+        tj.Task.from_joint_path(q, vmax=1.0, amax=2.0, max_joint_step=math.pi / 2)
+    assert tj.Task.from_joint_path(q, vmax=1.0, amax=2.0).max_joint_step == math.inf  # no guard
     task = tj.Task.from_joint_path(paper.waypoints, vmax=1.0, amax=2.0)
     with pytest.raises(ValueError, match="path cannot be replaced in a joint-space task"):
         task.replace(path=paper.path)
@@ -122,7 +130,7 @@ def test_limits_come_from_arguments_then_joint_limits_yaml_then_the_urdf(panda):
 
 def test_panda_retime_end_to_end(panda, tmp_path):
     q = panda_path(60)
-    result = tj.retime(q, panda, amax=[15, 7.5, 10, 12.5, 15, 20, 20],
+    result = retime_at_waypoints(q, panda, amax=[15, 7.5, 10, 12.5, 15, 20, 20],
                        jmax=[7500, 3750, 5000, 6250, 7500, 10000, 10000], a=1.0, b=0.0,
                        method="hpso", iterations=60, seed=1)
     task = result.trajectory.task
@@ -144,7 +152,7 @@ def test_panda_retime_end_to_end(panda, tmp_path):
 
 def test_positions_between_waypoints_are_certified_against_the_limits(panda):
     q = panda_path(12)
-    result = tj.retime(q, panda, amax=10.0, method="uniform")
+    result = retime_at_waypoints(q, panda, amax=10.0, method="uniform")
     lo, hi = ctl.position_range(result)
     j = int(np.argmax(hi - q.max(0)))
     overshoot = hi[j] - q[:, j].max()
@@ -154,7 +162,7 @@ def test_positions_between_waypoints_are_certified_against_the_limits(panda):
         "has_position_limits": True, "min_position": -10.0, "max_position": upper}}}
     with pytest.raises(tj.PositionLimitError,
                        match=rf"joint {j + 1} \({panda.joint_names[j]}\) reaches .* rad above"):
-        tj.retime(q, panda, amax=10.0, method="uniform", joint_limits=limits, urdf=PANDA_URDF)
+        retime_at_waypoints(q, panda, amax=10.0, method="uniform", joint_limits=limits, urdf=PANDA_URDF)
 
 
 def test_named_columns_are_matched_to_the_robot(panda, tmp_path):
@@ -164,7 +172,7 @@ def test_named_columns_are_matched_to_the_robot(panda, tmp_path):
     names = [panda.joint_names[k] for k in order]
     path.write_text(",".join(names) + "\n" + "\n".join(
         ",".join(map(repr, row)) for row in q[:, order].tolist()) + "\n")
-    result = tj.retime(path, panda, amax=10.0, method="uniform")
+    result = retime_at_waypoints(path, panda, amax=10.0, method="uniform")
     assert np.allclose(result.trajectory.waypoints, q, atol=1e-15)
     bad = tmp_path / "bad.csv"
     bad.write_text(",".join(["panda_joint_1"] + names[1:]) + "\n" + ",".join(["0.1"] * 7) + "\n"
@@ -194,10 +202,10 @@ def test_given_times_shape_the_baseline_and_are_checked(paper):
         tj.Task.from_joint_path(q, vmax=1.0, amax=2.0, times=times[:-1])
     # a file's times reach the task through retime (a timejerk CSV export has a t column)
     path = tj.io.joint_path.clean_joint_path(q, None, times)
-    result = tj.retime(path, vmax=1.0, amax=2.0, method="uniform")
+    result = retime_at_waypoints(path, vmax=1.0, amax=2.0, method="uniform")
     got = result.trajectory.dt
     assert np.allclose(got / got.sum(), np.diff(times) / times[-1], rtol=1e-12)
-    plain = tj.retime(path, vmax=1.0, amax=2.0, method="uniform", use_times=False)
+    plain = retime_at_waypoints(path, vmax=1.0, amax=2.0, method="uniform", use_times=False)
     assert not np.allclose(plain.trajectory.dt / plain.total_time, got / got.sum())
 
 
@@ -205,9 +213,9 @@ def test_the_default_method_is_the_gradient_planner_and_beats_the_swarm(panda):
     assert tj.retime.__kwdefaults__["method"] == "sqp"
     q = panda_path(40)
     limits = dict(amax=[15, 7.5, 10, 12.5, 15, 20, 20], a=1.0, b=0.0)
-    sqp = tj.retime(q, panda, **limits)
-    swarm = tj.retime(q, panda, method="hpso", iterations=50, **limits)
-    baseline = tj.retime(q, panda, method="uniform", **limits)
+    sqp = retime_at_waypoints(q, panda, **limits)
+    swarm = retime_at_waypoints(q, panda, method="hpso", iterations=50, **limits)
+    baseline = retime_at_waypoints(q, panda, method="uniform", **limits)
     assert sqp.feasible and sqp.method is tj.Method.sqp
     assert sqp.total_time < swarm.total_time < baseline.total_time
     # time alone: some limit is reached (within the planner's margin)

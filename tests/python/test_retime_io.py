@@ -13,6 +13,11 @@ import timejerk as tj
 from timejerk.io import ros
 from timejerk.cli import main
 
+
+def retime_at_waypoints(*args, **kwargs):
+    """retime with one spline interval per waypoint pair (what these tests are about)."""
+    return tj.retime(*args, knots="waypoints", **kwargs)
+
 UR10 = tj.Robot.ur10().joint_names
 
 
@@ -134,8 +139,8 @@ def test_default_sqp_with_urscript_reports_the_servoj_certificate(tmp_path, caps
     script = (out / "short.script").read_text()
     assert ", 0.004, 0.1, 300)" in script
     traj = tj.load_trajectory_json(out / "short.json")  # a joint-space record reloads
-    assert np.allclose(traj.waypoints, q, atol=1e-12)
-    back = tj.retime(out / "short.csv", tj.Robot.ur10(), amax=2, method="uniform")  # q1..q6
+    assert np.allclose(traj.waypoints[traj.task.waypoint_indices], q, atol=1e-12)
+    back = retime_at_waypoints(out / "short.csv", tj.Robot.ur10(), amax=2, method="uniform")  # q1..q6
     assert np.allclose(back.trajectory.waypoints[0], q[0], atol=1e-12)
     code, _, err = _run(capsys, file, "--robot", "ur10", "--amax", "2", "--out", out,
                         "--export", "urscript", "--period", "0.5", "--method", "uniform")
@@ -156,7 +161,7 @@ def test_reduce_tolerance_and_the_waypoint_cap(tmp_path, capsys):
 
 
 def test_exports_into_a_missing_folder_make_it(tmp_path):
-    result = tj.retime(tj.Task.paper().waypoints, tj.Robot.ur10(), amax=2, method="uniform")
+    result = retime_at_waypoints(tj.Task.paper().waypoints, tj.Robot.ur10(), amax=2, method="uniform")
     ros.export_ros_yaml(result, tmp_path / "a" / "m.yaml")
     ros.export_bag(result, tmp_path / "b" / "c" / "bag")
     assert (tmp_path / "a" / "m.yaml").is_file()
