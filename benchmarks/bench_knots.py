@@ -7,9 +7,12 @@
    beside it on the first moves.
 2. Polylines with corners and reversals: path_tolerance 0 against the stop-at-each-corner
    optimum, and path_tolerance > 0 (strictly faster, certified deviation within it).
-3. Drake's KinematicTrajectoryOptimization (optional: `pip install drake`) on the same
-   2-waypoint moves and on a 6-joint path of M = 100 waypoints, same v/a/j limits, duration and
-   wall time side by side (skipped if drake does not import).
+3. Drake's KinematicTrajectoryOptimization (optional: `pip install drake`) on the same kind
+   of 2-waypoint moves, same v/a/j limits, duration and wall time side by side (skipped if
+   drake does not import).
+4. The README's Retiming examples beside TOPP-RA (v and a limits, time alone): a sparse
+   MoveIt-style Panda path (6 waypoints with corners) and a dense recorded one (the Panda path
+   of bench_retime.py at M = 200).
 
 Usage: python benchmarks/bench_knots.py [--moves 1000] [--quick]
 """
@@ -17,6 +20,8 @@ Usage: python benchmarks/bench_knots.py [--moves 1000] [--quick]
 import argparse
 import math
 import time
+
+import sys
 
 import numpy as np
 
@@ -85,7 +90,7 @@ def polylines():
 
 def drake_moves(count, rng):
     try:
-        from pydrake.all import BsplineTrajectory, KinematicTrajectoryOptimization, Solve
+        from pydrake.all import KinematicTrajectoryOptimization, Solve
     except ImportError:
         return None
     rows = []
@@ -104,8 +109,8 @@ def drake_moves(count, rng):
         trajopt.AddJerkBounds(-jmax, jmax)
         for s in (0.0, 1.0):
             trajopt.AddPathVelocityConstraint(np.zeros(n), np.zeros(n), s)
+            trajopt.AddPathAccelerationConstraint(np.zeros(n), np.zeros(n), s)
         trajopt.AddDurationConstraint(0.01, 100.0)
-        guess = BsplineTrajectory  # noqa: F841 (default initial guess)
         result = Solve(prog)
         wall = time.perf_counter() - start
         if not result.is_success():
@@ -113,6 +118,31 @@ def drake_moves(count, rng):
             continue
         rows.append((trajopt.ReconstructTrajectory(result).end_time() / optimum, wall))
     return np.array(rows)
+
+
+def readme_paths():
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
+    from bench_retime import PANDA_AMAX, PANDA_HOME, PANDA_VMAX, panda_path, toppra_time
+
+    sparse = PANDA_HOME + np.array([[0, 0, 0, 0, 0, 0, 0], [0.8, 0.3, -0.2, 0.4, 0.1, 0.2, 0.5],
+                                    [1.2, -0.2, 0.3, 0.6, -0.4, 0.5, 0.9],
+                                    [0.4, -0.4, 0.5, 0.2, -0.6, 0.1, 1.4],
+                                    [-0.3, 0.1, 0.2, -0.2, 0.2, -0.3, 0.6],
+                                    [0.0, 0.2, 0.0, 0.1, 0.0, 0.0, 0.0]])
+    rows = []
+    for name, q in (("sparse MoveIt-style, M = 6", sparse), ("dense recorded, M = 200",
+                                                             panda_path(200))):
+        toppra = toppra_time(q, PANDA_VMAX, PANDA_AMAX)
+        for knots, tol in (("auto", 0.0), ("auto", 0.01), ("waypoints", None)):
+            start = time.perf_counter()
+            extra = {} if tol is None else {"path_tolerance": tol}
+            r = tj.retime(q, vmax=PANDA_VMAX, amax=PANDA_AMAX, a=1.0, b=0.0, knots=knots,
+                          **extra)
+            wall = time.perf_counter() - start
+            dev = r.trajectory.check(1000.0).max_joint_deviation
+            rows.append((name, knots, tol, r.total_time, toppra[0], wall, toppra[1], dev,
+                         r.trajectory.task.intervals))
+    return rows
 
 
 def main() -> None:
@@ -137,6 +167,13 @@ def main() -> None:
     for name, tol, ratio, dev, wall, ok in polylines():
         print(f"   {name:<32} {tol:6.3f} {ratio:10.4f} {dev:10.3g} {wall:7.3f}s"
               + ("" if ok else "  INFEASIBLE"))
+    print("4. README paths, Panda v/a limits, time alone, beside TOPP-RA (its cubic spline "
+          "through the waypoints)")
+    for name, knots, tol, T, T_ra, wall, wall_ra, dev, N in readme_paths():
+        label = knots if tol is None else f"{knots}, tol {tol:g}"
+        print(f"   {name:<27} {label:<16} T {T:7.4f} s ({T / T_ra:5.3f}x TOPP-RA {T_ra:.4f} s),"
+              f" wall {wall:6.2f} s (TOPP-RA {wall_ra:.3f} s), {N} intervals, deviation "
+              f"{dev:.3g} rad")
     drake = drake_moves(10 if args.quick else 50, np.random.default_rng(16))
     if drake is None:
         print("3. Drake: not installed (pip install drake), skipped")

@@ -63,7 +63,9 @@ def toppra_time(q: np.ndarray, vmax: np.ndarray, amax: np.ndarray):
 
 def retime(q, method, **limits):
     start = time.perf_counter()
-    result = tj.retime(q, method=method, a=1.0, b=0.0, **limits)
+    # one interval per waypoint pair, as these numbers were taken (the planner's own knots:
+    # bench_knots.py)
+    result = tj.retime(q, method=method, a=1.0, b=0.0, knots="waypoints", **limits)
     elapsed = time.perf_counter() - start
     ev = result.evaluation
     ratio = max((ev.max_velocity / limits["vmax"]).max(),
