@@ -133,7 +133,10 @@ def readme_paths():
     for name, q in (("sparse MoveIt-style, M = 6", sparse), ("dense recorded, M = 200",
                                                              panda_path(200))):
         toppra = toppra_time(q, PANDA_VMAX, PANDA_AMAX)
-        for knots, tol in (("auto", 0.0), ("auto", 0.01), ("waypoints", None)):
+        # (path tolerance 0 on the dense path would stop at each of its 198 corners)
+        settings = ((("auto", 0.0),) if len(q) < 20 else ()) + (("auto", 0.01),
+                                                                  ("waypoints", None))
+        for knots, tol in settings:
             start = time.perf_counter()
             extra = {} if tol is None else {"path_tolerance": tol}
             r = tj.retime(q, vmax=PANDA_VMAX, amax=PANDA_AMAX, a=1.0, b=0.0, knots=knots,

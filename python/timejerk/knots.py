@@ -34,6 +34,11 @@ from timejerk import _core
 #: benchmarks/bench_knots.py: enough for a degree-7 spline to come within 1 % of the stretch's
 #: time optimum).
 KNOTS_PER_STRETCH = 24
+#: Rounds of corner choice at path tolerance > 0 (each plans once).
+CORNER_ROUNDS = 6
+#: Up to this many corners, a path tolerance > 0 also plans the stop-at-every-corner layout
+#: and keeps it if it is better (a dense path's corners at every waypoint would make it slow).
+COMPARE_CORNERS = 20
 #: Below this turning angle [rad] consecutive segments are one straight stretch.
 COLLINEAR_ANGLE = 1e-9
 #: The default path tolerance of a joint path [rad] (10 mrad: about 1 cm at 1 m from the
@@ -240,83 +245,11 @@ def _corner_knots(knots, times, rest, index, W, flowing, offset):
     return new_knots, new_times, new_rest, position[index]
 
 
-#: Rounds of corner choice at path tolerance > 0 (each plans once).
-CORNER_ROUNDS = 6
-#: Up to this many corners, a path tolerance > 0 also plans the stop-at-every-corner layout
-#: and keeps it if it is better (a dense path's corners at every waypoint would make it slow).
-COMPARE_CORNERS = 20
-
-
 def corners(W: np.ndarray) -> list[int]:
     """The interior waypoints of W (M, n) where the direction changes (rest knots at path
     tolerance 0)."""
     return [first for first, _ in _stretches(np.asarray(W, dtype=float))[1:]]
 
 
-def retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_args):
-    """timejerk.retime with knots="auto" (see there). At path tolerance 0 every corner is a rest
-    knot. At path_tolerance > 0 corners are passed without stopping: each round plans with the
-    candidate corners flowing (knots at corner_offset, first path_tolerance, from them),
-    certifies the deviation per segment, and makes the corners next to a segment beyond the
-    tolerance rest knots (halving the offset). The result is the best feasible plan whose
-    certified deviation is within the tolerance; with few corners the stop-at-every-corner plan
-    competes."""
-    from timejerk.retime import (check_position_limits, joint_task, plan_task,
-                                 position_limits)
-
-    def plan(flowing=frozenset(), offset=None):
-        jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
-                           corner_offset=offset, **task_args)
-        return jt, plan_task(jt.task, method, optimizer)
-
-    def within(jt, result):
-        deviation = _core.path_deviation(result.trajectory.spline, jt.task.waypoint_indices)
-        return deviation.per_segment <= max(path_tolerance, ON_POLYLINE)
-
-    found = []
-    if path_tolerance > 0:
-        path = joint_task(q, robot, knots="waypoints", use_times=False,
-                             **task_args).task.waypoints
-        flowing = set(corners(path))
-        offset: dict[int, float] = {}
-        for _ in range(CORNER_ROUNDS if flowing else 0):
-            jt, result = plan(frozenset(flowing), dict(offset))
-            ok = within(jt, result)
-            if result.feasible and ok.all():
-                found.append((jt, result))
-                break
-            # a corner next to a segment beyond the tolerance: knots near it, then nearer,
-            # then a stop
-            for i in {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
-                                                                np.flatnonzero(~ok)}:
-                if i not in flowing:
-                    continue
-                if i not in offset:
-                    offset[i] = path_tolerance
-                elif offset[i] > path_tolerance / 3:
-                    offset[i] *= 0.25
-                else:
-                    flowing.discard(i)
-            if not flowing:
-                break
-        else:
-            if flowing:  # the corners still failing stop; the others keep flowing
-                jt, result = plan(frozenset(flowing), dict(offset))
-                ok = within(jt, result)
-                bad = {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
-                                                              np.flatnonzero(~ok)}
-                jt, result = plan(frozenset(flowing - bad), dict(offset))
-                if result.feasible and within(jt, result).all():
-                    found.append((jt, result))
-        if not found or len(corners(path)) <= COMPARE_CORNERS:
-            found.append(plan())
-    else:
-        found.append(plan())
-    jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
-    lower, upper = position_limits(jt.task, jt.limits)
-    check_position_limits(best, lower, upper, jt.task.joint_names)
-    return best
-
-
-#: Path tolerance 0 holds up to this rounding [rad].
+#: Path tolerance 0 holds up to this rounding [rad] (the certificate's atol is 1e-12).
 ON_POLYLINE = 1e-9

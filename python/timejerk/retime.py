@@ -30,6 +30,7 @@ from timejerk.io.joint_limits import JointLimits, joint_limits_of
 from timejerk.io.joint_limits import position_limits as joint_position_limits
 from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
+from timejerk import knots as kn
 from timejerk.knots import DEFAULT_PATH_TOLERANCE
 
 NO_JERK_LIMIT = 1e15  # [rad/s^3] for a joint without a jerk limit when others have one
@@ -184,8 +185,6 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
     step = max_joint_step if max_joint_step is not None else math.inf
     if knots == "auto":
-        from timejerk import knots as kn
-
         lay = kn.layout(positions, vmax, amax, jmax, flowing=set(flowing),
                         corner_offset=corner_offset)
         task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
@@ -311,9 +310,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     check_knots(knots)
     path_tolerance = check_path_tolerance(path_tolerance)
     if knots == "auto":
-        from timejerk.knots import retime_auto
-
-        return retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,
+        return _retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,
                            amax=amax, jmax=jmax, a=a, b=b, degree=degree,
                            joint_limits=joint_limits, velocity_scaling=velocity_scaling,
                            acceleration_scaling=acceleration_scaling, urdf=urdf,
@@ -331,3 +328,63 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     return result
 
 
+def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_args):
+    """retime with knots="auto" (see there). At path tolerance 0 every corner is a rest knot. At
+    path_tolerance > 0 corners are passed without stopping: each round plans with the candidate
+    corners flowing, certifies the deviation per segment, and gives a corner next to a segment
+    beyond the tolerance knots at path_tolerance from it, then at a quarter of that, then a
+    stop. The result is the best feasible plan whose certified deviation is within the
+    tolerance; with few corners the stop-at-every-corner plan competes."""
+
+    def plan(flowing=frozenset(), offset=None):
+        jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
+                        corner_offset=offset, **task_args)
+        return jt, plan_task(jt.task, method, optimizer)
+
+    def within(jt, result):
+        deviation = _core.path_deviation(result.trajectory.spline, jt.task.waypoint_indices)
+        return deviation.per_segment <= max(path_tolerance, kn.ON_POLYLINE)
+
+    found = []
+    if path_tolerance > 0:
+        path = joint_task(q, robot, knots="waypoints", use_times=False,
+                             **task_args).task.waypoints
+        flowing = set(kn.corners(path))
+        offset: dict[int, float] = {}
+        for _ in range(kn.CORNER_ROUNDS if flowing else 0):
+            jt, result = plan(frozenset(flowing), dict(offset))
+            ok = within(jt, result)
+            if result.feasible and ok.all():
+                found.append((jt, result))
+                break
+            # a corner next to a segment beyond the tolerance: knots near it, then nearer,
+            # then a stop
+            for i in {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
+                                                                np.flatnonzero(~ok)}:
+                if i not in flowing:
+                    continue
+                if i not in offset:
+                    offset[i] = path_tolerance
+                elif offset[i] > path_tolerance / 3:
+                    offset[i] *= 0.25
+                else:
+                    flowing.discard(i)
+            if not flowing:
+                break
+        else:
+            if flowing:  # the corners still failing stop; the others keep flowing
+                jt, result = plan(frozenset(flowing), dict(offset))
+                ok = within(jt, result)
+                bad = {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
+                                                              np.flatnonzero(~ok)}
+                jt, result = plan(frozenset(flowing - bad), dict(offset))
+                if result.feasible and within(jt, result).all():
+                    found.append((jt, result))
+        if not found or len(kn.corners(path)) <= kn.COMPARE_CORNERS:
+            found.append(plan())
+    else:
+        found.append(plan())
+    jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
+    lower, upper = position_limits(jt.task, jt.limits)
+    check_position_limits(best, lower, upper, jt.task.joint_names)
+    return best

@@ -115,12 +115,13 @@ def test_from_joint_path_merges_held_waypoints_and_needs_two_distinct():
     assert result.feasible and result.total_time == pytest.approx(reference.total_time, 1e-9)
 
 
-def test_from_joint_path_defaults_to_the_joint_path_max_joint_step():
-    assert DEFAULT_MAX_JOINT_STEP == math.pi / 2
-    step = np.array([[0.0], [1.5]])  # above the Cartesian tasks' 0.25, below pi/2
-    assert tj.Task.from_joint_path(step, vmax=1.0, amax=1.0).intervals == 1
+def test_from_joint_path_has_no_default_max_joint_step():
+    assert DEFAULT_MAX_JOINT_STEP is None  # a joint path's steps are the user's
+    turn = np.array([[0.0], [math.pi]])  # a base turning 180 deg in one step
+    assert tj.Task.from_joint_path(turn, vmax=1.0, amax=1.0).intervals == 1
     with pytest.raises(ValueError, match=r"jumps 1.6 rad .*max_joint_step 1.5707963"):
-        tj.Task.from_joint_path(np.array([[0.0], [1.6]]), vmax=1.0, amax=1.0)
+        tj.Task.from_joint_path(np.array([[0.0], [1.6]]), vmax=1.0, amax=1.0,
+                                max_joint_step=math.pi / 2)
 
 
 def test_retime_cli_certifies_the_controller_against_joint_limits_yaml(tmp_path, monkeypatch,
