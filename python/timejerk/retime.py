@@ -300,9 +300,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     (timejerk.knots): the trajectory passes through every waypoint and between waypoints i and
     i+1 stays within path_tolerance [rad] (Euclidean distance in joint space from the segment
     [w_i, w_{i+1}], certified over continuous time: check().max_joint_deviation). The default
-    path_tolerance 0 stops at every corner and stays on the polyline (up to 1e-9 rad of
-    rounding); > 0 lets corners be passed without stopping where the certified deviation stays
-    within it. "waypoints": one spline interval per waypoint pair (the behaviour before the
+    path_tolerance is timejerk.knots.DEFAULT_PATH_TOLERANCE, 0.01 rad: corners are passed
+    without stopping where the certified deviation stays within it; 0 stops at every corner
+    and stays on the polyline (up to 1e-9 rad of rounding). The path's own times are not used. "waypoints": one spline interval per waypoint pair (the behaviour before the
     planner chose knots; path_tolerance is not used), for reproducing.
     """
     from timejerk.planning import optimize
