@@ -71,7 +71,7 @@ TEST(Task, BadSettingsNameTheField) {
   EXPECT_EQ(message(s), "amax[4] must be finite and > 0, got 0");
   s = paper().settings();
   s.max_joint_step = -0.1;
-  EXPECT_EQ(message(s), "max_joint_step must be > 0 [rad] (inf: no guard), got -0.1");
+  EXPECT_EQ(message(s), "max_joint_step must be finite and > 0, got -0.1");
   // Weights are checked when the Task is made, not first by objective() (a Task that exists
   // has a valid objective).
   s = paper().settings();

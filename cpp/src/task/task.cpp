@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -19,9 +20,8 @@ const TaskSettings& checked(const TaskSettings& s) {
   if (s.intervals < 1 || s.intervals > kMaxIntervals)
     argument_error("intervals", "", "must be in [1, ", kMaxIntervals, "], got ", s.intervals);
   require_positive(s.duration, "duration");
-  if (!(s.max_joint_step > 0.0))  // inf: no guard (a joint path's default)
-    argument_error("max_joint_step", "", "must be > 0 [rad] (inf: no guard), got ",
-                   s.max_joint_step);
+  if (s.max_joint_step != std::numeric_limits<double>::infinity())  // inf: no guard (a
+    require_positive(s.max_joint_step, "max_joint_step");           // joint path's default)
   require_nonnegative(s.a, "a");
   require_nonnegative(s.b, "b");
   if (s.degree != 3 && s.degree != 5 && s.degree != 7)
