@@ -177,6 +177,7 @@ def layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray |
             flags[index[i]] = False
     knots, knot_times, flags, index = _corner_knots(knots, knot_times, flags, index, W,
                                                     flowing, corner_offset)
+    knots[index] = W  # the waypoints themselves, not their rounding through the line parameter
     return KnotLayout(knots, knot_times, flags, index)
 
 
