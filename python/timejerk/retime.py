@@ -14,6 +14,7 @@ limits the check and every export then use.
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 from collections.abc import Sequence
@@ -22,12 +23,14 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from timejerk import _core, limits
-from timejerk.errors import PositionLimitError, leaves
+from timejerk.errors import PositionLimitError, leaves, shown
 from timejerk.limits import check_weights
 from timejerk.io.joint_limits import JointLimits
 from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE, JointPath,
                          clean_joint_path, read_joint_path, reduce_waypoints)
 from timejerk.planning import optimize
+from timejerk import knots as kn
+from timejerk.knots import DEFAULT_PATH_TOLERANCE
 
 DEFAULT_METHOD = _core.PlanOptions().method.name  # the core's default
 
@@ -107,19 +110,26 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
                joint_limits: Any = None, velocity_scaling: float | None = None,
                acceleration_scaling: float | None = None, urdf: str | None = None,
-               max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+               max_joint_step: float | None = None,
                reduce_tolerance: float | None = None, duration: float | None = None,
                use_times: bool = True, topic: str | None = None,
-               max_waypoints: int = MAX_WAYPOINTS, **torque: Any) -> JointTask:
+               max_waypoints: int = MAX_WAYPOINTS, knots: str = "waypoints",
+               flowing: frozenset[int] = frozenset(),
+               corner_offset: dict[int, float] | None = None, **torque: Any) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline. max_waypoints: the most waypoints (after
-    reduce_tolerance) the task may have, else a ValueError before any work on them."""
+    reduce_tolerance) the task may have, else a ValueError before any work on them. knots
+    "waypoints": one spline interval per waypoint pair; "auto": the planner's knots
+    (timejerk.knots.layout; `flowing` and `corner_offset` there)."""
     from timejerk.io.values import optional_number
 
     a, b = check_weights(a, b)
+    if isinstance(max_joint_step, float) and max_joint_step == math.inf:
+        max_joint_step = None  # inf, like None: no guard
     max_joint_step = optional_number(max_joint_step, "max_joint_step", positive=True, unit="rad")
     reduce_tolerance = optional_number(reduce_tolerance, "reduce_tolerance", nonnegative=True,
                                        unit="rad")
+    check_knots(knots)
     path = _as_path(q, joint_names, max_joint_step, topic)
     positions, names = _ordered(path, robot)
     if names is None:
@@ -148,10 +158,40 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         names, robot, vmax=vmax, amax=amax, jmax=jmax, joint_limits=joint_limits,
         velocity_scaling=velocity_scaling, acceleration_scaling=acceleration_scaling, urdf=urdf)
     step = max_joint_step if max_joint_step is not None else sys.float_info.max  # no bound
-    task = _core.Task.from_joint_path(positions, robot, names, duration, times,
-                                      **resolved.task_settings(), a=a, b=b, degree=degree,
-                                      max_joint_step=step, **torque_settings(**torque))
+    settings = dict(**resolved.task_settings(), a=a, b=b, degree=degree, max_joint_step=step,
+                    **torque_settings(**torque))
+    if knots == "auto":
+        lay = kn.layout(positions, resolved.vmax, resolved.amax, resolved.jmax,
+                        flowing=set(flowing), corner_offset=corner_offset)
+        task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
+                                          rest=lay.rest, waypoint_indices=lay.waypoint_indices,
+                                          **settings)
+        return JointTask(task, resolved.file, False)
+    task = _core.Task.from_joint_path(positions, robot, names, duration, times, **settings)
     return JointTask(task, resolved.file, times is not None)
+
+
+KNOTS = ("auto", "waypoints")
+
+
+def check_knots(knots: Any) -> str:
+    """knots itself when "auto" or "waypoints"; else ValueError naming it."""
+    if knots not in KNOTS:
+        raise ValueError(f"knots must be 'auto' or 'waypoints', got {shown(knots)}")
+    return knots
+
+
+def check_path_tolerance(path_tolerance: Any) -> float:
+    """path_tolerance [rad] as a float when finite and >= 0; else ValueError naming it."""
+    try:
+        value = float(path_tolerance)
+    except (TypeError, ValueError):
+        raise ValueError(f"path_tolerance must be a number >= 0 [rad], got "
+                         f"{shown(path_tolerance)}") from None
+    if isinstance(path_tolerance, bool) or not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"path_tolerance must be finite and >= 0 [rad], got "
+                         f"{shown(path_tolerance)}")
+    return value
 
 
 def _is_sqp(method: Any) -> bool:
@@ -183,6 +223,13 @@ def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _co
     return min(runs, key=lambda r: (not r.feasible, r.total_time))
 
 
+def plan_task(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
+    """optimize(task, method, **optimizer), time alone (b = 0) with the SQP by _time_alone."""
+    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
+        return _time_alone(task, method, optimizer)
+    return optimize(task, method, **optimizer)
+
+
 def check_position_limits(result: Any) -> None:
     """PositionLimitError naming every joint whose certified position range (the spline's own,
     over continuous time; no sampling) leaves the task's position limits, and by how much."""
@@ -199,10 +246,11 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            joint_names=None, vmax=None, amax=None, jmax=None, a: float = 0.9, b: float = 0.1,
            degree: int = 7, joint_limits: Any = None, velocity_scaling: float | None = None,
            acceleration_scaling: float | None = None, urdf: str | None = None,
-           max_joint_step: float | None = DEFAULT_MAX_JOINT_STEP,
+           max_joint_step: float | None = None,
            reduce_tolerance: float | None = None, use_times: bool = True,
            topic: str | None = None, torque_max: Any = None, payload: Any = None,
            gravity: Any = None, viscous: Any = None, coulomb: Any = None,
+           path_tolerance: float = DEFAULT_PATH_TOLERANCE, knots: str = "auto",
            **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
@@ -226,26 +274,100 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     gravity (3,) [m/s^2] in the base frame (default (0, 0, -9.81)), viscous [N m s/rad] and
     coulomb [N m] friction per joint (tau += viscous qd + coulomb sign(qd)); the torques come
     from the robot's inverse dynamics and are checked at the task's torque_samples points per
-    interval (not certified between them).
-    JointState topic (needed when a bag has several). At most MAX_PLANNED_WAYPOINTS (5,001)
+    interval (not certified between them). At most MAX_PLANNED_WAYPOINTS (5,001)
     waypoints after reduce_tolerance reach an optimising method (MAX_WAYPOINTS for "uniform"),
     checked before the task is built: a ValueError saying how to lower the count otherwise.
+
+    knots: "auto" (default): the planner chooses the spline's knots apart from the waypoints
+    (timejerk.knots): the trajectory passes through every waypoint and between waypoints i and
+    i+1 stays within path_tolerance [rad] (Euclidean distance in joint space from the segment
+    [w_i, w_{i+1}], certified over continuous time: check().max_joint_deviation). The default
+    path_tolerance is timejerk.knots.DEFAULT_PATH_TOLERANCE, 0.01 rad: corners are passed
+    without stopping where the certified deviation stays within it; 0 stops at every corner
+    and stays on the polyline (up to 1e-9 rad of rounding). The path's own times are not used.
+    "waypoints": one spline interval per waypoint pair (the behaviour before the planner chose
+    knots; path_tolerance is not used), for reproducing.
     """
+    check_knots(knots)
+    path_tolerance = check_path_tolerance(path_tolerance)
+    torque = dict(torque_max=torque_max, payload=payload, gravity=gravity, viscous=viscous,
+                  coulomb=coulomb)
+    cap = MAX_WAYPOINTS if _is_uniform(method) else MAX_PLANNED_WAYPOINTS
+    if knots == "auto":
+        return _retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,
+                            amax=amax, jmax=jmax, a=a, b=b, degree=degree,
+                            joint_limits=joint_limits, velocity_scaling=velocity_scaling,
+                            acceleration_scaling=acceleration_scaling, urdf=urdf,
+                            max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
+                            topic=topic, path_tolerance=path_tolerance, optimizer=optimizer,
+                            max_waypoints=cap, **torque)
     task, _, _ = joint_task(q, robot, joint_names=joint_names, vmax=vmax, amax=amax,
                                jmax=jmax, a=a, b=b, degree=degree, joint_limits=joint_limits,
                                velocity_scaling=velocity_scaling,
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
-                               use_times=use_times, topic=topic, torque_max=torque_max,
-                               payload=payload, gravity=gravity, viscous=viscous,
-                               coulomb=coulomb,
-                               max_waypoints=MAX_WAYPOINTS if _is_uniform(method)
-                               else MAX_PLANNED_WAYPOINTS)
-    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
-        result = _time_alone(task, method, optimizer)
-    else:
-        result = optimize(task, method, **optimizer)
+                               use_times=use_times, topic=topic, max_waypoints=cap, **torque)
+    result = plan_task(task, method, optimizer)
     check_position_limits(result)
     return result
 
 
+def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_args):
+    """retime with knots="auto" (see there). At path tolerance 0 every corner is a rest knot. At
+    path_tolerance > 0 corners are passed without stopping: each round plans with the candidate
+    corners flowing, certifies the deviation per segment, and gives a corner next to a segment
+    beyond the tolerance knots at path_tolerance from it, then at a quarter of that, then a
+    stop. The result is the best feasible plan whose certified deviation is within the
+    tolerance; with few corners the stop-at-every-corner plan competes."""
+
+    def plan(flowing=frozenset(), offset=None):
+        jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
+                        corner_offset=offset, **task_args)
+        return jt, plan_task(jt.task, method, optimizer)
+
+    def within(jt, result):
+        deviation = _core.path_deviation(result.trajectory.spline, jt.task.waypoint_indices)
+        return deviation.per_segment <= max(path_tolerance, kn.ON_POLYLINE)
+
+    found = []
+    if path_tolerance > 0:
+        path = joint_task(q, robot, knots="waypoints", use_times=False,
+                             **task_args).task.waypoints
+        flowing = set(kn.corners(path))
+        offset: dict[int, float] = {}
+        for _ in range(kn.CORNER_ROUNDS if flowing else 0):
+            jt, result = plan(frozenset(flowing), dict(offset))
+            ok = within(jt, result)
+            if result.feasible and ok.all():
+                found.append((jt, result))
+                break
+            # a corner next to a segment beyond the tolerance: knots near it, then nearer,
+            # then a stop
+            for i in {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
+                                                                np.flatnonzero(~ok)}:
+                if i not in flowing:
+                    continue
+                if i not in offset:
+                    offset[i] = path_tolerance
+                elif offset[i] > path_tolerance / 3:
+                    offset[i] *= 0.25
+                else:
+                    flowing.discard(i)
+            if not flowing:
+                break
+        else:
+            if flowing:  # the corners still failing stop; the others keep flowing
+                jt, result = plan(frozenset(flowing), dict(offset))
+                ok = within(jt, result)
+                bad = {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
+                                                              np.flatnonzero(~ok)}
+                jt, result = plan(frozenset(flowing - bad), dict(offset))
+                if result.feasible and within(jt, result).all():
+                    found.append((jt, result))
+        if not found or len(kn.corners(path)) <= kn.COMPARE_CORNERS:
+            found.append(plan())
+    else:
+        found.append(plan())
+    jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
+    check_position_limits(best)
+    return best

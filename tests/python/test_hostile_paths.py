@@ -4,6 +4,7 @@ now a ValueError (or a timejerk.Error) naming the argument, key path or file and
 shortened; from the CLI exit 1 or 2 with one line on stderr and nothing written."""
 
 import dataclasses
+import math
 import os
 import pathlib
 import re
@@ -352,11 +353,16 @@ def test_reduce_waypoints_on_its_edge_inputs():
 # ---- wrong error class ----
 
 def test_max_joint_step_none_means_no_bound():
-    q = np.array([[0.0] * 6, [3.0] * 6, [6.0] * 6])  # 3 rad steps: beyond the default pi/2
+    q = np.array([[0.0] * 6, [3.0] * 6, [6.0] * 6])  # 3 rad steps: beyond pi/2
     with pytest.raises(ValueError, match="jumps 3 rad"):
-        tj.retime(q, None, vmax=1, amax=1, method="uniform")
-    result = tj.retime(q, None, vmax=1, amax=1, method="uniform", max_joint_step=None)
-    assert np.array_equal(result.trajectory.waypoints, q)
+        tj.retime(q, None, vmax=1, amax=1, method="uniform", knots="waypoints",
+                  max_joint_step=math.pi / 2)
+    for step in (None, math.inf):  # no guard: a joint path's steps are the user's (the default)
+        result = tj.retime(q, None, vmax=1, amax=1, method="uniform", knots="waypoints",
+                           max_joint_step=step)
+        assert np.array_equal(result.trajectory.waypoints, q)
+    default = tj.retime(q, None, vmax=1, amax=1, method="uniform", knots="waypoints")
+    assert np.array_equal(default.trajectory.waypoints, q)
 
 
 def test_reduce_waypoints_of_no_waypoints():

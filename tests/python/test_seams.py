@@ -93,7 +93,8 @@ LAYERS = [
     ["timejerk.io.joint_csv"],
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
      "timejerk.certify.check", "timejerk.certify.controller"],
-    ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto"],
+    ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto",
+     "timejerk.knots"],
     # joint_path reads rosbag2 / ROS YAML through io.ros's message readers
     ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer"],
     ["timejerk.taskfile.reader"],

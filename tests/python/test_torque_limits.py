@@ -94,8 +94,9 @@ def test_panda_retime_under_torque_limits():
     s = np.linspace(0.0, 1.0, 41)[:, None]
     q = np.array([-1.2, -0.6, 0.3, -2.4, -0.4, 1.6, 0.2]) + \
         np.array([2.5, 1.3, -0.8, 1.4, 1.2, 1.2, 1.2]) * s
-    free = tj.retime(q, robot, amax=100.0, a=1.0, b=0.0)
-    limited = tj.retime(q, robot, amax=100.0, a=1.0, b=0.0, torque_max="robot")
+    free = tj.retime(q, robot, amax=100.0, a=1.0, b=0.0, knots="waypoints")
+    limited = tj.retime(q, robot, amax=100.0, a=1.0, b=0.0, torque_max="robot",
+                        knots="waypoints")
     assert limited.feasible
     dynamics = tj.Dynamics(robot)
     tau_max = robot.effort_limits
@@ -129,8 +130,9 @@ def test_ur_retime_with_payload_and_the_printed_row(tmp_path, capsys):
     s = np.linspace(0.0, 1.0, 31)[:, None]
     q = np.array([0.0, -2.0, 1.8, -1.4, -1.6, 0.0]) + np.array([2.2, 1.0, -1.2, -0.8, 0.8, 1.2]) * s
     payload = {"mass": 5.0, "center_of_mass": [0.0, 0.0, 0.05]}
-    bare = tj.retime(q, robot, amax=30.0, a=1.0, b=0.0, torque_max="robot")
-    loaded = tj.retime(q, robot, amax=30.0, a=1.0, b=0.0, torque_max="robot", payload=payload)
+    bare = tj.retime(q, robot, amax=30.0, a=1.0, b=0.0, torque_max="robot", knots="waypoints")
+    loaded = tj.retime(q, robot, amax=30.0, a=1.0, b=0.0, torque_max="robot", payload=payload,
+                       knots="waypoints")
     assert bare.feasible and loaded.feasible
     assert loaded.total_time > bare.total_time  # the payload slows it down
     ratio = _ratio_10khz(loaded, robot.effort_limits, tj.Dynamics(robot, payload=payload))
@@ -138,7 +140,8 @@ def test_ur_retime_with_payload_and_the_printed_row(tmp_path, capsys):
     # the CLI: flags, the torque row, the JSON record with the dynamics used
     csv = tmp_path / "path.csv"
     np.savetxt(csv, q, delimiter=",", header=",".join(robot.joint_names), comments="")
-    code = main(["retime", str(csv), "--robot", "ur10e", "--amax", "30", "--a", "1", "--b", "0",
+    code = main(["retime", str(csv), "--robot", "ur10e", "--knots", "waypoints", "--amax", "30",
+                 "--a", "1", "--b", "0",
                  "--torque-max", "robot", "--payload-mass", "5", "--payload-com", "0,0,0.05",
                  "--out", str(tmp_path / "out"), "--export", "json", "--quiet"])
     out = capsys.readouterr().out
@@ -157,14 +160,14 @@ def test_torque_figure_draws_the_limits():
 
     robot = tj.Robot.ur5e()
     q = np.linspace([0.0, -1.5, 1.2, -1.0, -1.5, 0.0], [1.0, -1.0, 0.8, -1.6, -1.0, 0.5], 11)
-    result = tj.retime(q, robot, amax=10.0, torque_max="robot")
+    result = tj.retime(q, robot, amax=10.0, torque_max="robot", knots="waypoints")
     fig = torque_figure(result.trajectory, rate_hz=500.0)
     axes = [ax for ax in fig.axes if ax.get_visible()]
     assert len(axes) == 6
     limits = sorted({abs(line.get_ydata()[0]) for line in axes[0].get_lines()[1:]})
     assert limits == [150.0]
     with pytest.raises(ValueError, match="no torque limits"):
-        torque_figure(tj.retime(q, robot, amax=10.0).trajectory)
+        torque_figure(tj.retime(q, robot, amax=10.0, knots="waypoints").trajectory)
 
 
 def test_plan_prints_the_torque_row(tmp_path, capsys):

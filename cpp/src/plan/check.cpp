@@ -1,6 +1,7 @@
 #include "timejerk/plan/check.hpp"
 
 #include "timejerk/common/validate.hpp"
+#include "timejerk/plan/path_deviation.hpp"
 
 #include <Eigen/Geometry>
 
@@ -84,7 +85,11 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
     }
     if (out.torque_ratio.maxCoeff() > 1.0) out.within_limits = false;
   }
-  if (!task.has_path()) return out;  // a joint-space task: no Cartesian path to deviate from
+  if (!task.has_path()) {  // a joint-space task: its polyline in joint space
+    out.max_joint_deviation =
+        path_deviation(trajectory.spline(), task.waypoint_indices()).max_deviation;
+    return out;
+  }
 
   const Eigen::VectorXd times = trajectory.times();
   const Eigen::VectorXd& s = task.arc_lengths();

@@ -55,7 +55,7 @@ from timejerk.errors import shown
 from timejerk.io.files import atomic_write_set, check_folder, loads_json, output_folder, read_text
 from timejerk.io import ros
 from timejerk.taskfile import dump_task, parse_task_file
-from timejerk.io.values import limit_array, number, real_array
+from timejerk.io.values import integer, limit_array, number, real_array
 
 FORMATS = {"csv": ".csv", "json": ".json", "urscript": ".script", "yaml": ".yaml", "bag": "_bag"}
 CB_SERIES, E_SERIES = ("ur3", "ur5", "ur10"), ("ur3e", "ur5e", "ur10e", "ur16e", "ur20", "ur30")
@@ -197,8 +197,14 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                                torque_time=checked.torque_time.tolist(),
                                torque_peak=checked.torque_peak.tolist())
     if task.path is None:  # a joint-space task (timejerk.retime): rebuilt from these fields
+        step = task.max_joint_step
         record["joint_space"] = {"a": task.a, "b": task.b,
-                                 "max_joint_step": task.max_joint_step}
+                                 "max_joint_step": step if math.isfinite(step) else None}
+        rest = np.asarray(task.rest, dtype=bool)
+        if rest[1:-1].any() or len(task.waypoint_indices) != len(rest):  # knots of the planner
+            record["joint_space"]["rest"] = np.flatnonzero(rest).tolist()
+            record["joint_space"]["waypoint_indices"] = list(task.waypoint_indices)
+        record["check"]["max_joint_deviation"] = checked.max_joint_deviation
     return json.dumps(record, indent=1) + "\n"
 
 
@@ -380,6 +386,13 @@ def _not_inputs(outputs: Iterable[pathlib.Path], inputs: Iterable[str | pathlib.
 
 # ---- reading the JSON back ----
 
+def _indices(value: Any, where: str, count: int) -> list[int]:
+    """A list of knot indices in [0, count); ValueError naming `where` otherwise."""
+    if not isinstance(value, list):
+        raise ValueError(f"{where} must be a list of knot indices, got {shown(value)}")
+    return [integer(v, f"{where}[{k}]", 0, count - 1) for k, v in enumerate(value)]
+
+
 def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
     """The Trajectory of a retime export: Task.from_joint_path of the stored waypoints and
     limits (the built-in robot's position limits included), at the stored dt."""
@@ -397,11 +410,21 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
                   for key in ("vmax", "amax", "jmax")}
         weights = {key: number(space[key], f"{where}: joint_space.{key}", nonnegative=True)
                    for key in ("a", "b")}
-        step = number(space["max_joint_step"], f"{where}: joint_space.max_joint_step",
-                      positive=True, unit="rad")
+        step = math.inf if space["max_joint_step"] is None else number(
+            space["max_joint_step"], f"{where}: joint_space.max_joint_step", positive=True,
+            unit="rad")
+        knots = len(record.waypoints)
+        rest = None
+        if "rest" in space:  # the stop knots, as indices
+            rest = np.zeros(knots, dtype=bool)
+            rest[_indices(space["rest"], f"{where}: joint_space.rest", knots)] = True
+        indices = space.get("waypoint_indices")
+        if indices is not None:
+            indices = _indices(indices, f"{where}: joint_space.waypoint_indices", knots)
         task = _core.Task.from_joint_path(
-            record.waypoints, robot, list(meta["joint_names"]), **bounds, **weights,
-            degree=record.degree, max_joint_step=step)
+            record.waypoints, robot, list(meta["joint_names"]), rest=rest,
+            waypoint_indices=indices, **bounds, **weights, degree=record.degree,
+            max_joint_step=step)
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None
