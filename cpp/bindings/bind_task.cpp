@@ -19,6 +19,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <cstdint>
 #include <vector>
 
 namespace timejerk::bindings {
@@ -639,6 +640,19 @@ rtol relative plus atol [rad] above it).
 void bind_task(py::module_& m) {
   m.attr("JOINT_PATH_MAX_JOINT_STEP") = kJointPathMaxJointStep;  // [rad], joint-space default
   m.attr("DUPLICATE_TOLERANCE") = kDuplicateTolerance;  // [rad], held waypoints merged
+  m.def(
+      "distinct_waypoints",
+      [](const ArrayLike& waypoints, double tolerance) {
+        const Eigen::MatrixXd q = to_matrix(waypoints, "waypoints", -1, -1);
+        const std::vector<Eigen::Index> keep = distinct_waypoints(q, tolerance);
+        return std::vector<std::int64_t>(keep.begin(), keep.end());
+      },
+      py::arg("waypoints"), py::arg("tolerance") = kDuplicateTolerance, R"doc(
+The rows of waypoints (M, n) [rad] kept when consecutive duplicates are merged: row 0, then every
+row with some joint more than tolerance [rad] (>= 0; default DUPLICATE_TOLERANCE) from the last
+row kept. The one rule of Task.from_joint_path and timejerk.io.joint_path.clean_joint_path.
+Returns the kept row indices, increasing (empty for M = 0).
+)doc");
   bind_task_class(m);
   bind_trajectory(m);
   bind_planner(m);

@@ -31,6 +31,7 @@ from timejerk.io.joint_path import (DEFAULT_MAX_JOINT_STEP, DUPLICATE_TOLERANCE,
 from timejerk.planning import optimize
 from timejerk import knots as kn
 from timejerk.knots import DEFAULT_PATH_TOLERANCE
+from timejerk.io.values import optional_number
 
 DEFAULT_METHOD = _core.PlanOptions().method.name  # the core's default
 
@@ -121,7 +122,6 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     reduce_tolerance) the task may have, else a ValueError before any work on them. knots
     "waypoints": one spline interval per waypoint pair; "auto": the planner's knots
     (timejerk.knots.layout; `flowing` and `corner_offset` there)."""
-    from timejerk.io.values import optional_number
 
     a, b = check_weights(a, b)
     if isinstance(max_joint_step, float) and max_joint_step == math.inf:

@@ -175,3 +175,21 @@ TEST(Trajectory, TinyRatesKeepTheFirstSample) {
 }
 
 }  // namespace
+
+// The one duplicate rule of joint paths: row 0, then every row beyond the tolerance (max norm)
+// from the last row kept; a creep of steps each within it is kept once it adds up beyond it.
+TEST(DistinctWaypoints, KeepsTheFirstOfEachRunAndAddsUpACreep) {
+  Eigen::MatrixXd q(6, 2);
+  q << 0.0, 0.0,  //
+      0.0, 0.0,   // held
+      0.6, 0.0,   // within 1 of row 0
+      1.2, 0.0,   // beyond 1 of row 0 (the last kept): kept
+      1.2, -0.5,  // within 1 of row 3
+      1.2, -2.5;  // beyond
+  const std::vector<Eigen::Index> keep = timejerk::distinct_waypoints(q, 1.0);
+  EXPECT_EQ(keep, (std::vector<Eigen::Index>{0, 3, 5}));
+  EXPECT_EQ(timejerk::distinct_waypoints(q, 0.0), (std::vector<Eigen::Index>{0, 2, 3, 4, 5}));
+  EXPECT_TRUE(timejerk::distinct_waypoints(Eigen::MatrixXd(0, 3)).empty());
+  EXPECT_THROW(timejerk::distinct_waypoints(q, -1.0), timejerk::ArgumentError);
+  EXPECT_THROW(timejerk::distinct_waypoints(q, std::nan("")), timejerk::ArgumentError);
+}

@@ -241,7 +241,8 @@ def test_position_ranges_are_certified_against_dense_samples(paper):
     assert np.all(np.abs(lo - ref_lo) <= TOL * span + 1e-12)
     assert np.all(np.abs(hi - ref_hi) <= TOL * span + 1e-12)
     cert = ctl.certify_controller(paper)
-    assert np.all(cert.position_min <= q.min(0) + 1e-5) and np.all(cert.position_max >= hi - 1e-5)
+    assert np.all(cert.position_range[:, 0] <= q.min(0) + 1e-5)
+    assert np.all(cert.position_range[:, 1] >= hi - 1e-5)
     # a position limit inside the range names the joint and the excess
     upper = hi.copy()
     upper[2] = hi[2] - 0.01

@@ -105,3 +105,23 @@ def test_reduction_keeps_every_dropped_waypoint_within_the_tolerance(seed, toler
     assert reduction_error(q, kept) <= tolerance
     assert np.all(np.abs(np.diff(q[kept], axis=0)) <= 0.3)
     assert np.array_equal(kept, np.unique(kept))
+
+
+def test_duplicates_merge_by_the_one_rule_on_random_streams():
+    # The core's distinct_waypoints (used by Task.from_joint_path and clean_joint_path) against
+    # the rule written out: keep row 0, then every row with a joint beyond the tolerance from
+    # the last row kept. Random streams that hold still, creep within and step past it.
+    rng = np.random.default_rng(7)
+    for case in range(2000):
+        m, n = int(rng.integers(1, 40)), int(rng.integers(1, 8))
+        tolerance = float(rng.choice([0.0, 1e-12, 1e-6, 0.01]))
+        steps = rng.choice([0.0, 0.5, 1.0, 1.5, 3.0], size=(m, n)) * tolerance
+        steps[rng.random(m) < 0.3] += rng.normal(size=n)
+        q = np.cumsum(steps, axis=0)
+        keep = [0]
+        for i in range(1, m):
+            if np.max(np.abs(q[i] - q[keep[-1]])) > tolerance:
+                keep.append(i)
+        assert list(tj._core.distinct_waypoints(q, tolerance)) == keep, case
+    with pytest.raises(ValueError, match="tolerance"):
+        tj._core.distinct_waypoints(np.zeros((3, 2)), -1.0)

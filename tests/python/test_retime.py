@@ -1,7 +1,7 @@
 """Joint-space tasks (Task.from_joint_path) and timejerk.retime, end to end on real robots."""
 
 import importlib.metadata
-
+import json
 import math
 
 import numpy as np
@@ -195,6 +195,20 @@ def test_a_joint_limits_yaml_position_limit_stops_export_bag(panda, tmp_path):
     with pytest.raises(tj.TrajectoryLimitError, match="above its upper limit"):
         tj.export_ros_yaml(planned, tmp_path / "t.yaml")
     assert tj.export_bag(free, tmp_path / "free").controller.within_limits  # the same, without
+    # the JSON record keeps the limits that applied: read back, it is held to them again
+    roomy = {"joint_limits": {panda.joint_names[j]: {
+        "has_position_limits": True, "min_position": -10.0, "max_position": hi[j] + 1e-3}}}
+    held = tj.optimize(joint_task(q, panda, amax=10.0, joint_limits=roomy, urdf=PANDA_URDF).task,
+                       "uniform")
+    tj.export_json(held, tmp_path / "held.json")
+    again = tj.load_trajectory_json(tmp_path / "held.json")
+    assert again.task.position_limits[j, 1] == hi[j] + 1e-3
+    assert np.array_equal(again.task.position_limits, held.trajectory.task.position_limits)
+    assert np.array_equal(again.dt, held.trajectory.dt) and again.check().within_limits
+    record = json.loads((tmp_path / "held.json").read_text())
+    record["joint_space"]["position_limits"][j][1] = upper  # below the range: the check sees it
+    (tmp_path / "tampered.json").write_text(json.dumps(record))
+    assert not tj.load_trajectory_json(tmp_path / "tampered.json").check().within_position_limits
 
 
 def test_named_columns_are_matched_to_the_robot(panda, tmp_path):

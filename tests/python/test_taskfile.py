@@ -413,3 +413,18 @@ def test_from_toml_keeps_the_exception_types(tmp_path):
         load_task(file)
     with pytest.raises(FileNotFoundError):
         load_task(tmp_path / "missing.toml")
+
+
+def test_position_limits_a_task_file_cannot_keep_are_refused_not_dropped(paper):
+    # Tighter position limits than the robot's come from a joint_limits.yaml (or
+    # position_limits=) that the Task does not keep: dumping must not silently lose them.
+    q = np.asarray(paper.waypoints)
+    limits = np.column_stack([q.min(0) - 0.5, q.max(0) + 0.5])
+    tight = paper.replace(position_limits=limits)
+    assert np.array_equal(tight.position_limits, np.column_stack([
+        np.maximum(limits[:, 0], paper.robot.position_limits[:, 0]),
+        np.minimum(limits[:, 1], paper.robot.position_limits[:, 1])]))
+    with pytest.raises(ValueError, match="limits: the task's position limits are tighter"):
+        dump_task(tight)
+    # the robot's own limits round-trip as before
+    dump_task(paper)

@@ -126,14 +126,24 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
   return task;
 }
 
+std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
+                                             double tolerance) {
+  if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
+    argument_error("tolerance", "", "must be finite and >= 0 [rad], got ", tolerance);
+  std::vector<Eigen::Index> keep;
+  if (waypoints.rows() == 0) return keep;
+  keep.push_back(0);
+  for (Eigen::Index i = 1; i < waypoints.rows(); ++i)
+    if ((waypoints.row(i) - waypoints.row(keep.back())).cwiseAbs().maxCoeff() > tolerance)
+      keep.push_back(i);
+  return keep;
+}
+
 // A zero-length interval has no valid timing (the optimisers would divide by it), so a held
-// waypoint is one waypoint, as in timejerk.joint_path.clean_joint_path.
+// waypoint is one waypoint (distinct_waypoints).
 void Task::merge_duplicates() {
   const Eigen::MatrixXd& q = waypoints_;
-  std::vector<Eigen::Index> keep{0};
-  for (Eigen::Index i = 1; i < q.rows(); ++i)
-    if ((q.row(i) - q.row(keep.back())).cwiseAbs().maxCoeff() > kDuplicateTolerance)
-      keep.push_back(i);
+  const std::vector<Eigen::Index> keep = distinct_waypoints(q);
   if (keep.size() < 2)
     argument_error("waypoints", "", "must hold at least 2 distinct waypoints, all ", q.rows(),
                    " are the same");

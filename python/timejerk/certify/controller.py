@@ -39,6 +39,7 @@ import numpy as np
 from timejerk import _core
 from timejerk.io.values import check_rate
 from timejerk.errors import ControllerLimitError, exceeds, joint_label, leaves, shown
+from timejerk.io.values import integer, optional_number
 
 NS = 1_000_000_000
 
@@ -320,9 +321,9 @@ class ControllerCertificate(_Verdict):
     holds still before and after (a step from or to rest: degree-3 splines, whose acceleration
     is not 0 there, cubic knots, linear knots' velocity); a velocity jump is always a
     violation, an acceleration jump when a jmax is given (a step is an unbounded jerk); its
-    deviation from our trajectory (n,) [rad], its certified
-    lowest and highest positions (n,) [rad], per-interval maxima (K-1, n) and the violations of
-    the limits it was checked against."""
+    deviation from our trajectory (n,) [rad], its certified position range (n, 2) [rad]
+    (lowest, highest; as TrajectoryCheck.position_range), per-interval maxima (K-1, n) and the
+    violations of the limits it was checked against."""
 
     interpolation: Interpolation
     knots: Knots
@@ -332,8 +333,7 @@ class ControllerCertificate(_Verdict):
     velocity_jump: np.ndarray
     acceleration_jump: np.ndarray
     max_deviation: np.ndarray
-    position_min: np.ndarray
-    position_max: np.ndarray
+    position_range: np.ndarray
     interval_maxima: dict[str, np.ndarray]
     violations: list[str]
 
@@ -428,8 +428,8 @@ def certify_controller(x: Any, knots: Knots | None = None,
                          f"{max_deviation:.3g}")
     return ControllerCertificate(
         mode, knots, maxima["velocity"].max(axis=0), maxima["acceleration"].max(axis=0),
-        maxima["jerk"].max(axis=0), velocity_jump, acceleration_jump, peak_dev, lowest, highest,
-        maxima, found)
+        maxima["jerk"].max(axis=0), velocity_jump, acceleration_jump, peak_dev,
+        np.column_stack([lowest, highest]), maxima, found)
 
 
 def controller_knots(x: Any, rate_hz: float | None = None,
@@ -444,7 +444,6 @@ def controller_knots(x: Any, rate_hz: float | None = None,
     plan with a small margin), or cannot help (velocity jumps of positions-only knots, a
     degree-3 acceleration step at the start or end with a jmax, positions beyond lower, upper
     (n,) [rad] or the robot's limits)."""
-    from timejerk.io.values import integer, optional_number
 
     spline, trajectory = _spline(x)
     mode = as_interpolation(interpolation)

@@ -29,6 +29,7 @@ from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, serv
 from timejerk.io.export import FORMATS, check_folder, check_rate, export_all, servo_period, violations
 from timejerk.planning import optimize, plan_options
 from timejerk.taskfile import TaskFile, load_task_file
+from timejerk.certify.check import checked as check_trajectory
 
 
 def _load(command: str, path: str) -> TaskFile | str:
@@ -128,7 +129,6 @@ def plan(args: argparse.Namespace) -> int:
             ("fitness", f"{ev.fitness:.7g} ({_change(ev.fitness, uniform.fitness)})"),
             ("feasible", "yes" if ev.feasible else "NO")]
     rows += peak_rows(ev, task)
-    from timejerk.certify.check import checked as check_trajectory
 
     rate = getattr(args, "check_rate", 1000.0)
     checked = check_trajectory(result, rate, "--check-rate")  # bounded, once per run

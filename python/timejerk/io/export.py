@@ -198,8 +198,12 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                                torque_peak=checked.torque_peak.tolist())
     if task.path is None:  # a joint-space task (timejerk.retime): rebuilt from these fields
         step = task.max_joint_step
+        # the position limits that applied (joint_limits.yaml's among them), None for +-inf
+        position = [[v if math.isfinite(v) else None for v in row]
+                    for row in task.position_limits.tolist()]
         record["joint_space"] = {"a": task.a, "b": task.b,
-                                 "max_joint_step": step if math.isfinite(step) else None}
+                                 "max_joint_step": step if math.isfinite(step) else None,
+                                 "position_limits": position}
         rest = np.asarray(task.rest, dtype=bool)
         if rest[1:-1].any() or len(task.waypoint_indices) != len(rest):  # knots of the planner
             record["joint_space"]["rest"] = np.flatnonzero(rest).tolist()
@@ -386,6 +390,16 @@ def _not_inputs(outputs: Iterable[pathlib.Path], inputs: Iterable[str | pathlib.
 
 # ---- reading the JSON back ----
 
+def _position_limits(value: Any, where: str, n: int) -> np.ndarray:
+    """(n, 2) [rad] from rows [lower, upper], None for no limit on that side."""
+    if not isinstance(value, list) or len(value) != n or not all(
+            isinstance(row, list) and len(row) == 2 for row in value):
+        raise ValueError(f"{where} must be {n} rows [lower, upper] [rad], got {shown(value)}")
+    return np.array([[-math.inf if lo is None else number(lo, f"{where}[{j}][0]", unit="rad"),
+                      math.inf if hi is None else number(hi, f"{where}[{j}][1]", unit="rad")]
+                     for j, (lo, hi) in enumerate(value)])
+
+
 def _indices(value: Any, where: str, count: int) -> list[int]:
     """A list of knot indices in [0, count); ValueError naming `where` otherwise."""
     if not isinstance(value, list):
@@ -421,10 +435,13 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         indices = space.get("waypoint_indices")
         if indices is not None:
             indices = _indices(indices, f"{where}: joint_space.waypoint_indices", knots)
+        position = space.get("position_limits")  # older records: the robot's alone
+        if position is not None:
+            position = _position_limits(position, f"{where}: joint_space.position_limits", n)
         task = _core.Task.from_joint_path(
             record.waypoints, robot, list(meta["joint_names"]), rest=rest,
             waypoint_indices=indices, **bounds, **weights, degree=record.degree,
-            max_joint_step=step)
+            max_joint_step=step, position_limits=position)
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None

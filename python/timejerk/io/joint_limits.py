@@ -38,6 +38,8 @@ import numpy as np
 
 from timejerk.io.files import shown
 from timejerk.io.values import check_limit, number
+from timejerk.io.reading import read_file
+from timejerk.io.yaml_document import load_yaml
 
 JOINT_KEYS = (
     "has_position_limits", "min_position", "max_position",
@@ -176,10 +178,8 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
 def read_joint_limits(path: str | pathlib.Path, joint_names: Sequence[str], **kwargs: Any
                       ) -> JointLimits:
     """parse_joint_limits of a YAML file; ValueError naming the file for invalid YAML."""
-    from timejerk.io.reading import read_file
 
     path = pathlib.Path(path)
-    from timejerk.io.yaml_document import load_yaml
 
     text = read_file(path, "joint_limits", MAX_BYTES)
     data = load_yaml(text, str(path))
@@ -202,7 +202,6 @@ def urdf_joint_names(urdf: str | pathlib.Path) -> list[str]:
     """Every joint name of a URDF file or XML text (for ``other_joints``)."""
     import xml.etree.ElementTree as ET
 
-    from timejerk.io.reading import read_file
 
     text = str(urdf)
     if not text.lstrip().startswith("<"):  # a file: regular (a FIFO would block), bounded

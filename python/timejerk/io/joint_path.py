@@ -34,6 +34,8 @@ import numpy as np
 from timejerk import _core
 from timejerk.errors import shown
 from timejerk.io.values import number, real_array
+from timejerk.io import ros
+from timejerk.io.joint_csv import read_csv
 
 # [rad]: no guard by default (a joint path's steps are the user's: a base turning 180 deg in
 # one step is a valid sparse path); JOINT_PATH_MAX_JOINT_STEP (pi/2) given explicitly catches
@@ -89,14 +91,10 @@ def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
             k = int(np.flatnonzero(np.diff(times) < 0)[0]) + 1
             raise ValueError(f"{source}: times decrease at waypoint {k} ({shown(times[k - 1])} -> "
                              f"{shown(times[k])})")
-    keep = [0]
-    for i in range(1, len(q)):
-        if np.max(np.abs(q[i] - q[keep[-1]])) > duplicate_tolerance:
-            keep.append(i)
-    if len(keep) < 2:
+    keep_index = np.asarray(_core.distinct_waypoints(q, duplicate_tolerance), dtype=np.intp)
+    if len(keep_index) < 2:
         raise ValueError(f"{source}: needs at least 2 distinct waypoints, all {len(q)} are the "
                          "same")
-    keep_index = np.array(keep)
     kept = q[keep_index]
     if max_joint_step is not None:
         steps = np.abs(np.diff(kept, axis=0))
@@ -200,7 +198,6 @@ def reduction_error(q, kept: np.ndarray) -> float:
 # ---- files ----
 
 def _read_csv(path: pathlib.Path) -> tuple[np.ndarray, list[str] | None, np.ndarray | None]:
-    from timejerk.io.joint_csv import read_csv
 
     return read_csv(path)
 
@@ -224,7 +221,6 @@ def read_joint_path(file: str | pathlib.Path, topic: str | None = None,
     directory with metadata.yaml, or a ``.mcap`` / ``.db3`` file; `topic` picks the
     JointTrajectory or JointState topic), cleaned by clean_joint_path. ValueError naming the
     file and the key, line or value for a malformed file."""
-    from timejerk.io import ros
 
     path = pathlib.Path(file)
     if not path.exists():

@@ -37,6 +37,8 @@ from timejerk.certify.check import check, held, trajectory_of
 from timejerk.errors import shown
 from timejerk.io.files import atomic_write_set, output_folder
 from timejerk.io.values import integer, number
+from timejerk.io.reading import read_file
+from timejerk.io.yaml_document import load_yaml
 
 TRAJECTORY = "trajectory_msgs/msg/JointTrajectory"
 JOINT_STATE = "sensor_msgs/msg/JointState"
@@ -341,9 +343,7 @@ def read_ros_yaml(path: str | pathlib.Path) -> RosJointPath:
     """A JointTrajectory YAML file (also wrapped as a FollowJointTrajectory goal's
     ``trajectory:`` or a RobotTrajectory's ``joint_trajectory:``)."""
     path = pathlib.Path(path)
-    from timejerk.io.reading import read_file
 
-    from timejerk.io.yaml_document import load_yaml
 
     text = read_file(path, "joint path")
     return joint_path_from_message(load_yaml(text, str(path)), str(path))

@@ -121,7 +121,6 @@ def limit(value: Any, where: str, dof: int) -> np.ndarray:
 
 def argument_error(key: str, reason: str) -> Exception:
     """A timejerk.ArgumentError about `key`: ``<key> <reason>``."""
-    from timejerk import _core
 
     error = _core.ArgumentError(f"{key} {reason}")
     error.argument, error.reason = key, reason

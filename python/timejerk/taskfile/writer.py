@@ -160,6 +160,12 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
     URDF robot: ``{"urdf": path, "base": link, "tip": link}``; default ``{"model": name}``).
     header: text written first as ``#`` comments.
     """
+    robot_limits = task.robot.position_limits
+    if not np.array_equal(task.position_limits, robot_limits):
+        raise ValueError("limits: the task's position limits are tighter than its robot's (a "
+                         "joint_limits.yaml or position_limits=), which a task file keeps only "
+                         "as the joint_limits file the Task does not keep; write it with "
+                         "TaskFile.to_toml()")
     lines = [f"# {line}".rstrip() for line in header.splitlines()]
     if lines:
         lines.append("")

@@ -31,6 +31,13 @@ inline constexpr double kJointPathMaxJointStep = 1.5707963267948966;  // pi / 2
 /// Consecutive joint-space waypoints within this of each other (every joint) are one [rad].
 inline constexpr double kDuplicateTolerance = 1e-12;
 
+/// The rows of `waypoints` (M, n) [rad] that remain when consecutive duplicates are merged: row
+/// 0, then every row with some joint more than `tolerance` [rad] (>= 0) from the last row kept
+/// (a stream holding still is one waypoint). The one rule for joint paths: Task::from_joint_path
+/// and the Python readers (timejerk.io.joint_path.clean_joint_path) both apply it.
+std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
+                                             double tolerance = kDuplicateTolerance);
+
 /// The settings of a Task, plain data. Limits take one entry (broadcast to every joint) or one
 /// per joint.
 struct TaskSettings {
