@@ -17,19 +17,18 @@ namespace timejerk::bindings {
 
 namespace py = pybind11;
 
-// One function per domain, called in this order by module.cpp (later domains use the types
-// of earlier ones in their signatures).
+// One function per domain, each defined in bind_<domain>.cpp (bind_errors in module.cpp) and
+// called in this order by module.cpp: later domains use the types of earlier ones in their
+// signatures, and the generated stub lists the classes in registration order.
 void bind_errors(py::module_& m);
-void bind_robot(py::module_& m);
+void bind_kinematics(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_path(py::module_& m);
-void bind_scurve(py::module_& m);
 void bind_spline(py::module_& m);
-void bind_pieces(py::module_& m);
 void bind_objective(py::module_& m);
-void bind_optimizer(py::module_& m);
+void bind_optimize(py::module_& m);
 void bind_task(py::module_& m);
-void bind_sqp(py::module_& m);
+void bind_plan(py::module_& m);
 
 // An argument type annotated `numpy.typing.ArrayLike` in signatures (pybind11's Eigen casters
 // would raise TypeError for bad values and annotate a fixed dtype).

@@ -1,4 +1,6 @@
-// timejerk.JointSpline: the joint splines through timed waypoints.
+// The spline domain: timejerk.JointSpline (the joint splines through timed waypoints) and the
+// certified-range kernel of Bernstein pieces (certified_max_abs, certified_range,
+// bernstein_value, hermite_bernstein), which the controller certificate calls.
 #include "bind_common.hpp"
 
 #include "timejerk/common/errors.hpp"
@@ -49,8 +51,6 @@ std::vector<int> as_groups(const py::object& obj, py::ssize_t count, const py::o
   group_count = size.is_none() ? static_cast<int>(top + 1) : to_int(size, "group_count");
   return out;
 }
-
-}  // namespace
 
 // The certified-range kernel (spline/pieces.hpp), one tolerance for every caller.
 void bind_pieces(py::module_& m) {
@@ -131,7 +131,7 @@ value and time derivatives 0..m at both ends of intervals of length h (count,) [
 )doc");
 }
 
-void bind_spline(py::module_& m) {
+void bind_joint_spline(py::module_& m) {
   py::class_<JointSpline>(m, "JointSpline", R"doc(
 For every joint, the interpolating spline of odd degree k in {3, 5, 7} through waypoints at the
 times t_i = sum(dt[:i]), with knots at those times and rest boundary conditions.
@@ -219,6 +219,14 @@ time (Bernstein convex hulls with branch and bound), not sampled.
         return concat("JointSpline(degree=", s.degree(), ", dof=", s.dof(), ", intervals=",
                       s.intervals(), ", duration=", s.duration(), ")");
       });
+}
+
+}  // namespace
+
+// JointSpline, then the certified-range kernel's functions and tolerance.
+void bind_spline(py::module_& m) {
+  bind_joint_spline(m);
+  bind_pieces(m);
 }
 
 }  // namespace timejerk::bindings

@@ -1,5 +1,5 @@
-// Helpers of bind_path.cpp and bind_scurve.cpp: the evaluation of a scalar function over a
-// scalar or an array.
+// Helpers of bind_path.cpp (Line, Arc, Path and SCurve queries): the evaluation of a scalar
+// function over a scalar or an array.
 #pragma once
 
 #include "bind_common.hpp"

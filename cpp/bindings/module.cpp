@@ -101,14 +101,12 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = timejerk::version;
   bind_errors(m);
   timejerk::set_interrupt_check(&check_python_signals);
-  bind_robot(m);
+  bind_kinematics(m);
   bind_dynamics(m);
   bind_path(m);
-  bind_scurve(m);
   bind_spline(m);
-  bind_pieces(m);
   bind_objective(m);
-  bind_sqp(m);  // before the planner, whose PlanOptions holds an SqpOptions
-  bind_optimizer(m);
+  bind_optimize(m);  // before bind_plan, whose PlanOptions holds SwarmOptions and SqpOptions
   bind_task(m);
+  bind_plan(m);
 }

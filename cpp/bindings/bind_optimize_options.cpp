@@ -1,4 +1,7 @@
-#include "bind_swarm_options.hpp"
+// The optimize domain, second file: SwarmOptions' field table (bind_optimize_options.hpp). Kept
+// apart from bind_optimize.cpp so that each stays under ~500 lines; the table is self-contained
+// (bind_optimize.cpp binds the class from it, bind_plan.cpp prints PlanOptions.swarm with it).
+#include "bind_optimize_options.hpp"
 
 #include "timejerk/common/errors.hpp"
 

@@ -1,6 +1,7 @@
 // Python glue of the particle swarm, shared with bindings that run the swarm on their own
 // objective (e.g. timejerk.optimize(task, ...)): the per-iteration callback with Ctrl-C handling
-// and the Python objective adapter.
+// and the Python objective adapter. Defined in bind_optimize.cpp; bind_plan.cpp runs the planner
+// with python_callback.
 #pragma once
 
 #include "bind_common.hpp"

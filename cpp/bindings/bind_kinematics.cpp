@@ -1,5 +1,5 @@
-// timejerk.Robot and timejerk.JointType. Array arguments go through bind_common's converters
-// (ValueError naming the argument); the C++ work runs without the GIL.
+// The kinematics domain: timejerk.Robot and timejerk.JointType. Array arguments go through
+// bind_common's converters (ValueError naming the argument); the C++ work runs without the GIL.
 #include "bind_common.hpp"
 
 #include "timejerk/common/errors.hpp"
@@ -78,7 +78,7 @@ struct handle_type_name<timejerk::bindings::StrPath> {
 
 namespace timejerk::bindings {
 
-void bind_robot(py::module_& m) {
+void bind_kinematics(py::module_& m) {
   py::native_enum<JointType>(m, "JointType", "enum.Enum",
                              "Kind of a movable joint (continuous = revolute without limits).")
       .value("revolute", JointType::revolute, "rotates about its axis [rad], within limits")

@@ -1,7 +1,8 @@
 // SwarmOptions' fields, listed once: name, doc, and how a Python value converts to the field.
 // The table drives the bound properties, SwarmOptions(**fields), ParticleSwarm(options, **kw),
 // repr and the class docstring, so a field's name, default and check live in one place each
-// (the default in the C++ struct, the range check in validate_fields).
+// (the default in the C++ struct, the range check in validate_fields). Defined in
+// bind_optimize_options.cpp; used by bind_optimize.cpp and bind_plan.cpp.
 #pragma once
 
 #include "bind_common.hpp"
