@@ -138,8 +138,12 @@ void bind_dynamics(py::module_& m) {
            }),
            py::arg("robot"), py::kw_only(), py::arg("gravity") = py::none(),
            py::arg("payload") = py::none(), py::arg("viscous") = py::none(),
-           py::arg("coulomb") = py::none())
-      .def_property_readonly("dof", &Dynamics::dof)
+           py::arg("coulomb") = py::none(),
+           "The dynamics of `robot`: gravity (3,) in the base frame [m/s^2] (None: (0, 0, -9.81)); "
+           "payload a Payload, a dict {mass, center_of_mass[, inertia]} or None (none); viscous "
+           "[N m s/rad] and coulomb [N m] friction, one entry or (n,), >= 0 (None: none). "
+           "ValueError naming the argument for a malformed, non-finite or negative value.")
+      .def_property_readonly("dof", &Dynamics::dof, "n, joints.")
       .def_property_readonly(
           "gravity", [](const Dynamics& d) { return Eigen::Vector3d(d.settings().gravity); },
           "(3,) gravity in the base frame [m/s^2]")

@@ -232,7 +232,9 @@ class Dynamics:
     Gravity in the base frame [m/s^2]; the payload fixed to the flange; viscous [N m s/rad] and coulomb [N m] friction per joint (one entry or n; None for none).
     """
     def __init__(self, robot: Robot, *, gravity: numpy.typing.ArrayLike = None, payload: typing.Any = None, viscous: numpy.typing.ArrayLike = None, coulomb: numpy.typing.ArrayLike = None) -> None:
-        ...
+        """
+        The dynamics of `robot`: gravity (3,) in the base frame [m/s^2] (None: (0, 0, -9.81)); payload a Payload, a dict {mass, center_of_mass[, inertia]} or None (none); viscous [N m s/rad] and coulomb [N m] friction, one entry or (n,), >= 0 (None: none). ValueError naming the argument for a malformed, non-finite or negative value.
+        """
     def inverse_dynamics(self, q: numpy.typing.ArrayLike, qd: numpy.typing.ArrayLike, qdd: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Joint torques tau [N m] at q [rad], qd [rad/s], qdd [rad/s^2]: each (n,) -> (n,), or (k, n) -> (k, n).
@@ -248,7 +250,9 @@ class Dynamics:
         """
     @property
     def dof(self) -> int:
-        ...
+        """
+        n, joints.
+        """
     @property
     def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
