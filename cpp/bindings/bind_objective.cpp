@@ -1,4 +1,4 @@
-// timejerk.TimeJerkObjective, Evaluation and EvaluationBatch.
+// The objective domain: timejerk.TimeJerkObjective, Evaluation and EvaluationBatch.
 #include "bind_common.hpp"
 
 #include "timejerk/common/errors.hpp"
