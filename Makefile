@@ -10,7 +10,7 @@ BUILD_DIR := build/cmake
 APT_PACKAGES := g++ make libeigen3-dev liborocos-kdl-dev liburdfdom-dev libgtest-dev libnlopt-cxx-dev
 JOBS ?= 2
 
-.PHONY: all system-deps venv install build test ctest pytest sanitize demo reproduce readme-results bench stubs clean
+.PHONY: all system-deps venv install build bench-build test ctest pytest sanitize demo reproduce readme-results bench stubs clean
 
 all: build
 
@@ -67,21 +67,28 @@ $(VENV)/.stamp: pyproject.toml Makefile | system-deps
 venv: system-deps $(VENV)/.stamp
 
 # Builds and installs the package into .venv. The persistent build dir keeps it incremental and
-# holds the example binary and the GoogleTest suite for ctest.
+# holds the example binary and the GoogleTest suite for ctest; the C++ benchmark binaries are
+# built only for the benchmarks (BENCHMARKS=ON, `make bench-build`), which keeps them out of the
+# set-up time of `make test`.
 PIP_INSTALL_ARGS ?= --no-deps .
+BENCHMARKS ?= OFF
 install:
 	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(PY) -m pip install -q --no-build-isolation \
 	  -C build-dir=$(BUILD_DIR) -C cmake.define.TIMEJERK_BUILD_TESTS=ON \
-	  -C cmake.define.TIMEJERK_BUILD_BENCHMARKS=ON $(PIP_INSTALL_ARGS)
+	  -C cmake.define.TIMEJERK_BUILD_BENCHMARKS=$(BENCHMARKS) $(PIP_INSTALL_ARGS)
 
 build: venv
 	$(MAKE) --no-print-directory install
 
+bench-build: venv
+	$(MAKE) --no-print-directory install BENCHMARKS=ON
+
 ctest: build
 	$(VENV)/bin/ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
+# The suite's files run on $(JOBS) workers (pytest-xdist); every test writes under its own tmp_path.
 pytest: build
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n $(JOBS)
 
 test: ctest pytest
 
@@ -125,7 +132,7 @@ demo: build
 	$(BUILD_DIR)/timejerk_example
 	$(PY) examples/kinematics_demo.py
 
-bench: build
+bench: bench-build
 	$(PY) benchmarks/run_all.py
 
 # Regenerates python/timejerk/_core.pyi from the built module (a test checks it is current).

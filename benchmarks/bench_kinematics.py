@@ -4,7 +4,7 @@ Runs build/cmake/bench_kinematics (the C++ timings: median and best of 21 batche
 UR10 configurations) and then times the Python bindings in the same run: single calls, a batch
 FK, and a pure-NumPy DH product as a side-by-side baseline. The published reference for a UR
 analytic IK package used from Python is ~4 us FK and ~18 us IK (ur_ikfast).
-Run: `python benchmarks/bench_kinematics.py` (after `make build`).
+Run: `python benchmarks/bench_kinematics.py` (after `make bench-build`).
 """
 
 import pathlib
@@ -34,7 +34,7 @@ def numpy_dh_fk(q, d=(0.1273, 0, 0, 0.163941, 0.1157, 0.0922), a=(0, -0.612, -0.
 
 def cpp_rows():
     if not CPP_BENCH.exists():
-        print(f"(C++ rows skipped: {CPP_BENCH} not built; run `make build`)")
+        print(f"(C++ rows skipped: {CPP_BENCH} not built; run `make bench-build`)")
         return []
     out = subprocess.run([str(CPP_BENCH)], check=True, capture_output=True, text=True).stdout
     rows = []

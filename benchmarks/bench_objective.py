@@ -39,7 +39,7 @@ def inputs(N: int, perturbed: bool):
 def main(argv: list[str]) -> int:
     quick = "--quick" in argv
     if not BINARY.exists():
-        print(f"missing {BINARY}: run `make build` first", file=sys.stderr)
+        print(f"missing {BINARY}: run `make bench-build` first", file=sys.stderr)
         return 1
     lines = subprocess.run([str(BINARY)] + (["--quick"] if quick else []), check=True,
                            capture_output=True, text=True).stdout.splitlines()

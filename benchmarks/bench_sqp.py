@@ -34,6 +34,9 @@ TARGET = 8.2075 * 1.0005  # SciPy SLSQP + finite differences on the same objecti
 
 def main(quick: bool) -> None:
     print("1. evaluate vs evaluate + gradient (one thread, k = 7, n = 6), us per call")
+    if not BINARY.exists():
+        print(f"missing {BINARY}: run `make bench-build` first", file=sys.stderr)
+        sys.exit(1)
     lines = subprocess.run([str(BINARY)] + (["--quick"] if quick else []), check=True,
                            capture_output=True, text=True).stdout.splitlines()
     rows = [json.loads(line) for line in lines]

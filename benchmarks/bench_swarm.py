@@ -33,7 +33,7 @@ M, ITERATIONS, D = 100, 400, 100
 
 def run_cpp(cost_us: float, repeats: int) -> list[dict]:
     if not BINARY.exists():
-        print(f"  (skipped: {BINARY} not built; run `make build`)")
+        print(f"  (skipped: {BINARY} not built; run `make bench-build`)")
         return []
     out = subprocess.run([str(BINARY), str(cost_us), str(repeats)], check=True,
                          capture_output=True, text=True).stdout
