@@ -26,29 +26,14 @@ import sys
 import numpy as np
 
 import timejerk as tj
-from timejerk import knots as kn
-
-
-def random_move(rng, jerk):
-    n = int(rng.integers(1, 8))
-    q0 = rng.uniform(-2, 2, n)
-    q1 = q0 + rng.uniform(-3, 3, n)
-    vmax = rng.uniform(0.5, 4.0, n)
-    amax = rng.uniform(1.0, 30.0, n)
-    jmax = rng.uniform(20.0, 1000.0, n) if jerk else None
-    return np.vstack([q0, q1]), vmax, amax, jmax
-
-
-def line_optimum(W, vmax, amax, jmax):
-    v, a, j = kn.line_limits(W[1] - W[0], vmax, amax, jmax)
-    return kn.optimal_duration(1.0, v, a, j)
+from timejerk.testing import line_optimum, random_move
 
 
 def moves(count, rng, jerk):
     ratios, walls, old = [], [], []
     for k in range(count):
         W, vmax, amax, jmax = random_move(rng, jerk)
-        optimum = line_optimum(W, vmax, amax, jmax)
+        optimum = line_optimum(W, vmax, amax, jmax)[0]
         start = time.perf_counter()
         result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
         walls.append(time.perf_counter() - start)
@@ -77,7 +62,7 @@ def polylines():
     for name, W in POLYLINES.items():
         n = W.shape[1]
         lim = {k: np.full(n, v) for k, v in POLY_LIMITS.items()}
-        optimum = sum(line_optimum(W[i:i + 2], lim["vmax"], lim["amax"], lim["jmax"])
+        optimum = sum(line_optimum(W[i:i + 2], lim["vmax"], lim["amax"], lim["jmax"])[0]
                       for i in range(len(W) - 1))
         for tol in (0.0, 0.01, 0.05):
             start = time.perf_counter()
@@ -97,7 +82,7 @@ def drake_moves(count, rng):
     for _ in range(count):
         W, vmax, amax, jmax = random_move(rng, True)
         n = W.shape[1]
-        optimum = line_optimum(W, vmax, amax, jmax)
+        optimum = line_optimum(W, vmax, amax, jmax)[0]
         start = time.perf_counter()
         trajopt = KinematicTrajectoryOptimization(n, 20)
         prog = trajopt.get_mutable_prog()

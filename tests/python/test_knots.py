@@ -10,6 +10,7 @@ import ruckig
 
 import timejerk as tj
 from timejerk import knots as kn
+from timejerk.testing import line_optimum, random_move
 
 RATE = 20_000.0  # [Hz] the samples the certified deviation is compared with
 # What the degree-7 spline with KNOTS_PER_STRETCH knots timed by the SQP reaches on 2-waypoint
@@ -115,21 +116,6 @@ def test_layout_puts_every_waypoint_on_a_knot_and_rests_at_corners():
 
 
 # ---- 2-waypoint rest-to-rest moves against Ruckig ----
-
-def random_move(rng, jerk=True):
-    n = int(rng.integers(1, 8))
-    q0 = rng.uniform(-2, 2, n)
-    q1 = q0 + rng.uniform(-3, 3, n)
-    vmax = rng.uniform(0.5, 4.0, n)
-    amax = rng.uniform(1.0, 30.0, n)
-    jmax = rng.uniform(20.0, 1000.0, n) if jerk else None
-    return np.vstack([q0, q1]), vmax, amax, jmax
-
-
-def line_optimum(W, vmax, amax, jmax):
-    v, a, j = kn.line_limits(W[1] - W[0], vmax, amax, jmax)
-    return kn.optimal_duration(1.0, v, a, j), (v, a, j)
-
 
 def test_rest_to_rest_moves_against_ruckig():
     rng = np.random.default_rng(2026)

@@ -87,7 +87,7 @@ def test_the_import_graph_has_no_cycle():
 # and the planner, the certificates, the limits and the writers, joint paths and task files,
 # retiming, plots and the paper, the command line, and the re-exports of the package.
 LAYERS = [
-    ["timejerk.errors", "timejerk.rotations", "timejerk.testing"],
+    ["timejerk.errors", "timejerk.rotations"],
     ["timejerk.io", "timejerk.io.files", "timejerk.io.yaml_document"],
     ["timejerk.io.reading", "timejerk.io.values"],
     ["timejerk.io.joint_csv"],
@@ -96,7 +96,8 @@ LAYERS = [
     ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto",
      "timejerk.knots"],
     # joint_path reads rosbag2 / ROS YAML through io.ros's message readers
-    ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer"],
+    ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer",
+     "timejerk.testing"],
     ["timejerk.taskfile.reader"],
     ["timejerk.taskfile", "timejerk.retime"],
     ["timejerk.io.export"],  # every format at once, and the JSON's task file
