@@ -246,6 +246,143 @@ def _corner_knots(knots, times, rest, index, W, flowing, offset):
     return new_knots, new_times, new_rest, position[index]
 
 
+#: Straight stretches timed alone (time alone, a rest knot at every corner): the knots follow
+#: the stretch's S-curve smoothed by a triangle kernel (two boxes) of support 2 x LINE_SMOOTHING
+#: of its duration, which keeps every limit, makes the jerk continuous and lengthens the move by
+#: that support; LINE_COARSE intervals evenly in time, and LINE_RAMP knots across each smoothed
+#: switch of the jerk. Measured on 40 random moves (degree 7, each stretch scaled onto its
+#: certified limits, no optimiser): 1.010x the S-curve in median with 82 intervals; 24 evenly
+#: timed knots with the SQP: 1.023x in 100-190 ms (benchmarks/bench_knots.py).
+LINE_SMOOTHING = 0.001
+LINE_COARSE = 30
+LINE_RAMP = 16
+#: The knots follow an S-curve whose jerk phases are at least this fraction of the bang-bang
+#: duration (without jmax, or with one so large that its acceleration nearly jumps: the spline
+#: cannot follow a jump as closely); it costs at most that fraction of the duration.
+LINE_JERK_PHASE = 0.003
+#: Knots closer than this [rad] in every joint are dropped (a task merges rows within 1e-12).
+LINE_KNOT_GAP = 1e-11
+
+_GAUSS = np.polynomial.legendre.leggauss(8)
+
+
+def _smoothed(profile: _core.SCurve, T: float, w: float, t: np.ndarray) -> np.ndarray:
+    """The profile's position at times t [s] convolved with the triangle kernel of support
+    [0, 2w] (composite Gauss-Legendre, 16 panels; the profile held at its ends outside
+    [0, T])."""
+    x, wg = _GAUSS
+    out = np.zeros(len(t))
+    edges = np.linspace(0.0, 2.0 * w, 17)
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        u = 0.5 * (hi - lo) * x + 0.5 * (hi + lo)
+        kernel = np.where(u < w, u, 2.0 * w - u) / (w * w)
+        at = np.clip(t[:, None] - u[None, :], 0.0, T)
+        s = np.asarray(profile.evaluate(at.ravel()))[:, 0].reshape(at.shape)
+        out += 0.5 * (hi - lo) * (s * (kernel * wg)[None, :]).sum(axis=1)
+    return out
+
+
+def line_knots(v: float, a: float, j: float | None, degree: int = 7,
+               s_fixed: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Knots of a unit rest-to-rest stretch s: 0 -> 1 under v, a, j (None) [1/s, 1/s^2,
+    1/s^3]: (s (K+1,), t (K+1,) [s]), t the times scaled so that the degree-`degree` spline
+    through them, resting at both ends, is within the limits (its certified maxima; the task's
+    own scale onto its limits follows). s_fixed: line parameters in (0, 1) that must be knots
+    (collinear waypoints), placed at the times the smoothed profile reaches them."""
+    jerk = a / (LINE_JERK_PHASE * optimal_duration(1.0, v, a, None))
+    jerk = jerk if j is None else min(j, jerk)
+    profile = _core.SCurve(1.0, v, a, jerk)
+    T = profile.duration
+    w = LINE_SMOOTHING * T
+    ends = np.concatenate([[0.0], np.cumsum(profile.phase_durations)])
+    t = np.concatenate([np.linspace(0.0, T + 2 * w, LINE_COARSE + 1)]
+                       + [tau + np.linspace(0.0, 2 * w, LINE_RAMP) for tau in ends])
+    t = np.unique(np.clip(t, 0.0, T + 2 * w))
+    gap = 0.3 * w / LINE_RAMP  # overlapping ramps (short phases): no knots closer than this
+    kept = [0]
+    for k in range(1, len(t)):
+        if t[k] - t[kept[-1]] > gap:
+            kept.append(k)
+    kept[-1] = len(t) - 1
+    t = t[kept]
+    s = _smoothed(profile, T, w, t)
+    s[0], s[-1] = 0.0, 1.0
+    if s_fixed is not None and len(s_fixed):
+        s_fixed = np.asarray(s_fixed, dtype=float)
+        lo, hi = np.zeros(len(s_fixed)), np.full(len(s_fixed), T + 2 * w)
+        for _ in range(60):  # bisection of the monotone smoothed profile
+            mid = 0.5 * (lo + hi)
+            below = _smoothed(profile, T, w, mid) < s_fixed
+            lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+        t_fixed = 0.5 * (lo + hi)
+        near = np.abs(t[:, None] - t_fixed[None, :]).min(axis=1) < gap
+        near[[0, -1]] = False
+        t = np.concatenate([t[~near], t_fixed])
+        s = np.concatenate([s[~near], s_fixed])
+        order = np.argsort(t, kind="stable")
+        t, s = t[order], s[order]
+    return t, s
+
+
+def _thin(s: np.ndarray, keep: np.ndarray, length: float) -> np.ndarray:
+    """Indices of the knots to keep: every one flagged in `keep`, the others only where they are
+    at least LINE_KNOT_GAP [rad] from the last kept knot and from the next flagged one; `length`
+    the largest joint step of the stretch (s in [0, 1], increasing)."""
+    out = [0]
+    nxt = len(s) - 1
+    fixed = np.flatnonzero(keep)
+    for k in range(1, len(s)):
+        if keep[k]:
+            out.append(k)
+            continue
+        nxt = fixed[np.searchsorted(fixed, k)]
+        if min(s[k] - s[out[-1]], s[nxt] - s[k]) * length >= LINE_KNOT_GAP:
+            out.append(k)
+    return np.asarray(out)
+
+
+def rest_layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray | None,
+                degree: int = 7) -> KnotLayout:
+    """The knot layout of the polyline W (M, n) [rad] (no consecutive duplicates) with a rest
+    knot at every corner, each straight stretch timed alone (``line_knots``): rest knots make
+    the stretches independent rest-to-rest splines, and on a stretch the spline is the line's
+    1-DoF spline with each joint's limits scaled onto the line, so the times (K+1,) [s] are
+    already within the limits and near each stretch's time optimum (time alone)."""
+    W = np.asarray(W, dtype=float)
+    rows: list[np.ndarray] = [W[:1]]
+    times: list[np.ndarray] = [np.zeros(1)]
+    rest: list[np.ndarray] = [np.ones(1, dtype=bool)]
+    index = np.zeros(len(W), dtype=int)
+    t0, base = 0.0, 0
+    for first, last in _stretches(W):
+        d = W[last] - W[first]
+        v, a, j = line_limits(d, vmax, amax, jmax)
+        s_way = np.array([float((W[i] - W[first]) @ d) / float(d @ d)
+                          for i in range(first + 1, last)])
+        t, s = line_knots(v, a, j, degree, s_way)
+        is_way = np.isin(s, s_way)
+        is_way[[0, -1]] = True
+        kept = _thin(s, is_way, float(np.abs(d).max()))
+        t, s, is_way = t[kept], s[kept], is_way[kept]
+        dt = np.diff(t)
+        spline = _core.JointSpline(s[:, None], dt, degree)
+        limits = (v, a) if j is None else (v, a, j)
+        scale = max((float(spline.max_abs(r)[0]) / lim) ** (1.0 / r)
+                    for r, lim in enumerate(limits, 1))
+        t = t * scale
+        index[first:last + 1] = base + np.flatnonzero(is_way)
+        rows.append(W[first] + np.outer(s[1:], d))
+        times.append(t0 + t[1:])
+        flags = np.zeros(len(s) - 1, dtype=bool)
+        flags[-1] = True
+        rest.append(flags)
+        t0 += float(t[-1])
+        base += len(s) - 1
+    knots = np.concatenate(rows)
+    knots[index] = W  # the waypoints themselves
+    return KnotLayout(knots, np.concatenate(times), np.concatenate(rest), index)
+
+
 def corners(W: np.ndarray) -> list[int]:
     """The interior waypoints of W (M, n) where the direction changes (rest knots at path
     tolerance 0)."""

@@ -116,12 +116,15 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                use_times: bool = True, topic: str | None = None,
                max_waypoints: int = MAX_WAYPOINTS, knots: str = "waypoints",
                flowing: frozenset[int] = frozenset(),
-               corner_offset: dict[int, float] | None = None, **torque: Any) -> JointTask:
+               corner_offset: dict[int, float] | None = None, timed_stretches: bool = False,
+               **torque: Any) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline. max_waypoints: the most waypoints (after
     reduce_tolerance) the task may have, else a ValueError before any work on them. knots
     "waypoints": one spline interval per waypoint pair; "auto": the planner's knots
-    (timejerk.knots.layout; `flowing` and `corner_offset` there)."""
+    (timejerk.knots.layout; `flowing` and `corner_offset` there); with timed_stretches a rest
+    knot at every corner and each straight stretch's knots and times near its own time optimum
+    (timejerk.knots.rest_layout: the baseline is then the time-alone plan)."""
 
     a, b = check_weights(a, b)
     if isinstance(max_joint_step, float) and max_joint_step == math.inf:
@@ -160,6 +163,12 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     step = max_joint_step if max_joint_step is not None else sys.float_info.max  # no bound
     settings = dict(**resolved.task_settings(), a=a, b=b, degree=degree, max_joint_step=step,
                     **torque_settings(**torque))
+    if knots == "auto" and timed_stretches:
+        lay = kn.rest_layout(positions, resolved.vmax, resolved.amax, resolved.jmax, degree)
+        task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
+                                          rest=lay.rest, waypoint_indices=lay.waypoint_indices,
+                                          **settings)
+        return JointTask(task, resolved.file, False)
     if knots == "auto":
         lay = kn.layout(positions, resolved.vmax, resolved.amax, resolved.jmax,
                         flowing=set(flowing), corner_offset=corner_offset)
@@ -285,6 +294,10 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     path_tolerance is timejerk.knots.DEFAULT_PATH_TOLERANCE, 0.01 rad: corners are passed
     without stopping where the certified deviation stays within it; 0 stops at every corner
     and stays on the polyline (up to 1e-9 rad of rounding). The path's own times are not used.
+    Time alone (b = 0) with method "sqp" and no torque limits: a plan that rests at every corner
+    (path_tolerance 0, a straight path, or the stop-at-every-corner candidate) is timed by its
+    knots alone, each straight stretch on its own near its time optimum (timejerk.knots
+    .rest_layout; the Result's method is then "uniform": no optimiser runs).
     "waypoints": one spline interval per waypoint pair (the behaviour before the planner chose
     knots; path_tolerance is not used), for reproducing.
     """
@@ -312,6 +325,14 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     return result
 
 
+def timed_alone(method: Any, optimizer: dict[str, Any], task_args: dict[str, Any]) -> bool:
+    """Whether a rest-at-every-corner plan is timed by its knots alone (timejerk.knots
+    .rest_layout): time alone (b = 0) by the default "sqp" method without SqpOptions, and no
+    torque limits (the torques couple the joints, so a stretch is no 1-DoF move)."""
+    return (_is_sqp(method) and task_args.get("b") == 0 and "sqp" not in optimizer
+            and "start" not in optimizer and task_args.get("torque_max") is None)
+
+
 def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_args):
     """retime with knots="auto" (see there). At path tolerance 0 every corner is a rest knot. At
     path_tolerance > 0 corners are passed without stopping: each round plans with the candidate
@@ -321,6 +342,12 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
     tolerance; with few corners the stop-at-every-corner plan competes."""
 
     def plan(flowing=frozenset(), offset=None):
+        if not flowing and timed_alone(method, optimizer, task_args):
+            # every corner rests: each straight stretch is its own 1-DoF rest-to-rest move,
+            # timed near its optimum by its knots alone (no optimiser run)
+            jt = joint_task(q, robot, knots="auto", use_times=False, timed_stretches=True,
+                            **task_args)
+            return jt, optimize(jt.task, "uniform")
         jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
                         corner_offset=offset, **task_args)
         return jt, plan_task(jt.task, method, optimizer)

@@ -13,10 +13,10 @@ from timejerk import knots as kn
 from timejerk.testing import line_optimum, random_move
 
 RATE = 20_000.0  # [Hz] the samples the certified deviation is compared with
-# What the degree-7 spline with KNOTS_PER_STRETCH knots timed by the SQP reaches on 2-waypoint
-# moves (measured: benchmarks/bench_knots.py; the 1 % goal is not reached: the gap falls about
-# as 1 / knots: 8 % at 12, 2-7 % at 24, 2-3 % at 40).
-REST_TO_REST_RATIO = 1.08
+# Time alone on a rest-to-rest stretch: its knots follow the smoothed S-curve and their times
+# are scaled onto the certified limits (timejerk.knots.rest_layout); measured on 200 moves of
+# benchmarks/bench_knots.py: at most 1.0073x the optimum with jmax, 1.0097x without.
+REST_TO_REST_RATIO = 1.01
 
 
 def ruckig_duration(distance, vmax, amax, jmax):
@@ -142,6 +142,36 @@ def test_rest_to_rest_moves_without_jerk_limit_against_bang_bang():
         result = tj.retime(W, vmax=vmax, amax=amax, a=1.0, b=0.0)
         assert result.feasible
         assert 1 - 1e-6 <= result.total_time / optimum <= REST_TO_REST_RATIO
+
+
+def test_collinear_waypoints_are_knots_of_one_stretch_near_its_optimum():
+    W = np.array([[0.0, 0.0, 0.0], [0.1, -0.05, 0.2], [0.45, -0.225, 0.9], [1.0, -0.5, 2.0]])
+    vmax, amax, jmax = np.array([1.0, 2.0, 1.5]), np.array([3.0, 4.0, 5.0]), np.array([30.0] * 3)
+    lay = kn.rest_layout(W, vmax, amax, jmax)
+    assert list(lay.rest[lay.waypoint_indices]) == [True, False, False, True]
+    result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0, path_tolerance=0.0)
+    assert result.feasible
+    optimum, _ = line_optimum(W[[0, -1]], vmax, amax, jmax)
+    assert 1 - 1e-6 <= result.total_time / optimum <= REST_TO_REST_RATIO
+    task = result.trajectory.task
+    at = result.trajectory.spline.evaluate(result.trajectory.times[task.waypoint_indices])
+    assert np.abs(at - W).max() <= 1e-9
+    assert result.trajectory.check(1000.0).max_joint_deviation <= kn.ON_POLYLINE
+
+
+def test_rest_layout_times_are_within_the_limits_and_deterministic():
+    rng = np.random.default_rng(99)
+    for _ in range(50):
+        W, vmax, amax, jmax = random_move(rng, jerk=bool(rng.integers(2)))
+        lay = kn.rest_layout(W, vmax, amax, jmax)
+        again = kn.rest_layout(W, vmax, amax, jmax)
+        assert np.array_equal(lay.times, again.times) and np.array_equal(lay.knots, again.knots)
+        spline = tj.JointSpline(lay.knots, np.diff(lay.times), 7, lay.rest)
+        limits = (vmax, amax) if jmax is None else (vmax, amax, jmax)
+        for r, limit in enumerate(limits, 1):  # (certified bounds of two splines: 1e-5)
+            peak = spline.max_abs(r)
+            assert np.all(peak <= limit * (1 + 1e-5))
+        assert np.max([np.max(spline.max_abs(r) / lim) for r, lim in enumerate(limits, 1)]) >= 0.999
 
 
 def test_a_large_joint_step_is_not_refused_on_a_joint_path():
