@@ -268,18 +268,16 @@ _GAUSS = np.polynomial.legendre.leggauss(8)
 
 def _smoothed(profile: _core.SCurve, T: float, w: float, t: np.ndarray) -> np.ndarray:
     """The profile's position at times t [s] convolved with the triangle kernel of support
-    [0, 2w] (composite Gauss-Legendre, 16 panels; the profile held at its ends outside
-    [0, T])."""
+    [0, 2w] (composite Gauss-Legendre, 16 panels of 8 nodes; the profile held at its ends
+    outside [0, T])."""
     x, wg = _GAUSS
-    out = np.zeros(len(t))
     edges = np.linspace(0.0, 2.0 * w, 17)
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        u = 0.5 * (hi - lo) * x + 0.5 * (hi + lo)
-        kernel = np.where(u < w, u, 2.0 * w - u) / (w * w)
-        at = np.clip(t[:, None] - u[None, :], 0.0, T)
-        s = np.asarray(profile.evaluate(at.ravel()))[:, 0].reshape(at.shape)
-        out += 0.5 * (hi - lo) * (s * (kernel * wg)[None, :]).sum(axis=1)
-    return out
+    half = 0.5 * np.diff(edges)[:, None]
+    u = (half * x[None, :] + 0.5 * (edges[:-1] + edges[1:])[:, None]).ravel()
+    weight = (half * wg[None, :]).ravel() * np.where(u < w, u, 2.0 * w - u) / (w * w)
+    at = np.clip(t[:, None] - u[None, :], 0.0, T)
+    s = np.asarray(profile.evaluate(at.ravel()))[:, 0].reshape(at.shape)
+    return s @ weight
 
 
 def line_knots(v: float, a: float, j: float | None, degree: int = 7,
@@ -325,20 +323,15 @@ def line_knots(v: float, a: float, j: float | None, degree: int = 7,
 
 
 def _thin(s: np.ndarray, keep: np.ndarray, length: float) -> np.ndarray:
-    """Indices of the knots to keep: every one flagged in `keep`, the others only where they are
-    at least LINE_KNOT_GAP [rad] from the last kept knot and from the next flagged one; `length`
-    the largest joint step of the stretch (s in [0, 1], increasing)."""
-    out = [0]
-    nxt = len(s) - 1
+    """Indices of the knots to keep: every one flagged in `keep` (the ends among them), the
+    others only where they are at least LINE_KNOT_GAP [rad] from the knot before them and from
+    the next flagged one; `length` the largest joint step of the stretch (s in [0, 1],
+    increasing). (A kept knot is then that far from the kept one before it too.)"""
     fixed = np.flatnonzero(keep)
-    for k in range(1, len(s)):
-        if keep[k]:
-            out.append(k)
-            continue
-        nxt = fixed[np.searchsorted(fixed, k)]
-        if min(s[k] - s[out[-1]], s[nxt] - s[k]) * length >= LINE_KNOT_GAP:
-            out.append(k)
-    return np.asarray(out)
+    k = np.arange(1, len(s))
+    nxt = fixed[np.minimum(np.searchsorted(fixed, k), len(fixed) - 1)]
+    gap = np.minimum(s[k] - s[k - 1], s[nxt] - s[k]) * length
+    return np.concatenate([[0], k[keep[k] | (gap >= LINE_KNOT_GAP)]])
 
 
 def rest_layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray | None,

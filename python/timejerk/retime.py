@@ -341,8 +341,12 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
     stop. The result is the best feasible plan whose certified deviation is within the
     tolerance; with few corners the stop-at-every-corner plan competes."""
 
+    path = joint_task(q, robot, knots="waypoints", use_times=False, **task_args).task.waypoints
+    # (a stretch timed alone has ~150 knots: not for a dense path's corner at every waypoint)
+    few_corners = len(kn.corners(path)) <= kn.COMPARE_CORNERS
+
     def plan(flowing=frozenset(), offset=None):
-        if not flowing and timed_alone(method, optimizer, task_args):
+        if not flowing and timed_alone(method, optimizer, task_args) and few_corners:
             # every corner rests: each straight stretch is its own 1-DoF rest-to-rest move,
             # timed near its optimum by its knots alone (no optimiser run)
             jt = joint_task(q, robot, knots="auto", use_times=False, timed_stretches=True,
@@ -358,8 +362,6 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
 
     found = []
     if path_tolerance > 0:
-        path = joint_task(q, robot, knots="waypoints", use_times=False,
-                             **task_args).task.waypoints
         flowing = set(kn.corners(path))
         offset: dict[int, float] = {}
         for _ in range(kn.CORNER_ROUNDS if flowing else 0):
