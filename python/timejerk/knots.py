@@ -261,7 +261,7 @@ LINE_RAMP = 16
 #: cannot follow a jump as closely); it costs at most that fraction of the duration.
 LINE_JERK_PHASE = 0.003
 #: Knots closer than this [rad] in every joint are dropped (a task merges rows within 1e-12).
-LINE_KNOT_GAP = 1e-11
+LINE_KNOT_GAP = 2e-12
 
 _GAUSS = np.polynomial.legendre.leggauss(8)
 
