@@ -8,8 +8,8 @@
 2. Polylines with corners and reversals: path_tolerance 0 against the stop-at-each-corner
    optimum, and path_tolerance > 0 (strictly faster, certified deviation within it).
 3. Drake's KinematicTrajectoryOptimization (optional: `pip install drake`) on the same kind
-   of 2-waypoint moves, same v/a/j limits, duration and wall time side by side (skipped if
-   drake does not import).
+   of 2-waypoint moves, same v/a/j limits, duration and wall time side by side, and on
+   bench_dense.py's smooth path at M = 100 (skipped if drake does not import).
 4. The README's Retiming examples beside TOPP-RA (v and a limits, time alone): a sparse
    MoveIt-style Panda path (6 waypoints with corners) and a dense recorded one (the Panda path
    of bench_retime.py at M = 200).
@@ -105,6 +105,49 @@ def drake_moves(count, rng):
     return np.array(rows)
 
 
+def drake_dense(m=100):
+    """Drake's KinematicTrajectoryOptimization on bench_dense.py's smooth 6-joint path at M = m
+    waypoints (vmax 1, amax 2, time alone), each waypoint a path position constraint at its
+    normalised chord parameter, beside timejerk's `retime(knots="waypoints")` (the waypoints
+    as knots, the O(N) engine's job) on the same waypoints; None without drake."""
+    try:
+        from pydrake.all import KinematicTrajectoryOptimization, Solve
+    except ImportError:
+        return None
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1] / "tests"
+                           / "python"))
+    from reference import synthetic_waypoints
+
+    q = synthetic_waypoints(m - 1, 6)
+    n = q.shape[1]
+    vmax, amax = np.full(n, 1.0), np.full(n, 2.0)
+    chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
+    s = chord / chord[-1]
+    rows = []
+    for points in (m, 2 * m):
+        start = time.perf_counter()
+        trajopt = KinematicTrajectoryOptimization(n, points)
+        prog = trajopt.get_mutable_prog()
+        trajopt.AddDurationCost(1.0)
+        for si, qi in zip(s, q):
+            trajopt.AddPathPositionConstraint(qi, qi, float(si))
+        trajopt.AddVelocityBounds(-vmax, vmax)
+        trajopt.AddAccelerationBounds(-amax, amax)
+        for end in (0.0, 1.0):
+            trajopt.AddPathVelocityConstraint(np.zeros(n), np.zeros(n), end)
+        trajopt.AddDurationConstraint(0.1, 200.0)
+        result = Solve(prog)
+        wall = time.perf_counter() - start
+        T = trajopt.ReconstructTrajectory(result).end_time() if result.is_success() else math.nan
+        rows.append((f"drake, {points} control points", T, wall,
+                     f"{result.get_solver_id().name()} {result.get_solution_result().name}"))
+    start = time.perf_counter()
+    r = tj.retime(q, vmax=vmax, amax=amax, a=1.0, b=0.0, knots="waypoints")
+    rows.append(("timejerk retime, knots='waypoints'", r.total_time, time.perf_counter() - start,
+                 "certified" if r.feasible else "infeasible"))
+    return rows
+
+
 def readme_paths():
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
     from bench_retime import PANDA_AMAX, PANDA_HOME, PANDA_VMAX, panda_path, toppra_time
@@ -170,6 +213,9 @@ def main() -> None:
               f"{len(drake)} moves: T / optimum median {np.nanmedian(drake[:, 0]):.4f}, "
               f"failed {int(np.isnan(drake[:, 0]).sum())}; wall median "
               f"{np.median(drake[:, 1]):.3f} s")
+        print("   the smooth 6-joint path of bench_dense.py at M = 100 (vmax 1, amax 2):")
+        for label, T, wall, status in drake_dense(100):
+            print(f"   {label:<36} T {T:8.4f} s  wall {wall:7.2f} s  {status}")
 
 
 if __name__ == "__main__":
