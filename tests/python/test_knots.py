@@ -174,6 +174,20 @@ def test_rest_layout_times_are_within_the_limits_and_deterministic():
         assert np.max([np.max(spline.max_abs(r) / lim) for r, lim in enumerate(limits, 1)]) >= 0.999
 
 
+def test_the_controllers_quintic_holds_on_stretches_timed_alone():
+    # ~150 knots per stretch, some 1e-4 s apart: the executed quintic's acceleration steps at
+    # its knots are rounding only (the quintic carries q''), so controller_knots certifies
+    from timejerk.certify.controller import controller_knots
+
+    rng = np.random.default_rng(5)
+    for _ in range(15):
+        W, vmax, amax, jmax = random_move(rng)
+        result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
+        certificate = controller_knots(result)
+        assert certificate.within_limits, certificate.summary()
+        assert np.all(certificate.max_jerk <= jmax * (1 + 1e-6))
+
+
 def test_a_large_joint_step_is_not_refused_on_a_joint_path():
     W = np.array([[0.0, 0.0], [math.pi, 0.5]])  # the base turns 180 deg
     result = tj.retime(W, vmax=2.0, amax=5.0, a=1.0, b=0.0)

@@ -280,6 +280,11 @@ def _state_in(knots: Knots, pieces: tuple[np.ndarray, np.ndarray], interval: np.
     return out[0], out[1], out[2]
 
 
+#: Rounding of a knot's acceleration step [rad] x (1 + max |q|) / h^2 (about 500 eps: the
+#: coefficients' second difference times d (d - 1)); a step below it is the arithmetic's.
+ROUNDING_STEP = 1e-13
+
+
 def _jumps(c: np.ndarray) -> np.ndarray:
     """(K+1, n) steps of a derivative with pieces c (K-1, n, k+1) at the start, at each interior
     knot and at the end: the end coefficient left vs the start coefficient right, and the
@@ -418,7 +423,12 @@ def certify_controller(x: Any, knots: Knots | None = None,
         found.append(f"{names[j]} velocity jumps by {velocity_jump[j]:.3g} rad/s "
                      f"{_where(velocity_jumps[:, j])} (unbounded acceleration)")
     if jmax is not None:
-        for j in np.flatnonzero(acceleration_jump > 1e-9 * (1 + np.abs(knots.qdd).max())):
+        # the steps come from the pieces' Bernstein coefficients, whose second difference / h^2
+        # rounds by ~ eps |q| / h^2 on a short interval: that much is no step
+        short = np.minimum(np.concatenate([h[:1], h]), np.concatenate([h, h[-1:]]))
+        rounding = ROUNDING_STEP * (1 + np.abs(knots.q).max()) / short ** 2
+        beyond = (acceleration_jumps - rounding[:, None]).max(axis=0)
+        for j in np.flatnonzero(beyond > 1e-9 * (1 + np.abs(knots.qdd).max())):
             found.append(f"{names[j]} acceleration jumps by {acceleration_jump[j]:.3g} rad/s^2 "
                          f"{_where(acceleration_jumps[:, j])} (unbounded jerk > jmax)")
     peak_dev = deviation.max(axis=0)
