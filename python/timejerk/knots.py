@@ -250,12 +250,13 @@ def _corner_knots(knots, times, rest, index, W, flowing, offset):
 #: the stretch's S-curve smoothed by a triangle kernel (two boxes) of support 2 x LINE_SMOOTHING
 #: of its duration, which keeps every limit, makes the jerk continuous and lengthens the move by
 #: that support; LINE_COARSE intervals evenly in time, and LINE_RAMP knots across each smoothed
-#: switch of the jerk. Measured on 40 random moves (degree 7, each stretch scaled onto its
-#: certified limits, no optimiser): 1.010x the S-curve in median with 82 intervals; 24 evenly
-#: timed knots with the SQP: 1.023x in 100-190 ms (benchmarks/bench_knots.py).
+#: switch of the jerk (~190 intervals per stretch). Measured on 200 random moves (degree 7, each
+#: stretch scaled onto its certified limits, no optimiser): 1.0028x the S-curve in median, at
+#: most 1.0062x; without jmax 1.0068x, at most 1.0116x (24 evenly timed knots and the SQP:
+#: 1.023x / 1.047x in 100-190 ms; benchmarks/bench_knots.py).
 LINE_SMOOTHING = 0.001
 LINE_COARSE = 30
-LINE_RAMP = 16
+LINE_RAMP = 20
 #: The knots follow an S-curve whose jerk phases are at least this fraction of the bang-bang
 #: duration (without jmax, or with one so large that its acceleration nearly jumps: the spline
 #: cannot follow a jump as closely); it costs at most that fraction of the duration.
@@ -263,12 +264,12 @@ LINE_JERK_PHASE = 0.003
 #: Knots closer than this [rad] in every joint are dropped (a task merges rows within 1e-12).
 LINE_KNOT_GAP = 2e-12
 
-_GAUSS = np.polynomial.legendre.leggauss(8)
+_GAUSS = np.polynomial.legendre.leggauss(4)
 
 
 def _smoothed(profile: _core.SCurve, T: float, w: float, t: np.ndarray) -> np.ndarray:
     """The profile's position at times t [s] convolved with the triangle kernel of support
-    [0, 2w] (composite Gauss-Legendre, 16 panels of 8 nodes; the profile held at its ends
+    [0, 2w] (composite Gauss-Legendre, 16 panels of 4 nodes; the profile held at its ends
     outside [0, T])."""
     x, wg = _GAUSS
     edges = np.linspace(0.0, 2.0 * w, 17)
