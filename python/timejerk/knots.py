@@ -18,7 +18,9 @@ trajectory passes through every waypoint, in order; the planner chooses the spli
   leaves the tolerance stops after all.
 
 ``layout`` returns the KnotLayout: knots (K+1, n) [rad], the knots' baseline times (K+1,) [s],
-the rest flags (K+1,) and the indices of the waypoints among the knots.
+the rest flags (K+1,) and the indices of the waypoints among the knots. ``rest_layout`` is the
+layout with a rest at every corner whose times are already near each stretch's time optimum
+(time alone): the rest knots make the stretches independent 1-DoF moves, each timed alone.
 """
 
 from __future__ import annotations
@@ -30,9 +32,9 @@ import numpy as np
 
 from timejerk import _core
 
-#: Intervals per straight rest-to-rest stretch of a sparse path (measured in
-#: benchmarks/bench_knots.py: enough for a degree-7 spline to come within 1 % of the stretch's
-#: time optimum).
+#: Intervals per straight rest-to-rest stretch of a sparse path in the layouts the optimiser
+#: times (flowing corners, b > 0, torques): with them the SQP came within 2-5 % of a stretch's
+#: time optimum (benchmarks/bench_knots.py); time alone at rest corners uses rest_layout.
 KNOTS_PER_STRETCH = 24
 #: Rounds of corner choice at path tolerance > 0 (each plans once).
 CORNER_ROUNDS = 6
