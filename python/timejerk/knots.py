@@ -283,13 +283,13 @@ def _smoothed(profile: _core.SCurve, T: float, w: float, t: np.ndarray) -> np.nd
     return s @ weight
 
 
-def line_knots(v: float, a: float, j: float | None, degree: int = 7,
+def line_knots(v: float, a: float, j: float | None,
                s_fixed: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Knots of a unit rest-to-rest stretch s: 0 -> 1 under v, a, j (None) [1/s, 1/s^2,
-    1/s^3]: (s (K+1,), t (K+1,) [s]), t the times scaled so that the degree-`degree` spline
-    through them, resting at both ends, is within the limits (its certified maxima; the task's
-    own scale onto its limits follows). s_fixed: line parameters in (0, 1) that must be knots
-    (collinear waypoints), placed at the times the smoothed profile reaches them."""
+    1/s^3]: (t (K+1,) [s], s (K+1,)), the times and values of the smoothed S-curve (see
+    LINE_SMOOTHING); rest_layout scales the times onto the spline's certified limits. s_fixed:
+    line parameters in (0, 1) that must be knots (collinear waypoints), placed at the times the
+    smoothed profile reaches them."""
     jerk = a / (LINE_JERK_PHASE * optimal_duration(1.0, v, a, None))
     jerk = jerk if j is None else min(j, jerk)
     profile = _core.SCurve(1.0, v, a, jerk)
@@ -355,7 +355,7 @@ def rest_layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndar
         v, a, j = line_limits(d, vmax, amax, jmax)
         s_way = np.array([float((W[i] - W[first]) @ d) / float(d @ d)
                           for i in range(first + 1, last)])
-        t, s = line_knots(v, a, j, degree, s_way)
+        t, s = line_knots(v, a, j, s_way)
         is_way = np.isin(s, s_way)
         is_way[[0, -1]] = True
         kept = _thin(s, is_way, float(np.abs(d).max()))

@@ -342,7 +342,7 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
     tolerance; with few corners the stop-at-every-corner plan competes."""
 
     path = joint_task(q, robot, knots="waypoints", use_times=False, **task_args).task.waypoints
-    # (a stretch timed alone has ~150 knots: not for a dense path's corner at every waypoint)
+    # (a stretch timed alone has ~190 knots: not for a dense path's corner at every waypoint)
     few_corners = len(kn.corners(path)) <= kn.COMPARE_CORNERS
 
     def plan(flowing=frozenset(), offset=None):
