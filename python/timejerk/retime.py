@@ -351,7 +351,9 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
             # timed near its optimum by its knots alone (no optimiser run)
             jt = joint_task(q, robot, knots="auto", use_times=False, timed_stretches=True,
                             **task_args)
-            return jt, optimize(jt.task, "uniform")
+            result = optimize(jt.task, "uniform")
+            if result.feasible:  # (certified by the task's scale; else the optimiser's plan)
+                return jt, result
         jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
                         corner_offset=offset, **task_args)
         return jt, plan_task(jt.task, method, optimizer)
