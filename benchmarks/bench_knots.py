@@ -8,8 +8,8 @@
 2. Polylines with corners and reversals: path_tolerance 0 against the stop-at-each-corner
    optimum, and path_tolerance > 0 (strictly faster, certified deviation within it).
 3. Drake's KinematicTrajectoryOptimization (optional: `pip install drake`) on the same kind
-   of 2-waypoint moves, same v/a/j limits, duration and wall time side by side (skipped if
-   drake does not import).
+   of 2-waypoint moves, same v/a/j limits, duration and wall time side by side, and on
+   bench_dense.py's smooth path at M = 100 (skipped if drake does not import).
 4. The README's Retiming examples beside TOPP-RA (v and a limits, time alone): a sparse
    MoveIt-style Panda path (6 waypoints with corners) and a dense recorded one (the Panda path
    of bench_retime.py at M = 200).
@@ -26,29 +26,14 @@ import sys
 import numpy as np
 
 import timejerk as tj
-from timejerk import knots as kn
-
-
-def random_move(rng, jerk):
-    n = int(rng.integers(1, 8))
-    q0 = rng.uniform(-2, 2, n)
-    q1 = q0 + rng.uniform(-3, 3, n)
-    vmax = rng.uniform(0.5, 4.0, n)
-    amax = rng.uniform(1.0, 30.0, n)
-    jmax = rng.uniform(20.0, 1000.0, n) if jerk else None
-    return np.vstack([q0, q1]), vmax, amax, jmax
-
-
-def line_optimum(W, vmax, amax, jmax):
-    v, a, j = kn.line_limits(W[1] - W[0], vmax, amax, jmax)
-    return kn.optimal_duration(1.0, v, a, j)
+from timejerk.testing import line_optimum, random_move
 
 
 def moves(count, rng, jerk):
     ratios, walls, old = [], [], []
     for k in range(count):
         W, vmax, amax, jmax = random_move(rng, jerk)
-        optimum = line_optimum(W, vmax, amax, jmax)
+        optimum = line_optimum(W, vmax, amax, jmax)[0]
         start = time.perf_counter()
         result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
         walls.append(time.perf_counter() - start)
@@ -77,7 +62,7 @@ def polylines():
     for name, W in POLYLINES.items():
         n = W.shape[1]
         lim = {k: np.full(n, v) for k, v in POLY_LIMITS.items()}
-        optimum = sum(line_optimum(W[i:i + 2], lim["vmax"], lim["amax"], lim["jmax"])
+        optimum = sum(line_optimum(W[i:i + 2], lim["vmax"], lim["amax"], lim["jmax"])[0]
                       for i in range(len(W) - 1))
         for tol in (0.0, 0.01, 0.05):
             start = time.perf_counter()
@@ -97,7 +82,7 @@ def drake_moves(count, rng):
     for _ in range(count):
         W, vmax, amax, jmax = random_move(rng, True)
         n = W.shape[1]
-        optimum = line_optimum(W, vmax, amax, jmax)
+        optimum = line_optimum(W, vmax, amax, jmax)[0]
         start = time.perf_counter()
         trajopt = KinematicTrajectoryOptimization(n, 20)
         prog = trajopt.get_mutable_prog()
@@ -118,6 +103,49 @@ def drake_moves(count, rng):
             continue
         rows.append((trajopt.ReconstructTrajectory(result).end_time() / optimum, wall))
     return np.array(rows)
+
+
+def drake_dense(m=100):
+    """Drake's KinematicTrajectoryOptimization on bench_dense.py's smooth 6-joint path at M = m
+    waypoints (vmax 1, amax 2, time alone), each waypoint a path position constraint at its
+    normalised chord parameter, beside timejerk's `retime(knots="waypoints")` (the waypoints
+    as knots, the O(N) engine's job) on the same waypoints; None without drake."""
+    try:
+        from pydrake.all import KinematicTrajectoryOptimization, Solve
+    except ImportError:
+        return None
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1] / "tests"
+                           / "python"))
+    from reference import synthetic_waypoints
+
+    q = synthetic_waypoints(m - 1, 6)
+    n = q.shape[1]
+    vmax, amax = np.full(n, 1.0), np.full(n, 2.0)
+    chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
+    s = chord / chord[-1]
+    rows = []
+    for points in (m, 2 * m):
+        start = time.perf_counter()
+        trajopt = KinematicTrajectoryOptimization(n, points)
+        prog = trajopt.get_mutable_prog()
+        trajopt.AddDurationCost(1.0)
+        for si, qi in zip(s, q):
+            trajopt.AddPathPositionConstraint(qi, qi, float(si))
+        trajopt.AddVelocityBounds(-vmax, vmax)
+        trajopt.AddAccelerationBounds(-amax, amax)
+        for end in (0.0, 1.0):
+            trajopt.AddPathVelocityConstraint(np.zeros(n), np.zeros(n), end)
+        trajopt.AddDurationConstraint(0.1, 200.0)
+        result = Solve(prog)
+        wall = time.perf_counter() - start
+        T = trajopt.ReconstructTrajectory(result).end_time() if result.is_success() else math.nan
+        rows.append((f"drake, {points} control points", T, wall,
+                     f"{result.get_solver_id().name()} {result.get_solution_result().name}"))
+    start = time.perf_counter()
+    r = tj.retime(q, vmax=vmax, amax=amax, a=1.0, b=0.0, knots="waypoints")
+    rows.append(("timejerk retime, knots='waypoints'", r.total_time, time.perf_counter() - start,
+                 "certified" if r.feasible else "infeasible"))
+    return rows
 
 
 def readme_paths():
@@ -185,6 +213,9 @@ def main() -> None:
               f"{len(drake)} moves: T / optimum median {np.nanmedian(drake[:, 0]):.4f}, "
               f"failed {int(np.isnan(drake[:, 0]).sum())}; wall median "
               f"{np.median(drake[:, 1]):.3f} s")
+        print("   the smooth 6-joint path of bench_dense.py at M = 100 (vmax 1, amax 2):")
+        for label, T, wall, status in drake_dense(100):
+            print(f"   {label:<36} T {T:8.4f} s  wall {wall:7.2f} s  {status}")
 
 
 if __name__ == "__main__":

@@ -10,12 +10,14 @@ import ruckig
 
 import timejerk as tj
 from timejerk import knots as kn
+from timejerk.testing import line_optimum, random_move
 
 RATE = 20_000.0  # [Hz] the samples the certified deviation is compared with
-# What the degree-7 spline with KNOTS_PER_STRETCH knots timed by the SQP reaches on 2-waypoint
-# moves (measured: benchmarks/bench_knots.py; the 1 % goal is not reached: the gap falls about
-# as 1 / knots: 8 % at 12, 2-7 % at 24, 2-3 % at 40).
-REST_TO_REST_RATIO = 1.08
+# Time alone on a rest-to-rest stretch: its knots follow the smoothed S-curve and their times
+# are scaled onto the certified limits (timejerk.knots.rest_layout); measured on 1000 moves of
+# benchmarks/bench_knots.py: 99.9 % within 1 % of the optimum with jmax, 99.5 % without (the
+# worst, 1.077x, a 1.3 mrad move whose end-ramp knots would be duplicates and are dropped).
+REST_TO_REST_RATIO = 1.02
 
 
 def ruckig_duration(distance, vmax, amax, jmax):
@@ -116,21 +118,6 @@ def test_layout_puts_every_waypoint_on_a_knot_and_rests_at_corners():
 
 # ---- 2-waypoint rest-to-rest moves against Ruckig ----
 
-def random_move(rng, jerk=True):
-    n = int(rng.integers(1, 8))
-    q0 = rng.uniform(-2, 2, n)
-    q1 = q0 + rng.uniform(-3, 3, n)
-    vmax = rng.uniform(0.5, 4.0, n)
-    amax = rng.uniform(1.0, 30.0, n)
-    jmax = rng.uniform(20.0, 1000.0, n) if jerk else None
-    return np.vstack([q0, q1]), vmax, amax, jmax
-
-
-def line_optimum(W, vmax, amax, jmax):
-    v, a, j = kn.line_limits(W[1] - W[0], vmax, amax, jmax)
-    return kn.optimal_duration(1.0, v, a, j), (v, a, j)
-
-
 def test_rest_to_rest_moves_against_ruckig():
     rng = np.random.default_rng(2026)
     ratios = []
@@ -146,6 +133,7 @@ def test_rest_to_rest_moves_against_ruckig():
     ratios = np.array(ratios)
     assert ratios.min() >= 1 - 1e-6  # certified limits: never faster than the optimum
     assert ratios.max() <= REST_TO_REST_RATIO, (ratios.max(), np.argmax(ratios))
+    assert np.mean(ratios <= 1.01) >= 0.99, np.sort(ratios)[-5:]
 
 
 def test_rest_to_rest_moves_without_jerk_limit_against_bang_bang():
@@ -156,6 +144,52 @@ def test_rest_to_rest_moves_without_jerk_limit_against_bang_bang():
         result = tj.retime(W, vmax=vmax, amax=amax, a=1.0, b=0.0)
         assert result.feasible
         assert 1 - 1e-6 <= result.total_time / optimum <= REST_TO_REST_RATIO
+
+
+def test_collinear_waypoints_are_knots_of_one_stretch_near_its_optimum():
+    W = np.array([[0.0, 0.0, 0.0], [0.1, -0.05, 0.2], [0.45, -0.225, 0.9], [1.0, -0.5, 2.0]])
+    vmax, amax, jmax = np.array([1.0, 2.0, 1.5]), np.array([3.0, 4.0, 5.0]), np.array([30.0] * 3)
+    lay = kn.rest_layout(W, vmax, amax, jmax)
+    assert list(lay.rest[lay.waypoint_indices]) == [True, False, False, True]
+    result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0, path_tolerance=0.0)
+    assert result.feasible
+    optimum, _ = line_optimum(W[[0, -1]], vmax, amax, jmax)
+    assert 1 - 1e-6 <= result.total_time / optimum <= REST_TO_REST_RATIO
+    task = result.trajectory.task
+    at = result.trajectory.spline.evaluate(result.trajectory.times[task.waypoint_indices])
+    assert np.abs(at - W).max() <= 1e-9
+    assert result.trajectory.check(1000.0).max_joint_deviation <= kn.ON_POLYLINE
+
+
+def test_rest_layout_times_are_within_the_limits_and_deterministic():
+    rng = np.random.default_rng(99)
+    for _ in range(50):
+        W, vmax, amax, jmax = random_move(rng, jerk=bool(rng.integers(2)))
+        lay = kn.rest_layout(W, vmax, amax, jmax)
+        again = kn.rest_layout(W, vmax, amax, jmax)
+        assert np.array_equal(lay.times, again.times) and np.array_equal(lay.knots, again.knots)
+        spline = tj.JointSpline(lay.knots, np.diff(lay.times), 7, lay.rest)
+        limits = (vmax, amax) if jmax is None else (vmax, amax, jmax)
+        # (the n-joint spline's certified bounds against the 1-DoF spline's that scaled the
+        # times: both round on intervals down to ~1e-5 of the duration; the task's own scale
+        # onto its limits, certified, follows)
+        for r, limit in enumerate(limits, 1):
+            assert np.all(spline.max_abs(r) <= limit * (1 + 1e-4))
+        assert np.max([np.max(spline.max_abs(r) / lim) for r, lim in enumerate(limits, 1)]) >= 0.999
+
+
+def test_the_controllers_quintic_holds_on_stretches_timed_alone():
+    # ~150 knots per stretch, some 1e-4 s apart: the executed quintic's acceleration steps at
+    # its knots are rounding only (the quintic carries q''), so controller_knots certifies
+    from timejerk.certify.controller import controller_knots
+
+    rng = np.random.default_rng(5)
+    for _ in range(15):
+        W, vmax, amax, jmax = random_move(rng)
+        result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
+        certificate = controller_knots(result)
+        assert certificate.within_limits, certificate.summary()
+        assert np.all(certificate.max_jerk <= jmax * (1 + 1e-6))
 
 
 def test_a_large_joint_step_is_not_refused_on_a_joint_path():
