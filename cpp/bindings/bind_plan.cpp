@@ -64,8 +64,13 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("worst_time", &TrajectoryCheck::worst_time,
                     "Time of the largest position deviation [s].")
       .def_readonly("torque_ratio", &TrajectoryCheck::torque_ratio,
-                    "(n,) peak |tau| / torque_max over the samples (empty without torque "
-                    "limits); sampled at `rate_hz`, not certified between samples.")
+                    "(n,) largest attained |tau| / torque_max (empty without torque limits): "
+                    "over the samples at `rate_hz` and the certified bound's own evaluations.")
+      .def_readonly("torque_bound", &TrajectoryCheck::torque_bound,
+                    "(n,) certified bound of |tau| / torque_max over continuous time (empty "
+                    "without torque limits): interval recursive Newton-Euler over the spline's "
+                    "certified state ranges, refined to 1e-3 of torque_ratio; within_limits "
+                    "needs every entry <= 1.")
       .def_readonly("torque_time", &TrajectoryCheck::torque_time,
                     "(n,) time of each joint's torque peak [s] (empty without torque limits).")
       .def_readonly("torque_peak", &TrajectoryCheck::torque_peak,

@@ -181,7 +181,10 @@ def test_plan_prints_the_torque_row(tmp_path, capsys):
     out = capsys.readouterr().out
     assert code == 0, out
     row = next(line for line in out.splitlines() if "max |tau|" in line)
-    assert "% of the limit 150" in row and "sampled at 1000 Hz" in row
+    assert "% of the limit 150" in row and "over continuous time" in row
+    bound = float(row.split("certified <= ")[1].split("%")[0])
+    peak = float(row.split("(")[1].split("%")[0])
+    assert peak <= bound <= peak * (1 + 1e-3) + 0.01  # printed to 0.01 %
 
 
 def test_the_lagrangian_engine_refuses_torque_limits_and_automatic_keeps_them():

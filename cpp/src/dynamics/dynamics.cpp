@@ -2,6 +2,7 @@
 
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
+#include "rne.hpp"
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
@@ -60,9 +61,46 @@ Eigen::VectorXd broadcast(const Eigen::VectorXd& v, int n, const char* name) {
   return v.size() == 1 ? Eigen::VectorXd::Constant(n, v[0]) : v;
 }
 
+// The templated RNE's chain: the same frames, axes and bodies as make_chain's KDL chain.
+rne::Chain make_rne_chain(const std::vector<ChainSegment>& segments,
+                          const DynamicsSettings& settings) {
+  rne::Chain chain;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const ChainSegment& s = segments[i];
+    Inertial body = s.inertial;
+    if (i + 1 == segments.size() && settings.payload.mass > 0.0)
+      body = body.combined(
+          Inertial{settings.payload.mass, settings.payload.center_of_mass, settings.payload.inertia});
+    rne::Link link;
+    link.movable = s.movable;
+    link.prismatic = s.type == JointType::prismatic;
+    link.R = s.origin.topLeftCorner<3, 3>();
+    link.p = s.origin.topRightCorner<3, 1>();
+    link.a = s.axis;
+    link.m = body.mass;
+    link.h = body.mass * body.center_of_mass;
+    const Eigen::Vector3d& c = body.center_of_mass;
+    link.I = body.inertia +
+             body.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    chain.links.push_back(link);
+    if (s.movable) ++chain.dof;
+  }
+  chain.gravity = settings.gravity;
+  chain.viscous = settings.viscous;
+  chain.coulomb = settings.coulomb;
+  return chain;
+}
+
+template <typename T>
+std::vector<std::array<rne::V3<T>, 4>>& rne_scratch() {
+  thread_local std::vector<std::array<rne::V3<T>, 4>> scratch;
+  return scratch;
+}
+
 }  // namespace
 
 struct Dynamics::Impl {
+  rne::Chain rne_chain;
   std::vector<ChainSegment> segments;
   DynamicsSettings settings;
   KDL::Chain chain;
@@ -74,6 +112,7 @@ struct Dynamics::Impl {
 
   void build() {
     chain = make_chain(segments, settings.payload);
+    rne_chain = make_rne_chain(segments, settings);
     const KDL::Vector g(settings.gravity.x(), settings.gravity.y(), settings.gravity.z());
     rne = std::make_unique<KDL::ChainIdSolver_RNE>(chain, g);
     param = std::make_unique<KDL::ChainDynParam>(chain, g);
@@ -164,34 +203,63 @@ Eigen::MatrixXd Dynamics::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q
   return impl_->mass(q);
 }
 
+void Dynamics::evaluate(const double* q, const double* qd, const double* qdd,
+                        double* tau) const {
+  rne::inverse_dynamics<double>(impl_->rne_chain, q, qd, qdd, tau, rne_scratch<double>());
+}
+
+void Dynamics::enclose(const Interval* q, const Interval* qd, const Interval* qdd, Interval* tau,
+                       bool coulomb) const {
+  rne::inverse_dynamics<Interval>(impl_->rne_chain, q, qd, qdd, tau, rne_scratch<Interval>(),
+                                  coulomb);
+}
+
+void Dynamics::enclose_rate(const Interval* q, const Interval* qd, const Interval* qdd,
+                            const Interval* qddd, Interval* tau, Interval* rate) const {
+  using D = Dual<Interval, 1>;
+  const int n = dof();
+  thread_local std::vector<D> x, v, a, out;
+  x.resize(n), v.resize(n), a.resize(n), out.resize(n);
+  for (int k = 0; k < n; ++k) {
+    x[k].value = q[k], x[k].d[0] = qd[k];
+    v[k].value = qd[k], v[k].d[0] = qdd[k];
+    a[k].value = qdd[k], a[k].d[0] = qddd[k];
+  }
+  rne::inverse_dynamics<D>(impl_->rne_chain, x.data(), v.data(), a.data(), out.data(),
+                           rne_scratch<D>(), false);
+  for (int k = 0; k < n; ++k) tau[k] = out[k].value, rate[k] = out[k].d[0];
+}
+
 void Dynamics::partials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                         const Eigen::VectorXd& qdd, Eigen::VectorXd& tau, Eigen::MatrixXd& dq,
                         Eigen::MatrixXd& dqd, Eigen::MatrixXd& mass) const {
-  const Eigen::Index n = q.size();
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->rigid(q, qd, qdd, tau);
+  // Forward-mode duals through the templated RNE, kK directions per pass over the 3n
+  // directions (q_k, qd_k, qdd_k): exact to rounding (tau is linear in qdd, so dtau/dqdd is
+  // M(q) itself; the Coulomb step has derivative 0 off q' = 0).
+  constexpr int kK = 6;
+  using D = Dual<double, kK>;
+  const int n = static_cast<int>(q.size());
+  tau.resize(n);
   dq.resize(n, n);
   dqd.resize(n, n);
-  Eigen::VectorXd x = q, v = qd, plus, minus;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double h = 1e-6 * (1.0 + std::abs(q[i]));
-    x[i] = q[i] + h;
-    impl_->rigid(x, qd, qdd, plus);
-    x[i] = q[i] - h;
-    impl_->rigid(x, qd, qdd, minus);
-    x[i] = q[i];
-    dq.col(i) = (plus - minus) / (2.0 * h);
-    const double w = 1.0 + std::abs(qd[i]);  // any step: exact for a quadratic
-    v[i] = qd[i] + w;
-    impl_->rigid(q, v, qdd, plus);
-    v[i] = qd[i] - w;
-    impl_->rigid(q, v, qdd, minus);
-    v[i] = qd[i];
-    dqd.col(i) = (plus - minus) / (2.0 * w);
+  mass.resize(n, n);
+  thread_local std::vector<D> x, v, a, out;
+  x.resize(n), v.resize(n), a.resize(n), out.resize(n);
+  for (int first = 0; first < 3 * n; first += kK) {
+    for (int k = 0; k < n; ++k) x[k] = D(q[k]), v[k] = D(qd[k]), a[k] = D(qdd[k]);
+    for (int c = 0; c < kK && first + c < 3 * n; ++c) {
+      const int dir = first + c, k = dir % n;
+      (dir < n ? x : dir < 2 * n ? v : a)[k].d[c] = 1.0;
+    }
+    rne::inverse_dynamics<D>(impl_->rne_chain, x.data(), v.data(), a.data(), out.data(),
+                             rne_scratch<D>());
+    for (int c = 0; c < kK && first + c < 3 * n; ++c) {
+      const int dir = first + c, k = dir % n;
+      Eigen::MatrixXd& target = dir < n ? dq : dir < 2 * n ? dqd : mass;
+      for (int p = 0; p < n; ++p) target(p, k) = out[p].d[c];
+    }
   }
-  if (impl_->settings.viscous.size()) dqd.diagonal() += impl_->settings.viscous;
-  impl_->friction(qd, tau);
-  mass = impl_->mass(q);
+  for (int p = 0; p < n; ++p) tau[p] = out[p].value;
 }
 
 }  // namespace timejerk

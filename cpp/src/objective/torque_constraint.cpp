@@ -59,9 +59,15 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
       qdd[k] = ws.adjoint.segment_value(2, k, j, s);
     }
   };
+  Eigen::VectorXd tau_at(n);
+  // The templated RNE (equal to KDL's to rounding, no lock, no allocation).
+  const auto rne = [&]() -> const Eigen::VectorXd& {
+    dynamics_.evaluate(q.data(), qd.data(), qdd.data(), tau_at.data());
+    return tau_at;
+  };
   const auto value_at = [&](int j, double s, int p) {
     state(j, s);
-    return dynamics_.inverse_dynamics(q, qd, qdd)[p];
+    return rne()[p];
   };
   Eigen::MatrixXd tau(samples_, n);  // one interval's samples
   double t0 = 0.0;
@@ -79,7 +85,7 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     const double step = 1.0 / (samples_ - 1);
     for (int l = 0; l < samples_; ++l) {
       state(j, l * step);
-      tau.row(l) = dynamics_.inverse_dynamics(q, qd, qdd).transpose();
+      tau.row(l) = rne().transpose();
       for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));
     }
     // Each joint's sampled peak inside the interval (at or above kRefine of its limit),
@@ -101,7 +107,7 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
       const double offset = std::clamp(0.5 * (a - c) / curvature, -1.0, 1.0);
       const double s = (l + offset) * step;
       state(j, s);
-      const Eigen::VectorXd refined = dynamics_.inverse_dynamics(q, qd, qdd);
+      const Eigen::VectorXd refined = rne();
       for (int k = 0; k < n; ++k) consider(k, s, refined[k]);
     }
     if (row.ratio > row_sampled && row.s > 0.0 && row.s < 1.0) {
@@ -121,7 +127,7 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
         if (done) break;
       }
       state(j, s);
-      const Eigen::VectorXd polished = dynamics_.inverse_dynamics(q, qd, qdd);
+      const Eigen::VectorXd polished = rne();
       consider(p, s, polished[p]);
     }
     t0 += dt[j];

@@ -1,6 +1,7 @@
 #include "timejerk/plan/check.hpp"
 
 #include "timejerk/common/validate.hpp"
+#include "timejerk/objective/torque_bound.hpp"
 #include "timejerk/plan/path_deviation.hpp"
 
 #include <Eigen/Geometry>
@@ -83,7 +84,16 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
         }
       }
     }
-    if (out.torque_ratio.maxCoeff() > 1.0) out.within_limits = false;
+    // The certified bound over continuous time decides; its attained peaks join the samples'.
+    const TorqueBound bound = certify_torque(*torque, trajectory.spline());
+    out.torque_bound = bound.bound;
+    for (int p = 0; p < n; ++p)
+      if (bound.ratio[p] > out.torque_ratio[p]) {
+        out.torque_ratio[p] = bound.ratio[p];
+        out.torque_time[p] = bound.time[p];
+        out.torque_peak[p] = bound.torque[p];
+      }
+    if (out.torque_bound.maxCoeff() > 1.0) out.within_limits = false;
   }
   if (!task.has_path()) {  // a joint-space task: its polyline in joint space
     out.max_joint_deviation =

@@ -69,9 +69,12 @@ def servoj_line(result: Any, period: float | None) -> str:
 
 
 def torque_row(checked: _core.TrajectoryCheck, task: _core.Task) -> tuple[str, str]:
-    """The printed row of the sampled torque peak: the joint nearest its limit, where."""
+    """The printed row of the torque peak: the joint nearest its limit, where, and the
+    certified bound over continuous time."""
     ratio = np.asarray(checked.torque_ratio)
     j = int(np.argmax(ratio))
-    return ("max |tau|", f"{abs(checked.torque_peak[j]):.4g} N m ({100 * ratio[j]:.1f}% of the "
+    bound = float(np.max(checked.torque_bound))
+    return ("max |tau|", f"{abs(checked.torque_peak[j]):.4g} N m ({100 * ratio[j]:.2f}% of the "
                          f"limit {task.torque_max[j]:.4g}, joint {j + 1}, at t = "
-                         f"{checked.torque_time[j]:.4g} s; sampled at {checked.rate_hz:.4g} Hz)")
+                         f"{checked.torque_time[j]:.4g} s; certified <= {100 * bound:.2f}% "
+                         f"over continuous time)")

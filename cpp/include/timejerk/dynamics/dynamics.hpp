@@ -10,10 +10,17 @@
 // URDF's <inertial> elements, what hangs below the tip lumped into it); the payload is a
 // rigid body fixed to the flange (the tip link) frame.
 //
-// Thread-safety: KDL's solvers keep scratch state, so every method locks an internal mutex; a
+// Two implementations of the same recursive Newton-Euler on the same chain data: KDL's (the
+// public inverse_dynamics and mass_matrix) and a templated one (rne.hpp: evaluate, partials,
+// enclose, enclose_rate), which runs on doubles, dual numbers and intervals alike; the tests
+// hold them equal to 1e-12.
+//
+// Thread-safety: KDL's solvers keep scratch state, so the KDL methods lock an internal mutex; a
 // Dynamics may be shared across threads (calls then run one at a time) or copied per thread.
+// The templated methods use per-thread scratch and take no lock.
 #pragma once
 
+#include "timejerk/dynamics/interval.hpp"
 #include "timejerk/kinematics/robot.hpp"
 
 #include <Eigen/Core>
@@ -61,14 +68,31 @@ class Dynamics {
   /// The joint-space mass matrix M(q) (n, n) [kg m^2], symmetric positive definite.
   Eigen::MatrixXd mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
-  /// tau and its partial derivatives at (q, qd, qdd), unchecked sizes (the planner's path):
-  /// dtau/dq (n, n) by central differences of RNE (step 1e-6 rad; error ~1e-9 relative),
-  /// dtau/dqd (n, n) exact (tau is quadratic in qd: its central difference is exact up to
-  /// rounding) plus the viscous term (the Coulomb step has derivative 0 off q' = 0),
-  /// dtau/dqdd = M(q).
+  /// tau and its partial derivatives at (q, qd, qdd), unchecked sizes (the planner's path), by
+  /// forward-mode dual numbers through the templated recursive Newton-Euler (rne.hpp, the same
+  /// chain data as KDL's; equal to KDL's RNE to rounding): dtau/dq (n, n), dtau/dqd (n, n) with
+  /// the viscous term (the Coulomb step has derivative 0 off q' = 0) and dtau/dqdd = M(q),
+  /// all exact up to rounding. Thread-safe without locking (per-thread scratch).
   void partials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                 Eigen::VectorXd& tau, Eigen::MatrixXd& dq, Eigen::MatrixXd& dqd,
                 Eigen::MatrixXd& mass) const;
+
+  /// tau (n,) [N m] by the templated RNE in double: unchecked pointers to n entries each, no
+  /// lock (the planner's samples); equal to inverse_dynamics to rounding.
+  void evaluate(const double* q, const double* qd, const double* qdd, double* tau) const;
+
+  /// An enclosure of tau (n,) [N m] over every state in the box q x qd x qdd (n Intervals each,
+  /// [rad], [rad/s], [rad/s^2]): the templated RNE in outward-rounded interval arithmetic;
+  /// without the Coulomb step when `coulomb` is false.
+  void enclose(const Interval* q, const Interval* qd, const Interval* qdd, Interval* tau,
+               bool coulomb = true) const;
+
+  /// Along a trajectory whose states over a time box lie in q, qd, qdd, with its jerk in qddd
+  /// [rad/s^3]: enclosures over the box of tau without its Coulomb step (n,) [N m] and of its
+  /// rate d/dt (n,) [N m/s] (the mean-value form's slope: dual numbers over intervals). The
+  /// step, not differentiable where q' changes sign, is the caller's to enclose.
+  void enclose_rate(const Interval* q, const Interval* qd, const Interval* qdd,
+                    const Interval* qddd, Interval* tau, Interval* rate) const;
 
  private:
   struct Impl;

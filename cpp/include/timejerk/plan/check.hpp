@@ -33,11 +33,14 @@ struct TrajectoryCheck {
   /// (and jmax), the certified position range within position_limits and, with a jmax, no
   /// end_acceleration_step (above kEndStepTolerance amax)
   bool within_limits = false;
-  /// With torque limits (Task::torque(), else empty), from the samples at `rate`, per joint:
-  /// the peak |tau| / torque_max [-], its time [s] and the torque there (signed) [N m]. Sampled,
-  /// not certified: between samples the torque may exceed this peak (see benchmarks/README.md
-  /// for the measured excess between samples); within_limits also needs every ratio <= 1.
+  /// With torque limits (Task::torque(), else empty), per joint: the largest attained
+  /// |tau| / torque_max [-] (over the samples at `rate` and the certified bound's evaluations),
+  /// its time [s] and the torque there (signed) [N m].
   Eigen::VectorXd torque_ratio, torque_time, torque_peak;
+  /// With torque limits, per joint: the certified bound of |tau| / torque_max over continuous
+  /// time [-] (certify_torque, torque_bound.hpp: at most 1e-3 relative above the attained peak
+  /// where it converges); within_limits also needs every bound <= 1.
+  Eigen::VectorXd torque_bound;
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]

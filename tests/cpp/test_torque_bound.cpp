@@ -1,0 +1,264 @@
+// The templated recursive Newton-Euler against KDL's, its interval enclosures against point
+// evaluations inside their boxes, its dual-number partials against KDL's mass matrix and finite
+// differences, and the certified torque bound against dense samples of the trajectory.
+#include "timejerk/dynamics/dynamics.hpp"
+#include "timejerk/objective/torque_bound.hpp"
+#include "timejerk/objective/torque_constraint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace timejerk {
+namespace {
+
+Eigen::VectorXd uniform(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x[i] = u(rng);
+  return x;
+}
+
+DynamicsSettings loaded() {
+  DynamicsSettings s;
+  s.payload.mass = 4.0;
+  s.payload.center_of_mass << 0.02, -0.01, 0.08;
+  s.payload.inertia = Eigen::Vector3d(0.01, 0.02, 0.015).asDiagonal();
+  s.viscous = Eigen::VectorXd::Constant(1, 0.6);
+  s.coulomb = Eigen::VectorXd::Constant(1, 1.5);
+  s.gravity << 0.3, -0.2, -9.81;
+  return s;
+}
+
+TEST(TemplatedRne, EqualsKdlToRounding) {
+  std::mt19937 rng(5);
+  for (const Robot& r : {Robot::ur5e(), Robot::ur10e(), Robot::ur3()}) {
+    const Dynamics d(r, loaded());
+    for (int trial = 0; trial < 300; ++trial) {
+      const Eigen::VectorXd q = uniform(rng, 6, 3.1), qd = uniform(rng, 6, 3.0),
+                            qdd = uniform(rng, 6, 10.0);
+      const Eigen::VectorXd kdl = d.inverse_dynamics(q, qd, qdd);
+      Eigen::VectorXd ours(6);
+      d.evaluate(q.data(), qd.data(), qdd.data(), ours.data());
+      EXPECT_LT((ours - kdl).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + kdl.cwiseAbs().maxCoeff()))
+          << r.name();
+      // a degenerate box: the enclosure is the value, to rounding
+      std::vector<Interval> Q(6), V(6), A(6), T(6);
+      for (int k = 0; k < 6; ++k) Q[k] = q[k], V[k] = qd[k], A[k] = qdd[k];
+      d.enclose(Q.data(), V.data(), A.data(), T.data());
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_LE(T[k].lo, kdl[k] + 1e-12 * (1.0 + std::abs(kdl[k])));
+        EXPECT_GE(T[k].hi, kdl[k] - 1e-12 * (1.0 + std::abs(kdl[k])));
+        EXPECT_LT(T[k].width(), 1e-11 * (1.0 + kdl.cwiseAbs().maxCoeff()));
+      }
+    }
+  }
+}
+
+// Fixed, revolute and prismatic joints with tilted axes and rotated origins, every link massive.
+const char* const mixed_urdf = R"(<?xml version="1.0"?>
+<robot name="mixed">
+  <link name="base"/>
+  <link name="a"><inertial><origin xyz="0.01 0.02 0.1" rpy="0.1 0.2 0.3"/><mass value="3"/>
+    <inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0.002" izz="0.01"/></inertial></link>
+  <link name="b"><inertial><origin xyz="0.2 0 0.01"/><mass value="2"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial></link>
+  <link name="c"><inertial><origin xyz="0 0.1 0"/><mass value="1.5"/>
+    <inertia ixx="0.005" ixy="0" ixz="0.001" iyy="0.004" iyz="0" izz="0.006"/></inertial></link>
+  <link name="d"><inertial><origin xyz="0.03 0 0.05"/><mass value="0.8"/>
+    <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.001"/></inertial></link>
+  <link name="e"><inertial><origin xyz="0 0 0.02"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+    <origin xyz="0 0 0.2" rpy="0 0 0.4"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
+  <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/>
+    <origin xyz="0.1 0 0.3" rpy="0.3 -0.2 0.1"/><axis xyz="0.6 0 0.8"/>
+    <limit lower="-1" upper="1" effort="200" velocity="1"/></joint>
+  <joint name="mount" type="fixed"><parent link="b"/><child link="c"/>
+    <origin xyz="0.3 0.05 0" rpy="0 0.5 0"/></joint>
+  <joint name="j3" type="revolute"><parent link="c"/><child link="d"/>
+    <origin xyz="0 0.2 0.1" rpy="-0.4 0 0.2"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="50" velocity="3"/></joint>
+  <joint name="j4" type="revolute"><parent link="d"/><child link="e"/>
+    <origin xyz="0.1 0 0.05" rpy="0 0 0"/><axis xyz="0.48 0.6 0.64"/>
+    <limit lower="-3" upper="3" effort="20" velocity="3"/></joint>
+</robot>)";
+
+TEST(TemplatedRne, PrismaticAndFixedJointsOfAUrdfChainEqualKdl) {
+  const Robot r = Robot::from_urdf(mixed_urdf, "base", "e");
+  ASSERT_EQ(r.dof(), 4);
+  DynamicsSettings s = loaded();
+  const Dynamics d(r, s);
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::VectorXd q = uniform(rng, 4, 1.0), qd = uniform(rng, 4, 2.0),
+                          qdd = uniform(rng, 4, 5.0);
+    const Eigen::VectorXd kdl = d.inverse_dynamics(q, qd, qdd);
+    Eigen::VectorXd ours(4);
+    d.evaluate(q.data(), qd.data(), qdd.data(), ours.data());
+    EXPECT_LT((ours - kdl).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + kdl.cwiseAbs().maxCoeff()));
+    Eigen::VectorXd tau;
+    Eigen::MatrixXd dq, dqd, M;
+    d.partials(q, qd, qdd, tau, dq, dqd, M);
+    EXPECT_LT((M - d.mass_matrix(q)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + M.norm()));
+  }
+}
+
+TEST(TemplatedRne, IntervalBoxesEncloseEveryPointInside) {
+  std::mt19937 rng(13);
+  const Dynamics d(Robot::ur10e(), loaded());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double width = std::pow(10.0, -3.0 * unit(rng));  // 1e-3 .. 1
+    const Eigen::VectorXd q = uniform(rng, 6, 3.0), qd = uniform(rng, 6, 2.0),
+                          qdd = uniform(rng, 6, 8.0);
+    std::vector<Interval> Q(6), V(6), A(6), T(6);
+    for (int k = 0; k < 6; ++k) {
+      Q[k] = Interval(q[k], q[k] + width);
+      V[k] = Interval(qd[k] - width, qd[k] + width);
+      A[k] = Interval(qdd[k], qdd[k] + 3 * width);
+    }
+    d.enclose(Q.data(), V.data(), A.data(), T.data());
+    for (int sample = 0; sample < 50; ++sample) {
+      Eigen::VectorXd x(6), v(6), a(6);
+      for (int k = 0; k < 6; ++k) {
+        x[k] = Q[k].lo + unit(rng) * Q[k].width();
+        v[k] = V[k].lo + unit(rng) * V[k].width();
+        a[k] = A[k].lo + unit(rng) * A[k].width();
+      }
+      if (sample == 0) x = q, v = qd, a = qdd;  // a corner
+      const Eigen::VectorXd tau = d.inverse_dynamics(x, v, a);
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_GE(tau[k], T[k].lo) << trial;
+        EXPECT_LE(tau[k], T[k].hi) << trial;
+      }
+    }
+  }
+}
+
+TEST(TemplatedRne, IntervalSinCosEncloseTheirExtrema) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-10.0, 10.0), w(0.0, 4.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double a = u(rng), b = a + w(rng);
+    const Interval s = sin(Interval(a, b)), c = cos(Interval(a, b));
+    for (int k = 0; k <= 400; ++k) {
+      const double x = std::min(a + (b - a) * k / 400.0, b);
+      EXPECT_LE(s.lo, std::sin(x));
+      EXPECT_GE(s.hi, std::sin(x));
+      EXPECT_LE(c.lo, std::cos(x));
+      EXPECT_GE(c.hi, std::cos(x));
+    }
+  }
+}
+
+TEST(TemplatedRne, DualPartialsEqualMassMatrixAndFiniteDifferences) {
+  std::mt19937 rng(17);
+  DynamicsSettings s = loaded();
+  s.coulomb.resize(0);  // smooth: the differences below stay exact
+  const Dynamics d(Robot::ur10e(), s);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = uniform(rng, 6, 3.0), qd = uniform(rng, 6, 2.0),
+                          qdd = uniform(rng, 6, 5.0);
+    Eigen::VectorXd tau;
+    Eigen::MatrixXd dq, dqd, M;
+    d.partials(q, qd, qdd, tau, dq, dqd, M);
+    const Eigen::MatrixXd kdl_mass = d.mass_matrix(q);
+    EXPECT_LT((M - kdl_mass).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + kdl_mass.norm()));
+    EXPECT_LT((tau - d.inverse_dynamics(q, qd, qdd)).cwiseAbs().maxCoeff(), 1e-10);
+    for (int i = 0; i < 6; ++i) {
+      const double h = 1e-6;
+      Eigen::VectorXd a = q, b = q;
+      a[i] += h, b[i] -= h;
+      const Eigen::VectorXd fd =
+          (d.inverse_dynamics(a, qd, qdd) - d.inverse_dynamics(b, qd, qdd)) / (2 * h);
+      EXPECT_LT((fd - dq.col(i)).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + fd.norm()));
+      Eigen::VectorXd va = qd, vb = qd;
+      va[i] += 1.0, vb[i] -= 1.0;  // tau is quadratic in qd: the central difference is exact
+      const Eigen::VectorXd fv =
+          (d.inverse_dynamics(q, va, qdd) - d.inverse_dynamics(q, vb, qdd)) / 2.0;
+      EXPECT_LT((fv - dqd.col(i)).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + fv.norm()));
+    }
+  }
+}
+
+// A random smooth joint path of N intervals for n joints.
+Eigen::MatrixXd random_path(std::mt19937& rng, int N, int n) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd W(N + 1, n);
+  W.row(0) = uniform(rng, n, 1.5).transpose();
+  for (int i = 1; i <= N; ++i)
+    for (int k = 0; k < n; ++k) W(i, k) = W(i - 1, k) + 0.6 * u(rng);
+  return W;
+}
+
+TEST(TorqueBound, CoversDenseSamplesAndIsTight) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.15, 0.5);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int degree = trial % 2 ? 5 : 7, N = 4 + trial % 5;
+    const Robot r = trial % 3 ? Robot::ur10e() : Robot::ur5e();
+    const Eigen::MatrixXd W = random_path(rng, N, 6);
+    Eigen::VectorXd dt(N);
+    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    const JointSpline spline(W, dt, degree);
+    DynamicsSettings s = loaded();
+    if (trial % 4 == 0) s.coulomb.resize(0);
+    // limits near the trajectory's torques, so that the bound must decide them
+    const TorqueConstraint torque(Dynamics(r, s), r.effort_limits() * 0.3);
+    const TorqueBound b = certify_torque(torque, spline);
+    EXPECT_TRUE(b.converged) << trial;
+    // 10 kHz samples
+    const int samples = static_cast<int>(spline.duration() * 1e4) + 1;
+    const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(samples, 0.0, spline.duration());
+    const Eigen::MatrixXd Q = spline.evaluate(t, 0), V = spline.evaluate(t, 1),
+                          A = spline.evaluate(t, 2);
+    Eigen::VectorXd peak = Eigen::VectorXd::Zero(6);
+    for (int k = 0; k < samples; ++k) {
+      const Eigen::VectorXd tau = torque.dynamics().inverse_dynamics(
+          Q.row(k).transpose(), V.row(k).transpose(), A.row(k).transpose());
+      peak = peak.cwiseMax((tau.cwiseAbs().array() / torque.torque_max().array()).matrix());
+    }
+    for (int p = 0; p < 6; ++p) {
+      EXPECT_GE(b.bound[p], peak[p]) << "trial " << trial << " joint " << p;
+      EXPECT_LE(b.bound[p], b.ratio[p] + 1e-3 * std::max(b.ratio[p], 0.01) + 1e-12);
+      // the attained value is the trajectory's torque at its time, and dense samples come
+      // close to it
+      const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, b.time[p]);
+      const Eigen::VectorXd tau = torque.dynamics().inverse_dynamics(
+          spline.evaluate(at, 0).row(0).transpose(), spline.evaluate(at, 1).row(0).transpose(),
+          spline.evaluate(at, 2).row(0).transpose());
+      EXPECT_NEAR(tau[p], b.torque[p], 1e-9 * (1.0 + std::abs(tau[p])));
+      EXPECT_NEAR(std::abs(b.torque[p]) / torque.torque_max()[p], b.ratio[p], 1e-15);
+      EXPECT_GE(b.ratio[p], peak[p] * (1.0 - 1e-3)) << "trial " << trial << " joint " << p;
+    }
+  }
+}
+
+TEST(TorqueBound, BadOptionsAndSizesNameTheArgument) {
+  const Robot r = Robot::ur5e();
+  const TorqueConstraint torque(Dynamics(r), r.effort_limits());
+  std::mt19937 rng(1);
+  const JointSpline three(random_path(rng, 3, 3), Eigen::VectorXd::Constant(3, 0.3));
+  EXPECT_THROW(certify_torque(torque, three), std::invalid_argument);
+  const JointSpline six(random_path(rng, 3, 6), Eigen::VectorXd::Constant(3, 0.3));
+  TorqueBoundOptions o;
+  o.relative_tolerance = 0.0;
+  EXPECT_THROW(certify_torque(torque, six, o), std::invalid_argument);
+  o = {};
+  o.max_boxes = 0;
+  EXPECT_THROW(certify_torque(torque, six, o), std::invalid_argument);
+  // at a tiny work cap the bound is still certified, only looser
+  o.max_boxes = 3;
+  const TorqueBound capped = certify_torque(torque, six, o), full = certify_torque(torque, six);
+  EXPECT_FALSE(capped.converged);
+  for (int p = 0; p < 6; ++p) EXPECT_GE(capped.bound[p], full.ratio[p]);
+}
+
+}  // namespace
+}  // namespace timejerk
