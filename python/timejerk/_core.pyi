@@ -1836,6 +1836,11 @@ class TrajectoryCheck:
         (n,) max |q'| over the samples [rad/s].
         """
     @property
+    def torque_bound(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) certified bound of |tau| / torque_max over continuous time (empty without torque limits): interval recursive Newton-Euler over the spline's certified state ranges, refined to 1e-3 of torque_ratio; within_limits needs every entry <= 1.
+        """
+    @property
     def torque_peak(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) the torque at that peak, signed [N m] (empty without torque limits).
@@ -1843,7 +1848,7 @@ class TrajectoryCheck:
     @property
     def torque_ratio(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (n,) peak |tau| / torque_max over the samples (empty without torque limits); sampled at `rate_hz`, not certified between samples.
+        (n,) largest attained |tau| / torque_max (empty without torque limits): over the samples at `rate_hz` and the certified bound's own evaluations.
         """
     @property
     def torque_time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

@@ -54,8 +54,9 @@ def test_certified_bound_covers_10khz_pinocchio_samples_and_is_tight(name):
     verdicts = set()
     for trial in range(6):
         q, dt = _random_trajectory(robot, rng, 1.0 if trial % 2 else 0.6)
-        # limits near the trajectory's torques, so that the bound must decide them
-        tau_max = robot.effort_limits * (0.15 if trial % 3 == 0 else 0.4)
+        free = tj.Trajectory(tj.Task.from_joint_path(q, robot, amax=1e4, degree=7), dt)
+        # limits 1 % above or below each joint's peak torque: the bound must decide them
+        tau_max = _pin_peaks(model, free, 1.0) * (1.01 if trial % 2 else 0.99)
         task = tj.Task.from_joint_path(q, robot, amax=1e4, torque_max=tau_max, degree=7)
         trajectory = tj.Trajectory(task, dt)
         check = trajectory.check(1000.0)
