@@ -91,12 +91,6 @@ rne::Chain make_rne_chain(const std::vector<ChainSegment>& segments,
   return chain;
 }
 
-template <typename T>
-std::vector<std::array<rne::V3<T>, 4>>& rne_scratch() {
-  thread_local std::vector<std::array<rne::V3<T>, 4>> scratch;
-  return scratch;
-}
-
 }  // namespace
 
 struct Dynamics::Impl {
@@ -205,12 +199,12 @@ Eigen::MatrixXd Dynamics::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q
 
 void Dynamics::evaluate(const double* q, const double* qd, const double* qdd,
                         double* tau) const {
-  rne::inverse_dynamics<double>(impl_->rne_chain, q, qd, qdd, tau, rne_scratch<double>());
+  rne::inverse_dynamics<double>(impl_->rne_chain, q, qd, qdd, tau);
 }
 
 void Dynamics::enclose(const Interval* q, const Interval* qd, const Interval* qdd, Interval* tau,
                        bool coulomb) const {
-  rne::inverse_dynamics<Interval>(impl_->rne_chain, q, qd, qdd, tau, rne_scratch<Interval>(),
+  rne::inverse_dynamics<Interval>(impl_->rne_chain, q, qd, qdd, tau,
                                   coulomb);
 }
 
@@ -225,8 +219,7 @@ void Dynamics::enclose_rate(const Interval* q, const Interval* qd, const Interva
     v[k].value = qd[k], v[k].d[0] = qdd[k];
     a[k].value = qdd[k], a[k].d[0] = qddd[k];
   }
-  rne::inverse_dynamics<D>(impl_->rne_chain, x.data(), v.data(), a.data(), out.data(),
-                           rne_scratch<D>(), false);
+  rne::inverse_dynamics<D>(impl_->rne_chain, x.data(), v.data(), a.data(), out.data(), false);
   for (int k = 0; k < n; ++k) tau[k] = out[k].value, rate[k] = out[k].d[0];
 }
 
@@ -251,8 +244,7 @@ void Dynamics::partials(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
       const int dir = first + c, k = dir % n;
       (dir < n ? x : dir < 2 * n ? v : a)[k].d[c] = 1.0;
     }
-    rne::inverse_dynamics<D>(impl_->rne_chain, x.data(), v.data(), a.data(), out.data(),
-                             rne_scratch<D>());
+    rne::inverse_dynamics<D>(impl_->rne_chain, x.data(), v.data(), a.data(), out.data());
     for (int c = 0; c < kK && first + c < 3 * n; ++c) {
       const int dir = first + c, k = dir % n;
       Eigen::MatrixXd& target = dir < n ? dq : dir < 2 * n ? dqd : mass;

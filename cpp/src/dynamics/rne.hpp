@@ -93,20 +93,26 @@ V3<T> rotate(const Eigen::Vector3d& a, const T& c, const T& s, const V3<T>& y, d
   return out;
 }
 
+/// Chains up to this many segments keep the recursion's state on the stack (a thread_local
+/// buffer in a shared library costs a TLS lookup per call); longer ones allocate.
+inline constexpr std::size_t kStackLinks = 24;
+
 /// tau (dof,) = ID(q, qd, qdd) with the chain's friction (the Coulomb step only when `coulomb`);
-/// T any scalar of interval.hpp or double. `scratch` is reused between calls.
+/// T any scalar of interval.hpp or double.
 template <typename T>
 void inverse_dynamics(const Chain& chain, const T* q, const T* qd, const T* qdd, T* tau,
-                      std::vector<std::array<V3<T>, 4>>& scratch, bool coulomb = true) {
+                      bool coulomb = true) {
   using std::cos;
   using std::sin;
   const std::size_t L = chain.links.size();
-  scratch.resize(L);
-  // per link: c, s of its joint (as V3 slots 0 [c, s, -]), v_lin, v_ang, then f_lin, f_ang reuse
-  std::vector<std::array<V3<T>, 4>>& w = scratch;  // {v, omega, force, torque}
-  thread_local std::vector<std::array<T, 2>> cs;
-  // (thread_local of a template type: one buffer per T and thread)
-  cs.resize(L);
+  // per link: {force, torque} of its body, and {cos, sin} of its joint
+  std::array<std::array<V3<T>, 2>, kStackLinks> w_stack;
+  std::array<std::array<T, 2>, kStackLinks> cs_stack;
+  std::vector<std::array<V3<T>, 2>> w_heap;
+  std::vector<std::array<T, 2>> cs_heap;
+  if (L > kStackLinks) w_heap.resize(L), cs_heap.resize(L);
+  std::array<V3<T>, 2>* w = L > kStackLinks ? w_heap.data() : w_stack.data();
+  std::array<T, 2>* cs = L > kStackLinks ? cs_heap.data() : cs_stack.data();
   V3<T> v{T(0.0), T(0.0), T(0.0)}, om = v;
   V3<T> acc{T(-chain.gravity[0]), T(-chain.gravity[1]), T(-chain.gravity[2])},
       alpha{T(0.0), T(0.0), T(0.0)};

@@ -52,11 +52,27 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     peaks->torque.setZero(n);
   }
   Eigen::VectorXd q(n), qd(n), qdd(n);
+  // The polynomials in s of q, q', q'' on one interval (cached: its samples are Horner passes).
+  constexpr int kStride = 8;
+  std::vector<double> poly(static_cast<std::size_t>(3 * n * kStride));
+  int poly_interval = -1, n_coef[3] = {};
+  const auto horner = [](const double* c, int count, double s) {
+    double v = 0.0;
+    for (int l = count - 1; l >= 0; --l) v = v * s + c[l];
+    return v;
+  };
   const auto state = [&](int j, double s) {
+    if (j != poly_interval) {
+      for (int d = 0; d < 3; ++d)
+        for (int k = 0; k < n; ++k)
+          n_coef[d] = ws.adjoint.segment_polynomial(
+              d, k, j, &poly[static_cast<std::size_t>((d * n + k) * kStride)]);
+      poly_interval = j;
+    }
     for (int k = 0; k < n; ++k) {
-      q[k] = W(j, k) + ws.adjoint.segment_value(0, k, j, s);
-      qd[k] = ws.adjoint.segment_value(1, k, j, s);
-      qdd[k] = ws.adjoint.segment_value(2, k, j, s);
+      q[k] = W(j, k) + horner(&poly[static_cast<std::size_t>(k * kStride)], n_coef[0], s);
+      qd[k] = horner(&poly[static_cast<std::size_t>((n + k) * kStride)], n_coef[1], s);
+      qdd[k] = horner(&poly[static_cast<std::size_t>((2 * n + k) * kStride)], n_coef[2], s);
     }
   };
   Eigen::VectorXd tau_at(n);

@@ -18,6 +18,12 @@
 namespace timejerk {
 namespace {
 
+// Torque rows below this fraction of their limit get no gradient: each row with one costs n
+// adjoint columns (its gradient is its own function of dt), the bulk of a torque-limited
+// evaluation. As the lagrangian engine does for its rows, a row far from its limit is a
+// constant to the local model.
+constexpr double kTorqueFraction = 0.9;
+
 // The shared state of NLopt's callbacks: the objective and the constraints are one evaluation
 // (NLopt asks for them separately at the same point), cached by the point.
 struct Problem {
@@ -67,7 +73,8 @@ struct Problem {
 
   // The torque rows after the objective's; they join the acceptance test and the violation.
   void append_torque() {
-    torque->evaluate(*objective, dt, constraint_options.fraction, torque_rows);
+    torque->evaluate(*objective, dt, std::max(constraint_options.fraction, kTorqueFraction),
+                     torque_rows);
     const Eigen::Index rows = c.value.size(), extra = torque_rows.value.size();
     c.value.conservativeResize(rows + extra);
     c.value.tail(extra) = torque_rows.value;

@@ -293,6 +293,20 @@ double SplineAdjoint::segment_value(int derivative, int joint, int segment, doub
   return v;
 }
 
+int SplineAdjoint::segment_polynomial(int derivative, int joint, int segment, double* out) const {
+  const Tables& t = tables(k_);
+  const Eigen::MatrixXd& M = t.mono[derivative];
+  const int nc = static_cast<int>(M.rows());
+  const double* us = u(segment) + joint;
+  for (int l = 0; l < nc; ++l) out[l] = 0.0;
+  for (int e = 1; e < P_; ++e) {
+    const double w = us[static_cast<std::size_t>(e) * n_] * hp(segment, t.order[e] - derivative);
+    if (w == 0.0) continue;
+    for (int l = 0; l < nc; ++l) out[l] += M(l, e) * w;
+  }
+  return nc;
+}
+
 void SplineAdjoint::seed_value(int column, int derivative, int joint, int segment, double s,
                                double weight) {
   const Tables& t = tables(k_);

@@ -42,6 +42,10 @@ class SplineAdjoint {
   /// q^(d) of `joint` at segment coordinate `s` in [0, 1] of `segment`, d in 0..3 [rad/s^d];
   /// for d = 0 relative to the segment's first waypoint.
   double segment_value(int derivative, int joint, int segment, double s) const;
+  /// The coefficients in s of that polynomial (k + 1 - d of them, the constant first; d = 0
+  /// relative to the segment's first waypoint) into `out`; returns their count. Many values
+  /// of one segment cost a Horner pass each instead of one segment_value per basis function.
+  int segment_polynomial(int derivative, int joint, int segment, double* out) const;
   /// Adds `weight` times q_joint^(d)(s) on `segment` (d in 0..3, s fixed as dt changes) to
   /// column `column`, which must belong to `joint` (seed_peak is the case weight = sign).
   void seed_value(int column, int derivative, int joint, int segment, double s, double weight);
