@@ -1,4 +1,4 @@
-"""Torque limits: timejerk's sampled torque constraints beside TOPP-RA's JointTorqueConstraint.
+"""Torque limits: timejerk's torque constraints beside TOPP-RA's JointTorqueConstraint.
 
 Same joint paths for both: M waypoints of a smooth joint-space sweep of the example-robot-data
 UR5 (base_link -> tool0) and Panda (panda_link0 -> panda_link8, hand and fingers locked at rest)
@@ -8,13 +8,15 @@ cubic spline through the same waypoints, JointVelocityConstraint, JointAccelerat
 and JointTorqueConstraint with pinocchio's rnea as its inverse dynamics (of pinocchio's model of
 the whole URDF with the other joints locked, which timejerk's chain reproduces to 1e-9: see
 tests/python/test_dynamics.py). Both trajectories are sampled at 10 kHz and their peak
-|tau| / tau_max reported: TOPP-RA enforces its constraints at its grid points only, timejerk at
-torque_samples points per interval (not certified between them either).
+|tau| / tau_max reported: TOPP-RA enforces its constraints at its grid points only, timejerk
+plans at torque_samples points per interval and check() certifies the result over continuous
+time (interval Newton-Euler over the spline's certified state ranges; the "certified" column).
 
 Then: the same with a jerk limit (timejerk only; v, a, j certified over continuous time), a 5 kg
 payload on a built-in UR10e (UR's published mass properties and torque limits) against
 MoveIt's 5 rad/s^2 acceleration guess for UR arms on the same path, and the cost of the torque
-constraints (wall time with / without them) at M = 100 and M = 1000 waypoints.
+constraints (wall time with / without them, the same engine) at M = 100 (NLopt AUGLAG) and
+M = 1000 waypoints (the O(N) augmented-Lagrangian engine, which automatic runs there).
 
 Usage: python benchmarks/bench_torque.py
 """
@@ -98,8 +100,10 @@ def toppra_plan(model, waypoints, vmax, amax, tau_max, grid: int | None):
     return trajectory, elapsed, (t, trajectory(t), trajectory(t, 1), trajectory(t, 2))
 
 
-def ours(waypoints, robot, vmax, amax, torque=True, jmax=None, **dynamics):
-    """Time alone by the SQP planner (NLopt AUGLAG + L-BFGS, from the baseline timing)."""
+def ours(waypoints, robot, vmax, amax, torque=True, jmax=None,
+         algorithm=tj.SqpAlgorithm.auglag_lbfgs, **dynamics):
+    """Time alone by the SQP planner (NLopt AUGLAG + L-BFGS unless told, from the baseline
+    timing)."""
     settings = dict(vmax=vmax, amax=amax, a=1.0, b=0.0)
     if jmax is not None:
         settings["jmax"] = jmax
@@ -107,7 +111,7 @@ def ours(waypoints, robot, vmax, amax, torque=True, jmax=None, **dynamics):
         settings.update(torque_max="robot", torque_samples=SAMPLES, **dynamics)
     start = time.perf_counter()
     task = tj.Task.from_joint_path(waypoints, robot, **settings)
-    result = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.auglag_lbfgs))
+    result = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=algorithm))
     elapsed = time.perf_counter() - start
     return result, elapsed
 
@@ -115,7 +119,7 @@ def ours(waypoints, robot, vmax, amax, torque=True, jmax=None, **dynamics):
 def section_toppra() -> None:
     print("== against TOPP-RA (time alone, torque + velocity limits, 10 kHz samples)")
     print(f"{'robot':6} {'planner':34} {'T [s]':>8} {'ratio':>6} {'compute':>9} "
-          f"{'peak |tau|/tau_max':>19}")
+          f"{'peak |tau|/tau_max':>19} {'certified':>10}")
     for name, (file, base, tip, q0, q1) in CASES.items():
         path = str(ROBOTS / file)
         robot = tj.Robot.from_urdf(path, base, tip)
@@ -126,18 +130,20 @@ def section_toppra() -> None:
         result, elapsed = ours(waypoints, robot, vmax, amax)
         samples = result.trajectory.sample(RATE)
         peak = torque_peak(model, samples.t, samples.q, samples.qd, samples.qdd, tau_max)
+        check = result.trajectory.check(1000.0)
         rows = [(f"timejerk SQP, {SAMPLES} samples/interval", result.total_time, elapsed, peak,
-                 result.feasible)]
+                 result.feasible and check.within_limits, float(check.torque_bound.max()))]
         for grid in (None, 400):
             trajectory, t_elapsed, (t, q, qd, qdd) = toppra_plan(model, waypoints, vmax, amax,
                                                                  tau_max, grid)
             rows.append((f"TOPP-RA, grid {'default' if grid is None else grid}",
                          trajectory.duration, t_elapsed,
-                         torque_peak(model, t, q, qd, qdd, tau_max), True))
+                         torque_peak(model, t, q, qd, qdd, tau_max), True, None))
         reference = rows[1][1]
-        for label, T, seconds, ratio, ok in rows:
+        for label, T, seconds, ratio, ok, bound in rows:
+            certified = "-" if bound is None else f"{bound:.6f}"
             print(f"{name:6} {label:34} {T:8.4f} {T / reference:6.3f} {seconds * 1e3:7.1f}ms "
-                  f"{ratio:19.4f}{'' if ok else '  (NOT feasible)'}")
+                  f"{ratio:19.4f} {certified:>10}{'' if ok else '  (NOT feasible)'}")
         for jmax in (1000.0,):
             result, elapsed = ours(waypoints, robot, vmax, amax, jmax=np.full(robot.dof, jmax))
             samples = result.trajectory.sample(RATE)
@@ -145,10 +151,12 @@ def section_toppra() -> None:
             ev = result.evaluation
             certified = max((ev.max_velocity / vmax).max(), (ev.max_acceleration / amax).max(),
                             (ev.max_jerk / jmax).max())
+            check = result.trajectory.check(1000.0)
             print(f"{name:6} {'timejerk SQP + jmax ' + format(jmax, 'g') + ' rad/s^3':34} "
                   f"{result.total_time:8.4f} {result.total_time / reference:6.3f} "
-                  f"{elapsed * 1e3:7.1f}ms {peak:19.4f}  (v, a, j certified: max ratio "
-                  f"{certified:.4f}; feasible {result.feasible})")
+                  f"{elapsed * 1e3:7.1f}ms {peak:19.4f} {check.torque_bound.max():10.6f}  "
+                  f"(v, a, j certified: max ratio {certified:.4f}; feasible "
+                  f"{result.feasible and check.within_limits})")
 
 
 def section_payload() -> None:
@@ -163,25 +171,30 @@ def section_payload() -> None:
         result, elapsed = ours(waypoints, robot, vmax, amax, **kwargs)
         check = result.trajectory.check(RATE)
         rows.append((label, result.total_time, elapsed, float(check.torque_ratio.max()),
-                     result.feasible))
+                     result.feasible and check.within_limits, float(check.torque_bound.max())))
     moveit, elapsed = ours(waypoints, robot, vmax, np.full(6, 5.0), torque=False)
     # the 5 rad/s^2 plan's torques with the 5 kg payload
     dyn = tj.Dynamics(robot, payload={"mass": 5.0, "center_of_mass": [0.0, 0.0, 0.05]})
     s = moveit.trajectory.sample(RATE)
     tau = dyn.inverse_dynamics(s.q, s.qd, s.qdd)
     rows.append(("amax 5 rad/s^2 (MoveIt), no torque limits", moveit.total_time, elapsed,
-                 float(np.max(np.abs(tau) / robot.effort_limits)), moveit.feasible))
-    print(f"{'plan':44} {'T [s]':>8} {'compute':>9} {'peak |tau|/tau_max (5 kg)':>26}")
-    for label, T, seconds, ratio, ok in rows:
-        print(f"{label:44} {T:8.4f} {seconds * 1e3:7.1f}ms {ratio:26.4f}"
+                 float(np.max(np.abs(tau) / robot.effort_limits)), moveit.feasible, None))
+    print(f"{'plan':44} {'T [s]':>8} {'compute':>9} {'peak |tau|/tau_max':>19} "
+          f"{'certified':>10}")
+    for label, T, seconds, ratio, ok, bound in rows:
+        certified = "-" if bound is None else f"{bound:.6f}"
+        print(f"{label:44} {T:8.4f} {seconds * 1e3:7.1f}ms {ratio:19.4f} {certified:>10}"
               f"{'' if ok else '  (NOT feasible)'}")
+    print("(peak |tau|/tau_max at 10 kHz with each plan's own payload; the 5 rad/s^2 plan's "
+          "with the 5 kg payload)")
     print(f"5 kg torque-limited plan vs 5 rad/s^2: {rows[1][1] / rows[2][1]:.3f} x the duration")
 
 
 def section_cost() -> None:
     print("== cost: the same plan with / without torque limits (UR5e built-in, time alone)")
     robot = tj.Robot.ur5e()
-    for m in (100, 1000):
+    for m, algorithm in ((100, tj.SqpAlgorithm.auglag_lbfgs),
+                         (1000, tj.SqpAlgorithm.lagrangian)):
         waypoints = sweep([0.0, -1.9, 1.6, -1.2, -1.6, 0.0], [2.4, -0.9, 0.4, -2.4, -0.6, 1.5],
                           m)
         vmax, amax = robot.velocity_limits, np.full(6, AMAX)
@@ -189,12 +202,15 @@ def section_cost() -> None:
         for torque in (False, True):
             best = np.inf
             for _ in range(2 if m == 100 else 1):
-                result, elapsed = ours(waypoints, robot, vmax, amax, torque=torque)
+                result, elapsed = ours(waypoints, robot, vmax, amax, torque=torque,
+                                       algorithm=algorithm)
                 best = min(best, elapsed)
-            times[torque] = (best, result.total_time, result.evaluations)
-        (t0, T0, e0), (t1, T1, e1) = times[False], times[True]
-        print(f"M = {m:5}: without {t0:8.3f} s (T {T0:.4f} s, {e0} evaluations), with torque "
-              f"{t1:8.3f} s (T {T1:.4f} s, {e1} evaluations): {t1 / t0:.2f} x")
+            bound = float(result.trajectory.check(1000.0).torque_bound.max()) if torque else 0.0
+            times[torque] = (best, result.total_time, result.evaluations, result.feasible, bound)
+        (t0, T0, e0, f0, _), (t1, T1, e1, f1, b1) = times[False], times[True]
+        print(f"M = {m:5} ({algorithm.name}): without {t0:8.3f} s (T {T0:.4f} s, {e0} "
+              f"evaluations, feasible {f0}), with torque {t1:8.3f} s (T {T1:.4f} s, {e1} "
+              f"evaluations, feasible {f1}, certified peak {b1:.6f}): {t1 / t0:.2f} x")
 
 
 def main() -> None:

@@ -262,3 +262,56 @@ TEST(TorqueBound, BadOptionsAndSizesNameTheArgument) {
 
 }  // namespace
 }  // namespace timejerk
+
+namespace timejerk {
+namespace {
+
+TEST(TorqueConstraint, PenalizedGradientMatchesFiniteDifferencesOfTheWeightedRows) {
+  std::mt19937 rng(29);
+  const int N = 10;
+  const Eigen::MatrixXd W = random_path(rng, N, 6);
+  const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
+                                    Eigen::VectorXd::Constant(1, 10.0));
+  DynamicsSettings s = loaded();
+  s.coulomb.resize(0);
+  const TorqueConstraint torque(Dynamics(Robot::ur10e(), s), Robot::ur10e().effort_limits() * 0.3);
+  std::uniform_real_distribution<double> u(0.2, 0.4), wu(0.5, 2.0);
+  Eigen::VectorXd dt(N), weight(N);
+  for (int i = 0; i < N; ++i) dt[i] = u(rng), weight[i] = wu(rng);
+  // a linear penalty: P = weight . c, so dP/ddt = sum_j weight_j dc_j/ddt
+  const LimitPenalty linear = [&](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+    w = weight;
+    return weight.dot(c);
+  };
+  Eigen::VectorXd rows;
+  PenalizedTorque pt;
+  torque.penalize(objective, dt, 0.0, linear, rows, pt);
+  ASSERT_EQ(pt.with_gradient, N);
+  LimitConstraints c;
+  torque.evaluate(objective, dt, 0.0, c);
+  EXPECT_LT((rows - c.value).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NEAR(pt.penalty, weight.dot(rows), 1e-12);
+  // the same as the weighted Jacobian rows of evaluate()
+  const Eigen::VectorXd from_jacobian = c.jacobian.transpose() * weight;
+  EXPECT_LT((pt.gradient - from_jacobian).cwiseAbs().maxCoeff(),
+            1e-9 * (1.0 + from_jacobian.cwiseAbs().maxCoeff()));
+  // and central differences of the weighted sum, where no row's argmax switches
+  int compared = 0;
+  for (int i = 0; i < N; ++i) {
+    const double h = 1e-6 * dt[i];
+    Eigen::VectorXd a = dt, b = dt, ra, rb;
+    a[i] += h, b[i] -= h;
+    PenalizedTorque pa, pb;
+    torque.penalize(objective, a, 0.0, linear, ra, pa);
+    torque.penalize(objective, b, 0.0, linear, rb, pb);
+    const double fd = (pa.penalty - pb.penalty) / (2 * h);
+    const double right = (pa.penalty - pt.penalty) / h, left = (pt.penalty - pb.penalty) / h;
+    if (std::abs(right - left) > 1e-4 * (1.0 + std::abs(fd))) continue;
+    EXPECT_NEAR(pt.gradient[i], fd, 1e-5 * (1.0 + std::abs(fd))) << i;
+    ++compared;
+  }
+  EXPECT_GE(compared, N - 2);
+}
+
+}  // namespace
+}  // namespace timejerk

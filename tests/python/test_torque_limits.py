@@ -187,12 +187,29 @@ def test_plan_prints_the_torque_row(tmp_path, capsys):
     assert peak <= bound <= peak * (1 + 1e-3) + 0.01  # printed to 0.01 %
 
 
-def test_the_lagrangian_engine_refuses_torque_limits_and_automatic_keeps_them():
-    # The O(N) engine penalises the objective's own limit rows only; a plan with torque rows
-    # must never come out of it unconstrained in torque.
+def test_the_lagrangian_engine_takes_torque_limits():
+    # The O(N) engine penalises the torque rows beside the objective's own limit rows: its plan
+    # holds the torques (certified over continuous time by check()) and is as fast as the
+    # NLopt engine's, which takes them as constraints.
     robot = tj.Robot.ur10e()
-    s = np.linspace(0.0, 1.0, 11)[:, None]
+    s = np.linspace(0.0, 1.0, 21)[:, None]
     q = np.array([0.0, -2.0, 1.8, -1.4, -1.6, 0.0]) + np.array([2.2, 1.0, -1.2, -0.8, 0.8, 1.2]) * s
-    with pytest.raises(ValueError, match="lagrangian does not take torque limits"):
-        tj.retime(q, robot, amax=30.0, a=1.0, b=0.0, torque_max="robot", knots="waypoints",
-                  sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian))
+    payload = {"mass": 5.0, "center_of_mass": [0.0, 0.0, 0.05]}
+    plans = {}
+    for algorithm in (tj.SqpAlgorithm.lagrangian, tj.SqpAlgorithm.auglag_lbfgs):
+        plans[algorithm] = tj.retime(q, robot, amax=200.0, a=1.0, b=0.0, torque_max="robot",
+                                     payload=payload, knots="waypoints",
+                                     sqp=tj.SqpOptions(algorithm=algorithm))
+    free = tj.retime(q, robot, amax=200.0, a=1.0, b=0.0, knots="waypoints",
+                     sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian))
+    lagrangian = plans[tj.SqpAlgorithm.lagrangian]
+    assert lagrangian.feasible
+    check = lagrangian.trajectory.check(1000.0)
+    assert check.within_limits and check.torque_bound.max() <= 1.0
+    assert check.torque_ratio.max() > 0.99  # the torques bind
+    dyn = tj.Dynamics(robot, payload=payload)
+    assert _ratio_10khz(lagrangian, robot.effort_limits, dyn).max() <= 1.0
+    # without the torque rows the same engine plans faster and breaks the torque limits
+    assert free.total_time < lagrangian.total_time
+    assert _ratio_10khz(free, robot.effort_limits, dyn).max() > 1.05
+    assert lagrangian.total_time <= 1.02 * plans[tj.SqpAlgorithm.auglag_lbfgs].total_time

@@ -26,9 +26,10 @@ TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max
   torque_max_ = std::move(torque_max);
 }
 
-void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
-                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
-                                LimitConstraints& out, TorquePeaks* peaks) const {
+void TorqueConstraint::compute(const TimeJerkObjective& objective,
+                               const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                               LimitConstraints& out, TorquePeaks* peaks,
+                               const LimitPenalty& penalty, PenalizedTorque* penalized) const {
   const int N = objective.dimension(), n = objective.dof();
   if (n != dynamics_.dof())
     argument_message("objective", "objective has ", n, " joints, the torque limits ", dynamics_.dof());
@@ -151,14 +152,30 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
 
   out.value.resize(N);
   for (int j = 0; j < N; ++j) out.value[j] = rows[static_cast<std::size_t>(j)].ratio - 1.0;
+  // Weighted: rows with a weight (and at or above the fraction) join one sum; else each row
+  // at or above the fraction is its own function of dt (n columns each).
+  Eigen::VectorXd weights;
+  if (penalized) {
+    weights.setZero(N);
+    penalized->penalty = penalty(out.value, weights);
+    if (weights.size() != N)
+      argument_message("penalty", "the penalty must write ", N, " weights, wrote ", weights.size());
+  }
   std::vector<int> active, columns;
   for (int j = 0; j < N; ++j)
-    if (rows[static_cast<std::size_t>(j)].ratio >= fraction) {
+    if (rows[static_cast<std::size_t>(j)].ratio >= fraction && (!penalized || weights[j] != 0.0)) {
       active.push_back(j);
-      for (int k = 0; k < n; ++k) columns.push_back(k);
+      if (!penalized)
+        for (int k = 0; k < n; ++k) columns.push_back(k);
     }
-  out.jacobian.setZero(N, N);
-  out.with_gradient = static_cast<int>(active.size());
+  if (penalized) {
+    for (int k = 0; k < n; ++k) columns.push_back(k);
+    penalized->gradient.setZero(N);
+    penalized->with_gradient = static_cast<int>(active.size());
+  } else {
+    out.jacobian.setZero(N, N);
+    out.with_gradient = static_cast<int>(active.size());
+  }
   if (active.empty()) return;
   ws.adjoint.begin(columns);
   Eigen::VectorXd torque;
@@ -169,9 +186,10 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     state(j, row.s);
     dynamics_.partials(q, qd, qdd, torque, dq, dqd, mass);
     const int p = row.joint;
-    const double scale = (torque[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p];
+    const double scale =
+        (torque[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p] * (penalized ? weights[j] : 1.0);
     for (int k = 0; k < n; ++k) {
-      const int c = static_cast<int>(a) * n + k;
+      const int c = penalized ? k : static_cast<int>(a) * n + k;
       ws.adjoint.seed_value(c, 0, k, j, row.s, scale * dq(p, k));
       ws.adjoint.seed_value(c, 1, k, j, row.s, scale * dqd(p, k));
       ws.adjoint.seed_value(c, 2, k, j, row.s, scale * mass(p, k));
@@ -179,9 +197,29 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
   }
   ws.gradients.resize(static_cast<Eigen::Index>(columns.size()), N);
   ws.adjoint.finish(ws.gradients.data());
+  if (penalized) {
+    penalized->gradient = ws.gradients.colwise().sum().transpose();
+    return;
+  }
   for (std::size_t a = 0; a < active.size(); ++a)
     out.jacobian.row(active[a]) =
         ws.gradients.middleRows(static_cast<Eigen::Index>(a) * n, n).colwise().sum();
+}
+
+void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
+                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                                LimitConstraints& out, TorquePeaks* peaks) const {
+  compute(objective, dt, fraction, out, peaks, LimitPenalty(), nullptr);
+}
+
+void TorqueConstraint::penalize(const TimeJerkObjective& objective,
+                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                                const LimitPenalty& penalty, Eigen::VectorXd& rows,
+                                PenalizedTorque& out) const {
+  if (!penalty) argument_message("penalty", "penalty must be callable");
+  LimitConstraints c;
+  compute(objective, dt, fraction, c, nullptr, penalty, &out);
+  rows = std::move(c.value);
 }
 
 }  // namespace timejerk

@@ -18,6 +18,11 @@
 //      and certified.
 // Acceptance is by the certified bounds only, as in the NLopt engines: the result is the best
 // certified-feasible point evaluated, whatever phase produced it.
+// With torque limits their N rows (TorqueConstraint, at its samples) join every phase: the
+// uniform scale onto the limits grows until they hold (a time scale s divides the inertial
+// torques by s^2 but not gravity, so it is iterated), the tightening counts their ratio like an
+// acceleration's, and the polish penalises them with their own multipliers, their gradient from
+// one more adjoint solve with n columns (TorqueConstraint::penalize).
 #include "lagrangian.hpp"
 
 #include "timejerk/common/errors.hpp"
@@ -49,6 +54,9 @@ struct Run {
   const TimeJerkObjective& objective;
   const SqpOptions& options;
   SqpResult& result;
+  const TorqueConstraint* torque = nullptr;
+  Eigen::VectorXd torque_rows;  // (N,) |tau| / torque_max - 1 at the last evaluation
+  PenalizedTorque pt;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   double best = kInf, least_violation = kInf;
   bool out_of_budget = false;
@@ -66,10 +74,26 @@ struct Run {
     poll_interrupt();
   }
 
-  // One evaluation of the certified objective and the penalized limits at dt, tracked.
-  void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty) {
+  // One evaluation of the certified objective and the penalized limits at dt (and the torque
+  // rows, penalised by `torque_penalty`), tracked.
+  void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty,
+                const LimitPenalty& torque_penalty = LimitPenalty()) {
     check_budget();
     objective.penalized_limits(dt, fraction, penalty, e, pl);
+    if (torque) {
+      static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+        w.setZero(c.size());
+        return 0.0;
+      };
+      torque->penalize(objective, dt, fraction, torque_penalty ? torque_penalty : zero,
+                       torque_rows, pt);
+      pl.value += pt.penalty;
+      pl.penalty += pt.penalty;
+      if (pt.with_gradient) pl.gradient += pt.gradient;
+      const double excess = torque_rows.cwiseMax(0.0).sum();
+      e.violation += excess;
+      e.feasible = e.feasible && excess == 0.0;
+    }
     ++result.evaluations;
     if (e.feasible && e.fitness < best) {
       best = e.fitness;
@@ -96,6 +120,8 @@ struct Run {
       s = std::max(s, std::sqrt(e.max_acceleration[p] / objective.amax()[p]));
       if (objective.jmax()) s = std::max(s, std::cbrt(e.max_jerk[p] / (*objective.jmax())[p]));
     }
+    // the inertial torques scale like the accelerations (gravity does not: scaled() iterates)
+    if (torque) s = std::max(s, std::sqrt(std::max(1.0 + torque_rows.maxCoeff(), 0.0)));
     return s * (1.0 + kScalePad);
   }
 
@@ -109,6 +135,12 @@ struct Run {
     evaluate(out, fraction, none);
     for (int retry = 0; retry < 3 && !e.feasible; ++retry) {  // round-off at the limit
       out *= 1.0 + 1e-5;
+      evaluate(out, fraction, none);
+    }
+    // Torques over their limit after the scale (gravity does not scale): slow down further.
+    for (int retry = 0; torque && retry < 20 && !e.feasible && torque_rows.maxCoeff() > 0.0;
+         ++retry) {
+      out *= std::sqrt(1.0 + torque_rows.maxCoeff()) * (1.0 + 1e-4);
       evaluate(out, fraction, none);
     }
     return out;
@@ -145,6 +177,7 @@ Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterat
               std::max(1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p], 0.0);
           r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
         }
+      if (run.torque) r = std::max(r, std::sqrt(std::max(1.0 + run.torque_rows[j], 0.0)));
       rho[j] = std::log(std::clamp(r, kClampLo, 1.0 / kClampLo));
     }
     // Smoothed over neighbours (1/4, 1/2, 1/4 in log): an interval's peak also depends on its
@@ -174,24 +207,30 @@ Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterat
 struct Polish {
   Run* run = nullptr;
   double reference = 1.0, scale = 1.0, mu = 1.0, margin = 0.0, fraction = 0.5;
-  Eigen::VectorXd lambda, dt;
+  Eigen::VectorXd lambda, torque_lambda, dt;
   std::exception_ptr error;
-  LimitPenalty penalty;
+  LimitPenalty penalty, torque_penalty;
+
+  // The PHR term of rows c with multipliers `l`.
+  double phr(const Eigen::VectorXd& c, Eigen::VectorXd& w, Eigen::VectorXd& l) const {
+    double value = 0.0;
+    if (l.size() != c.size()) l.setZero(c.size());
+    for (Eigen::Index m = 0; m < c.size(); ++m) {
+      const double g = c[m] + margin, t = l[m] + mu * g;
+      if (t > 0.0) {
+        value += l[m] * g + 0.5 * mu * g * g;
+        w[m] = scale * t;
+      } else {
+        value -= 0.5 * l[m] * l[m] / mu;
+      }
+    }
+    return scale * value;
+  }
 
   Polish() {
-    penalty = [this](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
-      double value = 0.0;
-      if (lambda.size() != c.size()) lambda.setZero(c.size());
-      for (Eigen::Index m = 0; m < c.size(); ++m) {
-        const double g = c[m] + margin, t = lambda[m] + mu * g;
-        if (t > 0.0) {
-          value += lambda[m] * g + 0.5 * mu * g * g;
-          w[m] = scale * t;
-        } else {
-          value -= 0.5 * lambda[m] * lambda[m] / mu;
-        }
-      }
-      return scale * value;
+    penalty = [this](const Eigen::VectorXd& c, Eigen::VectorXd& w) { return phr(c, w, lambda); };
+    torque_penalty = [this](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+      return phr(c, w, torque_lambda);
     };
   }
 };
@@ -200,7 +239,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   auto& P = *static_cast<Polish*>(data);
   try {
     for (unsigned i = 0; i < n; ++i) P.dt[i] = P.reference * std::exp(x[i]);
-    P.run->evaluate(P.dt, P.fraction, P.penalty);
+    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty);
     if (grad)
       for (unsigned i = 0; i < n; ++i) grad[i] = P.run->pl.gradient[i] * P.dt[i] / P.scale;
     return P.run->pl.value / P.scale;
@@ -304,11 +343,12 @@ Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
 
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
-                              const SqpOptions& options) {
+                              const SqpOptions& options, const TorqueConstraint* torque) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
   Run run{objective, options, result};
+  run.torque = torque;
   const LimitPenalty none;
   // Rows below 0.9 of their limit are not located (their PHR weight is zero unless their
   // multiplier is large): half the cost per evaluation at M = 1000, the same result.
@@ -382,7 +422,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
       // The subproblem's end point: its constraints, then scaled onto the limits.
       for (int i = 0; i < N; ++i) P.dt[i] = P.reference * std::exp(z[i]);
       run.evaluate(P.dt, fraction, none);
-      const Eigen::VectorXd c = run.pl.constraints;
+      const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows;
       run.scaled(P.dt, fraction, none);
       // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
       double violation = 0.0;
@@ -390,6 +430,14 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
         const double g = c[m] + P.margin;
         violation = std::max(violation, std::abs(std::max(g, -P.lambda[m] / P.mu)));
         P.lambda[m] = std::max(0.0, P.lambda[m] + P.mu * g);
+      }
+      if (torque) {
+        if (P.torque_lambda.size() != ct.size()) P.torque_lambda.setZero(ct.size());
+        for (Eigen::Index m = 0; m < ct.size(); ++m) {
+          const double g = ct[m] + P.margin;
+          violation = std::max(violation, std::abs(std::max(g, -P.torque_lambda[m] / P.mu)));
+          P.torque_lambda[m] = std::max(0.0, P.torque_lambda[m] + P.mu * g);
+        }
       }
       const double gain = previous_best - run.best;
       if (violation < 1e-6 && std::isfinite(run.best) &&

@@ -186,18 +186,15 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   require_size(start, N, "start");
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
-  // The lagrangian engine penalises the objective's own limit rows only: with torque rows the
-  // NLopt engines, which take them as constraints, plan instead.
   if (algorithm == SqpAlgorithm::automatic)
-    algorithm = N > kLagrangianIntervals && !torque ? SqpAlgorithm::lagrangian
-                : objective.b() > 0.0               ? SqpAlgorithm::auglag_lbfgs
-                                                    : SqpAlgorithm::slsqp;
-  if (algorithm == SqpAlgorithm::lagrangian) {
-    if (torque)
-      argument_error("algorithm", "", "lagrangian does not take torque limits; use automatic, "
-                     "auglag_lbfgs or slsqp");
-    return lagrangian_minimize(objective, start, options);
-  }
+    algorithm = N > kLagrangianIntervals ? SqpAlgorithm::lagrangian
+                : objective.b() > 0.0    ? SqpAlgorithm::auglag_lbfgs
+                                         : SqpAlgorithm::slsqp;
+  if (torque && torque->dynamics().dof() != objective.dof())
+    argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
+                   objective.dof());
+  if (algorithm == SqpAlgorithm::lagrangian)
+    return lagrangian_minimize(objective, start, options, torque);
   SqpResult result;
   Problem P;
   P.objective = &objective;

@@ -34,6 +34,13 @@ struct TorquePeaks {
   Eigen::VectorXd torque; ///< (n,) tau_p there (signed) [N m]
 };
 
+/// What TorqueConstraint::penalize returns beside the rows.
+struct PenalizedTorque {
+  double penalty = 0.0;      ///< P(c) of the rows c
+  Eigen::VectorXd gradient;  ///< (N,) d/ddt_i of sum_j w_j c_j, w = dP/dc (fixed) [1/s]
+  int with_gradient = 0;     ///< rows that entered it (weight != 0, at or above the fraction)
+};
+
 class TorqueConstraint {
  public:
   /// `torque_max` (n,) or one entry broadcast, finite and > 0 [N m]; `samples` per interval
@@ -51,7 +58,20 @@ class TorqueConstraint {
   void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                 double fraction, LimitConstraints& out, TorquePeaks* peaks = nullptr) const;
 
+  /// The rows c (N,) of evaluate() into `rows`, the penalty P = penalty(c) (which writes the
+  /// weights w = dP/dc, (N,)) and the gradient of sum_j w_j c_j at fixed w: one adjoint solve
+  /// with n columns (one per joint) carrying every weighted row, O(N) time and memory (no
+  /// Jacobian). Rows below `fraction` of their limit, or with w_j = 0, carry no gradient. What
+  /// the augmented-Lagrangian engine adds to TimeJerkObjective::penalized_limits.
+  void penalize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+                double fraction, const LimitPenalty& penalty, Eigen::VectorXd& rows,
+                PenalizedTorque& out) const;
+
  private:
+  void compute(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+               double fraction, LimitConstraints& out, TorquePeaks* peaks,
+               const LimitPenalty& penalty, PenalizedTorque* penalized) const;
+
   Dynamics dynamics_;
   Eigen::VectorXd torque_max_;
   int samples_;

@@ -108,7 +108,8 @@ void validate(const SqpOptions& options);
 /// bad arguments and timejerk::Error if the objective cannot be evaluated at the start.
 /// `torque` (optional): joint torque limits, N more constraint rows (sampled, see
 /// torque_constraint.hpp); a point is then accepted only when its torque rows are <= 0 too, and
-/// its violation adds their excesses.
+/// its violation adds their excesses. Every engine takes them: the NLopt engines as
+/// constraints, lagrangian penalised beside the objective's rows (TorqueConstraint::penalize).
 SqpResult sqp_minimize(const TimeJerkObjective& objective,
                        const Eigen::Ref<const Eigen::VectorXd>& start,
                        const SqpOptions& options = {},
