@@ -2,7 +2,7 @@
 // inverse dynamics (Dynamics, KDL's recursive Newton-Euler) of the objective's joint spline
 //   tau(t) = ID(q(t), q'(t), q''(t)),   |tau_p(t)| <= torque_max_p.
 //
-// Checked at samples, not certified over continuous time: each interval j is sampled at
+// The rows are checked at samples: each interval j is sampled at
 // `samples` equally spaced segment coordinates s = 0, 1/(S-1), ..., 1 (ends included), and
 // row j of the constraint is
 //   c_j = max over the joints p and the samples of interval j of |tau_p| / torque_max_p - 1,
@@ -10,11 +10,15 @@
 // vertex of the parabola through it and its neighbours (one more RNE per joint), and the row's
 // peak is then polished to the local maximum in s (Newton steps on central differences, a few
 // RNE more): the constraint follows |tau| between samples to O(step^3) and better, and its
-// fixed-s gradient is exact there (envelope theorem). Still not a certified bound.
-// Its gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q)
-// (KDL's ChainDynParam), dtau/dq' and dtau/dq by differences of RNE (Dynamics::partials), and
+// fixed-s gradient is exact there (envelope theorem). The rows are what the planners hold to
+// their limits; the certified bound over continuous time of a planned trajectory is
+// certify_torque's (torque_bound.hpp), which check() uses.
+// The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
+// The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
+// dtau/dq' and dtau/dq by dual numbers through the same Newton-Euler (Dynamics::partials), and
 // dq^(d)(s)/ddt from the adjoint of the factored spline system (one right-hand side per joint
-// and active row). Rows below `fraction` of their limit get no gradient (zero row).
+// and active row; penalize() sums weighted rows into one per joint). Rows below `fraction` of
+// their limit get no gradient (zero row).
 //
 // Plugs into a gradient engine beside TimeJerkObjective::limit_constraints: call it at the same
 // dt on the same thread (it re-evaluates the objective's spline there) and append its rows.

@@ -60,8 +60,9 @@ struct TaskSettings {
   /// check; +-inf entries: no limit from this source.
   std::optional<Eigen::MatrixX2d> position_limits;
   /// Optional joint torque limit [N m] (one entry or one per joint; an empty vector: the
-  /// robot's published effort limits). Needs a robot. Checked at torque_samples points per
-  /// interval by the planner (torque_constraint.hpp), not certified over continuous time.
+  /// robot's published effort limits). Needs a robot. Planned at torque_samples points per
+  /// interval (torque_constraint.hpp); check_trajectory certifies the result over continuous
+  /// time (torque_bound.hpp).
   std::optional<Eigen::VectorXd> torque_max;
   DynamicsSettings dynamics;  ///< gravity, payload and friction of the torque limits
   int torque_samples = 16;    ///< samples per interval of the torque constraint, in [2, 1000]
