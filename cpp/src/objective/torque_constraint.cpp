@@ -26,9 +26,10 @@ TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max
   torque_max_ = std::move(torque_max);
 }
 
-void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
-                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
-                                LimitConstraints& out, TorquePeaks* peaks) const {
+void TorqueConstraint::compute(const TimeJerkObjective& objective,
+                               const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                               LimitConstraints& out, TorquePeaks* peaks,
+                               const LimitPenalty& penalty, PenalizedTorque* penalized) const {
   const int N = objective.dimension(), n = objective.dof();
   if (n != dynamics_.dof())
     argument_message("objective", "objective has ", n, " joints, the torque limits ", dynamics_.dof());
@@ -52,16 +53,38 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     peaks->torque.setZero(n);
   }
   Eigen::VectorXd q(n), qd(n), qdd(n);
+  // The polynomials in s of q, q', q'' on one interval (cached: its samples are Horner passes).
+  constexpr int kStride = 8;
+  std::vector<double> poly(static_cast<std::size_t>(3 * n * kStride));
+  int poly_interval = -1, n_coef[3] = {};
+  const auto horner = [](const double* c, int count, double s) {
+    double v = 0.0;
+    for (int l = count - 1; l >= 0; --l) v = v * s + c[l];
+    return v;
+  };
   const auto state = [&](int j, double s) {
-    for (int k = 0; k < n; ++k) {
-      q[k] = W(j, k) + ws.adjoint.segment_value(0, k, j, s);
-      qd[k] = ws.adjoint.segment_value(1, k, j, s);
-      qdd[k] = ws.adjoint.segment_value(2, k, j, s);
+    if (j != poly_interval) {
+      for (int d = 0; d < 3; ++d)
+        for (int k = 0; k < n; ++k)
+          n_coef[d] = ws.adjoint.segment_polynomial(
+              d, k, j, &poly[static_cast<std::size_t>((d * n + k) * kStride)]);
+      poly_interval = j;
     }
+    for (int k = 0; k < n; ++k) {
+      q[k] = W(j, k) + horner(&poly[static_cast<std::size_t>(k * kStride)], n_coef[0], s);
+      qd[k] = horner(&poly[static_cast<std::size_t>((n + k) * kStride)], n_coef[1], s);
+      qdd[k] = horner(&poly[static_cast<std::size_t>((2 * n + k) * kStride)], n_coef[2], s);
+    }
+  };
+  Eigen::VectorXd tau_at(n);
+  // The templated RNE (equal to KDL's to rounding, no lock, no allocation).
+  const auto rne = [&]() -> const Eigen::VectorXd& {
+    dynamics_.evaluate(q.data(), qd.data(), qdd.data(), tau_at.data());
+    return tau_at;
   };
   const auto value_at = [&](int j, double s, int p) {
     state(j, s);
-    return dynamics_.inverse_dynamics(q, qd, qdd)[p];
+    return rne()[p];
   };
   Eigen::MatrixXd tau(samples_, n);  // one interval's samples
   double t0 = 0.0;
@@ -79,7 +102,7 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     const double step = 1.0 / (samples_ - 1);
     for (int l = 0; l < samples_; ++l) {
       state(j, l * step);
-      tau.row(l) = dynamics_.inverse_dynamics(q, qd, qdd).transpose();
+      tau.row(l) = rne().transpose();
       for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));
     }
     // Each joint's sampled peak inside the interval (at or above kRefine of its limit),
@@ -101,7 +124,7 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
       const double offset = std::clamp(0.5 * (a - c) / curvature, -1.0, 1.0);
       const double s = (l + offset) * step;
       state(j, s);
-      const Eigen::VectorXd refined = dynamics_.inverse_dynamics(q, qd, qdd);
+      const Eigen::VectorXd refined = rne();
       for (int k = 0; k < n; ++k) consider(k, s, refined[k]);
     }
     if (row.ratio > row_sampled && row.s > 0.0 && row.s < 1.0) {
@@ -121,7 +144,7 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
         if (done) break;
       }
       state(j, s);
-      const Eigen::VectorXd polished = dynamics_.inverse_dynamics(q, qd, qdd);
+      const Eigen::VectorXd polished = rne();
       consider(p, s, polished[p]);
     }
     t0 += dt[j];
@@ -129,14 +152,30 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
 
   out.value.resize(N);
   for (int j = 0; j < N; ++j) out.value[j] = rows[static_cast<std::size_t>(j)].ratio - 1.0;
+  // Weighted: rows with a weight (and at or above the fraction) join one sum; else each row
+  // at or above the fraction is its own function of dt (n columns each).
+  Eigen::VectorXd weights;
+  if (penalized) {
+    weights.setZero(N);
+    penalized->penalty = penalty(out.value, weights);
+    if (weights.size() != N)
+      argument_message("penalty", "the penalty must write ", N, " weights, wrote ", weights.size());
+  }
   std::vector<int> active, columns;
   for (int j = 0; j < N; ++j)
-    if (rows[static_cast<std::size_t>(j)].ratio >= fraction) {
+    if (rows[static_cast<std::size_t>(j)].ratio >= fraction && (!penalized || weights[j] != 0.0)) {
       active.push_back(j);
-      for (int k = 0; k < n; ++k) columns.push_back(k);
+      if (!penalized)
+        for (int k = 0; k < n; ++k) columns.push_back(k);
     }
-  out.jacobian.setZero(N, N);
-  out.with_gradient = static_cast<int>(active.size());
+  if (penalized) {
+    for (int k = 0; k < n; ++k) columns.push_back(k);
+    penalized->gradient.setZero(N);
+    penalized->with_gradient = static_cast<int>(active.size());
+  } else {
+    out.jacobian.setZero(N, N);
+    out.with_gradient = static_cast<int>(active.size());
+  }
   if (active.empty()) return;
   ws.adjoint.begin(columns);
   Eigen::VectorXd torque;
@@ -147,9 +186,10 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
     state(j, row.s);
     dynamics_.partials(q, qd, qdd, torque, dq, dqd, mass);
     const int p = row.joint;
-    const double scale = (torque[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p];
+    const double scale =
+        (torque[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p] * (penalized ? weights[j] : 1.0);
     for (int k = 0; k < n; ++k) {
-      const int c = static_cast<int>(a) * n + k;
+      const int c = penalized ? k : static_cast<int>(a) * n + k;
       ws.adjoint.seed_value(c, 0, k, j, row.s, scale * dq(p, k));
       ws.adjoint.seed_value(c, 1, k, j, row.s, scale * dqd(p, k));
       ws.adjoint.seed_value(c, 2, k, j, row.s, scale * mass(p, k));
@@ -157,9 +197,29 @@ void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
   }
   ws.gradients.resize(static_cast<Eigen::Index>(columns.size()), N);
   ws.adjoint.finish(ws.gradients.data());
+  if (penalized) {
+    penalized->gradient = ws.gradients.colwise().sum().transpose();
+    return;
+  }
   for (std::size_t a = 0; a < active.size(); ++a)
     out.jacobian.row(active[a]) =
         ws.gradients.middleRows(static_cast<Eigen::Index>(a) * n, n).colwise().sum();
+}
+
+void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
+                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                                LimitConstraints& out, TorquePeaks* peaks) const {
+  compute(objective, dt, fraction, out, peaks, LimitPenalty(), nullptr);
+}
+
+void TorqueConstraint::penalize(const TimeJerkObjective& objective,
+                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                                const LimitPenalty& penalty, Eigen::VectorXd& rows,
+                                PenalizedTorque& out) const {
+  if (!penalty) argument_message("penalty", "penalty must be callable");
+  LimitConstraints c;
+  compute(objective, dt, fraction, c, nullptr, penalty, &out);
+  rows = std::move(c.value);
 }
 
 }  // namespace timejerk

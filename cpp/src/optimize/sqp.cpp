@@ -18,6 +18,12 @@
 namespace timejerk {
 namespace {
 
+// Torque rows below this fraction of their limit get no gradient: each row with one costs n
+// adjoint columns (its gradient is its own function of dt), the bulk of a torque-limited
+// evaluation. As the lagrangian engine does for its rows, a row far from its limit is a
+// constant to the local model.
+constexpr double kTorqueFraction = 0.9;
+
 // The shared state of NLopt's callbacks: the objective and the constraints are one evaluation
 // (NLopt asks for them separately at the same point), cached by the point.
 struct Problem {
@@ -67,7 +73,8 @@ struct Problem {
 
   // The torque rows after the objective's; they join the acceptance test and the violation.
   void append_torque() {
-    torque->evaluate(*objective, dt, constraint_options.fraction, torque_rows);
+    torque->evaluate(*objective, dt, std::max(constraint_options.fraction, kTorqueFraction),
+                     torque_rows);
     const Eigen::Index rows = c.value.size(), extra = torque_rows.value.size();
     c.value.conservativeResize(rows + extra);
     c.value.tail(extra) = torque_rows.value;
@@ -179,18 +186,15 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   require_size(start, N, "start");
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
-  // The lagrangian engine penalises the objective's own limit rows only: with torque rows the
-  // NLopt engines, which take them as constraints, plan instead.
   if (algorithm == SqpAlgorithm::automatic)
-    algorithm = N > kLagrangianIntervals && !torque ? SqpAlgorithm::lagrangian
-                : objective.b() > 0.0               ? SqpAlgorithm::auglag_lbfgs
-                                                    : SqpAlgorithm::slsqp;
-  if (algorithm == SqpAlgorithm::lagrangian) {
-    if (torque)
-      argument_error("algorithm", "", "lagrangian does not take torque limits; use automatic, "
-                     "auglag_lbfgs or slsqp");
-    return lagrangian_minimize(objective, start, options);
-  }
+    algorithm = N > kLagrangianIntervals ? SqpAlgorithm::lagrangian
+                : objective.b() > 0.0    ? SqpAlgorithm::auglag_lbfgs
+                                         : SqpAlgorithm::slsqp;
+  if (torque && torque->dynamics().dof() != objective.dof())
+    argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
+                   objective.dof());
+  if (algorithm == SqpAlgorithm::lagrangian)
+    return lagrangian_minimize(objective, start, options, torque);
   SqpResult result;
   Problem P;
   P.objective = &objective;

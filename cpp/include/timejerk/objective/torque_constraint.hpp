@@ -2,7 +2,7 @@
 // inverse dynamics (Dynamics, KDL's recursive Newton-Euler) of the objective's joint spline
 //   tau(t) = ID(q(t), q'(t), q''(t)),   |tau_p(t)| <= torque_max_p.
 //
-// Checked at samples, not certified over continuous time: each interval j is sampled at
+// The rows are checked at samples: each interval j is sampled at
 // `samples` equally spaced segment coordinates s = 0, 1/(S-1), ..., 1 (ends included), and
 // row j of the constraint is
 //   c_j = max over the joints p and the samples of interval j of |tau_p| / torque_max_p - 1,
@@ -10,11 +10,15 @@
 // vertex of the parabola through it and its neighbours (one more RNE per joint), and the row's
 // peak is then polished to the local maximum in s (Newton steps on central differences, a few
 // RNE more): the constraint follows |tau| between samples to O(step^3) and better, and its
-// fixed-s gradient is exact there (envelope theorem). Still not a certified bound.
-// Its gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q)
-// (KDL's ChainDynParam), dtau/dq' and dtau/dq by differences of RNE (Dynamics::partials), and
+// fixed-s gradient is exact there (envelope theorem). The rows are what the planners hold to
+// their limits; the certified bound over continuous time of a planned trajectory is
+// certify_torque's (torque_bound.hpp), which check() uses.
+// The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
+// The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
+// dtau/dq' and dtau/dq by dual numbers through the same Newton-Euler (Dynamics::partials), and
 // dq^(d)(s)/ddt from the adjoint of the factored spline system (one right-hand side per joint
-// and active row). Rows below `fraction` of their limit get no gradient (zero row).
+// and active row; penalize() sums weighted rows into one per joint). Rows below `fraction` of
+// their limit get no gradient (zero row).
 //
 // Plugs into a gradient engine beside TimeJerkObjective::limit_constraints: call it at the same
 // dt on the same thread (it re-evaluates the objective's spline there) and append its rows.
@@ -34,6 +38,13 @@ struct TorquePeaks {
   Eigen::VectorXd torque; ///< (n,) tau_p there (signed) [N m]
 };
 
+/// What TorqueConstraint::penalize returns beside the rows.
+struct PenalizedTorque {
+  double penalty = 0.0;      ///< P(c) of the rows c
+  Eigen::VectorXd gradient;  ///< (N,) d/ddt_i of sum_j w_j c_j, w = dP/dc (fixed) [1/s]
+  int with_gradient = 0;     ///< rows that entered it (weight != 0, at or above the fraction)
+};
+
 class TorqueConstraint {
  public:
   /// `torque_max` (n,) or one entry broadcast, finite and > 0 [N m]; `samples` per interval
@@ -51,7 +62,20 @@ class TorqueConstraint {
   void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                 double fraction, LimitConstraints& out, TorquePeaks* peaks = nullptr) const;
 
+  /// The rows c (N,) of evaluate() into `rows`, the penalty P = penalty(c) (which writes the
+  /// weights w = dP/dc, (N,)) and the gradient of sum_j w_j c_j at fixed w: one adjoint solve
+  /// with n columns (one per joint) carrying every weighted row, O(N) time and memory (no
+  /// Jacobian). Rows below `fraction` of their limit, or with w_j = 0, carry no gradient. What
+  /// the augmented-Lagrangian engine adds to TimeJerkObjective::penalized_limits.
+  void penalize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+                double fraction, const LimitPenalty& penalty, Eigen::VectorXd& rows,
+                PenalizedTorque& out) const;
+
  private:
+  void compute(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+               double fraction, LimitConstraints& out, TorquePeaks* peaks,
+               const LimitPenalty& penalty, PenalizedTorque* penalized) const;
+
   Dynamics dynamics_;
   Eigen::VectorXd torque_max_;
   int samples_;
