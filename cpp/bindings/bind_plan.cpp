@@ -1,11 +1,13 @@
 // The plan domain: timejerk.Trajectory with its samples (TrajectorySamples) and check
 // (TrajectoryCheck), the planner behind timejerk.optimize (PlanOptions, Result, _core.optimize)
-// and the joint-space path deviation (PathDeviation, _core.path_deviation).
+// the joint-space path deviation (PathDeviation, _core.path_deviation) and the certified
+// Cartesian deviation (CartesianDeviation, _core.cartesian_deviation).
 #include "bind_common.hpp"
 #include "bind_optimize.hpp"
 #include "bind_optimize_options.hpp"
 
 #include "timejerk/common/errors.hpp"
+#include "timejerk/plan/cartesian_deviation.hpp"
 #include "timejerk/plan/check.hpp"
 #include "timejerk/plan/path_deviation.hpp"
 #include "timejerk/plan/planner.hpp"
@@ -22,6 +24,28 @@ py::array_t<double> vector_array(const std::vector<double>& v) {
 }
 
 void bind_trajectory(py::module_& m) {
+  py::class_<CartesianDeviation>(m, "CartesianDeviation",
+                                 "What cartesian_deviation found: the executed tool path "
+                                 "FK(q(t)) against the task's path, certified over continuous "
+                                 "time.")
+      .def_readonly("position", &CartesianDeviation::position,
+                    "Certified max distance of FK(q(t)) from the path [m].")
+      .def_readonly("position_attained", &CartesianDeviation::position_attained,
+                    "The largest distance at an evaluated point [m] (a lower bound).")
+      .def_readonly("position_time", &CartesianDeviation::position_time,
+                    "Time of position_attained [s].")
+      .def_readonly("orientation", &CartesianDeviation::orientation,
+                    "Certified max rotation angle from the path's orientation [rad].")
+      .def_readonly("orientation_attained", &CartesianDeviation::orientation_attained,
+                    "The largest orientation deviation at an evaluated point [rad].")
+      .def_readonly("orientation_time", &CartesianDeviation::orientation_time,
+                    "Time of orientation_attained [s].")
+      .def_readonly("evaluations", &CartesianDeviation::evaluations,
+                    "Forward-kinematics evaluations made.")
+      .def("__repr__", [](const CartesianDeviation& d) {
+        return concat("CartesianDeviation(position=", d.position, ", orientation=",
+                      d.orientation, ")");
+      });
   m.attr("END_STEP_TOLERANCE") = kEndStepTolerance;
   py::class_<TrajectorySamples>(m, "TrajectorySamples",
                                 "A trajectory sampled at a fixed rate (Trajectory.sample).")
@@ -56,6 +80,12 @@ void bind_trajectory(py::module_& m) {
                     "Every limit of the task holds: the certified maxima (hence every sample) "
                     "within vmax, amax (and jmax), position_range within position_limits and, "
                     "with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).")
+      .def_readonly("certified_deviation", &TrajectoryCheck::certified_deviation,
+                    "A Cartesian task: the CartesianDeviation of FK(q(t)) from the path, "
+                    "certified over continuous time (zero for a joint-space task).")
+      .def_readonly("within_tolerance", &TrajectoryCheck::within_tolerance,
+                    "certified_deviation within the task's tolerance and orientation_tolerance "
+                    "(True without them; part of within_limits).")
       .def_readonly("max_position_deviation", &TrajectoryCheck::max_position_deviation,
                     "Max distance of the executed tool position from the path [m] (0 for a "
                     "joint-space task: it has no path).")
@@ -214,6 +244,12 @@ void bind_planner(py::module_& m) {
       .def_readonly("wall_time", &Result::wall_time,
                     "Wall time of the whole plan (search, evaluation, trajectory) [s].")
       .def_readonly("trajectory", &Result::trajectory, "The Trajectory at dt.")
+      .def_readonly("deviation", &Result::deviation,
+                    "With a tolerance: the certified CartesianDeviation of the trajectory "
+                    "(zero otherwise).")
+      .def_readonly("interval_search", &Result::interval_search,
+                    "With a tolerance that chose N: (k, 3) per plan N, certified position [m] "
+                    "and orientation [rad] deviation; empty otherwise.")
       .def("__repr__", [](const Result& r) {
         return concat("Result(method=", to_string(r.method), ", total_time=",
                       r.evaluation.total_time, ", jerk=", r.evaluation.jerk, ", fitness=",
@@ -249,6 +285,29 @@ GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteratio
       .def("__repr__", [](const PathDeviation& d) {
         return concat("PathDeviation(max_deviation=", d.max_deviation, ")");
       });
+  m.def("reach_bounds", &reach_bounds, py::arg("robot"), R"doc(
+(n,) the constants C_j [m] of the certified Cartesian deviation: |dp/dq_j| <= C_j and
+|d2p/dq_j dq_k| <= C_max(j,k) for the flange position p in every configuration (revolute: the
+summed link offsets beyond joint j and the travel of prismatic joints beyond it; prismatic: 1).
+)doc");
+  m.def(
+      "cartesian_deviation",
+      [](const Task& task, const JointSpline& spline, double relative_tolerance,
+         bool orientation) {
+        DeviationOptions options;
+        options.relative_tolerance = relative_tolerance;
+        options.orientation = orientation;
+        py::gil_scoped_release release;
+        return cartesian_deviation(task, spline, options);
+      },
+      py::arg("task"), py::arg("spline"), py::arg("relative_tolerance") = 0.25,
+      py::arg("orientation") = true, R"doc(
+Certified deviation of the executed tool path FK(q(t)) of `spline` (the Cartesian task's
+waypoints at some dt) from the task's path: position [m] and orientation [rad], never below the
+true maxima and at most relative_tolerance above the largest value at an evaluated point. The
+bound is a second-order Taylor bound per sub-interval (|p''| from the spline's certified
+derivative hulls and the arm's link lengths), refined by halving (see the README).
+)doc");
   m.def(
       "path_deviation",
       [](const JointSpline& spline, const std::vector<int>& waypoint_indices, double rtol,

@@ -22,6 +22,10 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
   auto number = [&](double& field) { field = to_double(value, name); };
   if (name == "intervals" || name == "degree") {
     (name == "intervals" ? s.intervals : s.degree) = to_int(value, name);
+    if (name == "intervals") s.intervals_fixed = true;  // the user's N overrides a tolerance
+  } else if (name == "tolerance" || name == "orientation_tolerance") {
+    auto& field = name == "tolerance" ? s.tolerance : s.orientation_tolerance;
+    field = value.is_none() ? std::nullopt : std::optional(to_double(value, name));
   } else if (name == "duration") {
     number(s.duration);
   } else if (name == "accel_fraction") {
@@ -283,6 +287,25 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly("dof", &Task::dof, "n, joints.")
       .def_property_readonly("intervals", [](const Task& t) { return t.settings().intervals; },
                              "N, the number of time intervals (N + 1 waypoints).")
+      .def_property_readonly(
+          "tolerance",
+          [](const Task& t) -> py::object {
+            return t.settings().tolerance ? py::cast(*t.settings().tolerance) : py::none();
+          },
+          "Largest certified distance of FK(q(t)) from the path [m], or None. With one (and "
+          "intervals not given) optimize() picks the smallest N that meets it.")
+      .def_property_readonly(
+          "orientation_tolerance",
+          [](const Task& t) -> py::object {
+            return t.settings().orientation_tolerance
+                       ? py::cast(*t.settings().orientation_tolerance)
+                       : py::none();
+          },
+          "Largest certified orientation deviation from the path [rad], or None.")
+      .def_property_readonly(
+          "intervals_fixed", [](const Task& t) { return t.settings().intervals_fixed; },
+          "intervals was given: a tolerance is then certified and reported, not used to "
+          "choose N.")
       .def_property_readonly("duration", [](const Task& t) { return t.settings().duration; },
                              "T_uniform, the duration of the S-curve time scale [s].")
       .def_property_readonly("accel_fraction",

@@ -22,6 +22,7 @@ from timejerk._core import (
     Initialization,
     JointSpline,
     JointType,
+    CartesianDeviation,
     Line,
     Method,
     ParticleSwarm,
@@ -47,7 +48,9 @@ from timejerk._core import (
     TrajectorySamples,
     UnreachableError,
     __version__,
+    cartesian_deviation,
     path_deviation,
+    reach_bounds,
     sqp_minimize,
 )
 from timejerk.errors import ControllerLimitError, PositionLimitError, TrajectoryLimitError
@@ -95,6 +98,9 @@ __all__ = [
     "Method",
     "optimize",
     "path_deviation",
+    "cartesian_deviation",
+    "CartesianDeviation",
+    "reach_bounds",
     "pareto",
     "ParetoPoint",
     "ParticleSwarm",

@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'reach_bounds', 'sqp_minimize']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1651,6 +1651,11 @@ class Task:
         N, the number of time intervals (N + 1 waypoints).
         """
     @property
+    def intervals_fixed(self) -> bool:
+        """
+        intervals was given: a tolerance is then certified and reported, not used to choose N.
+        """
+    @property
     def jerk_fraction(self) -> float:
         """
         S-curve jerk phase / acceleration phase [-].
@@ -1674,6 +1679,11 @@ class Task:
     def objective(self) -> TimeJerkObjective:
         """
         The TimeJerkObjective of these waypoints, limits, weights, degree.
+        """
+    @property
+    def orientation_tolerance(self) -> typing.Any:
+        """
+        Largest certified orientation deviation from the path [rad], or None.
         """
     @property
     def path(self) -> typing.Any:
@@ -1711,6 +1721,11 @@ class Task:
         (N+1,) baseline times: cumulative uniform_dt from 0 [s].
         """
     @property
+    def tolerance(self) -> typing.Any:
+        """
+        Largest certified distance of FK(q(t)) from the path [m], or None. With one (and intervals not given) optimize() picks the smallest N that meets it.
+        """
+    @property
     def torque_max(self) -> typing.Any:
         """
         (n,) joint torque limits used [N m] (the robot's effort limits when set to 'robot'), or None without torque limits. Checked by the planners at torque_samples points per interval, each interval's peak refined between them; not certified.
@@ -1744,6 +1759,47 @@ class Task:
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (N+1, n) joint waypoints [rad].
+        """
+class CartesianDeviation:
+    """
+    What cartesian_deviation found: the executed tool path FK(q(t)) against the task's path, certified over continuous time.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def evaluations(self) -> int:
+        """
+        Forward-kinematics evaluations made.
+        """
+    @property
+    def orientation(self) -> float:
+        """
+        Certified max rotation angle from the path's orientation [rad].
+        """
+    @property
+    def orientation_attained(self) -> float:
+        """
+        The largest orientation deviation at an evaluated point [rad].
+        """
+    @property
+    def orientation_time(self) -> float:
+        """
+        Time of orientation_attained [s].
+        """
+    @property
+    def position(self) -> float:
+        """
+        Certified max distance of FK(q(t)) from the path [m].
+        """
+    @property
+    def position_attained(self) -> float:
+        """
+        The largest distance at an evaluated point [m] (a lower bound).
+        """
+    @property
+    def position_time(self) -> float:
+        """
+        Time of position_attained [s].
         """
 class TrajectorySamples:
     """
@@ -1784,6 +1840,11 @@ class TrajectoryCheck:
     def certified(self) -> Evaluation:
         """
         The Evaluation at dt: maxima certified over continuous time.
+        """
+    @property
+    def certified_deviation(self) -> CartesianDeviation:
+        """
+        A Cartesian task: the CartesianDeviation of FK(q(t)) from the path, certified over continuous time (zero for a joint-space task).
         """
     @property
     def end_acceleration_step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1859,6 +1920,11 @@ class TrajectoryCheck:
     def within_position_limits(self) -> bool:
         """
         position_range lies within position_limits (part of within_limits).
+        """
+    @property
+    def within_tolerance(self) -> bool:
+        """
+        certified_deviation within the task's tolerance and orientation_tolerance (True without them; part of within_limits).
         """
     @property
     def worst_time(self) -> float:
@@ -1990,6 +2056,11 @@ class Result:
     def __repr__(self) -> str:
         ...
     @property
+    def deviation(self) -> CartesianDeviation:
+        """
+        With a tolerance: the certified CartesianDeviation of the trajectory (zero otherwise).
+        """
+    @property
     def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (N,) the planned interval lengths [s] (the trajectory's, for every method).
@@ -2018,6 +2089,11 @@ class Result:
     def history(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         swarm.history: (iterations,) best fitness after each iteration.
+        """
+    @property
+    def interval_search(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        With a tolerance that chose N: (k, 3) per plan N, certified position [m] and orientation [rad] deviation; empty otherwise.
         """
     @property
     def iterations(self) -> int:
@@ -2104,6 +2180,14 @@ def bernstein_value(pieces: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike) -
     """
     p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per piece (de Casteljau): (count,) in the unit of p.
     """
+def cartesian_deviation(task: Task, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.25, orientation: bool = True) -> CartesianDeviation:
+    """
+    Certified deviation of the executed tool path FK(q(t)) of `spline` (the Cartesian task's
+    waypoints at some dt) from the task's path: position [m] and orientation [rad], never below the
+    true maxima and at most relative_tolerance above the largest value at an evaluated point. The
+    bound is a second-order Taylor bound per sub-interval (|p''| from the spline's certified
+    derivative hulls and the arm's link lengths), refined by halving (see the README).
+    """
 def certified_max_abs(pieces: numpy.typing.ArrayLike, groups: typing.Any = None, group_count: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     Certified max |p| over [0, 1] of Bernstein pieces (count, degree + 1), degree 0..7, per group:
@@ -2146,6 +2230,12 @@ def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequen
     space [rad] from q(t) to the segment [w_i, w_{i+1}], bounded over continuous time by the convex
     hulls of the Bernstein pieces with de Casteljau halving (never below the true maximum, at most
     rtol relative plus atol [rad] above it).
+    """
+def reach_bounds(robot: Robot) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    (n,) the constants C_j [m] of the certified Cartesian deviation: |dp/dq_j| <= C_j and
+    |d2p/dq_j dq_k| <= C_max(j,k) for the flange position p in every configuration (revolute: the
+    summed link offsets beyond joint j and the travel of prismatic joints beyond it; prismatic: 1).
     """
 def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, options: SqpOptions = ...) -> SqpResult:
     """

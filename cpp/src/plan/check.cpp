@@ -91,6 +91,13 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
     return out;
   }
 
+  out.certified_deviation = cartesian_deviation(task, trajectory.spline());
+  const TaskSettings& settings = task.settings();
+  out.within_tolerance =
+      (!settings.tolerance || out.certified_deviation.position <= *settings.tolerance) &&
+      (!settings.orientation_tolerance ||
+       out.certified_deviation.orientation <= *settings.orientation_tolerance);
+  out.within_limits = out.within_limits && out.within_tolerance;
   const Eigen::VectorXd times = trajectory.times();
   const Eigen::VectorXd& s = task.arc_lengths();
   const int N = static_cast<int>(times.size()) - 1;

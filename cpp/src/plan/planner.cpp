@@ -3,7 +3,12 @@
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <optional>
+#include <vector>
 #include <limits>
 
 namespace timejerk {
@@ -54,10 +59,9 @@ SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* t
       options.box_lo * uniform, options.box_hi * uniform, uniform, callback);
 }
 
-}  // namespace
 
-Result optimize(const Task& task, const PlanOptions& options, const IterationCallback& callback) {
-  validate(options);
+Result optimize_at(const Task& task, const PlanOptions& options,
+                   const IterationCallback& callback) {
   const auto start = std::chrono::steady_clock::now();
   const TimeJerkObjective objective = task.objective();
   const Eigen::VectorXd uniform = task.uniform_dt();
@@ -100,9 +104,86 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
   run.violation = result.evaluation.violation;
   run.feasible = result.evaluation.feasible;
   result.swarm = std::move(run);
+  if (task.has_path() && (task.settings().tolerance || task.settings().orientation_tolerance)) {
+    DeviationOptions deviation;
+    deviation.orientation = task.settings().orientation_tolerance.has_value();
+    result.deviation = cartesian_deviation(task, result.trajectory.spline(), deviation);
+  }
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+// The certified deviation of `result` in tolerances (> 1: outside them).
+double tolerance_ratio(const TaskSettings& s, const CartesianDeviation& d) {
+  double ratio = 0.0;
+  if (s.tolerance) ratio = std::max(ratio, d.position / *s.tolerance);
+  if (s.orientation_tolerance) ratio = std::max(ratio, d.orientation / *s.orientation_tolerance);
+  return ratio;
+}
+
+// The smallest N within the task's tolerances (see optimize()).
+Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
+                             const IterationCallback& callback) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.start.size() > 0)
+    argument_error("start", "", "cannot be given when a tolerance chooses N (its size is N)");
+  int lo = 0, hi = kMaxIntervals + 1;  // largest N known outside, smallest known within
+  std::optional<Result> best;
+  std::vector<std::array<double, 3>> rows;
+  std::vector<std::pair<int, double>> seen;  // (N, ratio)
+  int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
+  for (int plan = 0; plan < 16; ++plan) {
+    TaskSettings s = task.settings();
+    s.intervals = N;
+    Result r = optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
+                           options, callback);
+    const double ratio = tolerance_ratio(task.settings(), r.deviation);
+    rows.push_back({static_cast<double>(N), r.deviation.position, r.deviation.orientation});
+    seen.emplace_back(N, ratio);
+    if (ratio <= 1.0) {
+      hi = N;
+      best.emplace(std::move(r));
+    } else {
+      lo = N;
+    }
+    if (hi <= lo + 1 || (hi <= kMaxIntervals && hi - lo <= 0.02 * hi)) break;
+    if (lo >= kMaxIntervals) break;
+    // deviation ~ N^-e: e from the last two plans (2 for a first guess), aim just within
+    double e = 2.0;
+    if (seen.size() >= 2) {
+      const auto& [n1, r1] = seen[seen.size() - 2];
+      const auto& [n2, r2] = seen.back();
+      if (n1 != n2 && r1 > 0.0 && r2 > 0.0)
+        e = std::clamp(std::log(r1 / r2) / std::log(static_cast<double>(n2) / n1), 1.0, 4.0);
+    }
+    const double aim = ratio > 0.0 ? N * std::pow(ratio / 0.97, 1.0 / e) : 0.5 * N;
+    int next = static_cast<int>(std::ceil(aim));
+    const int top = std::min(hi, kMaxIntervals + 1);
+    if (next <= lo || next >= top) next = top > kMaxIntervals ? std::min(2 * lo, kMaxIntervals)
+                                                             : (lo + top) / 2;
+    if (next <= lo || next >= hi) next = (lo + hi) / 2;
+    N = std::clamp(next, 1, kMaxIntervals);
+  }
+  if (!best)
+    throw Error(concat("the tolerance cannot be met with up to ", lo, " intervals (certified ",
+                       "deviation ", rows.back()[1], " m, ", rows.back()[2], " rad)"));
+  Result out = std::move(*best);
+  out.interval_search.resize(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (int c = 0; c < 3; ++c) out.interval_search(static_cast<Eigen::Index>(k), c) = rows[k][c];
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+Result optimize(const Task& task, const PlanOptions& options, const IterationCallback& callback) {
+  validate(options);
+  const TaskSettings& s = task.settings();
+  if (task.has_path() && (s.tolerance || s.orientation_tolerance) && !s.intervals_fixed)
+    return optimize_to_tolerance(task, options, callback);
+  return optimize_at(task, options, callback);
 }
 
 }  // namespace timejerk

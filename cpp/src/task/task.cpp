@@ -311,6 +311,15 @@ void Task::broadcast_limits() {
                                                        limit, settings_.torque_samples);
   }
   check_position_settings();
+  for (const auto& [value, name] : {std::pair(settings_.tolerance, "tolerance"),
+                                    std::pair(settings_.orientation_tolerance,
+                                              "orientation_tolerance")}) {
+    if (!value) continue;
+    if (!path_)
+      argument_error(name, "", "needs a Cartesian path; this joint-space task has none");
+    if (!(std::isfinite(*value) && *value > 0.0))
+      argument_error(name, "", "must be finite and > 0, got ", *value);
+  }
 }
 
 void Task::check_position_settings() const {

@@ -50,6 +50,14 @@ def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
                 found.append(f"{joint_label(j)} acceleration steps by {step[j]:.6g} rad/s^2 from "
                              "or to rest at the start or end (unbounded jerk > jmax; degree "
                              f"{task.degree} fixes only the end velocity: plan with degree 5 or 7)")
+    deviation = check.certified_deviation
+    if task.tolerance is not None and deviation.position > task.tolerance:
+        found.append(f"certified Cartesian deviation {1e3 * deviation.position:.4g} mm > "
+                     f"tolerance {1e3 * task.tolerance:.4g} mm")
+    if (task.orientation_tolerance is not None
+            and deviation.orientation > task.orientation_tolerance):
+        found.append(f"certified orientation deviation {deviation.orientation:.4g} rad > "
+                     f"orientation_tolerance {task.orientation_tolerance:.4g} rad")
     return found or ["certified maxima"]
 
 

@@ -95,6 +95,12 @@ def plan(args: argparse.Namespace) -> int:
     if isinstance(loaded, str):
         return fail("plan", loaded)
     task = loaded.task
+    if getattr(args, "tolerance", None) is not None:  # [m]; picks N unless the file fixes it
+        try:
+            task = task.replace(tolerance=args.tolerance)
+        except ValueError as error:
+            return fail("plan", f"--tolerance: {error}")
+        loaded = dataclasses.replace(loaded, task=task)
     try:  # the export settings, before the optimiser runs
         check_rate(getattr(args, "check_rate", 1000.0), "--check-rate")
         if "csv" in formats:
@@ -111,6 +117,7 @@ def plan(args: argparse.Namespace) -> int:
         result = optimize(task, progress=not args.quiet, **settings)
     except ValueError as error:
         return fail("plan", f"optimizer: {error}")
+    task = result.trajectory.task  # a tolerance may have chosen another N
     uniform = task.objective.evaluate(task.uniform_dt)
     ev = result.evaluation
     particles = plan_options(**settings).swarm.particles
@@ -140,6 +147,7 @@ def plan(args: argparse.Namespace) -> int:
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
     rows.append(("executed", certify_controller(result).summary() + " (waypoints as "
                                "joint_trajectory_controller knots)"))
+    rows.append(("certified", _deviation_text(result, checked, task)))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")
@@ -165,6 +173,21 @@ def plan(args: argparse.Namespace) -> int:
                   "bag": f"rosbag2, mcap, {count} knots"}[fmt]
         print(f"  wrote {file} ({detail})")
     return 0
+
+
+def _deviation_text(result: _core.Result, checked: _core.TrajectoryCheck,
+                    task: _core.Task) -> str:
+    """The certified Cartesian deviation line (and how a tolerance chose N)."""
+    d = checked.certified_deviation
+    text = (f"Cartesian deviation <= {1e3 * d.position:.4g} mm, orientation <= "
+            f"{math.degrees(d.orientation):.3g} deg over continuous time")
+    if task.tolerance is not None:
+        text += f" (tolerance {1e3 * task.tolerance:.4g} mm"
+        if result.interval_search.size:
+            tried = ", ".join(str(int(n)) for n in result.interval_search[:, 0])
+            text += f"; N = {task.intervals} chosen, tried {tried}"
+        text += ")"
+    return text
 
 
 def _change(value: float, reference: float) -> str:

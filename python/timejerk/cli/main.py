@@ -92,6 +92,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--check-rate", type=float, default=1000.0,
                       help="sample rate of the check beside the certified maxima [Hz] (default "
                            "1000; lower it for very long trajectories)")
+    plan.add_argument("--tolerance", type=float, default=None,
+                      help="certified Cartesian deviation [m]: picks the smallest N that meets it "
+                           "(unless the task file sets [timing] intervals)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
 
     par = sub.add_parser("pareto", help="the time-jerk Pareto front of a task file (beyond the "

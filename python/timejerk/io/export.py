@@ -186,6 +186,15 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                   "max_orientation_deviation_deg": math.degrees(
                       checked.max_orientation_deviation),
                   "worst_time": checked.worst_time,
+                  # over continuous time (a Cartesian task; 0 for a joint-space one)
+                  "certified_position_deviation_mm": 1e3 * checked.certified_deviation.position,
+                  "certified_orientation_deviation_deg": math.degrees(
+                      checked.certified_deviation.orientation),
+                  "tolerance_mm": None if task.path is None or task.tolerance is None
+                  else 1e3 * task.tolerance,
+                  "orientation_tolerance_deg": None if task.path is None
+                  or task.orientation_tolerance is None
+                  else math.degrees(task.orientation_tolerance),
                   "sampled_max_velocity": checked.sampled_max_velocity.tolist(),
                   "sampled_max_acceleration": checked.sampled_max_acceleration.tolist(),
                   "sampled_max_jerk": checked.sampled_max_jerk.tolist()},

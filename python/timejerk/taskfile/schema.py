@@ -33,7 +33,9 @@ SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction":
                   "b": "objective", "degree": "objective",
                   # the torque limits (beyond the paper): inverse dynamics of the robot
                   "torque_max": "limits", "payload": "limits", "gravity": "limits",
-                  "viscous": "limits", "coulomb": "limits", "torque_samples": "limits"}
+                  "viscous": "limits", "coulomb": "limits", "torque_samples": "limits",
+                  # a Cartesian tolerance that chooses N (beyond the paper)
+                  "tolerance": "timing", "orientation_tolerance": "timing"}
 # [limits] keys that are not Task settings: MoveIt's joint_limits.yaml and scaling factors
 LIMIT_FILE_KEYS = ("joint_limits", "velocity_scaling", "acceleration_scaling")
 SCHEMA: dict[str, tuple[str, ...]] = {

@@ -174,9 +174,14 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
     for index, seg in enumerate(task.path.segments):
         lines += _segment_lines(seg, index, previous)
         previous = seg
-    lines += ["", "[timing]",
-              _line("intervals", task.intervals, "N: N + 1 waypoints"),
-              _line("duration", task.duration, "T_uniform [s]"),
+    lines += ["", "[timing]"]
+    if task.tolerance is None and task.orientation_tolerance is None or task.intervals_fixed:
+        lines.append(_line("intervals", task.intervals, "N: N + 1 waypoints"))
+    if task.tolerance is not None:
+        lines.append(_line("tolerance", task.tolerance, "[m] certified; picks N"))
+    if task.orientation_tolerance is not None:
+        lines.append(_line("orientation_tolerance", task.orientation_tolerance, "[rad] certified"))
+    lines += [_line("duration", task.duration, "T_uniform [s]"),
               _line("accel_fraction", task.accel_fraction, "S-curve acceleration phase / T"),
               _line("jerk_fraction", task.jerk_fraction, "jerk phase / acceleration phase"),
               "", "[limits]",

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/plan/cartesian_deviation.hpp"
 #include "timejerk/plan/trajectory.hpp"
 
 #include <Eigen/Core>
@@ -41,6 +42,11 @@ struct TrajectoryCheck {
   double max_position_deviation = 0.0;     ///< max distance of FK(q(t)) from the path [m]
   double max_orientation_deviation = 0.0;  ///< max rotation angle from the path's orientation there [rad]
   double worst_time = 0.0;             ///< t of the largest position deviation [s]
+  /// A Cartesian task: the deviation certified over continuous time (cartesian_deviation.hpp),
+  /// never below the sampled maxima above; within_limits also needs it within the task's
+  /// tolerance and orientation_tolerance, when given.
+  CartesianDeviation certified_deviation;
+  bool within_tolerance = true;        ///< certified_deviation within the task's tolerances
   /// A joint-space task: the certified max distance [rad] in joint space of q(t) from the
   /// polyline of the user's waypoints (path_deviation.hpp); 0 for a Cartesian task.
   double max_joint_deviation = 0.0;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "timejerk/optimize/method.hpp"
+#include "timejerk/plan/cartesian_deviation.hpp"
 #include "timejerk/objective/objective.hpp"
 #include "timejerk/optimize/sqp.hpp"
 #include "timejerk/optimize/swarm.hpp"
@@ -57,11 +58,23 @@ struct Result {
   Evaluation evaluation;  ///< the objective at dt: T, J, fitness, certified maxima, feasibility
   double wall_time = 0.0;  ///< of the whole plan (search, evaluation, trajectory) [s]
   Trajectory trajectory;   ///< the joint trajectory through the task's waypoints at dt
+  /// With a tolerance (TaskSettings::tolerance or orientation_tolerance): the certified
+  /// deviation of the trajectory from the path (cartesian_deviation.hpp); zero otherwise.
+  CartesianDeviation deviation;
+  /// With a tolerance that chooses N: one row per N planned, in order: N, the certified
+  /// position [m] and orientation [rad] deviation (k, 3); the plan kept is the smallest N
+  /// within the tolerances. Empty otherwise.
+  Eigen::MatrixXd interval_search;
   /// (N,) the planned interval lengths [s]: the trajectory's, whichever method planned it
   const Eigen::VectorXd& dt() const { return trajectory.dt(); }
 };
 
-/// Plans `task` with `options`; `callback` is called once per swarm iteration (false cancels:
+/// Plans `task` with `options`. With a tolerance on a Cartesian task (and intervals not fixed),
+/// it plans at N = task.settings().intervals first, then at N from a power-law fit of the
+/// certified deviation against N (bisecting when the fit leaves the bracket), until the
+/// smallest N within the tolerances is known to 2 % (at most 16 plans); the result's task then
+/// has that N. timejerk::Error when kMaxIntervals does not meet the tolerance.
+/// Otherwise:  `callback` is called once per swarm iteration (false cancels:
 /// the result then holds the best point so far, status cancelled; hpso_sqp then skips the
 /// SQP). Throws std::invalid_argument for bad options. The SQP's result is certified feasible
 /// unless no evaluated point was (then sqp.status is SqpStatus::infeasible and the trajectory

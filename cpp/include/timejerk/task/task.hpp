@@ -65,6 +65,16 @@ struct TaskSettings {
   std::optional<Eigen::VectorXd> torque_max;
   DynamicsSettings dynamics;  ///< gravity, payload and friction of the torque limits
   int torque_samples = 16;    ///< samples per interval of the torque constraint, in [2, 1000]
+  /// Optional Cartesian tolerance (beyond the paper, which fixes N): the largest certified
+  /// distance [m] of the executed tool path FK(q(t)) from the path (cartesian_deviation.hpp).
+  /// With one, optimize() picks the smallest N that meets it, unless intervals_fixed.
+  std::optional<double> tolerance;
+  /// Optional orientation tolerance [rad]: the same for the rotation angle from the path's
+  /// orientation at the closest point.
+  std::optional<double> orientation_tolerance;
+  /// `intervals` is the user's (an override): a tolerance is then certified and reported, not
+  /// used to choose N.
+  bool intervals_fixed = false;
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
