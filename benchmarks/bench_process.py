@@ -2,7 +2,7 @@
 
 For each tolerance (0.1 mm and 0.01 mm of certified distance of FK(q(t)) from the path) the
 gradient planner (sqp) plans Task.paper().replace(tolerance=...), which searches N itself. Then:
-- the N chosen against brute force (every N from 0.8 x chosen up to chosen, each planned with the
+- the N chosen against brute force (every N from 0.75 x chosen up to chosen, each planned with the
   same method and certified): the smallest N that meets the tolerance;
 - the certified deviation against the deviation sampled at 20 kHz (closest points by golden
   section, Trajectory.check): never below, at most 2x above;
@@ -44,8 +44,7 @@ def main() -> None:
         dense = result.trajectory.check(20000.0).max_position_deviation
         brute = chosen
         if not quick:
-            step = max(1, chosen // 40)
-            for n in range(int(0.8 * chosen), chosen, step):
+            for n in range(int(0.75 * chosen), chosen):
                 if plan_at(task, n)[1].position <= tol:
                     brute = n
                     break

@@ -165,6 +165,26 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
     if (next <= lo || next >= hi) next = (lo + hi) / 2;
     N = std::clamp(next, 1, kMaxIntervals);
   }
+  // The certified deviation of an optimised dt is not monotone in N (each N has its own
+  // optimum, within ~15 % of a smooth trend): probe below the bracket, smallest first.
+  if (best)
+    for (double fraction : {0.82, 0.86, 0.9, 0.94, 0.97}) {
+      const int probe = static_cast<int>(std::floor(fraction * hi));
+      if (probe < 1 || probe >= hi ||
+          std::any_of(seen.begin(), seen.end(), [&](const auto& p) { return p.first == probe; }))
+        continue;
+      TaskSettings s = task.settings();
+      s.intervals = probe;
+      Result r = optimize_at(task.with_settings(s), options, callback);
+      const double ratio = tolerance_ratio(task.settings(), r.deviation);
+      rows.push_back({static_cast<double>(probe), r.deviation.position, r.deviation.orientation});
+      seen.emplace_back(probe, ratio);
+      if (ratio <= 1.0) {
+        hi = probe;
+        best.emplace(std::move(r));
+        break;
+      }
+    }
   if (!best)
     throw Error(concat("the tolerance cannot be met with up to ", lo, " intervals (certified ",
                        "deviation ", rows.back()[1], " m, ", rows.back()[2], " rad)"));

@@ -72,7 +72,9 @@ struct Result {
 /// Plans `task` with `options`. With a tolerance on a Cartesian task (and intervals not fixed),
 /// it plans at N = task.settings().intervals first, then at N from a power-law fit of the
 /// certified deviation against N (bisecting when the fit leaves the bracket), until the
-/// smallest N within the tolerances is known to 2 % (at most 16 plans); the result's task then
+/// smallest N within the tolerances is known to 2 % (at most 16 plans), then probes 0.82, 0.86,
+/// 0.9, 0.94, 0.97 of it, smallest first (the certified deviation of an optimised dt is not
+/// monotone in N: each N has its own optimum); the result's task then
 /// has that N. timejerk::Error when kMaxIntervals does not meet the tolerance.
 /// Otherwise:  `callback` is called once per swarm iteration (false cancels:
 /// the result then holds the best point so far, status cancelled; hpso_sqp then skips the
