@@ -86,6 +86,9 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("within_tolerance", &TrajectoryCheck::within_tolerance,
                     "certified_deviation within the task's tolerance and orientation_tolerance "
                     "(True without them; part of within_limits).")
+      .def_readonly("tool_speed", &TrajectoryCheck::tool_speed,
+                    "With a robot: the certified peak tool speed (ToolSpeedBound: certified "
+                    "[m/s], attained, time [s]); part of within_limits with a tool_speed_max.")
       .def_readonly("max_position_deviation", &TrajectoryCheck::max_position_deviation,
                     "Max distance of the executed tool position from the path [m] (0 for a "
                     "joint-space task: it has no path).")
@@ -285,6 +288,28 @@ GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteratio
       .def("__repr__", [](const PathDeviation& d) {
         return concat("PathDeviation(max_deviation=", d.max_deviation, ")");
       });
+  py::class_<ToolSpeedBound>(m, "ToolSpeedBound",
+                             "The certified peak tool (flange) speed of a trajectory.")
+      .def_readonly("certified", &ToolSpeedBound::certified,
+                    "Certified max of |J_v(q) q'| over [0, T] [m/s].")
+      .def_readonly("attained", &ToolSpeedBound::attained,
+                    "The largest speed at an evaluated point [m/s] (a lower bound).")
+      .def_readonly("time", &ToolSpeedBound::time, "Time of `attained` [s].")
+      .def_readonly("evaluations", &ToolSpeedBound::evaluations, "Jacobian evaluations.")
+      .def("__repr__", [](const ToolSpeedBound& b) {
+        return concat("ToolSpeedBound(certified=", b.certified, ", time=", b.time, ")");
+      });
+  m.def(
+      "tool_speed_bound",
+      [](const Robot& robot, const JointSpline& spline, double relative_tolerance) {
+        py::gil_scoped_release release;
+        return tool_speed_bound(robot, spline, relative_tolerance);
+      },
+      py::arg("robot"), py::arg("spline"), py::arg("relative_tolerance") = 1e-3, R"doc(
+The certified peak tool (flange) speed |J_v(q(t)) q'(t)| [m/s] of the JointSpline on `robot`:
+a first-order bound |v(c)| + r |p''|max per sub-interval (|p''|max from the Bernstein hulls of
+q', q'' and reach_bounds), halved until within relative_tolerance of the largest speed found.
+)doc");
   m.def("reach_bounds", &reach_bounds, py::arg("robot"), R"doc(
 (n,) the constants C_j [m] of the certified Cartesian deviation: |dp/dq_j| <= C_j and
 |d2p/dq_j dq_k| <= C_max(j,k) for the flange position p in every configuration (revolute: the

@@ -61,6 +61,10 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.dynamics.viscous = value.is_none() ? Eigen::VectorXd() : to_vector(value, "viscous");
   } else if (name == "coulomb") {
     s.dynamics.coulomb = value.is_none() ? Eigen::VectorXd() : to_vector(value, "coulomb");
+  } else if (name == "tool_speed_max") {
+    s.tool_speed_max = value.is_none() ? std::nullopt : std::optional(to_double(value, name));
+  } else if (name == "tool_samples") {
+    s.tool_samples = to_int(value, name);
   } else if (name == "torque_samples") {
     s.torque_samples = to_int(value, name);
   } else {
@@ -302,6 +306,17 @@ accel_fraction, jerk_fraction, max_joint_step).
                        : py::none();
           },
           "Largest certified orientation deviation from the path [rad], or None.")
+      .def_property_readonly(
+          "tool_speed_max",
+          [](const Task& t) -> py::object {
+            return t.settings().tool_speed_max ? py::cast(*t.settings().tool_speed_max)
+                                               : py::none();
+          },
+          "Tool (flange) speed limit [m/s], or None: planner constraint rows at tool_samples "
+          "points per interval, certified over continuous time by check().")
+      .def_property_readonly(
+          "tool_samples", [](const Task& t) { return t.settings().tool_samples; },
+          "Samples per interval of the tool-speed rows.")
       .def_property_readonly(
           "intervals_fixed", [](const Task& t) { return t.settings().intervals_fixed; },
           "intervals was given: a tolerance is then certified and reported, not used to "

@@ -43,6 +43,7 @@ from timejerk._core import (
     SwarmStatus,
     Task,
     TimeJerkObjective,
+    ToolSpeedBound,
     Trajectory,
     TrajectoryCheck,
     TrajectorySamples,
@@ -52,6 +53,7 @@ from timejerk._core import (
     path_deviation,
     reach_bounds,
     sqp_minimize,
+    tool_speed_bound,
 )
 from timejerk.errors import ControllerLimitError, PositionLimitError, TrajectoryLimitError
 from timejerk.io.export import (
@@ -101,6 +103,8 @@ __all__ = [
     "cartesian_deviation",
     "CartesianDeviation",
     "reach_bounds",
+    "tool_speed_bound",
+    "ToolSpeedBound",
     "pareto",
     "ParetoPoint",
     "ParticleSwarm",

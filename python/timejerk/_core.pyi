@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'reach_bounds', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'reach_bounds', 'sqp_minimize', 'tool_speed_bound']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1726,6 +1726,16 @@ class Task:
         Largest certified distance of FK(q(t)) from the path [m], or None. With one (and intervals not given) optimize() picks the smallest N that meets it.
         """
     @property
+    def tool_samples(self) -> int:
+        """
+        Samples per interval of the tool-speed rows.
+        """
+    @property
+    def tool_speed_max(self) -> typing.Any:
+        """
+        Tool (flange) speed limit [m/s], or None: planner constraint rows at tool_samples points per interval, certified over continuous time by check().
+        """
+    @property
     def torque_max(self) -> typing.Any:
         """
         (n,) joint torque limits used [N m] (the robot's effort limits when set to 'robot'), or None without torque limits. Checked by the planners at torque_samples points per interval, each interval's peak refined between them; not certified.
@@ -1895,6 +1905,11 @@ class TrajectoryCheck:
     def sampled_max_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) max |q'| over the samples [rad/s].
+        """
+    @property
+    def tool_speed(self) -> ...:
+        """
+        With a robot: the certified peak tool speed (ToolSpeedBound: certified [m/s], attained, time [s]); part of within_limits with a tool_speed_max.
         """
     @property
     def torque_peak(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2176,6 +2191,32 @@ class PathDeviation:
         """
         Time of the largest attained distance [s].
         """
+class ToolSpeedBound:
+    """
+    The certified peak tool (flange) speed of a trajectory.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained(self) -> float:
+        """
+        The largest speed at an evaluated point [m/s] (a lower bound).
+        """
+    @property
+    def certified(self) -> float:
+        """
+        Certified max of |J_v(q) q'| over [0, T] [m/s].
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Jacobian evaluations.
+        """
+    @property
+    def time(self) -> float:
+        """
+        Time of `attained` [s].
+        """
 def bernstein_value(pieces: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per piece (de Casteljau): (count,) in the unit of p.
@@ -2243,6 +2284,12 @@ def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, op
     adjoint gradients: variables log dt in [box_lo, box_hi] x reference_interval, one constraint per
     segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
     feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.
+    """
+def tool_speed_bound(robot: Robot, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> ToolSpeedBound:
+    """
+    The certified peak tool (flange) speed |J_v(q(t)) q'(t)| [m/s] of the JointSpline on `robot`:
+    a first-order bound |v(c)| + r |p''|max per sub-interval (|p''|max from the Bernstein hulls of
+    q', q'' and reach_bounds), halved until within relative_tolerance of the largest speed found.
     """
 CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
 DUPLICATE_TOLERANCE: float = 1e-12

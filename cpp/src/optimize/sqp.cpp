@@ -23,6 +23,7 @@ namespace {
 struct Problem {
   const TimeJerkObjective* objective = nullptr;
   const TorqueConstraint* torque = nullptr;  // optional: N more rows after the objective's
+  const ToolSpeedConstraint* tool_speed = nullptr;  // optional: N more rows after those
   const SqpOptions* options = nullptr;
   LimitConstraintOptions constraint_options;
   double reference = 1.0, scale = 1.0;
@@ -32,7 +33,7 @@ struct Problem {
   bool cached = false;
   Eigen::VectorXd dt;
   Evaluation e;
-  LimitConstraints c, torque_rows;
+  LimitConstraints c, torque_rows, tool_rows;
 
   SqpResult* result = nullptr;
   double best = std::numeric_limits<double>::infinity();
@@ -52,6 +53,10 @@ struct Problem {
     for (int i = 0; i < N; ++i) dt[i] = reference * std::exp(x[i]);
     objective->limit_constraints(dt, constraint_options, e, c);
     if (torque) append_torque();
+    if (tool_speed) {
+      tool_speed->evaluate(*objective, dt, constraint_options.fraction, tool_rows);
+      append(tool_rows);
+    }
     cached = true;
     ++result->evaluations;
     // Acceptance by the certified bounds: the best feasible point, else the least violation.
@@ -68,13 +73,18 @@ struct Problem {
   // The torque rows after the objective's; they join the acceptance test and the violation.
   void append_torque() {
     torque->evaluate(*objective, dt, constraint_options.fraction, torque_rows);
-    const Eigen::Index rows = c.value.size(), extra = torque_rows.value.size();
+    append(torque_rows);
+  }
+
+  // Rows of a constraint beyond the objective's: they join the acceptance and the violation.
+  void append(const LimitConstraints& more) {
+    const Eigen::Index rows = c.value.size(), extra = more.value.size();
     c.value.conservativeResize(rows + extra);
-    c.value.tail(extra) = torque_rows.value;
+    c.value.tail(extra) = more.value;
     c.jacobian.conservativeResize(rows + extra, N);
-    c.jacobian.bottomRows(extra) = torque_rows.jacobian;
-    c.with_gradient += torque_rows.with_gradient;
-    const double excess = torque_rows.value.cwiseMax(0.0).sum();
+    c.jacobian.bottomRows(extra) = more.jacobian;
+    c.with_gradient += more.with_gradient;
+    const double excess = more.value.cwiseMax(0.0).sum();
     e.violation += excess;
     e.feasible = e.feasible && excess == 0.0;
   }
@@ -173,7 +183,7 @@ void validate(const SqpOptions& o) {
 
 SqpResult sqp_minimize(const TimeJerkObjective& objective,
                        const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
-                       const TorqueConstraint* torque) {
+                       const TorqueConstraint* torque, const ToolSpeedConstraint* tool_speed) {
   validate(options);
   const int N = objective.dimension();
   require_size(start, N, "start");
@@ -182,19 +192,23 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   // The lagrangian engine penalises the objective's own limit rows only: with torque rows the
   // NLopt engines, which take them as constraints, plan instead.
   if (algorithm == SqpAlgorithm::automatic)
-    algorithm = N > kLagrangianIntervals && !torque ? SqpAlgorithm::lagrangian
+    algorithm = N > kLagrangianIntervals && !torque && !tool_speed ? SqpAlgorithm::lagrangian
                 : objective.b() > 0.0               ? SqpAlgorithm::auglag_lbfgs
                                                     : SqpAlgorithm::slsqp;
   if (algorithm == SqpAlgorithm::lagrangian) {
     if (torque)
       argument_error("algorithm", "", "lagrangian does not take torque limits; use automatic, "
                      "auglag_lbfgs or slsqp");
+    if (tool_speed)
+      argument_error("algorithm", "", "lagrangian does not take a tool-speed limit; use "
+                     "automatic, auglag_lbfgs or slsqp");
     return lagrangian_minimize(objective, start, options);
   }
   SqpResult result;
   Problem P;
   P.objective = &objective;
   P.torque = torque;
+  P.tool_speed = tool_speed;
   if (torque && torque->dynamics().dof() != objective.dof())
     argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
                    objective.dof());
@@ -224,7 +238,8 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   opt.set_lower_bounds(std::vector<double>(N, lo));
   opt.set_upper_bounds(std::vector<double>(N, hi));
   opt.set_min_objective(objective_callback, &P);
-  const int rows = objective.constraint_count(options.per_joint) + (torque ? N : 0);
+  const int rows =
+      objective.constraint_count(options.per_joint) + (torque ? N : 0) + (tool_speed ? N : 0);
   opt.add_inequality_mconstraint(constraint_callback, &P, std::vector<double>(rows, 0.0));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);

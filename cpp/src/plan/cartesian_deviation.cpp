@@ -284,4 +284,70 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
   return out;
 }
 
+ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
+                                double relative_tolerance, int max_depth) {
+  require_positive(relative_tolerance, "relative_tolerance");
+  const int N = spline.intervals(), n = spline.dof();
+  if (n != robot.dof())
+    argument_error("spline", "", "has ", n, " joints, the robot ", robot.dof());
+  const Eigen::VectorXd C = reach_bounds(robot);
+  const Eigen::VectorXd times = spline.times();
+  ToolSpeedBound out;
+  std::vector<std::vector<Eigen::VectorXd>> position(N), velocity(N);
+  std::vector<double> accel_bound(N);
+  for (int i = 0; i < N; ++i) {
+    Eigen::VectorXd V(n), A(n);
+    position[i].resize(n), velocity[i].resize(n);
+    for (int j = 0; j < n; ++j) {
+      position[i][j] = spline.bernstein(j, i, 0).array() + spline.waypoints()(i, j);
+      velocity[i][j] = spline.bernstein(j, i, 1);
+      V[j] = velocity[i][j].cwiseAbs().maxCoeff();
+      A[j] = spline.bernstein(j, i, 2).cwiseAbs().maxCoeff();
+    }
+    double accel = 0.0;
+    for (int j = 0; j < n; ++j) {
+      accel += C[j] * A[j];
+      for (int k = 0; k < n; ++k) accel += C[std::max(j, k)] * V[j] * V[k];
+    }
+    accel_bound[i] = accel;
+  }
+  Eigen::VectorXd q(n), qd(n), work;
+  // the bound on [u0, u1] of interval i (and the attained speed at its centre)
+  auto bound = [&](int i, double u0, double u1) {
+    const double uc = 0.5 * (u0 + u1), h = spline.dt()[i];
+    for (int j = 0; j < n; ++j) {
+      q[j] = bezier(position[i][j], uc, work);
+      qd[j] = bezier(velocity[i][j], uc, work);
+    }
+    const double v = (robot.jacobian(q).topRows(3) * qd).norm();
+    ++out.evaluations;
+    if (v > out.attained) out.attained = v, out.time = times[i] + uc * h;
+    return v + 0.5 * (u1 - u0) * h * accel_bound[i];
+  };
+  struct Open {
+    int interval;
+    double u0, u1, bound;
+    int depth;
+  };
+  std::vector<Open> open;
+  for (int i = N - 1; i >= 0; --i) open.push_back(Open{i, 0.0, 1.0, bound(i, 0.0, 1.0), 0});
+  double loose = 0.0;
+  while (!open.empty()) {
+    const Open piece = open.back();
+    open.pop_back();
+    if (piece.bound <= out.attained * (1.0 + relative_tolerance)) continue;
+    if (piece.depth >= max_depth) {
+      loose = std::max(loose, piece.bound);
+      continue;
+    }
+    const double um = 0.5 * (piece.u0 + piece.u1);
+    open.push_back(Open{piece.interval, um, piece.u1, bound(piece.interval, um, piece.u1),
+                        piece.depth + 1});
+    open.push_back(Open{piece.interval, piece.u0, um, bound(piece.interval, piece.u0, um),
+                        piece.depth + 1});
+  }
+  out.certified = std::max(out.attained * (1.0 + relative_tolerance), loose);
+  return out;
+}
+
 }  // namespace timejerk

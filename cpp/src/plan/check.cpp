@@ -85,6 +85,11 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
     }
     if (out.torque_ratio.maxCoeff() > 1.0) out.within_limits = false;
   }
+  if (task.has_robot()) {
+    const ToolSpeedConstraint* limit = task.tool_speed();
+    out.tool_speed = tool_speed_bound(task.robot(), trajectory.spline(), limit ? 1e-3 : 1e-2);
+    if (limit && out.tool_speed.certified > limit->tool_speed_max()) out.within_limits = false;
+  }
   if (!task.has_path()) {  // a joint-space task: its polyline in joint space
     out.max_joint_deviation =
         path_deviation(trajectory.spline(), task.waypoint_indices()).max_deviation;

@@ -38,19 +38,26 @@ namespace {
 // (timejerk::Error: dt ratios beyond ~1e7, far outside any sane box) ranks last instead of
 // ending the run.
 SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* torque,
-                   const Eigen::VectorXd& uniform, const PlanOptions& options,
-                   const IterationCallback& callback) {
+                   const ToolSpeedConstraint* tool_speed, const Eigen::VectorXd& uniform,
+                   const PlanOptions& options, const IterationCallback& callback) {
   SwarmOptions swarm = options.swarm;
   swarm.method = options.method == Method::hpso_sqp ? Method::hpso : options.method;
   const ParticleSwarm optimizer(swarm);
   return optimizer.minimize(
-      [&objective, torque](const Eigen::Ref<const Eigen::VectorXd>& dt) {
+      [&objective, torque, tool_speed](const Eigen::Ref<const Eigen::VectorXd>& dt) {
         try {
           const Evaluation e = objective.evaluate(dt);
-          if (!torque) return PointValue(e.fitness, e.violation);
-          LimitConstraints rows;  // the torque excesses join the violation
-          torque->evaluate(objective, dt, 1.0, rows);
-          return PointValue(e.fitness, e.violation + rows.value.cwiseMax(0.0).sum());
+          double violation = e.violation;
+          LimitConstraints rows;  // the torque and tool-speed excesses join the violation
+          if (torque) {
+            torque->evaluate(objective, dt, 1.0, rows);
+            violation += rows.value.cwiseMax(0.0).sum();
+          }
+          if (tool_speed) {
+            tool_speed->evaluate(objective, dt, 1.0, rows);
+            violation += rows.value.cwiseMax(0.0).sum();
+          }
+          return PointValue(e.fitness, violation);
         } catch (const Error&) {
           return PointValue(std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::infinity());
@@ -73,7 +80,7 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     run.evaluations = options.method == Method::uniform ? 1 : 0;
     run.seed = options.swarm.seed;
   } else {
-    run = search(objective, task.torque(), uniform, options, callback);
+    run = search(objective, task.torque(), task.tool_speed(), uniform, options, callback);
   }
   if (is_sqp_method(options.method) && run.status != SwarmStatus::cancelled) {
     SqpOptions sqp_options = options.sqp;
@@ -83,7 +90,7 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     sqp_options.reference_interval = uniform.maxCoeff();
     const Eigen::VectorXd& from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
-    sqp = sqp_minimize(objective, from, sqp_options, task.torque());
+    sqp = sqp_minimize(objective, from, sqp_options, task.torque(), task.tool_speed());
     run.x = sqp.dt;
     run.evaluations += sqp.evaluations;
     for (const SqpIteration& it : sqp.history) run.history.push_back(it.best_fitness);
@@ -96,6 +103,13 @@ Result optimize_at(const Task& task, const PlanOptions& options,
   if (task.torque()) {  // sampled torque limits join the acceptance (as in the planners)
     LimitConstraints rows;
     task.torque()->evaluate(objective, run.x, 1.0, rows);
+    const double excess = rows.value.cwiseMax(0.0).sum();
+    result.evaluation.violation += excess;
+    result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
+  }
+  if (task.tool_speed()) {  // likewise the sampled tool-speed rows
+    LimitConstraints rows;
+    task.tool_speed()->evaluate(objective, run.x, 1.0, rows);
     const double excess = rows.value.cwiseMax(0.0).sum();
     result.evaluation.violation += excess;
     result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;

@@ -310,6 +310,14 @@ void Task::broadcast_limits() {
     torque_ = std::make_shared<const TorqueConstraint>(Dynamics(*robot_, settings_.dynamics),
                                                        limit, settings_.torque_samples);
   }
+  tool_speed_.reset();
+  if (settings_.tool_speed_max) {
+    if (!robot_)
+      argument_error("tool_speed_max", "", "needs a robot (its kinematics); this joint-space "
+                     "task has none");
+    tool_speed_ = std::make_shared<const ToolSpeedConstraint>(*robot_, *settings_.tool_speed_max,
+                                                              settings_.tool_samples);
+  }
   check_position_settings();
   for (const auto& [value, name] : {std::pair(settings_.tolerance, "tolerance"),
                                     std::pair(settings_.orientation_tolerance,

@@ -50,6 +50,10 @@ def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
                 found.append(f"{joint_label(j)} acceleration steps by {step[j]:.6g} rad/s^2 from "
                              "or to rest at the start or end (unbounded jerk > jmax; degree "
                              f"{task.degree} fixes only the end velocity: plan with degree 5 or 7)")
+    if task.robot is not None and task.tool_speed_max is not None \
+            and check.tool_speed.certified > task.tool_speed_max:
+        found.append(f"certified tool speed {check.tool_speed.certified:.6g} m/s > "
+                     f"tool_speed_max {task.tool_speed_max:g} m/s (t = {check.tool_speed.time:.4g} s)")
     deviation = check.certified_deviation
     if task.tolerance is not None and deviation.position > task.tolerance:
         found.append(f"certified Cartesian deviation {1e3 * deviation.position:.4g} mm > "

@@ -95,12 +95,13 @@ def plan(args: argparse.Namespace) -> int:
     if isinstance(loaded, str):
         return fail("plan", loaded)
     task = loaded.task
-    if getattr(args, "tolerance", None) is not None:  # [m]; picks N unless the file fixes it
-        try:
-            task = task.replace(tolerance=args.tolerance)
-        except ValueError as error:
-            return fail("plan", f"--tolerance: {error}")
-        loaded = dataclasses.replace(loaded, task=task)
+    for flag, key in (("tolerance", "tolerance"), ("tool_speed_max", "tool_speed_max")):
+        if getattr(args, flag, None) is not None:  # a tolerance picks N unless the file fixes it
+            try:
+                task = task.replace(**{key: getattr(args, flag)})
+            except ValueError as error:
+                return fail("plan", f"--{flag.replace('_', '-')}: {error}")
+            loaded = dataclasses.replace(loaded, task=task)
     try:  # the export settings, before the optimiser runs
         check_rate(getattr(args, "check_rate", 1000.0), "--check-rate")
         if "csv" in formats:
@@ -147,7 +148,11 @@ def plan(args: argparse.Namespace) -> int:
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
     rows.append(("executed", certify_controller(result).summary() + " (waypoints as "
                                "joint_trajectory_controller knots)"))
-    rows.append(("certified", _deviation_text(result, checked, task)))
+    rows.append(("path", _deviation_text(result, checked, task)))
+    speed = checked.tool_speed
+    limit = "" if task.tool_speed_max is None else f" (limit {task.tool_speed_max:g} m/s)"
+    rows.append(("tool", f"speed <= {speed.certified:.4g} m/s certified{limit}, attained "
+                               f"{speed.attained:.4g} m/s at t = {speed.time:.4g} s"))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")

@@ -95,6 +95,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--tolerance", type=float, default=None,
                       help="certified Cartesian deviation [m]: picks the smallest N that meets it "
                            "(unless the task file sets [timing] intervals)")
+    plan.add_argument("--tool-speed-max", type=float, default=None,
+                      help="tool (flange) speed limit [m/s], certified over continuous time "
+                           "(overrides [limits] tool_speed_max)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
 
     par = sub.add_parser("pareto", help="the time-jerk Pareto front of a task file (beyond the "

@@ -190,6 +190,10 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                   "certified_position_deviation_mm": 1e3 * checked.certified_deviation.position,
                   "certified_orientation_deviation_deg": math.degrees(
                       checked.certified_deviation.orientation),
+                  "tool_speed_certified": checked.tool_speed.certified,
+                  "tool_speed_peak_time": checked.tool_speed.time,
+                  "tool_speed_max": None if task.robot is None or task.tool_speed_max is None
+                  else task.tool_speed_max,
                   "tolerance_mm": None if task.path is None or task.tolerance is None
                   else 1e3 * task.tolerance,
                   "orientation_tolerance_deg": None if task.path is None

@@ -35,7 +35,9 @@ SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction":
                   "torque_max": "limits", "payload": "limits", "gravity": "limits",
                   "viscous": "limits", "coulomb": "limits", "torque_samples": "limits",
                   # a Cartesian tolerance that chooses N (beyond the paper)
-                  "tolerance": "timing", "orientation_tolerance": "timing"}
+                  "tolerance": "timing", "orientation_tolerance": "timing",
+                  # a tool (flange) speed limit [m/s] (beyond the paper)
+                  "tool_speed_max": "limits", "tool_samples": "limits"}
 # [limits] keys that are not Task settings: MoveIt's joint_limits.yaml and scaling factors
 LIMIT_FILE_KEYS = ("joint_limits", "velocity_scaling", "acceleration_scaling")
 SCHEMA: dict[str, tuple[str, ...]] = {
@@ -47,7 +49,7 @@ SCHEMA: dict[str, tuple[str, ...]] = {
        for table in ("timing", "limits", "objective")},
     "optimizer": OPTIMIZER_KEYS,
 }
-INTEGER_SETTINGS = ("intervals", "degree", "torque_samples")
+INTEGER_SETTINGS = ("intervals", "degree", "torque_samples", "tool_samples")
 PAYLOAD_KEYS = ("mass", "center_of_mass", "inertia")
 SEGMENT_KEYS = ("type", "start", "end", "via", "center", "axis", "angle", "angle_deg",
                 "orientation", "rpy", "rpy_deg", "end_orientation", "end_rpy", "end_rpy_deg")

@@ -191,6 +191,10 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
         lines.append(_line("jmax", _limit(task.jmax), "[rad/s^3]"))
     lines.append(_line("max_joint_step", task.max_joint_step, "[rad] between waypoints"))
     lines += torque_lines(task)
+    if task.tool_speed_max is not None:
+        lines.append(_line("tool_speed_max", task.tool_speed_max, "[m/s] tool (flange) speed"))
+        if task.tool_samples != 16:
+            lines.append(_line("tool_samples", task.tool_samples, "per interval"))
     lines += ["", "[objective]",
               _line("a", task.a, "fitness = a T + b J"),
               _line("b", task.b),

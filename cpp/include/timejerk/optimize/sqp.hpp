@@ -15,6 +15,7 @@
 #pragma once
 
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/objective/tool_speed_constraint.hpp"
 #include "timejerk/objective/torque_constraint.hpp"
 
 #include <Eigen/Core>
@@ -106,12 +107,15 @@ void validate(const SqpOptions& options);
 /// Minimises objective.fitness from `start` (N,) [s] (finite, > 0; clamped into the box).
 /// Deterministic: the same inputs give bit-identical results. Throws std::invalid_argument for
 /// bad arguments and timejerk::Error if the objective cannot be evaluated at the start.
+/// `tool_speed` (optional): a tool-speed limit, N more rows after the torque rows
+/// (tool_speed_constraint.hpp), accepted like them.
 /// `torque` (optional): joint torque limits, N more constraint rows (sampled, see
 /// torque_constraint.hpp); a point is then accepted only when its torque rows are <= 0 too, and
 /// its violation adds their excesses.
 SqpResult sqp_minimize(const TimeJerkObjective& objective,
                        const Eigen::Ref<const Eigen::VectorXd>& start,
                        const SqpOptions& options = {},
-                       const TorqueConstraint* torque = nullptr);
+                       const TorqueConstraint* torque = nullptr,
+                       const ToolSpeedConstraint* tool_speed = nullptr);
 
 }  // namespace timejerk

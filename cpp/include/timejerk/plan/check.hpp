@@ -47,6 +47,10 @@ struct TrajectoryCheck {
   /// tolerance and orientation_tolerance, when given.
   CartesianDeviation certified_deviation;
   bool within_tolerance = true;        ///< certified_deviation within the task's tolerances
+  /// With a robot: the certified peak tool (flange) speed and where it was attained
+  /// (tool_speed_bound; to 1e-3 relative with a tool_speed_max, else 1e-2); within_limits also
+  /// needs tool_speed.certified <= tool_speed_max.
+  ToolSpeedBound tool_speed;
   /// A joint-space task: the certified max distance [rad] in joint space of q(t) from the
   /// polyline of the user's waypoints (path_deviation.hpp); 0 for a Cartesian task.
   double max_joint_deviation = 0.0;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/objective/tool_speed_constraint.hpp"
 #include "timejerk/objective/torque_constraint.hpp"
 #include "timejerk/path/path.hpp"
 #include "timejerk/kinematics/robot.hpp"
@@ -75,6 +76,11 @@ struct TaskSettings {
   /// `intervals` is the user's (an override): a tolerance is then certified and reported, not
   /// used to choose N.
   bool intervals_fixed = false;
+  /// Optional tool (flange) speed limit [m/s] (beyond the paper): constraint rows of the
+  /// planners at tool_samples points per interval (tool_speed_constraint.hpp), certified over
+  /// continuous time by check(). Needs a robot.
+  std::optional<double> tool_speed_max;
+  int tool_samples = 16;  ///< samples per interval of the tool-speed rows, in [2, 1000]
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -163,6 +169,8 @@ class Task {
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
   const TorqueConstraint* torque() const { return torque_.get(); }
+  /// The tool-speed limit as planner constraints, or nullptr without settings().tool_speed_max.
+  const ToolSpeedConstraint* tool_speed() const { return tool_speed_.get(); }
   /// The torque limits used (n,) [N m] (empty without them).
   Eigen::VectorXd torque_max() const {
     return torque_ ? torque_->torque_max() : Eigen::VectorXd();
@@ -189,6 +197,7 @@ class Task {
   Eigen::VectorXd vmax_, amax_;
   std::optional<Eigen::VectorXd> jmax_;
   std::shared_ptr<const TorqueConstraint> torque_;
+  std::shared_ptr<const ToolSpeedConstraint> tool_speed_;
   std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;

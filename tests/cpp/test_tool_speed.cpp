@@ -1,0 +1,92 @@
+// The tool-speed rows (beyond the paper): their Jacobian against finite differences of the
+// whole constraint, and the certified peak tool speed against dense samples.
+#include "timejerk/kinematics/robot.hpp"
+#include "timejerk/objective/tool_speed_constraint.hpp"
+#include "timejerk/plan/cartesian_deviation.hpp"
+#include "timejerk/spline/spline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace timejerk {
+namespace {
+
+// A smooth joint path of a UR10, N intervals.
+Eigen::MatrixXd joint_path(int N) {
+  Eigen::MatrixXd W(N + 1, 6);
+  for (int i = 0; i <= N; ++i) {
+    const double s = static_cast<double>(i) / N;
+    for (int k = 0; k < 6; ++k) W(i, k) = 0.8 * std::sin(1.0 + k + 2.5 * s * (1 + 0.3 * k)) - 0.4 * k * s;
+  }
+  return W;
+}
+
+TEST(ToolSpeedConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
+  for (int degree : {5, 7}) {
+    const int N = 12;
+    const TimeJerkObjective objective(joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+                                      Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
+                                      degree);
+    const ToolSpeedConstraint tool(Robot::ur10(), 0.5, 9);
+    std::mt19937 rng(degree);
+    std::uniform_real_distribution<double> u(0.08, 0.2);
+    Eigen::VectorXd dt(N);
+    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    LimitConstraints c;
+    tool.evaluate(objective, dt, 0.0, c);  // every row with its gradient
+    ASSERT_EQ(c.with_gradient, N);
+    int compared = 0;
+    for (int i = 0; i < N; ++i) {
+      const double h = 1e-6 * dt[i];
+      Eigen::VectorXd a = dt, b = dt;
+      a[i] += h;
+      b[i] -= h;
+      LimitConstraints ca, cb;
+      tool.evaluate(objective, a, 0.0, ca);
+      tool.evaluate(objective, b, 0.0, cb);
+      const Eigen::VectorXd fd = (ca.value - cb.value) / (2 * h);
+      for (int j = 0; j < N; ++j) {
+        const double one_sided = (ca.value[j] - c.value[j]) / h, other = (c.value[j] - cb.value[j]) / h;
+        if (std::abs(one_sided - other) > 1e-4 * (1.0 + std::abs(fd[j]))) continue;
+        // the row's peak is polished to the local maximum: its motion with dt adds nothing
+        EXPECT_NEAR(c.jacobian(j, i), fd[j], 1e-4 * (1.0 + std::abs(fd[j])))
+            << "degree " << degree << " row " << j << " dt " << i;
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, N * N * 9 / 10);
+  }
+  EXPECT_THROW(ToolSpeedConstraint(Robot::ur10(), -1.0), std::invalid_argument);
+  EXPECT_THROW(ToolSpeedConstraint(Robot::ur10(), 0.1, 1), std::invalid_argument);
+}
+
+TEST(ToolSpeedBound, NeverBelowDenseSamplesAndTight) {
+  const Robot robot = Robot::ur10();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.1, 0.4);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int N = 6 + trial;
+    Eigen::VectorXd dt(N);
+    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    const JointSpline spline(joint_path(N), dt, trial % 2 ? 7 : 5);
+    const ToolSpeedBound bound = tool_speed_bound(robot, spline, 1e-3);
+    double dense = 0.0;
+    const int samples = 20000;
+    Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(samples, 0.0, spline.duration());
+    const Eigen::MatrixXd q = spline.evaluate(t, 0), qd = spline.evaluate(t, 1);
+    for (int k = 0; k < samples; ++k)
+      dense = std::max(dense, (robot.jacobian(q.row(k).transpose()).topRows(3) *
+                               qd.row(k).transpose()).norm());
+    EXPECT_GE(bound.certified, dense) << trial;
+    EXPECT_LE(bound.certified, dense * (1.0 + 1.1e-3)) << trial;
+    EXPECT_LE(bound.attained, dense * (1.0 + 1e-6)) << trial;
+  }
+}
+
+}  // namespace
+}  // namespace timejerk
