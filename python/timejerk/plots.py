@@ -236,6 +236,41 @@ def torque_figure(trajectory: _core.Trajectory, rate_hz: float = 1000.0) -> Figu
     return fig
 
 
+def tool_speed_figure(trajectories: Mapping[str, _core.Trajectory],
+                      rate_hz: float = 1000.0) -> Figure:
+    """The tool (flange) speed |J_v(q) q'| [m/s] along the path: against the distance travelled
+    [m] (the arc length, to the deviation), one line per trajectory (same robot), sampled at
+    `rate_hz`, with each task's tool_speed_max (dashed) and the certified peak (check()) in the
+    legend."""
+    _require_items("trajectories", trajectories)
+    fig = Figure(figsize=(9.0, 4.0), layout="constrained")
+    ax = fig.subplots()
+    limits = set()
+    for name, trajectory in trajectories.items():
+        task = trajectory.task
+        if task.robot is None:
+            raise ValueError(f"trajectories[{name!r}]: its task has no robot")
+        samples = trajectory.sample(rate_hz)
+        speed = np.array([np.linalg.norm(task.robot.jacobian(q)[:3] @ qd)
+                          for q, qd in zip(samples.q, samples.qd)])
+        travelled = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1])
+                                                     * np.diff(samples.t))])
+        peak = trajectory.check(rate_hz).tool_speed.certified
+        ax.plot(travelled, speed, linewidth=1.2, label=f"{name}: T {trajectory.duration:.3g} s, "
+                                                       f"peak <= {peak:.4g} m/s certified")
+        if task.tool_speed_max is not None:
+            limits.add(float(task.tool_speed_max))
+    for k, limit in enumerate(sorted(limits)):
+        ax.axhline(limit, label="tool_speed_max" if k == 0 else None, **LIMIT_STYLE)
+    ax.set_xlabel("distance along the path [m]")
+    ax.set_ylabel("tool speed [m/s]")
+    ax.set_ylim(bottom=0.0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.suptitle(f"Tool speed along the path (sampled at {rate_hz:g} Hz)")
+    return fig
+
+
 def path_figure(task: _core.Task, axis_every: int = 10, axis_length: float = 0.05,
                 show_base: bool = True) -> Figure:
     """3-D view of the task's Cartesian path (base frame, [m]) with its N + 1 waypoints at

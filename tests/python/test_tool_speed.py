@@ -69,11 +69,28 @@ def test_plan_prints_and_records_the_tool_speed(tmp_path, paper, capsys):
     task_file = tmp_path / "bead.toml"
     task_file.write_text(tj.dump_task(paper.replace(intervals=30)))
     code = main(["plan", str(task_file), "--tool-speed-max", "0.15", "--tolerance", "1e-3",
+                 "--tool-speed-figure",
                  "--out", str(tmp_path), "--export", "json", "--quiet"])
     out = capsys.readouterr().out
     assert code == 0, out
     assert "speed <= " in out and "limit 0.15 m/s" in out and "Cartesian deviation <=" in out
+    assert (tmp_path / "bead_tool_speed.png").stat().st_size > 1000
     record = json.loads((tmp_path / "bead.json").read_text())
     assert record["check"]["tool_speed_max"] == 0.15
     assert record["check"]["tool_speed_certified"] <= 0.15
     assert record["check"]["certified_position_deviation_mm"] <= record["check"]["tolerance_mm"]
+
+
+def test_tool_speed_figure_draws_the_samples_and_the_limit(limited, paper_uniform, tmp_path):
+    from timejerk import plots
+
+    fig = plots.tool_speed_figure({"limited": limited.trajectory,
+                                   "uniform": paper_uniform.trajectory}, rate_hz=200.0)
+    ax = fig.axes[0]
+    lines = ax.get_lines()
+    speed = lines[0].get_ydata()
+    assert 0.149 < max(speed) <= 0.15
+    assert abs(lines[0].get_xdata()[-1] - limited.trajectory.task.path.length) < 1e-3
+    assert any(np.allclose(line.get_ydata(), 0.15) for line in lines[2:])
+    plots.save(fig, tmp_path / "speed.png")
+    assert (tmp_path / "speed.png").stat().st_size > 1000

@@ -160,9 +160,23 @@ def plan(args: argparse.Namespace) -> int:
     if not checked.within_limits:
         return fail("plan", "the trajectory exceeds its limits (" +
                      "; ".join(violations(checked, task)) + "); nothing written")
+    stem = pathlib.Path(args.task).stem
+    if getattr(args, "tool_speed_figure", False):
+        from timejerk import plots
+        from timejerk.io.files import atomic_write_set
+
+        figure = pathlib.Path(args.out) / f"{stem}_tool_speed.png"
+        try:
+            check_folder(args.out, "--out")
+            figure.parent.mkdir(parents=True, exist_ok=True)
+            fig = plots.tool_speed_figure({result.method.name: result.trajectory})
+            with atomic_write_set([figure], binary=[figure]) as (png,):
+                fig.savefig(png, format="png", dpi=150)
+        except (ValueError, OSError) as error:
+            return fail("plan", f"--tool-speed-figure: {error}")
+        print(f"  wrote {figure} (tool speed along the path)")
     if not formats:
         return 0
-    stem = pathlib.Path(args.task).stem
     ran = dataclasses.replace(loaded, optimizer=settings)  # the JSON's task file reruns this plan
     try:
         report = export_all(result, args.out, stem, formats, rate_hz=args.rate,

@@ -98,6 +98,8 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--tool-speed-max", type=float, default=None,
                       help="tool (flange) speed limit [m/s], certified over continuous time "
                            "(overrides [limits] tool_speed_max)")
+    plan.add_argument("--tool-speed-figure", action="store_true",
+                      help="also write DIR/<task>_tool_speed.png (tool speed along the path)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
 
     par = sub.add_parser("pareto", help="the time-jerk Pareto front of a task file (beyond the "
