@@ -112,6 +112,9 @@ sanitize: venv
 REPRODUCE_ARGS ?=
 reproduce: build
 	$(VENV)/bin/timejerk reproduce --out results $(REPRODUCE_ARGS)
+	@echo "beyond the paper: a dispensing bead with a certified tool-speed limit and tolerance"
+	$(VENV)/bin/timejerk plan examples/tasks/ur5_dispensing.toml --out results/beyond \
+	  --export json --tool-speed-figure --quiet
 
 # The README's results: the 20-seed run, its figures and tables, committed under examples/results/.
 readme-results: build

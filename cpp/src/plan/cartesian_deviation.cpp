@@ -51,12 +51,13 @@ double bezier(const Eigen::VectorXd& b, double u, Eigen::VectorXd& work) {
 // One path segment as seen by the bound.
 struct Candidate {
   const Segment* segment;
-  double rate;  // slerp rate of its orientation [rad/m]
+  double rate;           // slerp rate of its orientation [rad/m]
+  Eigen::Vector3d axis;  // the slerp's rotation axis in the base frame (constant along it)
 };
 
 // The tool at one time: position, velocity, rotation.
 struct ToolState {
-  Eigen::Vector3d p, v;
+  Eigen::Vector3d p, v, omega;  // position, velocity, angular velocity
   Eigen::Quaterniond rotation;
 };
 
@@ -67,6 +68,8 @@ struct Against {
   bool in_range;             // the unclamped projection is inside the segment
   Eigen::VectorXd g, dg;     // distance vector and its time derivative (in range)
   double perp = 0.0;         // arc: distance from the axis |p_perp| [m]
+  double sigma_rate = 0.0;   // d sigma / dt of the unclamped projection [m/s]
+  bool smooth = false;       // the projection stays inside the segment over the piece
 };
 
 Against against(const Segment& segment, const ToolState& tool) {
@@ -80,6 +83,7 @@ Against against(const Segment& segment, const ToolState& tool) {
     out.distance = (w - out.sigma * u).norm();
     out.g = w - s * u;
     out.dg = tool.v - tool.v.dot(u) * u;
+    out.sigma_rate = tool.v.dot(u);
     return out;
   }
   const Arc& arc = std::get<Arc>(segment);
@@ -103,6 +107,8 @@ Against against(const Segment& segment, const ToolState& tool) {
   out.g = Eigen::Vector2d(z, out.perp - arc.radius());
   const Eigen::Vector3d vp = tool.v - n.dot(tool.v) * n;
   out.dg = Eigen::Vector2d(n.dot(tool.v), out.perp > 0.0 ? wp.dot(vp) / out.perp : 0.0);
+  out.sigma_rate =
+      out.perp > 0.0 ? arc.radius() * n.cross(wp).dot(vp) / (out.perp * out.perp) : 0.0;
   return out;
 }
 
@@ -137,7 +143,7 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
 
   // Per interval: Bernstein coefficients of q and q', and the hull bounds.
   std::vector<std::vector<Eigen::VectorXd>> position(N), velocity(N);
-  std::vector<double> speed_bound(N), accel_bound(N), omega_bound(N);
+  std::vector<double> speed_bound(N), accel_bound(N), omega_bound(N), spin_bound(N);
   std::vector<std::vector<Candidate>> candidates(N);
   for (int i = 0; i < N; ++i) {
     Eigen::VectorXd V(n), A(n);
@@ -148,22 +154,26 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
       V[j] = velocity[i][j].cwiseAbs().maxCoeff();
       A[j] = spline.bernstein(j, i, 2).cwiseAbs().maxCoeff();
     }
-    double speed = 0.0, accel = 0.0, omega = 0.0;
+    double speed = 0.0, accel = 0.0, omega = 0.0, spin = 0.0;
     for (int j = 0; j < n; ++j) {
       speed += C[j] * V[j];
       accel += C[j] * A[j];
-      if (revolute[j]) omega += V[j];
+      // |omega'| <= sum |q_j''| + sum_j |q_j'| sum_{k<j} |q_k'| (z_j turns with the joints before)
+      if (revolute[j]) spin += A[j] + V[j] * omega, omega += V[j];
       for (int k = 0; k < n; ++k) accel += C[std::max(j, k)] * V[j] * V[k];
     }
-    speed_bound[i] = speed, accel_bound[i] = accel, omega_bound[i] = omega;
+    speed_bound[i] = speed, accel_bound[i] = accel, omega_bound[i] = omega, spin_bound[i] = spin;
     // the segments over the arc lengths of this interval widened by one interval each side
     const double lo = s[std::max(i - 1, 0)], hi = s[std::min(i + 2, N)];
     for (std::size_t m = 0; m < segments.size(); ++m) {
       const double a = starts[m], b = a + length(segments[m]);
       if (b >= lo && a <= hi) {
-        const double turn = rotation_angle(start_orientation(segments[m]),
-                                           end_orientation(segments[m]));
-        candidates[i].push_back(Candidate{&segments[m], turn / length(segments[m])});
+        const Eigen::AngleAxisd turn(start_orientation(segments[m]).inverse() *
+                                     end_orientation(segments[m]));
+        const Eigen::Vector3d axis = start_orientation(segments[m]) * turn.axis();
+        const double angle = rotation_angle(start_orientation(segments[m]),
+                                            end_orientation(segments[m]));
+        candidates[i].push_back(Candidate{&segments[m], angle / length(segments[m]), axis});
       }
     }
   }
@@ -181,6 +191,7 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
     ToolState tool;
     tool.p = pose.topRightCorner<3, 1>();
     tool.v = J.topRows(3) * qd;
+    tool.omega = J.bottomRows(3) * qd;
     tool.rotation = Eigen::Quaterniond(Eigen::Matrix3d(pose.topLeftCorner<3, 3>()));
     return tool;
   };
@@ -206,6 +217,7 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
         const double perp_min = a.perp - r * vmax;
         const double phi = a.sigma / arc->radius(), spread = perp_min > 0 ? r * vmax / perp_min : 1e300;
         if (a.in_range && perp_min > 0.0 && phi - spread >= 0.0 && phi + spread <= arc->angle()) {
+          seen.back().smooth = true;
           const double curvature = amax + vmax * vmax / perp_min;
           b = std::min(b, std::max((a.g - r * a.dg).norm(), (a.g + r * a.dg).norm()) +
                               0.5 * curvature * r * r);
@@ -213,6 +225,7 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
       } else {
         const Line& line = std::get<Line>(*c.segment);
         if (a.in_range && a.sigma - r * vmax >= 0.0 && a.sigma + r * vmax <= line.length())
+          seen.back().smooth = true,
           b = std::min(b, std::max((a.g - r * a.dg).norm(), (a.g + r * a.dg).norm()) +
                               0.5 * amax * r * r);
       }
@@ -239,7 +252,21 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
                                     : std::numeric_limits<double>::infinity();
       }
       const double rate = omega_bound[i] + (c.rate > 0.0 ? c.rate * sigma_rate : 0.0);
-      bound_o = std::max(bound_o, angle + r * rate);
+      double b = angle + r * rate;
+      if (a.smooth) {
+        // The error rotation E = O(sigma)^T R turns at omega_E = omega - sigma' rate axis (the
+        // slerp's axis is fixed in space), |omega_E'| <= |omega'| + rate |sigma''|: so
+        // angle(E(t)) <= angle(E(c)) + r |omega_E(c)| + (spin + rate |sigma''|) r^2 / 2.
+        double sigma_accel = amax;  // a line: sigma'' = u . p''
+        if (const Arc* arc = std::get_if<Arc>(c.segment)) {
+          const double perp_min = a.perp - r * vmax;
+          sigma_accel = arc->radius() * (amax / perp_min + 2.0 * vmax * vmax / (perp_min * perp_min));
+        }
+        const Eigen::Vector3d omega_e = tool.omega - a.sigma_rate * c.rate * c.axis;
+        b = std::min(b, angle + r * omega_e.norm() +
+                            0.5 * (spin_bound[i] + c.rate * sigma_accel) * r * r);
+      }
+      bound_o = std::max(bound_o, b);
       if (a.distance == attained_p || first) attained_o = angle;  // at the closest candidate
       first = false;
     }
@@ -267,7 +294,7 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
     auto [piece, b] = pending.back();
     pending.pop_back();
     if (b.first <= target_p() && b.second <= target_o()) continue;
-    if (piece.depth >= options.max_depth) {
+    if (piece.depth >= options.max_depth || out.evaluations >= options.max_evaluations) {
       loose_p = std::max(loose_p, b.first), loose_o = std::max(loose_o, b.second);
       continue;
     }
@@ -285,7 +312,8 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
 }
 
 ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
-                                double relative_tolerance, int max_depth) {
+                                double relative_tolerance, int max_depth,
+                                int max_evaluations) {
   require_positive(relative_tolerance, "relative_tolerance");
   const int N = spline.intervals(), n = spline.dof();
   if (n != robot.dof())
@@ -336,7 +364,7 @@ ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
     const Open piece = open.back();
     open.pop_back();
     if (piece.bound <= out.attained * (1.0 + relative_tolerance)) continue;
-    if (piece.depth >= max_depth) {
+    if (piece.depth >= max_depth || out.evaluations >= max_evaluations) {
       loose = std::max(loose, piece.bound);
       continue;
     }

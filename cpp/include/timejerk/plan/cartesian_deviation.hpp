@@ -16,9 +16,13 @@
 //   radius r about c: |g(t)| <= max(|g(c) - r g'(c)|, |g(c) + r g'(c)|) + |g''|max r^2 / 2.
 //   Elsewhere (a projection that may leave the segment) the distance to the clamped segment is
 //   1-Lipschitz in p: d(c) + r |p'|max.
-// - The orientation: the angle between FK's rotation and the path's (slerped) orientation at the
-//   closest point of the segment; it is Lipschitz with constant |omega|max + w_seg |sigma'|max
-//   (w_seg the segment's slerp rate [rad/m], sigma the arc length of the closest point).
+// - The orientation: the angle of the error rotation E = O(sigma)^T R between FK's rotation and
+//   the path's (slerped) orientation at the closest point sigma of the segment. E turns at
+//   omega_E = omega - sigma' w_seg b (w_seg the slerp rate [rad/m], b its axis, fixed in space),
+//   and |omega_E'| <= |omega'| + w_seg |sigma''| with |omega'| <= sum A_j + sum_j V_j sum_{k<j} V_k:
+//   angle(E(t)) <= angle(E(c)) + r |omega_E(c)| + (|omega'|max + w_seg |sigma''|max) r^2 / 2.
+//   Where the projection may leave the segment: the Lipschitz bound, constant
+//   |omega|max + w_seg |sigma'|max.
 // Sub-intervals whose bound exceeds the largest attained value by more than `relative_tolerance`
 // are halved until none does: the result is never below the true maximum and at most that
 // fraction above the largest value found at an evaluated point.
@@ -39,6 +43,9 @@ struct DeviationOptions {
   double orientation_floor = 1e-9;  ///< deviations below this are not refined [rad]
   bool orientation = true;          ///< also certify the orientation deviation
   int max_depth = 30;               ///< halvings of one interval at most
+  /// forward-kinematics evaluations at most: beyond them the open sub-intervals keep their
+  /// (still certified, looser) bounds, so that the cost stays bounded on any trajectory
+  int max_evaluations = 400000;
 };
 
 /// What cartesian_deviation() found.
@@ -69,8 +76,11 @@ struct ToolSpeedBound {
 /// r about c, |v(t)| <= |v(c)| + r |p''|max (|p''|max as in the file comment, from the
 /// interval's Bernstein hulls), halved until every bound is within `relative_tolerance` of the
 /// largest speed found (then never below the true peak, at most that fraction above it).
+/// At most `max_evaluations` Jacobians: beyond them the open sub-intervals keep their (still
+/// certified, looser) bounds.
 ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
-                                double relative_tolerance = 1e-3, int max_depth = 40);
+                                double relative_tolerance = 1e-3, int max_depth = 40,
+                                int max_evaluations = 400000);
 
 /// The certified deviation of `spline` (the task's waypoints at some dt) from the path of
 /// `task` (a Cartesian task). ArgumentError for a joint-space task or a spline of other
