@@ -29,6 +29,7 @@ constexpr double kTorqueFraction = 0.9;
 struct Problem {
   const TimeJerkObjective* objective = nullptr;
   const TorqueConstraint* torque = nullptr;  // optional: N more rows after the objective's
+  const ToolSpeedConstraint* tool_speed = nullptr;  // optional: N more rows after those
   const SqpOptions* options = nullptr;
   LimitConstraintOptions constraint_options;
   double reference = 1.0, scale = 1.0;
@@ -38,7 +39,7 @@ struct Problem {
   bool cached = false;
   Eigen::VectorXd dt;
   Evaluation e;
-  LimitConstraints c, torque_rows;
+  LimitConstraints c, torque_rows, tool_rows;
 
   SqpResult* result = nullptr;
   double best = std::numeric_limits<double>::infinity();
@@ -58,6 +59,10 @@ struct Problem {
     for (int i = 0; i < N; ++i) dt[i] = reference * std::exp(x[i]);
     objective->limit_constraints(dt, constraint_options, e, c);
     if (torque) append_torque();
+    if (tool_speed) {
+      tool_speed->evaluate(*objective, dt, constraint_options.fraction, tool_rows);
+      append(tool_rows);
+    }
     cached = true;
     ++result->evaluations;
     // Acceptance by the certified bounds: the best feasible point, else the least violation.
@@ -75,13 +80,18 @@ struct Problem {
   void append_torque() {
     torque->evaluate(*objective, dt, std::max(constraint_options.fraction, kTorqueFraction),
                      torque_rows);
-    const Eigen::Index rows = c.value.size(), extra = torque_rows.value.size();
+    append(torque_rows);
+  }
+
+  // Rows of a constraint beyond the objective's: they join the acceptance and the violation.
+  void append(const LimitConstraints& more) {
+    const Eigen::Index rows = c.value.size(), extra = more.value.size();
     c.value.conservativeResize(rows + extra);
-    c.value.tail(extra) = torque_rows.value;
+    c.value.tail(extra) = more.value;
     c.jacobian.conservativeResize(rows + extra, N);
-    c.jacobian.bottomRows(extra) = torque_rows.jacobian;
-    c.with_gradient += torque_rows.with_gradient;
-    const double excess = torque_rows.value.cwiseMax(0.0).sum();
+    c.jacobian.bottomRows(extra) = more.jacobian;
+    c.with_gradient += more.with_gradient;
+    const double excess = more.value.cwiseMax(0.0).sum();
     e.violation += excess;
     e.feasible = e.feasible && excess == 0.0;
   }
@@ -180,28 +190,32 @@ void validate(const SqpOptions& o) {
 
 SqpResult sqp_minimize(const TimeJerkObjective& objective,
                        const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
-                       const TorqueConstraint* torque) {
+                       const TorqueConstraint* torque, const ToolSpeedConstraint* tool_speed) {
   validate(options);
   const int N = objective.dimension();
   require_size(start, N, "start");
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
   if (algorithm == SqpAlgorithm::automatic)
-    algorithm = N > kLagrangianIntervals ? SqpAlgorithm::lagrangian
-                : objective.b() > 0.0    ? SqpAlgorithm::auglag_lbfgs
-                                         : SqpAlgorithm::slsqp;
+    algorithm = N > kLagrangianIntervals && !tool_speed ? SqpAlgorithm::lagrangian
+                : objective.b() > 0.0                    ? SqpAlgorithm::auglag_lbfgs
+                                                         : SqpAlgorithm::slsqp;
   if (torque && torque->dynamics().dof() != objective.dof())
     argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
                    objective.dof());
-  if (algorithm == SqpAlgorithm::lagrangian)
+  if (algorithm == SqpAlgorithm::lagrangian) {
+    // The lagrangian engine penalises the objective's limit rows and the torque rows; the
+    // tool-speed rows are constraints of the NLopt engines only.
+    if (tool_speed)
+      argument_error("algorithm", "", "lagrangian does not take a tool-speed limit; use "
+                     "automatic, auglag_lbfgs or slsqp");
     return lagrangian_minimize(objective, start, options, torque);
+  }
   SqpResult result;
   Problem P;
   P.objective = &objective;
   P.torque = torque;
-  if (torque && torque->dynamics().dof() != objective.dof())
-    argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
-                   objective.dof());
+  P.tool_speed = tool_speed;
   P.options = &options;
   P.constraint_options.fraction = options.gradient_fraction;
   P.constraint_options.per_joint = options.per_joint;
@@ -228,7 +242,8 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   opt.set_lower_bounds(std::vector<double>(N, lo));
   opt.set_upper_bounds(std::vector<double>(N, hi));
   opt.set_min_objective(objective_callback, &P);
-  const int rows = objective.constraint_count(options.per_joint) + (torque ? N : 0);
+  const int rows =
+      objective.constraint_count(options.per_joint) + (torque ? N : 0) + (tool_speed ? N : 0);
   opt.add_inequality_mconstraint(constraint_callback, &P, std::vector<double>(rows, 0.0));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);

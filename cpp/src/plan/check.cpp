@@ -95,12 +95,24 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
       }
     if (out.torque_bound.maxCoeff() > 1.0) out.within_limits = false;
   }
+  if (task.has_robot()) {
+    const ToolSpeedConstraint* limit = task.tool_speed();
+    out.tool_speed = tool_speed_bound(task.robot(), trajectory.spline(), limit ? 1e-3 : 1e-2);
+    if (limit && out.tool_speed.certified > limit->tool_speed_max()) out.within_limits = false;
+  }
   if (!task.has_path()) {  // a joint-space task: its polyline in joint space
     out.max_joint_deviation =
         path_deviation(trajectory.spline(), task.waypoint_indices()).max_deviation;
     return out;
   }
 
+  out.certified_deviation = cartesian_deviation(task, trajectory.spline());
+  const TaskSettings& settings = task.settings();
+  out.within_tolerance =
+      (!settings.tolerance || out.certified_deviation.position <= *settings.tolerance) &&
+      (!settings.orientation_tolerance ||
+       out.certified_deviation.orientation <= *settings.orientation_tolerance);
+  out.within_limits = out.within_limits && out.within_tolerance;
   const Eigen::VectorXd times = trajectory.times();
   const Eigen::VectorXd& s = task.arc_lengths();
   const int N = static_cast<int>(times.size()) - 1;

@@ -3,7 +3,12 @@
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <optional>
+#include <vector>
 #include <limits>
 
 namespace timejerk {
@@ -33,19 +38,26 @@ namespace {
 // (timejerk::Error: dt ratios beyond ~1e7, far outside any sane box) ranks last instead of
 // ending the run.
 SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* torque,
-                   const Eigen::VectorXd& uniform, const PlanOptions& options,
-                   const IterationCallback& callback) {
+                   const ToolSpeedConstraint* tool_speed, const Eigen::VectorXd& uniform,
+                   const PlanOptions& options, const IterationCallback& callback) {
   SwarmOptions swarm = options.swarm;
   swarm.method = options.method == Method::hpso_sqp ? Method::hpso : options.method;
   const ParticleSwarm optimizer(swarm);
   return optimizer.minimize(
-      [&objective, torque](const Eigen::Ref<const Eigen::VectorXd>& dt) {
+      [&objective, torque, tool_speed](const Eigen::Ref<const Eigen::VectorXd>& dt) {
         try {
           const Evaluation e = objective.evaluate(dt);
-          if (!torque) return PointValue(e.fitness, e.violation);
-          LimitConstraints rows;  // the torque excesses join the violation
-          torque->evaluate(objective, dt, 1.0, rows);
-          return PointValue(e.fitness, e.violation + rows.value.cwiseMax(0.0).sum());
+          double violation = e.violation;
+          LimitConstraints rows;  // the torque and tool-speed excesses join the violation
+          if (torque) {
+            torque->evaluate(objective, dt, 1.0, rows);
+            violation += rows.value.cwiseMax(0.0).sum();
+          }
+          if (tool_speed) {
+            tool_speed->evaluate(objective, dt, 1.0, rows);
+            violation += rows.value.cwiseMax(0.0).sum();
+          }
+          return PointValue(e.fitness, violation);
         } catch (const Error&) {
           return PointValue(std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::infinity());
@@ -54,10 +66,9 @@ SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* t
       options.box_lo * uniform, options.box_hi * uniform, uniform, callback);
 }
 
-}  // namespace
 
-Result optimize(const Task& task, const PlanOptions& options, const IterationCallback& callback) {
-  validate(options);
+Result optimize_at(const Task& task, const PlanOptions& options,
+                   const IterationCallback& callback) {
   const auto start = std::chrono::steady_clock::now();
   const TimeJerkObjective objective = task.objective();
   const Eigen::VectorXd uniform = task.uniform_dt();
@@ -69,7 +80,7 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
     run.evaluations = options.method == Method::uniform ? 1 : 0;
     run.seed = options.swarm.seed;
   } else {
-    run = search(objective, task.torque(), uniform, options, callback);
+    run = search(objective, task.torque(), task.tool_speed(), uniform, options, callback);
   }
   if (is_sqp_method(options.method) && run.status != SwarmStatus::cancelled) {
     SqpOptions sqp_options = options.sqp;
@@ -79,7 +90,7 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
     sqp_options.reference_interval = uniform.maxCoeff();
     const Eigen::VectorXd& from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
-    sqp = sqp_minimize(objective, from, sqp_options, task.torque());
+    sqp = sqp_minimize(objective, from, sqp_options, task.torque(), task.tool_speed());
     run.x = sqp.dt;
     run.evaluations += sqp.evaluations;
     for (const SqpIteration& it : sqp.history) run.history.push_back(it.best_fitness);
@@ -96,13 +107,117 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
     result.evaluation.violation += excess;
     result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
   }
+  if (task.tool_speed()) {  // likewise the sampled tool-speed rows
+    LimitConstraints rows;
+    task.tool_speed()->evaluate(objective, run.x, 1.0, rows);
+    const double excess = rows.value.cwiseMax(0.0).sum();
+    result.evaluation.violation += excess;
+    result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
+  }
   run.fitness = result.evaluation.fitness;  // the search saw the same (uniform: no search)
   run.violation = result.evaluation.violation;
   run.feasible = result.evaluation.feasible;
   result.swarm = std::move(run);
+  if (task.has_path() && (task.settings().tolerance || task.settings().orientation_tolerance)) {
+    DeviationOptions deviation;
+    deviation.orientation = task.settings().orientation_tolerance.has_value();
+    result.deviation = cartesian_deviation(task, result.trajectory.spline(), deviation);
+  }
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+// The certified deviation of `result` in tolerances (> 1: outside them).
+double tolerance_ratio(const TaskSettings& s, const CartesianDeviation& d) {
+  double ratio = 0.0;
+  if (s.tolerance) ratio = std::max(ratio, d.position / *s.tolerance);
+  if (s.orientation_tolerance) ratio = std::max(ratio, d.orientation / *s.orientation_tolerance);
+  return ratio;
+}
+
+// The smallest N within the task's tolerances (see optimize()).
+Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
+                             const IterationCallback& callback) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.start.size() > 0)
+    argument_error("start", "", "cannot be given when a tolerance chooses N (its size is N)");
+  int lo = 0, hi = kMaxIntervals + 1;  // largest N known outside, smallest known within
+  std::optional<Result> best;
+  std::vector<std::array<double, 3>> rows;
+  std::vector<std::pair<int, double>> seen;  // (N, ratio)
+  int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
+  for (int plan = 0; plan < 16; ++plan) {
+    TaskSettings s = task.settings();
+    s.intervals = N;
+    Result r = optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
+                           options, callback);
+    const double ratio = tolerance_ratio(task.settings(), r.deviation);
+    rows.push_back({static_cast<double>(N), r.deviation.position, r.deviation.orientation});
+    seen.emplace_back(N, ratio);
+    if (ratio <= 1.0) {
+      hi = N;
+      best.emplace(std::move(r));
+    } else {
+      lo = N;
+    }
+    if (hi <= lo + 1 || (hi <= kMaxIntervals && hi - lo <= 0.02 * hi)) break;
+    if (lo >= kMaxIntervals) break;
+    // deviation ~ N^-e: e from the last two plans (2 for a first guess), aim just within
+    double e = 2.0;
+    if (seen.size() >= 2) {
+      const auto& [n1, r1] = seen[seen.size() - 2];
+      const auto& [n2, r2] = seen.back();
+      if (n1 != n2 && r1 > 0.0 && r2 > 0.0)
+        e = std::clamp(std::log(r1 / r2) / std::log(static_cast<double>(n2) / n1), 1.0, 4.0);
+    }
+    const double aim = ratio > 0.0 ? N * std::pow(ratio / 0.97, 1.0 / e) : 0.5 * N;
+    int next = static_cast<int>(std::ceil(aim));
+    const int top = std::min(hi, kMaxIntervals + 1);
+    if (next <= lo || next >= top) next = top > kMaxIntervals ? std::min(2 * lo, kMaxIntervals)
+                                                             : (lo + top) / 2;
+    if (next <= lo || next >= hi) next = (lo + hi) / 2;
+    N = std::clamp(next, 1, kMaxIntervals);
+  }
+  // The certified deviation of an optimised dt is not monotone in N (each N has its own
+  // optimum, within ~15 % of a smooth trend): probe below the bracket, smallest first.
+  if (best)
+    for (double fraction : {0.82, 0.86, 0.9, 0.94, 0.97}) {
+      const int probe = static_cast<int>(std::floor(fraction * hi));
+      if (probe < 1 || probe >= hi ||
+          std::any_of(seen.begin(), seen.end(), [&](const auto& p) { return p.first == probe; }))
+        continue;
+      TaskSettings s = task.settings();
+      s.intervals = probe;
+      Result r = optimize_at(task.with_settings(s), options, callback);
+      const double ratio = tolerance_ratio(task.settings(), r.deviation);
+      rows.push_back({static_cast<double>(probe), r.deviation.position, r.deviation.orientation});
+      seen.emplace_back(probe, ratio);
+      if (ratio <= 1.0) {
+        hi = probe;
+        best.emplace(std::move(r));
+        break;
+      }
+    }
+  if (!best)
+    throw Error(concat("the tolerance cannot be met with up to ", lo, " intervals (certified ",
+                       "deviation ", rows.back()[1], " m, ", rows.back()[2], " rad)"));
+  Result out = std::move(*best);
+  out.interval_search.resize(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (int c = 0; c < 3; ++c) out.interval_search(static_cast<Eigen::Index>(k), c) = rows[k][c];
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+Result optimize(const Task& task, const PlanOptions& options, const IterationCallback& callback) {
+  validate(options);
+  const TaskSettings& s = task.settings();
+  if (task.has_path() && (s.tolerance || s.orientation_tolerance) && !s.intervals_fixed)
+    return optimize_to_tolerance(task, options, callback);
+  return optimize_at(task, options, callback);
 }
 
 }  // namespace timejerk

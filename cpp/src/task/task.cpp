@@ -310,7 +310,24 @@ void Task::broadcast_limits() {
     torque_ = std::make_shared<const TorqueConstraint>(Dynamics(*robot_, settings_.dynamics),
                                                        limit, settings_.torque_samples);
   }
+  tool_speed_.reset();
+  if (settings_.tool_speed_max) {
+    if (!robot_)
+      argument_error("tool_speed_max", "", "needs a robot (its kinematics); this joint-space "
+                     "task has none");
+    tool_speed_ = std::make_shared<const ToolSpeedConstraint>(*robot_, *settings_.tool_speed_max,
+                                                              settings_.tool_samples);
+  }
   check_position_settings();
+  for (const auto& [value, name] : {std::pair(settings_.tolerance, "tolerance"),
+                                    std::pair(settings_.orientation_tolerance,
+                                              "orientation_tolerance")}) {
+    if (!value) continue;
+    if (!path_)
+      argument_error(name, "", "needs a Cartesian path; this joint-space task has none");
+    if (!(std::isfinite(*value) && *value > 0.0))
+      argument_error(name, "", "must be finite and > 0, got ", *value);
+  }
 }
 
 void Task::check_position_settings() const {

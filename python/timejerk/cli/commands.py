@@ -95,6 +95,13 @@ def plan(args: argparse.Namespace) -> int:
     if isinstance(loaded, str):
         return fail("plan", loaded)
     task = loaded.task
+    for flag, key in (("tolerance", "tolerance"), ("tool_speed_max", "tool_speed_max")):
+        if getattr(args, flag, None) is not None:  # a tolerance picks N unless the file fixes it
+            try:
+                task = task.replace(**{key: getattr(args, flag)})
+            except ValueError as error:
+                return fail("plan", f"--{flag.replace('_', '-')}: {error}")
+            loaded = dataclasses.replace(loaded, task=task)
     try:  # the export settings, before the optimiser runs
         check_rate(getattr(args, "check_rate", 1000.0), "--check-rate")
         if "csv" in formats:
@@ -111,6 +118,7 @@ def plan(args: argparse.Namespace) -> int:
         result = optimize(task, progress=not args.quiet, **settings)
     except ValueError as error:
         return fail("plan", f"optimizer: {error}")
+    task = result.trajectory.task  # a tolerance may have chosen another N
     uniform = task.objective.evaluate(task.uniform_dt)
     ev = result.evaluation
     particles = plan_options(**settings).swarm.particles
@@ -140,6 +148,11 @@ def plan(args: argparse.Namespace) -> int:
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))
     rows.append(("executed", certify_controller(result).summary() + " (waypoints as "
                                "joint_trajectory_controller knots)"))
+    rows.append(("path", _deviation_text(result, checked, task)))
+    speed = checked.tool_speed
+    limit = "" if task.tool_speed_max is None else f" (limit {task.tool_speed_max:g} m/s)"
+    rows.append(("tool", f"speed <= {speed.certified:.4g} m/s certified{limit}, attained "
+                               f"{speed.attained:.4g} m/s at t = {speed.time:.4g} s"))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")
@@ -147,9 +160,23 @@ def plan(args: argparse.Namespace) -> int:
     if not checked.within_limits:
         return fail("plan", "the trajectory exceeds its limits (" +
                      "; ".join(violations(checked, task)) + "); nothing written")
+    stem = pathlib.Path(args.task).stem
+    if getattr(args, "tool_speed_figure", False):
+        from timejerk import plots
+        from timejerk.io.files import atomic_write_set
+
+        figure = pathlib.Path(args.out) / f"{stem}_tool_speed.png"
+        try:
+            check_folder(args.out, "--out")
+            figure.parent.mkdir(parents=True, exist_ok=True)
+            fig = plots.tool_speed_figure({result.method.name: result.trajectory})
+            with atomic_write_set([figure], binary=[figure]) as (png,):
+                fig.savefig(png, format="png", dpi=150)
+        except (ValueError, OSError) as error:
+            return fail("plan", f"--tool-speed-figure: {error}")
+        print(f"  wrote {figure} (tool speed along the path)")
     if not formats:
         return 0
-    stem = pathlib.Path(args.task).stem
     ran = dataclasses.replace(loaded, optimizer=settings)  # the JSON's task file reruns this plan
     try:
         report = export_all(result, args.out, stem, formats, rate_hz=args.rate,
@@ -165,6 +192,21 @@ def plan(args: argparse.Namespace) -> int:
                   "bag": f"rosbag2, mcap, {count} knots"}[fmt]
         print(f"  wrote {file} ({detail})")
     return 0
+
+
+def _deviation_text(result: _core.Result, checked: _core.TrajectoryCheck,
+                    task: _core.Task) -> str:
+    """The certified Cartesian deviation line (and how a tolerance chose N)."""
+    d = checked.certified_deviation
+    text = (f"Cartesian deviation <= {1e3 * d.position:.4g} mm, orientation <= "
+            f"{math.degrees(d.orientation):.3g} deg over continuous time")
+    if task.tolerance is not None:
+        text += f" (tolerance {1e3 * task.tolerance:.4g} mm"
+        if result.interval_search.size:
+            tried = ", ".join(str(int(n)) for n in result.interval_search[:, 0])
+            text += f"; N = {task.intervals} chosen, tried {tried}"
+        text += ")"
+    return text
 
 
 def _change(value: float, reference: float) -> str:

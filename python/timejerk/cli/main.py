@@ -92,6 +92,14 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--check-rate", type=float, default=1000.0,
                       help="sample rate of the check beside the certified maxima [Hz] (default "
                            "1000; lower it for very long trajectories)")
+    plan.add_argument("--tolerance", type=float, default=None,
+                      help="certified Cartesian deviation [m]: picks the smallest N that meets it "
+                           "(unless the task file sets [timing] intervals)")
+    plan.add_argument("--tool-speed-max", type=float, default=None,
+                      help="tool (flange) speed limit [m/s], certified over continuous time "
+                           "(overrides [limits] tool_speed_max)")
+    plan.add_argument("--tool-speed-figure", action="store_true",
+                      help="also write DIR/<task>_tool_speed.png (tool speed along the path)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")
 
     par = sub.add_parser("pareto", help="the time-jerk Pareto front of a task file (beyond the "
