@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "timejerk/spline/spline_system.hpp"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -85,6 +87,15 @@ inline std::vector<unsigned char> to_flags(const py::handle& obj, const std::str
 /// A (rows, cols) matrix (-1: any), finite unless `allow_nonfinite`.
 Eigen::MatrixXd to_matrix(const py::handle& obj, const std::string& name, Eigen::Index rows = -1,
                           Eigen::Index cols = -1, bool allow_nonfinite = false);
+
+/// A SplineBoundary from two (3, n) matrices (velocity, acceleration, jerk rows) or None (rest).
+inline SplineBoundary to_boundary(const py::handle& start, const py::handle& end,
+                                  Eigen::Index dof) {
+  SplineBoundary b;
+  if (!start.is_none()) b.start = to_matrix(start, "start_state", 3, dof);
+  if (!end.is_none()) b.end = to_matrix(end, "end_state", 3, dof);
+  return b;
+}
 
 /// A scalar or per-joint vector, broadcast to `size` entries (scalars repeat).
 Eigen::VectorXd to_broadcast(const py::handle& obj, const std::string& name, Eigen::Index size);

@@ -143,18 +143,23 @@ accelerations zero, and its jerk jumps at every knot). Maxima are certified over
 time (Bernstein convex hulls with branch and bound), not sampled.
 )doc")
       .def(py::init([](const ArrayLike& waypoints, const ArrayLike& dt, const IntLike& degree_obj,
-                       const py::object& rest) {
+                       const py::object& rest, const py::object& start_state,
+                       const py::object& end_state) {
              const int degree = to_int(degree_obj, "degree");
              const Eigen::MatrixXd Q = to_matrix(waypoints, "waypoints");
              const Eigen::VectorXd h = to_vector(dt, "dt", -1, true);
              std::vector<unsigned char> flags = to_flags(rest, "rest", Q.rows());
+             SplineBoundary boundary = to_boundary(start_state, end_state, Q.cols());
              py::gil_scoped_release release;
-             return JointSpline(Q, h, degree, std::move(flags));
+             return JointSpline(Q, h, degree, std::move(flags), std::move(boundary));
            }),
            py::arg("waypoints"), py::arg("dt"), py::arg("degree") = 7,
-           py::arg("rest") = py::none(),
+           py::arg("rest") = py::none(), py::kw_only(), py::arg("start_state") = py::none(),
+           py::arg("end_state") = py::none(),
            "waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; "
-           "rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero).")
+           "rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); "
+           "start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration "
+           "[rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0).")
       .def_property_readonly("rest", [](const JointSpline& s) {
              Eigen::Array<bool, Eigen::Dynamic, 1> out(s.intervals() + 1);
              for (Eigen::Index i = 0; i < out.size(); ++i)

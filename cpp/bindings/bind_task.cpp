@@ -17,6 +17,18 @@
 namespace timejerk::bindings {
 namespace {
 
+constexpr const char* kEndStates[6] = {"start_velocity", "start_acceleration", "start_jerk",
+                                       "end_velocity",   "end_acceleration",   "end_jerk"};
+
+// The TaskSettings end-state vector called `name`, or nullptr.
+Eigen::VectorXd* end_state_field(TaskSettings& s, const std::string& name) {
+  Eigen::VectorXd* fields[6] = {&s.start_velocity, &s.start_acceleration, &s.start_jerk,
+                                &s.end_velocity,   &s.end_acceleration,   &s.end_jerk};
+  for (int i = 0; i < 6; ++i)
+    if (name == kEndStates[i]) return fields[i];
+  return nullptr;
+}
+
 // Sets the TaskSettings field `name` from a Python value (ValueError naming it when malformed).
 void set_setting(TaskSettings& s, const std::string& name, const py::handle& value) {
   auto number = [&](double& field) { field = to_double(value, name); };
@@ -59,6 +71,8 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.dynamics.coulomb = value.is_none() ? Eigen::VectorXd() : to_vector(value, "coulomb");
   } else if (name == "torque_samples") {
     s.torque_samples = to_int(value, name);
+  } else if (Eigen::VectorXd* state = end_state_field(s, name)) {
+    *state = value.is_none() ? Eigen::VectorXd() : to_vector(value, name);
   } else {
     argument_message(name, "unknown Task setting '", name, "'");
   }
@@ -186,6 +200,11 @@ amax [rad/s^2], jmax [rad/s^3] (None: no jerk limit): one number or one per join
 fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad];
 position_limits: None or (n, 2) lower, upper [rad] beside the robot's (the tighter applies, to
 the waypoints and to Trajectory.check; +-inf: none).
+
+Moving ends (beyond the paper, which starts and ends at rest): start_velocity [rad/s],
+start_acceleration [rad/s^2], start_jerk [rad/s^3] and likewise end_*: (n,) joint values or
+None for zero. Degree 7 takes all three, degree 5 velocity and acceleration, degree 3 velocity
+only (ValueError for a nonzero quantity the degree cannot fix).
 )doc")
                .c_str())
       .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
@@ -225,6 +244,10 @@ bools, True where the trajectory stops (derivatives 1..m zero at that row; the e
 rest), None for the ends only; waypoint_indices: the rows that are the user's waypoints,
 strictly increasing from 0 to M-1 (None: every row). Either requires rows without consecutive
 duplicates (ValueError).
+
+Moving ends: start_velocity, start_acceleration, start_jerk, end_velocity, end_acceleration,
+end_jerk as for Task (n,) each, None for zero. With any of them, duration=None scans the
+uniform scale for the shortest feasible one (the closed form holds at rest only).
 )doc")
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
@@ -291,6 +314,19 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly("jerk_fraction",
                              [](const Task& t) { return t.settings().jerk_fraction; },
                              "S-curve jerk phase / acceleration phase [-].")
+      .def_property_readonly("start_state", [](const Task& t) {
+             const RowMatrixXd& b = t.boundary().start;
+             return b.size() ? Eigen::MatrixXd(b) : Eigen::MatrixXd::Zero(3, t.dof());
+           }, "(3, n) the joint state at the start: velocity [rad/s], acceleration [rad/s^2], "
+              "jerk [rad/s^3] (zero at rest; the start_velocity, start_acceleration and "
+              "start_jerk settings).")
+      .def_property_readonly("end_state", [](const Task& t) {
+             const RowMatrixXd& b = t.boundary().end;
+             return b.size() ? Eigen::MatrixXd(b) : Eigen::MatrixXd::Zero(3, t.dof());
+           }, "(3, n) the joint state at the end, rows as start_state (the end_velocity, "
+              "end_acceleration and end_jerk settings).")
+      .def_property_readonly("moving", [](const Task& t) { return !t.boundary().rest(); },
+                             "True when a start or end state is not rest.")
       .def_property_readonly("vmax", &Task::vmax, "(n,) joint velocity limits [rad/s].")
       .def_property_readonly("amax", &Task::amax, "(n,) joint acceleration limits [rad/s^2].")
       .def_property_readonly("jmax", [](const Task& t) { return optional_vector(t.jmax()); },

@@ -626,9 +626,9 @@ class JointSpline:
     accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
     time (Bernstein convex hulls with branch and bound), not sampled.
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero).
+        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0).
         """
     def __repr__(self) -> str:
         ...
@@ -823,9 +823,9 @@ class TimeJerkObjective:
     maxima certified over continuous time; feasible iff every certified maximum is within its limit.
     violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 iff feasible).
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero).
+        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0).
         """
     def __repr__(self) -> str:
         ...
@@ -1550,6 +1550,10 @@ class Task:
         rest), None for the ends only; waypoint_indices: the rows that are the user's waypoints,
         strictly increasing from 0 to M-1 (None: every row). Either requires rows without consecutive
         duplicates (ValueError).
+        
+        Moving ends: start_velocity, start_acceleration, start_jerk, end_velocity, end_acceleration,
+        end_jerk as for Task (n,) each, None for zero. With any of them, duration=None scans the
+        uniform scale for the shortest feasible one (the closed form holds at rest only).
         """
     @staticmethod
     def paper() -> Task:
@@ -1580,6 +1584,11 @@ class Task:
         fitness weights (fitness = a T + b J); degree: 3, 5 or 7; max_joint_step [rad];
         position_limits: None or (n, 2) lower, upper [rad] beside the robot's (the tighter applies, to
         the waypoints and to Trajectory.check; +-inf: none).
+        
+        Moving ends (beyond the paper, which starts and ends at rest): start_velocity [rad/s],
+        start_acceleration [rad/s^2], start_jerk [rad/s^3] and likewise end_*: (n,) joint values or
+        None for zero. Degree 7 takes all three, degree 5 velocity and acceleration, degree 3 velocity
+        only (ValueError for a nonzero quantity the degree cannot fix).
         """
     def __repr__(self) -> str:
         ...
@@ -1636,6 +1645,11 @@ class Task:
         T_uniform, the duration of the S-curve time scale [s].
         """
     @property
+    def end_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (3, n) the joint state at the end, rows as start_state (the end_velocity, end_acceleration and end_jerk settings).
+        """
+    @property
     def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         (3,) gravity in the base frame [m/s^2] of the torque limits.
@@ -1671,6 +1685,11 @@ class Task:
         Largest joint change between neighbouring waypoints [rad].
         """
     @property
+    def moving(self) -> bool:
+        """
+        True when a start or end state is not rest.
+        """
+    @property
     def objective(self) -> TimeJerkObjective:
         """
         The TimeJerkObjective of these waypoints, limits, weights, degree.
@@ -1699,6 +1718,11 @@ class Task:
     def robot(self) -> typing.Any:
         """
         The robot (None for a joint-space task without one).
+        """
+    @property
+    def start_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (3, n) the joint state at the start: velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] (zero at rest; the start_velocity, start_acceleration and start_jerk settings).
         """
     @property
     def time_scale(self) -> typing.Any:

@@ -23,6 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from timejerk import _core, limits
+from timejerk.endstate import check_end_states, require_within
 from timejerk.errors import PositionLimitError, leaves, shown
 from timejerk.limits import check_weights
 from timejerk.io.joint_limits import JointLimits
@@ -96,12 +97,15 @@ def _ordered(path: JointPath, robot: _core.Robot | None) -> tuple[np.ndarray, li
 
 
 TORQUE_KEYS = ("torque_max", "payload", "gravity", "viscous", "coulomb", "torque_samples")
+# The Task settings of the moving ends: (n,) joint values each, None for zero.
+END_STATE_KEYS = ("start_velocity", "start_acceleration", "start_jerk", "end_velocity",
+                  "end_acceleration", "end_jerk")
 
 
 def torque_settings(**given: Any) -> dict[str, Any]:
-    """The Task settings of the torque limits among `given` (None values dropped); TypeError for
-    an unknown keyword."""
-    unknown = sorted(set(given) - set(TORQUE_KEYS))
+    """The Task settings of the torque limits and the end states (END_STATE_KEYS) among
+    `given` (None values dropped); TypeError for an unknown keyword."""
+    unknown = sorted(set(given) - set(TORQUE_KEYS) - set(END_STATE_KEYS))
     if unknown:
         raise TypeError(f"unexpected keyword argument '{unknown[0]}'")
     return {key: value for key, value in given.items() if value is not None}
@@ -166,8 +170,10 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
                                           rest=lay.rest, waypoint_indices=lay.waypoint_indices,
                                           **settings)
+        check_end_states(task)
         return JointTask(task, resolved.file, False)
     task = _core.Task.from_joint_path(positions, robot, names, duration, times, **settings)
+    check_end_states(task)
     return JointTask(task, resolved.file, times is not None)
 
 
@@ -251,6 +257,8 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            topic: str | None = None, torque_max: Any = None, payload: Any = None,
            gravity: Any = None, viscous: Any = None, coulomb: Any = None,
            path_tolerance: float = DEFAULT_PATH_TOLERANCE, knots: str = "auto",
+           start_velocity: Any = None, start_acceleration: Any = None, start_jerk: Any = None,
+           end_velocity: Any = None, end_acceleration: Any = None, end_jerk: Any = None,
            **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
@@ -287,11 +295,21 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     and stays on the polyline (up to 1e-9 rad of rounding). The path's own times are not used.
     "waypoints": one spline interval per waypoint pair (the behaviour before the planner chose
     knots; path_tolerance is not used), for reproducing.
+
+    Moving ends (beyond the paper's rest to rest): start_velocity [rad/s], start_acceleration
+    [rad/s^2], start_jerk [rad/s^3] and the same for the end: (n,) joint values in the order of
+    the task's joints, None for zero (degree 5 takes no jerk, degree 3 only velocities). A
+    start or end state beyond a limit, or one from which the planner finds no trajectory
+    within the limits, raises timejerk.BoundaryStateError naming the joint, the quantity and
+    the excess (timejerk.moving).
     """
     check_knots(knots)
     path_tolerance = check_path_tolerance(path_tolerance)
     torque = dict(torque_max=torque_max, payload=payload, gravity=gravity, viscous=viscous,
-                  coulomb=coulomb)
+                  coulomb=coulomb, start_velocity=start_velocity,
+                  start_acceleration=start_acceleration, start_jerk=start_jerk,
+                  end_velocity=end_velocity, end_acceleration=end_acceleration,
+                  end_jerk=end_jerk)
     cap = MAX_WAYPOINTS if _is_uniform(method) else MAX_PLANNED_WAYPOINTS
     if knots == "auto":
         return _retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,
@@ -307,7 +325,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
                                use_times=use_times, topic=topic, max_waypoints=cap, **torque)
-    result = plan_task(task, method, optimizer)
+    result = require_within(plan_task(task, method, optimizer))
     check_position_limits(result)
     return result
 
@@ -369,5 +387,6 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
     else:
         found.append(plan())
     jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
+    require_within(best)
     check_position_limits(best)
     return best

@@ -88,17 +88,20 @@ def test_the_import_graph_has_no_cycle():
 # retiming, plots and the paper, the command line, and the re-exports of the package.
 LAYERS = [
     ["timejerk.errors", "timejerk.rotations", "timejerk.testing"],
+    ["timejerk.endstate"],
     ["timejerk.io", "timejerk.io.files", "timejerk.io.yaml_document"],
     ["timejerk.io.reading", "timejerk.io.values"],
     ["timejerk.io.joint_csv"],
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
      "timejerk.certify.check", "timejerk.certify.controller"],
     ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto",
-     "timejerk.knots"],
+     "timejerk.knots", "timejerk.certify.replacement"],
     # joint_path reads rosbag2 / ROS YAML through io.ros's message readers
-    ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer"],
+    ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer",
+     "timejerk.io.replacement"],
     ["timejerk.taskfile.reader"],
     ["timejerk.taskfile", "timejerk.retime"],
+    ["timejerk.splice"],
     ["timejerk.io.export"],  # every format at once, and the JSON's task file
     ["timejerk.plots", "timejerk.paper.tables"],
     ["timejerk.paper.reproduce"],

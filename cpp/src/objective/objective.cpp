@@ -16,8 +16,13 @@ namespace timejerk {
 TimeJerkObjective::TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd vmax,
                                      Eigen::VectorXd amax, std::optional<Eigen::VectorXd> jmax,
                                      double a, double b, int degree,
-                                     std::vector<unsigned char> rest)
-    : waypoints_(std::move(waypoints)), a_(a), b_(b), degree_(degree), rest_(std::move(rest)) {
+                                     std::vector<unsigned char> rest, SplineBoundary boundary)
+    : waypoints_(std::move(waypoints)),
+      a_(a),
+      b_(b),
+      degree_(degree),
+      rest_(std::move(rest)),
+      boundary_(std::move(boundary)) {
   require_spline_degree(degree);
   require_waypoints(waypoints_);
   const Eigen::Index n = waypoints_.cols();
@@ -39,6 +44,8 @@ TimeJerkObjective::TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd 
   if (!rest_.empty() && rest_.size() != static_cast<std::size_t>(waypoints_.rows()))
     argument_message("rest", "rest must have ", waypoints_.rows(), " entries (one per waypoint), got ",
                      rest_.size());
+  require_boundary(boundary_, degree, static_cast<int>(n));
+  if (boundary_.rest()) boundary_ = SplineBoundary{};
   SplineSystem::increments(waypoints_, increments_);
 }
 
@@ -60,7 +67,7 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
                                       Evaluation& out) const {
   const int N = dimension(), n = dof();
   ObjectiveWorkspace& ws = objective_workspace(degree_);
-  ws.system.assemble(dt, rest_);
+  ws.system.assemble(dt, rest_, boundary_);
   ws.system.solve(increments_, ws.derivatives);
   // No coefficient is stored: the scan gives the jerk integrals and the hull bounds, and the
   // maxima recompute only the segments they refine.

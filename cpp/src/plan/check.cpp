@@ -52,9 +52,13 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   out.sampled_max_jerk = samples.qddd.cwiseAbs().colwise().maxCoeff().transpose();
   out.certified = task.objective().evaluate(trajectory.dt());
   out.within_limits = out.certified.feasible;
-  // Outside [0, T] the robot is at rest: the spline's end accelerations are steps from 0.
-  const Eigen::MatrixXd ends = trajectory.spline().evaluate(
+  // Outside [0, T] the robot is in its end states (at rest unless given): the spline's end
+  // accelerations are steps from theirs (zero but for rounding at degrees 5 and 7).
+  Eigen::MatrixXd ends = trajectory.spline().evaluate(
       Eigen::Vector2d(0.0, trajectory.duration()), 2);
+  const SplineBoundary& boundary = task.boundary();
+  if (boundary.start.size() != 0) ends.row(0) -= boundary.start.row(1);
+  if (boundary.end.size() != 0) ends.row(1) -= boundary.end.row(1);
   out.end_acceleration_step = ends.cwiseAbs().colwise().maxCoeff().transpose();
   if (task.jmax() &&
       (out.end_acceleration_step.array() > kEndStepTolerance * task.amax().array()).any())

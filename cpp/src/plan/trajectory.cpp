@@ -9,7 +9,8 @@ namespace timejerk {
 
 Trajectory::Trajectory(const Task& task, const Eigen::Ref<const Eigen::VectorXd>& dt)
     : task_(std::make_shared<const Task>(task)),
-      spline_(task.waypoints(), dt, task.settings().degree, task.rest()) {}
+      spline_(task.waypoints(), dt, task.settings().degree, task.rest(),
+              task.boundary()) {}
 
 TrajectorySamples Trajectory::sample(double rate) const {
   require_positive(rate, "rate");

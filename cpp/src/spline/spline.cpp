@@ -11,10 +11,12 @@
 namespace timejerk {
 JointSpline::JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
                          const Eigen::Ref<const Eigen::VectorXd>& dt, int degree,
-                         std::vector<unsigned char> rest)
-    : degree_(degree), rest_(std::move(rest)) {
+                         std::vector<unsigned char> rest, SplineBoundary boundary)
+    : degree_(degree), rest_(std::move(rest)), boundary_(std::move(boundary)) {
   require_spline_degree(degree);
   require_waypoints(waypoints);
+  require_boundary(boundary_, degree, static_cast<int>(waypoints.cols()));
+  if (boundary_.rest()) boundary_ = SplineBoundary{};
   require_intervals(dt, waypoints.rows() - 1);
   waypoints_ = waypoints;
   dt_ = dt;
@@ -24,7 +26,7 @@ JointSpline::JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
   for (int j = 0; j < N; ++j) times_[j + 1] = times_[j] + dt_[j];
 
   system_ = SplineSystem(degree);
-  system_.assemble(dt_, rest_);
+  system_.assemble(dt_, rest_, boundary_);
   SplineSystem::increments(waypoints_, increments_);
   system_.solve(increments_, derivatives_);
   coefficients_.assign(pieces_size(N, dof()), 0.0);

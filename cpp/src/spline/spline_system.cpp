@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace timejerk {
 namespace {
@@ -72,6 +73,34 @@ void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index
     if (!(dt[j] >= kMinIntervalLength && dt[j] <= kMaxIntervalLength))
       argument_error("dt", concat("[", j, "]"), "must be in [", kMinIntervalLength, ", ",
                      kMaxIntervalLength, "] s, got ", dt[j]);
+}
+
+bool SplineBoundary::rest() const {
+  return (start.size() == 0 || start.isZero(0.0)) && (end.size() == 0 || end.isZero(0.0));
+}
+
+void require_boundary(const SplineBoundary& boundary, int degree, int dof) {
+  require_spline_degree(degree);
+  static const char* const kQuantity[3] = {"velocity", "acceleration", "jerk"};
+  const int m = (degree - 1) / 2;
+  for (int e = 0; e < 2; ++e) {
+    const RowMatrixXd& b = e == 0 ? boundary.start : boundary.end;
+    const std::string side = e == 0 ? "start_" : "end_";
+    if (b.size() == 0) continue;
+    if (b.rows() != 3 || b.cols() != dof)
+      argument_error(side + "state", "", "must be (3, ", dof, ") (velocity, acceleration, "
+                     "jerk per joint), got (", b.rows(), ", ", b.cols(), ")");
+    for (int r = 0; r < 3; ++r)
+      for (int p = 0; p < dof; ++p) {
+        const std::string name = side + kQuantity[r];
+        if (!std::isfinite(b(r, p)))
+          argument_error(name, concat("[", p, "]"), "must be finite, got ", b(r, p));
+        if (r >= m && b(r, p) != 0.0)
+          argument_error(name, concat("[", p, "]"), "must be 0 for degree ", degree,
+                         " (its spline fixes derivatives 1..", m, " at the ends only), got ",
+                         b(r, p));
+      }
+  }
 }
 
 const HermiteBasis& HermiteBasis::get(int degree) {
@@ -172,6 +201,7 @@ void SplineSystem::assemble_matrix(const Eigen::Ref<const Eigen::VectorXd>& dt) 
 
 void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt) {
   rest_.clear();
+  boundary_ = SplineBoundary{};
   assemble_matrix(dt);
   matrix_.factor();
 }
@@ -182,6 +212,7 @@ void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
     argument_message("rest", "rest must have ", dt.size() + 1, " entries (one per knot), got ",
                      rest.size());
   assemble_matrix(dt);
+  boundary_ = SplineBoundary{};
   rest_.assign(rest.begin(), rest.end());
   const int m = basis_->order, N = intervals();
   for (int i = 1; i < N && !rest_.empty(); ++i) {
@@ -194,6 +225,45 @@ void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
     if (i + 1 < N) std::fill(matrix_.upper(i - 1), matrix_.upper(i - 1) + m * m, 0.0);
   }
   matrix_.factor();
+}
+
+void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
+                            const std::vector<unsigned char>& rest,
+                            const SplineBoundary& boundary) {
+  assemble(dt, rest);
+  if (!boundary.rest()) boundary_ = boundary;
+}
+
+void SplineSystem::boundary_rhs(RowMatrixXd& derivatives) const {
+  const int m = basis_->order, N = intervals(), P = 2 * m + 2;
+  const Eigen::Index n = derivatives.cols();
+  const Eigen::MatrixXd& E = basis_->energy;
+  // Cross term of segment j between its left data r (knot j) and right data s (knot j+1):
+  // E(1+r, m+2+s) h_j^-(2m-1-r-s), the entry of the upper block (assemble_blocks).
+  auto coupling = [&](int j, int r, int s) {
+    return E(1 + r, m + 2 + s) * powers_[static_cast<std::size_t>(j) * P + 2 * m - 1 - r - s];
+  };
+  for (int e = 0; e < 2; ++e) {
+    const RowMatrixXd& b = e == 0 ? boundary_.start : boundary_.end;
+    if (b.size() == 0) continue;
+    const int knot = e == 0 ? 0 : N;
+    for (int r = 0; r < m; ++r)
+      for (Eigen::Index p = 0; p < n; ++p) derivatives(knot * m + r, p) = b(r, p);
+    if (N < 2) continue;  // no interior knot
+    if (e == 0) {  // knot 1's rows s gain -sum_r coupling(0, r, s) b_r
+      for (int s = 0; s < m; ++s)
+        for (int r = 0; r < m; ++r) {
+          const double w = coupling(0, r, s);
+          for (Eigen::Index p = 0; p < n; ++p) derivatives(m + s, p) -= w * b(r, p);
+        }
+    } else {  // knot N-1's rows r gain -sum_s coupling(N-1, r, s) b_s
+      for (int r = 0; r < m; ++r)
+        for (int s = 0; s < m; ++s) {
+          const double w = coupling(N - 1, r, s);
+          for (Eigen::Index p = 0; p < n; ++p) derivatives((N - 1) * m + r, p) -= w * b(s, p);
+        }
+    }
+  }
 }
 
 void SplineSystem::zero_rest_rows(double* x, int columns) const {
@@ -232,6 +302,15 @@ Eigen::Index SplineSystem::rhs(const RowMatrixXd& increments, RowMatrixXd& deriv
 void SplineSystem::solve(const RowMatrixXd& increments, RowMatrixXd& derivatives) const {
   const int m = order();
   const Eigen::Index n = rhs(increments, derivatives);
+  if (boundary_.start.size() != 0 || boundary_.end.size() != 0) {
+    if (boundary_.start.size() != 0 && boundary_.start.cols() != n)
+      argument_error("increments", "", "must have ", boundary_.start.cols(),
+                     " columns (the boundary's joints), got ", n);
+    if (boundary_.end.size() != 0 && boundary_.end.cols() != n)
+      argument_error("increments", "", "must have ", boundary_.end.cols(),
+                     " columns (the boundary's joints), got ", n);
+    boundary_rhs(derivatives);
+  }
   zero_rest_rows(derivatives.data(), static_cast<int>(n));
   matrix_.solve(derivatives.data() + static_cast<std::size_t>(m) * n, static_cast<int>(n));
 }

@@ -234,6 +234,10 @@ void Task::check_joint_path() const {
 void Task::shortest_uniform_duration() {
   const TimeJerkObjective unit(waypoints_, vmax_, amax_, jmax_, settings_.a, settings_.b,
                                settings_.degree, rest_);
+  if (!boundary_.rest()) {
+    moving_uniform_duration(unit.evaluate(shape_));
+    return;
+  }
   const Evaluation e = unit.evaluate(shape_);
   double c = 0.0;
   for (int j = 0; j < dof(); ++j) {
@@ -277,8 +281,35 @@ Eigen::MatrixX2d Task::position_limits() const {
   return out;
 }
 
+namespace {
+
+// The (3, n) end state from its three (n,) vectors (empty: zero), or an empty matrix at rest.
+RowMatrixXd end_state(const Eigen::VectorXd& v, const Eigen::VectorXd& a, const Eigen::VectorXd& j,
+                      Eigen::Index n, const std::string& side) {
+  if (v.size() == 0 && a.size() == 0 && j.size() == 0) return {};
+  RowMatrixXd state = RowMatrixXd::Zero(3, n);
+  const Eigen::VectorXd* rows[3] = {&v, &a, &j};
+  static const char* const kQuantity[3] = {"velocity", "acceleration", "jerk"};
+  for (int r = 0; r < 3; ++r) {
+    if (rows[r]->size() == 0) continue;
+    const std::string name = side + kQuantity[r];
+    require_size(*rows[r], n, name.c_str());
+    require_finite(*rows[r], name.c_str());
+    state.row(r) = rows[r]->transpose();
+  }
+  if (state.isZero(0.0)) return {};
+  return state;
+}
+
+}  // namespace
+
 void Task::broadcast_limits() {
   const Eigen::Index n = dof();
+  boundary_.start = end_state(settings_.start_velocity, settings_.start_acceleration,
+                              settings_.start_jerk, n, "start_");
+  boundary_.end = end_state(settings_.end_velocity, settings_.end_acceleration,
+                            settings_.end_jerk, n, "end_");
+  require_boundary(boundary_, settings_.degree, static_cast<int>(n));
   vmax_ = broadcast(settings_.vmax, n, "vmax");
   amax_ = broadcast(settings_.amax, n, "amax");
   require_positive(vmax_, "vmax");
@@ -372,7 +403,50 @@ Eigen::VectorXd Task::times() const {
 
 TimeJerkObjective Task::objective() const {
   return TimeJerkObjective(waypoints_, vmax_, amax_, jmax_, settings_.a, settings_.b,
-                           settings_.degree, rest_);
+                           settings_.degree, rest_, boundary_);
+}
+
+// With moving ends the scaling does not hold (the end states do not scale with c), and the
+// feasible scales need not be an interval: a long duration forces a fast start to brake hard.
+// A geometric scan around the rest-to-rest scale finds the shortest feasible one, refined by
+// bisection against the infeasible scan point below it; without any, the least violating.
+void Task::moving_uniform_duration(const Evaluation& rest_unit) {
+  const TimeJerkObjective moving = objective();
+  double c0 = 0.0;
+  for (int j = 0; j < dof(); ++j) {
+    c0 = std::max(c0, rest_unit.max_velocity[j] / vmax_[j]);
+    c0 = std::max(c0, std::sqrt(rest_unit.max_acceleration[j] / amax_[j]));
+    if (jmax_) c0 = std::max(c0, std::cbrt(rest_unit.max_jerk[j] / (*jmax_)[j]));
+  }
+  if (!(c0 > 0.0)) c0 = 1.0;
+  auto at = [&](double c) {
+    return moving.evaluate((c * shape_).cwiseMax(kMinIntervalLength));
+  };
+  double best = c0, least = std::numeric_limits<double>::infinity(), below = 0.0;
+  bool found = false;
+  for (int k = -40; k <= 24 && !found; ++k) {
+    const double c = c0 * std::pow(2.0, k / 4.0);
+    const Evaluation e = at(c);
+    if (e.feasible) {
+      best = c;
+      found = true;
+    } else {
+      below = c;
+      if (e.violation < least) {
+        least = e.violation;
+        best = c;
+      }
+    }
+  }
+  if (found && below > 0.0) {
+    double lo = below, hi = best;
+    for (int it = 0; it < 40 && hi - lo > 1e-9 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (at(mid).feasible ? hi : lo) = mid;
+    }
+    best = hi;
+  }
+  settings_.duration = best;
 }
 
 std::vector<int> Task::waypoint_indices() const {

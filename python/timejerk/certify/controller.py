@@ -147,7 +147,7 @@ def _hermite(h: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
     return np.asarray(out).reshape(P, n, 2 * m1)
 
 
-def _derivative(b: np.ndarray, h: np.ndarray) -> np.ndarray:
+def bernstein_derivative(b: np.ndarray, h: np.ndarray) -> np.ndarray:
     """Bernstein coefficients of d/dt of pieces b (..., d+1) of length h (...,) [s]."""
     d = b.shape[-1] - 1
     return d * np.diff(b, axis=-1) / np.asarray(h, dtype=float)[..., None]
@@ -163,7 +163,7 @@ def _elevate(b: np.ndarray, degree: int) -> np.ndarray:
     return b
 
 
-def _max_abs(b: np.ndarray, groups: np.ndarray | None = None, count: int | None = None
+def max_abs_pieces(b: np.ndarray, groups: np.ndarray | None = None, count: int | None = None
              ) -> np.ndarray:
     """The core's certified max |p| of pieces b (..., d+1): per group, or per piece (b's shape
     without its last axis) without groups."""
@@ -258,7 +258,7 @@ def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation) -> 
     diff = _elevate(ours, degree) - _elevate(executed, degree)
     n = spline.dof
     groups = (interval[:, None] * n + np.arange(n)).ravel()
-    upper = _max_abs(diff, groups, (len(tk) - 1) * n)
+    upper = max_abs_pieces(diff, groups, (len(tk) - 1) * n)
     return upper.reshape(len(tk) - 1, n)
 
 
@@ -276,19 +276,21 @@ def _state_in(knots: Knots, pieces: tuple[np.ndarray, np.ndarray], interval: np.
         out.append(np.asarray(_core.bernstein_value(np.ascontiguousarray(b.reshape(P * n, -1)),
                                                     s)).reshape(P, n) if b.shape[-1]
                    else np.zeros((P, n)))
-        b = _derivative(b, hh) if b.shape[-1] > 1 else np.zeros((P, n, 0))
+        b = bernstein_derivative(b, hh) if b.shape[-1] > 1 else np.zeros((P, n, 0))
     return out[0], out[1], out[2]
 
 
-def _jumps(c: np.ndarray) -> np.ndarray:
+def knot_jumps(c: np.ndarray, before: np.ndarray | None = None) -> np.ndarray:
     """(K+1, n) steps of a derivative with pieces c (K-1, n, k+1) at the start, at each interior
-    knot and at the end: the end coefficient left vs the start coefficient right, and the
-    controller holds still (0) before the first knot and after the last."""
-    start, end = np.abs(c[:1, :, 0]), np.abs(c[-1:, :, -1])
+    knot and at the end: the end coefficient left vs the start coefficient right; before the
+    first knot the derivative is `before` (n,) (the motion the trajectory starts from; None:
+    rest), and after the last one the controller holds still (0)."""
+    start = np.abs(c[:1, :, 0] - (0.0 if before is None else np.asarray(before)[None, :]))
+    end = np.abs(c[-1:, :, -1])
     return np.concatenate([start, np.abs(c[1:, :, 0] - c[:-1, :, -1]), end])
 
 
-def _where(steps: np.ndarray) -> str:
+def jump_place(steps: np.ndarray) -> str:
     """Where the largest of the (K+1,) steps of _jumps is."""
     k = int(np.argmax(steps))
     if k == 0:
@@ -399,11 +401,14 @@ def certify_controller(x: Any, knots: Knots | None = None,
     maxima: dict[str, np.ndarray] = {}
     b = pos
     for name in ("velocity", "acceleration", "jerk"):
-        b = _derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
-        maxima[name] = _max_abs(b)  # (K1, n): per knot interval
-    vel = _derivative(pos, h[:, None])
-    acc = _derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
-    velocity_jumps, acceleration_jumps = _jumps(vel), _jumps(acc)
+        b = bernstein_derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros((K1, n, 1))
+        maxima[name] = max_abs_pieces(b)  # (K1, n): per knot interval
+    vel = bernstein_derivative(pos, h[:, None])
+    acc = bernstein_derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
+    # a moving start enters from its start state (the motion before it), not from rest
+    start = None if trajectory is None else np.asarray(trajectory.task.start_state)
+    velocity_jumps = knot_jumps(vel, None if start is None else start[0])
+    acceleration_jumps = knot_jumps(acc, None if start is None else start[1])
     velocity_jump, acceleration_jump = velocity_jumps.max(axis=0), acceleration_jumps.max(axis=0)
     deviation = _deviation(spline, knots, mode)
     maxima["deviation"] = deviation
@@ -416,11 +421,11 @@ def certify_controller(x: Any, knots: Knots | None = None,
         found += exceeds(quantity, maxima[quantity].max(axis=0), lim)
     for j in np.flatnonzero(velocity_jump > 1e-9 * (1 + np.abs(knots.qd).max())):
         found.append(f"{names[j]} velocity jumps by {velocity_jump[j]:.3g} rad/s "
-                     f"{_where(velocity_jumps[:, j])} (unbounded acceleration)")
+                     f"{jump_place(velocity_jumps[:, j])} (unbounded acceleration)")
     if jmax is not None:
         for j in np.flatnonzero(acceleration_jump > 1e-9 * (1 + np.abs(knots.qdd).max())):
             found.append(f"{names[j]} acceleration jumps by {acceleration_jump[j]:.3g} rad/s^2 "
-                         f"{_where(acceleration_jumps[:, j])} (unbounded jerk > jmax)")
+                         f"{jump_place(acceleration_jumps[:, j])} (unbounded jerk > jmax)")
     peak_dev = deviation.max(axis=0)
     if max_deviation is not None:
         for j in np.flatnonzero(peak_dev > max_deviation):

@@ -13,6 +13,8 @@
 // so an undecided case can only come out infeasible (conservative).
 #pragma once
 
+#include "timejerk/spline/spline_system.hpp"
+
 #include <Eigen/Core>
 
 #include <functional>
@@ -94,11 +96,13 @@ class TimeJerkObjective {
   /// `waypoints` (N+1, n) [rad]; `vmax` [rad/s], `amax` [rad/s^2] and the optional `jmax`
   /// [rad/s^3]: (n,) or one entry broadcast, finite and > 0; weights `a` [1/s], `b` [s^3/rad]
   /// finite and >= 0; `degree` in {3, 5, 7}; `rest` (N+1,) rest-knot flags (nonzero: the
-  /// spline stops at that knot, see SplineSystem::assemble) or empty for none. Throws
-  /// std::invalid_argument naming the argument.
+  /// spline stops at that knot, see SplineSystem::assemble) or empty for none; `boundary`: the
+  /// joint states at both ends (SplineBoundary; empty: rest). Throws ArgumentError naming the
+  /// argument.
   TimeJerkObjective(Eigen::MatrixXd waypoints, Eigen::VectorXd vmax, Eigen::VectorXd amax,
                     std::optional<Eigen::VectorXd> jmax = std::nullopt, double a = 0.9,
-                    double b = 0.1, int degree = 7, std::vector<unsigned char> rest = {});
+                    double b = 0.1, int degree = 7, std::vector<unsigned char> rest = {},
+                    SplineBoundary boundary = {});
 
   /// N, the length of dt.
   int dimension() const { return static_cast<int>(waypoints_.rows()) - 1; }
@@ -152,6 +156,8 @@ class TimeJerkObjective {
   int degree() const { return degree_; }
   /// The rest-knot flags ((N+1,) or empty).
   const std::vector<unsigned char>& rest() const { return rest_; }
+  /// The end states (empty matrices: rest).
+  const SplineBoundary& boundary() const { return boundary_; }
 
  private:
   void evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& dt, Evaluation& out) const;
@@ -168,6 +174,7 @@ class TimeJerkObjective {
   double a_, b_;
   int degree_;
   std::vector<unsigned char> rest_;
+  SplineBoundary boundary_;
 };
 
 }  // namespace timejerk

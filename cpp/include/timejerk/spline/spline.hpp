@@ -24,10 +24,10 @@ class JointSpline {
   /// timejerk::Error when the spline cannot be computed in double precision (see
   /// TimeJerkObjective::evaluate).
   /// `rest` (N+1,) rest-knot flags (nonzero: derivatives 1..m are zero there, the spline stops
-  /// at that knot), or empty for none.
+  /// at that knot), or empty for none. `boundary`: the end states (SplineBoundary; empty: rest).
   JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
               const Eigen::Ref<const Eigen::VectorXd>& dt, int degree = 7,
-              std::vector<unsigned char> rest = {});
+              std::vector<unsigned char> rest = {}, SplineBoundary boundary = {});
 
   int degree() const { return degree_; }
   int dof() const { return static_cast<int>(waypoints_.cols()); }
@@ -40,6 +40,8 @@ class JointSpline {
   const Eigen::MatrixXd& waypoints() const { return waypoints_; }
   /// The rest-knot flags ((N+1,) or empty).
   const std::vector<unsigned char>& rest() const { return rest_; }
+  /// The end states (empty matrices: rest).
+  const SplineBoundary& boundary() const { return boundary_; }
 
   /// d^derivative q / dt^derivative at the times `t` (m,) [s] within [0, T]: (m, n) in rad/s^d.
   /// `derivative` in 0..k. At a knot the right-hand segment is used (the last segment at T).
@@ -67,6 +69,7 @@ class JointSpline {
 
   int degree_;
   std::vector<unsigned char> rest_;
+  SplineBoundary boundary_;
   Eigen::MatrixXd waypoints_;
   Eigen::VectorXd dt_, times_, jerk_integral_;
   SplineSystem system_;                // the factored system (kept for the maxima)

@@ -3,10 +3,13 @@
 //
 // Hermite formulation. Segment j covers [t_j, t_j + h], h = dt[j], s = (t - t_j) / h, and is the
 // degree-k polynomial fixed by q and its first m derivatives at both ends (so the spline is C^m
-// by construction). The unknowns are the derivatives 1..m at the N-1 interior knots; rest
-// boundary conditions put derivatives 1..m at t_0 and t_N to zero:
-//   k = 7: v = a = j = 0,  k = 5: v = a = 0,  k = 3: v = 0 (the end accelerations of a cubic are
-//   whatever the data give: k = 3 cannot make them zero, and the cubic spline is only C^2).
+// by construction). The unknowns are the derivatives 1..m at the N-1 interior knots; the
+// boundary conditions fix derivatives 1..m at t_0 and t_N, to zero (rest) or to a given
+// SplineBoundary (a moving start or end):
+//   k = 7: v, a, j given,  k = 5: v, a given,  k = 3: v given (the end accelerations of a cubic
+//   are whatever the data give: k = 3 cannot fix them, and the cubic spline is only C^2).
+// A given boundary enters only the right-hand side (its coupling to the first and last
+// interior knot), so the matrix, its factoring and the adjoint's matrix are those of rest.
 // The unknowns are fixed by minimising E = sum_j int (q^(m+1))^2 dt over them: its stationarity
 // conditions are exactly the continuity of the derivatives m+1..2m at the interior knots (by
 // integration by parts), so the minimiser is the C^(k-1) interpolating spline, and the Hessian
@@ -55,6 +58,21 @@ inline constexpr double kMinIntervalLength = 1e-30, kMaxIntervalLength = 1e30;
 /// else invalid_argument naming `dt`.
 void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index intervals);
 
+/// The derivatives 1..3 of every joint at the spline's two ends: `start` and `end` (3, n)
+/// row-major, rows velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3]; an empty matrix is
+/// rest (all zero). A spline of degree k = 2m+1 fixes rows 0..m-1; the rows beyond must be zero
+/// (require_boundary).
+struct SplineBoundary {
+  RowMatrixXd start, end;
+  /// True when both ends rest (empty or all zero).
+  bool rest() const;
+};
+
+/// Throws ArgumentError unless each of `boundary`'s matrices is empty or (3, dof), finite, with
+/// zero rows from m = (degree - 1) / 2 on (a cubic cannot fix an end acceleration, a quintic an
+/// end jerk); the message names start_/end_ and the quantity.
+void require_boundary(const SplineBoundary& boundary, int degree, int dof);
+
 /// Number of derivative orders (0..3) kept per segment by SplineSystem::pieces.
 inline constexpr int kPieceDerivatives = 4;
 
@@ -88,6 +106,15 @@ class SplineSystem {
   /// independent rest-to-rest splines. invalid_argument unless rest is empty or (N+1,).
   void assemble(const Eigen::Ref<const Eigen::VectorXd>& dt, const std::vector<unsigned char>& rest);
 
+  /// The same with the end derivatives of `boundary` (require_boundary holds; the caller
+  /// checks it once) instead of rest; solve() writes them to the end rows and moves their
+  /// coupling to the right-hand side.
+  void assemble(const Eigen::Ref<const Eigen::VectorXd>& dt, const std::vector<unsigned char>& rest,
+                const SplineBoundary& boundary);
+
+  /// The boundary of the last assemble() (empty matrices: rest).
+  const SplineBoundary& boundary() const { return boundary_; }
+
   /// The rest flags of the last assemble() ((N+1,) or empty).
   const std::vector<unsigned char>& rest() const { return rest_; }
 
@@ -100,7 +127,7 @@ class SplineSystem {
 
   /// Knot derivatives of the spline with waypoint `increments` (N, n): `derivatives` becomes
   /// ((N+1) m, n) row-major, row i*m + r-1 holding d^r q / dt^r at t_i [rad/s^r] for every joint;
-  /// the rows of t_0 and t_N are zero (rest). Requires assemble().
+  /// the rows of t_0 and t_N are the boundary's (zero at rest). Requires assemble().
   void solve(const RowMatrixXd& increments, RowMatrixXd& derivatives) const;
 
   /// Bernstein coefficients of every joint's position and first three derivatives written to
@@ -154,6 +181,10 @@ class SplineSystem {
   std::vector<double> powers_;   // (N, 2m+2): h_j^-e
   std::vector<double> weights_;  // (N, 2m): right-hand-side weights of y_{j+1} - y_j
   std::vector<unsigned char> rest_;  // (N+1,) rest-knot flags, or empty
+  SplineBoundary boundary_;          // empty matrices at rest
+  // Writes the boundary rows into `derivatives` and subtracts their coupling from the rows of
+  // knots 1 and N-1 (the energy's cross terms of segments 0 and N-1).
+  void boundary_rhs(RowMatrixXd& derivatives) const;
 
 };
 

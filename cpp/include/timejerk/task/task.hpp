@@ -65,6 +65,12 @@ struct TaskSettings {
   std::optional<Eigen::VectorXd> torque_max;
   DynamicsSettings dynamics;  ///< gravity, payload and friction of the torque limits
   int torque_samples = 16;    ///< samples per interval of the torque constraint, in [2, 1000]
+  /// The joint state at the start and at the end (beyond the paper, which starts and ends at
+  /// rest): (n,) each, or empty for zero. Velocities [rad/s] for every degree, accelerations
+  /// [rad/s^2] for degrees 5 and 7, jerks [rad/s^3] for degree 7 only (a lower degree cannot fix
+  /// them: ArgumentError when nonzero).
+  Eigen::VectorXd start_velocity, start_acceleration, start_jerk;
+  Eigen::VectorXd end_velocity, end_acceleration, end_jerk;
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -149,6 +155,8 @@ class Task {
   const std::vector<unsigned char>& rest() const { return rest_; }
   /// The knot indices of the user's waypoints (strictly increasing, first 0, last N).
   std::vector<int> waypoint_indices() const;
+  /// The end states of settings() as the spline takes them (empty matrices: rest).
+  const SplineBoundary& boundary() const { return boundary_; }
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
@@ -166,6 +174,7 @@ class Task {
   void check_position_settings() const;  // settings_.position_limits: (n, 2), lower < upper
   void merge_duplicates();          // joint-space: one waypoint per run of held ones
   void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
+  void moving_uniform_duration(const Evaluation& rest_unit);  // the same with moving ends
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
 
   std::optional<Robot> robot_;
@@ -182,6 +191,7 @@ class Task {
   std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;
+  SplineBoundary boundary_;           // settings_' end states, (3, n) each or empty
   std::vector<unsigned char> rest_;   // joint-space knot layout: rest flags (N+1,) or empty
   std::vector<int> waypoint_indices_;  // the user's waypoints among the knots, or empty: all
 };

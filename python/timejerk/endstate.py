@@ -1,0 +1,87 @@
+"""Moving start and end states: their checks against the limits and the state of a trajectory
+at a time.
+
+A Task's start_state and end_state ((3, n): velocity [rad/s], acceleration [rad/s^2], jerk
+[rad/s^3]) are the spline's boundary rows; the core plans and certifies with them. What is
+checked here is what the core cannot word: a state already beyond a limit (``check_end_states``,
+before planning) and a plan that found nothing within the limits from a moving state
+(``require_within``, after), both as ``BoundaryStateError`` naming the joint, the quantity and the
+excess.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from timejerk.errors import UNITS, BoundaryStateError, joint_label
+
+QUANTITIES = ("velocity", "acceleration", "jerk")
+LIMITS = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax"}
+# A state within this relative excess of its limit counts as on it: a state sampled from a
+# certified trajectory may touch its limit up to the certificate's own rounding.
+ON_LIMIT = 1e-9
+
+
+def limits_of(task: Any) -> list[np.ndarray | None]:
+    """(vmax, amax, jmax or None) of the task, (n,) each."""
+    return [np.asarray(task.vmax), np.asarray(task.amax),
+            None if task.jmax is None else np.asarray(task.jmax)]
+
+
+def _error(end: str, joint: int, quantity: str, value: float, limit: float, names,
+           why: str) -> BoundaryStateError:
+    unit = UNITS[quantity]
+    message = (f"{end} state: {joint_label(joint, names)} {quantity} {value:.6g} {unit} "
+               f"{why} {LIMITS[quantity]} {limit:.6g} by {abs(value) - limit:.3g} {unit}")
+    return BoundaryStateError(message, end, joint, quantity, float(value), float(limit))
+
+
+def check_end_states(task: Any) -> None:
+    """BoundaryStateError for the first start or end state value beyond its limit (the largest
+    relative excess of all)."""
+    worst = None
+    for end, state in (("start", task.start_state), ("end", task.end_state)):
+        for row, (quantity, limit) in enumerate(zip(QUANTITIES, limits_of(task))):
+            if limit is None:
+                continue
+            ratio = np.abs(state[row]) / limit
+            j = int(np.argmax(ratio))
+            if ratio[j] > 1 + ON_LIMIT and (worst is None or ratio[j] > worst[0]):
+                worst = (ratio[j], end, j, quantity, state[row][j], limit[j])
+    if worst is not None:
+        _, end, j, quantity, value, limit = worst
+        raise _error(end, j, quantity, value, limit, task.joint_names, "exceeds")
+
+
+def require_within(result: Any) -> Any:
+    """result, unless its task has a moving end and the plan is not within the limits: then
+    BoundaryStateError naming the joint and quantity of the largest certified excess (which
+    the moving state forced: the same path at rest can always be slowed down)."""
+    task = result.trajectory.task
+    if result.feasible or not task.moving:
+        return result
+    e = result.evaluation
+    worst = None
+    for quantity, peaks, limit in zip(QUANTITIES, (e.max_velocity, e.max_acceleration,
+                                                   e.max_jerk), limits_of(task)):
+        if limit is None:
+            continue
+        ratio = np.asarray(peaks) / limit
+        j = int(np.argmax(ratio))
+        if worst is None or ratio[j] > worst[0]:
+            worst = (ratio[j], j, quantity, peaks[j], limit[j])
+    _, j, quantity, value, limit = worst
+    end = "start" if np.any(task.start_state) else "end"
+    raise _error(end, j, quantity, value, limit, task.joint_names,
+                 "cannot be followed along the path: the best plan found reaches a peak "
+                 "above")
+
+
+def state_at(trajectory: Any, t: float) -> np.ndarray:
+    """(4, n) the state of `trajectory` (a Trajectory) at time t in [0, T]: position [rad],
+    velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3], from its spline (exact)."""
+    spline = trajectory.spline
+    times = np.array([float(t)])
+    return np.vstack([spline.evaluate(times, d)[0] for d in range(4)])

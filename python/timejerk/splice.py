@@ -1,0 +1,200 @@
+"""Replanning while moving: splice a new plan into a running trajectory, and chain plans that
+meet at speed.
+
+``splice(result, at=t, path=q_new)`` plans the new path from the running trajectory's exact
+state at t (position, velocity, acceleration and, at degree 7, jerk: the new spline's boundary
+rows), and returns the ``JoinedTrajectory``: the old trajectory on [0, t], then the new one.
+The junction is continuous in every derivative the new spline's start fixes (degree 7: q to
+q''', degree 5: q to q'', degree 3: q and q'). ``chain([a, b, ...])`` joins plans whose end and
+start states match.
+
+The joined trajectory is certified part by part: each part's certified maxima (its own spline,
+over its whole duration, so an upper bound over the piece used) against its task's limits.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from timejerk import _core
+from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
+from timejerk.planning import optimize
+from timejerk.retime import retime
+
+# [rad] how far a new path's first waypoint may be from the running position and still be
+# taken as that position (it is replaced by it); farther, the running position is prepended.
+SAME_POSITION = 1e-9
+# Relative mismatch of two chained states (per quantity, against its limit) taken as equal.
+CHAIN_TOLERANCE = 1e-9
+
+
+class Part(NamedTuple):
+    """A piece of a joined trajectory: `trajectory` on its own times [start, stop] [s], shown
+    from `offset` [s] on the joined time axis."""
+
+    trajectory: Any
+    start: float
+    stop: float
+    offset: float
+
+
+class Samples(NamedTuple):
+    """A joined trajectory sampled: t (m,) [s], q, qd, qdd, qddd (m, n)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    qddd: np.ndarray
+
+
+class JoinedTrajectory:
+    """Trajectories played one after the other (see the module). results: the plans joined
+    (for a splice, the running one and the new one)."""
+
+    def __init__(self, parts: Sequence[Part], results: Sequence[Any]):
+        self.parts = tuple(parts)
+        self.results = tuple(results)
+
+    @property
+    def duration(self) -> float:
+        """T [s] of the whole."""
+        last = self.parts[-1]
+        return last.offset + last.stop - last.start
+
+    @property
+    def junctions(self) -> np.ndarray:
+        """(len(parts) - 1,) the joined times where one part hands over to the next [s]."""
+        return np.array([p.offset for p in self.parts[1:]])
+
+    def evaluate(self, t: Any, derivative: int = 0) -> np.ndarray:
+        """d^derivative q / dt^derivative at the joined times t (m,) in [0, T]: (m, n). At a
+        junction the later part is used."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        if not np.all((t >= 0) & (t <= self.duration * (1 + 1e-15))):
+            raise ValueError(f"t must be in [0, T = {self.duration!r}]")
+        out = np.empty((t.size, self.parts[0].trajectory.task.dof))
+        which = np.searchsorted(self.junctions, t, side="right")
+        for i, part in enumerate(self.parts):
+            mask = which == i
+            if mask.any():
+                local = np.clip(t[mask] - part.offset + part.start, part.start, part.stop)
+                out[mask] = part.trajectory.spline.evaluate(local, derivative)
+        return out
+
+    def sample(self, rate: float) -> Samples:
+        """Samples at k / rate and at T [s] (rate > 0 [Hz])."""
+        if not rate > 0:
+            raise ValueError(f"rate must be > 0 [Hz], got {rate!r}")
+        t = np.arange(0.0, self.duration, 1.0 / rate)
+        t = np.append(t[t < self.duration - 1e-6 / rate], self.duration)
+        return Samples(t, *(self.evaluate(t, d) for d in range(4)))
+
+    def max_abs(self, derivative: int) -> np.ndarray:
+        """(n,) certified upper bounds of |q^(derivative)| (1..3) over the whole: per part its
+        spline's certified maximum (over the part's whole spline)."""
+        return np.max([p.trajectory.spline.max_abs(derivative) for p in self.parts], axis=0)
+
+    @property
+    def within_limits(self) -> bool:
+        """Every part's certified maxima within its task's limits (and every plan feasible)."""
+        for part in self.parts:
+            for d, limit in enumerate(limits_of(part.trajectory.task), start=1):
+                if limit is not None and np.any(part.trajectory.spline.max_abs(d) > limit):
+                    return False
+        return all(r.feasible for r in self.results)
+
+
+def _new_start(old_task: Any, state: np.ndarray) -> dict[str, Any]:
+    degree = old_task.degree
+    start = {"start_velocity": state[1]}
+    if degree >= 5:
+        start["start_acceleration"] = state[2]
+    if degree == 7:
+        start["start_jerk"] = state[3]
+    return start
+
+
+def splice(result: Any, at: float, path: Any = None, task: Any = None,
+           method: str | None = None, **options: Any) -> JoinedTrajectory:
+    """The running plan `result` up to time `at` [s], then a new plan from its exact state there.
+
+    path: the new joint path (M, n) [rad] from the running position on (its first row is that
+    position when within SAME_POSITION, else the position is prepended), planned by
+    timejerk.retime with the running task's limits, weights, degree and robot; **options go to
+    retime (knots, path_tolerance, method options). task: instead, a Task (joint or Cartesian)
+    whose first waypoint is the running position; it is planned with its own limits from the
+    running state. Raises BoundaryStateError when the state at `at` is beyond the new limits or
+    cannot be followed along the new path within them.
+    """
+    if (path is None) == (task is None):
+        raise ValueError("splice needs exactly one of path= or task=")
+    old = result.trajectory
+    at = float(at)
+    if not 0.0 <= at <= old.duration:
+        raise ValueError(f"at must be in [0, T = {old.duration!r}] s, got {at!r}")
+    state = state_at(old, at)
+    start = _new_start(old.task, state)
+    if path is not None:
+        q = np.asarray(path, dtype=float)
+        if q.ndim != 2 or q.shape[1] != old.task.dof:
+            raise ValueError(f"path must be (M, {old.task.dof}) [rad], got shape {q.shape}")
+        if np.max(np.abs(q[0] - state[0])) <= SAME_POSITION:
+            q = np.vstack([state[0], q[1:]])
+        else:
+            q = np.vstack([state[0], q])
+        t = old.task
+        kwargs = dict(joint_names=list(t.joint_names), vmax=t.vmax, amax=t.amax, jmax=t.jmax,
+                      a=t.a, b=t.b, degree=t.degree)
+        if method is not None:
+            kwargs["method"] = method
+        kwargs.update(options)
+        new = retime(q, t.robot, **kwargs, **start)
+    else:
+        first = np.asarray(task.waypoints)[0]
+        if np.max(np.abs(first - state[0])) > 1e-6:
+            raise ValueError(f"task must start at the running position {state[0].tolist()} "
+                             f"[rad], its first waypoint is {first.tolist()}")
+        moving = task.replace(**start)
+        check_end_states(moving)
+        new = require_within(optimize(moving, method, **options))
+    return JoinedTrajectory([Part(old, 0.0, at, 0.0),
+                             Part(new.trajectory, 0.0, new.trajectory.duration, at)],
+                            [result, new])
+
+
+def _end(result: Any) -> tuple[np.ndarray, np.ndarray]:
+    trajectory = result.trajectory
+    return np.asarray(trajectory.waypoints)[-1], np.asarray(trajectory.task.end_state)
+
+
+def chain(results: Sequence[Any]) -> JoinedTrajectory:
+    """The plans played one after the other. Each must start where the one before ends: the
+    same position and the same end/start state (velocity, acceleration, jerk; within
+    CHAIN_TOLERANCE of the limits), else ValueError naming the pair and the joint."""
+    results = list(results)
+    if not results:
+        raise ValueError("chain needs at least one result")
+    parts, offset = [], 0.0
+    for i, r in enumerate(results):
+        if i > 0:
+            q_end, end_state = _end(results[i - 1])
+            q_start = np.asarray(r.trajectory.waypoints)[0]
+            start_state = np.asarray(r.trajectory.task.start_state)
+            scale = [1.0] + [1.0 if lim is None else lim for lim in
+                             limits_of(r.trajectory.task)]
+            gaps = np.vstack([q_start - q_end, start_state - end_state]) / \
+                np.vstack([np.broadcast_to(s, q_start.shape) for s in scale])
+            row, joint = np.unravel_index(np.argmax(np.abs(gaps)), gaps.shape)
+            if abs(gaps[row, joint]) > CHAIN_TOLERANCE:
+                what = ("position",) + QUANTITIES
+                raise ValueError(f"results[{i}] does not start where results[{i - 1}] ends: "
+                                 f"joint {joint + 1} {what[row]} differs by "
+                                 f"{abs(gaps[row, joint] * np.atleast_1d(scale[row]).max()):.3g}")
+        T = r.trajectory.duration
+        parts.append(Part(r.trajectory, 0.0, T, offset))
+        offset += T
+    return JoinedTrajectory(parts, results)

@@ -1,0 +1,190 @@
+"""Moving start and end states: the spline's boundary rows against SciPy's interpolating spline
+with the same end derivatives, the gradient against finite differences, the checks of states
+beyond the limits, splicing and chaining."""
+
+import numpy as np
+import pytest
+from scipy.interpolate import make_interp_spline
+
+import timejerk as tj
+from timejerk import _core
+from timejerk.endstate import state_at
+from timejerk.errors import BoundaryStateError
+from timejerk.splice import chain, splice
+
+
+def _random_case(rng, N, n, degree):
+    q = np.cumsum(rng.uniform(-0.4, 0.4, (N + 1, n)), axis=0)
+    dt = rng.uniform(0.2, 1.5, N)
+    m = (degree - 1) // 2
+    start, end = np.zeros((3, n)), np.zeros((3, n))
+    start[:m] = rng.uniform(-1, 1, (m, n))
+    end[:m] = rng.uniform(-1, 1, (m, n))
+    return q, dt, start, end
+
+
+@pytest.mark.parametrize("degree", [3, 5, 7])
+def test_boundary_spline_is_scipys_interpolant_with_those_end_derivatives(degree):
+    # SciPy's make_interp_spline of degree k with derivatives 1..m given at both ends is the
+    # C^(k-1) interpolant our Hermite system computes: an independent reference.
+    rng = np.random.default_rng(degree)
+    m = (degree - 1) // 2
+    for case in range(20):
+        N, n = int(rng.integers(1, 9)), int(rng.integers(1, 4))
+        q, dt, start, end = _random_case(rng, N, n, degree)
+        spline = _core.JointSpline(q, dt, degree, start_state=start, end_state=end)
+        t = np.concatenate([[0.0], np.cumsum(dt)])
+        probe = np.linspace(0, t[-1], 57)
+        for p in range(n):
+            bc = ([(r + 1, start[r, p]) for r in range(m)], [(r + 1, end[r, p]) for r in range(m)])
+            if N + 1 + 2 * m < degree + 1:
+                continue  # too few conditions for SciPy's B-spline basis
+            ref = make_interp_spline(t, q[:, p], k=degree, bc_type=bc)
+            for d in range(4):
+                got = spline.evaluate(probe, d)[:, p]
+                want = ref(probe, d)
+                assert np.allclose(got, want, rtol=1e-7, atol=1e-7 * (1 + np.abs(want).max())), \
+                    (case, p, d)
+
+
+@pytest.mark.parametrize("degree", [5, 7])
+def test_end_rows_hold_the_given_states(degree):
+    rng = np.random.default_rng(10 + degree)
+    q, dt, start, end = _random_case(rng, 6, 3, degree)
+    spline = _core.JointSpline(q, dt, degree, start_state=start, end_state=end)
+    T = spline.duration
+    for r in range((degree - 1) // 2):
+        assert np.allclose(spline.evaluate([0.0], r + 1)[0], start[r], rtol=0, atol=1e-9)
+        assert np.allclose(spline.evaluate([T], r + 1)[0], end[r], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("degree", [5, 7])
+def test_gradient_with_moving_ends_matches_finite_differences(degree):
+    rng = np.random.default_rng(20 + degree)
+    for case in range(6):
+        N, n = int(rng.integers(1, 7)), 3
+        q, dt, start, end = _random_case(rng, N, n, degree)
+        obj = _core.TimeJerkObjective(q, 2.0, 3.0, 5.0, 0.9, 0.1, degree, start_state=start,
+                                      end_state=end)
+        e = obj.evaluate(dt, True)
+        h = 1e-6
+        for i in range(N):
+            plus, minus = dt.copy(), dt.copy()
+            plus[i] += h
+            minus[i] -= h
+            ep, em = obj.evaluate(plus), obj.evaluate(minus)
+            fd = (ep.fitness - em.fitness) / (2 * h)
+            assert e.fitness_gradient[i] == pytest.approx(fd, rel=1e-5, abs=1e-6), (case, i)
+            fd_jerk = (ep.jerk - em.jerk) / (2 * h)
+            assert e.jerk_gradient[i] == pytest.approx(fd_jerk, rel=1e-5, abs=1e-6), (case, i)
+
+
+def test_moving_ends_change_the_objective():
+    # The boundary enters the right-hand side: the same waypoints and dt give another spline.
+    rng = np.random.default_rng(3)
+    q, dt, start, end = _random_case(rng, 5, 2, 7)
+    rest = _core.TimeJerkObjective(q, 2.0, 3.0, 5.0).evaluate(dt)
+    moving = _core.TimeJerkObjective(q, 2.0, 3.0, 5.0, start_state=start,
+                                     end_state=end).evaluate(dt)
+    assert moving.jerk != pytest.approx(rest.jerk, rel=1e-6)
+
+
+def test_degree_refuses_states_it_cannot_fix():
+    q = np.array([[0.0], [1.0]])
+    with pytest.raises(ValueError, match="start_acceleration"):
+        _core.JointSpline(q, [1.0], 3, start_state=[[0.0], [1.0], [0.0]])
+    with pytest.raises(ValueError, match="end_jerk"):
+        _core.JointSpline(q, [1.0], 5, end_state=[[0.0], [0.0], [1.0]])
+    with pytest.raises(ValueError, match="start_velocity"):
+        tj.Task.from_joint_path(np.array([[0.0, 0], [1, 1]]), vmax=1, amax=1,
+                                start_velocity=[np.nan, 0])
+
+
+PATH = np.array([[0.0, 0.0, 0.0], [0.4, -0.2, 0.3], [0.9, 0.1, 0.5], [1.2, 0.5, 0.4],
+                 [1.0, 0.9, 0.1]])
+LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
+
+
+def test_retime_from_a_moving_start_is_certified_and_starts_in_that_state():
+    v0 = np.array([0.5, -0.2, 0.3])
+    a0 = np.array([0.3, 0.1, -0.2])
+    j0 = np.array([-1.0, 0.5, 0.0])
+    r = tj.retime(PATH, **LIMITS, start_velocity=v0, start_acceleration=a0, start_jerk=j0)
+    assert r.feasible and r.trajectory.check(1000).within_limits
+    s = state_at(r.trajectory, 0.0)
+    np.testing.assert_allclose(s[1:], [v0, a0, j0], atol=1e-9)
+    task = r.trajectory.task
+    np.testing.assert_allclose(task.start_state, [v0, a0, j0])
+    assert task.moving
+    for d, lim in zip((1, 2, 3), (1.0, 2.0, 10.0)):
+        assert np.all(r.trajectory.spline.max_abs(d) <= lim)
+
+
+def test_start_beyond_a_limit_names_joint_quantity_and_excess():
+    with pytest.raises(BoundaryStateError) as info:
+        tj.retime(PATH, **LIMITS, start_velocity=[0.2, -1.25, 0.0])
+    e = info.value
+    assert (e.end, e.joint, e.quantity) == ("start", 1, "velocity")
+    assert e.excess == pytest.approx(0.25)
+    assert "joint 2" in str(e) and "velocity" in str(e) and "0.25" in str(e)
+    assert isinstance(e, tj.Error)
+
+
+def test_a_state_that_cannot_be_followed_is_an_error_not_a_feasible_result():
+    # At the acceleration limit with jerk pushing further: beyond amax right after t = 0
+    # whatever the plan.
+    with pytest.raises(BoundaryStateError) as info:
+        tj.retime(PATH, **LIMITS, knots="waypoints", start_acceleration=[2.0, 0, 0],
+                  start_jerk=[5.0, 0, 0])
+    assert info.value.quantity == "acceleration" and info.value.joint == 0
+    assert info.value.excess > 0
+
+
+def _running():
+    return tj.retime(PATH, **LIMITS)
+
+
+@pytest.mark.parametrize("fraction", [0.2, 0.5, 0.8])
+def test_splice_joins_in_the_running_state(fraction):
+    old = _running()
+    at = fraction * old.trajectory.duration
+    new_path = np.array([[0.0, 0.0, 0.0], [0.2, 0.6, -0.3], [-0.3, 0.8, -0.5]])
+    joined = splice(old, at=at, path=new_path + state_at(old.trajectory, at)[0])
+    assert joined.within_limits
+    new = joined.results[-1].trajectory
+    for d in range(4):
+        before = old.trajectory.spline.evaluate([at], d)[0]
+        after = new.spline.evaluate([0.0], d)[0]
+        scale = max(1.0, np.abs(before).max())
+        assert np.abs(before - after).max() <= 1e-9 * scale, d
+    assert joined.duration == pytest.approx(at + new.duration)
+    # the joined curve is the old one before the junction and the new one after
+    t = np.array([0.5 * at, at + 0.5 * new.duration])
+    np.testing.assert_allclose(joined.evaluate(t)[0], old.trajectory.spline.evaluate(t[:1])[0])
+    np.testing.assert_allclose(joined.evaluate(t)[1], new.spline.evaluate([0.5 * new.duration])[0])
+    np.testing.assert_allclose(joined.evaluate([joined.duration])[0], new_path[-1]
+                               + state_at(old.trajectory, at)[0], atol=1e-12)
+
+
+def test_splice_of_a_state_beyond_the_new_limits_is_refused():
+    old = _running()
+    at = 0.5 * old.trajectory.duration
+    v = np.abs(state_at(old.trajectory, at)[1]).max()
+    with pytest.raises(BoundaryStateError):
+        splice(old, at=at, path=[[1.5, 1.5, 1.5]], vmax=0.5 * v)
+
+
+def test_chain_joins_plans_that_meet_at_speed():
+    v = np.array([0.3, 0.2, -0.1])
+    a = tj.retime(PATH[:3], **LIMITS, end_velocity=v)
+    b = tj.retime(PATH[2:], **LIMITS, start_velocity=v)
+    joined = chain([a, b])
+    assert joined.within_limits
+    T = a.trajectory.duration
+    np.testing.assert_allclose(joined.junctions, [T])
+    for d in range(4):
+        np.testing.assert_allclose(a.trajectory.spline.evaluate([T], d)[0],
+                                   b.trajectory.spline.evaluate([0.0], d)[0], atol=1e-9)
+    c = tj.retime(PATH[2:], **LIMITS)  # starts at rest: does not meet a at speed
+    with pytest.raises(ValueError, match="velocity"):
+        chain([a, c])
