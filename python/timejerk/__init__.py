@@ -50,7 +50,8 @@ from timejerk._core import (
     path_deviation,
     sqp_minimize,
 )
-from timejerk.errors import ControllerLimitError, PositionLimitError, TrajectoryLimitError
+from timejerk.errors import (BoundaryStateError, ControllerLimitError, PositionLimitError,
+                             TrajectoryLimitError)
 from timejerk.io.export import (
     export_csv,
     export_json,
@@ -63,12 +64,18 @@ from timejerk.planning import optimize
 from timejerk.certify.controller import certify_controller
 from timejerk.retime import load_joint_path, retime
 from timejerk.io.ros import export_bag, export_ros_yaml
+from timejerk.io.replacement import export_replacement_yaml
+from timejerk.certify.replacement import certify_replacement
+from timejerk.splice import JoinedTrajectory, chain, splice
 from timejerk.taskfile import TaskFile, dump_task, load_task, load_task_file
 
 __all__ = [
     "Arc",
     "ArgumentError",
     "BoundaryHandling",
+    "BoundaryStateError",
+    "certify_replacement",
+    "chain",
     "certify_controller",
     "ControllerLimitError",
     "ConstraintHandling",
@@ -81,9 +88,11 @@ __all__ = [
     "export_bag",
     "export_csv",
     "export_json",
+    "export_replacement_yaml",
     "export_ros_yaml",
     "export_urscript",
     "InertiaSchedule",
+    "JoinedTrajectory",
     "Initialization",
     "JointSpline",
     "JointType",
@@ -108,6 +117,7 @@ __all__ = [
     "retime",
     "Robot",
     "SCurve",
+    "splice",
     "SqpAlgorithm",
     "SqpIteration",
     "SqpOptions",
