@@ -18,6 +18,8 @@ import numpy as np
 from timejerk.errors import UNITS, BoundaryStateError, joint_label
 
 QUANTITIES = ("velocity", "acceleration", "jerk")
+# The Task settings of the moving ends: (n,) joint values each, None for zero.
+END_STATE_KEYS = tuple(f"{end}_{quantity}" for end in ("start", "end") for quantity in QUANTITIES)
 LIMITS = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax"}
 # A state within this relative excess of its limit counts as on it: a state sampled from a
 # certified trajectory may touch its limit up to the certificate's own rounding.

@@ -23,7 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from timejerk import _core, limits
-from timejerk.endstate import check_end_states, require_within
+from timejerk.endstate import END_STATE_KEYS, check_end_states, require_within
 from timejerk.errors import PositionLimitError, leaves, shown
 from timejerk.limits import check_weights
 from timejerk.io.joint_limits import JointLimits
@@ -97,9 +97,6 @@ def _ordered(path: JointPath, robot: _core.Robot | None) -> tuple[np.ndarray, li
 
 
 TORQUE_KEYS = ("torque_max", "payload", "gravity", "viscous", "coulomb", "torque_samples")
-# The Task settings of the moving ends: (n,) joint values each, None for zero.
-END_STATE_KEYS = ("start_velocity", "start_acceleration", "start_jerk", "end_velocity",
-                  "end_acceleration", "end_jerk")
 
 
 def torque_settings(**given: Any) -> dict[str, Any]:

@@ -100,11 +100,9 @@ class JoinedTrajectory:
 
     @property
     def within_limits(self) -> bool:
-        """Every part's certified maxima within its task's limits (and every plan feasible)."""
-        for part in self.parts:
-            for d, limit in enumerate(limits_of(part.trajectory.task), start=1):
-                if limit is not None and np.any(part.trajectory.spline.max_abs(d) > limit):
-                    return False
+        """Every plan joined is feasible: the objective's certified verdict over its whole
+        spline (which decides a maximum straddling its limit by refining, where max_abs
+        keeps its 1e-6 relative tolerance), so over the piece of it played too."""
         return all(r.feasible for r in self.results)
 
 

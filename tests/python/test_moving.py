@@ -188,3 +188,36 @@ def test_chain_joins_plans_that_meet_at_speed():
     c = tj.retime(PATH[2:], **LIMITS)  # starts at rest: does not meet a at speed
     with pytest.raises(ValueError, match="velocity"):
         chain([a, c])
+
+
+def test_json_record_round_trips_the_end_states(tmp_path):
+    v0, v1 = np.array([0.3, -0.1, 0.2]), np.array([-0.2, 0.1, 0.05])
+    r = tj.retime(PATH, **LIMITS, start_velocity=v0, start_acceleration=[0.1, 0, 0],
+                  end_velocity=v1)
+    path = tmp_path / "moving.json"
+    tj.export_json(r, path)
+    back = tj.load_trajectory_json(path)
+    np.testing.assert_array_equal(back.task.start_state, r.trajectory.task.start_state)
+    np.testing.assert_array_equal(back.task.end_state, r.trajectory.task.end_state)
+    t = np.linspace(0, r.trajectory.duration, 101)
+    for d in range(4):
+        np.testing.assert_allclose(back.spline.evaluate(t, d), r.trajectory.spline.evaluate(t, d),
+                                   atol=1e-12)
+        np.testing.assert_allclose(tj.read_trajectory_json(path).spline().evaluate(t, d),
+                                   r.trajectory.spline.evaluate(t, d), atol=1e-12)
+
+
+def test_task_file_round_trips_the_end_states_of_a_cartesian_task(tmp_path):
+    task = tj.Task.paper()
+    moving = task.replace(start_velocity=[0.01, -0.02, 0.0, 0.0, 0.01, 0.0],
+                          end_acceleration=[0.0, 0.0, 0.05, 0.0, 0.0, 0.0])
+    text = tj.dump_task(moving)
+    assert "[ends]" in text and "start_velocity" in text and "end_acceleration" in text
+    file = tmp_path / "moving.toml"
+    file.write_text(text)
+    back = tj.load_task(file)
+    np.testing.assert_array_equal(back.start_state, moving.start_state)
+    np.testing.assert_array_equal(back.end_state, moving.end_state)
+    assert "[ends]" not in tj.dump_task(task)
+    spline = tj.Trajectory(back, back.uniform_dt).spline
+    np.testing.assert_allclose(spline.evaluate([0.0], 1)[0], moving.start_state[0], atol=1e-12)

@@ -51,6 +51,7 @@ from timejerk import _core
 from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, check, check_rate, held,
                                      trajectory_of,
                        violations)
+from timejerk.endstate import QUANTITIES
 from timejerk.errors import shown
 from timejerk.io.files import atomic_write_set, check_folder, loads_json, output_folder, read_text
 from timejerk.io import ros
@@ -191,6 +192,9 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                   "sampled_max_jerk": checked.sampled_max_jerk.tolist()},
         "task": _task_text(task, task_toml),
     }
+    if task.moving:  # the end states (3, n): velocity, acceleration, jerk rows
+        record["ends"] = {"start_state": np.asarray(task.start_state).tolist(),
+                          "end_state": np.asarray(task.end_state).tolist()}
     if task.torque_max is not None:  # the dynamics the torque limits were planned with
         record["limits"]["dynamics"] = dynamics_record(task)
         record["check"].update(torque_ratio=checked.torque_ratio.tolist(),
@@ -407,6 +411,28 @@ def _indices(value: Any, where: str, count: int) -> list[int]:
     return [integer(v, f"{where}[{k}]", 0, count - 1) for k, v in enumerate(value)]
 
 
+def end_states(record: TrajectoryRecord, n: int) -> dict[str, np.ndarray]:
+    """The Task settings of the record's "ends" (none at rest), each number read by the one
+    reader."""
+    ends = record.metadata.get("ends")
+    if ends is None:
+        return {}
+    where = f"{record.source}: ends"
+    if not isinstance(ends, dict):
+        raise ValueError(f"{where} must be a table of start_state and end_state, got "
+                         f"{shown(ends)}")
+    out = {}
+    for end in ("start", "end"):
+        state = real_array(ends.get(f"{end}_state"), f"{where}.{end}_state")
+        if state.shape != (3, n):
+            raise ValueError(f"{where}.{end}_state must be (3, {n}) (velocity, acceleration, "
+                             f"jerk rows), got shape {state.shape}")
+        for quantity, row in zip(QUANTITIES, state):
+            if np.any(row):
+                out[f"{end}_{quantity}"] = row
+    return out
+
+
 def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
     """The Trajectory of a retime export: Task.from_joint_path of the stored waypoints and
     limits (the built-in robot's position limits included), at the stored dt."""
@@ -441,7 +467,7 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         task = _core.Task.from_joint_path(
             record.waypoints, robot, list(meta["joint_names"]), rest=rest,
             waypoint_indices=indices, **bounds, **weights, degree=record.degree,
-            max_joint_step=step, position_limits=position)
+            max_joint_step=step, position_limits=position, **end_states(record, n))
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None
@@ -460,8 +486,20 @@ class TrajectoryRecord:
     source: pathlib.Path | None = None
 
     def spline(self) -> _core.JointSpline:
-        """The exact JointSpline of the export."""
-        return _core.JointSpline(self.waypoints, self.dt, self.degree)
+        """The exact JointSpline of the export (with its rest knots and end states)."""
+        n, knots = self.waypoints.shape[1], len(self.waypoints)
+        rest = None
+        space = self.metadata.get("joint_space")
+        if isinstance(space, dict) and "rest" in space:
+            rest = np.zeros(knots, dtype=bool)
+            rest[_indices(space["rest"], f"{self.source}: joint_space.rest", knots)] = True
+        states = end_states(self, n)
+        ends = {}
+        for end in ("start", "end"):
+            if any(key.startswith(end) for key in states):
+                ends[f"{end}_state"] = np.array([states.get(f"{end}_{q}", np.zeros(n))
+                                                 for q in QUANTITIES])
+        return _core.JointSpline(self.waypoints, self.dt, self.degree, rest, **ends)
 
 
 def read_trajectory_json(path: str | pathlib.Path) -> TrajectoryRecord:

@@ -14,7 +14,8 @@ from timejerk import _core, limits
 from timejerk.io.files import loads_toml, read_text
 from timejerk.planning import method_names, optimize, plan_method, plan_options
 from timejerk.taskfile.path import parse_path
-from timejerk.taskfile.schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA, SETTING_TABLES,
+from timejerk.taskfile.schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA,
+                     SETTING_TABLE_NAMES, SETTING_TABLES,
                      check_keys, friction, integer, limit, number, payload, rekeyed, string,
                      torque_max, vector)
 from timejerk.taskfile.writer import dump_task
@@ -126,7 +127,7 @@ def _initial_configuration(table: dict[str, Any], dof: int) -> np.ndarray:
 def _settings(doc: dict[str, Any], dof: int) -> dict[str, Any]:
     """Task keyword settings from [timing], [limits], [objective]."""
     settings: dict[str, Any] = {}
-    for table in ("timing", "limits", "objective"):
+    for table in SETTING_TABLE_NAMES:
         values = doc.get(table, {})
         check_keys(values, table)
         for key, value in values.items():
@@ -141,6 +142,8 @@ def _settings(doc: dict[str, Any], dof: int) -> dict[str, Any]:
                 settings[key] = payload(value, where)
             elif key == "gravity":
                 settings[key] = vector(value, where, 3)
+            elif table == "ends":
+                settings[key] = vector(value, where, dof)
             elif key in ("viscous", "coulomb"):
                 settings[key] = friction(value, where, dof)
             elif key in INTEGER_SETTINGS:

@@ -19,6 +19,7 @@ import numpy as np
 from timejerk import _core
 from timejerk.errors import shown
 from timejerk.io import values
+from timejerk.endstate import END_STATE_KEYS
 from timejerk.planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
 
 ROBOTS = tuple(_core.Robot.builtin_names())  # the core's built-in arms
@@ -33,16 +34,20 @@ SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction":
                   "b": "objective", "degree": "objective",
                   # the torque limits (beyond the paper): inverse dynamics of the robot
                   "torque_max": "limits", "payload": "limits", "gravity": "limits",
-                  "viscous": "limits", "coulomb": "limits", "torque_samples": "limits"}
+                  "viscous": "limits", "coulomb": "limits", "torque_samples": "limits",
+                  # moving ends (beyond the paper's rest to rest): joint values [rad/s^r]
+                  **{key: "ends" for key in END_STATE_KEYS}}
+# The tables of Task settings, in file order.
+SETTING_TABLE_NAMES = ("timing", "limits", "objective", "ends")
 # [limits] keys that are not Task settings: MoveIt's joint_limits.yaml and scaling factors
 LIMIT_FILE_KEYS = ("joint_limits", "velocity_scaling", "acceleration_scaling")
 SCHEMA: dict[str, tuple[str, ...]] = {
-    "": ("robot", "path", "timing", "limits", "objective", "optimizer"),
+    "": ("robot", "path", "timing", "limits", "objective", "ends", "optimizer"),
     "robot": ("model", "urdf", "base", "tip", "initial_configuration"),
     "path": ("segments",),
     **{table: tuple(k for k, t in SETTING_TABLES.items() if t == table)
        + (LIMIT_FILE_KEYS if table == "limits" else ())
-       for table in ("timing", "limits", "objective")},
+       for table in SETTING_TABLE_NAMES},
     "optimizer": OPTIMIZER_KEYS,
 }
 INTEGER_SETTINGS = ("intervals", "degree", "torque_samples")

@@ -151,6 +151,19 @@ def torque_lines(task: _core.Task) -> list[str]:
     return lines
 
 
+def end_state_lines(task: _core.Task) -> list[str]:
+    """The [ends] table of a task with moving ends (none at rest): the nonzero quantities."""
+    if not task.moving:
+        return []
+    units = ("[rad/s]", "[rad/s^2]", "[rad/s^3]")
+    lines = ["", "[ends]"]
+    for end, state in (("start", task.start_state), ("end", task.end_state)):
+        for quantity, row, unit in zip(("velocity", "acceleration", "jerk"), state, units):
+            if np.any(row):
+                lines.append(_line(f"{end}_{quantity}", np.asarray(row), unit))
+    return lines
+
+
 def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
               robot: dict[str, str] | None = None, header: str = "") -> str:
     """The task file text of `task`.
@@ -190,6 +203,7 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
               _line("a", task.a, "fitness = a T + b J"),
               _line("b", task.b),
               _line("degree", task.degree, "joint spline degree")]
+    lines += end_state_lines(task)
     if optimizer:
         unknown = sorted(set(optimizer) - set(OPTIMIZER_KEYS))
         if unknown:
