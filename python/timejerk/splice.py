@@ -103,7 +103,14 @@ class JoinedTrajectory:
         """Every plan joined is feasible: the objective's certified verdict over its whole
         spline (which decides a maximum straddling its limit by refining, where max_abs
         keeps its 1e-6 relative tolerance), so over the piece of it played too."""
-        return all(r.feasible for r in self.results)
+        return all(feasible(r) for r in self.results)
+
+
+def feasible(x: Any) -> bool:
+    """The certified verdict of a Result, or of a Trajectory (its task's objective at its dt)."""
+    if isinstance(x, _core.Result):
+        return bool(x.feasible)
+    return bool(x.task.objective.evaluate(x.dt).feasible)
 
 
 def _new_start(old_task: Any, state: np.ndarray) -> dict[str, Any]:
@@ -118,7 +125,8 @@ def _new_start(old_task: Any, state: np.ndarray) -> dict[str, Any]:
 
 def splice(result: Any, at: float, path: Any = None, task: Any = None,
            method: str | None = None, **options: Any) -> JoinedTrajectory:
-    """The running plan `result` up to time `at` [s], then a new plan from its exact state there.
+    """The running plan `result` (a Result, or a Trajectory such as load_trajectory_json
+    returns) up to time `at` [s], then a new plan from its exact state there.
 
     path: the new joint path (M, n) [rad] from the running position on (its first row is that
     position when within SAME_POSITION, else the position is prepended), planned by
@@ -130,7 +138,7 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     """
     if (path is None) == (task is None):
         raise ValueError("splice needs exactly one of path= or task=")
-    old = result.trajectory
+    old = result.trajectory if isinstance(result, _core.Result) else result
     at = float(at)
     if not 0.0 <= at <= old.duration:
         raise ValueError(f"at must be in [0, T = {old.duration!r}] s, got {at!r}")
@@ -149,6 +157,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
                       a=t.a, b=t.b, degree=t.degree)
         if method is not None:
             kwargs["method"] = method
+        if "sqp" not in options and t.torque_max is None:
+            # the O(N) engine: the same durations as the NLopt ones in the splice benchmark,
+            # 10 to 30 times faster from 200 waypoints on
+            kwargs["sqp"] = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)
         kwargs.update(options)
         new = retime(q, t.robot, **kwargs, **start)
     else:

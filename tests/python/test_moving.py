@@ -221,3 +221,52 @@ def test_task_file_round_trips_the_end_states_of_a_cartesian_task(tmp_path):
     assert "[ends]" not in tj.dump_task(task)
     spline = tj.Trajectory(back, back.uniform_dt).spline
     np.testing.assert_allclose(spline.evaluate([0.0], 1)[0], moving.start_state[0], atol=1e-12)
+
+
+def test_cli_splice_writes_the_new_part_and_the_replacement(tmp_path, capsys):
+    from timejerk.cli.main import main
+
+    old = _running()
+    running = tmp_path / "running.json"
+    tj.export_json(old, running)
+    at = 0.5 * old.trajectory.duration
+    q0 = state_at(old.trajectory, at)[0]
+    new_path = tmp_path / "new.csv"
+    rows = q0 + np.array([[0.0, 0.0, 0.0], [0.3, 0.4, -0.2], [0.1, 0.9, -0.5]])
+    new_path.write_text("joint_1,joint_2,joint_3\n" + "\n".join(
+        ",".join(repr(float(x)) for x in row) for row in rows) + "\n")
+    code = main(["splice", str(running), "--at", repr(at), str(new_path), "--out",
+                 str(tmp_path / "out"), "--old-start-ns", "5000000000"])
+    captured = capsys.readouterr()
+    out = captured.out
+    assert code == 0, captured.err
+    assert "certified within limits" in out and "within limits" in out
+    spliced = tj.load_trajectory_json(tmp_path / "out" / "running_spliced.json")
+    np.testing.assert_allclose(spliced.task.start_state, state_at(old.trajectory, at)[1:],
+                               atol=1e-12)
+    import yaml
+    msg = yaml.safe_load((tmp_path / "out" / "running_replace.yaml").read_text())
+    stamp = msg["header"]["stamp"]
+    assert stamp["sec"] * 10**9 + stamp["nanosec"] == 5_000_000_000 + round(at * 1e9)
+    # a splice time off the running trajectory: one line, exit 1, nothing written
+    code = main(["splice", str(running), "--at", "99", str(new_path), "--out",
+                 str(tmp_path / "none")])
+    assert code == 1 and "at must be in [0, T" in capsys.readouterr().err
+    assert not (tmp_path / "none").exists() or not any((tmp_path / "none").iterdir())
+
+
+def test_cli_retime_takes_a_start_velocity(tmp_path, capsys):
+    from timejerk.cli.main import main
+
+    path = tmp_path / "p.csv"
+    path.write_text("\n".join(",".join(repr(float(x)) for x in row) for row in PATH) + "\n")
+    code = main(["retime", str(path), "--vmax", "1", "--amax", "2", "--jmax", "10",
+                 "--start-velocity", "0.3,-0.1,0.2", "--out", str(tmp_path / "o"),
+                 "--export", "json"])
+    assert code == 0, capsys.readouterr()
+    back = tj.load_trajectory_json(tmp_path / "o" / "p.json")
+    np.testing.assert_allclose(back.task.start_state[0], [0.3, -0.1, 0.2])
+    code = main(["retime", str(path), "--vmax", "1", "--amax", "2", "--start-velocity",
+                 "0.3,-1.5,0.2", "--export", "none"])
+    assert code == 1
+    assert "start state: joint 2 (joint_2) velocity -1.5 rad/s exceeds vmax 1 by 0.5" in capsys.readouterr().err

@@ -106,7 +106,7 @@ LAYERS = [
     ["timejerk.plots", "timejerk.paper.tables"],
     ["timejerk.paper.reproduce"],
     ["timejerk.paper", "timejerk.cli.common"],
-    ["timejerk.cli.commands", "timejerk.cli.retime"],
+    ["timejerk.cli.commands", "timejerk.cli.retime", "timejerk.cli.splice"],
     ["timejerk.cli.main"],
     ["timejerk.cli"],
     ["timejerk"],

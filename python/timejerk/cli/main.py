@@ -7,6 +7,7 @@ a joint path.
     timejerk retime PATH.csv|PATH.yaml|BAG --robot ur10|--urdf FILE --base L --tip L
                     [--joint-limits joint_limits.yaml] [--vmax V --amax A --jmax J] ...
                     [--out DIR] [--export csv,json,yaml,bag]
+    timejerk splice RUNNING.json --at T NEW_PATH [--old-start-ns NS] [--out DIR]
 
 Each subcommand lives in its own module (paper/reproduce.py, cli/commands.py, cli/retime.py);
 this file only parses. Defaults of the swarm budget are SwarmOptions()'s.
@@ -105,8 +106,10 @@ def build_parser() -> argparse.ArgumentParser:
     val.add_argument("task", help="the task file (TOML)")
 
     from timejerk.cli.retime import add_parser as add_retime
+    from timejerk.cli.splice import add_parser as add_splice
 
     add_retime(sub)
+    add_splice(sub)
     return parser
 
 
@@ -116,6 +119,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         from timejerk.paper.reproduce import run
     elif args.command == "retime":
         from timejerk.cli.retime import run
+    elif args.command == "splice":
+        from timejerk.cli.splice import run
     else:
         from timejerk.cli.commands import pareto as run_pareto, plan as run_plan, validate as run_validate
 

@@ -30,6 +30,7 @@ from timejerk.certify.check import check_samples, checked as check_trajectory
 from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
 from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
 from timejerk.io.ros import check_knot_rate
+from timejerk.endstate import END_STATE_KEYS
 from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
 from timejerk.errors import shown
 from timejerk.knots import DEFAULT_PATH_TOLERANCE
@@ -96,11 +97,33 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--check-rate", type=float, default=1000.0,
                    help="sample rate of the check beside the certified maxima [Hz] (default "
                         "1000; lower it for very long trajectories)")
+    add_end_state_arguments(p)
     p.add_argument("--out", default="results", help="output directory (default results/)")
     p.add_argument("--export", default="csv,json,yaml,bag",
                    help="comma-separated: csv, json, yaml, bag, urscript, or none")
     p.add_argument("--storage", choices=("mcap", "sqlite3"), default="mcap", help="bag storage")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def add_end_state_arguments(p: Any) -> None:
+    """--start-velocity .. --end-jerk: comma-separated joint values (default zero: rest)."""
+    for key in END_STATE_KEYS:
+        quantity = key.split("_", 1)[1]
+        unit = {"velocity": "rad/s", "acceleration": "rad/s^2", "jerk": "rad/s^3"}[quantity]
+        p.add_argument("--" + key.replace("_", "-"), default=None,
+                       help=f"{key.replace('_', ' ')} [{unit}], comma-separated per joint "
+                            "(default 0: rest)")
+
+
+def end_state_arguments(args: argparse.Namespace) -> dict[str, Any]:
+    """timejerk.retime's end-state keywords from --start-velocity .. --end-jerk."""
+    out = {}
+    for key in END_STATE_KEYS:
+        text = getattr(args, key)
+        if text is not None:
+            value = _limit(text, key.replace("_", "-"))
+            out[key] = value if isinstance(value, list) else [value]
+    return out
 
 
 def _limit(text: str | None, name: str) -> Any:
@@ -188,7 +211,8 @@ def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
                     acceleration_scaling=args.acceleration_scaling, urdf=args.urdf,
                     max_joint_step=args.max_joint_step, topic=args.topic,
                     reduce_tolerance=args.reduce_tolerance, path_tolerance=args.path_tolerance,
-                    knots=args.knots, progress=not args.quiet, **optimizer)
+                    knots=args.knots, progress=not args.quiet, **end_state_arguments(args),
+                    **optimizer)
     check_knot_rate(result.trajectory, args.knot_rate, "--knot-rate")
     check_samples(result.trajectory, args.check_rate, "--check-rate")
     if "urscript" in formats:
