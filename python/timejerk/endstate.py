@@ -81,6 +81,23 @@ def require_within(result: Any) -> Any:
                  "above")
 
 
+def require_on_path(result: Any, deviation: float, tolerance: float) -> Any:
+    """result, unless its task has a moving end and its certified path deviation [rad] exceeds
+    tolerance [rad]: a moving start not along the path leaves it, and a fast one overshoots a
+    stop; then BoundaryStateError with quantity "path deviation" (joint -1: the distance is
+    over all joints)."""
+    task = result.trajectory.task
+    if not task.moving or deviation <= tolerance:
+        return result
+    end = "start" if np.any(task.start_state) else "end"
+    message = (f"{end} state cannot be followed along the path: the best plan found leaves it "
+               f"by {deviation:.3g} rad (certified), more than the path tolerance "
+               f"{tolerance:.3g} rad by {deviation - tolerance:.3g} rad; give a path that "
+               "starts along the motion, a larger path_tolerance, or knots='waypoints'")
+    raise BoundaryStateError(message, end, -1, "path deviation", float(deviation),
+                             float(tolerance))
+
+
 def state_at(trajectory: Any, t: float) -> np.ndarray:
     """(4, n) the state of `trajectory` (a Trajectory) at time t in [0, T]: position [rad],
     velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3], from its spline (exact)."""

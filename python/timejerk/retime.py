@@ -23,7 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from timejerk import _core, limits
-from timejerk.endstate import END_STATE_KEYS, check_end_states, require_within
+from timejerk.endstate import END_STATE_KEYS, check_end_states, require_on_path, require_within
 from timejerk.errors import PositionLimitError, leaves, shown
 from timejerk.limits import check_weights
 from timejerk.io.joint_limits import JointLimits
@@ -298,7 +298,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     the task's joints, None for zero (degree 5 takes no jerk, degree 3 only velocities). A
     start or end state beyond a limit, or one from which the planner finds no trajectory
     within the limits, raises timejerk.BoundaryStateError naming the joint, the quantity and
-    the excess (timejerk.moving).
+    the excess (timejerk.endstate); with knots="auto" also one whose plan leaves the path by
+    more than path_tolerance (certified): a start velocity across the path, or too fast to stop
+    at a reversal.
     """
     check_knots(knots)
     path_tolerance = check_path_tolerance(path_tolerance)
@@ -385,5 +387,9 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
         found.append(plan())
     jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
     require_within(best)
+    if jt.task.moving:  # a moving end may leave the polyline where rest could not
+        deviation = _core.path_deviation(best.trajectory.spline, jt.task.waypoint_indices)
+        require_on_path(best, float(deviation.max_deviation), max(path_tolerance,
+                                                                   kn.ON_POLYLINE))
     check_position_limits(best)
     return best

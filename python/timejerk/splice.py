@@ -130,8 +130,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
 
     path: the new joint path (M, n) [rad] from the running position on (its first row is that
     position when within SAME_POSITION, else the position is prepended), planned by
-    timejerk.retime with the running task's limits, weights, degree and robot; **options go to
-    retime (knots, path_tolerance, method options). task: instead, a Task (joint or Cartesian)
+    timejerk.retime with the running task's limits, weights, degree and robot, one spline
+    interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
+    the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
+    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...). task: instead, a Task (joint or Cartesian)
     whose first waypoint is the running position; it is planned with its own limits from the
     running state. Raises BoundaryStateError when the state at `at` is beyond the new limits or
     cannot be followed along the new path within them.
@@ -157,6 +159,7 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
                       a=t.a, b=t.b, degree=t.degree)
         if method is not None:
             kwargs["method"] = method
+        kwargs["knots"] = "waypoints"  # the new path is rarely along the running motion
         if "sqp" not in options and t.torque_max is None:
             # the O(N) engine: the same durations as the NLopt ones in the splice benchmark,
             # 10 to 30 times faster from 200 waypoints on

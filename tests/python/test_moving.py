@@ -105,11 +105,15 @@ PATH = np.array([[0.0, 0.0, 0.0], [0.4, -0.2, 0.3], [0.9, 0.1, 0.5], [1.2, 0.5, 
 LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
 
 
-def test_retime_from_a_moving_start_is_certified_and_starts_in_that_state():
-    v0 = np.array([0.5, -0.2, 0.3])
-    a0 = np.array([0.3, 0.1, -0.2])
-    j0 = np.array([-1.0, 0.5, 0.0])
-    r = tj.retime(PATH, **LIMITS, start_velocity=v0, start_acceleration=a0, start_jerk=j0)
+@pytest.mark.parametrize("knots", ["auto", "waypoints"])
+def test_retime_from_a_moving_start_is_certified_and_starts_in_that_state(knots):
+    if knots == "auto":  # along the first segment: the path is followed within its tolerance
+        direction = (PATH[1] - PATH[0]) / np.abs(PATH[1] - PATH[0]).max()
+        v0, a0, j0 = 0.5 * direction, 0.3 * direction, -1.0 * direction
+    else:  # any state: the spline passes through the waypoints
+        v0, a0, j0 = np.array([0.5, -0.2, 0.3]), np.array([0.3, 0.1, -0.2]), np.array([-1.0, 0.5, 0])
+    r = tj.retime(PATH, **LIMITS, start_velocity=v0, start_acceleration=a0, start_jerk=j0,
+                  knots=knots)
     assert r.feasible and r.trajectory.check(1000).within_limits
     s = state_at(r.trajectory, 0.0)
     np.testing.assert_allclose(s[1:], [v0, a0, j0], atol=1e-9)
@@ -176,8 +180,8 @@ def test_splice_of_a_state_beyond_the_new_limits_is_refused():
 
 def test_chain_joins_plans_that_meet_at_speed():
     v = np.array([0.3, 0.2, -0.1])
-    a = tj.retime(PATH[:3], **LIMITS, end_velocity=v)
-    b = tj.retime(PATH[2:], **LIMITS, start_velocity=v)
+    a = tj.retime(PATH[:3], **LIMITS, end_velocity=v, knots="waypoints")
+    b = tj.retime(PATH[2:], **LIMITS, start_velocity=v, knots="waypoints")
     joined = chain([a, b])
     assert joined.within_limits
     T = a.trajectory.duration
@@ -193,7 +197,7 @@ def test_chain_joins_plans_that_meet_at_speed():
 def test_json_record_round_trips_the_end_states(tmp_path):
     v0, v1 = np.array([0.3, -0.1, 0.2]), np.array([-0.2, 0.1, 0.05])
     r = tj.retime(PATH, **LIMITS, start_velocity=v0, start_acceleration=[0.1, 0, 0],
-                  end_velocity=v1)
+                  end_velocity=v1, knots="waypoints")
     path = tmp_path / "moving.json"
     tj.export_json(r, path)
     back = tj.load_trajectory_json(path)
@@ -270,3 +274,18 @@ def test_cli_retime_takes_a_start_velocity(tmp_path, capsys):
                  "0.3,-1.5,0.2", "--export", "none"])
     assert code == 1
     assert "start state: joint 2 (joint_2) velocity -1.5 rad/s exceeds vmax 1 by 0.5" in capsys.readouterr().err
+
+
+def test_too_fast_to_stop_at_a_reversal_is_refused_on_the_path():
+    # At 0.9 rad/s toward a reversal 0.01 rad ahead (stopping needs >= 0.9^2 / (2 amax) = 0.2
+    # rad): the plan overshoots the reversal, which the certified deviation catches.
+    q = np.array([[0.0, 0, 0], [0.01, 0, 0], [0, 0, 0]])
+    with pytest.raises(BoundaryStateError) as info:
+        tj.retime(q, **LIMITS, knots="auto", path_tolerance=0.0, start_velocity=[0.9, 0, 0])
+    e = info.value
+    assert e.quantity == "path deviation" and e.end == "start"
+    assert e.value >= 0.9**2 / (2 * 2.0) - 0.01 - 1e-9  # at least the braking overshoot
+    # slow enough to stop in time: followed exactly
+    r = tj.retime(q, **LIMITS, knots="auto", path_tolerance=0.0, start_velocity=[0.05, 0, 0])
+    dev = tj.path_deviation(r.trajectory.spline, r.trajectory.task.waypoint_indices)
+    assert r.feasible and dev.max_deviation <= 1e-9
