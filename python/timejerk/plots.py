@@ -345,3 +345,36 @@ def evaluations_figure(swarms: Mapping[str, tuple[int, ArrayLike]],
     fig.legend(fontsize=8, loc="outside lower center", ncols=2)  # every curve stays visible
     ax.set_title("Fig. 3 by evaluations: swarm and gradient planners")
     return fig
+
+
+def splice_figure(joined, joint: int = 0, rate_hz: float = 500.0) -> Figure:
+    """Replanning while moving: position, velocity and acceleration of `joint` (0-based) of a
+    spliced trajectory (timejerk.splice's JoinedTrajectory) over time, the running plan's tail
+    after the splice dashed, the splice time marked, the limits dotted."""
+    old, new = joined.parts[0].trajectory, joined.parts[-1].trajectory
+    at = float(joined.junctions[0])
+    if isinstance(joint, bool) or not isinstance(joint, (int, np.integer)) or \
+            not 0 <= joint < old.task.dof:
+        raise ValueError(f"joint must be an integer in 0..{old.task.dof - 1} (0-based), got "
+                         f"{joint!r}")
+    fig = Figure(figsize=(9.0, 7.0), layout="constrained")
+    axes = fig.subplots(3, 1, sharex=True)
+    names, units = ("position", "velocity", "acceleration"), ("rad", "rad/s", "rad/s^2")
+    joined_t = np.linspace(0.0, joined.duration, max(int(joined.duration * rate_hz), 2) + 1)
+    tail_t = np.linspace(at, old.duration, max(int((old.duration - at) * rate_hz), 2) + 1)
+    limits = _limits(new.task, joint)
+    for k, ax in enumerate(axes):
+        ax.plot(joined_t, joined.evaluate(joined_t, k)[:, joint], color="C0", linewidth=1.4,
+                label="spliced trajectory")
+        ax.plot(tail_t, old.spline.evaluate(tail_t, k)[:, joint], color="C3", linestyle="--",
+                linewidth=1.2, label="running plan's tail (replaced)")
+        ax.axvline(at, color="0.4", linewidth=0.8, linestyle=":")
+        if limits[k] is not None:
+            ax.axhline(limits[k], label="limit", **LIMIT_STYLE)
+            ax.axhline(-limits[k], **LIMIT_STYLE)
+        ax.set_ylabel(f"joint {joint + 1} {names[k]} [{units[k]}]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize="small")
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(f"Splice at t = {at:.3g} s: q, q', q'' continuous across the junction")
+    return fig

@@ -289,3 +289,39 @@ def test_too_fast_to_stop_at_a_reversal_is_refused_on_the_path():
     r = tj.retime(q, **LIMITS, knots="auto", path_tolerance=0.0, start_velocity=[0.05, 0, 0])
     dev = tj.path_deviation(r.trajectory.spline, r.trajectory.task.waypoint_indices)
     assert r.feasible and dev.max_deviation <= 1e-9
+
+
+def test_splice_onto_a_task_starts_in_the_running_state():
+    old = _running()
+    at = 0.3 * old.trajectory.duration
+    state = state_at(old.trajectory, at)
+    task = tj.Task.from_joint_path(np.vstack([state[0], state[0] + [0.5, -0.4, 0.2]]),
+                                   vmax=1.2, amax=2.5, jmax=12.0)
+    joined = splice(old, at=at, task=task)
+    assert joined.within_limits
+    new = joined.results[-1].trajectory
+    assert new.task.vmax[0] == 1.2  # planned with the task's own limits
+    np.testing.assert_allclose(state_at(new, 0.0)[1:], state[1:], atol=1e-9)
+    with pytest.raises(ValueError, match="running position"):
+        splice(old, at=at, task=tj.Task.from_joint_path(np.vstack([state[0] + 0.1, state[0]]),
+                                                        vmax=1, amax=2, jmax=10))
+
+
+def test_splice_figure_draws_the_joined_curve_and_the_dashed_tail():
+    from timejerk import plots
+
+    old = _running()
+    at = 0.5 * old.trajectory.duration
+    q0 = state_at(old.trajectory, at)[0]
+    joined = splice(old, at=at, path=q0 + np.array([[0.0, 0, 0], [0.3, 0.2, -0.1]]))
+    fig = plots.splice_figure(joined, joint=1)
+    velocity = fig.axes[1]
+    solid, dashed = velocity.get_lines()[:2]
+    assert dashed.get_linestyle() == "--"
+    t, y = dashed.get_data()
+    assert t[0] == pytest.approx(at)
+    np.testing.assert_allclose(y, old.trajectory.spline.evaluate(t, 1)[:, 1])
+    t, y = solid.get_data()
+    np.testing.assert_allclose(y, joined.evaluate(t, 1)[:, 1])
+    with pytest.raises(ValueError, match="joint"):
+        plots.splice_figure(joined, joint=3)

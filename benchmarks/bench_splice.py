@@ -1,0 +1,198 @@
+"""Replanning while moving (`timejerk.splice`, beyond the paper).
+
+1. Speed: splices onto 20- and 200-waypoint remainders (6 joints) at random times of a running
+   20-waypoint plan: wall time per splice (median, 90th percentile), and the engines side by
+   side on the same splices (the default lagrangian, slsqp, automatic).
+2. Random moving states: states sampled from running plans (random random-walk paths, random
+   times), each spliced onto a new random 20-waypoint path: how many succeed and are certified
+   (JoinedTrajectory.within_limits), and the new part's duration and fitness against the best
+   of 10 solves of the same task from perturbed starts.
+3. Unreachable states: half with one joint's velocity above vmax (refused before planning), half
+   too fast to stop at a reversal on the new path (knots="auto", path_tolerance 0: the certified
+   deviation refuses it): how many raise BoundaryStateError, and that the CLI writes nothing.
+4. Beside Ruckig: from a moving state (v, a within the limits) to one target at rest, Ruckig's
+   time-optimal duration with the same per-joint v/a/j limits, and the splice (a = 1, b = 0:
+   time alone) onto the straight line to the target sampled at M waypoints. The spline passes
+   through every waypoint, so this is the line's time optimum at best, not Ruckig's free one.
+
+Usage: python benchmarks/bench_splice.py [--states 1000] [--unreachable 200] [--ruckig 200]
+       [--quick]
+"""
+
+import argparse
+import pathlib
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import timejerk as tj
+from timejerk.endstate import state_at
+
+LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
+N_JOINTS = 6
+
+
+def walk(rng, M, start=None, step=0.15):
+    q = np.cumsum(rng.uniform(-step, step, (M, N_JOINTS)), axis=0)
+    return q if start is None else q - q[0] + start
+
+
+def running(rng, M=20):
+    return tj.retime(walk(rng, M), **LIMITS, knots="waypoints")
+
+
+def speed(count):
+    print("## 1. splice wall time (6 joints, vmax 1, amax 2, jmax 10, a 0.9, b 0.1)")
+    rng = np.random.default_rng(0)
+    old = running(rng)
+    engines = {"default": None, "lagrangian": tj.SqpAlgorithm.lagrangian, "slsqp": tj.SqpAlgorithm.slsqp,
+               "automatic": tj.SqpAlgorithm.automatic}
+    for M in (20, 200):
+        cases = []
+        for _ in range(count):
+            at = rng.uniform(0.05, 0.95) * old.trajectory.duration
+            cases.append((at, walk(rng, M, state_at(old.trajectory, at)[0])))
+        for name, algorithm in engines.items():
+            if M == 200 and name == "slsqp" and count > 5:
+                use = cases[:5]  # ~10 s each
+            else:
+                use = cases
+            times, ok, T = [], 0, []
+            for at, path in use:
+                extra = {} if algorithm is None else {"sqp": tj.SqpOptions(algorithm=algorithm)}
+                t0 = time.perf_counter()
+                joined = tj.splice(old, at=at, path=path, **extra)
+                times.append(time.perf_counter() - t0)
+                ok += joined.within_limits
+                T.append(joined.results[-1].total_time)
+            print(f"  {M:4d} waypoints  {name:22s} median {1e3 * np.median(times):8.1f} ms  "
+                  f"p90 {1e3 * np.percentile(times, 90):8.1f} ms  certified {ok}/{len(use)}  "
+                  f"mean T {np.mean(T):.4f} s")
+
+
+def moving_states(count, starts=10):
+    print(f"## 2. {count} random moving states, splice vs best of {starts} starts")
+    rng = np.random.default_rng(1)
+    ok = errors = 0
+    t_ratio, f_ratio = [], []
+    olds = [running(rng) for _ in range(20)]
+    for k in range(count):
+        old = olds[k % len(olds)]
+        at = rng.uniform(0.0, 1.0) * old.trajectory.duration
+        path = walk(rng, 20, state_at(old.trajectory, at)[0])
+        try:
+            joined = tj.splice(old, at=at, path=path)
+        except tj.BoundaryStateError:
+            errors += 1
+            continue
+        ok += joined.within_limits
+        new = joined.results[-1]
+        task = new.trajectory.task
+        base = np.asarray(task.uniform_dt)
+        best = None
+        for s in range(starts):
+            start = base * np.exp(np.random.default_rng(1000 + s).normal(0, 0.3, base.size))
+            r = tj.optimize(task, "sqp", start=start,
+                            sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian))
+            if r.feasible and (best is None or r.fitness < best.fitness):
+                best = r
+        if best is not None:
+            t_ratio.append(new.total_time / best.total_time)
+            f_ratio.append(new.fitness / best.fitness)
+    t_ratio, f_ratio = np.array(t_ratio), np.array(f_ratio)
+    print(f"  succeeded and certified {ok}/{count}, BoundaryStateError {errors}")
+    print(f"  duration / best of {starts}: median {np.median(t_ratio):.4f}, max "
+          f"{t_ratio.max():.4f}, within 2 %: {np.mean(t_ratio <= 1.02) * 100:.1f} %")
+    print(f"  fitness  / best of {starts}: median {np.median(f_ratio):.4f}, max "
+          f"{f_ratio.max():.4f}, within 2 %: {np.mean(f_ratio <= 1.02) * 100:.1f} %")
+
+
+def unreachable(count):
+    print(f"## 3. {count} unreachable states")
+    rng = np.random.default_rng(2)
+    refused = 0
+    for k in range(count):
+        v = np.zeros(3)
+        j = int(rng.integers(3))
+        if k % 2 == 0:  # above vmax
+            v[j] = rng.choice([-1, 1]) * rng.uniform(1.0001, 3.0)
+            q = np.cumsum(rng.uniform(-0.3, 0.3, (4, 3)), axis=0)
+            kwargs = dict(knots="waypoints")
+        else:  # toward a reversal closer than the braking distance
+            speed_ = rng.uniform(0.5, 0.99)
+            gap = rng.uniform(0.001, 0.5 * speed_**2 / (2 * LIMITS["amax"]))
+            v[j] = speed_
+            q = np.zeros((3, 3))
+            q[1, j] = gap
+            kwargs = dict(knots="auto", path_tolerance=0.0)
+        try:
+            tj.retime(q, **LIMITS, start_velocity=v, **kwargs)
+        except tj.BoundaryStateError:
+            refused += 1
+    print(f"  BoundaryStateError {refused}/{count}")
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        (tmp / "p.csv").write_text("0,0,0\n0.4,0.2,0.1\n0.8,0.1,0.3\n")
+        from timejerk.cli.main import main
+        code = main(["retime", str(tmp / "p.csv"), "--vmax", "1", "--amax", "2",
+                     "--start-velocity", "1.5,0,0", "--out", str(tmp / "out")])
+        written = list((tmp / "out").glob("*")) if (tmp / "out").exists() else []
+        print(f"  CLI exit {code}, files written {len(written)}")
+
+
+def beside_ruckig(count):
+    try:
+        import ruckig
+    except ImportError:
+        print("## 4. ruckig not installed: skipped")
+        return
+    print(f"## 4. beside Ruckig, {count} moving states to a target at rest (3 joints)")
+    rng = np.random.default_rng(3)
+    n = 3
+    ratios = {2: [], 8: []}
+    for _ in range(count):
+        v0 = rng.uniform(-0.6, 0.6, n)
+        a0 = rng.uniform(-1.0, 1.0, n)
+        q1 = rng.uniform(-1.5, 1.5, n)
+        otg, inp, out = ruckig.Ruckig(n), ruckig.InputParameter(n), ruckig.Trajectory(n)
+        inp.current_position, inp.current_velocity = [0.0] * n, list(v0)
+        inp.current_acceleration = list(a0)
+        inp.target_position = list(q1)
+        inp.max_velocity, inp.max_acceleration = [LIMITS["vmax"]] * n, [LIMITS["amax"]] * n
+        inp.max_jerk = [LIMITS["jmax"]] * n
+        otg.calculate(inp, out)
+        for M in ratios:
+            try:
+                r = tj.retime(np.linspace(np.zeros(n), q1, M), **LIMITS, a=1.0, b=0.0,
+                              knots="waypoints", start_velocity=v0, start_acceleration=a0)
+            except tj.BoundaryStateError:
+                continue
+            ratios[M].append(r.total_time / out.duration)
+    for M, rs in ratios.items():
+        rs = np.array(rs)
+        print(f"  M = {M:2d} waypoints on the line: T / T_ruckig median {np.median(rs):.3f}, "
+              f"min {rs.min():.3f}, max {rs.max():.3f}, within 1 %: "
+              f"{np.mean(rs <= 1.01) * 100:.1f} % ({len(rs)} solved)")
+
+
+def main(argv):
+    p = argparse.ArgumentParser()
+    p.add_argument("--states", type=int, default=1000)
+    p.add_argument("--unreachable", type=int, default=200)
+    p.add_argument("--ruckig", type=int, default=200)
+    p.add_argument("--speed", type=int, default=30)
+    p.add_argument("--quick", action="store_true")
+    args = p.parse_args(argv)
+    if args.quick:
+        args.states, args.unreachable, args.ruckig, args.speed = 20, 20, 20, 5
+    speed(args.speed)
+    moving_states(args.states)
+    unreachable(args.unreachable)
+    beside_ruckig(args.ruckig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
