@@ -27,8 +27,6 @@ from timejerk.retime import retime
 # [rad] how far a new path's first waypoint may be from the running position and still be
 # taken as that position (it is replaced by it); farther, the running position is prepended.
 SAME_POSITION = 1e-9
-# Waypoints from which splice plans with the O(N) lagrangian engine instead of SLSQP.
-LONG_REMAINDER = 100
 # Relative mismatch of two chained states (per quantity, against its limit) taken as equal.
 CHAIN_TOLERANCE = 1e-9
 
@@ -134,9 +132,8 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     position when within SAME_POSITION, else the position is prepended), planned by
     timejerk.retime with the running task's limits, weights, degree and robot, one spline
     interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
-    the new polyline, which a motion across it rarely keeps), SLSQP up to LONG_REMAINDER
-    waypoints and the O(N) lagrangian engine above (without torque limits); **options go to
-    retime (knots, path_tolerance, sqp, ...). task: instead, a Task (joint or Cartesian)
+    the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
+    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...). task: instead, a Task (joint or Cartesian)
     whose first waypoint is the running position; it is planned with its own limits from the
     running state. Raises BoundaryStateError when the state at `at` is beyond the new limits or
     cannot be followed along the new path within them.
@@ -164,12 +161,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             kwargs["method"] = method
         kwargs["knots"] = "waypoints"  # the new path is rarely along the running motion
         if "sqp" not in options and t.torque_max is None:
-            # measured in bench_splice.py (the same durations to 1e-4): SLSQP is fastest on
-            # short remainders (6 ms at 20 waypoints), the O(N) engine from ~100 on (0.2 s at
-            # 200, SLSQP 6 s)
-            fast = _core.SqpAlgorithm.slsqp if len(q) <= LONG_REMAINDER else \
-                _core.SqpAlgorithm.lagrangian
-            kwargs["sqp"] = _core.SqpOptions(algorithm=fast)
+            # the O(N) engine, measured in bench_splice.py: on 30 splices onto 20 waypoints it
+            # found every best fitness where SLSQP (25 % faster) ended 18 % worse on one, and
+            # from 200 waypoints on it is 10 to 40 times faster than the NLopt engines
+            kwargs["sqp"] = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)
         kwargs.update(options)
         new = retime(q, t.robot, **kwargs, **start)
     else:
