@@ -325,3 +325,32 @@ def test_splice_figure_draws_the_joined_curve_and_the_dashed_tail():
     np.testing.assert_allclose(y, joined.evaluate(t, 1)[:, 1])
     with pytest.raises(ValueError, match="joint"):
         plots.splice_figure(joined, joint=3)
+
+
+@pytest.mark.parametrize("degree", [5, 7])
+def test_a_spline_cut_at_a_knot_is_its_two_halves_with_the_knot_state_as_boundary(degree):
+    # The C^(k-1) interpolant restricted to [t_0, t_i] is the interpolant of its waypoints there
+    # with end derivatives 1..m taken from the whole (and likewise after t_i): the boundary rows
+    # must reproduce both halves exactly.
+    rng = np.random.default_rng(30 + degree)
+    m = (degree - 1) // 2
+    for _ in range(50):
+        N, n = int(rng.integers(2, 12)), int(rng.integers(1, 5))
+        q, dt, start, end = _random_case(rng, N, n, degree)
+        whole = _core.JointSpline(q, dt, degree, start_state=start, end_state=end)
+        i = int(rng.integers(1, N))
+        ti = float(np.sum(dt[:i]))
+        cut = np.zeros((3, n))
+        for r in range(m):
+            cut[r] = whole.evaluate([ti], r + 1)[0]
+        left = _core.JointSpline(q[:i + 1], dt[:i], degree, start_state=start, end_state=cut)
+        right = _core.JointSpline(q[i:], dt[i:], degree, start_state=cut, end_state=end)
+        tl = np.linspace(0, ti, 31)
+        tr = np.linspace(0, right.duration, 31)
+        for d in range(4):
+            scale = 1 + np.abs(whole.evaluate(np.linspace(0, whole.duration, 61), d)).max()
+            np.testing.assert_allclose(left.evaluate(tl, d), whole.evaluate(tl, d),
+                                       atol=1e-8 * scale)
+            np.testing.assert_allclose(right.evaluate(tr, d),
+                                       whole.evaluate(np.minimum(tr + ti, whole.duration), d),
+                                       atol=1e-8 * scale)
