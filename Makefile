@@ -120,6 +120,7 @@ readme-results: build
 	cp build/readme/fig3_convergence.png build/readme/fig3_evaluations.png \
 	  build/readme/fig4_joint2.png build/readme/fig_path3d.png \
 	  build/readme/stats.md build/readme/table2.md examples/results/
+	$(PY) examples/splice_figure.py
 
 demo: build
 	$(BUILD_DIR)/timejerk_example
