@@ -354,3 +354,26 @@ def test_a_spline_cut_at_a_knot_is_its_two_halves_with_the_knot_state_as_boundar
             np.testing.assert_allclose(right.evaluate(tr, d),
                                        whole.evaluate(np.minimum(tr + ti, whole.duration), d),
                                        atol=1e-8 * scale)
+
+
+def test_every_export_of_a_moving_start_starts_in_that_state(tmp_path):
+    import csv as csvmod
+    import yaml
+    from timejerk.io.export import export_all
+    from timejerk.io.ros import read_bag
+
+    v0 = np.array([0.3, -0.1, 0.2])
+    a0 = np.array([0.2, 0.0, -0.1])
+    r = tj.retime(PATH, **LIMITS, start_velocity=v0, start_acceleration=a0, knots="waypoints")
+    export_all(r, tmp_path, "m", ["csv", "json", "yaml", "bag"])
+    with open(tmp_path / "m.csv") as f:
+        rows = list(csvmod.reader(f))
+    header, first = rows[0], np.array([float(x) for x in rows[1]])
+    qd = [first[header.index(f"qd{j}")] for j in (1, 2, 3)]
+    np.testing.assert_allclose(qd, v0, atol=1e-9)
+    point = yaml.safe_load((tmp_path / "m.yaml").read_text())["points"][0]
+    np.testing.assert_allclose(point["velocities"], v0, atol=1e-9)
+    np.testing.assert_allclose(point["accelerations"], a0, atol=1e-9)
+    back = tj.load_trajectory_json(tmp_path / "m.json")
+    np.testing.assert_allclose(back.task.start_state[:2], [v0, a0])
+    assert read_bag(tmp_path / "m_bag").positions.shape[1] == 3
