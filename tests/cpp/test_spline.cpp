@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -284,6 +285,93 @@ TEST(JointSpline, OverflowingSplineIsAnError) {
   const std::string what = message_of<timejerk::Error>(
       [&] { JointSpline(Q, Eigen::VectorXd::Constant(2, 1.0)); });
   EXPECT_NE(what.find("the spline of joint 0 is not finite"), std::string::npos) << what;
+}
+
+}  // namespace
+
+namespace {
+
+using timejerk::RowMatrixXd;
+using timejerk::SplineBoundary;
+
+// Moving ends: the interpolant of degree k restricted to [t_0, t_i] is the interpolant of its
+// waypoints there with end derivatives 1..m taken from the whole (and likewise after t_i), so
+// cutting a spline with given end states at any knot and solving both halves with the knot's
+// state as their boundary must reproduce it.
+TEST(JointSpline, MovingEndsCutAtAKnotGiveBothHalves) {
+  Rng rng(1818);
+  for (int degree : {5, 7}) {
+    const int m = (degree - 1) / 2;
+    for (int trial = 0; trial < 40; ++trial) {
+      const int N = rng.integer(2, 10), n = rng.integer(1, 4);
+      Eigen::MatrixXd q(N + 1, n);
+      q.row(0).setZero();
+      for (int i = 1; i <= N; ++i)
+        for (int p = 0; p < n; ++p) q(i, p) = q(i - 1, p) + rng.uniform(-0.4, 0.4);
+      Eigen::VectorXd dt(N);
+      for (int j = 0; j < N; ++j) dt[j] = rng.uniform(0.2, 1.5);
+      SplineBoundary b;
+      b.start = RowMatrixXd::Zero(3, n);
+      b.end = RowMatrixXd::Zero(3, n);
+      for (int r = 0; r < m; ++r)
+        for (int p = 0; p < n; ++p) {
+          b.start(r, p) = rng.uniform(-1, 1);
+          b.end(r, p) = rng.uniform(-1, 1);
+        }
+      const JointSpline whole(q, dt, degree, {}, b);
+      // the end rows hold the given states
+      for (int r = 0; r < m; ++r) {
+        const Eigen::MatrixXd s = whole.evaluate(scalar(0.0), r + 1);
+        const Eigen::MatrixXd e = whole.evaluate(scalar(whole.duration()), r + 1);
+        for (int p = 0; p < n; ++p) {
+          EXPECT_NEAR(s(0, p), b.start(r, p), 1e-9);
+          EXPECT_NEAR(e(0, p), b.end(r, p), 1e-9);
+        }
+      }
+      const int i = rng.integer(1, N - 1);
+      const double ti = whole.times()[i];
+      SplineBoundary left{b.start, RowMatrixXd::Zero(3, n)}, right{RowMatrixXd::Zero(3, n), b.end};
+      for (int r = 0; r < m; ++r) {
+        const Eigen::MatrixXd s = whole.evaluate(scalar(ti), r + 1);
+        left.end.row(r) = s.row(0);
+        right.start.row(r) = s.row(0);
+      }
+      const JointSpline a(q.topRows(i + 1), dt.head(i), degree, {}, left);
+      const JointSpline c(q.bottomRows(N + 1 - i), dt.tail(N - i), degree, {}, right);
+      for (int k = 0; k <= 20; ++k) {
+        const double ta = std::min(ti * k / 20.0, a.duration());
+        const double tc = std::min(c.duration() * k / 20.0, c.duration());
+        for (int d = 0; d < 4; ++d) {
+          const Eigen::MatrixXd wa = whole.evaluate(scalar(ta), d), ga = a.evaluate(scalar(ta), d);
+          const Eigen::MatrixXd wc = whole.evaluate(scalar(std::min(ti + tc, whole.duration())), d);
+          const Eigen::MatrixXd gc = c.evaluate(scalar(tc), d);
+          for (int p = 0; p < n; ++p) {
+            EXPECT_NEAR(ga(0, p), wa(0, p), 1e-8 * (1 + std::abs(wa(0, p))));
+            EXPECT_NEAR(gc(0, p), wc(0, p), 1e-8 * (1 + std::abs(wc(0, p))));
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(JointSpline, RefusesEndStatesItsDegreeCannotFix) {
+  const Eigen::MatrixXd q = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
+  const Eigen::VectorXd dt = Eigen::VectorXd::Constant(1, 1.0);
+  SplineBoundary b;
+  b.start = RowMatrixXd::Zero(3, 1);
+  b.start(1, 0) = 0.5;  // an acceleration: a cubic fixes velocities only
+  EXPECT_THROW(JointSpline(q, dt, 3, {}, b), timejerk::ArgumentError);
+  EXPECT_NO_THROW(JointSpline(q, dt, 5, {}, b));
+  b.start(2, 0) = 0.5;  // a jerk: a quintic cannot fix it
+  try {
+    JointSpline(q, dt, 5, {}, b);
+    ADD_FAILURE() << "no error";
+  } catch (const timejerk::ArgumentError& e) {
+    EXPECT_EQ(e.argument(), "start_jerk");
+  }
+  b.start.resize(2, 1);  // not (3, n)
+  EXPECT_THROW(JointSpline(q, dt, 7, {}, b), timejerk::ArgumentError);
 }
 
 }  // namespace
