@@ -208,11 +208,16 @@ void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt) {
 
 void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
                             const std::vector<unsigned char>& rest) {
+  boundary_ = SplineBoundary{};
+  assemble_rest(dt, rest);
+}
+
+void SplineSystem::assemble_rest(const Eigen::Ref<const Eigen::VectorXd>& dt,
+                                 const std::vector<unsigned char>& rest) {
   if (!rest.empty() && rest.size() != static_cast<std::size_t>(dt.size()) + 1)
     argument_message("rest", "rest must have ", dt.size() + 1, " entries (one per knot), got ",
                      rest.size());
   assemble_matrix(dt);
-  boundary_ = SplineBoundary{};
   rest_.assign(rest.begin(), rest.end());
   const int m = basis_->order, N = intervals();
   for (int i = 1; i < N && !rest_.empty(); ++i) {
@@ -230,8 +235,14 @@ void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
 void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
                             const std::vector<unsigned char>& rest,
                             const SplineBoundary& boundary) {
-  assemble(dt, rest);
-  if (!boundary.rest()) boundary_ = boundary;
+  assemble_rest(dt, rest);
+  // copied into the same-sized storage on every evaluation of a moving task: no allocation
+  if (boundary.rest()) {
+    boundary_ = SplineBoundary{};
+  } else {
+    boundary_.start = boundary.start;
+    boundary_.end = boundary.end;
+  }
 }
 
 void SplineSystem::boundary_rhs(RowMatrixXd& derivatives) const {

@@ -172,6 +172,9 @@ class SplineSystem {
 
  private:
   void assemble_matrix(const Eigen::Ref<const Eigen::VectorXd>& dt);
+  // assemble(dt, rest) without touching the boundary.
+  void assemble_rest(const Eigen::Ref<const Eigen::VectorXd>& dt,
+                     const std::vector<unsigned char>& rest);
   // Writes the right-hand side into the interior rows of `derivatives` (zero end rows); returns n.
   Eigen::Index rhs(const RowMatrixXd& increments, RowMatrixXd& derivatives) const;
 
