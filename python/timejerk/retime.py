@@ -23,6 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from timejerk import _core, limits
+from timejerk.endstate import END_STATE_KEYS, check_end_states, require_on_path, require_within
 from timejerk.errors import PositionLimitError, leaves, shown
 from timejerk.limits import check_weights
 from timejerk.io.joint_limits import JointLimits
@@ -99,9 +100,9 @@ TORQUE_KEYS = ("torque_max", "payload", "gravity", "viscous", "coulomb", "torque
 
 
 def torque_settings(**given: Any) -> dict[str, Any]:
-    """The Task settings of the torque limits among `given` (None values dropped); TypeError for
-    an unknown keyword."""
-    unknown = sorted(set(given) - set(TORQUE_KEYS))
+    """The Task settings of the torque limits and the end states (END_STATE_KEYS) among
+    `given` (None values dropped); TypeError for an unknown keyword."""
+    unknown = sorted(set(given) - set(TORQUE_KEYS) - set(END_STATE_KEYS))
     if unknown:
         raise TypeError(f"unexpected keyword argument '{unknown[0]}'")
     return {key: value for key, value in given.items() if value is not None}
@@ -175,8 +176,10 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
         task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
                                           rest=lay.rest, waypoint_indices=lay.waypoint_indices,
                                           **settings)
+        check_end_states(task)
         return JointTask(task, resolved.file, False)
     task = _core.Task.from_joint_path(positions, robot, names, duration, times, **settings)
+    check_end_states(task)
     return JointTask(task, resolved.file, times is not None)
 
 
@@ -260,6 +263,8 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            topic: str | None = None, torque_max: Any = None, payload: Any = None,
            gravity: Any = None, viscous: Any = None, coulomb: Any = None,
            path_tolerance: float = DEFAULT_PATH_TOLERANCE, knots: str = "auto",
+           start_velocity: Any = None, start_acceleration: Any = None, start_jerk: Any = None,
+           end_velocity: Any = None, end_acceleration: Any = None, end_jerk: Any = None,
            **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
@@ -300,11 +305,23 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     .rest_layout; the Result's method is then "uniform": no optimiser runs).
     "waypoints": one spline interval per waypoint pair (the behaviour before the planner chose
     knots; path_tolerance is not used), for reproducing.
+
+    Moving ends (beyond the paper's rest to rest): start_velocity [rad/s], start_acceleration
+    [rad/s^2], start_jerk [rad/s^3] and the same for the end: (n,) joint values in the order of
+    the task's joints, None for zero (degree 5 takes no jerk, degree 3 only velocities). A
+    start or end state beyond a limit, or one from which the planner finds no trajectory
+    within the limits, raises timejerk.BoundaryStateError naming the joint, the quantity and
+    the excess (timejerk.endstate); with knots="auto" also one whose plan leaves the path by
+    more than path_tolerance (certified): a start velocity across the path, or too fast to stop
+    at a reversal.
     """
     check_knots(knots)
     path_tolerance = check_path_tolerance(path_tolerance)
     torque = dict(torque_max=torque_max, payload=payload, gravity=gravity, viscous=viscous,
-                  coulomb=coulomb)
+                  coulomb=coulomb, start_velocity=start_velocity,
+                  start_acceleration=start_acceleration, start_jerk=start_jerk,
+                  end_velocity=end_velocity, end_acceleration=end_acceleration,
+                  end_jerk=end_jerk)
     cap = MAX_WAYPOINTS if _is_uniform(method) else MAX_PLANNED_WAYPOINTS
     if knots == "auto":
         return _retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,
@@ -320,7 +337,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
                                use_times=use_times, topic=topic, max_waypoints=cap, **torque)
-    result = plan_task(task, method, optimizer)
+    result = require_within(plan_task(task, method, optimizer))
     check_position_limits(result)
     return result
 
@@ -400,5 +417,10 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
     else:
         found.append(plan())
     jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
+    require_within(best)
+    if jt.task.moving:  # a moving end may leave the polyline where rest could not
+        deviation = _core.path_deviation(best.trajectory.spline, jt.task.waypoint_indices)
+        require_on_path(best, float(deviation.max_deviation), max(path_tolerance,
+                                                                   kn.ON_POLYLINE))
     check_position_limits(best)
     return best

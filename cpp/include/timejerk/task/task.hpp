@@ -82,6 +82,12 @@ struct TaskSettings {
   /// continuous time by check(). Needs a robot.
   std::optional<double> tool_speed_max;
   int tool_samples = 16;  ///< samples per interval of the tool-speed rows, in [2, 1000]
+  /// The joint state at the start and at the end (beyond the paper, which starts and ends at
+  /// rest): (n,) each, or empty for zero. Velocities [rad/s] for every degree, accelerations
+  /// [rad/s^2] for degrees 5 and 7, jerks [rad/s^3] for degree 7 only (a lower degree cannot fix
+  /// them: ArgumentError when nonzero).
+  Eigen::VectorXd start_velocity, start_acceleration, start_jerk;
+  Eigen::VectorXd end_velocity, end_acceleration, end_jerk;
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -166,6 +172,8 @@ class Task {
   const std::vector<unsigned char>& rest() const { return rest_; }
   /// The knot indices of the user's waypoints (strictly increasing, first 0, last N).
   std::vector<int> waypoint_indices() const;
+  /// The end states of settings() as the spline takes them (empty matrices: rest).
+  const SplineBoundary& boundary() const { return boundary_; }
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
@@ -185,6 +193,7 @@ class Task {
   void check_position_settings() const;  // settings_.position_limits: (n, 2), lower < upper
   void merge_duplicates();          // joint-space: one waypoint per run of held ones
   void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
+  void moving_uniform_duration(const Evaluation& rest_unit);  // the same with moving ends
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
 
   std::optional<Robot> robot_;
@@ -202,6 +211,7 @@ class Task {
   std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;
+  SplineBoundary boundary_;           // settings_' end states, (3, n) each or empty
   std::vector<unsigned char> rest_;   // joint-space knot layout: rest flags (N+1,) or empty
   std::vector<int> waypoint_indices_;  // the user's waypoints among the knots, or empty: all
 };
