@@ -23,6 +23,7 @@ py::array_t<double> vector_array(const std::vector<double>& v) {
 
 void bind_trajectory(py::module_& m) {
   m.attr("END_STEP_TOLERANCE") = kEndStepTolerance;
+  m.attr("PATH_TOLERANCE_ROUNDING") = kPathToleranceRounding;  // [rad]
   py::class_<TrajectorySamples>(m, "TrajectorySamples",
                                 "A trajectory sampled at a fixed rate (Trajectory.sample).")
       .def_readonly("t", &TrajectorySamples::t, "(m,) sample times [s].")
@@ -72,7 +73,11 @@ void bind_trajectory(py::module_& m) {
                     "(n,) the torque at that peak, signed [N m] (empty without torque limits).")
       .def_readonly("max_joint_deviation", &TrajectoryCheck::max_joint_deviation,
                     "A joint-space task: the certified max distance in joint space of q(t) from "
-                    "the polyline of its waypoints [rad] (0 for a Cartesian task).");
+                    "the polyline of its waypoints [rad] (0 for a Cartesian task).")
+      .def_readonly("within_path_tolerance", &TrajectoryCheck::within_path_tolerance,
+                    "Whether max_joint_deviation is within the task's path_tolerance (up to "
+                    "1e-9 rad of rounding); True when the task has none. Not part of "
+                    "within_limits.");
 
   py::class_<Trajectory>(m, "Trajectory", R"doc(
 The joint trajectory of a planned task: the JointSpline through its waypoints at the interval

@@ -5,6 +5,7 @@
 #include "bind_dynamics.hpp"
 
 #include "timejerk/common/errors.hpp"
+#include "timejerk/task/knot_layout.hpp"
 #include "timejerk/task/task.hpp"
 
 #include <cmath>
@@ -59,6 +60,8 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.dynamics.coulomb = value.is_none() ? Eigen::VectorXd() : to_vector(value, "coulomb");
   } else if (name == "torque_samples") {
     s.torque_samples = to_int(value, name);
+  } else if (name == "path_tolerance") {
+    s.path_tolerance = value.is_none() ? std::nullopt : std::optional(to_double(value, name));
   } else {
     argument_message(name, "unknown Task setting '", name, "'");
   }
@@ -71,6 +74,16 @@ T cast_or_raise(const py::handle& value, const std::string& name, const char* ty
   if (!py::isinstance<T>(value))
     argument_error(name, "", "must be a ", type, ", got ", short_repr(value));
   return value.cast<T>();
+}
+
+// "auto" or "waypoints" (ValueError naming knots otherwise).
+KnotPlacement to_knots(const py::handle& value) {
+  if (py::isinstance<py::str>(value)) {
+    const auto name = value.cast<std::string>();
+    if (name == "auto") return KnotPlacement::automatic;
+    if (name == "waypoints") return KnotPlacement::waypoints;
+  }
+  argument_error("knots", "", "must be 'auto' or 'waypoints', got ", short_repr(value));
 }
 
 py::object optional_vector(const std::optional<Eigen::VectorXd>& v) {
@@ -104,7 +117,9 @@ std::string task_signature() {
 Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
                      const py::object& joint_names, const py::object& duration,
                      const py::object& times, const py::object& rest,
-                     const py::object& waypoint_indices, const py::kwargs& settings) {
+                     const py::object& waypoint_indices, const py::object& knots,
+                     const py::kwargs& settings) {
+  const KnotPlacement placement = to_knots(knots);
   Eigen::MatrixXd q = to_matrix(waypoints, "waypoints");
   std::vector<unsigned char> flags = to_flags(rest, "rest", q.rows());
   std::vector<int> indices;
@@ -158,7 +173,7 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
   if (!times.is_none()) t = to_vector(times, "times", q.rows());
   py::gil_scoped_release release;
   return Task::from_joint_path(std::move(q), std::move(r), std::move(s), std::move(names), T,
-                               std::move(t), std::move(flags), std::move(indices));
+                               std::move(t), std::move(flags), std::move(indices), placement);
 }
 
 void bind_task_class(py::module_& m) {
@@ -191,14 +206,16 @@ the waypoints and to Trajectory.check; +-inf: none).
       .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
                   py::arg("robot") = py::none(), py::arg("joint_names") = py::none(),
                   py::arg("duration") = py::none(), py::arg("times") = py::none(),
-                  py::arg("rest") = py::none(), py::arg("waypoint_indices") = py::none(), R"doc(
+                  py::arg("rest") = py::none(), py::arg("waypoint_indices") = py::none(),
+                  py::arg("knots") = "waypoints", R"doc(
 A joint-space task: the waypoints are given (no Cartesian path, no IK).
 
 Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None,
-                     rest=None, waypoint_indices=None, *,
+                     rest=None, waypoint_indices=None, knots="waypoints", *,
                      vmax=..., amax=...,
                      jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=inf,
-                     accel_fraction=0.25, jerk_fraction=1/3, position_limits=None)
+                     accel_fraction=0.25, jerk_fraction=1/3, position_limits=None,
+                     path_tolerance=None)
 
 waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
 rad; a stream holding still) are merged, keeping the first of each run and its time, as
@@ -225,6 +242,21 @@ bools, True where the trajectory stops (derivatives 1..m zero at that row; the e
 rest), None for the ends only; waypoint_indices: the rows that are the user's waypoints,
 strictly increasing from 0 to M-1 (None: every row). Either requires rows without consecutive
 duplicates (ValueError).
+
+knots: "waypoints" (default): the rows are the knots, one spline interval per pair (or the
+layout given by rest and waypoint_indices). "auto": the task lays the knots out itself (the
+layout of timejerk.retime's time-alone plan at path tolerance 0; rest_layout): a rest knot at
+every corner, so that the trajectory stays on the polyline, and each straight stretch's knots
+and times near its own time optimum (~190 knots per stretch), so that method "uniform" is
+already near the time optimum. times, rest and waypoint_indices cannot be given with it;
+waypoint_indices then gives the input waypoints among the knots, and replace() lays the knots
+out again for new limits or degree. path_tolerance [rad] (finite, >= 0): the bound on the
+certified distance from the polyline of the waypoints that Trajectory.check reports
+(TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
+None (no bound) otherwise. The task's layout rests at every corner, so it holds for any
+tolerance; passing corners without stopping within the tolerance takes planning rounds, which
+timejerk.retime(knots="auto", path_tolerance=...) runs. ValueError for any other knots value
+or a negative or non-finite path_tolerance.
 )doc")
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
@@ -360,6 +392,19 @@ accel_fraction, jerk_fraction, max_joint_step).
                         (!t.rest().empty() && t.rest()[static_cast<std::size_t>(i)] != 0);
              return out;
            }, "(N+1,) bools: True at the knots where the trajectory stops (the ends always).")
+      .def_property_readonly(
+          "knots",
+          [](const Task& t) {
+            return t.knots() == KnotPlacement::automatic ? "auto" : "waypoints";
+          },
+          "How the knots were placed: 'auto' (the task's own layout) or 'waypoints'.")
+      .def_property_readonly(
+          "path_tolerance",
+          [](const Task& t) -> py::object {
+            const auto& tol = t.settings().path_tolerance;
+            return tol ? py::cast(*tol) : py::none();
+          },
+          "The bound on the certified distance from the waypoints' polyline [rad], or None.")
       .def_property_readonly("waypoint_indices", &Task::waypoint_indices,
                              "The knot indices of the user's waypoints (first 0, last N).")
       .def_property_readonly("objective", &Task::objective,
@@ -376,6 +421,70 @@ accel_fraction, jerk_fraction, max_joint_step).
                       " segments / ", t.path().length(), " m, intervals=", t.settings().intervals,
                       ", duration=", t.settings().duration, ", degree=", t.settings().degree, ")");
       });
+}
+
+// The knot layout of a joint path (knot_layout.hpp); timejerk.knots presents it.
+void bind_knot_layout(py::module_& m) {
+  m.attr("DEFAULT_PATH_TOLERANCE") = kDefaultPathTolerance;  // [rad]
+  m.def("straight_stretches", &straight_stretches, py::arg("waypoints"), R"doc(
+(first, last) waypoint indices of the maximal straight runs of segments of waypoints (M, n)
+[rad] that keep their direction (a corner or a reversal ends a run; turning below 1e-9 rad).
+)doc");
+  m.def(
+      "line_limits",
+      [](const ArrayLike& direction, const py::object& vmax, const py::object& amax,
+         const py::object& jmax) {
+        const Eigen::VectorXd d = to_vector(direction, "direction");
+        std::optional<Eigen::VectorXd> j;
+        if (!jmax.is_none()) j = to_broadcast(jmax, "jmax", d.size());
+        const LineLimits lim = line_limits(d, to_broadcast(vmax, "vmax", d.size()),
+                                           to_broadcast(amax, "amax", d.size()), j);
+        return py::make_tuple(lim.v, lim.a, lim.j ? py::cast(*lim.j) : py::none());
+      },
+      py::arg("direction"), py::arg("vmax"), py::arg("amax"), py::arg("jmax") = py::none(),
+      R"doc(
+Limits of the line parameter s of q = w + direction s, s in [0, 1]: (v, a, j or None) [1/s,
+1/s^2, 1/s^3], the largest with |direction_j| s^(r) within every joint's limit (min over the
+moving joints of limit_j / |direction_j|). ValueError for a zero direction.
+)doc");
+  m.def(
+      "optimal_duration",
+      [](double distance, double v, double a, std::optional<double> j) {
+        return optimal_duration(distance, {v, a, j});
+      },
+      py::arg("distance"), py::arg("v"), py::arg("a"), py::arg("j") = py::none(), R"doc(
+The minimum rest-to-rest duration [s] of a 1-DoF move over distance under v, a and j (None:
+bang-bang in the acceleration, the limit of the S-curve as j grows).
+)doc");
+  m.def(
+      "rest_layout",
+      [](const ArrayLike& waypoints, const py::object& vmax, const py::object& amax,
+         const py::object& jmax, int degree) {
+        const Eigen::MatrixXd W = to_matrix(waypoints, "waypoints");
+        std::optional<Eigen::VectorXd> j;
+        if (!jmax.is_none()) j = to_broadcast(jmax, "jmax", W.cols());
+        const Eigen::VectorXd v = to_broadcast(vmax, "vmax", W.cols());
+        const Eigen::VectorXd a = to_broadcast(amax, "amax", W.cols());
+        KnotLayout lay;
+        {
+          py::gil_scoped_release release;
+          lay = rest_layout(W, v, a, j, degree);
+        }
+        Eigen::Array<bool, Eigen::Dynamic, 1> rest(static_cast<Eigen::Index>(lay.rest.size()));
+        for (Eigen::Index i = 0; i < rest.size(); ++i)
+          rest[i] = lay.rest[static_cast<std::size_t>(i)] != 0;
+        return py::make_tuple(lay.knots, lay.times, rest, lay.waypoint_indices);
+      },
+      py::arg("waypoints"), py::arg("vmax"), py::arg("amax"), py::arg("jmax") = py::none(),
+      py::arg("degree") = 7, R"doc(
+The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
+knot at every corner, each straight stretch timed alone: its knots follow the stretch's S-curve
+smoothed by a triangle kernel (support 2 x 0.001 of its duration; ~190 knots per stretch), their
+times scaled onto the degree-`degree` 1-DoF spline's certified limits, so that the times are
+within vmax, amax (and jmax) [rad/s, rad/s^2, rad/s^3] (n,) and near each stretch's time optimum.
+Returns (knots (K+1, n) [rad], times (K+1,) [s], rest (K+1,) bools, waypoint_indices (M,)):
+the waypoints are knots exactly. The layout of Task.from_joint_path(knots="auto").
+)doc");
 }
 
 }  // namespace
@@ -396,6 +505,7 @@ row with some joint more than tolerance [rad] (>= 0; default DUPLICATE_TOLERANCE
 row kept. The one rule of Task.from_joint_path and timejerk.io.joint_path.clean_joint_path.
 Returns the kept row indices, increasing (empty for M = 0).
 )doc");
+  bind_knot_layout(m);
   bind_task_class(m);
 }
 

@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'sqp_minimize']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'rest_layout', 'sqp_minimize', 'straight_stretches']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1515,15 +1515,16 @@ class Task:
     the joint and the jump, and the error's fields waypoint, joint and segment give them 0-based.
     """
     @staticmethod
-    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, times: typing.Any = None, rest: typing.Any = None, waypoint_indices: typing.Any = None, **kwargs) -> Task:
+    def from_joint_path(waypoints: numpy.typing.ArrayLike, robot: typing.Any = None, joint_names: typing.Any = None, duration: typing.Any = None, times: typing.Any = None, rest: typing.Any = None, waypoint_indices: typing.Any = None, knots: typing.Any = 'waypoints', **kwargs) -> Task:
         """
         A joint-space task: the waypoints are given (no Cartesian path, no IK).
         
         Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None,
-                             rest=None, waypoint_indices=None, *,
+                             rest=None, waypoint_indices=None, knots="waypoints", *,
                              vmax=..., amax=...,
                              jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=inf,
-                             accel_fraction=0.25, jerk_fraction=1/3, position_limits=None)
+                             accel_fraction=0.25, jerk_fraction=1/3, position_limits=None,
+                             path_tolerance=None)
         
         waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
         rad; a stream holding still) are merged, keeping the first of each run and its time, as
@@ -1550,6 +1551,21 @@ class Task:
         rest), None for the ends only; waypoint_indices: the rows that are the user's waypoints,
         strictly increasing from 0 to M-1 (None: every row). Either requires rows without consecutive
         duplicates (ValueError).
+        
+        knots: "waypoints" (default): the rows are the knots, one spline interval per pair (or the
+        layout given by rest and waypoint_indices). "auto": the task lays the knots out itself (the
+        layout of timejerk.retime's time-alone plan at path tolerance 0; rest_layout): a rest knot at
+        every corner, so that the trajectory stays on the polyline, and each straight stretch's knots
+        and times near its own time optimum (~190 knots per stretch), so that method "uniform" is
+        already near the time optimum. times, rest and waypoint_indices cannot be given with it;
+        waypoint_indices then gives the input waypoints among the knots, and replace() lays the knots
+        out again for new limits or degree. path_tolerance [rad] (finite, >= 0): the bound on the
+        certified distance from the polyline of the waypoints that Trajectory.check reports
+        (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
+        None (no bound) otherwise. The task's layout rests at every corner, so it holds for any
+        tolerance; passing corners without stopping within the tolerance takes planning rounds, which
+        timejerk.retime(knots="auto", path_tolerance=...) runs. ValueError for any other knots value
+        or a negative or non-finite path_tolerance.
         """
     @staticmethod
     def paper() -> Task:
@@ -1666,6 +1682,11 @@ class Task:
         (n,) joint names (the robot's, or given to from_joint_path).
         """
     @property
+    def knots(self) -> str:
+        """
+        How the knots were placed: 'auto' (the task's own layout) or 'waypoints'.
+        """
+    @property
     def max_joint_step(self) -> float:
         """
         Largest joint change between neighbouring waypoints [rad].
@@ -1679,6 +1700,11 @@ class Task:
     def path(self) -> typing.Any:
         """
         The Cartesian path (None for a joint-space task).
+        """
+    @property
+    def path_tolerance(self) -> typing.Any:
+        """
+        The bound on the certified distance from the waypoints' polyline [rad], or None.
         """
     @property
     def payload(self) -> Payload:
@@ -1854,6 +1880,11 @@ class TrajectoryCheck:
     def within_limits(self) -> bool:
         """
         Every limit of the task holds: the certified maxima (hence every sample) within vmax, amax (and jmax), position_range within position_limits and, with a jmax, end_acceleration_step is 0 (a step is an unbounded jerk).
+        """
+    @property
+    def within_path_tolerance(self) -> bool:
+        """
+        Whether max_joint_deviation is within the task's path_tolerance (up to 1e-9 rad of rounding); True when the task has none. Not part of within_limits.
         """
     @property
     def within_position_limits(self) -> bool:
@@ -2132,6 +2163,17 @@ def hermite_bernstein(h: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, 
     value and time derivatives 0..m at both ends of intervals of length h (count,) [s]: start, end
     (count, m+1) [unit/s^r], m in 0..3 (the quintic of a position, velocity, acceleration: m = 2).
     """
+def line_limits(direction: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None) -> tuple[float, float, typing.Any]:
+    """
+    Limits of the line parameter s of q = w + direction s, s in [0, 1]: (v, a, j or None) [1/s,
+    1/s^2, 1/s^3], the largest with |direction_j| s^(r) within every joint's limit (min over the
+    moving joints of limit_j / |direction_j|). ValueError for a zero direction.
+    """
+def optimal_duration(distance: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex, a: typing.SupportsFloat | typing.SupportsIndex, j: typing.SupportsFloat | typing.SupportsIndex | None = None) -> float:
+    """
+    The minimum rest-to-rest duration [s] of a 1-DoF move over distance under v, a and j (None:
+    bang-bang in the acceleration, the limit of the S-curve as j grows).
+    """
 def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> Result:
     """
     The engine behind timejerk.optimize: minimise task's time-jerk objective over dt in
@@ -2147,6 +2189,16 @@ def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequen
     hulls of the Bernstein pieces with de Casteljau halving (never below the true maximum, at most
     rtol relative plus atol [rad] above it).
     """
+def rest_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"], list[int]]:
+    """
+    The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
+    knot at every corner, each straight stretch timed alone: its knots follow the stretch's S-curve
+    smoothed by a triangle kernel (support 2 x 0.001 of its duration; ~190 knots per stretch), their
+    times scaled onto the degree-`degree` 1-DoF spline's certified limits, so that the times are
+    within vmax, amax (and jmax) [rad/s, rad/s^2, rad/s^3] (n,) and near each stretch's time optimum.
+    Returns (knots (K+1, n) [rad], times (K+1,) [s], rest (K+1,) bools, waypoint_indices (M,)):
+    the waypoints are knots exactly. The layout of Task.from_joint_path(knots="auto").
+    """
 def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, options: SqpOptions = ...) -> SqpResult:
     """
     Minimises objective's fitness over dt from `start` (N,) [s] with NLopt and the exact
@@ -2154,8 +2206,15 @@ def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, op
     segment and limited quantity (peak/limit - 1 + margin <= 0). The result is the best certified-
     feasible iterate (never worse than a feasible start). Deterministic; releases the GIL.
     """
+def straight_stretches(waypoints: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.f_contiguous"]) -> list[tuple[int, int]]:
+    """
+    (first, last) waypoint indices of the maximal straight runs of segments of waypoints (M, n)
+    [rad] that keep their direction (a corner or a reversal ends a run; turning below 1e-9 rad).
+    """
 CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
+DEFAULT_PATH_TOLERANCE: float = 0.01
 DUPLICATE_TOLERANCE: float = 1e-12
 END_STEP_TOLERANCE: float = 1e-09
 JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
+PATH_TOLERANCE_ROUNDING: float = 1e-09
 __version__: str

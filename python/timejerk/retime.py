@@ -117,14 +117,16 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                max_waypoints: int = MAX_WAYPOINTS, knots: str = "waypoints",
                flowing: frozenset[int] = frozenset(),
                corner_offset: dict[int, float] | None = None, timed_stretches: bool = False,
-               **torque: Any) -> JointTask:
+               path_tolerance: float | None = None, **torque: Any) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline. max_waypoints: the most waypoints (after
     reduce_tolerance) the task may have, else a ValueError before any work on them. knots
     "waypoints": one spline interval per waypoint pair; "auto": the planner's knots
     (timejerk.knots.layout; `flowing` and `corner_offset` there); with timed_stretches a rest
     knot at every corner and each straight stretch's knots and times near its own time optimum
-    (timejerk.knots.rest_layout: the baseline is then the time-alone plan)."""
+    (Task.from_joint_path(knots="auto"), the core's rest_layout: the baseline is then the
+    time-alone plan). path_tolerance [rad]: recorded on the task (Task.path_tolerance), None
+    for its default (knots "auto": DEFAULT_PATH_TOLERANCE; "waypoints": no bound)."""
 
     a, b = check_weights(a, b)
     if isinstance(max_joint_step, float) and max_joint_step == math.inf:
@@ -163,10 +165,10 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     step = max_joint_step if max_joint_step is not None else sys.float_info.max  # no bound
     settings = dict(**resolved.task_settings(), a=a, b=b, degree=degree, max_joint_step=step,
                     **torque_settings(**torque))
+    if path_tolerance is not None:
+        settings["path_tolerance"] = path_tolerance
     if knots == "auto" and timed_stretches:
-        lay = kn.rest_layout(positions, resolved.vmax, resolved.amax, resolved.jmax, degree)
-        task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
-                                          rest=lay.rest, waypoint_indices=lay.waypoint_indices,
+        task = _core.Task.from_joint_path(positions, robot, names, duration, knots="auto",
                                           **settings)
         return JointTask(task, resolved.file, False)
     if knots == "auto":
@@ -296,8 +298,11 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     and stays on the polyline (up to 1e-9 rad of rounding). The path's own times are not used.
     Time alone (b = 0) with method "sqp" and no torque limits: a plan that rests at every corner
     (path_tolerance 0, a straight path, or the stop-at-every-corner candidate) is timed by its
-    knots alone, each straight stretch on its own near its time optimum (timejerk.knots
-    .rest_layout; the Result's method is then "uniform": no optimiser runs).
+    knots alone, each straight stretch on its own near its time optimum (the task of
+    Task.from_joint_path(knots="auto"); the Result's method is then "uniform": no optimiser
+    runs). Corner rounding at path_tolerance > 0 plans several rounds (each certifies the
+    deviation), so it is retime's, not Task.from_joint_path's: that task rests at every corner.
+    The result's task records path_tolerance (Task.path_tolerance).
     "waypoints": one spline interval per waypoint pair (the behaviour before the planner chose
     knots; path_tolerance is not used), for reproducing.
     """
@@ -350,12 +355,12 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
             # every corner rests: each straight stretch is its own 1-DoF rest-to-rest move,
             # timed near its optimum by its knots alone (no optimiser run)
             jt = joint_task(q, robot, knots="auto", use_times=False, timed_stretches=True,
-                            **task_args)
+                            path_tolerance=path_tolerance, **task_args)
             result = optimize(jt.task, "uniform")
             if result.feasible:  # (certified by the task's scale; else the optimiser's plan)
                 return jt, result
         jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
-                        corner_offset=offset, **task_args)
+                        corner_offset=offset, path_tolerance=path_tolerance, **task_args)
         return jt, plan_task(jt.task, method, optimizer)
 
     def within(jt, result):

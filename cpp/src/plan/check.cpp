@@ -88,6 +88,9 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
   if (!task.has_path()) {  // a joint-space task: its polyline in joint space
     out.max_joint_deviation =
         path_deviation(trajectory.spline(), task.waypoint_indices()).max_deviation;
+    if (task.settings().path_tolerance)
+      out.within_path_tolerance = out.max_joint_deviation <=
+                                  *task.settings().path_tolerance + kPathToleranceRounding;
     return out;
   }
 

@@ -26,6 +26,9 @@ const TaskSettings& checked(const TaskSettings& s) {
   require_nonnegative(s.b, "b");
   if (s.degree != 3 && s.degree != 5 && s.degree != 7)
     argument_error("degree", "", "must be 3, 5 or 7, got ", s.degree);
+  if (s.path_tolerance && !(std::isfinite(*s.path_tolerance) && *s.path_tolerance >= 0.0))
+    argument_error("path_tolerance", "", "must be finite and >= 0 [rad], got ",
+                   *s.path_tolerance);
   return s;
 }
 
@@ -48,6 +51,9 @@ Task::Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSe
       initial_configuration_(std::move(initial_configuration)),
       settings_(std::move(settings)),
       time_scale_(make_time_scale(*path_, settings_)) {
+  if (settings_.path_tolerance)
+    argument_error("path_tolerance", "", "is a setting of a joint-space task (the polyline of "
+                   "its waypoints), not of a Cartesian one");
   require_size(initial_configuration_, robot_->dof(), "initial_configuration");
   require_finite(initial_configuration_, "initial_configuration");
   joint_names_ = robot_->joint_names();
@@ -61,7 +67,7 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
                            std::optional<double> duration,
                            std::optional<Eigen::VectorXd> times,
                            std::vector<unsigned char> rest,
-                           std::vector<int> waypoint_indices) {
+                           std::vector<int> waypoint_indices, KnotPlacement knots) {
   if (waypoints.rows() < 2 || waypoints.cols() < 1)
     argument_error("waypoints", "", "must be (M, n) with M >= 2 and n >= 1, got (",
                    waypoints.rows(), ", ", waypoints.cols(), ")");
@@ -93,6 +99,16 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
                        "] = ", (*times)[i - 1], ", got ", (*times)[i]);
     }
   }
+  if (knots == KnotPlacement::automatic) {  // the layout gives these three
+    if (times) argument_error("times", "", "cannot be given with knots 'auto' (the knot layout "
+                              "times the knots)");
+    if (!rest.empty())
+      argument_error("rest", "", "cannot be given with knots 'auto' (it rests at every corner)");
+    if (!waypoint_indices.empty())
+      argument_error("waypoint_indices", "", "cannot be given with knots 'auto' (the layout "
+                     "places the waypoints among its knots)");
+    if (!settings.path_tolerance) settings.path_tolerance = kDefaultPathTolerance;
+  }
   const auto M = static_cast<std::size_t>(waypoints.rows());
   if (!rest.empty() && rest.size() != M)
     argument_error("rest", "", "must have one flag per waypoint row (", M, "), got ",
@@ -121,9 +137,28 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
   task.check_joint_path();  // (indices in its messages are the given rows)
   task.merge_duplicates();
   task.broadcast_limits();
+  task.knots_ = knots;
+  if (knots == KnotPlacement::automatic) {
+    task.user_waypoints_ = task.waypoints_;
+    task.lay_out_knots();
+  }
   task.baseline_shape();
   if (task.auto_duration_) task.shortest_uniform_duration();
   return task;
+}
+
+void Task::lay_out_knots() {
+  KnotLayout lay = rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree);
+  if (lay.knots.rows() - 1 > kMaxIntervals)
+    argument_error("waypoints", "", "need ", lay.knots.rows(), " knots with knots 'auto', more "
+                   "than the ", kMaxIntervals + 1, " a task takes (", user_waypoints_.rows(),
+                   " waypoints)");
+  waypoints_ = std::move(lay.knots);
+  given_times_ = std::move(lay.times);
+  rest_ = std::move(lay.rest);
+  waypoint_indices_ = std::move(lay.waypoint_indices);
+  settings_.intervals = static_cast<int>(waypoints_.rows()) - 1;
+  arc_lengths_ = Eigen::VectorXd::Zero(waypoints_.rows());
 }
 
 std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
@@ -334,13 +369,22 @@ Task Task::with_settings(const TaskSettings& settings) const {
       argument_error("intervals", "", "of a joint-space task are its waypoints - 1 = ",
                      settings_.intervals, ", got ", s.intervals);
     if (s.duration != settings_.duration) copy.auto_duration_ = false;
+    const bool lay_out = knots_ == KnotPlacement::automatic;
+    if (lay_out) {  // the layout follows the limits and the degree: from the user's waypoints
+      copy.waypoints_ = user_waypoints_;
+      s.intervals = static_cast<int>(user_waypoints_.rows()) - 1;
+    }
     copy.settings_ = checked(s);
     copy.check_joint_path();
     copy.broadcast_limits();
+    if (lay_out) copy.lay_out_knots();
     copy.baseline_shape();
     if (copy.auto_duration_) copy.shortest_uniform_duration();
     return copy;
   }
+  if (settings.path_tolerance)
+    argument_error("path_tolerance", "", "is a setting of a joint-space task (the polyline of "
+                   "its waypoints), not of a Cartesian one");
   copy.settings_ = checked(settings);
   copy.broadcast_limits();
   if (!same_sampling(settings_, settings)) {

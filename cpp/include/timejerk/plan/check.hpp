@@ -44,7 +44,15 @@ struct TrajectoryCheck {
   /// A joint-space task: the certified max distance [rad] in joint space of q(t) from the
   /// polyline of the user's waypoints (path_deviation.hpp); 0 for a Cartesian task.
   double max_joint_deviation = 0.0;
+  /// A joint-space task with a path tolerance (TaskSettings::path_tolerance): whether
+  /// max_joint_deviation is within it (up to kPathToleranceRounding); true without one. Not
+  /// part of within_limits (the velocity, acceleration, jerk, position and torque limits).
+  bool within_path_tolerance = true;
 };
+
+/// The rounding [rad] a path tolerance holds up to (path tolerance 0: on the polyline; the
+/// certified deviation's own atol is 1e-12).
+inline constexpr double kPathToleranceRounding = 1e-9;
 
 /// Samples `trajectory` at `rate` [Hz] (> 0; default 1 kHz). Each sample's tool position is
 /// compared with the closest point of the path between the arc lengths of its waypoint interval

@@ -13,6 +13,7 @@
 #include "timejerk/path/path.hpp"
 #include "timejerk/kinematics/robot.hpp"
 #include "timejerk/path/scurve.hpp"
+#include "timejerk/task/knot_layout.hpp"
 
 #include <Eigen/Core>
 
@@ -65,6 +66,11 @@ struct TaskSettings {
   std::optional<Eigen::VectorXd> torque_max;
   DynamicsSettings dynamics;  ///< gravity, payload and friction of the torque limits
   int torque_samples = 16;    ///< samples per interval of the torque constraint, in [2, 1000]
+  /// A joint-space task: the bound [rad] (finite, >= 0) on the certified distance of the
+  /// trajectory from the polyline of the user's waypoints (check_trajectory reports it;
+  /// kDefaultPathTolerance for knots automatic), or nullopt: none. Not a setting of a
+  /// Cartesian task.
+  std::optional<double> path_tolerance;
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -100,12 +106,18 @@ class Task {
   /// but the ends); `waypoint_indices`: the rows of `waypoints` that are the user's waypoints,
   /// strictly increasing from 0 to M-1 (empty: every row). Either needs rows without
   /// duplicates (invalid_argument otherwise), so that the indices keep their meaning.
+  /// `knots` KnotPlacement::automatic lays the knots out itself (rest_layout over the merged
+  /// waypoints and the limits: a rest at every corner, each straight stretch timed alone near
+  /// its time optimum; times, rest and waypoint_indices must then be empty) and sets
+  /// settings.path_tolerance to kDefaultPathTolerance when unset; with_settings lays them out
+  /// again for new limits or degree.
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                               TaskSettings settings, std::vector<std::string> joint_names = {},
                               std::optional<double> duration = std::nullopt,
                               std::optional<Eigen::VectorXd> times = std::nullopt,
                               std::vector<unsigned char> rest = {},
-                              std::vector<int> waypoint_indices = {});
+                              std::vector<int> waypoint_indices = {},
+                              KnotPlacement knots = KnotPlacement::waypoints);
 
   /// A copy with other settings; the waypoints are re-solved only when the sampling changed
   /// (intervals, duration, S-curve fractions or max_joint_step).
@@ -149,6 +161,8 @@ class Task {
   const std::vector<unsigned char>& rest() const { return rest_; }
   /// The knot indices of the user's waypoints (strictly increasing, first 0, last N).
   std::vector<int> waypoint_indices() const;
+  /// How the knots were placed (joint-space; waypoints for a Cartesian task).
+  KnotPlacement knots() const { return knots_; }
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
@@ -167,6 +181,7 @@ class Task {
   void merge_duplicates();          // joint-space: one waypoint per run of held ones
   void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
+  void lay_out_knots();              // joint-space, automatic: the knots of user_waypoints_
 
   std::optional<Robot> robot_;
   std::optional<Path> path_;
@@ -184,6 +199,8 @@ class Task {
   Eigen::MatrixXd waypoints_;
   std::vector<unsigned char> rest_;   // joint-space knot layout: rest flags (N+1,) or empty
   std::vector<int> waypoint_indices_;  // the user's waypoints among the knots, or empty: all
+  KnotPlacement knots_ = KnotPlacement::waypoints;
+  Eigen::MatrixXd user_waypoints_;  // joint-space, automatic: the merged input waypoints
 };
 
 }  // namespace timejerk
