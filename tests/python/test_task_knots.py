@@ -10,7 +10,7 @@ import pytest
 
 import timejerk as tj
 from timejerk import knots as kn
-from timejerk.testing import line_optimum
+from timejerk.testing import line_optimum, random_move
 
 # corners, a reversal, a collinear waypoint (row 2) and a held one (row 4 repeats row 3)
 W = np.array([[0.0, 0.0, 0.0], [0.8, 0.2, -0.3], [1.2, 0.3, -0.45], [1.2, 1.0, 0.1],
@@ -133,3 +133,29 @@ def test_check_reports_the_deviation_against_the_tasks_path_tolerance():
     assert unbounded.within_path_tolerance  # no tolerance recorded: nothing to hold
     exact = tj.Task.from_joint_path(W, knots="auto", path_tolerance=0.0, **LIMITS)
     assert tj.optimize(exact, "uniform").trajectory.check(1000.0).within_path_tolerance
+
+
+@pytest.mark.parametrize("jerk", [True, False])
+def test_collinear_waypoints_keep_the_stretch_near_its_optimum(jerk):
+    # a waypoint's knot may land next to a profile knot; the profile knot gives way, else the
+    # spline swings across the short interval (up to 9.3x the optimum with jmax, 1.037x without, on these)
+    rng = np.random.default_rng(0)
+    ratios = []
+    for _ in range(60):
+        ends, vmax, amax, jmax = random_move(rng, jerk=jerk)
+        fractions = np.sort(rng.uniform(0.02, 0.98, rng.integers(1, 4)))
+        P = np.vstack([ends[0]] + [ends[0] + f * (ends[1] - ends[0]) for f in fractions]
+                      + [ends[1]])
+        lay = kn.rest_layout(P, vmax, amax, jmax)
+        spline = tj.JointSpline(lay.knots, np.diff(lay.times), 7, lay.rest)
+        limits = (vmax, amax) if jmax is None else (vmax, amax, jmax)
+        for r, limit in enumerate(limits, 1):
+            assert np.all(spline.max_abs(r) <= limit * (1 + 1e-4))
+        task = tj.Task.from_joint_path(P, knots="auto", vmax=vmax, amax=amax, jmax=jmax, a=1.0,
+                                       b=0.0)
+        result = tj.optimize(task, "uniform")
+        assert result.feasible
+        at = result.trajectory.spline.evaluate(result.trajectory.times[task.waypoint_indices])
+        assert np.abs(at - P).max() <= 1e-9
+        ratios.append(result.total_time / line_optimum(ends, vmax, amax, jmax)[0])
+    assert 1 - 1e-6 <= min(ratios) and max(ratios) <= 1.015, max(ratios)

@@ -13,6 +13,9 @@
 namespace timejerk {
 namespace {
 
+// A profile knot closer to a fixed knot than this fraction of its other interval gives way.
+constexpr double kFixedKnotRatio = 0.5;
+
 // num evenly spaced values from start to stop (the last exactly stop), like numpy.linspace.
 std::vector<double> linspace(double start, double stop, int num) {
   std::vector<double> out(static_cast<std::size_t>(num));
@@ -167,13 +170,26 @@ LineKnots line_knots(const LineLimits& lim, const Eigen::Ref<const Eigen::Vector
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t x, std::size_t y) { return t2[x] < t2[y]; });
-    kept.assign(order.size(), 0.0);
-    s.assign(order.size(), 0.0);
-    fixed.assign(order.size(), 0);
+    // A fixed knot next to a profile knot much closer to it than that knot's other neighbour
+    // makes an interval far shorter than its neighbours, across which the septic spline
+    // interpolating the smoothed profile swings (measured: 72x the acceleration limit at a
+    // ratio of 7e-4): such a profile knot gives way to the fixed one.
+    std::vector<unsigned char> drop(order.size(), 0);
+    for (std::size_t k = 1; k + 1 < order.size(); ++k) {
+      if (f2[order[k]]) continue;
+      const double before = t2[order[k]] - t2[order[k - 1]];
+      const double after = t2[order[k + 1]] - t2[order[k]];
+      drop[k] = (f2[order[k - 1]] && before < kFixedKnotRatio * after) ||
+                (f2[order[k + 1]] && after < kFixedKnotRatio * before);
+    }
+    kept.clear();
+    s.clear();
+    fixed.clear();
     for (std::size_t k = 0; k < order.size(); ++k) {
-      kept[k] = t2[order[k]];
-      s[k] = s2[order[k]];
-      fixed[k] = f2[order[k]];
+      if (drop[k]) continue;
+      kept.push_back(t2[order[k]]);
+      s.push_back(s2[order[k]]);
+      fixed.push_back(f2[order[k]]);
     }
   }
   LineKnots out;
