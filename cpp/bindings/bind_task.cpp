@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace timejerk::bindings {
@@ -465,25 +466,17 @@ bang-bang in the acceleration, the limit of the S-curve as j grows).
         if (!jmax.is_none()) j = to_broadcast(jmax, "jmax", W.cols());
         const Eigen::VectorXd v = to_broadcast(vmax, "vmax", W.cols());
         const Eigen::VectorXd a = to_broadcast(amax, "amax", W.cols());
-        KnotLayout lay;
-        {
-          py::gil_scoped_release release;
-          lay = rest_layout(W, v, a, j, degree);
-        }
-        Eigen::Array<bool, Eigen::Dynamic, 1> rest(static_cast<Eigen::Index>(lay.rest.size()));
-        for (Eigen::Index i = 0; i < rest.size(); ++i)
-          rest[i] = lay.rest[static_cast<std::size_t>(i)] != 0;
-        return py::make_tuple(lay.knots, lay.times, rest, lay.waypoint_indices);
+        py::gil_scoped_release release;
+        KnotLayout lay = rest_layout(W, v, a, j, degree);
+        return std::make_tuple(lay.knots, lay.times, lay.rest, lay.waypoint_indices);
       },
       py::arg("waypoints"), py::arg("vmax"), py::arg("amax"), py::arg("jmax") = py::none(),
       py::arg("degree") = 7, R"doc(
 The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
-knot at every corner, each straight stretch timed alone: its knots follow the stretch's S-curve
-smoothed by a triangle kernel (support 2 x 0.001 of its duration; ~190 knots per stretch), their
-times scaled onto the degree-`degree` 1-DoF spline's certified limits, so that the times are
-within vmax, amax (and jmax) [rad/s, rad/s^2, rad/s^3] (n,) and near each stretch's time optimum.
-Returns (knots (K+1, n) [rad], times (K+1,) [s], rest (K+1,) bools, waypoint_indices (M,)):
-the waypoints are knots exactly. The layout of Task.from_joint_path(knots="auto").
+knot at every corner, each straight stretch timed alone (its knots on its smoothed S-curve, ~190
+per stretch, the times scaled onto the 1-DoF spline's certified limits): (knots (K+1, n) [rad],
+times (K+1,) [s] within vmax, amax, jmax (n,), rest (K+1,) flags, waypoint_indices (M,)). The
+layout of Task.from_joint_path(knots="auto"); timejerk.knots.rest_layout presents it.
 )doc");
 }
 

@@ -2189,15 +2189,13 @@ def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequen
     hulls of the Bernstein pieces with de Casteljau halving (never below the true maximum, at most
     rtol relative plus atol [rad] above it).
     """
-def rest_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"], list[int]]:
+def rest_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[int], list[int]]:
     """
     The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
-    knot at every corner, each straight stretch timed alone: its knots follow the stretch's S-curve
-    smoothed by a triangle kernel (support 2 x 0.001 of its duration; ~190 knots per stretch), their
-    times scaled onto the degree-`degree` 1-DoF spline's certified limits, so that the times are
-    within vmax, amax (and jmax) [rad/s, rad/s^2, rad/s^3] (n,) and near each stretch's time optimum.
-    Returns (knots (K+1, n) [rad], times (K+1,) [s], rest (K+1,) bools, waypoint_indices (M,)):
-    the waypoints are knots exactly. The layout of Task.from_joint_path(knots="auto").
+    knot at every corner, each straight stretch timed alone (its knots on its smoothed S-curve, ~190
+    per stretch, the times scaled onto the 1-DoF spline's certified limits): (knots (K+1, n) [rad],
+    times (K+1,) [s] within vmax, amax, jmax (n,), rest (K+1,) flags, waypoint_indices (M,)). The
+    layout of Task.from_joint_path(knots="auto"); timejerk.knots.rest_layout presents it.
     """
 def sqp_minimize(objective: TimeJerkObjective, start: numpy.typing.ArrayLike, options: SqpOptions = ...) -> SqpResult:
     """

@@ -239,7 +239,7 @@ def rest_layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndar
     (degree 7, no optimiser): 1.0028x the S-curve in median, at most 1.0062x; without jmax
     1.0068x, at most 1.0116x (benchmarks/bench_knots.py)."""
     knots, times, rest, index = _core.rest_layout(W, vmax, amax, jmax, degree)
-    return KnotLayout(knots, times, rest, np.asarray(index, dtype=int))
+    return KnotLayout(knots, times, np.asarray(rest, dtype=bool), np.asarray(index, dtype=int))
 
 
 def corners(W: np.ndarray) -> list[int]:
