@@ -273,5 +273,5 @@ def test_cli_path_tolerance_and_knots(tmp_path, capsys):
     out = capsys.readouterr()
     assert code == 0, out.err
     line = next(row for row in out.out.splitlines() if "deviation" in row)
-    assert "path tolerance 0.02 rad" in line
+    assert "within path tolerance 0.02 rad" in line
     assert float(line.split("deviation")[1].split()[0]) <= 0.02

@@ -159,3 +159,17 @@ def test_collinear_waypoints_keep_the_stretch_near_its_optimum(jerk):
         assert np.abs(at - P).max() <= 1e-9
         ratios.append(result.total_time / line_optimum(ends, vmax, amax, jmax)[0])
     assert 1 - 1e-6 <= min(ratios) and max(ratios) <= 1.015, max(ratios)
+
+
+def test_a_json_record_keeps_the_path_tolerance(tmp_path):
+    task = tj.Task.from_joint_path(DISTINCT, knots="auto", path_tolerance=0.004, a=1.0, b=0.0,
+                                   **LIMITS)
+    result = tj.optimize(task, "uniform")
+    file = tmp_path / "t.json"
+    tj.export_json(result, file)
+    back = tj.load_trajectory_json(file)
+    assert back.task.path_tolerance == 0.004
+    assert list(back.task.waypoint_indices) == list(task.waypoint_indices)
+    t = np.linspace(0, result.total_time, 333)
+    assert np.array_equal(back.spline.evaluate(t), result.trajectory.spline.evaluate(t))
+    assert back.check(1000.0).within_path_tolerance

@@ -196,6 +196,14 @@ def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
     return result
 
 
+def _tolerance(task: _core.Task, checked: _core.TrajectoryCheck) -> str:
+    """The deviation's verdict against the task's path tolerance (none with knots waypoints)."""
+    if task.path_tolerance is None:
+        return "no path tolerance with --knots waypoints"
+    within = "within" if checked.within_path_tolerance else "BEYOND"
+    return f"{within} path tolerance {task.path_tolerance:g} rad"
+
+
 def _rows(args: argparse.Namespace, result: Any, checked: _core.TrajectoryCheck,
           controller_line: str, formats: list[str]) -> list[tuple[str, str]]:
     """The report of a retimed path."""
@@ -204,7 +212,7 @@ def _rows(args: argparse.Namespace, result: Any, checked: _core.TrajectoryCheck,
                      f" ({', '.join(task.joint_names)}), {task.intervals + 1} knots "
                      f"({args.knots})"),
             ("deviation", f"{checked.max_joint_deviation:.3g} rad from the polyline (certified;"
-                          f" path tolerance {args.path_tolerance:g} rad)"),
+                          f" {_tolerance(task, checked)})"),
             ("robot", task.robot.name if task.robot is not None else "none (no position limits)"),
             ("method", f"{result.method.name}, {result.evaluations} evaluations, "
                        f"{result.wall_time:.3g} s"),

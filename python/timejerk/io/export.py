@@ -208,6 +208,8 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
         if rest[1:-1].any() or len(task.waypoint_indices) != len(rest):  # knots of the planner
             record["joint_space"]["rest"] = np.flatnonzero(rest).tolist()
             record["joint_space"]["waypoint_indices"] = list(task.waypoint_indices)
+        if task.path_tolerance is not None:  # the bound the deviation is checked against
+            record["joint_space"]["path_tolerance"] = task.path_tolerance
         record["check"]["max_joint_deviation"] = checked.max_joint_deviation
     return json.dumps(record, indent=1) + "\n"
 
@@ -438,10 +440,14 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         position = space.get("position_limits")  # older records: the robot's alone
         if position is not None:
             position = _position_limits(position, f"{where}: joint_space.position_limits", n)
+        tolerance = space.get("path_tolerance")  # older records: none
+        if tolerance is not None:
+            tolerance = number(tolerance, f"{where}: joint_space.path_tolerance",
+                               nonnegative=True, unit="rad")
         task = _core.Task.from_joint_path(
             record.waypoints, robot, list(meta["joint_names"]), rest=rest,
             waypoint_indices=indices, **bounds, **weights, degree=record.degree,
-            max_joint_step=step, position_limits=position)
+            max_joint_step=step, position_limits=position, path_tolerance=tolerance)
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None
