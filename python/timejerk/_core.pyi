@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'rest_layout', 'sqp_minimize', 'straight_stretches']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -2209,10 +2209,22 @@ def straight_stretches(waypoints: typing.Annotated[numpy.typing.NDArray[numpy.fl
     (first, last) waypoint indices of the maximal straight runs of segments of waypoints (M, n)
     [rad] that keep their direction (a corner or a reversal ends a run; turning below 1e-9 rad).
     """
+def stretch_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None, knots_per_stretch: typing.SupportsInt | typing.SupportsIndex = 24, flowing: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], corner_offset: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[int], list[int]]:
+    """
+    The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) that the
+    optimiser times: each group of straight stretches between rest knots shares knots_per_stretch
+    intervals (KNOTS_PER_STRETCH), placed evenly in time along each stretch's time-optimal profile,
+    the waypoints among them; corners rest except the waypoint indices in flowing, around which
+    knots at corner_offset (M,) [rad] (0: none) confine the curve. Returns (knots (K+1, n) [rad],
+    times (K+1,) [s] (the profiles' baseline), rest (K+1,) flags, waypoint_indices (M,)).
+    timejerk.knots.layout presents it; Task.from_joint_path(knots="auto") uses it when b > 0 or
+    with torque limits.
+    """
 CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
 DEFAULT_PATH_TOLERANCE: float = 0.01
 DUPLICATE_TOLERANCE: float = 1e-12
 END_STEP_TOLERANCE: float = 1e-09
 JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
+KNOTS_PER_STRETCH: int = 24
 PATH_TOLERANCE_ROUNDING: float = 1e-09
 __version__: str

@@ -28,7 +28,6 @@ the 1-DoF optimum; ``Task.from_joint_path(knots="auto")`` builds its task on it.
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
@@ -37,8 +36,9 @@ from timejerk import _core
 
 #: Intervals per straight rest-to-rest stretch of a sparse path in the layouts the optimiser
 #: times (flowing corners, b > 0, torques): with them the SQP came within 2-5 % of a stretch's
-#: time optimum (benchmarks/bench_knots.py); time alone at rest corners uses rest_layout.
-KNOTS_PER_STRETCH = 24
+#: time optimum (benchmarks/bench_knots.py); time alone at rest corners uses rest_layout. The
+#: core's.
+KNOTS_PER_STRETCH = _core.KNOTS_PER_STRETCH
 #: Rounds of corner choice at path tolerance > 0 (each plans once).
 CORNER_ROUNDS = 6
 #: Up to this many corners, a path tolerance > 0 also plans the stop-at-every-corner layout
@@ -76,15 +76,6 @@ def optimal_duration(distance: float, v: float, a: float, j: float | None) -> fl
     return _core.optimal_duration(distance, v, a, j)
 
 
-def _profile(v: float, a: float, j: float | None) -> _core.SCurve:
-    # Without jmax the bang-bang profile, as an S-curve whose jerk phases are 1e-6 of the
-    # acceleration time (the knots need only its positions).
-    if j is None:
-        ta = v / a if 1.0 >= v * v / a else math.sqrt(1.0 / a)
-        j = a / (1e-6 * ta)
-    return _core.SCurve(1.0, v, a, j)
-
-
 def _stretches(W: np.ndarray) -> list[tuple[int, int]]:
     """(first, last) waypoint indices of the maximal straight runs of segments that keep their
     direction (a reversal or a corner ends a run; the core's straight_stretches)."""
@@ -96,7 +87,8 @@ def layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray |
            flowing: set[int] | None = None,
            corner_offset: dict[int, float] | None = None) -> KnotLayout:
     """The knot layout of the polyline W (M, n) [rad] (no consecutive duplicates) under the
-    joint limits (n,) [rad/s, rad/s^2, rad/s^3 or None].
+    joint limits (n,) [rad/s, rad/s^2, rad/s^3 or None] that the optimiser times (the core's
+    stretch_layout).
 
     Every straight stretch gets `knots_per_stretch` intervals placed evenly in time along its
     time-optimal rest-to-rest profile (the waypoints on it are knots as well; a stretch of more
@@ -105,127 +97,15 @@ def layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray |
     corner_offset[i] [rad] from corner i on both neighbouring segments (if that is less than a
     third of the gap to the next knot) confine it."""
     W = np.asarray(W, dtype=float)
-    flowing = flowing or set()
-    stretches = _stretches(W)
-    budget = _budget(W, stretches, vmax, amax, jmax, knots_per_stretch, flowing)
-    rows: list[np.ndarray] = [W[:1]]
-    times: list[np.ndarray] = [np.zeros(1)]
-    rest: list[np.ndarray] = [np.ones(1, dtype=bool)]
-    index = np.zeros(len(W), dtype=int)
-    t0 = 0.0
-    for (first, last), count in zip(stretches, budget):
-        d = W[last] - W[first]
-        length = float(np.linalg.norm(d))
-        lim = line_limits(d, vmax, amax, jmax)
-        profile = _profile(*lim)
-        T = optimal_duration(1.0, *lim)
-        # the waypoints' line parameters, and their times on the profile (by bisection of s(t))
-        s_way = np.array([float((W[i] - W[first]) @ d) / length ** 2
-                          for i in range(first, last + 1)])
-        t_even = np.linspace(0.0, T, count + 1)
-        s_even = np.asarray(profile.evaluate(t_even))[:, 0] if count else np.zeros(0)
-        t_way = _times_of(profile, s_way, T)
-        if last - first >= count:  # dense: the waypoints are the knots
-            s_all, t_all, is_way = s_way, t_way, np.ones(len(s_way), dtype=bool)
-        else:
-            s_all = np.concatenate([s_even[1:-1], s_way])
-            t_all = np.concatenate([t_even[1:-1], t_way])
-            is_way = np.concatenate([np.zeros(len(s_even) - 2, dtype=bool),
-                                     np.ones(len(s_way), dtype=bool)])
-            order = np.lexsort((~is_way, t_all))
-            s_all, t_all, is_way = s_all[order], t_all[order], is_way[order]
-            # drop the profile knots too close to a waypoint (a duplicate knot has no timing)
-            keep = np.ones(len(s_all), dtype=bool)
-            gap = 0.25 / count
-            for k in np.flatnonzero(~is_way):
-                near = np.abs(s_all[is_way] - s_all[k]) * length < 1e-9
-                near |= np.abs(t_all[is_way] - t_all[k]) < gap * T
-                keep[k] = not near.any()
-            s_all, t_all, is_way = s_all[keep], t_all[keep], is_way[keep]
-        way_pos = np.flatnonzero(is_way)
-        base = sum(len(r) for r in rows) - 1  # knot index of W[first]
-        index[first:last + 1] = base + way_pos
-        rows.append(W[first] + np.outer(s_all[1:], d))
-        times.append(t0 + t_all[1:])
-        flags = np.zeros(len(s_all) - 1, dtype=bool)
-        flags[-1] = True  # a corner (or the end): rest unless it flows
-        rest.append(flags)
-        t0 += T
-    knots = np.concatenate(rows)
-    knot_times = np.concatenate(times)
-    flags = np.concatenate(rest)
-    for i in flowing:
-        if 0 < i < len(W) - 1:
-            flags[index[i]] = False
-    knots, knot_times, flags, index = _corner_knots(knots, knot_times, flags, index, W,
-                                                    flowing, corner_offset)
-    knots[index] = W  # the waypoints themselves, not their rounding through the line parameter
-    return KnotLayout(knots, knot_times, flags, index)
-
-
-def _budget(W, stretches, vmax, amax, jmax, per_group: int, flowing: set[int]) -> list[int]:
-    """Intervals per stretch: each group of stretches between two rest knots shares
-    `per_group`, in proportion to each stretch's rest-to-rest time optimum (at least 1; a
-    dense path keeps one interval per waypoint pair)."""
-    durations = []
-    for first, last in stretches:
-        d = W[last] - W[first]
-        durations.append(optimal_duration(1.0, *line_limits(d, vmax, amax, jmax)))
-    out = [1] * len(stretches)
-    group: list[int] = []
-    for k, (first, last) in enumerate(stretches):
-        group.append(k)
-        if last == len(W) - 1 or last not in flowing:  # a rest knot closes the group
-            total = sum(durations[g] for g in group)
-            for g in group:
-                out[g] = max(1, int(round(per_group * durations[g] / total)))
-            group = []
-    return out
-
-
-def _times_of(profile: _core.SCurve, s: np.ndarray, T: float) -> np.ndarray:
-    """The times [s] at which the monotone profile reaches the line parameters s (bisection)."""
-    lo = np.zeros(len(s))
-    hi = np.full(len(s), T)
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        below = np.asarray(profile.evaluate(mid))[:, 0] < s
-        lo = np.where(below, mid, lo)
-        hi = np.where(below, hi, mid)
-    out = 0.5 * (lo + hi)
-    out[s <= 0.0] = 0.0
-    out[s >= 1.0] = T
-    return out
-
-
-def _corner_knots(knots, times, rest, index, W, flowing, offset):
-    """Inserts, around every flowing corner i, a knot at offset[i] [rad] before and after it on
-    its segments (when the neighbouring knots are farther away)."""
-    if not flowing or not offset:
-        return knots, times, rest, index
-    k_rows, k_times, k_rest = list(knots), list(times), list(rest)
-    for i in sorted(flowing):
-        if not 0 < i < len(W) - 1 or not offset.get(i, 0.0) > 0:
-            continue
-        k = index[i]
-        for side in (-1, 1):
-            nb = k + side
-            gap = float(np.linalg.norm(knots[nb] - knots[k]))
-            if gap <= 3 * offset[i]:
-                continue
-            f = offset[i] / gap
-            pos = knots[k] + f * (knots[nb] - knots[k])
-            t = times[k] + f * (times[nb] - times[k])
-            k_rows.append(pos)
-            k_times.append(t)
-            k_rest.append(False)
-    order = np.argsort(np.asarray(k_times), kind="stable")
-    new_knots = np.asarray(k_rows)[order]
-    new_times = np.asarray(k_times)[order]
-    new_rest = np.asarray(k_rest)[order]
-    position = np.empty(len(order), dtype=int)
-    position[order] = np.arange(len(order))
-    return new_knots, new_times, new_rest, position[index]
+    offset = None
+    if corner_offset:
+        offset = np.zeros(len(W))
+        for i, value in corner_offset.items():
+            if 0 <= i < len(W):
+                offset[i] = value
+    knots, times, rest, index = _core.stretch_layout(W, vmax, amax, jmax, knots_per_stretch,
+                                                     sorted(flowing or ()), offset)
+    return KnotLayout(knots, times, np.asarray(rest, dtype=bool), np.asarray(index, dtype=int))
 
 
 def rest_layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray | None,

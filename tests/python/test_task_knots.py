@@ -173,3 +173,16 @@ def test_a_json_record_keeps_the_path_tolerance(tmp_path):
     t = np.linspace(0, result.total_time, 333)
     assert np.array_equal(back.spline.evaluate(t), result.trajectory.spline.evaluate(t))
     assert back.check(1000.0).within_path_tolerance
+
+
+def test_with_the_jerk_term_the_auto_task_is_the_layout_retime_optimises():
+    task = tj.Task.from_joint_path(DISTINCT, knots="auto", path_tolerance=0.0, **LIMITS)
+    assert task.b > 0 and task.intervals == 5 * kn.KNOTS_PER_STRETCH + 1  # 5 stretches
+    mine = tj.optimize(task)
+    theirs = tj.retime(DISTINCT, path_tolerance=0.0, **LIMITS)
+    assert np.array_equal(theirs.trajectory.task.waypoints, task.waypoints)
+    assert mine.feasible and theirs.fitness == pytest.approx(mine.fitness, rel=1e-9)
+    assert mine.fitness < tj.optimize(task, "uniform").fitness  # the optimiser improves on it
+    timed = task.replace(b=0.0, a=1.0)  # time alone: each stretch timed alone
+    assert timed.intervals > 100 * 5
+    assert np.array_equal(timed.waypoints[timed.waypoint_indices], DISTINCT)

@@ -257,3 +257,172 @@ KnotLayout rest_layout(const Eigen::Ref<const Eigen::MatrixXd>& W,
 }
 
 }  // namespace timejerk
+
+namespace timejerk {
+namespace {
+
+// The time-optimal unit profile of a stretch; without jmax the bang-bang one, as an S-curve
+// whose jerk phases are 1e-6 of the acceleration time (the knots need only its positions).
+SCurve unit_profile(const LineLimits& lim) {
+  double j = 0.0;
+  if (lim.j) {
+    j = *lim.j;
+  } else {
+    const double ta = 1.0 >= lim.v * lim.v / lim.a ? lim.v / lim.a : std::sqrt(1.0 / lim.a);
+    j = lim.a / (1e-6 * ta);
+  }
+  return SCurve(1.0, lim.v, lim.a, j);
+}
+
+// The time [s] at which the monotone profile reaches s (bisection on [0, T]).
+double time_of(const SCurve& profile, double s, double T) {
+  if (s <= 0.0) return 0.0;
+  if (s >= 1.0) return T;
+  double lo = 0.0, hi = T;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (profile.evaluate(mid).position < s ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+// Intervals per stretch: each group of stretches between two rest knots shares `per_group`, in
+// proportion to each stretch's time optimum (at least 1; rounded half to even).
+std::vector<int> budget(const Eigen::Ref<const Eigen::MatrixXd>& W,
+                        const std::vector<std::pair<int, int>>& stretches,
+                        const std::vector<LineLimits>& limits, int per_group,
+                        const std::vector<int>& flowing) {
+  std::vector<double> durations;
+  for (const LineLimits& lim : limits) durations.push_back(optimal_duration(1.0, lim));
+  std::vector<int> out(stretches.size(), 1), group;
+  for (std::size_t k = 0; k < stretches.size(); ++k) {
+    group.push_back(static_cast<int>(k));
+    const int last = stretches[k].second;
+    if (last == W.rows() - 1 || !contains(flowing, last)) {  // a rest knot closes the group
+      double total = 0.0;
+      for (int g : group) total += durations[static_cast<std::size_t>(g)];
+      for (int g : group)
+        out[static_cast<std::size_t>(g)] = std::max(
+            1, static_cast<int>(std::nearbyint(per_group * durations[static_cast<std::size_t>(g)] /
+                                               total)));
+      group.clear();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+KnotLayout stretch_layout(const Eigen::Ref<const Eigen::MatrixXd>& W,
+                          const Eigen::Ref<const Eigen::VectorXd>& vmax,
+                          const Eigen::Ref<const Eigen::VectorXd>& amax,
+                          const std::optional<Eigen::VectorXd>& jmax, int knots_per_stretch,
+                          const std::vector<int>& flowing,
+                          const std::vector<double>& corner_offset) {
+  if (knots_per_stretch < 1)
+    argument_error("knots_per_stretch", "", "must be >= 1, got ", knots_per_stretch);
+  const auto M = static_cast<int>(W.rows());
+  if (!corner_offset.empty() && static_cast<int>(corner_offset.size()) != M)
+    argument_error("corner_offset", "", "must have one entry per waypoint (", M, "), got ",
+                   corner_offset.size());
+  const auto stretches = straight_stretches(W);
+  std::vector<LineLimits> limits;
+  for (const auto& [first, last] : stretches)
+    limits.push_back(line_limits((W.row(last) - W.row(first)).transpose(), vmax, amax, jmax));
+  const std::vector<int> counts = budget(W, stretches, limits, knots_per_stretch, flowing);
+  std::vector<Eigen::VectorXd> rows = {W.row(0).transpose()};
+  std::vector<double> times = {0.0};
+  std::vector<unsigned char> rest = {1};
+  std::vector<int> index(static_cast<std::size_t>(M), 0);
+  double t0 = 0.0;
+  for (std::size_t k = 0; k < stretches.size(); ++k) {
+    const auto [first, last] = stretches[k];
+    const int count = counts[k];
+    const Eigen::VectorXd d = (W.row(last) - W.row(first)).transpose();
+    const double length = d.norm();
+    const SCurve profile = unit_profile(limits[k]);
+    const double T = optimal_duration(1.0, limits[k]);
+    struct Knot { double t, s; bool way; };
+    std::vector<Knot> way, all;
+    for (int i = first; i <= last; ++i) {
+      // the ends exactly: 1 - 1e-16 would sit ~1e-6 T before the end of a jerk-limited profile
+      const double s = i == last ? 1.0
+                                 : (W.row(i) - W.row(first)).dot(d.transpose()) / (length * length);
+      way.push_back({time_of(profile, s, T), s, true});
+    }
+    if (last - first >= count) {  // dense: the waypoints are the knots
+      all = way;
+    } else {
+      const std::vector<double> t_even = linspace(0.0, T, count + 1);
+      for (int e = 1; e < count; ++e) {
+        const double te = t_even[static_cast<std::size_t>(e)];
+        const double se = profile.evaluate(te).position;
+        bool near = false;  // a profile knot too close to a waypoint (a duplicate has no timing)
+        for (const Knot& w : way)
+          near |= std::abs(w.s - se) * length < 1e-9 || std::abs(w.t - te) < 0.25 / count * T;
+        if (!near) all.push_back({te, se, false});
+      }
+      all.insert(all.end(), way.begin(), way.end());
+      std::stable_sort(all.begin(), all.end(), [](const Knot& x, const Knot& y) {
+        return x.t < y.t || (x.t == y.t && x.way && !y.way);
+      });
+    }
+    const int base = static_cast<int>(rows.size()) - 1;  // knot index of W[first]
+    int next = first;
+    for (std::size_t q = 0; q < all.size(); ++q) {
+      if (all[q].way) index[static_cast<std::size_t>(next++)] = base + static_cast<int>(q);
+      if (q == 0) continue;
+      rows.push_back(W.row(first).transpose() + all[q].s * d);
+      times.push_back(t0 + all[q].t);
+      rest.push_back(q + 1 == all.size() ? 1 : 0);  // a corner (or the end): rest unless it flows
+    }
+    t0 += T;
+  }
+  for (int i : flowing)
+    if (0 < i && i < M - 1) rest[static_cast<std::size_t>(index[static_cast<std::size_t>(i)])] = 0;
+  // around every flowing corner i, a knot at corner_offset[i] before and after it on its
+  // segments (when the neighbouring knots are farther away)
+  struct Extra { Eigen::VectorXd q; double t; };
+  std::vector<Extra> extra;
+  std::vector<int> sorted_flowing = flowing;
+  std::sort(sorted_flowing.begin(), sorted_flowing.end());
+  for (int i : corner_offset.empty() ? std::vector<int>{} : sorted_flowing) {
+    if (!(0 < i && i < M - 1) || !(corner_offset[static_cast<std::size_t>(i)] > 0.0)) continue;
+    const double offset = corner_offset[static_cast<std::size_t>(i)];
+    const auto c = static_cast<std::size_t>(index[static_cast<std::size_t>(i)]);
+    for (const std::size_t nb : {c - 1, c + 1}) {
+      const double gap = (rows[nb] - rows[c]).norm();
+      if (gap <= 3 * offset) continue;
+      const double f = offset / gap;
+      extra.push_back({rows[c] + f * (rows[nb] - rows[c]), times[c] + f * (times[nb] - times[c])});
+    }
+  }
+  for (const Extra& e : extra) {
+    rows.push_back(e.q);
+    times.push_back(e.t);
+    rest.push_back(0);
+  }
+  std::vector<std::size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return times[x] < times[y]; });
+  std::vector<int> position(order.size());
+  KnotLayout out;
+  out.knots.resize(static_cast<Eigen::Index>(order.size()), W.cols());
+  out.times.resize(static_cast<Eigen::Index>(order.size()));
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    position[order[k]] = static_cast<int>(k);
+    out.knots.row(static_cast<Eigen::Index>(k)) = rows[order[k]].transpose();
+    out.times[static_cast<Eigen::Index>(k)] = times[order[k]];
+    out.rest.push_back(rest[order[k]]);
+  }
+  for (int& i : index) i = position[static_cast<std::size_t>(i)];
+  for (int i = 0; i < M; ++i)  // the waypoints themselves, not their rounding
+    out.knots.row(index[static_cast<std::size_t>(i)]) = W.row(i);
+  out.waypoint_indices = std::move(index);
+  return out;
+}
+
+}  // namespace timejerk

@@ -148,7 +148,12 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
 }
 
 void Task::lay_out_knots() {
-  KnotLayout lay = rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree);
+  // time alone: each stretch timed alone by its knots; else the layout the optimiser times
+  // (the time-alone layout's ~190 knots per stretch, some 1e-5 of its duration apart, leave the
+  // jerk term's optimum far from its start)
+  KnotLayout lay = settings_.b == 0.0 && !torque_
+                       ? rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree)
+                       : stretch_layout(user_waypoints_, vmax_, amax_, jmax_);
   if (lay.knots.rows() - 1 > kMaxIntervals)
     argument_error("waypoints", "", "need ", lay.knots.rows(), " knots with knots 'auto', more "
                    "than the ", kMaxIntervals + 1, " a task takes (", user_waypoints_.rows(),

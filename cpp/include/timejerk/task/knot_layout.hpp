@@ -102,4 +102,26 @@ KnotLayout rest_layout(const Eigen::Ref<const Eigen::MatrixXd>& W,
                        const Eigen::Ref<const Eigen::VectorXd>& amax,
                        const std::optional<Eigen::VectorXd>& jmax, int degree = 7);
 
+/// Intervals per group of straight stretches between two rest knots in stretch_layout (the
+/// layout the optimiser times): with them the SQP came within 2-5 % of a stretch's time
+/// optimum (benchmarks/bench_knots.py).
+inline constexpr int kKnotsPerStretch = 24;
+
+/// The knot layout of the polyline W (M, n) [rad] (M >= 2, no consecutive duplicates) that the
+/// optimiser times. Every group of straight stretches between two rest knots shares
+/// `knots_per_stretch` intervals in proportion to each stretch's time optimum (at least 1),
+/// placed evenly in time along the stretch's time-optimal rest-to-rest profile (the S-curve, or
+/// bang-bang without jmax); the waypoints on it are knots as well (a stretch of more waypoints
+/// keeps them as its knots). The times are that baseline. Corners rest, except the waypoint
+/// indices in `flowing`: there the trajectory may pass without stopping, and knots at
+/// corner_offset[i] [rad] (M entries, 0: none; or empty) from corner i on both neighbouring
+/// segments (where that is less than a third of the gap to the next knot) confine it.
+KnotLayout stretch_layout(const Eigen::Ref<const Eigen::MatrixXd>& W,
+                          const Eigen::Ref<const Eigen::VectorXd>& vmax,
+                          const Eigen::Ref<const Eigen::VectorXd>& amax,
+                          const std::optional<Eigen::VectorXd>& jmax,
+                          int knots_per_stretch = kKnotsPerStretch,
+                          const std::vector<int>& flowing = {},
+                          const std::vector<double>& corner_offset = {});
+
 }  // namespace timejerk

@@ -106,9 +106,10 @@ class Task {
   /// but the ends); `waypoint_indices`: the rows of `waypoints` that are the user's waypoints,
   /// strictly increasing from 0 to M-1 (empty: every row). Either needs rows without
   /// duplicates (invalid_argument otherwise), so that the indices keep their meaning.
-  /// `knots` KnotPlacement::automatic lays the knots out itself (rest_layout over the merged
-  /// waypoints and the limits: a rest at every corner, each straight stretch timed alone near
-  /// its time optimum; times, rest and waypoint_indices must then be empty) and sets
+  /// `knots` KnotPlacement::automatic lays the knots out itself over the merged waypoints and
+  /// the limits, a rest at every corner: for time alone (b = 0, no torque limits) rest_layout,
+  /// each straight stretch timed alone near its time optimum, else stretch_layout, the knots
+  /// the optimiser times (times, rest and waypoint_indices must then be empty) and sets
   /// settings.path_tolerance to kDefaultPathTolerance when unset; with_settings lays them out
   /// again for new limits or degree.
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
