@@ -81,6 +81,35 @@ TEST(KnotLayout, RestLayoutPassesTheWaypointsWithinTheLimitsNearTheOptimum) {
   EXPECT_LT(lay.times[K - 1], optimum * 1.02);
 }
 
+TEST(KnotLayout, StretchLayoutSharesTheBudgetAndConfinesFlowingCorners) {
+  const Eigen::MatrixXd W = polyline();
+  const KnotLayout rest = stretch_layout(W, kVmax, kAmax, kJmax);
+  // two groups (the corner rests) of kKnotsPerStretch intervals; row 1 replaces a profile knot
+  // near it or adds one
+  const auto K = rest.knots.rows();
+  EXPECT_GE(K - 1, 2 * kKnotsPerStretch);
+  EXPECT_LE(K - 1, 2 * kKnotsPerStretch + 2);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(rest.knots.row(rest.waypoint_indices[static_cast<std::size_t>(i)]), W.row(i));
+  EXPECT_TRUE(rest.rest[static_cast<std::size_t>(rest.waypoint_indices[2])]);
+  double optimum = 0.0;  // the baseline times are the stretches' optima
+  for (const auto& [first, last] : straight_stretches(W))
+    optimum += optimal_duration(
+        1.0, line_limits((W.row(last) - W.row(first)).transpose(), kVmax, kAmax, kJmax));
+  EXPECT_NEAR(rest.times[K - 1], optimum, 1e-12 * optimum);
+  // flowing at the corner: one group shares the budget, and two knots 0.002 rad from it (the
+  // profile knots next to it are 0.0098 and 0.0064 rad away, more than 3x that)
+  std::vector<double> offset(5, 0.0);
+  offset[2] = 0.002;
+  const KnotLayout flow = stretch_layout(W, kVmax, kAmax, kJmax, kKnotsPerStretch, {2}, offset);
+  const int c = flow.waypoint_indices[2];
+  EXPECT_FALSE(flow.rest[static_cast<std::size_t>(c)]);
+  EXPECT_NEAR((flow.knots.row(c - 1) - W.row(2)).norm(), 0.002, 1e-12);
+  EXPECT_NEAR((flow.knots.row(c + 1) - W.row(2)).norm(), 0.002, 1e-12);
+  EXPECT_LE(flow.knots.rows() - 1, kKnotsPerStretch + 1 + 2 + 1);
+  EXPECT_THROW(stretch_layout(W, kVmax, kAmax, kJmax, 0), std::invalid_argument);
+}
+
 TaskSettings settings() {
   TaskSettings s;
   s.vmax = kVmax;
