@@ -246,13 +246,14 @@ strictly increasing from 0 to M-1 (None: every row). Either requires rows withou
 duplicates (ValueError).
 
 knots: "waypoints" (default): the rows are the knots, one spline interval per pair (or the
-layout given by rest and waypoint_indices). "auto": the task lays the knots out itself (the
-layout of timejerk.retime's time-alone plan at path tolerance 0; rest_layout): a rest knot at
-every corner, so that the trajectory stays on the polyline, and each straight stretch's knots
-and times near its own time optimum (~190 knots per stretch), so that method "uniform" is
-already near the time optimum. times, rest and waypoint_indices cannot be given with it;
+layout given by rest and waypoint_indices). "auto": the task lays the knots out itself, the
+layout timejerk.retime plans at path tolerance 0, with a rest knot at every corner, so that the
+trajectory stays on the polyline: for time alone (b = 0, no torque limits) rest_layout, each
+straight stretch's knots and times near its own time optimum (~190 knots per stretch), so that
+method "uniform" is already near it; else stretch_layout (KNOTS_PER_STRETCH per stretch), the
+knots the optimiser times. times, rest and waypoint_indices cannot be given with it;
 waypoint_indices then gives the input waypoints among the knots, and replace() lays the knots
-out again for new limits or degree. path_tolerance [rad] (finite, >= 0): the bound on the
+out again for new limits, degree or weights. path_tolerance [rad] (finite, >= 0): the bound on the
 certified distance from the polyline of the waypoints that Trajectory.check reports
 (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
 None (no bound) otherwise. The task's layout rests at every corner, so it holds for any
