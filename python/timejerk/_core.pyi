@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1668,6 +1668,11 @@ class Task:
         N, the number of time intervals (N + 1 waypoints).
         """
     @property
+    def intervals_fixed(self) -> bool:
+        """
+        intervals was given: a tolerance is then certified and reported, not used to choose N.
+        """
+    @property
     def jerk_fraction(self) -> float:
         """
         S-curve jerk phase / acceleration phase [-].
@@ -1696,6 +1701,11 @@ class Task:
     def objective(self) -> TimeJerkObjective:
         """
         The TimeJerkObjective of these waypoints, limits, weights, degree.
+        """
+    @property
+    def orientation_tolerance(self) -> typing.Any:
+        """
+        Largest certified orientation deviation from the path [rad], or None.
         """
     @property
     def path(self) -> typing.Any:
@@ -1738,6 +1748,21 @@ class Task:
         (N+1,) baseline times: cumulative uniform_dt from 0 [s].
         """
     @property
+    def tolerance(self) -> typing.Any:
+        """
+        Largest certified distance of FK(q(t)) from the path [m], or None. With one (and intervals not given) optimize() picks the smallest N that meets it.
+        """
+    @property
+    def tool_samples(self) -> int:
+        """
+        Samples per interval of the tool-speed rows.
+        """
+    @property
+    def tool_speed_max(self) -> typing.Any:
+        """
+        Tool (flange) speed limit [m/s], or None: planner constraint rows at tool_samples points per interval, certified over continuous time by check().
+        """
+    @property
     def torque_max(self) -> typing.Any:
         """
         (n,) joint torque limits used [N m] (the robot's effort limits when set to 'robot'), or None without torque limits. Checked by the planners at torque_samples points per interval, each interval's peak refined between them; not certified.
@@ -1771,6 +1796,47 @@ class Task:
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (N+1, n) joint waypoints [rad].
+        """
+class CartesianDeviation:
+    """
+    What cartesian_deviation found: the executed tool path FK(q(t)) against the task's path, certified over continuous time.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def evaluations(self) -> int:
+        """
+        Forward-kinematics evaluations made.
+        """
+    @property
+    def orientation(self) -> float:
+        """
+        Certified max rotation angle from the path's orientation [rad].
+        """
+    @property
+    def orientation_attained(self) -> float:
+        """
+        The largest orientation deviation at an evaluated point [rad].
+        """
+    @property
+    def orientation_time(self) -> float:
+        """
+        Time of orientation_attained [s].
+        """
+    @property
+    def position(self) -> float:
+        """
+        Certified max distance of FK(q(t)) from the path [m].
+        """
+    @property
+    def position_attained(self) -> float:
+        """
+        The largest distance at an evaluated point [m] (a lower bound).
+        """
+    @property
+    def position_time(self) -> float:
+        """
+        Time of position_attained [s].
         """
 class TrajectorySamples:
     """
@@ -1811,6 +1877,11 @@ class TrajectoryCheck:
     def certified(self) -> Evaluation:
         """
         The Evaluation at dt: maxima certified over continuous time.
+        """
+    @property
+    def certified_deviation(self) -> CartesianDeviation:
+        """
+        A Cartesian task: the CartesianDeviation of FK(q(t)) from the path, certified over continuous time (zero for a joint-space task).
         """
     @property
     def end_acceleration_step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1863,6 +1934,16 @@ class TrajectoryCheck:
         (n,) max |q'| over the samples [rad/s].
         """
     @property
+    def tool_speed(self) -> ...:
+        """
+        With a robot: the certified peak tool speed (ToolSpeedBound: certified [m/s], attained, time [s]); part of within_limits with a tool_speed_max.
+        """
+    @property
+    def torque_bound(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) certified bound of |tau| / torque_max over continuous time (empty without torque limits): interval recursive Newton-Euler over the spline's certified state ranges, refined to 1e-3 of torque_ratio; within_limits needs every entry <= 1.
+        """
+    @property
     def torque_peak(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) the torque at that peak, signed [N m] (empty without torque limits).
@@ -1870,7 +1951,7 @@ class TrajectoryCheck:
     @property
     def torque_ratio(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (n,) peak |tau| / torque_max over the samples (empty without torque limits); sampled at `rate_hz`, not certified between samples.
+        (n,) largest attained |tau| / torque_max (empty without torque limits): over the samples at `rate_hz` and the certified bound's own evaluations.
         """
     @property
     def torque_time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1891,6 +1972,11 @@ class TrajectoryCheck:
     def within_position_limits(self) -> bool:
         """
         position_range lies within position_limits (part of within_limits).
+        """
+    @property
+    def within_tolerance(self) -> bool:
+        """
+        certified_deviation within the task's tolerance and orientation_tolerance (True without them; part of within_limits).
         """
     @property
     def worst_time(self) -> float:
@@ -2022,6 +2108,11 @@ class Result:
     def __repr__(self) -> str:
         ...
     @property
+    def deviation(self) -> CartesianDeviation:
+        """
+        With a tolerance: the certified CartesianDeviation of the trajectory (zero otherwise).
+        """
+    @property
     def dt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (N,) the planned interval lengths [s] (the trajectory's, for every method).
@@ -2050,6 +2141,11 @@ class Result:
     def history(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         swarm.history: (iterations,) best fitness after each iteration.
+        """
+    @property
+    def interval_search(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        With a tolerance that chose N: (k, 3) per plan N, certified position [m] and orientation [rad] deviation; empty otherwise.
         """
     @property
     def iterations(self) -> int:
@@ -2132,9 +2228,43 @@ class PathDeviation:
         """
         Time of the largest attained distance [s].
         """
+class ToolSpeedBound:
+    """
+    The certified peak tool (flange) speed of a trajectory.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained(self) -> float:
+        """
+        The largest speed at an evaluated point [m/s] (a lower bound).
+        """
+    @property
+    def certified(self) -> float:
+        """
+        Certified max of |J_v(q) q'| over [0, T] [m/s].
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Jacobian evaluations.
+        """
+    @property
+    def time(self) -> float:
+        """
+        Time of `attained` [s].
+        """
 def bernstein_value(pieces: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per piece (de Casteljau): (count,) in the unit of p.
+    """
+def cartesian_deviation(task: Task, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.25, orientation: bool = True) -> CartesianDeviation:
+    """
+    Certified deviation of the executed tool path FK(q(t)) of `spline` (the Cartesian task's
+    waypoints at some dt) from the task's path: position [m] and orientation [rad], never below the
+    true maxima and at most relative_tolerance above the largest value at an evaluated point. The
+    bound is a second-order Taylor bound per sub-interval (|p''| from the spline's certified
+    derivative hulls and the arm's link lengths), refined by halving (see the README).
     """
 def certified_max_abs(pieces: numpy.typing.ArrayLike, groups: typing.Any = None, group_count: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
@@ -2190,6 +2320,12 @@ def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequen
     hulls of the Bernstein pieces with de Casteljau halving (never below the true maximum, at most
     rtol relative plus atol [rad] above it).
     """
+def reach_bounds(robot: Robot) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    (n,) the constants C_j [m] of the certified Cartesian deviation: |dp/dq_j| <= C_j and
+    |d2p/dq_j dq_k| <= C_max(j,k) for the flange position p in every configuration (revolute: the
+    summed link offsets beyond joint j and the travel of prismatic joints beyond it; prismatic: 1).
+    """
 def rest_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[int], list[int]]:
     """
     The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
@@ -2220,6 +2356,12 @@ def stretch_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: ty
     times (K+1,) [s] (the profiles' baseline), rest (K+1,) flags, waypoint_indices (M,)).
     timejerk.knots.layout presents it; Task.from_joint_path(knots="auto") uses it when b > 0 or
     with torque limits.
+    """
+def tool_speed_bound(robot: Robot, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> ToolSpeedBound:
+    """
+    The certified peak tool (flange) speed |J_v(q(t)) q'(t)| [m/s] of the JointSpline on `robot`:
+    a first-order bound |v(c)| + r |p''|max per sub-interval (|p''|max from the Bernstein hulls of
+    q', q'' and reach_bounds), halved until within relative_tolerance of the largest speed found.
     """
 CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
 DEFAULT_PATH_TOLERANCE: float = 0.01

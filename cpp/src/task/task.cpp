@@ -148,10 +148,11 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
 }
 
 void Task::lay_out_knots() {
-  // time alone: each stretch timed alone by its knots; else the layout the optimiser times
-  // (the time-alone layout's ~190 knots per stretch, some 1e-5 of its duration apart, leave the
-  // jerk term's optimum far from its start)
-  KnotLayout lay = settings_.b == 0.0 && !torque_
+  // time alone: each stretch timed alone by its knots; else (the jerk term, or torque or tool
+  // speed limits, which couple the joints) the layout the optimiser times (the time-alone
+  // layout's ~190 knots per stretch, some 1e-5 of its duration apart, leave the jerk term's
+  // optimum far from its start)
+  KnotLayout lay = settings_.b == 0.0 && !torque_ && !tool_speed_
                        ? rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree)
                        : stretch_layout(user_waypoints_, vmax_, amax_, jmax_);
   if (lay.knots.rows() - 1 > kMaxIntervals)
@@ -350,7 +351,24 @@ void Task::broadcast_limits() {
     torque_ = std::make_shared<const TorqueConstraint>(Dynamics(*robot_, settings_.dynamics),
                                                        limit, settings_.torque_samples);
   }
+  tool_speed_.reset();
+  if (settings_.tool_speed_max) {
+    if (!robot_)
+      argument_error("tool_speed_max", "", "needs a robot (its kinematics); this joint-space "
+                     "task has none");
+    tool_speed_ = std::make_shared<const ToolSpeedConstraint>(*robot_, *settings_.tool_speed_max,
+                                                              settings_.tool_samples);
+  }
   check_position_settings();
+  for (const auto& [value, name] : {std::pair(settings_.tolerance, "tolerance"),
+                                    std::pair(settings_.orientation_tolerance,
+                                              "orientation_tolerance")}) {
+    if (!value) continue;
+    if (!path_)
+      argument_error(name, "", "needs a Cartesian path; this joint-space task has none");
+    if (!(std::isfinite(*value) && *value > 0.0))
+      argument_error(name, "", "must be finite and > 0, got ", *value);
+  }
 }
 
 void Task::check_position_settings() const {

@@ -174,9 +174,14 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
     for index, seg in enumerate(task.path.segments):
         lines += _segment_lines(seg, index, previous)
         previous = seg
-    lines += ["", "[timing]",
-              _line("intervals", task.intervals, "N: N + 1 waypoints"),
-              _line("duration", task.duration, "T_uniform [s]"),
+    lines += ["", "[timing]"]
+    if task.tolerance is None and task.orientation_tolerance is None or task.intervals_fixed:
+        lines.append(_line("intervals", task.intervals, "N: N + 1 waypoints"))
+    if task.tolerance is not None:
+        lines.append(_line("tolerance", task.tolerance, "[m] certified; picks N"))
+    if task.orientation_tolerance is not None:
+        lines.append(_line("orientation_tolerance", task.orientation_tolerance, "[rad] certified"))
+    lines += [_line("duration", task.duration, "T_uniform [s]"),
               _line("accel_fraction", task.accel_fraction, "S-curve acceleration phase / T"),
               _line("jerk_fraction", task.jerk_fraction, "jerk phase / acceleration phase"),
               "", "[limits]",
@@ -186,6 +191,10 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
         lines.append(_line("jmax", _limit(task.jmax), "[rad/s^3]"))
     lines.append(_line("max_joint_step", task.max_joint_step, "[rad] between waypoints"))
     lines += torque_lines(task)
+    if task.tool_speed_max is not None:
+        lines.append(_line("tool_speed_max", task.tool_speed_max, "[m/s] tool (flange) speed"))
+        if task.tool_samples != 16:
+            lines.append(_line("tool_samples", task.tool_samples, "per interval"))
     lines += ["", "[objective]",
               _line("a", task.a, "fitness = a T + b J"),
               _line("b", task.b),

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/objective/tool_speed_constraint.hpp"
 #include "timejerk/objective/torque_constraint.hpp"
 #include "timejerk/path/path.hpp"
 #include "timejerk/kinematics/robot.hpp"
@@ -61,11 +62,27 @@ struct TaskSettings {
   /// check; +-inf entries: no limit from this source.
   std::optional<Eigen::MatrixX2d> position_limits;
   /// Optional joint torque limit [N m] (one entry or one per joint; an empty vector: the
-  /// robot's published effort limits). Needs a robot. Checked at torque_samples points per
-  /// interval by the planner (torque_constraint.hpp), not certified over continuous time.
+  /// robot's published effort limits). Needs a robot. Planned at torque_samples points per
+  /// interval (torque_constraint.hpp); check_trajectory certifies the result over continuous
+  /// time (torque_bound.hpp).
   std::optional<Eigen::VectorXd> torque_max;
   DynamicsSettings dynamics;  ///< gravity, payload and friction of the torque limits
   int torque_samples = 16;    ///< samples per interval of the torque constraint, in [2, 1000]
+  /// Optional Cartesian tolerance (beyond the paper, which fixes N): the largest certified
+  /// distance [m] of the executed tool path FK(q(t)) from the path (cartesian_deviation.hpp).
+  /// With one, optimize() picks the smallest N that meets it, unless intervals_fixed.
+  std::optional<double> tolerance;
+  /// Optional orientation tolerance [rad]: the same for the rotation angle from the path's
+  /// orientation at the closest point.
+  std::optional<double> orientation_tolerance;
+  /// `intervals` is the user's (an override): a tolerance is then certified and reported, not
+  /// used to choose N.
+  bool intervals_fixed = false;
+  /// Optional tool (flange) speed limit [m/s] (beyond the paper): constraint rows of the
+  /// planners at tool_samples points per interval (tool_speed_constraint.hpp), certified over
+  /// continuous time by check(). Needs a robot.
+  std::optional<double> tool_speed_max;
+  int tool_samples = 16;  ///< samples per interval of the tool-speed rows, in [2, 1000]
   /// A joint-space task: the bound [rad] (finite, >= 0) on the certified distance of the
   /// trajectory from the polyline of the user's waypoints (check_trajectory reports it;
   /// kDefaultPathTolerance for knots automatic), or nullopt: none. Not a setting of a
@@ -107,11 +124,11 @@ class Task {
   /// strictly increasing from 0 to M-1 (empty: every row). Either needs rows without
   /// duplicates (invalid_argument otherwise), so that the indices keep their meaning.
   /// `knots` KnotPlacement::automatic lays the knots out itself over the merged waypoints and
-  /// the limits, a rest at every corner: for time alone (b = 0, no torque limits) rest_layout,
-  /// each straight stretch timed alone near its time optimum, else stretch_layout, the knots
-  /// the optimiser times (times, rest and waypoint_indices must then be empty) and sets
-  /// settings.path_tolerance to kDefaultPathTolerance when unset; with_settings lays them out
-  /// again for new limits or degree.
+  /// the limits, a rest at every corner: for time alone (b = 0, no torque or tool-speed
+  /// limits) rest_layout, each straight stretch timed alone near its time optimum, else
+  /// stretch_layout, the knots the optimiser times (times, rest and waypoint_indices must then
+  /// be empty); it sets settings.path_tolerance to kDefaultPathTolerance when unset;
+  /// with_settings lays the knots out again for new limits, degree or weights.
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                               TaskSettings settings, std::vector<std::string> joint_names = {},
                               std::optional<double> duration = std::nullopt,
@@ -168,6 +185,8 @@ class Task {
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
   const TorqueConstraint* torque() const { return torque_.get(); }
+  /// The tool-speed limit as planner constraints, or nullptr without settings().tool_speed_max.
+  const ToolSpeedConstraint* tool_speed() const { return tool_speed_.get(); }
   /// The torque limits used (n,) [N m] (empty without them).
   Eigen::VectorXd torque_max() const {
     return torque_ ? torque_->torque_max() : Eigen::VectorXd();
@@ -195,6 +214,7 @@ class Task {
   Eigen::VectorXd vmax_, amax_;
   std::optional<Eigen::VectorXd> jmax_;
   std::shared_ptr<const TorqueConstraint> torque_;
+  std::shared_ptr<const ToolSpeedConstraint> tool_speed_;
   std::optional<SCurve> time_scale_;  // none for a joint-space task
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;
