@@ -15,6 +15,9 @@
 #include <vector>
 
 namespace timejerk::bindings {
+
+void bind_knot_layout(py::module_& m);  // bind_task_layout.cpp
+
 namespace {
 
 constexpr const char* kEndStates[6] = {"start_velocity", "start_acceleration", "start_jerk",
@@ -81,6 +84,8 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.torque_samples = to_int(value, name);
   } else if (Eigen::VectorXd* state = end_state_field(s, name)) {
     *state = value.is_none() ? Eigen::VectorXd() : to_vector(value, name);
+  } else if (name == "path_tolerance") {
+    s.path_tolerance = value.is_none() ? std::nullopt : std::optional(to_double(value, name));
   } else {
     argument_message(name, "unknown Task setting '", name, "'");
   }
@@ -93,6 +98,16 @@ T cast_or_raise(const py::handle& value, const std::string& name, const char* ty
   if (!py::isinstance<T>(value))
     argument_error(name, "", "must be a ", type, ", got ", short_repr(value));
   return value.cast<T>();
+}
+
+// "auto" or "waypoints" (ValueError naming knots otherwise).
+KnotPlacement to_knots(const py::handle& value) {
+  if (py::isinstance<py::str>(value)) {
+    const auto name = value.cast<std::string>();
+    if (name == "auto") return KnotPlacement::automatic;
+    if (name == "waypoints") return KnotPlacement::waypoints;
+  }
+  argument_error("knots", "", "must be 'auto' or 'waypoints', got ", short_repr(value));
 }
 
 py::object optional_vector(const std::optional<Eigen::VectorXd>& v) {
@@ -126,7 +141,9 @@ std::string task_signature() {
 Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
                      const py::object& joint_names, const py::object& duration,
                      const py::object& times, const py::object& rest,
-                     const py::object& waypoint_indices, const py::kwargs& settings) {
+                     const py::object& waypoint_indices, const py::object& knots,
+                     const py::kwargs& settings) {
+  const KnotPlacement placement = to_knots(knots);
   Eigen::MatrixXd q = to_matrix(waypoints, "waypoints");
   std::vector<unsigned char> flags = to_flags(rest, "rest", q.rows());
   std::vector<int> indices;
@@ -180,7 +197,7 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
   if (!times.is_none()) t = to_vector(times, "times", q.rows());
   py::gil_scoped_release release;
   return Task::from_joint_path(std::move(q), std::move(r), std::move(s), std::move(names), T,
-                               std::move(t), std::move(flags), std::move(indices));
+                               std::move(t), std::move(flags), std::move(indices), placement);
 }
 
 void bind_task_class(py::module_& m) {
@@ -218,14 +235,16 @@ only (ValueError for a nonzero quantity the degree cannot fix).
       .def_static("from_joint_path", &make_joint_task, py::arg("waypoints"),
                   py::arg("robot") = py::none(), py::arg("joint_names") = py::none(),
                   py::arg("duration") = py::none(), py::arg("times") = py::none(),
-                  py::arg("rest") = py::none(), py::arg("waypoint_indices") = py::none(), R"doc(
+                  py::arg("rest") = py::none(), py::arg("waypoint_indices") = py::none(),
+                  py::arg("knots") = "waypoints", R"doc(
 A joint-space task: the waypoints are given (no Cartesian path, no IK).
 
 Task.from_joint_path(waypoints, robot=None, joint_names=None, duration=None, times=None,
-                     rest=None, waypoint_indices=None, *,
+                     rest=None, waypoint_indices=None, knots="waypoints", *,
                      vmax=..., amax=...,
                      jmax=None, a=0.9, b=0.1, degree=7, max_joint_step=inf,
-                     accel_fraction=0.25, jerk_fraction=1/3, position_limits=None)
+                     accel_fraction=0.25, jerk_fraction=1/3, position_limits=None,
+                     path_tolerance=None)
 
 waypoints (M, n) [rad]: consecutive duplicates (every joint within DUPLICATE_TOLERANCE, 1e-12
 rad; a stream holding still) are merged, keeping the first of each run and its time, as
@@ -256,6 +275,22 @@ duplicates (ValueError).
 Moving ends: start_velocity, start_acceleration, start_jerk, end_velocity, end_acceleration,
 end_jerk as for Task (n,) each, None for zero. With any of them, duration=None scans the
 uniform scale for the shortest feasible one (the closed form holds at rest only).
+
+knots: "waypoints" (default): the rows are the knots, one spline interval per pair (or the
+layout given by rest and waypoint_indices). "auto": the task lays the knots out itself, the
+layout timejerk.retime plans at path tolerance 0, with a rest knot at every corner, so that the
+trajectory stays on the polyline: for time alone (b = 0, no torque limits) rest_layout, each
+straight stretch's knots and times near its own time optimum (~190 knots per stretch), so that
+method "uniform" is already near it; else stretch_layout (KNOTS_PER_STRETCH per stretch), the
+knots the optimiser times. times, rest and waypoint_indices cannot be given with it;
+waypoint_indices then gives the input waypoints among the knots, and replace() lays the knots
+out again for new limits, degree or weights. path_tolerance [rad] (finite, >= 0): the bound on the
+certified distance from the polyline of the waypoints that Trajectory.check reports
+(TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
+None (no bound) otherwise. The task's layout rests at every corner, so it holds for any
+tolerance; passing corners without stopping within the tolerance takes planning rounds, which
+timejerk.retime(knots="auto", path_tolerance=...) runs. ValueError for any other knots value
+or a negative or non-finite path_tolerance.
 )doc")
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
@@ -434,6 +469,19 @@ accel_fraction, jerk_fraction, max_joint_step).
                         (!t.rest().empty() && t.rest()[static_cast<std::size_t>(i)] != 0);
              return out;
            }, "(N+1,) bools: True at the knots where the trajectory stops (the ends always).")
+      .def_property_readonly(
+          "knots",
+          [](const Task& t) {
+            return t.knots() == KnotPlacement::automatic ? "auto" : "waypoints";
+          },
+          "How the knots were placed: 'auto' (the task's own layout) or 'waypoints'.")
+      .def_property_readonly(
+          "path_tolerance",
+          [](const Task& t) -> py::object {
+            const auto& tol = t.settings().path_tolerance;
+            return tol ? py::cast(*tol) : py::none();
+          },
+          "The bound on the certified distance from the waypoints' polyline [rad], or None.")
       .def_property_readonly("waypoint_indices", &Task::waypoint_indices,
                              "The knot indices of the user's waypoints (first 0, last N).")
       .def_property_readonly("objective", &Task::objective,
@@ -470,6 +518,7 @@ row with some joint more than tolerance [rad] (>= 0; default DUPLICATE_TOLERANCE
 row kept. The one rule of Task.from_joint_path and timejerk.io.joint_path.clean_joint_path.
 Returns the kept row indices, increasing (empty for M = 0).
 )doc");
+  bind_knot_layout(m);
   bind_task_class(m);
 }
 

@@ -14,6 +14,7 @@
 #include "timejerk/path/path.hpp"
 #include "timejerk/kinematics/robot.hpp"
 #include "timejerk/path/scurve.hpp"
+#include "timejerk/task/knot_layout.hpp"
 
 #include <Eigen/Core>
 
@@ -88,6 +89,11 @@ struct TaskSettings {
   /// them: ArgumentError when nonzero).
   Eigen::VectorXd start_velocity, start_acceleration, start_jerk;
   Eigen::VectorXd end_velocity, end_acceleration, end_jerk;
+  /// A joint-space task: the bound [rad] (finite, >= 0) on the certified distance of the
+  /// trajectory from the polyline of the user's waypoints (check_trajectory reports it;
+  /// kDefaultPathTolerance for knots automatic), or nullopt: none. Not a setting of a
+  /// Cartesian task.
+  std::optional<double> path_tolerance;
 };
 
 /// An immutable planning task. Construction validates everything and solves the waypoints;
@@ -123,12 +129,19 @@ class Task {
   /// but the ends); `waypoint_indices`: the rows of `waypoints` that are the user's waypoints,
   /// strictly increasing from 0 to M-1 (empty: every row). Either needs rows without
   /// duplicates (invalid_argument otherwise), so that the indices keep their meaning.
+  /// `knots` KnotPlacement::automatic lays the knots out itself over the merged waypoints and
+  /// the limits, a rest at every corner: for time alone (b = 0, no torque or tool-speed
+  /// limits) rest_layout, each straight stretch timed alone near its time optimum, else
+  /// stretch_layout, the knots the optimiser times (times, rest and waypoint_indices must then
+  /// be empty); it sets settings.path_tolerance to kDefaultPathTolerance when unset;
+  /// with_settings lays the knots out again for new limits, degree or weights.
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                               TaskSettings settings, std::vector<std::string> joint_names = {},
                               std::optional<double> duration = std::nullopt,
                               std::optional<Eigen::VectorXd> times = std::nullopt,
                               std::vector<unsigned char> rest = {},
-                              std::vector<int> waypoint_indices = {});
+                              std::vector<int> waypoint_indices = {},
+                              KnotPlacement knots = KnotPlacement::waypoints);
 
   /// A copy with other settings; the waypoints are re-solved only when the sampling changed
   /// (intervals, duration, S-curve fractions or max_joint_step).
@@ -174,6 +187,8 @@ class Task {
   std::vector<int> waypoint_indices() const;
   /// The end states of settings() as the spline takes them (empty matrices: rest).
   const SplineBoundary& boundary() const { return boundary_; }
+  /// How the knots were placed (joint-space; waypoints for a Cartesian task).
+  KnotPlacement knots() const { return knots_; }
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
@@ -195,6 +210,7 @@ class Task {
   void shortest_uniform_duration();  // joint-space: settings_.duration within the limits
   void moving_uniform_duration(const Evaluation& rest_unit);  // the same with moving ends
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
+  void lay_out_knots();              // joint-space, automatic: the knots of user_waypoints_
 
   std::optional<Robot> robot_;
   std::optional<Path> path_;
@@ -214,6 +230,8 @@ class Task {
   SplineBoundary boundary_;           // settings_' end states, (3, n) each or empty
   std::vector<unsigned char> rest_;   // joint-space knot layout: rest flags (N+1,) or empty
   std::vector<int> waypoint_indices_;  // the user's waypoints among the knots, or empty: all
+  KnotPlacement knots_ = KnotPlacement::waypoints;
+  Eigen::MatrixXd user_waypoints_;  // joint-space, automatic: the merged input waypoints
 };
 
 }  // namespace timejerk
