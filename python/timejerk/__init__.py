@@ -57,13 +57,8 @@ from timejerk._core import (
 )
 from timejerk.errors import (BoundaryStateError, ControllerLimitError, PositionLimitError,
                              TrajectoryLimitError)
-from timejerk.io.export import (
-    export_csv,
-    export_json,
-    export_urscript,
-    load_trajectory_json,
-    read_trajectory_json,
-)
+from timejerk.io.export import export_csv, export_json, export_urscript
+from timejerk.io.record import load_trajectory_json, read_trajectory_json
 from timejerk.pareto import ParetoPoint, pareto
 from timejerk.planning import optimize
 from timejerk.certify.controller import certify_controller

@@ -12,7 +12,7 @@ import pytest
 import timejerk
 import timejerk.cli.commands
 from timejerk.cli import main
-from timejerk.io.export import load_trajectory_json
+from timejerk.io.record import load_trajectory_json
 from timejerk.taskfile import parse_task_file
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]

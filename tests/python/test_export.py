@@ -12,8 +12,8 @@ import timejerk
 from timejerk import Robot, Task, Trajectory
 from timejerk.io import export
 from timejerk.io.export import (TrajectoryLimitError, controller_period, export_all, export_csv,
-                             export_json, export_urscript, load_trajectory_json,
-                             read_trajectory_json)
+                             export_json, export_urscript)
+from timejerk.io.record import load_trajectory_json, read_trajectory_json
 
 SERVOJ = re.compile(r"^  servoj\(\[([^\]]*)\], 0, 0, ([0-9.e-]+), ([0-9.]+), ([0-9.]+)\)$")
 

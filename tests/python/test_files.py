@@ -20,7 +20,8 @@ import timejerk.cli
 from timejerk import Task
 from timejerk.io import files as _files
 from timejerk.io import export
-from timejerk.io.export import export_all, export_csv, load_trajectory_json, read_trajectory_json
+from timejerk.io.export import export_all, export_csv
+from timejerk.io.record import load_trajectory_json, read_trajectory_json
 from timejerk.taskfile import load_task_file
 
 TASKS = pathlib.Path(__file__).resolve().parents[2] / "examples" / "tasks"

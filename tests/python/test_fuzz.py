@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 import timejerk
 from timejerk import JointSpline, Robot, Task, Trajectory
 from timejerk.io import export
+from timejerk.io import record as record_module
 from timejerk.taskfile import parse_task_file
 
 TASKS = pathlib.Path(__file__).resolve().parents[2] / "examples" / "tasks"
@@ -129,12 +130,12 @@ def test_mutated_json_records_are_value_errors_timejerk_errors_or_trajectories(
         text = text[:a] + data.draw(st.text(max_size=6)) + text[a + data.draw(st.integers(0, 6)):]
     file = tmp_path_factory.mktemp("fuzz") / "t.json"
     file.write_text(text, encoding="utf-8")
-    for read in (export.read_trajectory_json, export.load_trajectory_json):
+    for read in (record_module.read_trajectory_json, record_module.load_trajectory_json):
         try:
             out = read(file)
         except (ValueError, timejerk.Error):
             continue
-        if read is export.read_trajectory_json:
+        if read is record_module.read_trajectory_json:
             try:
                 out.spline()
             except (ValueError, timejerk.Error):

@@ -51,7 +51,7 @@ def test_retime_with_a_urdf_and_joint_limits_yaml(tmp_path, capsys):
                  "--method", "uniform", "--out", str(tmp_path / "out"), "--export", "json"])
     printed = capsys.readouterr().out
     assert code == 0, printed
-    record = tj.io.export.read_trajectory_json(tmp_path / "out" / "reach.json")
+    record = tj.read_trajectory_json(tmp_path / "out" / "reach.json")
     assert record.metadata["limits"]["amax"] == [2.5] * 7
     assert np.allclose(record.metadata["limits"]["vmax"], [1.0875] * 4 + [1.305] * 3)
     assert record.metadata["joint_names"][0] == "panda_joint1" and record.metadata["task"] is None

@@ -102,6 +102,7 @@ LAYERS = [
     ["timejerk.taskfile.reader"],
     ["timejerk.taskfile", "timejerk.retime"],
     ["timejerk.splice"],
+    ["timejerk.io.record"],  # the JSON export read back
     ["timejerk.io.export"],  # every format at once, and the JSON's task file
     ["timejerk.plots", "timejerk.paper.tables"],
     ["timejerk.paper.reproduce"],

@@ -26,7 +26,8 @@ import numpy as np
 from timejerk import _core
 from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows
 from timejerk.endstate import state_at
-from timejerk.io.export import check_folder, export_json, load_trajectory_json
+from timejerk.io.export import check_folder, export_json
+from timejerk.io.record import load_trajectory_json
 from timejerk.io.files import atomic_write_set, output_folder
 from timejerk.io.replacement import replacement_yaml_text
 from timejerk.retime import load_joint_path
