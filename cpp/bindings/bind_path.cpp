@@ -9,6 +9,7 @@
 #include <pybind11/typing.h>
 
 #include <cstdio>
+#include <sstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,10 +99,23 @@ std::string orientations_text(const Eigen::Quaterniond& q0, const Eigen::Quatern
          list_text(q1.coeffs());
 }
 
+// ", speed=..." for a process segment, "" otherwise.
+std::string speed_text(std::optional<double> speed) {
+  if (!speed) return "";
+  std::ostringstream out;
+  out.precision(17);
+  out << ", speed=" << *speed;
+  return out.str();
+}
+
 // The queries shared by Line and Arc.
 template <typename T>
 void bind_segment(py::class_<T>& cls) {
-  cls.def_property_readonly("length", &T::length, "Arc length [m].")
+  cls.def_property_readonly("speed", &T::speed,
+                            "Process speed [m/s] the tool holds on this segment, or None.")
+      .def("with_speed", &T::with_speed, py::arg("speed"),
+           "A copy with process speed `speed` [m/s] (finite, > 0; None: no process speed).")
+      .def_property_readonly("length", &T::length, "Arc length [m].")
       .def_property_readonly(
           "start", [](const T& x) { return Eigen::Vector3d(x.start()); }, "(3,) first point [m].")
       .def_property_readonly(
@@ -154,24 +168,28 @@ void bind_cartesian_path(py::module_& m) {
                             .c_str());
   line.def(py::init([](const ArrayLike& start, const ArrayLike& end,
                        const OptionalArray& start_orientation,
-                       const OptionalArray& end_orientation) {
+                       const OptionalArray& end_orientation, std::optional<double> speed) {
              return Line(to_point(start, "Line: start"), to_point(end, "Line: end"),
                          start_orientation_of(start_orientation, "Line"),
-                         end_orientation_of(end_orientation, "Line"));
+                         end_orientation_of(end_orientation, "Line"))
+                 .with_speed(speed);
            }),
            py::arg("start"), py::arg("end"), py::arg("start_orientation") = py::none(),
-           py::arg("end_orientation") = py::none(),
+           py::arg("end_orientation") = py::none(), py::arg("speed") = py::none(),
            "Args:\n"
            "    start: (3,) start point [m].\n"
            "    end: (3,) end point [m], at least 1e-9 m from start.\n"
            "    start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);\n"
            "        None: identity.\n"
-           "    end_orientation: the same; None: start_orientation (constant orientation).\n\n"
-           "Raises:\n    ValueError: non-finite or coincident points, a bad orientation.");
+           "    end_orientation: the same; None: start_orientation (constant orientation).\n"
+           "    speed: process speed [m/s] the tool holds on this segment (ripple <= 1 %);\n"
+           "        None: free (time-jerk optimal).\n\n"
+           "Raises:\n    ValueError: non-finite or coincident points, a bad orientation or speed.");
   bind_segment(line);
   line.def("__repr__", [](const Line& x) {
     return "Line(start=" + list_text(x.start()) + ", end=" + list_text(x.end()) + ", " +
-           orientations_text(x.start_orientation(), x.end_orientation()) + ")";
+           orientations_text(x.start_orientation(), x.end_orientation()) + speed_text(x.speed()) +
+           ")";
   });
 
   py::class_<Arc> arc(m, "Arc",
@@ -182,34 +200,40 @@ void bind_cartesian_path(py::module_& m) {
                           .c_str());
   arc.def(py::init([](const ArrayLike& start, const ArrayLike& via, const ArrayLike& end,
                       const OptionalArray& start_orientation,
-                      const OptionalArray& end_orientation) {
+                      const OptionalArray& end_orientation, std::optional<double> speed) {
             return Arc(to_point(start, "Arc: start"), to_point(via, "Arc: via"),
                        to_point(end, "Arc: end"),
                        start_orientation_of(start_orientation, "Arc"),
-                       end_orientation_of(end_orientation, "Arc"));
+                       end_orientation_of(end_orientation, "Arc"))
+                .with_speed(speed);
           }),
           py::arg("start"), py::arg("via"), py::arg("end"), py::arg("start_orientation") = py::none(),
-          py::arg("end_orientation") = py::none(),
+          py::arg("end_orientation") = py::none(), py::arg("speed") = py::none(),
           "The arc of the circle through three points that starts at start, passes via and ends "
           "at end.\n\n"
           "Args:\n"
           "    start, via, end: (3,) points [m], pairwise >= 1e-9 m apart, not collinear.\n"
           "    start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);\n"
            "        None: identity.\n"
-          "    end_orientation: the same; None: start_orientation (constant orientation).\n\n"
+          "    end_orientation: the same; None: start_orientation (constant orientation).\n"
+          "    speed: process speed [m/s] the tool holds on this segment (as for Line).\n\n"
           "Raises:\n"
-          "    ValueError: non-finite, coincident or collinear points, a bad orientation.");
+          "    ValueError: non-finite, coincident or collinear points, a bad orientation or "
+          "speed.");
   arc.def_static(
       "from_center",
       [](const ArrayLike& center, const ArrayLike& axis, double angle, const ArrayLike& start,
-         const OptionalArray& start_orientation, const OptionalArray& end_orientation) {
+         const OptionalArray& start_orientation, const OptionalArray& end_orientation,
+         std::optional<double> speed) {
         return Arc::from_center(to_point(center, "Arc: center"), to_point(axis, "Arc: axis"), angle,
                                 to_point(start, "Arc: start"),
                                 start_orientation_of(start_orientation, "Arc"),
-                                end_orientation_of(end_orientation, "Arc"));
+                                end_orientation_of(end_orientation, "Arc"))
+            .with_speed(speed);
       },
       py::arg("center"), py::arg("axis"), py::arg("angle"), py::arg("start"),
       py::arg("start_orientation") = py::none(), py::arg("end_orientation") = py::none(),
+      py::arg("speed") = py::none(),
       "The arc that rotates `start` by `angle` about the line through `center` along `axis`.\n\n"
       "Args:\n"
       "    center: (3,) any point of the rotation axis [m]; the circle's centre is its projection "
@@ -218,7 +242,7 @@ void bind_cartesian_path(py::module_& m) {
       "    angle: swept angle [rad], 0 < |angle| < 2 pi; negative turns the other way (the stored "
       "axis is then flipped so that angle > 0).\n"
       "    start: (3,) first point [m], >= 1e-9 m off the axis.\n"
-      "    start_orientation, end_orientation: as for Arc().");
+      "    start_orientation, end_orientation, speed: as for Arc().");
   bind_segment(arc);
   arc.def_property_readonly(
          "center", [](const Arc& x) { return Eigen::Vector3d(x.center()); },
@@ -234,7 +258,8 @@ void bind_cartesian_path(py::module_& m) {
       .def("__repr__", [](const Arc& x) {
         return "Arc(start=" + list_text(x.start()) + ", via=" + list_text(x.via()) +
                ", end=" + list_text(x.end()) + ", " +
-               orientations_text(x.start_orientation(), x.end_orientation()) + ")";
+               orientations_text(x.start_orientation(), x.end_orientation()) +
+               speed_text(x.speed()) + ")";
       });
 
   py::class_<Path>(m, "Path",

@@ -338,6 +338,18 @@ accel_fraction, jerk_fraction, max_joint_step).
           "Tool (flange) speed limit [m/s], or None: planner constraint rows at tool_samples "
           "points per interval, certified over continuous time by check().")
       .def_property_readonly(
+          "process_bands",
+          [](const Task& t) {
+            py::list out;
+            if (t.tool_speed())
+              for (const ProcessBand& b : t.tool_speed()->bands())
+                out.append(py::make_tuple(b.segment, b.first, b.last, b.speed));
+            return out;
+          },
+          "The process segments (Line/Arc speed=) as planned: a list of (segment, first, last, "
+          "speed), the 0-based segment, the intervals first..last (inclusive) that cover it, "
+          "held at speed [m/s] within +-1 %; empty without process segments.")
+      .def_property_readonly(
           "tool_samples", [](const Task& t) { return t.settings().tool_samples; },
           "Samples per interval of the tool-speed rows.")
       .def_property_readonly(

@@ -13,6 +13,7 @@ namespace {
 // the module lives until the interpreter ends).
 PyObject* error_type = nullptr;
 PyObject* unreachable_type = nullptr;
+PyObject* process_speed_type = nullptr;
 PyObject* argument_type = nullptr;
 
 py::object index_or_none(int index) {
@@ -53,6 +54,15 @@ void bind_errors(py::module_& m) {
       "Attributes (0-based, None when not known): waypoint, joint, segment (the path segment "
       "holding the waypoint).",
       none_indices);
+  py::dict process_defaults;
+  for (const char* name : {"segment", "arc_length", "joint"}) process_defaults[name] = py::none();
+  process_speed_type = new_type(
+      m, "ProcessSpeedError", error_type,
+      "A process speed (Line/Arc speed=) the joint limits cannot hold on its segment, or one "
+      "that would start or end the path at speed from rest (add a lead-in / lead-out "
+      "segment).\n\nAttributes: segment (0-based), arc_length (of the first failing point along "
+      "the path [m]), joint (0-based, None for a rest start).",
+      process_defaults);
   argument_type = new_type(
       m, "ArgumentError", PyExc_ValueError,
       "Malformed input: a ValueError whose parts are kept.\n\n"
@@ -79,6 +89,12 @@ void bind_errors(py::module_& m) {
       fields["joint"] = index_or_none(e.joint);
       fields["segment"] = index_or_none(e.segment);
       raise(unreachable_type, e.what(), fields);
+    } catch (const ProcessSpeedError& e) {
+      py::dict fields;
+      fields["segment"] = index_or_none(e.segment);
+      fields["arc_length"] = e.arc_length;
+      fields["joint"] = index_or_none(e.joint);
+      raise(process_speed_type, e.what(), fields);
     } catch (const Error& e) {
       PyErr_SetString(error_type, e.what());
     }

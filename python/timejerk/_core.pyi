@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'reach_bounds', 'sqp_minimize', 'tool_speed_bound']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'Line', 'Method', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'optimize', 'path_deviation', 'reach_bounds', 'sqp_minimize', 'tool_speed_bound']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -22,6 +22,15 @@ class UnreachableError(Error):
     joint = None
     segment = None
     waypoint = None
+class ProcessSpeedError(Error):
+    """
+    A process speed (Line/Arc speed=) the joint limits cannot hold on its segment, or one that would start or end the path at speed from rest (add a lead-in / lead-out segment).
+    
+    Attributes: segment (0-based), arc_length (of the first failing point along the path [m]), joint (0-based, None for a rest start).
+    """
+    arc_length = None
+    joint = None
+    segment = None
 class ArgumentError(ValueError):
     """
     Malformed input: a ValueError whose parts are kept.
@@ -272,7 +281,7 @@ class Line:
     """
     A straight path segment from start to end [m], with the tool orientation slerped from start_orientation to end_orientation by arc length. Orientations are a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w) (scalar last, as in ROS and SciPy); quaternions are normalised (zero norm: ValueError). They are returned as (4,) quaternions (x, y, z, w).
     """
-    def __init__(self, start: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> None:
+    def __init__(self, start: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None, speed: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
         """
         Args:
             start: (3,) start point [m].
@@ -280,9 +289,11 @@ class Line:
             start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);
                 None: identity.
             end_orientation: the same; None: start_orientation (constant orientation).
+            speed: process speed [m/s] the tool holds on this segment (ripple <= 1 %);
+                None: free (time-jerk optimal).
         
         Raises:
-            ValueError: non-finite or coincident points, a bad orientation.
+            ValueError: non-finite or coincident points, a bad orientation or speed.
         """
     def __repr__(self) -> str:
         ...
@@ -303,6 +314,10 @@ class Line:
         Unit direction of travel at arc length s [m] (clamped to [0, length]).
         
         s: a float -> (3,), or an array of shape S -> S + (3,).
+        """
+    def with_speed(self, speed: typing.SupportsFloat | typing.SupportsIndex | None) -> Line:
+        """
+        A copy with process speed `speed` [m/s] (finite, > 0; None: no process speed).
         """
     @property
     def end(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -320,6 +335,11 @@ class Line:
         Arc length [m].
         """
     @property
+    def speed(self) -> float | None:
+        """
+        Process speed [m/s] the tool holds on this segment, or None.
+        """
+    @property
     def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         (3,) first point [m].
@@ -334,7 +354,7 @@ class Arc:
     A circular path segment in any plane of space, from start via a point to end [m], with the tool orientation slerped from start_orientation to end_orientation by arc length. Orientations are a (3, 3) rotation matrix or a (4,) quaternion (x, y, z, w) (scalar last, as in ROS and SciPy); quaternions are normalised (zero norm: ValueError). They are returned as (4,) quaternions (x, y, z, w).
     """
     @staticmethod
-    def from_center(center: numpy.typing.ArrayLike, axis: numpy.typing.ArrayLike, angle: typing.SupportsFloat | typing.SupportsIndex, start: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> Arc:
+    def from_center(center: numpy.typing.ArrayLike, axis: numpy.typing.ArrayLike, angle: typing.SupportsFloat | typing.SupportsIndex, start: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None, speed: typing.SupportsFloat | typing.SupportsIndex | None = None) -> Arc:
         """
         The arc that rotates `start` by `angle` about the line through `center` along `axis`.
         
@@ -343,9 +363,9 @@ class Arc:
             axis: (3,) rotation axis, any non-zero length (right-handed).
             angle: swept angle [rad], 0 < |angle| < 2 pi; negative turns the other way (the stored axis is then flipped so that angle > 0).
             start: (3,) first point [m], >= 1e-9 m off the axis.
-            start_orientation, end_orientation: as for Arc().
+            start_orientation, end_orientation, speed: as for Arc().
         """
-    def __init__(self, start: numpy.typing.ArrayLike, via: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None) -> None:
+    def __init__(self, start: numpy.typing.ArrayLike, via: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike, start_orientation: numpy.typing.ArrayLike | None = None, end_orientation: numpy.typing.ArrayLike | None = None, speed: typing.SupportsFloat | typing.SupportsIndex | None = None) -> None:
         """
         The arc of the circle through three points that starts at start, passes via and ends at end.
         
@@ -354,9 +374,10 @@ class Arc:
             start_orientation: (3, 3) rotation or (4,) quaternion (x, y, z, w);
                 None: identity.
             end_orientation: the same; None: start_orientation (constant orientation).
+            speed: process speed [m/s] the tool holds on this segment (as for Line).
         
         Raises:
-            ValueError: non-finite, coincident or collinear points, a bad orientation.
+            ValueError: non-finite, coincident or collinear points, a bad orientation or speed.
         """
     def __repr__(self) -> str:
         ...
@@ -377,6 +398,10 @@ class Arc:
         Unit direction of travel at arc length s [m] (clamped to [0, length]).
         
         s: a float -> (3,), or an array of shape S -> S + (3,).
+        """
+    def with_speed(self, speed: typing.SupportsFloat | typing.SupportsIndex | None) -> Arc:
+        """
+        A copy with process speed `speed` [m/s] (finite, > 0; None: no process speed).
         """
     @property
     def angle(self) -> float:
@@ -412,6 +437,11 @@ class Arc:
     def radius(self) -> float:
         """
         Radius [m].
+        """
+    @property
+    def speed(self) -> float | None:
+        """
+        Process speed [m/s] the tool holds on this segment, or None.
         """
     @property
     def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -1718,6 +1748,11 @@ class Task:
     def position_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         (n, 2) the position limits that apply [rad]: the tighter of the robot's and the position_limits setting, +-inf where neither has one.
+        """
+    @property
+    def process_bands(self) -> list:
+        """
+        The process segments (Line/Arc speed=) as planned: a list of (segment, first, last, speed), the 0-based segment, the intervals first..last (inclusive) that cover it, held at speed [m/s] within +-1 %; empty without process segments.
         """
     @property
     def rest(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:

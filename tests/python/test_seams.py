@@ -93,7 +93,7 @@ LAYERS = [
     ["timejerk.io.reading", "timejerk.io.values"],
     ["timejerk.io.joint_csv"],
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
-     "timejerk.certify.check", "timejerk.certify.controller"],
+     "timejerk.certify.check", "timejerk.certify.controller", "timejerk.certify.process"],
     ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto",
      "timejerk.knots", "timejerk.certify.replacement"],
     # joint_path reads rosbag2 / ROS YAML through io.ros's message readers

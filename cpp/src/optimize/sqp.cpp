@@ -29,7 +29,7 @@ constexpr double kTorqueFraction = 0.9;
 struct Problem {
   const TimeJerkObjective* objective = nullptr;
   const TorqueConstraint* torque = nullptr;  // optional: N more rows after the objective's
-  const ToolSpeedConstraint* tool_speed = nullptr;  // optional: N more rows after those
+  const ToolSpeedConstraint* tool_speed = nullptr;  // optional: rows(N) more after those
   const SqpOptions* options = nullptr;
   LimitConstraintOptions constraint_options;
   double reference = 1.0, scale = 1.0;
@@ -197,9 +197,12 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
   if (algorithm == SqpAlgorithm::automatic)
+    // A process band (two-sided tool-speed rows) goes to SLSQP: AUGLAG's penalty subproblems
+    // end just outside the band on Task.paper() (0.2 % off), SLSQP converges inside it.
     algorithm = N > kLagrangianIntervals && !tool_speed ? SqpAlgorithm::lagrangian
-                : objective.b() > 0.0                    ? SqpAlgorithm::auglag_lbfgs
-                                                         : SqpAlgorithm::slsqp;
+                : objective.b() > 0.0 && !(tool_speed && !tool_speed->bands().empty())
+                    ? SqpAlgorithm::auglag_lbfgs
+                    : SqpAlgorithm::slsqp;
   if (torque && torque->dynamics().dof() != objective.dof())
     argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
                    objective.dof());
@@ -243,7 +246,8 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   opt.set_upper_bounds(std::vector<double>(N, hi));
   opt.set_min_objective(objective_callback, &P);
   const int rows =
-      objective.constraint_count(options.per_joint) + (torque ? N : 0) + (tool_speed ? N : 0);
+      objective.constraint_count(options.per_joint) + (torque ? N : 0) +
+      (tool_speed ? tool_speed->rows(N) : 0);
   opt.add_inequality_mconstraint(constraint_callback, &P, std::vector<double>(rows, 0.0));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);

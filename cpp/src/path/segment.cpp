@@ -220,3 +220,32 @@ const Eigen::Quaterniond& end_orientation(const Segment& segment) {
 }
 
 }  // namespace timejerk
+
+namespace timejerk {
+namespace {
+
+std::optional<double> checked_speed(std::optional<double> speed, const char* kind) {
+  if (speed && !(std::isfinite(*speed) && *speed > 0.0))
+    argument_error(concat(kind, ": speed"), "", "must be finite and > 0 [m/s], got ", *speed);
+  return speed;
+}
+
+}  // namespace
+
+Line Line::with_speed(std::optional<double> speed) const {
+  Line copy = *this;
+  copy.speed_ = checked_speed(speed, "Line");
+  return copy;
+}
+
+Arc Arc::with_speed(std::optional<double> speed) const {
+  Arc copy = *this;
+  copy.speed_ = checked_speed(speed, "Arc");
+  return copy;
+}
+
+std::optional<double> speed(const Segment& segment) {
+  return std::visit([](const auto& x) { return x.speed(); }, segment);
+}
+
+}  // namespace timejerk

@@ -66,6 +66,49 @@ SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* t
       options.box_lo * uniform, options.box_hi * uniform, uniform, callback);
 }
 
+// The process segments' intervals of `dt` set to their arc length over the process speed (the
+// SQP's start then holds the speeds roughly; the rest stays as it was).
+void process_start(const Task& task, Eigen::VectorXd& dt) {
+  if (!task.tool_speed() || !task.has_path()) return;
+  const Eigen::VectorXd& S = task.arc_lengths();
+  for (const ProcessBand& b : task.tool_speed()->bands())
+    for (int j = b.first; j <= b.last; ++j) dt[j] = std::max(S[j + 1] - S[j], 1e-9) / b.speed;
+}
+
+// A plan with process segments that is not feasible is an error, never a slower result: it
+// names the first process interval whose speed band (or joint limits) fails.
+void require_processes(const Task& task, const TimeJerkObjective& objective,
+                       const Eigen::VectorXd& dt, double violation) {
+  const ToolSpeedConstraint* tool = task.tool_speed();
+  if (!tool || tool->bands().empty()) return;
+  LimitConstraints rows;
+  tool->evaluate(objective, dt, 1.0, rows);
+  const int N = objective.dimension();
+  const Path& path = task.path();
+  const Eigen::VectorXd& S = task.arc_lengths();
+  int lower = N;
+  for (const ProcessBand& b : tool->bands()) {
+    for (int j = b.first; j <= b.last; ++j, ++lower) {
+      const double up = rows.value[j], down = rows.value[lower];
+      if (up <= 0.0 && down <= 0.0) continue;
+      const double s = std::max(S[j], path.segment_starts()[static_cast<std::size_t>(b.segment)]);
+      const Eigen::Vector3d x = path.position(s);
+      throw ProcessSpeedError(
+          concat("path.segments[", b.segment, "]: no plan within the limits holds the process "
+                 "speed ", b.speed, " m/s (+-", 100.0 * kProcessRipple, " %); it fails first on "
+                 "interval ", j, " of 0..", N - 1, " from s = ", s, " m, point (", x[0], ", ",
+                 x[1], ", ", x[2], ") m, where the tool speed leaves the band by ",
+                 100.0 * std::max(up, down), " %; lower the speed or raise the limits"),
+          b.segment, s, -1);
+    }
+  }
+  const ProcessBand& b = tool->bands().front();
+  throw ProcessSpeedError(
+      concat("path.segments[", b.segment, "]: no plan found holds the process speeds and the "
+             "joint limits together (least violation ", violation, "); lower the speed, raise "
+             "the limits or add intervals"),
+      b.segment, path.segment_starts()[static_cast<std::size_t>(b.segment)], -1);
+}
 
 Result optimize_at(const Task& task, const PlanOptions& options,
                    const IterationCallback& callback) {
@@ -88,8 +131,9 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     // uniform (its S-curve shape), and clamping its longest interval into a box around its
     // first one made a feasible start infeasible. For a Cartesian task every entry is equal.
     sqp_options.reference_interval = uniform.maxCoeff();
-    const Eigen::VectorXd& from =
+    Eigen::VectorXd from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
+    if (options.method == Method::sqp && options.start.size() == 0) process_start(task, from);
     sqp = sqp_minimize(objective, from, sqp_options, task.torque(), task.tool_speed());
     run.x = sqp.dt;
     run.evaluations += sqp.evaluations;
@@ -114,6 +158,8 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     result.evaluation.violation += excess;
     result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
   }
+  if (options.method != Method::uniform && !result.evaluation.feasible)
+    require_processes(task, objective, run.x, result.evaluation.violation);
   run.fitness = result.evaluation.fitness;  // the search saw the same (uniform: no search)
   run.violation = result.evaluation.violation;
   run.feasible = result.evaluation.feasible;

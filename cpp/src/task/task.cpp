@@ -54,6 +54,7 @@ Task::Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSe
   waypoints_.resize(0, robot_->dof());
   broadcast_limits();
   solve_waypoints();
+  plan_processes();
 }
 
 Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
@@ -397,6 +398,7 @@ Task Task::with_settings(const TaskSettings& settings) const {
   } else if (settings.position_limits) {
     copy.check_joint_path();  // the same waypoints against the new position limits
   }
+  copy.plan_processes();
   return copy;
 }
 

@@ -80,45 +80,65 @@ def _segment(seg: Any, i: int, previous: Any) -> Any:
     end_q = _orientation(seg, "end_", where)
     geometry = {k for k in _GEOMETRY if k in seg}
 
-    def point(key: str) -> np.ndarray:
+    speed = None
+    if "speed" in seg:
+        speed = number(seg["speed"], f"{where}.speed")
+        if not (math.isfinite(speed) and speed > 0):
+            raise ValueError(f"{where}.speed must be a finite process speed > 0 [m/s], "
+                             f"got {seg['speed']!r}")
+    try:
+        return _geometry(seg, kind, start, start_q, end_q, geometry, where, _point_of(seg, where),
+                         speed)
+    except _core.ArgumentError as error:  # the core's, about one of Line's or Arc's arguments
+        key = _CORE_KEYS.get(error.argument, error.argument)
+        if key == "angle" and "angle_deg" in seg:
+            key = "angle_deg"
+        raise rekeyed(error, f"{where}.{key}") from None
+
+
+def _point_of(seg: dict[str, Any], where: str) -> Any:
+    """point(key, form): the (3,) vector seg[key], required for `form`."""
+    def point(key: str, form: str) -> np.ndarray:
         if key not in seg:
             raise ValueError(f"{where}.{key} is required for {form}")
         return vector(seg[key], f"{where}.{key}", 3)
+    return point
+
+
+def _geometry(seg: dict[str, Any], kind: str, start: np.ndarray, start_q: Any, end_q: Any,
+              geometry: set[str], where: str, point_at: Any, speed: float | None) -> Any:
+    def point(key: str) -> np.ndarray:
+        return point_at(key, form)
 
     def refuse(allowed: set[str]) -> None:
         extra = sorted(geometry - allowed)
         if extra:
             raise ValueError(f"{where}.{extra[0]} is not used by {form}")
 
-    try:
-        if kind == "line":
-            form = "a line (start, end)"
-            refuse({"end"})
-            return _core.Line(start, point("end"), start_q, end_q)
-        if "via" in seg or "center" not in seg:
-            form = "an arc through a via point (start, via, end)"
-            refuse({"via", "end"})
-            if "via" not in seg and geometry & {"axis", "angle", "angle_deg"}:
-                raise ValueError(f"{where}.center is required for an arc by centre, axis and "
-                                 "angle")
-            return _core.Arc(start, point("via"), point("end"), start_q, end_q)
-        form = "an arc by centre, axis and angle (its end follows from the angle)"
-        refuse({"center", "axis", "angle", "angle_deg"})
-        if ("angle" in seg) == ("angle_deg" in seg):
-            raise ValueError(f"{where}: give `angle` [rad] or `angle_deg`"
-                             + (", not both" if "angle" in seg else ""))
-        key, full_turn = ("angle", 2 * math.pi) if "angle" in seg else ("angle_deg", 360.0)
-        angle = number(seg[key], f"{where}.{key}")
-        if not 0 < abs(angle) < full_turn:
-            raise ValueError(f"{where}.{key} must satisfy 0 < |{key}| < "
-                             f"{'2 pi' if key == 'angle' else '360'}, got {seg[key]!r}")
-        angle = angle if key == "angle" else math.radians(angle)
-        return _core.Arc.from_center(point("center"), point("axis"), angle, start, start_q, end_q)
-    except _core.ArgumentError as error:  # the core's, about one of Line's or Arc's arguments
-        key = _CORE_KEYS.get(error.argument, error.argument)
-        if key == "angle" and "angle_deg" in seg:
-            key = "angle_deg"
-        raise rekeyed(error, f"{where}.{key}") from None
+    if kind == "line":
+        form = "a line (start, end)"
+        refuse({"end"})
+        return _core.Line(start, point("end"), start_q, end_q, speed)
+    if "via" in seg or "center" not in seg:
+        form = "an arc through a via point (start, via, end)"
+        refuse({"via", "end"})
+        if "via" not in seg and geometry & {"axis", "angle", "angle_deg"}:
+            raise ValueError(f"{where}.center is required for an arc by centre, axis and "
+                             "angle")
+        return _core.Arc(start, point("via"), point("end"), start_q, end_q, speed)
+    form = "an arc by centre, axis and angle (its end follows from the angle)"
+    refuse({"center", "axis", "angle", "angle_deg"})
+    if ("angle" in seg) == ("angle_deg" in seg):
+        raise ValueError(f"{where}: give `angle` [rad] or `angle_deg`"
+                         + (", not both" if "angle" in seg else ""))
+    key, full_turn = ("angle", 2 * math.pi) if "angle" in seg else ("angle_deg", 360.0)
+    angle = number(seg[key], f"{where}.{key}")
+    if not 0 < abs(angle) < full_turn:
+        raise ValueError(f"{where}.{key} must satisfy 0 < |{key}| < "
+                         f"{'2 pi' if key == 'angle' else '360'}, got {seg[key]!r}")
+    angle = angle if key == "angle" else math.radians(angle)
+    return _core.Arc.from_center(point("center"), point("axis"), angle, start, start_q, end_q,
+                                 speed)
 
 
 # The core's argument names that differ from the segment's keys.

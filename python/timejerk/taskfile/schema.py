@@ -57,7 +57,8 @@ SCHEMA: dict[str, tuple[str, ...]] = {
 INTEGER_SETTINGS = ("intervals", "degree", "torque_samples", "tool_samples")
 PAYLOAD_KEYS = ("mass", "center_of_mass", "inertia")
 SEGMENT_KEYS = ("type", "start", "end", "via", "center", "axis", "angle", "angle_deg",
-                "orientation", "rpy", "rpy_deg", "end_orientation", "end_rpy", "end_rpy_deg")
+                "orientation", "rpy", "rpy_deg", "end_orientation", "end_rpy", "end_rpy_deg",
+                "speed")
 
 
 def check_keys(table: dict[str, Any], where: str, allowed: tuple[str, ...] | None = None) -> None:

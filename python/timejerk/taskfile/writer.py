@@ -107,6 +107,8 @@ def _segment_lines(seg: Any, index: int, previous: Any) -> list[str]:
         lines.append(_line("orientation", q0, _rpy_comment(q0)))
     if not _same(q1, q0):
         lines.append(_line("end_orientation", q1, _rpy_comment(q1)))
+    if seg.speed is not None:
+        lines.append(_line("speed", seg.speed, "[m/s] process speed (ripple <= 1 %)"))
     return lines
 
 

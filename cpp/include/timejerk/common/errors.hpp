@@ -34,6 +34,18 @@ class UnreachableError : public Error {
   int segment = -1;   ///< 0-based index of the path segment holding the waypoint
 };
 
+/// A process speed (Segment::speed) that the joint limits cannot hold on its segment, or that
+/// cannot be reached from rest (a process segment that starts or ends a path at rest needs a
+/// lead-in / lead-out segment). The message names the segment and the first point that fails.
+class ProcessSpeedError : public Error {
+ public:
+  ProcessSpeedError(const std::string& message, int segment, double arc_length, int joint)
+      : Error(message), segment(segment), arc_length(arc_length), joint(joint) {}
+  int segment = -1;         ///< 0-based index of the process segment
+  double arc_length = 0.0;  ///< arc length along the path of the first failing point [m]
+  int joint = -1;           ///< 0-based joint that fails there (-1: none, e.g. a rest start)
+};
+
 /// Malformed input (ValueError in Python, timejerk.ArgumentError): what() is
 /// `context + argument + element + " " + reason`, e.g. "Line: " "start" "[1]" " must be finite,
 /// got nan". The parts are kept, so callers re-key the argument without parsing the message.

@@ -10,7 +10,14 @@
 //   c_j = max over the samples of interval j of v / tool_speed_max_planned - 1,
 // where tool_speed_max_planned = (1 - kToolSpeedMargin) tool_speed_max leaves room for what the
 // samples miss, so that the certified bound (cartesian_deviation.hpp, tool_speed_bound) holds
-// the limit itself. The gradient is the chain rule through the spline's adjoint at fixed s:
+// the limit itself.
+//
+// Process segments (Segment::speed, beyond the paper) add a band on the intervals that cover
+// them: on interval j of a ProcessBand with speed v the upper row's limit is
+// (1 + kProcessRipple - kProcessMargin) v (or the tool_speed_max row's, whichever is lower) and
+// a lower row follows the N upper rows,
+//   c = 1 - min over the samples of interval j of v / ((1 - kProcessRipple + kProcessMargin) v_p),
+// its minimum located like the peaks. The gradient is the chain rule through the spline's adjoint at fixed s:
 // dv/dq' = u^T J_v, dv/dq = u^T d(J_v q')/dq (central differences of the Jacobian), u = v / |v|.
 #pragma once
 
@@ -19,20 +26,42 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace timejerk {
 
 /// Fraction of tool_speed_max the sampled rows leave free for the certified bound [-].
 inline constexpr double kToolSpeedMargin = 2e-3;
+/// The largest relative deviation of the tool speed from a process speed [-].
+inline constexpr double kProcessRipple = 0.01;
+/// Fraction of a process speed its rows leave free on each side for what the samples miss [-].
+inline constexpr double kProcessMargin = 2e-3;
+
+/// The intervals first..last (0-based, inclusive) that cover process segment `segment`, whose
+/// tool speed is `speed` [m/s].
+struct ProcessBand {
+  int segment = -1;
+  int first = 0, last = -1;
+  double speed = 0.0;
+};
 
 class ToolSpeedConstraint {
  public:
   /// `tool_speed_max` finite and > 0 [m/s]; `samples` per interval in [2, 1000].
   ToolSpeedConstraint(Robot robot, double tool_speed_max, int samples = 16);
+  /// With process bands (disjoint, in order, within 0..N-1 of the objective evaluated); the
+  /// tool_speed_max may be +inf (none beside the bands).
+  ToolSpeedConstraint(Robot robot, double tool_speed_max, int samples,
+                      std::vector<ProcessBand> bands);
   const Robot& robot() const { return robot_; }
+  /// [m/s]; +inf when only process bands are planned.
   double tool_speed_max() const { return tool_speed_max_; }
   int samples() const { return samples_; }
-  /// The N rows c_j at `dt` (N,) [s] for `objective`'s waypoints and their Jacobian (N, N)
-  /// [1/s] for the rows at or above `fraction` - 1 (in [0, 1]).
+  const std::vector<ProcessBand>& bands() const { return bands_; }
+  /// N + the number of intervals in the bands: the row count for N intervals.
+  int rows(int N) const;
+  /// The rows(N) rows c (N upper rows, then the bands' lower rows) at `dt` (N,) [s] for
+  /// `objective`'s waypoints and their Jacobian (rows(N), N) [1/s] for the rows at or above `fraction` - 1 (in [0, 1]) and every band row.
   void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                 double fraction, LimitConstraints& out) const;
 
@@ -40,6 +69,7 @@ class ToolSpeedConstraint {
   Robot robot_;
   double tool_speed_max_;
   int samples_;
+  std::vector<ProcessBand> bands_;
 };
 
 }  // namespace timejerk

@@ -47,7 +47,8 @@ enum class SqpAlgorithm {
   /// Jacobian costs O(N^2) per evaluation there); up to 300, auglag_lbfgs when the fitness
   /// weighs the jerk (b > 0) and slsqp for time alone (b = 0), where the objective is linear,
   /// every limit binds, and AUGLAG's penalty subproblems stall far from the optimum (8.45 s
-  /// against SLSQP's 5.40 s on Task.paper()).
+  /// against SLSQP's 5.40 s on Task.paper()), and slsqp with process speeds (their two-sided
+  /// tool-speed band, which AUGLAG ends just outside).
   automatic,
 };
 

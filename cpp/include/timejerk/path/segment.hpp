@@ -50,11 +50,18 @@ class Line {
   const Eigen::Vector3d& end() const { return end_; }      ///< end [m]
   const Eigen::Quaterniond& start_orientation() const { return start_orientation_; }
   const Eigen::Quaterniond& end_orientation() const { return end_orientation_; }
+  /// The process speed [m/s] the tool holds on this segment (beyond the paper: a constant-speed
+  /// process segment, e.g. a bead), or none: the planner is free here.
+  std::optional<double> speed() const { return speed_; }
+  /// A copy with process speed `speed` [m/s] (finite and > 0; nullopt: none). Throws
+  /// ArgumentError ("Line: speed ..." / "Arc: speed ...") otherwise.
+  Line with_speed(std::optional<double> speed) const;
 
  private:
   Eigen::Vector3d start_, end_, direction_;
   double length_;
   Eigen::Quaterniond start_orientation_, end_orientation_;
+  std::optional<double> speed_;
 };
 
 /// A circular arc in any plane of space, travelled by a rotation of angle() about axis()
@@ -103,6 +110,12 @@ class Arc {
   const Eigen::Vector3d& via() const { return via_; }
   const Eigen::Quaterniond& start_orientation() const { return start_orientation_; }
   const Eigen::Quaterniond& end_orientation() const { return end_orientation_; }
+  /// The process speed [m/s] the tool holds on this segment (beyond the paper: a constant-speed
+  /// process segment, e.g. a bead), or none: the planner is free here.
+  std::optional<double> speed() const { return speed_; }
+  /// A copy with process speed `speed` [m/s] (finite and > 0; nullopt: none). Throws
+  /// ArgumentError ("Line: speed ..." / "Arc: speed ...") otherwise.
+  Arc with_speed(std::optional<double> speed) const;
 
  private:
   Arc() = default;
@@ -113,6 +126,7 @@ class Arc {
   Eigen::Vector3d e1_, e2_;  // in-plane frame: e1 towards start, e2 = axis x e1
   double radius_ = 0.0, angle_ = 0.0;
   Eigen::Quaterniond start_orientation_, end_orientation_;
+  std::optional<double> speed_;
 };
 
 /// One piece of a Path.
@@ -127,6 +141,8 @@ const Eigen::Vector3d& start(const Segment& segment);
 const Eigen::Vector3d& end(const Segment& segment);
 const Eigen::Quaterniond& start_orientation(const Segment& segment);
 const Eigen::Quaterniond& end_orientation(const Segment& segment);
+/// The segment's process speed [m/s], or nullopt (see Line::speed).
+std::optional<double> speed(const Segment& segment);
 
 /// `q` normalised; throws std::invalid_argument("`name` must be a finite quaternion with
 /// non-zero norm ...") when it is not finite or its norm is below 1e-12.

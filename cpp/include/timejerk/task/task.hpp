@@ -178,7 +178,8 @@ class Task {
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
   const TorqueConstraint* torque() const { return torque_.get(); }
-  /// The tool-speed limit as planner constraints, or nullptr without settings().tool_speed_max.
+  /// The tool-speed limit and the process segments' speed bands (Segment::speed) as planner
+  /// constraints, or nullptr with neither.
   const ToolSpeedConstraint* tool_speed() const { return tool_speed_.get(); }
   /// The torque limits used (n,) [N m] (empty without them).
   Eigen::VectorXd torque_max() const {
@@ -189,6 +190,7 @@ class Task {
   Task() = default;
   void broadcast_limits();       // broadcasts and checks the limits of settings_
   void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_
+  void plan_processes();    // the process segments' bands into tool_speed_ (process_task.cpp)
   void check_joint_path() const;  // waypoints finite, within the position limits, steps
   void check_position_settings() const;  // settings_.position_limits: (n, 2), lower < upper
   void merge_duplicates();          // joint-space: one waypoint per run of held ones

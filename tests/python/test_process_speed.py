@@ -1,0 +1,98 @@
+"""Constant-speed process segments (beyond the paper): Line/Arc speed=, held by the planner
+within 1 % (measured against FK at 10 kHz), errors for speeds the limits cannot hold or that
+would start from rest, and the task file's `speed` key."""
+
+import numpy as np
+import pytest
+
+import timejerk as tj
+from timejerk.certify.process import process_ripple
+from timejerk.taskfile import dump_task, parse_task_file
+
+
+def with_speed(task, index, speed):
+    segments = list(task.path.segments)
+    segments[index] = segments[index].with_speed(speed)
+    return task.replace(path=tj.Path(segments))
+
+
+@pytest.fixture(scope="module")
+def ramp(paper):
+    """Task.paper() with 0.08 m/s on its ramp line (segment 3, mid-path)."""
+    task = with_speed(paper, 3, 0.08)
+    return task, tj.optimize(task, "sqp")
+
+
+def fk_speed(trajectory, t):
+    """The flange speed by central differences of FK positions (independent of the Jacobian)."""
+    robot, spline = trajectory.task.robot, trajectory.spline
+    h = 1e-6
+    p1 = np.array([robot.fk(q)[:3, 3] for q in spline.evaluate(np.minimum(t + h, trajectory.duration))])
+    p0 = np.array([robot.fk(q)[:3, 3] for q in spline.evaluate(np.maximum(t - h, 0.0))])
+    return np.linalg.norm(p1 - p0, axis=1) / (2 * h)
+
+
+def test_the_ramp_line_is_held_at_its_speed_within_one_percent(ramp, paper):
+    task, result = ramp
+    assert result.feasible
+    assert result.trajectory.check().within_limits  # the limits certified everywhere
+    [(segment, first, last, speed)] = task.process_bands
+    assert (segment, speed) == (3, 0.08)
+    # the band covers the segment: its first knot at or before the segment's start, the last after
+    s = task.arc_lengths
+    start = task.path.segment_starts[3]
+    assert s[first] <= start < s[first + 1]
+    assert s[last] < start + task.path.segments[3].length <= s[last + 1]
+    times = result.trajectory.times
+    t = np.linspace(times[first], times[last + 1], int((times[last + 1] - times[first]) * 1e4) + 1)
+    v = fk_speed(result.trajectory, t)
+    assert np.max(np.abs(v / 0.08 - 1)) <= 0.01
+    [measured] = process_ripple(result.trajectory)
+    assert measured.ripple <= 0.01
+    assert measured.ripple == pytest.approx(np.max(np.abs(v / 0.08 - 1)), abs=1e-5)
+    assert measured.step < 1e-3 * 0.08  # the samples are dense against the 1 % band
+    # elsewhere the plan is free: faster than the speed somewhere, and not slower than needed
+    uniform = tj.optimize(paper, "uniform")
+    assert result.total_time < uniform.total_time
+
+
+def test_the_process_speed_is_not_a_free_plan(paper, ramp):
+    """Without the process speed the ramp line moves at another speed: the band is what holds."""
+    task, result = ramp
+    free = tj.optimize(paper, "sqp")
+    [(segment, first, last, speed)] = task.process_bands
+    times = free.trajectory.times
+    t = np.linspace(times[first], times[last + 1], 400)
+    assert np.max(np.abs(fk_speed(free.trajectory, t) / 0.08 - 1)) > 0.2
+
+
+def test_a_process_segment_that_starts_the_path_needs_a_lead_in(paper):
+    with pytest.raises(tj.ProcessSpeedError, match=r"path.segments\[0\].*lead-in") as caught:
+        with_speed(paper, 0, 0.05)
+    assert caught.value.segment == 0 and caught.value.arc_length == 0.0
+    with pytest.raises(tj.ProcessSpeedError, match=r"path.segments\[5\].*lead-out"):
+        with_speed(paper, 5, 0.05)
+
+
+def test_a_speed_beyond_the_joint_limits_names_the_segment_and_the_point(paper):
+    with pytest.raises(tj.ProcessSpeedError, match=r"path.segments\[3\].*joint .*s = ") as caught:
+        with_speed(paper, 3, 3.0)
+    error = caught.value
+    assert error.segment == 3 and error.joint is not None
+    start = paper.path.segment_starts[3]
+    assert start - 0.05 <= error.arc_length <= start + paper.path.segments[3].length + 0.05
+    assert isinstance(error, tj.Error)
+
+
+def test_speed_is_validated_and_round_trips_through_the_task_file(paper):
+    with pytest.raises(ValueError, match="speed"):
+        paper.path.segments[3].with_speed(-1.0)
+    task = with_speed(paper, 3, 0.08)
+    text = dump_task(task)
+    assert "speed = 0.08" in text
+    back = parse_task_file(text).task
+    assert [s.speed for s in back.path.segments] == [None, None, None, 0.08, None, None]
+    assert back.process_bands == task.process_bands
+    bad = text.replace("speed = 0.08", "speed = 0")
+    with pytest.raises(ValueError, match=r"path.segments\[3\].speed"):
+        parse_task_file(bad)
