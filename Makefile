@@ -119,7 +119,7 @@ sanitize: venv
 REPRODUCE_ARGS ?=
 reproduce: build
 	$(VENV)/bin/timejerk reproduce --out results $(REPRODUCE_ARGS)
-	@echo "beyond the paper: a dispensing bead with a certified tool-speed limit and tolerance"
+	@echo "beyond the paper: a dispensing bead with a certified tool-speed limit, a process speed and a tolerance"
 	$(VENV)/bin/timejerk plan examples/tasks/ur5_dispensing.toml --out results/beyond \
 	  --export json --tool-speed-figure --quiet
 

@@ -469,6 +469,7 @@ accel_fraction, jerk_fraction, max_joint_step).
 void bind_task(py::module_& m) {
   m.attr("JOINT_PATH_MAX_JOINT_STEP") = kJointPathMaxJointStep;  // [rad], joint-space default
   m.attr("DUPLICATE_TOLERANCE") = kDuplicateTolerance;  // [rad], held waypoints merged
+  m.attr("PROCESS_RIPPLE") = kProcessRipple;  // [-], the process speed band (Line/Arc speed=)
   m.def(
       "distinct_waypoints",
       [](const ArrayLike& waypoints, double tolerance) {

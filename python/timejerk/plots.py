@@ -27,6 +27,7 @@ STYLE = {
 }
 INIT_LINESTYLE = {"box_with_baseline": "-", "box": "--", "around": ":"}
 LIMIT_STYLE = {"color": "black", "linestyle": "--", "linewidth": 1.0}
+PROCESS_RIPPLE = _core.PROCESS_RIPPLE  # the band a process speed is held in [-]
 
 
 def _style(method: str) -> dict:
@@ -240,12 +241,13 @@ def tool_speed_figure(trajectories: Mapping[str, _core.Trajectory],
                       rate_hz: float = 1000.0) -> Figure:
     """The tool (flange) speed |J_v(q) q'| [m/s] along the path: against the distance travelled
     [m] (the arc length, to the deviation), one line per trajectory (same robot), sampled at
-    `rate_hz`, with each task's tool_speed_max (dashed) and the certified peak (check()) in the
-    legend."""
+    `rate_hz`, with each task's tool_speed_max (dashed), its process speeds (green, the +-1 %
+    band over the intervals that hold them) and the certified peak (check()) in the legend."""
     _require_items("trajectories", trajectories)
     fig = Figure(figsize=(9.0, 4.0), layout="constrained")
     ax = fig.subplots()
     limits = set()
+    drawn = False
     for name, trajectory in trajectories.items():
         task = trajectory.task
         if task.robot is None:
@@ -260,6 +262,17 @@ def tool_speed_figure(trajectories: Mapping[str, _core.Trajectory],
                                                        f"peak <= {peak:.4g} m/s certified")
         if task.tool_speed_max is not None:
             limits.add(float(task.tool_speed_max))
+        for k, (segment, first, last, v) in enumerate(task.process_bands):
+            # the band's intervals, as distance travelled: the knot times mapped onto the samples
+            window = np.interp(trajectory.times[[first, last + 1]], samples.t, travelled)
+            ax.fill_between(window, (1 - PROCESS_RIPPLE) * v, (1 + PROCESS_RIPPLE) * v,
+                            color="tab:green", alpha=0.25, linewidth=0,
+                            label="process speed +-1 %" if k == 0 and not drawn else None)
+            ax.hlines(v, *window, color="tab:green", linewidth=1.0)
+            ax.annotate(f"segments[{segment}] {v:g} m/s", (window.mean(), v), fontsize="small",
+                        xytext=(0, -12), textcoords="offset points", ha="center",
+                        color="tab:green")
+            drawn = True
     for k, limit in enumerate(sorted(limits)):
         ax.axhline(limit, label="tool_speed_max" if k == 0 else None, **LIMIT_STYLE)
     ax.set_xlabel("distance along the path [m]")

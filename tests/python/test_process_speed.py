@@ -96,3 +96,25 @@ def test_speed_is_validated_and_round_trips_through_the_task_file(paper):
     bad = text.replace("speed = 0.08", "speed = 0")
     with pytest.raises(ValueError, match=r"path.segments\[3\].speed"):
         parse_task_file(bad)
+
+
+def test_plan_prints_the_ripple_and_the_figure_draws_the_band(ramp, tmp_path, capsys):
+    from timejerk import plots
+    from timejerk.cli.main import main
+
+    task, result = ramp
+    fig = plots.tool_speed_figure({"ramp": result.trajectory}, rate_hz=500.0)
+    ax = fig.axes[0]
+    band = [c for c in ax.collections if c.get_label() == "process speed +-1 %"]
+    assert len(band) == 1
+    y = band[0].get_paths()[0].vertices[:, 1]
+    assert y.min() == pytest.approx(0.08 * 0.99) and y.max() == pytest.approx(0.08 * 1.01)
+    task_file = tmp_path / "ramp.toml"
+    task_file.write_text(dump_task(task))
+    code = main(["plan", str(task_file), "--out", str(tmp_path), "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    [line] = [row for row in out.splitlines() if row.strip().startswith("process")]
+    [measured] = process_ripple(result.trajectory)
+    assert "segments[3] at 0.08 m/s" in line and f"ripple {100 * measured.ripple:.3g} %" in line
+    assert "speed <= " in out  # the certified peak

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 #include <limits>
 
@@ -33,6 +34,9 @@ void validate(const PlanOptions& options) {
 }
 
 namespace {
+
+// The SQP's least margin on a task with process segments [-].
+constexpr double kProcessSqpMargin = 1e-4;
 
 // The swarm's search over dt in the box; an interval vector the spline system cannot solve
 // (timejerk::Error: dt ratios beyond ~1e7, far outside any sane box) ranks last instead of
@@ -78,7 +82,7 @@ void process_start(const Task& task, Eigen::VectorXd& dt) {
 // A plan with process segments that is not feasible is an error, never a slower result: it
 // names the first process interval whose speed band (or joint limits) fails.
 void require_processes(const Task& task, const TimeJerkObjective& objective,
-                       const Eigen::VectorXd& dt, double violation) {
+                       const Eigen::VectorXd& dt, double violation, const std::string& search) {
   const ToolSpeedConstraint* tool = task.tool_speed();
   if (!tool || tool->bands().empty()) return;
   LimitConstraints rows;
@@ -98,7 +102,8 @@ void require_processes(const Task& task, const TimeJerkObjective& objective,
                  "speed ", b.speed, " m/s (+-", 100.0 * kProcessRipple, " %); it fails first on "
                  "interval ", j, " of 0..", N - 1, " from s = ", s, " m, point (", x[0], ", ",
                  x[1], ", ", x[2], ") m, where the tool speed leaves the band by ",
-                 100.0 * std::max(up, down), " %; lower the speed or raise the limits"),
+                 100.0 * std::max(up, down), " %; lower the speed or raise the limits",
+                 search.empty() ? "" : " (", search, search.empty() ? "" : ")"),
           b.segment, s, -1);
     }
   }
@@ -106,7 +111,8 @@ void require_processes(const Task& task, const TimeJerkObjective& objective,
   throw ProcessSpeedError(
       concat("path.segments[", b.segment, "]: no plan found holds the process speeds and the "
              "joint limits together (least violation ", violation, "); lower the speed, raise "
-             "the limits or add intervals"),
+             "the limits or add intervals", search.empty() ? "" : " (", search,
+             search.empty() ? "" : ")"),
       b.segment, path.segment_starts()[static_cast<std::size_t>(b.segment)], -1);
 }
 
@@ -131,6 +137,10 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     // uniform (its S-curve shape), and clamping its longest interval into a box around its
     // first one made a feasible start infeasible. For a Cartesian task every entry is equal.
     sqp_options.reference_interval = uniform.maxCoeff();
+    // A process band is two-sided: SLSQP ends up to ~2e-5 outside it with the default margin
+    // 1e-5 (the dispensing example at 0.05 and 0.06 m/s); 1e-4 ends inside.
+    if (task.tool_speed() && !task.tool_speed()->bands().empty())
+      sqp_options.margin = std::max(sqp_options.margin, kProcessSqpMargin);
     Eigen::VectorXd from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
     if (options.method == Method::sqp && options.start.size() == 0) process_start(task, from);
@@ -159,7 +169,8 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
   }
   if (options.method != Method::uniform && !result.evaluation.feasible)
-    require_processes(task, objective, run.x, result.evaluation.violation);
+    require_processes(task, objective, run.x, result.evaluation.violation,
+                      result.sqp.message.empty() ? "" : concat("SQP: ", result.sqp.message));
   run.fitness = result.evaluation.fitness;  // the search saw the same (uniform: no search)
   run.violation = result.evaluation.violation;
   run.feasible = result.evaluation.feasible;

@@ -25,6 +25,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.certify.controller import certify_controller
+from timejerk.certify.process import process_ripple
 from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
 from timejerk.io.export import FORMATS, check_folder, check_rate, export_all, servo_period, violations
 from timejerk.planning import optimize, plan_options
@@ -153,6 +154,11 @@ def plan(args: argparse.Namespace) -> int:
     limit = "" if task.tool_speed_max is None else f" (limit {task.tool_speed_max:g} m/s)"
     rows.append(("tool", f"speed <= {speed.certified:.4g} m/s certified{limit}, attained "
                                f"{speed.attained:.4g} m/s at t = {speed.time:.4g} s"))
+    for band in process_ripple(result.trajectory):
+        rows.append(("process", f"segments[{band.segment}] at {band.speed:g} m/s: measured "
+                                f"{band.minimum:.5g}..{band.maximum:.5g} m/s at "
+                                f"{band.rate_hz / 1000:g} kHz, ripple {100 * band.ripple:.3g} % "
+                                f"(t = {band.start_time:.4g}..{band.end_time:.4g} s)"))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")
