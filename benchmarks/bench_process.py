@@ -13,7 +13,12 @@ the uniform start (the default) against the best of 10 starts (uniform dt scaled
 random factor in [0.5, 2] per interval), its certified peak tool speed (check()) and the peak
 sampled at 20 kHz, and the wall time of the plan.
 
-Usage: python benchmarks/bench_process.py [--quick]
+Then a process speed: Task.paper() with 0.08 m/s on its ramp line (path.segments[3]): T, the
+ramp's tool speed range and ripple measured at 10 kHz (timejerk.certify.process), the largest
+change between neighbouring samples, check()'s verdict, the wall time; and the speeds the
+limits refuse (ProcessSpeedError before planning, or from the plan).
+
+Usage: python benchmarks/bench_process.py [--quick] [--process-only]
 """
 
 import sys
@@ -34,6 +39,9 @@ def plan_at(task, intervals):
 def main() -> None:
     quick = "--quick" in sys.argv
     paper = tj.Task.paper()
+    if "--process-only" in sys.argv:
+        process_speed(paper)
+        return
     print("tolerance  N chosen  tried                      search [s]  plan at N [s]  "
           "certified [mm]  20 kHz [mm]  ratio  brute-force N  chosen/brute")
     for tol in TOLERANCES:
@@ -57,6 +65,30 @@ def main() -> None:
               f"{plan_time:13.3f}  {1e3 * certified:14.5f}  {1e3 * dense:11.5f}  "
               f"{certified / dense:5.3f}  {brute:13d}  {chosen / brute:12.3f}")
     tool_speed(paper, quick)
+    process_speed(paper)
+
+
+def process_speed(paper) -> None:
+    from timejerk.certify.process import process_ripple
+
+    print("\nprocess speed on path.segments[3] (the ramp line)")
+    print("speed [m/s]  T [s]  wall [s]  evaluations  min [m/s]  max [m/s]  ripple 10 kHz [%]  "
+          "step [m/s]  within limits")
+    for speed in (0.04, 0.08, 0.12, 0.2, 0.3):
+        segments = list(paper.path.segments)
+        segments[3] = segments[3].with_speed(speed)
+        try:
+            task = paper.replace(path=tj.Path(segments))
+            start = time.perf_counter()
+            result = tj.optimize(task, METHOD)
+            wall = time.perf_counter() - start
+        except tj.ProcessSpeedError as error:
+            print(f"{speed:11g}  ProcessSpeedError: {error}")
+            continue
+        [band] = process_ripple(result.trajectory)
+        print(f"{speed:11g}  {result.total_time:5.3f}  {wall:8.3f}  {result.evaluations:11d}  "
+              f"{band.minimum:9.6f}  {band.maximum:9.6f}  {100 * band.ripple:17.4f}  "
+              f"{band.step:10.2e}  {result.trajectory.check().within_limits}")
 
 
 def tool_speed(paper, quick: bool) -> None:

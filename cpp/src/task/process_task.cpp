@@ -92,8 +92,12 @@ void Task::plan_processes() {
                    rate > vmax_[p] ? concat(" rad/s > vmax ", vmax_[p], " rad/s")
                                    : concat(" rad/s^2 > amax ", amax_[p], " rad/s^2"),
                    " first at s = ", brief(S[i]), " m along the path, point (", brief(x[0]),
-                   ", ", brief(x[1]), ", ", brief(x[2]), ") m; lower the speed or the "
-                   "limits' load there"),
+                   ", ", brief(x[1]), ", ", brief(x[2]), ") m",
+                   path_->locate(S[i]).first == k
+                       ? std::string()
+                       : concat(" (in the interval the speed band shares with ",
+                                segment_name(*path_, path_->locate(S[i]).first), ")"),
+                   "; lower the speed or raise the limits"),
             static_cast<int>(k), S[i], p);
       }
     }
