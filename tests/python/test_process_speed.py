@@ -118,3 +118,28 @@ def test_plan_prints_the_ripple_and_the_figure_draws_the_band(ramp, tmp_path, ca
     [measured] = process_ripple(result.trajectory)
     assert "segments[3] at 0.08 m/s" in line and f"ripple {100 * measured.ripple:.3g} %" in line
     assert "speed <= " in out  # the certified peak
+
+
+def test_the_servoj_stream_keeps_the_process_speed_at_500_hz(ramp, tmp_path):
+    from timejerk.certify.process import stream_ripple
+    from timejerk.io.export import export_urscript
+
+    task, result = ramp
+    [stream] = stream_ripple(result.trajectory, 0.002)
+    [dense] = process_ripple(result.trajectory)
+    assert stream.rate_hz == pytest.approx(500.0)
+    assert stream.ripple <= 0.01
+    # the chord speed per period lies within the instantaneous speed's range (to its curvature)
+    assert dense.minimum - 1e-6 <= stream.minimum and stream.maximum <= dense.maximum + 1e-9
+    # the same targets as the exported script: its servoj positions give the same chords
+    export_urscript(result, tmp_path / "ramp.script", period=0.002)
+    rows = [line for line in (tmp_path / "ramp.script").read_text().splitlines()
+            if line.strip().startswith("servoj([")]
+    q = np.array([[float(x) for x in line.split("[")[1].split("]")[0].split(",")] for line in rows])
+    p = np.array([task.robot.fk(a)[:3, 3] for a in q])
+    t = np.arange(len(q)) * 0.002
+    chord = np.linalg.norm(np.diff(p, axis=0), axis=1) / 0.002
+    inside = (t[:-1] >= stream.start_time) & (t[1:] <= stream.end_time)
+    assert np.max(np.abs(chord[inside] / 0.08 - 1)) == pytest.approx(stream.ripple, abs=2e-4)
+    with pytest.raises(ValueError, match="period"):
+        stream_ripple(result.trajectory, 0.0)

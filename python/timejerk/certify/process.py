@@ -7,6 +7,10 @@ same intervals. It is a measurement, not a certificate: ``step`` is the largest 
 speed between neighbouring samples in the window, so an excursion the samples miss is of that
 order (5e-6 m/s at 10 kHz on Task.paper() at 0.08 m/s, against the 1.6e-4 m/s (0.2 %)
 the band leaves).
+
+``stream_ripple`` measures the same for a servoj stream (export_urscript: the samples at the
+controller period h): the tool's speed per period, |FK(q_k+1) - FK(q_k)| / h, on the periods
+that lie in a band's window.
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ import numpy as np
 
 from timejerk import _core
 
-__all__ = ["ProcessRipple", "process_ripple", "tool_speed"]
+__all__ = ["ProcessRipple", "process_ripple", "stream_ripple", "tool_speed"]
 
 
 @dataclass(frozen=True)
@@ -60,5 +64,34 @@ def process_ripple(trajectory: _core.Trajectory, rate_hz: float = 10_000.0) -> l
         v = tool_speed(task.robot, q, qd)
         out.append(ProcessRipple(int(segment), float(speed), float(v.min()), float(v.max()),
                                  float(np.max(np.abs(v / speed - 1.0))), t0, t1, float(rate_hz),
+                                 float(np.max(np.abs(np.diff(v)))) if len(v) > 1 else 0.0))
+    return out
+
+
+def stream_ripple(trajectory: _core.Trajectory, period: float) -> list[ProcessRipple]:
+    """One ProcessRipple per process band for the servoj stream at `period` [s] (the samples of
+    ``trajectory.sample(1 / period)``, as export_urscript writes them): the tool speed per
+    period, the chord |FK(q_k+1) - FK(q_k)| / period [m/s], over the periods within the band's
+    window; rate_hz = 1 / period, step the largest change between neighbouring periods."""
+    if not (np.isfinite(period) and 0 < period <= 0.1):
+        raise ValueError(f"period must be in (0, 0.1] s, got {period!r}")
+    task = trajectory.task
+    bands = task.process_bands
+    if not bands:
+        return []
+    samples = trajectory.sample(1.0 / period)
+    t = np.asarray(samples.t)
+    p = np.array([task.robot.fk(q)[:3, 3] for q in samples.q])
+    chord = np.linalg.norm(np.diff(p, axis=0), axis=1) / period  # over [t_k, t_k+1]
+    knots = trajectory.times
+    out = []
+    for segment, first, last, speed in bands:
+        t0, t1 = float(knots[first]), float(knots[last + 1])
+        inside = (t[:-1] >= t0) & (t[1:] <= t1)
+        v = chord[inside]
+        if not len(v):
+            continue
+        out.append(ProcessRipple(int(segment), float(speed), float(v.min()), float(v.max()),
+                                 float(np.max(np.abs(v / speed - 1.0))), t0, t1, 1.0 / period,
                                  float(np.max(np.abs(np.diff(v)))) if len(v) > 1 else 0.0))
     return out

@@ -11,6 +11,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.certify.controller import servoj_certificate
+from timejerk.certify.process import stream_ripple
 from timejerk.io.export import servo_period
 
 
@@ -63,7 +64,12 @@ def servoj_line(result: Any, period: float | None) -> str:
     report line."""
     task = result.trajectory.task
     try:
-        return servoj_certificate(result, servo_period(task, period)).summary()
+        h = servo_period(task, period)
+        line = servoj_certificate(result, h).summary()
+        for band in stream_ripple(result.trajectory, h):
+            line += (f"; process segments[{band.segment}] per period {band.minimum:.5g}.."
+                     f"{band.maximum:.5g} m/s, ripple {100 * band.ripple:.3g} %")
+        return line
     except (ValueError, _core.Error) as error:
         return f"FAILED: {error}"
 
