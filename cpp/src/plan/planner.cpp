@@ -203,12 +203,24 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
   std::optional<Result> best;
   std::vector<std::array<double, 3>> rows;
   std::vector<std::pair<int, double>> seen;  // (N, ratio)
+  std::optional<ProcessSpeedError> refused;  // the last N that could not hold a process speed
   int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
   for (int plan = 0; plan < 16; ++plan) {
     TaskSettings s = task.settings();
     s.intervals = N;
-    Result r = optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
-                           options, callback);
+    std::optional<Result> planned;
+    try {
+      planned.emplace(optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
+                                  options, callback));
+    } catch (const ProcessSpeedError& e) {
+      // too few intervals to hold a process speed: outside, like a deviation above tolerance
+      refused.emplace(e);
+      lo = std::max(lo, N);
+      if (hi <= lo + 1 || lo >= kMaxIntervals) break;
+      N = hi <= kMaxIntervals ? (lo + hi) / 2 : std::min(2 * lo, kMaxIntervals);
+      continue;
+    }
+    Result& r = *planned;
     const double ratio = tolerance_ratio(task.settings(), r.deviation);
     rows.push_back({static_cast<double>(N), r.deviation.position, r.deviation.orientation});
     seen.emplace_back(N, ratio);
@@ -246,7 +258,13 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
         continue;
       TaskSettings s = task.settings();
       s.intervals = probe;
-      Result r = optimize_at(task.with_settings(s), options, callback);
+      std::optional<Result> planned;
+      try {
+        planned.emplace(optimize_at(task.with_settings(s), options, callback));
+      } catch (const ProcessSpeedError&) {
+        continue;  // a probe below the bracket that cannot hold a process speed
+      }
+      Result& r = *planned;
       const double ratio = tolerance_ratio(task.settings(), r.deviation);
       rows.push_back({static_cast<double>(probe), r.deviation.position, r.deviation.orientation});
       seen.emplace_back(probe, ratio);
@@ -256,6 +274,7 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
         break;
       }
     }
+  if (!best && refused) throw *refused;
   if (!best)
     throw Error(concat("the tolerance cannot be met with up to ", lo, " intervals (certified ",
                        "deviation ", rows.back()[1], " m, ", rows.back()[2], " rad)"));

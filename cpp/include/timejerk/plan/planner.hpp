@@ -75,7 +75,11 @@ struct Result {
 /// smallest N within the tolerances is known to 2 % (at most 16 plans), then probes 0.82, 0.86,
 /// 0.9, 0.94, 0.97 of it, smallest first (the certified deviation of an optimised dt is not
 /// monotone in N: each N has its own optimum); the result's task then
-/// has that N. timejerk::Error when kMaxIntervals does not meet the tolerance.
+/// has that N. timejerk::Error when kMaxIntervals does not meet the tolerance. An N whose plan
+/// cannot hold a process speed (ProcessSpeedError) counts as outside the tolerance; the error is
+/// rethrown when no N is within.
+/// A task with process segments (Segment::speed) whose plan is not feasible throws
+/// ProcessSpeedError naming the segment and the first failing interval (method uniform: no).
 /// Otherwise:  `callback` is called once per swarm iteration (false cancels:
 /// the result then holds the best point so far, status cancelled; hpso_sqp then skips the
 /// SQP). Throws std::invalid_argument for bad options. The SQP's result is certified feasible
