@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 #include <limits>
 
@@ -33,6 +34,9 @@ void validate(const PlanOptions& options) {
 }
 
 namespace {
+
+// The SQP's least margin on a task with process segments [-].
+constexpr double kProcessSqpMargin = 1e-4;
 
 // The swarm's search over dt in the box; an interval vector the spline system cannot solve
 // (timejerk::Error: dt ratios beyond ~1e7, far outside any sane box) ranks last instead of
@@ -66,6 +70,51 @@ SwarmResult search(const TimeJerkObjective& objective, const TorqueConstraint* t
       options.box_lo * uniform, options.box_hi * uniform, uniform, callback);
 }
 
+// The process segments' intervals of `dt` set to their arc length over the process speed (the
+// SQP's start then holds the speeds roughly; the rest stays as it was).
+void process_start(const Task& task, Eigen::VectorXd& dt) {
+  if (!task.tool_speed() || !task.has_path()) return;
+  const Eigen::VectorXd& S = task.arc_lengths();
+  for (const ProcessBand& b : task.tool_speed()->bands())
+    for (int j = b.first; j <= b.last; ++j) dt[j] = std::max(S[j + 1] - S[j], 1e-9) / b.speed;
+}
+
+// A plan with process segments that is not feasible is an error, never a slower result: it
+// names the first process interval whose speed band (or joint limits) fails.
+void require_processes(const Task& task, const TimeJerkObjective& objective,
+                       const Eigen::VectorXd& dt, double violation, const std::string& search) {
+  const ToolSpeedConstraint* tool = task.tool_speed();
+  if (!tool || tool->bands().empty()) return;
+  LimitConstraints rows;
+  tool->evaluate(objective, dt, 1.0, rows);
+  const int N = objective.dimension();
+  const Path& path = task.path();
+  const Eigen::VectorXd& S = task.arc_lengths();
+  int lower = N;
+  for (const ProcessBand& b : tool->bands()) {
+    for (int j = b.first; j <= b.last; ++j, ++lower) {
+      const double up = rows.value[j], down = rows.value[lower];
+      if (up <= 0.0 && down <= 0.0) continue;
+      const double s = std::max(S[j], path.segment_starts()[static_cast<std::size_t>(b.segment)]);
+      const Eigen::Vector3d x = path.position(s);
+      throw ProcessSpeedError(
+          concat("path.segments[", b.segment, "]: no plan within the limits holds the process "
+                 "speed ", b.speed, " m/s (+-", 100.0 * kProcessRipple, " %); it fails first on "
+                 "interval ", j, " of 0..", N - 1, " from s = ", s, " m, point (", x[0], ", ",
+                 x[1], ", ", x[2], ") m, where the tool speed leaves the band by ",
+                 100.0 * std::max(up, down), " %; lower the speed or raise the limits",
+                 search.empty() ? "" : " (", search, search.empty() ? "" : ")"),
+          b.segment, s, -1);
+    }
+  }
+  const ProcessBand& b = tool->bands().front();
+  throw ProcessSpeedError(
+      concat("path.segments[", b.segment, "]: no plan found holds the process speeds and the "
+             "joint limits together (least violation ", violation, "); lower the speed, raise "
+             "the limits or add intervals", search.empty() ? "" : " (", search,
+             search.empty() ? "" : ")"),
+      b.segment, path.segment_starts()[static_cast<std::size_t>(b.segment)], -1);
+}
 
 Result optimize_at(const Task& task, const PlanOptions& options,
                    const IterationCallback& callback) {
@@ -88,8 +137,13 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     // uniform (its S-curve shape), and clamping its longest interval into a box around its
     // first one made a feasible start infeasible. For a Cartesian task every entry is equal.
     sqp_options.reference_interval = uniform.maxCoeff();
-    const Eigen::VectorXd& from =
+    // A process band is two-sided: SLSQP ends up to ~2e-5 outside it with the default margin
+    // 1e-5 (the dispensing example at 0.05 and 0.06 m/s); 1e-4 ends inside.
+    if (task.tool_speed() && !task.tool_speed()->bands().empty())
+      sqp_options.margin = std::max(sqp_options.margin, kProcessSqpMargin);
+    Eigen::VectorXd from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
+    if (options.method == Method::sqp && options.start.size() == 0) process_start(task, from);
     sqp = sqp_minimize(objective, from, sqp_options, task.torque(), task.tool_speed());
     run.x = sqp.dt;
     run.evaluations += sqp.evaluations;
@@ -114,6 +168,9 @@ Result optimize_at(const Task& task, const PlanOptions& options,
     result.evaluation.violation += excess;
     result.evaluation.feasible = result.evaluation.feasible && excess == 0.0;
   }
+  if (options.method != Method::uniform && !result.evaluation.feasible)
+    require_processes(task, objective, run.x, result.evaluation.violation,
+                      result.sqp.message.empty() ? "" : concat("SQP: ", result.sqp.message));
   run.fitness = result.evaluation.fitness;  // the search saw the same (uniform: no search)
   run.violation = result.evaluation.violation;
   run.feasible = result.evaluation.feasible;
@@ -146,12 +203,24 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
   std::optional<Result> best;
   std::vector<std::array<double, 3>> rows;
   std::vector<std::pair<int, double>> seen;  // (N, ratio)
+  std::optional<ProcessSpeedError> refused;  // the last N that could not hold a process speed
   int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
   for (int plan = 0; plan < 16; ++plan) {
     TaskSettings s = task.settings();
     s.intervals = N;
-    Result r = optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
-                           options, callback);
+    std::optional<Result> planned;
+    try {
+      planned.emplace(optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
+                                  options, callback));
+    } catch (const ProcessSpeedError& e) {
+      // too few intervals to hold a process speed: outside, like a deviation above tolerance
+      refused.emplace(e);
+      lo = std::max(lo, N);
+      if (hi <= lo + 1 || lo >= kMaxIntervals) break;
+      N = hi <= kMaxIntervals ? (lo + hi) / 2 : std::min(2 * lo, kMaxIntervals);
+      continue;
+    }
+    Result& r = *planned;
     const double ratio = tolerance_ratio(task.settings(), r.deviation);
     rows.push_back({static_cast<double>(N), r.deviation.position, r.deviation.orientation});
     seen.emplace_back(N, ratio);
@@ -189,7 +258,13 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
         continue;
       TaskSettings s = task.settings();
       s.intervals = probe;
-      Result r = optimize_at(task.with_settings(s), options, callback);
+      std::optional<Result> planned;
+      try {
+        planned.emplace(optimize_at(task.with_settings(s), options, callback));
+      } catch (const ProcessSpeedError&) {
+        continue;  // a probe below the bracket that cannot hold a process speed
+      }
+      Result& r = *planned;
       const double ratio = tolerance_ratio(task.settings(), r.deviation);
       rows.push_back({static_cast<double>(probe), r.deviation.position, r.deviation.orientation});
       seen.emplace_back(probe, ratio);
@@ -199,6 +274,7 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
         break;
       }
     }
+  if (!best && refused) throw *refused;
   if (!best)
     throw Error(concat("the tolerance cannot be met with up to ", lo, " intervals (certified ",
                        "deviation ", rows.back()[1], " m, ", rows.back()[2], " rad)"));
