@@ -2,6 +2,7 @@
 // segment peak, one weighted adjoint solve) against central finite differences and against
 // limit_constraints' per-joint Jacobian; the lagrangian engine of sqp_minimize against SLSQP on
 // small problems, from several starts, certified, deterministic.
+#include "optimize/lagrangian.hpp"
 #include "test_spline_support.hpp"
 #include "timejerk/objective/objective.hpp"
 #include "timejerk/optimize/sqp.hpp"
@@ -10,8 +11,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -204,6 +207,56 @@ TEST(Lagrangian, DurationConvergesInTheSampling) {
     T.push_back(r.evaluation.total_time);
   }
   EXPECT_NEAR(T[1] / T[0], 1.0, 0.01);
+}
+
+TEST(Lagrangian, DenseTimeAloneFromTheCoarseLevelAgreesWithTheSparse) {
+  // Above 400 intervals time alone starts from every 10th knot's plan, spread back smoothly:
+  // the same motion sampled at 401 and 1001 waypoints ends within 1 %, both certified,
+  // deterministically.
+  std::vector<double> T;
+  for (int N : {400, 1000}) {
+    const TimeJerkObjective obj = problem(N, 6, 7, false, 1.0, 0.0);
+    SqpOptions o = lagrangian_options();
+    o.max_evaluations = 3000;
+    const auto r = timejerk::sqp_minimize(obj, Eigen::VectorXd::Constant(N, 1.0 / N), o);
+    expect_certified(obj, r);
+    EXPECT_LE(r.evaluations, 3000);
+    T.push_back(r.evaluation.total_time);
+    std::printf("N = %d: T = %.6f s, %d evaluations (%s)\n", N, r.evaluation.total_time,
+                r.evaluations, r.message.c_str());
+    if (N == 1000) {
+      const auto again = timejerk::sqp_minimize(obj, Eigen::VectorXd::Constant(N, 1.0 / N), o);
+      EXPECT_EQ(again.evaluation.total_time, r.evaluation.total_time);
+    }
+  }
+  EXPECT_NEAR(T[1] / T[0], 1.0, 0.01);
+}
+
+TEST(Lagrangian, CoarseKnotsKeepTheEndsAndEveryRestKnot) {
+  const TimeJerkObjective plain = problem(25, 2, 7, false, 1.0, 0.0);
+  std::vector<unsigned char> rest(26, 0);
+  rest[0] = rest[25] = rest[13] = 1;
+  const TimeJerkObjective obj(plain.waypoints(), plain.vmax(), plain.amax(), std::nullopt, 1.0,
+                              0.0, 7, rest);
+  const std::vector<int> k = timejerk::coarse_knots(obj, 10);
+  EXPECT_EQ(k, (std::vector<int>{0, 10, 13, 23, 25}));
+  // A dt linear in the knot index is spread back exactly (a natural cubic spline holds lines,
+  // a coarse interval's mean rate is its midpoint's); a smooth one closely, every length > 0.
+  Eigen::VectorXd line(25), wave(25);
+  for (int i = 0; i < 25; ++i) {
+    line[i] = 1.0 + 0.02 * i;
+    wave[i] = 1.0 + 0.5 * std::sin(0.2 * i);
+  }
+  const Eigen::VectorXd coarse = timejerk::restrict_dt(k, line);
+  ASSERT_EQ(coarse.size(), 4);
+  EXPECT_NEAR(coarse.sum(), line.sum(), 1e-12);
+  const Eigen::VectorXd back = timejerk::prolong_dt(k, coarse);
+  ASSERT_EQ(back.size(), 25);
+  for (int i = 0; i < 25; ++i) EXPECT_NEAR(back[i], line[i], 1e-12) << i;
+  const Eigen::VectorXd smooth = timejerk::prolong_dt(k, timejerk::restrict_dt(k, wave));
+  EXPECT_GT(smooth.minCoeff(), 0.0);
+  EXPECT_NEAR(smooth.sum() / wave.sum(), 1.0, 0.03);
+  EXPECT_LT((smooth - wave).cwiseAbs().maxCoeff(), 0.3);
 }
 
 TEST(Lagrangian, AutomaticPicksItAboveThreeHundredIntervals) {

@@ -47,6 +47,11 @@ constexpr double kScalePad = 3e-6;
 // evaluations end at 12.04 / 11.85 / 11.78 / 11.75 s (TOPP-RA 11.585) in 707 / 695 / 1292 /
 // 1562 evaluations; 80 is the least that meets 1.02x there.
 constexpr int kInnerEvaluations = 80;
+// Time alone above this many intervals starts from a coarse level of every kCoarseStride-th
+// knot (coarse_start).
+constexpr int kCoarseAbove = 400;
+constexpr int kCoarseStride = 10;
+constexpr double kCoarseStall = 3e-4;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -59,6 +64,7 @@ struct Run {
   PenalizedTorque pt;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   double best = kInf, least_violation = kInf;
+  int coarse_evaluations = 0;  // spent on coarser levels (coarse_start), not in the history
   bool out_of_budget = false;
   Evaluation e;
   PenalizedLimits pl;
@@ -66,7 +72,7 @@ struct Run {
   void check_budget() {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (result.evaluations >= options.max_evaluations ||
+    if (result.evaluations + coarse_evaluations >= options.max_evaluations ||
         (options.max_time > 0.0 && elapsed >= options.max_time)) {
       out_of_budget = true;
       throw Budget{};
@@ -249,6 +255,51 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   }
 }
 
+// The multigrid start for time alone on dense knots: the same problem on every kCoarseStride-th
+// knot (coarse_knots), solved by this engine (recursively coarser while it is still dense) with
+// at most half the budget, its lengths spread onto the dense knots (prolong_dt); not yet
+// scaled. Its evaluations count against the budget. Empty when the coarse level fails.
+// On bench_dense.py's 6-joint path at M = 1000 the spread of the M = 100 optimum (11.634 s),
+// scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
+SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
+                   const SqpOptions& options, const TorqueConstraint* torque, int& spent);
+
+Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
+  const TimeJerkObjective& obj = run.objective;
+  const std::vector<int> knots = coarse_knots(obj, kCoarseStride);
+  const int K = static_cast<int>(knots.size()) - 1;
+  if (K < 2 || K * 2 > obj.dimension()) return {};
+  Eigen::MatrixXd q(K + 1, obj.dof());
+  std::vector<unsigned char> rest;
+  for (int k = 0; k <= K; ++k) {
+    q.row(k) = obj.waypoints().row(knots[k]);
+    if (!obj.rest().empty()) rest.push_back(obj.rest()[static_cast<std::size_t>(knots[k])]);
+  }
+  SqpOptions options = run.options;
+  const int remaining = options.max_evaluations - run.result.evaluations - run.coarse_evaluations;
+  options.max_evaluations = remaining / 2;
+  if (options.max_evaluations < 1) return {};
+  options.reference_interval = reference * obj.dimension() / K;
+  if (options.max_time > 0.0) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
+    options.max_time = 0.5 * std::max(options.max_time - elapsed, 1e-3);
+  }
+  try {
+    const TimeJerkObjective coarse(q, obj.vmax(), obj.amax(), obj.jmax(), obj.a(), obj.b(),
+                                   obj.degree(), rest, obj.boundary());
+    int spent = 0;
+    const SqpResult r = minimize(coarse, restrict_dt(knots, start), options, nullptr, spent);
+    run.coarse_evaluations += spent;
+    if (!r.feasible) return {};
+    return prolong_dt(knots, r.dt);
+  } catch (const Error&) {  // a coarse spline the double precision cannot hold
+    return {};
+  } catch (const ArgumentError&) {  // coinciding coarse knots
+    return {};
+  }
+}
+
 }  // namespace
 
 Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
@@ -344,6 +395,15 @@ Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
                               const SqpOptions& options, const TorqueConstraint* torque) {
+  int spent = 0;
+  return minimize(objective, start, options, torque, spent);
+}
+
+namespace {
+
+// lagrangian_minimize; `spent`: the evaluations of this level and every coarser one.
+SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
+                   const SqpOptions& options, const TorqueConstraint* torque, int& spent) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -355,7 +415,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
   const double fraction = std::max(options.gradient_fraction, 0.9);
   const bool time_alone = !(objective.b() > 0.0);
   std::string stop;
-  bool converged = false;
+  bool converged = false, from_coarse = false;
   try {
     // 1. Starts, scaled onto the limits.
     const double reference0 =
@@ -375,8 +435,21 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
         }
       } catch (const Error&) {  // a spline the double precision cannot hold: skip this start
       }
-      // 2. Tightening.
-      if (std::isfinite(fx)) x = tighten(run, x, fraction, 400, 1.0, 15);
+      if (!torque && N > kCoarseAbove) {
+        Eigen::VectorXd y = coarse_start(run, x, reference0);
+        if (y.size() == N) {
+          run.evaluate(y, fraction, none);
+          y = run.scaled(y, fraction, none);
+          if (run.e.feasible && run.e.fitness < fx) {
+            x = y;
+            fx = run.e.fitness;
+            from_coarse = true;
+          }
+        }
+      }
+      // 2. Tightening (not from a coarse level's timing: near the optimum already, and its
+      // Jacobi step is unstable on dense knots).
+      if (std::isfinite(fx) && !from_coarse) x = tighten(run, x, fraction, 400, 1.0, 15);
     }
     if (result.feasible) x = result.dt;
     // 3. Polish.
@@ -400,6 +473,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
+    int stalled = 0;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -445,6 +519,14 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
         converged = true;
         break;
       }
+      // From a coarse level's timing the polish only trims: it ends when two subproblems in a
+      // row gain less than kCoarseStall of the duration (bench_dense.py: M = 10000 gains
+      // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
+      stalled = gain <= kCoarseStall * std::abs(run.best) ? stalled + 1 : 0;
+      if (from_coarse && stalled >= 2 && std::isfinite(run.best)) {
+        converged = true;
+        break;
+      }
       previous_best = run.best;
       if (violation > 0.25 * previous_violation) P.mu *= 3.0;
       previous_violation = violation;
@@ -467,7 +549,12 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     result.message = concat("the solver stopped early (", stop, ") after ", result.evaluations,
                             " evaluations; best feasible kept");
   }
+  if (run.coarse_evaluations > 0)
+    result.message += concat(" (and ", run.coarse_evaluations, " on coarser levels of the knots)");
+  spent = result.evaluations + run.coarse_evaluations;
   return result;
 }
+
+}  // namespace
 
 }  // namespace timejerk

@@ -18,4 +18,16 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
 /// path derivatives, at rest at both ends), not yet certified.
 Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective);
 
+/// The knots of a coarser level (coarse_start.cpp): 0, every `stride`-th knot, every rest knot,
+/// N, ascending.
+std::vector<int> coarse_knots(const TimeJerkObjective& objective, int stride);
+
+/// Fine dt (N,) [s] summed onto the coarse intervals between `knots` (K,).
+Eigen::VectorXd restrict_dt(const std::vector<int>& knots, const Eigen::VectorXd& dt);
+
+/// Coarse interval lengths (K,) [s] between `knots` spread smoothly onto the fine intervals
+/// (knots.back(),) [s]: a natural cubic spline of the rates (length per fine interval) in the
+/// knot index, within [1/2, 2] of each coarse interval's own rate.
+Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd& coarse_dt);
+
 }  // namespace timejerk
