@@ -51,6 +51,10 @@ constexpr int kInnerEvaluations = 80;
 // knot (coarse_start).
 constexpr int kCoarseAbove = 400;
 constexpr int kCoarseStride = 10;
+// The polish from a coarse start ends after two subproblems in a row gain less than this
+// (relative) on the plan returned, less than kCoarseStall on a coarse level (a start for a
+// denser one, whose quality carries over).
+constexpr double kStall = 1e-3;
 constexpr double kCoarseStall = 3e-4;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
@@ -262,7 +266,8 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 // On bench_dense.py's 6-joint path at M = 1000 the spread of the M = 100 optimum (11.634 s),
 // scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
-                   const SqpOptions& options, const TorqueConstraint* torque, int& spent);
+                   const SqpOptions& options, const TorqueConstraint* torque, double stall,
+                   int& spent);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -289,7 +294,8 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
     const TimeJerkObjective coarse(q, obj.vmax(), obj.amax(), obj.jmax(), obj.a(), obj.b(),
                                    obj.degree(), rest, obj.boundary());
     int spent = 0;
-    const SqpResult r = minimize(coarse, restrict_dt(knots, start), options, nullptr, spent);
+    const SqpResult r =
+        minimize(coarse, restrict_dt(knots, start), options, nullptr, kCoarseStall, spent);
     run.coarse_evaluations += spent;
     if (!r.feasible) return {};
     return prolong_dt(knots, r.dt);
@@ -396,14 +402,16 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
                               const SqpOptions& options, const TorqueConstraint* torque) {
   int spent = 0;
-  return minimize(objective, start, options, torque, spent);
+  return minimize(objective, start, options, torque, kStall, spent);
 }
 
 namespace {
 
-// lagrangian_minimize; `spent`: the evaluations of this level and every coarser one.
+// lagrangian_minimize; `stall`: the polish's relative gain per subproblem below which it ends
+// from a coarse start; `spent`: the evaluations of this level and every coarser one.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
-                   const SqpOptions& options, const TorqueConstraint* torque, int& spent) {
+                   const SqpOptions& options, const TorqueConstraint* torque, double stall,
+                   int& spent) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -520,9 +528,9 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         break;
       }
       // From a coarse level's timing the polish only trims: it ends when two subproblems in a
-      // row gain less than kCoarseStall of the duration (bench_dense.py: M = 10000 gains
+      // row gain less than `stall` of the duration (bench_dense.py: M = 10000 gains
       // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
-      stalled = gain <= kCoarseStall * std::abs(run.best) ? stalled + 1 : 0;
+      stalled = gain <= stall * std::abs(run.best) ? stalled + 1 : 0;
       if (from_coarse && stalled >= 2 && std::isfinite(run.best)) {
         converged = true;
         break;
