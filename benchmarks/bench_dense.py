@@ -6,8 +6,10 @@ TOPP-RA in the same run.
    `TOPPRA` + `ParametrizeConstAccel`, a cubic spline through the same waypoints over their
    normalised chord length, grid 4M intervals capped at 20000) is timed with its Python driver
    (interpolator, constraints, solve, trajectory). timejerk's wall time includes building the
-   objective. Each solve runs in a fresh child process, which reports its peak RSS growth
-   (ru_maxrss) during the solve, for memory against M.
+   objective; "evals" are the dense level's evaluations, "coarse" those of its coarser levels
+   (every 10th knot, the engine's multigrid start above 400 intervals). Each solve runs in a
+   fresh child process, which reports its peak RSS growth (ru_maxrss) during the solve, for
+   memory against M.
 2. The same paths with a binding jerk limit (half the certified max jerk of the unlimited
    result's largest joint, at most 20 rad/s^3): certified, and its wall time against the
    unlimited case.
@@ -25,7 +27,7 @@ import sys
 import time
 
 CHILD = r"""
-import json, logging, resource, sys, time
+import json, logging, re, resource, sys, time
 import numpy as np
 import timejerk as tj
 from timejerk import _core
@@ -67,6 +69,8 @@ else:
     ev = r.evaluation
     out = {"T": float(ev.total_time), "wall": wall, "feasible": bool(r.feasible),
            "jerk": float(ev.max_jerk.max()), "evaluations": r.evaluations,
+           "coarse": int(re.search(r"and (\d+) on coarser", r.message).group(1))
+           if "on coarser" in r.message else 0,
            "status": str(r.status.name), "ratio": float(max((ev.max_velocity / vmax).max(),
                                                           (ev.max_acceleration / amax).max()))}
 out["rss_mb"] = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024.0
@@ -85,7 +89,7 @@ def child(kind: str, m: int, jmax: float = 0.0) -> dict:
 def dense(ms) -> None:
     print("1-2. Smooth 6-joint path, M waypoints, time alone (vmax 1, amax 2)")
     print(f"{'M':>6} {'TOPP-RA T':>10} {'wall':>8} {'RSS MB':>7} | {'lagrangian T':>12} "
-          f"{'T/TOPP-RA':>9} {'wall':>8} {'wall/TOPP':>9} {'evals':>6} {'RSS MB':>7} | "
+          f"{'T/TOPP-RA':>9} {'wall':>8} {'wall/TOPP':>9} {'evals':>6} {'coarse':>6} {'RSS MB':>7} | "
           f"{'jmax':>6} {'T':>8} {'wall':>8} {'x unlim.':>8} {'cert.':>5}")
     durations = {}
     for m in ms:
@@ -96,7 +100,8 @@ def dense(ms) -> None:
         durations[m] = ours["T"]
         print(f"{m:6d} {ref['T']:10.4f} {ref['wall']:7.3f}s {ref['rss_mb']:7.1f} | "
               f"{ours['T']:12.4f} {ours['T'] / ref['T']:9.4f} {ours['wall']:7.3f}s "
-              f"{ours['wall'] / ref['wall']:9.2f} {ours['evaluations']:6d} {ours['rss_mb']:7.1f}"
+              f"{ours['wall'] / ref['wall']:9.2f} {ours['evaluations']:6d} {ours['coarse']:6d} "
+              f"{ours['rss_mb']:7.1f}"
               f" | {jmax:6.2f} {jerk['T']:8.4f} {jerk['wall']:7.3f}s "
               f"{jerk['wall'] / ours['wall']:8.2f} {'yes' if jerk['feasible'] else 'NO':>5}")
     if 1000 in durations and 10000 in durations:
