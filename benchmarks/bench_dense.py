@@ -15,7 +15,7 @@ TOPP-RA in the same run.
    unlimited case.
 3. Task.paper(): the sqp planner (a = 0.9, b = 0.1) with the default `automatic` and with
    `lagrangian`; time alone on its waypoints with `lagrangian` beside TOPP-RA (grid 4M);
-   pareto 20 points.
+   pareto 20 points, with the default engines and with the lagrangian engine for every point.
 
 Usage: python benchmarks/bench_dense.py [--quick]   (--quick: M = 100 and 1000 only)
 """
@@ -152,6 +152,14 @@ def paper() -> None:
     front = tj.pareto(task, points=20)
     wall = time.perf_counter() - start
     print(f"pareto 20 points: {wall:.3f} s ({len(front)} points)")
+    start = time.perf_counter()
+    fast = tj.pareto(task, points=20,
+                     sqp=_core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian))
+    wall_fast = time.perf_counter() - start
+    ratios = [p.result.fitness / q.result.fitness for p, q in zip(fast, front)]
+    print(f"pareto 20 points, sqp=SqpOptions(algorithm=lagrangian): {wall_fast:.3f} s "
+          f"({wall_fast / wall:.2f}x the default's wall); fitness / default's: time-alone end "
+          f"{ratios[0]:.4f}, the other 19 at most {max(ratios[1:]):.4f}")
 
 
 def main() -> None:
