@@ -4,7 +4,11 @@
 //   1. Start. The given start, scaled uniformly onto the limits (a uniform time scale s scales
 //      the spline exactly: |q'| by 1/s, |q''| by 1/s^2, |q'''| by 1/s^3, and the fitness knows
 //      T and J in closed form), and for time alone (b = 0) also a forward-backward pass over
-//      the knots (TOPP on the knot polyline), scaled the same way; the better is kept.
+//      the knots (TOPP on the knot polyline), scaled the same way; the better is kept. Time
+//      alone above kCoarseAbove intervals (without torque rows) also starts from a coarse
+//      level: the same problem on every kCoarseStride-th knot, solved by this engine
+//      (recursively), its lengths spread back smoothly (coarse_start.cpp), scaled; when that
+//      start wins, the tightening is skipped and the polish stops once it stalls.
 //   2. Time alone only: tightening. Each interval is scaled by its own largest peak ratio
 //      (peak / limit)^(1/d) over its joints and limited quantities (a Jacobi fixed point of
 //      "every interval touches a limit", which the time-optimal timing satisfies), damped, then
