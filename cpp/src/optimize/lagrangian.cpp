@@ -7,7 +7,7 @@
 //      the knots (TOPP on the knot polyline), scaled the same way; the better is kept. Time
 //      alone above kCoarseAbove intervals (without torque rows) also starts from a coarse
 //      level: the same problem on every kCoarseStride-th knot, solved by this engine
-//      (recursively), its lengths spread back smoothly (coarse_start.cpp), scaled; when that
+//      (recursively), its lengths spread back smoothly (starts.cpp), scaled; when that
 //      start wins, the tightening is skipped and the polish stops once it stalls.
 //   2. Time alone only: tightening. Each interval is scaled by its own largest peak ratio
 //      (peak / limit)^(1/d) over its joints and limited quantities (a Jacobi fixed point of
@@ -311,96 +311,6 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 }
 
 }  // namespace
-
-Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
-  const Eigen::MatrixXd& q = objective.waypoints();
-  const int N = objective.dimension(), n = objective.dof();
-  const Eigen::VectorXd &vmax = objective.vmax(), &amax = objective.amax();
-  // Knot arc lengths (Euclidean chords) and finite-difference path derivatives q'(s), q''(s).
-  Eigen::VectorXd s(N + 1), ds(N);
-  s[0] = 0.0;
-  for (int i = 0; i < N; ++i) {
-    ds[i] = std::max((q.row(i + 1) - q.row(i)).norm(), 1e-12);
-    s[i + 1] = s[i] + ds[i];
-  }
-  Eigen::MatrixXd d1(N + 1, n), d2(N + 1, n);
-  for (int i = 0; i <= N; ++i) {
-    const int a = std::max(i - 1, 0), b = std::min(i + 1, N);
-    d1.row(i) = (q.row(b) - q.row(a)) / (s[b] - s[a]);
-    if (i > 0 && i < N) {
-      const Eigen::RowVectorXd fwd = (q.row(i + 1) - q.row(i)) / ds[i];
-      const Eigen::RowVectorXd bwd = (q.row(i) - q.row(i - 1)) / ds[i - 1];
-      d2.row(i) = 2.0 * (fwd - bwd) / (ds[i] + ds[i - 1]);
-    } else {
-      d2.row(i).setZero();
-    }
-  }
-  // The admissible path accelerations u at knot i and squared speed x: [lo, hi] (lo > hi: x
-  // too high for the acceleration limits).
-  auto bounds = [&](int i, double x, double& lo, double& hi) {
-    lo = -kInf;
-    hi = kInf;
-    for (int p = 0; p < n; ++p) {
-      const double a = d1(i, p), b = d2(i, p) * x;
-      if (std::abs(a) < 1e-12) {
-        if (std::abs(b) > amax[p]) { lo = kInf; hi = -kInf; }
-        continue;
-      }
-      double u1 = (amax[p] - b) / a, u2 = (-amax[p] - b) / a;
-      if (u1 < u2) std::swap(u1, u2);
-      lo = std::max(lo, u2);
-      hi = std::min(hi, u1);
-    }
-  };
-  // Maximum velocity curve: the velocity limits, and the acceleration limits by bisection.
-  Eigen::VectorXd mvc(N + 1);
-  for (int i = 0; i <= N; ++i) {
-    double x = kInf;
-    for (int p = 0; p < n; ++p)
-      if (std::abs(d1(i, p)) > 1e-12) x = std::min(x, std::pow(vmax[p] / std::abs(d1(i, p)), 2));
-    double lo, hi;
-    if (!std::isfinite(x)) x = 1e12;
-    bounds(i, x, lo, hi);
-    if (lo > hi) {
-      double a = 0.0, b = x;
-      for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (a + b);
-        bounds(i, mid, lo, hi);
-        (lo <= hi ? a : b) = mid;
-      }
-      x = a;
-    }
-    mvc[i] = x;
-  }
-  mvc[0] = mvc[N] = 0.0;  // rest at both ends
-  Eigen::VectorXd x = mvc;
-  for (int i = 0; i < N; ++i) {  // forward: the fastest acceleration from x_i
-    double lo, hi;
-    bounds(i, x[i], lo, hi);
-    const double u = lo <= hi ? std::max(hi, 0.0) : 0.0;
-    x[i + 1] = std::min(x[i + 1], x[i] + 2.0 * ds[i] * u);
-  }
-  for (int i = N; i > 0; --i) {  // backward: the hardest braking into x_i
-    double lo, hi;
-    bounds(i, x[i], lo, hi);
-    const double u = lo <= hi ? std::min(lo, 0.0) : 0.0;
-    x[i - 1] = std::min(x[i - 1], x[i] - 2.0 * ds[i - 1] * u);
-  }
-  // A standing knot pair (no chord) or a stop gets no speed-based length: it takes the
-  // longest moving interval; lengths stay within 1e4 of each other (the spline system's
-  // conditioning).
-  Eigen::VectorXd dt(N);
-  const double tiny = 1e-9 * std::max(s[N], 1e-12);
-  double longest = 0.0;
-  for (int i = 0; i < N; ++i) {
-    const double v = std::sqrt(std::max(x[i], 0.0)) + std::sqrt(std::max(x[i + 1], 0.0));
-    dt[i] = v > 0.0 && ds[i] > tiny ? 2.0 * ds[i] / v : kInf;
-    if (std::isfinite(dt[i])) longest = std::max(longest, dt[i]);
-  }
-  if (!(longest > 0.0)) longest = 1.0;
-  for (int i = 0; i < N; ++i) dt[i] = std::clamp(dt[i], 1e-4 * longest, longest);
-  return dt;
-}
 
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,

@@ -18,7 +18,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
 /// path derivatives, at rest at both ends), not yet certified.
 Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective);
 
-/// The knots of a coarser level (coarse_start.cpp): 0, every `stride`-th knot, every rest knot,
+/// The knots of a coarser level (starts.cpp): 0, every `stride`-th knot, every rest knot,
 /// N, ascending.
 std::vector<int> coarse_knots(const TimeJerkObjective& objective, int stride);
 
