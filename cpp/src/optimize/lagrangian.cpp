@@ -4,7 +4,11 @@
 //   1. Start. The given start, scaled uniformly onto the limits (a uniform time scale s scales
 //      the spline exactly: |q'| by 1/s, |q''| by 1/s^2, |q'''| by 1/s^3, and the fitness knows
 //      T and J in closed form), and for time alone (b = 0) also a forward-backward pass over
-//      the knots (TOPP on the knot polyline), scaled the same way; the better is kept.
+//      the knots (TOPP on the knot polyline), scaled the same way; the better is kept. Time
+//      alone above kCoarseAbove intervals (without torque rows) also starts from a coarse
+//      level: the same problem on every kCoarseStride-th knot, solved by this engine
+//      (recursively), its lengths spread back smoothly (starts.cpp), scaled; when that
+//      start wins, the tightening is skipped and the polish stops once it stalls.
 //   2. Time alone only: tightening. Each interval is scaled by its own largest peak ratio
 //      (peak / limit)^(1/d) over its joints and limited quantities (a Jacobi fixed point of
 //      "every interval touches a limit", which the time-optimal timing satisfies), damped, then
@@ -47,6 +51,15 @@ constexpr double kScalePad = 3e-6;
 // evaluations end at 12.04 / 11.85 / 11.78 / 11.75 s (TOPP-RA 11.585) in 707 / 695 / 1292 /
 // 1562 evaluations; 80 is the least that meets 1.02x there.
 constexpr int kInnerEvaluations = 80;
+// Time alone above this many intervals starts from a coarse level of every kCoarseStride-th
+// knot (coarse_start).
+constexpr int kCoarseAbove = 400;
+constexpr int kCoarseStride = 10;
+// The polish from a coarse start ends after two subproblems in a row gain less than this
+// (relative) on the plan returned, less than kCoarseStall on a coarse level (a start for a
+// denser one, whose quality carries over).
+constexpr double kStall = 1e-3;
+constexpr double kCoarseStall = 3e-4;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -59,6 +72,7 @@ struct Run {
   PenalizedTorque pt;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   double best = kInf, least_violation = kInf;
+  int coarse_evaluations = 0;  // spent on coarser levels (coarse_start), not in the history
   bool out_of_budget = false;
   Evaluation e;
   PenalizedLimits pl;
@@ -66,7 +80,7 @@ struct Run {
   void check_budget() {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (result.evaluations >= options.max_evaluations ||
+    if (result.evaluations + coarse_evaluations >= options.max_evaluations ||
         (options.max_time > 0.0 && elapsed >= options.max_time)) {
       out_of_budget = true;
       throw Budget{};
@@ -249,101 +263,69 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   }
 }
 
-}  // namespace
+// The multigrid start for time alone on dense knots: the same problem on every kCoarseStride-th
+// knot (coarse_knots), solved by this engine (recursively coarser while it is still dense) with
+// at most half the budget, its lengths spread onto the dense knots (prolong_dt); not yet
+// scaled. Its evaluations count against the budget. Empty when the coarse level fails.
+// On bench_dense.py's 6-joint path at M = 1000 the spread of the M = 100 optimum (11.634 s),
+// scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
+SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
+                   const SqpOptions& options, const TorqueConstraint* torque, double stall,
+                   int& spent);
 
-Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
-  const Eigen::MatrixXd& q = objective.waypoints();
-  const int N = objective.dimension(), n = objective.dof();
-  const Eigen::VectorXd &vmax = objective.vmax(), &amax = objective.amax();
-  // Knot arc lengths (Euclidean chords) and finite-difference path derivatives q'(s), q''(s).
-  Eigen::VectorXd s(N + 1), ds(N);
-  s[0] = 0.0;
-  for (int i = 0; i < N; ++i) {
-    ds[i] = std::max((q.row(i + 1) - q.row(i)).norm(), 1e-12);
-    s[i + 1] = s[i] + ds[i];
+Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
+  const TimeJerkObjective& obj = run.objective;
+  const std::vector<int> knots = coarse_knots(obj, kCoarseStride);
+  const int K = static_cast<int>(knots.size()) - 1;
+  if (K < 2 || K * 2 > obj.dimension()) return {};
+  Eigen::MatrixXd q(K + 1, obj.dof());
+  std::vector<unsigned char> rest;
+  for (int k = 0; k <= K; ++k) {
+    q.row(k) = obj.waypoints().row(knots[k]);
+    if (!obj.rest().empty()) rest.push_back(obj.rest()[static_cast<std::size_t>(knots[k])]);
   }
-  Eigen::MatrixXd d1(N + 1, n), d2(N + 1, n);
-  for (int i = 0; i <= N; ++i) {
-    const int a = std::max(i - 1, 0), b = std::min(i + 1, N);
-    d1.row(i) = (q.row(b) - q.row(a)) / (s[b] - s[a]);
-    if (i > 0 && i < N) {
-      const Eigen::RowVectorXd fwd = (q.row(i + 1) - q.row(i)) / ds[i];
-      const Eigen::RowVectorXd bwd = (q.row(i) - q.row(i - 1)) / ds[i - 1];
-      d2.row(i) = 2.0 * (fwd - bwd) / (ds[i] + ds[i - 1]);
-    } else {
-      d2.row(i).setZero();
-    }
+  SqpOptions options = run.options;
+  const int remaining = options.max_evaluations - run.result.evaluations - run.coarse_evaluations;
+  options.max_evaluations = remaining / 2;
+  if (options.max_evaluations < 1) return {};
+  options.reference_interval = reference * obj.dimension() / K;
+  if (options.max_time > 0.0) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
+    options.max_time = 0.5 * std::max(options.max_time - elapsed, 1e-3);
   }
-  // The admissible path accelerations u at knot i and squared speed x: [lo, hi] (lo > hi: x
-  // too high for the acceleration limits).
-  auto bounds = [&](int i, double x, double& lo, double& hi) {
-    lo = -kInf;
-    hi = kInf;
-    for (int p = 0; p < n; ++p) {
-      const double a = d1(i, p), b = d2(i, p) * x;
-      if (std::abs(a) < 1e-12) {
-        if (std::abs(b) > amax[p]) { lo = kInf; hi = -kInf; }
-        continue;
-      }
-      double u1 = (amax[p] - b) / a, u2 = (-amax[p] - b) / a;
-      if (u1 < u2) std::swap(u1, u2);
-      lo = std::max(lo, u2);
-      hi = std::min(hi, u1);
-    }
-  };
-  // Maximum velocity curve: the velocity limits, and the acceleration limits by bisection.
-  Eigen::VectorXd mvc(N + 1);
-  for (int i = 0; i <= N; ++i) {
-    double x = kInf;
-    for (int p = 0; p < n; ++p)
-      if (std::abs(d1(i, p)) > 1e-12) x = std::min(x, std::pow(vmax[p] / std::abs(d1(i, p)), 2));
-    double lo, hi;
-    if (!std::isfinite(x)) x = 1e12;
-    bounds(i, x, lo, hi);
-    if (lo > hi) {
-      double a = 0.0, b = x;
-      for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (a + b);
-        bounds(i, mid, lo, hi);
-        (lo <= hi ? a : b) = mid;
-      }
-      x = a;
-    }
-    mvc[i] = x;
+  try {
+    const TimeJerkObjective coarse(q, obj.vmax(), obj.amax(), obj.jmax(), obj.a(), obj.b(),
+                                   obj.degree(), rest, obj.boundary());
+    int spent = 0;
+    const SqpResult r =
+        minimize(coarse, restrict_dt(knots, start), options, nullptr, kCoarseStall, spent);
+    run.coarse_evaluations += spent;
+    if (!r.feasible) return {};
+    return prolong_dt(knots, r.dt);
+  } catch (const Error&) {  // a coarse spline the double precision cannot hold
+    return {};
+  } catch (const ArgumentError&) {  // coinciding coarse knots
+    return {};
   }
-  mvc[0] = mvc[N] = 0.0;  // rest at both ends
-  Eigen::VectorXd x = mvc;
-  for (int i = 0; i < N; ++i) {  // forward: the fastest acceleration from x_i
-    double lo, hi;
-    bounds(i, x[i], lo, hi);
-    const double u = lo <= hi ? std::max(hi, 0.0) : 0.0;
-    x[i + 1] = std::min(x[i + 1], x[i] + 2.0 * ds[i] * u);
-  }
-  for (int i = N; i > 0; --i) {  // backward: the hardest braking into x_i
-    double lo, hi;
-    bounds(i, x[i], lo, hi);
-    const double u = lo <= hi ? std::min(lo, 0.0) : 0.0;
-    x[i - 1] = std::min(x[i - 1], x[i] - 2.0 * ds[i - 1] * u);
-  }
-  // A standing knot pair (no chord) or a stop gets no speed-based length: it takes the
-  // longest moving interval; lengths stay within 1e4 of each other (the spline system's
-  // conditioning).
-  Eigen::VectorXd dt(N);
-  const double tiny = 1e-9 * std::max(s[N], 1e-12);
-  double longest = 0.0;
-  for (int i = 0; i < N; ++i) {
-    const double v = std::sqrt(std::max(x[i], 0.0)) + std::sqrt(std::max(x[i + 1], 0.0));
-    dt[i] = v > 0.0 && ds[i] > tiny ? 2.0 * ds[i] / v : kInf;
-    if (std::isfinite(dt[i])) longest = std::max(longest, dt[i]);
-  }
-  if (!(longest > 0.0)) longest = 1.0;
-  for (int i = 0; i < N; ++i) dt[i] = std::clamp(dt[i], 1e-4 * longest, longest);
-  return dt;
 }
+
+}  // namespace
 
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
                               const SqpOptions& options, const TorqueConstraint* torque) {
+  int spent = 0;
+  return minimize(objective, start, options, torque, kStall, spent);
+}
+
+namespace {
+
+// lagrangian_minimize; `stall`: the polish's relative gain per subproblem below which it ends
+// from a coarse start; `spent`: the evaluations of this level and every coarser one.
+SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
+                   const SqpOptions& options, const TorqueConstraint* torque, double stall,
+                   int& spent) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -355,7 +337,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
   const double fraction = std::max(options.gradient_fraction, 0.9);
   const bool time_alone = !(objective.b() > 0.0);
   std::string stop;
-  bool converged = false;
+  bool converged = false, from_coarse = false;
   try {
     // 1. Starts, scaled onto the limits.
     const double reference0 =
@@ -375,8 +357,21 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
         }
       } catch (const Error&) {  // a spline the double precision cannot hold: skip this start
       }
-      // 2. Tightening.
-      if (std::isfinite(fx)) x = tighten(run, x, fraction, 400, 1.0, 15);
+      if (!torque && N > kCoarseAbove) {
+        Eigen::VectorXd y = coarse_start(run, x, reference0);
+        if (y.size() == N) {
+          run.evaluate(y, fraction, none);
+          y = run.scaled(y, fraction, none);
+          if (run.e.feasible && run.e.fitness < fx) {
+            x = y;
+            fx = run.e.fitness;
+            from_coarse = true;
+          }
+        }
+      }
+      // 2. Tightening (not from a coarse level's timing: near the optimum already, and its
+      // Jacobi step is unstable on dense knots).
+      if (std::isfinite(fx) && !from_coarse) x = tighten(run, x, fraction, 400, 1.0, 15);
     }
     if (result.feasible) x = result.dt;
     // 3. Polish.
@@ -400,6 +395,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
+    int stalled = 0;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -445,6 +441,14 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
         converged = true;
         break;
       }
+      // From a coarse level's timing the polish only trims: it ends when two subproblems in a
+      // row gain less than `stall` of the duration (bench_dense.py: M = 10000 gains
+      // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
+      stalled = gain <= stall * std::abs(run.best) ? stalled + 1 : 0;
+      if (from_coarse && stalled >= 2 && std::isfinite(run.best)) {
+        converged = true;
+        break;
+      }
       previous_best = run.best;
       if (violation > 0.25 * previous_violation) P.mu *= 3.0;
       previous_violation = violation;
@@ -467,7 +471,12 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     result.message = concat("the solver stopped early (", stop, ") after ", result.evaluations,
                             " evaluations; best feasible kept");
   }
+  if (run.coarse_evaluations > 0)
+    result.message += concat(" (and ", run.coarse_evaluations, " on coarser levels of the knots)");
+  spent = result.evaluations + run.coarse_evaluations;
   return result;
 }
+
+}  // namespace
 
 }  // namespace timejerk
