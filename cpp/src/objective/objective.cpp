@@ -67,6 +67,7 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
                                       Evaluation& out) const {
   const int N = dimension(), n = dof();
   ObjectiveWorkspace& ws = objective_workspace(degree_);
+  ws.prepared = nullptr;
   ws.system.assemble(dt, rest_, boundary_);
   ws.system.solve(increments_, ws.derivatives);
   // No coefficient is stored: the scan gives the jerk integrals and the hull bounds, and the

@@ -83,6 +83,8 @@ void TimeJerkObjective::limit_constraints(const Eigen::Ref<const Eigen::VectorXd
   const int per = options.per_joint ? n : 1;
   ObjectiveWorkspace& ws = objective_workspace(degree_);
   ws.adjoint.prepare(ws.system, increments_, ws.derivatives);
+  ws.prepared = this;
+  ws.prepared_waypoints = waypoints_;
   constraints.value.resize(static_cast<Eigen::Index>(Q) * N * per);
   ws.columns.clear();
   for (int p = 0; p < n; ++p) ws.columns.push_back(p);

@@ -26,6 +26,8 @@ void TimeJerkObjective::penalized_limits(const Eigen::Ref<const Eigen::VectorXd>
   const Eigen::Index count = static_cast<Eigen::Index>(Q) * N * n;
   ObjectiveWorkspace& ws = objective_workspace(degree_);
   ws.adjoint.prepare(ws.system, increments_, ws.derivatives);
+  ws.prepared = this;
+  ws.prepared_waypoints = waypoints_;
   result.constraints.resize(count);
   ws.peaks.resize(static_cast<std::size_t>(count));
   int located = 0;

@@ -21,6 +21,11 @@ struct ObjectiveWorkspace {
   std::vector<int> columns;
   std::vector<SegmentPeak> peaks;  // penalized_limits: the located peak of each row
   RowMatrixXd gradients;
+  // The objective whose spline at prepared_dt `system` and `adjoint` hold (set by
+  // limit_constraints and penalized_limits, cleared by every new solve): a constraint evaluated
+  // next at the same dt on this thread shares it instead of solving again.
+  const void* prepared = nullptr;
+  Eigen::MatrixXd prepared_waypoints;  // its waypoints then (an address can be reused)
 };
 
 inline ObjectiveWorkspace& objective_workspace(int degree) {

@@ -9,6 +9,14 @@
 #include <vector>
 
 namespace timejerk {
+namespace {
+// Intervals whose certified enclosure is this far below the gradient fraction are not sampled.
+constexpr double kSkipMargin = 0.1;
+// Consecutive intervals enclosed together (their boxes' union) before any is enclosed alone.
+constexpr int kGroup = 8;
+// Samples (ends included) of an interval proven below the margin.
+constexpr int kCoarse = 3;
+}  // namespace
 
 TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max, int samples)
     : dynamics_(std::move(dynamics)), samples_(samples) {
@@ -35,11 +43,27 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     argument_message("objective", "objective has ", n, " joints, the torque limits ", dynamics_.dof());
   if (!(fraction >= 0.0 && fraction <= 1.0))
     argument_message("fraction", "fraction must be in [0, 1], got ", fraction);
-  objective.evaluate(dt);  // validates dt; leaves its spline in this thread's workspace
   ObjectiveWorkspace& ws = objective_workspace(objective.degree());
   const Eigen::MatrixXd& W = objective.waypoints();
-  const RowMatrixXd increments = W.bottomRows(N) - W.topRows(N);
-  ws.adjoint.prepare(ws.system, increments, ws.derivatives);
+  // Right after the objective's limit rows at this dt (the planners' order) its spline and
+  // adjoint are shared; else solved here (which validates dt).
+  RowMatrixXd increments;
+  const SplineBoundary& boundary = ws.system.boundary();
+  const bool shared =
+      ws.prepared == &objective && ws.system.dt().size() == dt.size() && ws.system.dt() == dt &&
+      ws.system.rest() == objective.rest() &&
+      ws.prepared_waypoints.rows() == W.rows() && ws.prepared_waypoints.cols() == W.cols() &&
+      ws.prepared_waypoints == W && boundary.start.rows() == objective.boundary().start.rows() &&
+      boundary.start.cols() == objective.boundary().start.cols() &&
+      boundary.start == objective.boundary().start &&
+      boundary.end.rows() == objective.boundary().end.rows() &&
+      boundary.end.cols() == objective.boundary().end.cols() &&
+      boundary.end == objective.boundary().end;
+  if (!shared) {
+    objective.evaluate(dt);
+    increments = W.bottomRows(N) - W.topRows(N);
+    ws.adjoint.prepare(ws.system, increments, ws.derivatives);
+  }
 
   struct Row {
     double ratio = -1.0;
@@ -55,21 +79,28 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   Eigen::VectorXd q(n), qd(n), qdd(n);
   // The polynomials in s of q, q', q'' on one interval (cached: its samples are Horner passes).
   constexpr int kStride = 8;
-  std::vector<double> poly(static_cast<std::size_t>(3 * n * kStride));
-  int poly_interval = -1, n_coef[3] = {};
+  // Loaded once per interval and evaluation (the skip test and the samples share them): O(N).
+  const std::size_t slot_size = static_cast<std::size_t>(3 * n * kStride);
+  std::vector<double> polys(slot_size * static_cast<std::size_t>(N));
+  std::vector<unsigned char> loaded(static_cast<std::size_t>(N), 0);
+  int n_coef[3] = {};
+  double* poly = polys.data();
   const auto horner = [](const double* c, int count, double s) {
     double v = 0.0;
     for (int l = count - 1; l >= 0; --l) v = v * s + c[l];
     return v;
   };
+  const auto load = [&](int j) {
+    poly = &polys[slot_size * static_cast<std::size_t>(j)];
+    if (loaded[static_cast<std::size_t>(j)]) return;
+    for (int d = 0; d < 3; ++d)
+      for (int k = 0; k < n; ++k)
+        n_coef[d] = ws.adjoint.segment_polynomial(
+            d, k, j, &poly[static_cast<std::size_t>((d * n + k) * kStride)]);
+    loaded[static_cast<std::size_t>(j)] = 1;
+  };
   const auto state = [&](int j, double s) {
-    if (j != poly_interval) {
-      for (int d = 0; d < 3; ++d)
-        for (int k = 0; k < n; ++k)
-          n_coef[d] = ws.adjoint.segment_polynomial(
-              d, k, j, &poly[static_cast<std::size_t>((d * n + k) * kStride)]);
-      poly_interval = j;
-    }
+    load(j);
     for (int k = 0; k < n; ++k) {
       q[k] = W(j, k) + horner(&poly[static_cast<std::size_t>(k * kStride)], n_coef[0], s);
       qd[k] = horner(&poly[static_cast<std::size_t>((n + k) * kStride)], n_coef[1], s);
@@ -86,7 +117,73 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     state(j, s);
     return rne()[p];
   };
+  // An enclosure of max_p |tau_p| / torque_max_p over all of intervals first .. last: each
+  // polynomial's range over s in [0, 1] from its Bernstein coefficients (padded far beyond
+  // their rounding), the union over the intervals, through the Newton-Euler in outward-rounded
+  // interval arithmetic (one call).
+  std::vector<Interval> box(static_cast<std::size_t>(3 * n)), tau_box(static_cast<std::size_t>(n));
+  const auto enclosure = [&](int first, int last) {
+    for (int j = first; j <= last; ++j) {
+      load(j);
+      for (int d = 0; d < 3; ++d)
+        for (int k = 0; k < n; ++k) {
+          const double* a = &poly[static_cast<std::size_t>((d * n + k) * kStride)];
+          const int m = n_coef[d] - 1;  // degree
+          double lo = a[0], hi = a[0], size = 0.0;
+          for (int i = 0; i <= m; ++i) {
+            // b_i = sum_{l <= i} C(i, l) / C(m, l) a_l
+            double b = 0.0, ratio = 1.0;  // C(i, l) / C(m, l), l = 0
+            for (int l = 0; l <= i; ++l) {
+              b += ratio * a[l];
+              if (l < m) ratio *= static_cast<double>(i - l) / static_cast<double>(m - l);
+            }
+            lo = std::min(lo, b), hi = std::max(hi, b);
+            size += std::abs(a[i]);
+          }
+          const double pad = 1e-9 * size + 1e-300;
+          const double base = d == 0 ? W(j, k) : 0.0;
+          const Interval range(base + lo - pad - 1e-12 * std::abs(base),
+                               base + hi + pad + 1e-12 * std::abs(base));
+          Interval& b = box[static_cast<std::size_t>(d * n + k)];
+          b = j == first ? range : Interval(std::min(b.lo, range.lo), std::max(b.hi, range.hi));
+        }
+    }
+    dynamics_.enclose(&box[0], &box[static_cast<std::size_t>(n)],
+                      &box[static_cast<std::size_t>(2 * n)], tau_box.data());
+    double worst = 0.0;
+    int joint = 0;
+    for (int p = 0; p < n; ++p) {
+      const double r = tau_box[static_cast<std::size_t>(p)].magnitude() / torque_max_[p];
+      if (r > worst) worst = r, joint = p;
+    }
+    return Row{worst, joint, 0.5};
+  };
+  // Intervals whose enclosure stays below this, far from the rows with a gradient, are not
+  // sampled densely: no peak there can reach the fraction (certified), so their row, which
+  // carries no gradient, is taken from kCoarse samples.
+  const double skip_below = fraction - kSkipMargin;
+  // skip[j]: interval j is proven below skip_below, its enclosure's ratio (else -1). Blocks of
+  // kGroup intervals are enclosed together (their boxes' union), halved where that fails.
+  std::vector<double> skip(static_cast<std::size_t>(N), -1.0);
+  if (!peaks && skip_below > 0.0) {
+    const auto decide = [&](auto&& self, int first, int last) -> void {
+      const Row bound = enclosure(first, last);
+      if (bound.ratio < skip_below) {
+        for (int j = first; j <= last; ++j) skip[static_cast<std::size_t>(j)] = bound.ratio;
+      } else if (last > first) {
+        const int mid = (first + last) / 2;
+        self(self, first, mid);
+        self(self, mid + 1, last);
+      }
+    };
+    for (int j = 0; j < N; j += kGroup) decide(decide, j, std::min(N - 1, j + kGroup - 1));
+  }
+  bool knot_sampled = false;  // knot_tau holds the previous interval's s = 1
+  Eigen::VectorXd knot_tau(n), last_knot(n);
   Eigen::MatrixXd tau(samples_, n);  // one interval's samples
+  // per joint: the parabola's vertex ratio through its sampled peak, its sample and offset
+  std::vector<double> vertex(static_cast<std::size_t>(n)), offset(vertex);
+  std::vector<int> at(static_cast<std::size_t>(n));
   double t0 = 0.0;
   for (int j = 0; j < N; ++j) {
     Row& row = rows[static_cast<std::size_t>(j)];
@@ -99,20 +196,47 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
         peaks->torque[p] = value;
       }
     };
+    if (skip[static_cast<std::size_t>(j)] >= 0.0) {
+      // Proven below skip_below: the row (no gradient, no violation) is the largest of its
+      // knots and midpoint, which keeps it a sampled value like the others (the enclosure
+      // itself, wider, held the lagrangian engine's tightening back).
+      for (int l = knot_sampled ? 1 : 0; l < kCoarse; ++l) {
+        const double s = static_cast<double>(l) / (kCoarse - 1);
+        state(j, s);
+        const Eigen::VectorXd& at_s = rne();
+        for (int p = 0; p < n; ++p) consider(p, s, at_s[p]);
+        if (l == kCoarse - 1) last_knot = at_s;
+      }
+      if (knot_sampled)
+        for (int p = 0; p < n; ++p) consider(p, 0.0, knot_tau[p]);
+      knot_tau = last_knot;
+      knot_sampled = true;
+      t0 += dt[j];
+      continue;
+    }
     const double step = 1.0 / (samples_ - 1);
-    for (int l = 0; l < samples_; ++l) {
+    // The knot s = 0 is the previous interval's s = 1 (q, q', q'' are continuous there).
+    if (knot_sampled) tau.row(0) = knot_tau.transpose();
+    for (int l = knot_sampled ? 1 : 0; l < samples_; ++l) {
       state(j, l * step);
       tau.row(l) = rne().transpose();
-      for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));
     }
-    // Each joint's sampled peak inside the interval (at or above kRefine of its limit),
-    // refined to the vertex of the parabola through it and its neighbours; the row's peak is
-    // then polished to the local maximum of |tau_p(s)| by Newton steps on central differences,
-    // where its fixed-s gradient is exact (envelope theorem). The excess between samples
-    // shrinks from O(step^2) to the polish tolerance.
-    constexpr double kRefine = 0.5;
+    for (int l = 0; l < samples_; ++l)
+      for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));
+    // Each joint's sampled peak inside the interval (at or above kRefine of its limit) has a
+    // parabola through it and its neighbours; the joints whose vertex value comes within
+    // kContender of the interval's best are refined there (one RNE each), the others cannot
+    // hold the row. The row's peak, when near the gradient `fraction`, is then polished to the
+    // local maximum of |tau_p(s)| by Newton steps on central differences, where its fixed-s
+    // gradient is exact (envelope theorem). The excess between samples shrinks from O(step^2)
+    // to the polish tolerance; rows far below the fraction (no gradient, no violation) keep
+    // their refined value, O(step^3) below the peak.
+    constexpr double kRefine = 0.5, kContender = 0.01, kPolishBelow = 0.05;
     const double row_sampled = row.ratio;
+    double best_vertex = -1.0;
     for (int p = 0; p < n; ++p) {
+      const auto P = static_cast<std::size_t>(p);
+      vertex[P] = -1.0;
       int l = 0;
       tau.col(p).cwiseAbs().maxCoeff(&l);
       if (l == 0 || l == samples_ - 1) continue;  // at a knot: the neighbour samples it too
@@ -121,32 +245,48 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
                    c = std::abs(tau(l + 1, p));
       const double curvature = a - 2.0 * b + c;
       if (!(curvature < 0.0)) continue;
-      const double offset = std::clamp(0.5 * (a - c) / curvature, -1.0, 1.0);
-      const double s = (l + offset) * step;
-      state(j, s);
-      const Eigen::VectorXd refined = rne();
-      for (int k = 0; k < n; ++k) consider(k, s, refined[k]);
+      const double x = std::clamp(0.5 * (a - c) / curvature, -1.0, 1.0);
+      at[P] = l, offset[P] = x;
+      vertex[P] = (b + 0.5 * (c - a) * x + 0.5 * curvature * x * x) / torque_max_[p];
+      best_vertex = std::max(best_vertex, vertex[P]);
     }
-    if (row.ratio > row_sampled && row.s > 0.0 && row.s < 1.0) {
+    double refined_sign = 1.0;
+    for (int p = 0; p < n; ++p) {
+      const auto P = static_cast<std::size_t>(p);
+      if (vertex[P] < 0.0 || vertex[P] < std::max(row_sampled, best_vertex) - kContender)
+        continue;
+      const double s = (at[P] + offset[P]) * step;
+      state(j, s);
+      const Eigen::VectorXd& refined = rne();
+      const Row before = row;
+      for (int k = 0; k < n; ++k) consider(k, s, refined[k]);
+      if (row.ratio > before.ratio) refined_sign = refined[row.joint] < 0.0 ? -1.0 : 1.0;
+    }
+    if (row.ratio > row_sampled && row.s > 0.0 && row.s < 1.0 &&
+        row.ratio >= fraction - kPolishBelow) {
       const int p = row.joint;
-      const double sign = row.ratio > 0.0 && value_at(j, row.s, p) < 0.0 ? -1.0 : 1.0;
+      const double sign = refined_sign;
       const double lo = std::max(0.0, row.s - step), hi = std::min(1.0, row.s + step);
       constexpr double delta = 1e-4;
-      double s = row.s;
-      for (int it = 0; it < 4; ++it) {
-        const double f0 = sign * value_at(j, s, p), fp = sign * value_at(j, s + delta, p),
-                     fm = sign * value_at(j, s - delta, p);
+      double s = row.s, f0 = row.ratio * torque_max_[p];
+      // From the parabola's vertex (O(step^3) off) one Newton step lands within ~1e-8; a
+      // second runs only when the first moved far.
+      for (int it = 0; it < 3; ++it) {
+        const double fp = sign * value_at(j, s + delta, p), fm = sign * value_at(j, s - delta, p);
         const double g = (fp - fm) / (2.0 * delta), H = (fp - 2.0 * f0 + fm) / (delta * delta);
         if (!(H < 0.0)) break;
         const double next = std::clamp(s - g / H, lo, hi);
-        const bool done = std::abs(next - s) < 1e-12;
+        const bool done = std::abs(next - s) < 1e-6;
         s = next;
+        state(j, s);
+        const Eigen::VectorXd& polished = rne();
+        consider(p, s, polished[p]);
+        f0 = sign * polished[p];
         if (done) break;
       }
-      state(j, s);
-      const Eigen::VectorXd polished = rne();
-      consider(p, s, polished[p]);
     }
+    knot_tau = tau.row(samples_ - 1).transpose();
+    knot_sampled = true;
     t0 += dt[j];
   }
 

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -33,8 +35,18 @@ struct Interval {
 };
 
 namespace interval_detail {
-inline double down(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
-inline double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+// std::nextafter(x, +inf) bit for bit, inlined (the libm call dominated interval arithmetic):
+// a finite x != 0 steps one unit of its bit pattern (up for x > 0, down for x < 0 toward -0).
+inline double up(double x) {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = x > 0.0 ? bits + 1 : bits - 1;
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
+}
+inline double down(double x) { return -up(-x); }
 }  // namespace interval_detail
 
 inline Interval operator+(const Interval& a, const Interval& b) {

@@ -13,6 +13,10 @@
 // fixed-s gradient is exact there (envelope theorem). The rows are what the planners hold to
 // their limits; the certified bound over continuous time of a planned trajectory is
 // certify_torque's (torque_bound.hpp), which check() uses.
+// Intervals whose torques are proven below `fraction` - 0.1 of their limits (the Newton-Euler in
+// interval arithmetic over the Bernstein ranges of q, q', q'' on blocks of 8 intervals, halved
+// where a block's enclosure is not low enough) are sampled at their ends and midpoint only:
+// those rows carry no gradient and cannot be violated, so no peak that matters is missed.
 // The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
 // The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
 // dtau/dq' and dtau/dq by dual numbers through the same Newton-Euler (Dynamics::partials), and
@@ -21,7 +25,8 @@
 // their limit get no gradient (zero row).
 //
 // Plugs into a gradient engine beside TimeJerkObjective::limit_constraints: call it at the same
-// dt on the same thread (it re-evaluates the objective's spline there) and append its rows.
+// dt on the same thread and append its rows. Right after limit_constraints or penalized_limits
+// of the same objective at the same dt it shares their spline; else it solves it again.
 #pragma once
 
 #include "timejerk/dynamics/dynamics.hpp"
