@@ -1,6 +1,7 @@
 // The templated recursive Newton-Euler against KDL's, its interval enclosures against point
 // evaluations inside their boxes, its dual-number partials against KDL's mass matrix and finite
-// differences, and the certified torque bound against dense samples of the trajectory.
+// differences, the certified torque bound against dense samples of the trajectory, and the
+// planner rows' skip of intervals proven far below their limits.
 #include "timejerk/dynamics/dynamics.hpp"
 #include "timejerk/objective/torque_bound.hpp"
 #include "timejerk/objective/torque_constraint.hpp"
@@ -9,7 +10,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -311,6 +314,83 @@ TEST(TorqueConstraint, PenalizedGradientMatchesFiniteDifferencesOfTheWeightedRow
     ++compared;
   }
   EXPECT_GE(compared, N - 2);
+}
+
+TEST(Interval, OutwardStepsEqualNextafter) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs = {0.0, -0.0, std::numeric_limits<double>::denorm_min(),
+                            -std::numeric_limits<double>::denorm_min(),
+                            std::numeric_limits<double>::min(), -std::numeric_limits<double>::min(),
+                            std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                            inf, -inf, 1.0, -1.0};
+  for (int i = 0; i < 20000; ++i) xs.push_back(std::ldexp(mantissa(rng), exponent(rng)));
+  for (double x : xs) {
+    const double up = interval_detail::up(x), down = interval_detail::down(x);
+    const double ref_up = std::nextafter(x, inf), ref_down = std::nextafter(x, -inf);
+    EXPECT_EQ(up, ref_up) << x;
+    EXPECT_EQ(down, ref_down) << x;
+    EXPECT_EQ(std::signbit(up), std::signbit(ref_up)) << x;
+    EXPECT_EQ(std::signbit(down), std::signbit(ref_down)) << x;
+  }
+  EXPECT_TRUE(std::isnan(interval_detail::up(std::nan(""))));
+  EXPECT_TRUE(std::isnan(interval_detail::down(std::nan(""))));
+}
+
+// With a gradient fraction the rows of intervals whose interval enclosure is below fraction -
+// 0.1 come from their knots only: every such interval's densely sampled peak (200 samples) is
+// below that margin, its row is at most the full row, and the rows near the fraction and
+// their Jacobian are those of the full sampling.
+TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchanged) {
+  std::mt19937 rng(37);
+  const int N = 60;
+  // a smooth joint sweep with a bow, a fast stretch then a slow one
+  Eigen::MatrixXd W(N + 1, 6);
+  const Eigen::VectorXd a = uniform(rng, 6, 2.0), b = uniform(rng, 6, 2.0);
+  for (int i = 0; i <= N; ++i) {
+    const double s = static_cast<double>(i) / N;
+    for (int k = 0; k < 6; ++k) W(i, k) = a[k] + (b[k] - a[k]) * s + 0.25 * std::sin(M_PI * s);
+  }
+  const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
+                                    Eigen::VectorXd::Constant(1, 10.0));
+  std::uniform_real_distribution<double> u(0.04, 0.06);
+  Eigen::VectorXd dt(N);
+  for (int i = 0; i < N; ++i) dt[i] = u(rng) * (i < N / 3 ? 0.5 : 1.5);
+  const Dynamics dynamics(Robot::ur10e(), DynamicsSettings());
+  LimitConstraints probe;
+  TorqueConstraint(dynamics, Robot::ur10e().effort_limits()).evaluate(objective, dt, 0.0, probe);
+  // limits scaled so that the median row is at half its limit: rows on both sides
+  std::vector<double> ratios(probe.value.data(), probe.value.data() + N);
+  std::nth_element(ratios.begin(), ratios.begin() + N / 2, ratios.end());
+  const Eigen::VectorXd limit = Robot::ur10e().effort_limits() * ((1.0 + ratios[N / 2]) / 0.5);
+  const TorqueConstraint torque(dynamics, limit), dense(dynamics, limit, 200),
+      ends(dynamics, limit, 2);
+  LimitConstraints full, skipped, reference, knots;
+  torque.evaluate(objective, dt, 0.0, full);
+  torque.evaluate(objective, dt, 0.9, skipped);
+  dense.evaluate(objective, dt, 0.0, reference);
+  ends.evaluate(objective, dt, 0.0, knots);  // the larger knot of each interval
+  int low = 0, kept = 0;
+  for (int j = 0; j < N; ++j) {
+    EXPECT_LE(skipped.value[j], full.value[j] + 1e-15) << j;
+    // from its knots although its peak is inside: skipped, so proven below 0.8
+    if (std::abs(skipped.value[j] - knots.value[j]) < 1e-12 &&
+        full.value[j] > knots.value[j] + 1e-9) {
+      EXPECT_LT(reference.value[j] + 1.0, 0.8) << j;
+      ++low;
+    }
+    if (full.value[j] + 1.0 >= 0.86) {  // near the fraction: unchanged (polished in both)
+      EXPECT_EQ(skipped.value[j], full.value[j]) << j;
+      ++kept;
+    }
+    if (full.value[j] + 1.0 >= 0.9)  // with a gradient in both: the same
+      EXPECT_EQ((skipped.jacobian.row(j) - full.jacobian.row(j)).cwiseAbs().maxCoeff(), 0.0)
+          << j;
+  }
+  EXPECT_GE(low, 5) << kept;
+  EXPECT_GE(kept, 5) << low;
 }
 
 }  // namespace

@@ -12,10 +12,10 @@ namespace timejerk {
 namespace {
 // Intervals whose certified enclosure is this far below the gradient fraction are not sampled.
 constexpr double kSkipMargin = 0.1;
-// Consecutive intervals enclosed together (their boxes' union) before any is enclosed alone.
-constexpr int kGroup = 8;
-// Samples (ends included) of an interval proven below the margin.
-constexpr int kCoarse = 3;
+// Consecutive intervals enclosed together (their boxes' union) before any is enclosed alone:
+// at least this many, and at least 1/kGroupShare of the intervals (a block then spans about
+// the same share of the move at any N, and so does its enclosure's width).
+constexpr int kGroup = 8, kGroupShare = 32;
 }  // namespace
 
 TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max, int samples)
@@ -160,7 +160,7 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   };
   // Intervals whose enclosure stays below this, far from the rows with a gradient, are not
   // sampled densely: no peak there can reach the fraction (certified), so their row, which
-  // carries no gradient, is taken from kCoarse samples.
+  // carries no gradient, is taken from their knots.
   const double skip_below = fraction - kSkipMargin;
   // skip[j]: interval j is proven below skip_below, its enclosure's ratio (else -1). Blocks of
   // kGroup intervals are enclosed together (their boxes' union), halved where that fails.
@@ -176,10 +176,11 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
         self(self, mid + 1, last);
       }
     };
-    for (int j = 0; j < N; j += kGroup) decide(decide, j, std::min(N - 1, j + kGroup - 1));
+    const int group = std::max(kGroup, N / kGroupShare);
+    for (int j = 0; j < N; j += group) decide(decide, j, std::min(N - 1, j + group - 1));
   }
   bool knot_sampled = false;  // knot_tau holds the previous interval's s = 1
-  Eigen::VectorXd knot_tau(n), last_knot(n);
+  Eigen::VectorXd knot_tau(n);
   Eigen::MatrixXd tau(samples_, n);  // one interval's samples
   // per joint: the parabola's vertex ratio through its sampled peak, its sample and offset
   std::vector<double> vertex(static_cast<std::size_t>(n)), offset(vertex);
@@ -197,19 +198,17 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       }
     };
     if (skip[static_cast<std::size_t>(j)] >= 0.0) {
-      // Proven below skip_below: the row (no gradient, no violation) is the largest of its
-      // knots and midpoint, which keeps it a sampled value like the others (the enclosure
-      // itself, wider, held the lagrangian engine's tightening back).
-      for (int l = knot_sampled ? 1 : 0; l < kCoarse; ++l) {
-        const double s = static_cast<double>(l) / (kCoarse - 1);
-        state(j, s);
-        const Eigen::VectorXd& at_s = rne();
-        for (int p = 0; p < n; ++p) consider(p, s, at_s[p]);
-        if (l == kCoarse - 1) last_knot = at_s;
+      // Proven below skip_below: the row (no gradient, no violation) is the larger of its two
+      // knots' values, which keeps it a sampled value like the others (the enclosure itself,
+      // wider, held the lagrangian engine's tightening back: 15 % longer plans at M = 1000).
+      if (!knot_sampled) {
+        state(j, 0.0);
+        knot_tau = rne();
       }
-      if (knot_sampled)
-        for (int p = 0; p < n; ++p) consider(p, 0.0, knot_tau[p]);
-      knot_tau = last_knot;
+      for (int p = 0; p < n; ++p) consider(p, 0.0, knot_tau[p]);
+      state(j, 1.0);
+      knot_tau = rne();
+      for (int p = 0; p < n; ++p) consider(p, 1.0, knot_tau[p]);
       knot_sampled = true;
       t0 += dt[j];
       continue;

@@ -14,8 +14,8 @@
 // their limits; the certified bound over continuous time of a planned trajectory is
 // certify_torque's (torque_bound.hpp), which check() uses.
 // Intervals whose torques are proven below `fraction` - 0.1 of their limits (the Newton-Euler in
-// interval arithmetic over the Bernstein ranges of q, q', q'' on blocks of 8 intervals, halved
-// where a block's enclosure is not low enough) are sampled at their ends and midpoint only:
+// interval arithmetic over the Bernstein ranges of q, q', q'' on blocks of max(8, N / 32)
+// intervals, halved where a block's enclosure is not low enough) are sampled at their knots only:
 // those rows carry no gradient and cannot be violated, so no peak that matters is missed.
 // The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
 // The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
