@@ -21,14 +21,17 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
+from timejerk.freemotion import FREE_MARGIN, free_layout
 from timejerk.planning import optimize
-from timejerk.retime import retime
+from timejerk.retime import check_position_limits, retime
 
 # [rad] how far a new path's first waypoint may be from the running position and still be
 # taken as that position (it is replaced by it); farther, the running position is prepended.
 SAME_POSITION = 1e-9
 # Relative mismatch of two chained states (per quantity, against its limit) taken as equal.
 CHAIN_TOLERANCE = 1e-9
+# Layouts tried for a free motion, each with the room its predecessor's certified peaks asked.
+FREE_ATTEMPTS = 4
 
 
 class Part(NamedTuple):
@@ -133,7 +136,11 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     timejerk.retime with the running task's limits, weights, degree and robot, one spline
     interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
     the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
-    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...). task: instead, a Task (joint or Cartesian)
+    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...).
+    path_tolerance=None: no path, one target at rest (path (n,), or (M, n) whose last row is
+    the target): nothing but the limits constrains the motion; the new spline's knots are laid
+    on the limits' free motion (timejerk.freemotion) and their times then optimised.
+    task: instead, a Task (joint or Cartesian)
     whose first waypoint is the running position; it is planned with its own limits from the
     running state. Raises BoundaryStateError when the state at `at` is beyond the new limits or
     cannot be followed along the new path within them.
@@ -146,6 +153,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
         raise ValueError(f"at must be in [0, T = {old.duration!r}] s, got {at!r}")
     state = state_at(old, at)
     start = _new_start(old.task, state)
+    free = "path_tolerance" in options and options["path_tolerance"] is None
+    if free and path is not None:
+        options.pop("path_tolerance")
+        path = np.atleast_2d(np.asarray(path, dtype=float))[-1:]
     if path is not None:
         q = np.asarray(path, dtype=float)
         if q.ndim != 2 or q.shape[1] != old.task.dof:
@@ -166,7 +177,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             # from 200 waypoints on it is 10 to 40 times faster than the NLopt engines
             kwargs["sqp"] = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)
         kwargs.update(options)
-        new = retime(q, t.robot, **kwargs, **start)
+        if free:
+            new = _free(q[-1], state, t.robot, kwargs, start)
+        else:
+            new = retime(q, t.robot, **kwargs, **start)
     else:
         first = np.asarray(task.waypoints)[0]
         if np.max(np.abs(first - state[0])) > 1e-6:
@@ -178,6 +192,43 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     return JoinedTrajectory([Part(old, 0.0, at, 0.0),
                              Part(new.trajectory, 0.0, new.trajectory.duration, at)],
                             [result, new])
+
+
+def usage(evaluation: Any, task: Any) -> float:
+    """The largest certified max / limit over the joints and the limited quantities."""
+    pairs = [(evaluation.max_velocity, task.vmax), (evaluation.max_acceleration, task.amax)]
+    if task.jmax is not None:
+        pairs.append((evaluation.max_jerk, task.jmax))
+    return float(max(np.max(np.asarray(m) / np.asarray(lim)) for m, lim in pairs))
+
+
+def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, Any],
+          start: dict[str, Any]) -> Any:
+    """The plan from state (4, n) to target (n,) [rad] at rest with no path between: the knots
+    of the limits' free motion, their times from its layout on (the dt optimiser's start)."""
+    kwargs = dict(kwargs)
+    method, sqp = kwargs.pop("method", "sqp"), kwargs.pop("sqp", None)
+    kwargs.pop("knots")
+    names = kwargs.pop("joint_names")
+    task_args = {k: kwargs.pop(k) for k in ("vmax", "amax", "jmax", "a", "b", "degree")}
+    margin = FREE_MARGIN
+    for _ in range(FREE_ATTEMPTS):
+        lay = free_layout(state, target, task_args["vmax"], task_args["amax"],
+                          task_args["jmax"], task_args["degree"], margin=margin)
+        times = np.r_[0.0, np.cumsum(lay.dt)]  # the task's baseline is the layout's dt
+        task = _core.Task.from_joint_path(lay.knots, robot, names, float(times[-1]), times,
+                                          **task_args, **start)
+        check_end_states(task)
+        peak = usage(task.objective.evaluate(lay.dt), task)
+        if peak <= 1.0:
+            break  # the optimiser starts within the limits (certified)
+        margin *= 0.9999 / peak  # the peaks between the samples: a little more room
+    # the layout itself (its uniform dt is the task's baseline), and the dt optimiser from it
+    # (its box in multiples of that dt): the better certified one
+    runs = [optimize(task, "uniform"), optimize(task, method, sqp=sqp, **kwargs)]
+    result = require_within(min(runs, key=lambda r: (not r.feasible, r.fitness)))
+    check_position_limits(result)
+    return result
 
 
 def _end(result: Any) -> tuple[np.ndarray, np.ndarray]:

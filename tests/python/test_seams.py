@@ -95,7 +95,7 @@ LAYERS = [
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
      "timejerk.certify.check", "timejerk.certify.controller"],
     ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto",
-     "timejerk.knots", "timejerk.certify.replacement"],
+     "timejerk.knots", "timejerk.certify.replacement", "timejerk.freemotion"],
     # joint_path reads rosbag2 / ROS YAML through io.ros's message readers
     ["timejerk.io.joint_path", "timejerk.taskfile.path", "timejerk.taskfile.writer",
      "timejerk.io.replacement", "timejerk.testing"],
