@@ -14,9 +14,12 @@
    time-optimal duration with the same per-joint v/a/j limits, and the splice (a = 1, b = 0:
    time alone) onto the straight line to the target sampled at M waypoints. The spline passes
    through every waypoint, so this is the line's time optimum at best, not Ruckig's free one.
+   4b. The free splice (path_tolerance=None: no path, the knots laid by timejerk.freemotion)
+   from running states (position to jerk) to a target at rest, beside Ruckig from the same
+   position, velocity and acceleration (its jerk may jump; the spline keeps the running jerk).
 
 Usage: python benchmarks/bench_splice.py [--states 1000] [--unreachable 200] [--ruckig 200]
-       [--quick]
+       [--free 200] [--only-free] [--quick]
 """
 
 import argparse
@@ -177,20 +180,61 @@ def beside_ruckig(count):
               f"{np.mean(rs <= 1.01) * 100:.1f} % ({len(rs)} solved)")
 
 
+def free_beside_ruckig(count):
+    try:
+        import ruckig
+    except ImportError:
+        print("## 4b. ruckig not installed: skipped")
+        return
+    print(f"## 4b. free splices (path_tolerance=None) beside Ruckig, {count} running states "
+          "to a target at rest (3 joints)")
+    rng = np.random.default_rng(4)
+    n = 3
+    ratios, times, ok = [], [], 0
+    for _ in range(count):
+        old = tj.retime(np.cumsum(rng.uniform(-0.4, 0.4, (4, n)), axis=0), **LIMITS,
+                        knots="waypoints")
+        at = rng.uniform(0.2, 0.8) * old.trajectory.duration
+        state = state_at(old.trajectory, at)
+        q1 = state[0] + rng.uniform(-1.5, 1.5, n)
+        otg, inp, out = ruckig.Ruckig(n), ruckig.InputParameter(n), ruckig.Trajectory(n)
+        inp.current_position, inp.current_velocity = list(state[0]), list(state[1])
+        inp.current_acceleration, inp.target_position = list(state[2]), list(q1)
+        inp.max_velocity, inp.max_acceleration = [LIMITS["vmax"]] * n, [LIMITS["amax"]] * n
+        inp.max_jerk = [LIMITS["jmax"]] * n
+        otg.calculate(inp, out)
+        t0 = time.perf_counter()
+        joined = tj.splice(old, at=at, path=q1, path_tolerance=None, a=1.0, b=0.0)
+        times.append(time.perf_counter() - t0)
+        ok += joined.within_limits
+        ratios.append(joined.results[-1].total_time / out.duration)
+    rs = np.array(ratios)
+    print(f"  T / T_ruckig median {np.median(rs):.4f}, min {rs.min():.4f}, max {rs.max():.4f}, "
+          f"within 1 %: {np.mean(rs <= 1.01) * 100:.1f} %, within 2 %: "
+          f"{np.mean(rs <= 1.02) * 100:.1f} %, certified {ok}/{count}; wall time median "
+          f"{np.median(times):.2f} s")
+
+
 def main(argv):
     p = argparse.ArgumentParser()
     p.add_argument("--states", type=int, default=1000)
     p.add_argument("--unreachable", type=int, default=200)
     p.add_argument("--ruckig", type=int, default=200)
     p.add_argument("--speed", type=int, default=30)
+    p.add_argument("--free", type=int, default=200)
+    p.add_argument("--only-free", action="store_true")
     p.add_argument("--quick", action="store_true")
     args = p.parse_args(argv)
     if args.quick:
-        args.states, args.unreachable, args.ruckig, args.speed = 20, 20, 20, 5
+        args.states, args.unreachable, args.ruckig, args.speed, args.free = 20, 20, 20, 5, 5
+    if args.only_free:
+        free_beside_ruckig(args.free)
+        return 0
     speed(args.speed)
     moving_states(args.states)
     unreachable(args.unreachable)
     beside_ruckig(args.ruckig)
+    free_beside_ruckig(args.free)
     return 0
 
 

@@ -31,6 +31,10 @@ INTERVALS = 80
 SAMPLES = 6
 # Fraction of each limit the layout may use at the samples (room for the peaks between them).
 FREE_MARGIN = 0.999
+# The coarse grid (INTERVALS / COARSE_FACTOR) that brackets each joint's T, and how much
+# shorter the fine grid's T may be (measured at 20 against 80 intervals: 1-3 %).
+COARSE_FACTOR = 4
+COARSE_GAIN = 1.05
 # Relative precision of each joint's bisection on T.
 PRECISION = 1e-3
 
@@ -107,34 +111,43 @@ def _solve(state: np.ndarray, target: float, T: float, limits: tuple, degree: in
     return float(r.x[-1]), r.x[:-1]
 
 
-def _shortest(state, target, limits, degree, intervals, margin) -> float:
-    """The shortest T [s] (to PRECISION) whose layout uses at most FREE_MARGIN of the limits,
-    for one joint: regula falsi (Illinois) on usage(T) - FREE_MARGIN, which falls with T."""
-    vmax, amax, _ = limits
-    dist = abs(target - state[0])
-    lo = max(dist / vmax, abs(state[1]) / amax, 1e-3)  # no faster than at vmax, or a stop
-    f_lo = _solve(state, target, lo, limits, degree, intervals)[0] - margin
-    hi, f_hi = lo, f_lo
+def _shortest(state, target, limits, degree, intervals, margin, lo=None, hi=None) -> float:
+    """The shortest T [s] (to PRECISION) whose layout uses at most `margin` of the limits,
+    for one joint: regula falsi (Illinois) on usage(T) - margin, which falls with T; from the
+    bracket [lo, hi] when given (hi is moved up until it holds)."""
+    def f(T):
+        return _solve(state, target, T, limits, degree, intervals, margin)[0] - margin
+
+    if lo is None:
+        vmax, amax, _ = limits
+        lo = max(abs(target - state[0]) / vmax, abs(state[1]) / amax, 1e-3)  # a bound below
+        f_lo = f(lo)
+        if f_lo <= 0:
+            return lo
+        hi = 2.0 * lo
+    else:
+        f_lo = f(lo)
+        if f_lo <= 0:
+            return _shortest(state, target, limits, degree, intervals, margin)
+    f_hi = f(hi)
     while f_hi > 0:
         lo, f_lo = hi, f_hi
         hi *= 2.0
         if hi > 1e6:
             raise ValueError("no free motion within the limits from this state")
-        f_hi = _solve(state, target, hi, limits, degree, intervals)[0] - margin
-    if lo == hi:  # the lower bound itself is within the limits
-        return hi
+        f_hi = f(hi)
     side = 0
     while hi - lo > PRECISION * hi:
         mid = hi - f_hi * (hi - lo) / (f_hi - f_lo) if np.isfinite(f_lo) else 0.5 * (lo + hi)
         mid = min(max(mid, lo + 0.05 * (hi - lo)), hi - 0.05 * (hi - lo))
-        f = _solve(state, target, mid, limits, degree, intervals)[0] - margin
-        if f > 0:
-            lo, f_lo = mid, f
+        f_mid = f(mid)
+        if f_mid > 0:
+            lo, f_lo = mid, f_mid
             if side == -1:
                 f_hi *= 0.5
             side = -1
         else:
-            hi, f_hi = mid, f
+            hi, f_hi = mid, f_mid
             if side == 1:
                 f_lo *= 0.5
             side = 1
@@ -154,8 +167,18 @@ def free_layout(state: np.ndarray, target: np.ndarray, vmax: np.ndarray, amax: n
     jerk = [None] * n if jmax is None else list(np.broadcast_to(jmax, (n,)))
     limits = [(float(vmax[j]), float(amax[j]), None if jerk[j] is None else float(jerk[j]))
               for j in range(n)]
-    T = max(_shortest(state[:, j], target[j], limits[j], degree, intervals, margin)
-            for j in range(n))
+    # each joint's T on a coarse grid first (a quick programme): the fine grid refines it, so
+    # its T is at most the coarse one and, measured, within COARSE_GAIN of it; only the joints
+    # that may be the slowest are refined
+    coarse = max(intervals // COARSE_FACTOR, 1)
+    rough = [_shortest(state[:, j], target[j], limits[j], degree, coarse, margin)
+             for j in range(n)]
+    T = 0.0
+    for j in np.argsort(rough)[::-1]:
+        if rough[j] <= T:
+            break  # this joint and every faster one: within the limits at T (checked below)
+        T = max(T, _shortest(state[:, j], target[j], limits[j], degree, intervals, margin,
+                             max(T, rough[j] / COARSE_GAIN), rough[j]))
     while (knots := _knots_at(state, target, limits, degree, intervals, T, margin)) is None:
         T *= 1.0 + PRECISION  # a faster joint without a layout at the slowest's T (rare)
         if T > 1e6:
