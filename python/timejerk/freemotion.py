@@ -13,8 +13,8 @@ start) and the core certifies the limits over continuous time.
 
 The layout is within FREE_MARGIN of the limits at the samples only; the certified verdict is
 the core's (splice retries with more room where a peak between samples exceeds a limit).
-With INTERVALS = 80: 0.4-0.9 % above Ruckig's optimum from a state without jerk, about 1-1.5 %
-from a running state whose jerk the spline keeps (benchmarks/bench_splice.py). Needs SciPy.
+With INTERVALS = 120 within 1 % of Ruckig's optimum from running states (whose jerk the
+spline keeps, where Ruckig's may jump; benchmarks/bench_splice.py). Needs SciPy.
 """
 
 from __future__ import annotations
@@ -24,15 +24,17 @@ from typing import NamedTuple
 
 import numpy as np
 
-# Uniform spline intervals of the layout: 40 stay 1.0-1.6 % above the time optimum (smooth
-# jerk cannot switch at once), 80 within 0.5-0.9 %.
-INTERVALS = 80
+# Uniform spline intervals of the layout (the smooth jerk cannot switch at once; measured
+# beside Ruckig from running states, whose jerk the spline keeps): 80 intervals 0.6-1.4 %
+# above its optimum (65 % of 40 cases within 1 %), 120 intervals 0.4-0.9 % (12 of 12).
+INTERVALS = 120
 # Sample points per interval where the limits are imposed.
 SAMPLES = 6
 # Fraction of each limit the layout may use at the samples (room for the peaks between them).
 FREE_MARGIN = 0.999
 # The coarse grid (INTERVALS / COARSE_FACTOR) that brackets each joint's T, and how much
-# shorter the fine grid's T may be (measured at 20 against 80 intervals: 1-3 %).
+# shorter the fine grid's T may be (measured at 20 against 80 intervals: 1-3 %; less at 30
+# against 120).
 COARSE_FACTOR = 4
 COARSE_GAIN = 1.05
 # Relative precision of each joint's bisection on T.

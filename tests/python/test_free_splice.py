@@ -44,8 +44,9 @@ def test_free_splice_is_certified_and_near_ruckigs_optimum(seed):
     own = max(ruckig_duration(ruckig, state[0][[j]], state[1][[j]], state[2][[j]], q1[[j]])
               for j in range(n))
     assert new.total_time >= own * (1 - 1e-9)  # no joint faster than its own optimum
-    # the spline's jerk is continuous and starts at the running jerk, where Ruckig's jumps
-    assert new.total_time <= 1.02 * T
+    # within 1 % though the spline's jerk is continuous and starts at the running jerk, where
+    # Ruckig's jumps
+    assert new.total_time <= 1.01 * T
 
 
 def test_free_splice_takes_one_target_only_its_last_row():
