@@ -14,6 +14,7 @@ import bernstein_reference as bz
 import timejerk as tj
 from timejerk import _core
 from timejerk.certify import controller as ctl
+from timejerk.certify import servoj
 from timejerk.errors import leaves
 
 TOL = _core.CERTIFIED_RELATIVE_TOLERANCE
@@ -207,7 +208,7 @@ def test_controller_knots_with_a_rate_and_max_deviation(paper):
 
 def test_servoj_stream_differences_stay_within_the_certified_maxima(paper):
     h = 0.008
-    cert = ctl.servoj_certificate(paper, h)
+    cert = servoj.servoj_certificate(paper, h)
     spline = paper.spline
     assert cert.within_limits and cert.samples == len(paper.sample(1 / h))
     for stream, certified in ((cert.max_velocity, spline.max_abs(1)),
@@ -224,7 +225,7 @@ def test_servoj_stream_differences_stay_within_the_certified_maxima(paper):
     assert 0 <= cert.end_delay < h
     assert cert.summary().startswith("servoj (2501 targets every 8 ms)")
     with pytest.raises(ValueError, match="period"):
-        ctl.servoj_certificate(paper, 0.0)
+        servoj.servoj_certificate(paper, 0.0)
 
 
 def test_position_ranges_are_certified_against_dense_samples(paper):

@@ -94,6 +94,7 @@ LAYERS = [
     ["timejerk.io.joint_csv"],
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
      "timejerk.certify.check", "timejerk.certify.controller", "timejerk.certify.process"],
+    ["timejerk.certify.servoj"],
     ["timejerk.limits", "timejerk.io.ros", "timejerk.taskfile.schema", "timejerk.pareto",
      "timejerk.knots", "timejerk.certify.replacement", "timejerk.freemotion"],
     # joint_path reads rosbag2 / ROS YAML through io.ros's message readers

@@ -23,8 +23,8 @@ the branch and bound of the planner's splines, with its one tolerance
 chooses the knots: our own waypoints, or a uniform ``rate_hz`` grid, refined by halving every
 interval whose executed curve breaks a limit (or ``max_deviation``) until every limit holds.
 
-``servoj_certificate`` does the same for a URScript ``servoj`` stream (one setpoint per
-controller period h): see its docstring for what UR's controller does between setpoints.
+``timejerk.certify.servoj`` does the same for a URScript ``servoj`` stream (one setpoint per
+controller period h).
 """
 
 from __future__ import annotations
@@ -81,7 +81,7 @@ class Knots:
         return len(self.t_ns)
 
 
-def _spline(x: Any) -> tuple[_core.JointSpline, _core.Trajectory | None]:
+def spline_of(x: Any) -> tuple[_core.JointSpline, _core.Trajectory | None]:
     if isinstance(x, _core.Result):
         x = x.trajectory
     if isinstance(x, _core.Trajectory):
@@ -92,7 +92,7 @@ def _spline(x: Any) -> tuple[_core.JointSpline, _core.Trajectory | None]:
                     f"{type(x).__name__}")
 
 
-def _evaluate(spline: _core.JointSpline, t: np.ndarray, derivative: int) -> np.ndarray:
+def evaluate_spline(spline: _core.JointSpline, t: np.ndarray, derivative: int) -> np.ndarray:
     """Our trajectory at t (m,) [s], held at rest after its end."""
     t = np.clip(np.asarray(t, dtype=float), 0.0, spline.duration)
     return np.asarray(spline.evaluate(t, derivative)).reshape(len(t), spline.dof)
@@ -100,13 +100,13 @@ def _evaluate(spline: _core.JointSpline, t: np.ndarray, derivative: int) -> np.n
 
 def knots_at(x: Any, t_ns: np.ndarray) -> Knots:
     """Knots of trajectory x at the given whole-nanosecond times (strictly increasing, from 0)."""
-    spline, _ = _spline(x)
+    spline, _ = spline_of(x)
     t_ns = np.asarray(t_ns, dtype=np.int64)
     if t_ns.ndim != 1 or len(t_ns) < 2 or t_ns[0] != 0 or np.any(np.diff(t_ns) <= 0):
         raise ValueError("knot times must be (K,) whole nanoseconds, K >= 2, from 0, strictly "
                          "increasing")
     t = t_ns * 1e-9
-    return Knots(t_ns, *(_evaluate(spline, t, d) for d in range(3)))
+    return Knots(t_ns, *(evaluate_spline(spline, t, d) for d in range(3)))
 
 
 MIN_KNOT_RATE_HZ = 1e-3  # [Hz] a knot at least every 1000 s: 1 / rate stays a whole-ns step
@@ -124,7 +124,7 @@ def knot_rate(rate_hz: Any, name: str = "rate_hz") -> float:
 
 def default_times(x: Any, rate_hz: float | None = None) -> np.ndarray:
     """Knot times [ns]: our waypoint times (rate_hz None), or 0, 1/rate_hz, ... and the end."""
-    spline, _ = _spline(x)
+    spline, _ = spline_of(x)
     end = math.ceil(spline.duration * NS)  # never before the end: the controller then holds
     if rate_hz is None:
         t_ns = np.round(spline.times[:-1] * NS).astype(np.int64)
@@ -225,20 +225,20 @@ def _ours_bernstein(spline: _core.JointSpline, a: np.ndarray, b: np.ndarray) -> 
     """Our spline on sub-intervals [a, b] (P,) that lie within single spline pieces, as
     Bernstein pieces (P, n, k+1): the degree-k Hermite interpolant of its own derivatives."""
     m = (spline.degree - 1) // 2
-    start = np.stack([_evaluate(spline, a, d) for d in range(m + 1)], axis=-1)
-    end = np.stack([_evaluate(spline, b, d) for d in range(m + 1)], axis=-1)
+    start = np.stack([evaluate_spline(spline, a, d) for d in range(m + 1)], axis=-1)
+    end = np.stack([evaluate_spline(spline, b, d) for d in range(m + 1)], axis=-1)
     return _hermite(b - a, start, end)
 
 
 def position_range(x: Any) -> tuple[np.ndarray, np.ndarray]:
     """Certified (lowest, highest) position (n,) [rad] of trajectory x over continuous time
     (``JointSpline.position_range``: the core's kernel over the spline's own pieces)."""
-    spline, _ = _spline(x)
+    spline, _ = spline_of(x)
     lohi = np.asarray(spline.position_range())
     return lohi[:, 0].copy(), lohi[:, 1].copy()
 
 
-def _deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation) -> np.ndarray:
+def knot_deviation(spline: _core.JointSpline, knots: Knots, mode: Interpolation) -> np.ndarray:
     """Certified max |ours - executed| per (knot interval, joint): (K-1, n) [rad]."""
     tk = knots.t
     cuts = np.unique(np.concatenate([tk, spline.times[(spline.times > 0)
@@ -327,7 +327,7 @@ def jump_findings(velocity_jumps: np.ndarray, acceleration_jumps: np.ndarray, kn
     return found
 
 
-class _Verdict:
+class Verdict:
     """within_limits and its words, for the certificates below."""
 
     violations: list[str]
@@ -336,12 +336,12 @@ class _Verdict:
     def within_limits(self) -> bool:
         return not self.violations
 
-    def _verdict(self) -> str:
+    def verdict(self) -> str:
         return "within limits" if self.within_limits else "EXCEEDS " + "; ".join(self.violations)
 
 
 @dataclasses.dataclass(frozen=True)
-class ControllerCertificate(_Verdict):
+class ControllerCertificate(Verdict):
     """What the controller executes from ``knots`` with ``interpolation``, certified over
     continuous time: maxima (n,) of |q'| [rad/s], |q''| [rad/s^2], |q'''| [rad/s^3] of the
     executed curve (upper bounds, never below the true maxima; within one piece for q''' and,
@@ -368,12 +368,12 @@ class ControllerCertificate(_Verdict):
 
     def summary(self) -> str:
         """One line for a report."""
-        state = self._verdict()
+        state = self.verdict()
         return (f"controller ({self.interpolation.name}, {len(self.knots)} knots): max deviation "
                 f"{self.max_deviation.max():.3g} rad, {state}")
 
 
-def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
+def limits_of(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
     def vec(name: str, value, fallback):
         if value is None:
             value = fallback
@@ -389,7 +389,7 @@ def _limits(trajectory: _core.Trajectory | None, vmax, amax, jmax, n: int):
             vec("jmax", jmax, None if task is None else task.jmax))
 
 
-def _position_limits(trajectory: _core.Trajectory | None, lower, upper, n: int):
+def _positionlimits_of(trajectory: _core.Trajectory | None, lower, upper, n: int):
     """The tighter of the task's position limits (Task.position_limits: the robot's and
     joint_limits.yaml's, resolved once by timejerk.limits) and lower, upper (n,) [rad]; None
     where there are none."""
@@ -417,12 +417,12 @@ def certify_controller(x: Any, knots: Knots | None = None,
     JointSpline needs them given), max_deviation [rad] (None: not a limit) and the position
     limits lower, upper (n,) [rad] beside the task's (Task.position_limits: the robot's and
     joint_limits.yaml's), whichever is tighter."""
-    spline, trajectory = _spline(x)
+    spline, trajectory = spline_of(x)
     mode = as_interpolation(interpolation)
     if knots is None:
         knots = knots_at(spline, default_times(spline))
     n = spline.dof
-    vmax, amax, jmax = _limits(trajectory, vmax, amax, jmax, n)
+    vmax, amax, jmax = limits_of(trajectory, vmax, amax, jmax, n)
     h, pos = executed_bernstein(knots, mode)
     K1 = len(h)
     maxima: dict[str, np.ndarray] = {}
@@ -437,11 +437,11 @@ def certify_controller(x: Any, knots: Knots | None = None,
     velocity_jumps = knot_jumps(vel, None if start is None else start[0])
     acceleration_jumps = knot_jumps(acc, None if start is None else start[1])
     velocity_jump, acceleration_jump = velocity_jumps.max(axis=0), acceleration_jumps.max(axis=0)
-    deviation = _deviation(spline, knots, mode)
+    deviation = knot_deviation(spline, knots, mode)
     maxima["deviation"] = deviation
     lowest, highest = (np.asarray(v) for v in _core.certified_range(
         np.ascontiguousarray(pos.reshape(K1 * n, -1)), np.tile(np.arange(n), K1), n))
-    lower, upper = _position_limits(trajectory, lower, upper, n)
+    lower, upper = _positionlimits_of(trajectory, lower, upper, n)
     found = leaves(lowest, highest, lower, upper)
     names = [joint_label(j) for j in range(n)]
     for quantity, lim in (("velocity", vmax), ("acceleration", amax), ("jerk", jmax)):
@@ -471,7 +471,7 @@ def controller_knots(x: Any, rate_hz: float | None = None,
     degree-3 acceleration step at the start or end with a jmax, positions beyond lower, upper
     (n,) [rad] or the robot's limits)."""
 
-    spline, trajectory = _spline(x)
+    spline, trajectory = spline_of(x)
     mode = as_interpolation(interpolation)
     max_deviation = optional_number(max_deviation, "max_deviation", positive=True, unit="rad")
     max_knots = integer(max_knots, "max_knots", 2, 10_000_000)
@@ -481,7 +481,7 @@ def controller_knots(x: Any, rate_hz: float | None = None,
             raise ValueError(f"rate_hz {rate:g} Hz over {spline.duration:.6g} s gives more than "
                              f"max_knots = {max_knots} knots; lower the rate")
     n = spline.dof
-    lims = _limits(trajectory, vmax, amax, jmax, n)
+    lims = limits_of(trajectory, vmax, amax, jmax, n)
     for d, (name, lim) in enumerate(zip(("vmax", "amax", "jmax"), lims), start=1):
         ours = spline.max_abs(d)
         if lim is not None and np.any(ours > lim):
@@ -514,70 +514,3 @@ def controller_knots(x: Any, rate_hz: float | None = None,
         f"the {mode.name} curve the controller executes still breaks a limit after "
         f"{max_rounds} halvings ({len(t_ns)} knots; the trajectory is too close to a limit: "
         "plan with a small margin): " + "; ".join(cert.violations))
-
-
-@dataclasses.dataclass(frozen=True)
-class ServojCertificate(_Verdict):
-    """What a URScript servoj stream (export_urscript: one ``servoj(q, t=period)`` per
-    controller period h, the samples of ``Trajectory.sample(1 / h)``) asks of the controller.
-
-    UR's controller takes each servoj target as the position to reach at the end of the current
-    period (``t`` = h: the reference is the straight line from the previous target, "linear in
-    joint-space"), then smooths that reference with its lookahead filter (``lookahead_time``,
-    ``gain``; UR publishes no model of it, so it is not certified here). The reference itself is
-    exact: its velocity is constant per period, so its acceleration is a train of impulses and
-    what the controller sees are the divided differences of the samples. For samples of a smooth
-    q these lie within the range of q', q'', q''' (mean value theorem): ``max_velocity``,
-    ``max_acceleration``, ``max_jerk`` (n,) are the stream's exact first, second and third
-    differences over h, h^2, h^3. Costs: ``max_deviation`` (n,) [rad], the certified distance
-    of the straight-line reference from our trajectory (<= h^2 / 8 max |q''|), and
-    ``end_delay`` [s]: the last, shorter step is still played over a whole period, so the
-    stream ends up to one period after our duration."""
-
-    period: float
-    samples: int
-    max_velocity: np.ndarray
-    max_acceleration: np.ndarray
-    max_jerk: np.ndarray
-    max_deviation: np.ndarray
-    end_delay: float
-    violations: list[str]
-
-    def summary(self) -> str:
-        """One line for a report."""
-        state = self._verdict()
-        return (f"servoj ({self.samples} targets every {self.period * 1e3:g} ms): straight-line "
-                f"reference deviates {self.max_deviation.max():.3g} rad, ends "
-                f"{self.end_delay * 1e3:.3g} ms late, {state}")
-
-
-def servoj_certificate(x: Any, period: float, vmax=None, amax=None, jmax=None
-                       ) -> ServojCertificate:
-    """Certificate of the servoj stream of x at the controller period [s] (0.008 CB-series,
-    0.002 e-series), against vmax, amax, jmax (default: the task's)."""
-    spline, trajectory = _spline(x)
-    if not (isinstance(period, (int, float)) and math.isfinite(period) and 0 < period <= 0.1):
-        raise ValueError(f"period must be in (0, 0.1] s, got {period!r}")
-    n = spline.dof
-    vmax, amax, jmax = _limits(trajectory, vmax, amax, jmax, n)
-    samples = (trajectory.sample(1.0 / period) if trajectory is not None else None)
-    q = samples.q if samples is not None else _evaluate(
-        spline, np.append(np.arange(0, spline.duration, period), spline.duration), 0)
-    count = len(q)
-    diffs = [np.diff(q, k, axis=0) / period**k for k in (1, 2, 3)]
-    peaks = [np.abs(d).max(axis=0) if len(d) else np.zeros(n) for d in diffs]
-    # the straight-line reference between the samples at their planned times, vs ours
-    t = samples.t if samples is not None else np.append(
-        np.arange(0, spline.duration, period), spline.duration)
-    t_ns = np.round(t * NS).astype(np.int64)
-    t_ns = np.unique(np.append(t_ns[t_ns < math.ceil(spline.duration * NS)],
-                               math.ceil(spline.duration * NS)))
-    line = knots_at(spline, t_ns)
-    deviation = _deviation(spline, line, Interpolation.linear).max(axis=0)
-    end_delay = max(0.0, (count - 1) * period - spline.duration)
-    found = []
-    for quantity, peak, lim in (("velocity", peaks[0], vmax), ("acceleration", peaks[1], amax),
-                                ("jerk", peaks[2], jmax)):
-        found += exceeds(quantity, peak, lim, what=" servoj")
-    return ServojCertificate(float(period), count, peaks[0], peaks[1], peaks[2], deviation,
-                             end_delay, found)

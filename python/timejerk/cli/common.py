@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from timejerk import _core
-from timejerk.certify.controller import servoj_certificate
+from timejerk.certify.servoj import servoj_certificate
 from timejerk.certify.process import stream_ripple
 from timejerk.io.export import servo_period
 
