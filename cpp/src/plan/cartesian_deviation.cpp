@@ -118,6 +118,41 @@ struct Piece {
   int depth;
 };
 
+// One interval of a spline: the Bernstein coefficients of every joint's q [rad] and q' [rad/s]
+// over u in [0, 1], and the hull bounds V >= max |q_j'| [rad/s], A >= max |q_j''| [rad/s^2].
+struct IntervalHull {
+  std::vector<Eigen::VectorXd> position, velocity;
+  Eigen::VectorXd V, A;
+};
+
+std::vector<IntervalHull> interval_hulls(const JointSpline& spline) {
+  const int N = spline.intervals(), n = spline.dof();
+  std::vector<IntervalHull> hull(N);
+  for (int i = 0; i < N; ++i) {
+    IntervalHull& h = hull[i];
+    h.position.resize(n), h.velocity.resize(n), h.V.resize(n), h.A.resize(n);
+    for (int j = 0; j < n; ++j) {
+      h.position[j] = spline.bernstein(j, i, 0).array() + spline.waypoints()(i, j);
+      h.velocity[j] = spline.bernstein(j, i, 1);
+      h.V[j] = h.velocity[j].cwiseAbs().maxCoeff();
+      h.A[j] = spline.bernstein(j, i, 2).cwiseAbs().maxCoeff();
+    }
+  }
+  return hull;
+}
+
+// Bound on the tool's acceleration [m/s^2] over an interval, from its hull bounds and the reach
+// bounds C (reach_bounds): sum_j C_j |q_j''| + sum_jk C_max(j,k) |q_j'| |q_k'|.
+double acceleration_bound(const Eigen::VectorXd& C, const IntervalHull& h) {
+  double accel = 0.0;
+  const Eigen::Index n = h.V.size();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    accel += C[j] * h.A[j];
+    for (Eigen::Index k = 0; k < n; ++k) accel += C[std::max(j, k)] * h.V[j] * h.V[k];
+  }
+  return accel;
+}
+
 }  // namespace
 
 CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spline,
@@ -142,27 +177,19 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
   const std::vector<double> starts = path.segment_starts();
 
   // Per interval: Bernstein coefficients of q and q', and the hull bounds.
-  std::vector<std::vector<Eigen::VectorXd>> position(N), velocity(N);
+  const std::vector<IntervalHull> hull = interval_hulls(spline);
   std::vector<double> speed_bound(N), accel_bound(N), omega_bound(N), spin_bound(N);
   std::vector<std::vector<Candidate>> candidates(N);
   for (int i = 0; i < N; ++i) {
-    Eigen::VectorXd V(n), A(n);
-    position[i].resize(n), velocity[i].resize(n);
-    for (int j = 0; j < n; ++j) {
-      position[i][j] = spline.bernstein(j, i, 0).array() + spline.waypoints()(i, j);
-      velocity[i][j] = spline.bernstein(j, i, 1);
-      V[j] = velocity[i][j].cwiseAbs().maxCoeff();
-      A[j] = spline.bernstein(j, i, 2).cwiseAbs().maxCoeff();
-    }
-    double speed = 0.0, accel = 0.0, omega = 0.0, spin = 0.0;
+    const Eigen::VectorXd &V = hull[i].V, &A = hull[i].A;
+    double speed = 0.0, omega = 0.0, spin = 0.0;
     for (int j = 0; j < n; ++j) {
       speed += C[j] * V[j];
-      accel += C[j] * A[j];
       // |omega'| <= sum |q_j''| + sum_j |q_j'| sum_{k<j} |q_k'| (z_j turns with the joints before)
       if (revolute[j]) spin += A[j] + V[j] * omega, omega += V[j];
-      for (int k = 0; k < n; ++k) accel += C[std::max(j, k)] * V[j] * V[k];
     }
-    speed_bound[i] = speed, accel_bound[i] = accel, omega_bound[i] = omega, spin_bound[i] = spin;
+    speed_bound[i] = speed, accel_bound[i] = acceleration_bound(C, hull[i]);
+    omega_bound[i] = omega, spin_bound[i] = spin;
     // the segments over the arc lengths of this interval widened by one interval each side
     const double lo = s[std::max(i - 1, 0)], hi = s[std::min(i + 2, N)];
     for (std::size_t m = 0; m < segments.size(); ++m) {
@@ -182,8 +209,8 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
   Eigen::VectorXd q(n), qd(n), work;
   auto tool_at = [&](int i, double u) {
     for (int j = 0; j < n; ++j) {
-      q[j] = bezier(position[i][j], u, work);
-      qd[j] = bezier(velocity[i][j], u, work);
+      q[j] = bezier(hull[i].position[j], u, work);
+      qd[j] = bezier(hull[i].velocity[j], u, work);
     }
     const Eigen::Matrix4d pose = robot.fk(q);
     const Eigen::MatrixXd J = robot.jacobian(q);
@@ -321,31 +348,16 @@ ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
   const Eigen::VectorXd C = reach_bounds(robot);
   const Eigen::VectorXd times = spline.times();
   ToolSpeedBound out;
-  std::vector<std::vector<Eigen::VectorXd>> position(N), velocity(N);
+  const std::vector<IntervalHull> hull = interval_hulls(spline);
   std::vector<double> accel_bound(N);
-  for (int i = 0; i < N; ++i) {
-    Eigen::VectorXd V(n), A(n);
-    position[i].resize(n), velocity[i].resize(n);
-    for (int j = 0; j < n; ++j) {
-      position[i][j] = spline.bernstein(j, i, 0).array() + spline.waypoints()(i, j);
-      velocity[i][j] = spline.bernstein(j, i, 1);
-      V[j] = velocity[i][j].cwiseAbs().maxCoeff();
-      A[j] = spline.bernstein(j, i, 2).cwiseAbs().maxCoeff();
-    }
-    double accel = 0.0;
-    for (int j = 0; j < n; ++j) {
-      accel += C[j] * A[j];
-      for (int k = 0; k < n; ++k) accel += C[std::max(j, k)] * V[j] * V[k];
-    }
-    accel_bound[i] = accel;
-  }
+  for (int i = 0; i < N; ++i) accel_bound[i] = acceleration_bound(C, hull[i]);
   Eigen::VectorXd q(n), qd(n), work;
   // the bound on [u0, u1] of interval i (and the attained speed at its centre)
   auto bound = [&](int i, double u0, double u1) {
     const double uc = 0.5 * (u0 + u1), h = spline.dt()[i];
     for (int j = 0; j < n; ++j) {
-      q[j] = bezier(position[i][j], uc, work);
-      qd[j] = bezier(velocity[i][j], uc, work);
+      q[j] = bezier(hull[i].position[j], uc, work);
+      qd[j] = bezier(hull[i].velocity[j], uc, work);
     }
     const double v = (robot.jacobian(q).topRows(3) * qd).norm();
     ++out.evaluations;
