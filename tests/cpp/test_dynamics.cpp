@@ -4,6 +4,8 @@
 #include "timejerk/dynamics/dynamics.hpp"
 #include "timejerk/objective/torque_constraint.hpp"
 
+#include "test_rows_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -139,20 +141,12 @@ TEST(Dynamics, PartialsMatchFiniteDifferences) {
   }
 }
 
-// A smooth joint path of a UR5e, N intervals.
-Eigen::MatrixXd joint_path(int N) {
-  Eigen::MatrixXd W(N + 1, 6);
-  for (int i = 0; i <= N; ++i) {
-    const double s = static_cast<double>(i) / N;
-    for (int k = 0; k < 6; ++k) W(i, k) = 0.8 * std::sin(1.0 + k + 2.5 * s * (1 + 0.3 * k)) - 0.4 * k * s;
-  }
-  return W;
-}
+using testing::smooth_joint_path;
 
 TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
   for (int degree : {5, 7}) {
     const int N = 12;
-    const TimeJerkObjective objective(joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+    const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
                                       Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
                                       degree);
     DynamicsSettings s;
@@ -166,32 +160,14 @@ TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
     LimitConstraints c;
     torque.evaluate(objective, dt, 0.0, c);  // every row with its gradient
     ASSERT_EQ(c.with_gradient, N);
-    int compared = 0;
-    for (int i = 0; i < N; ++i) {
-      const double h = 1e-6 * dt[i];
-      Eigen::VectorXd a = dt, b = dt;
-      a[i] += h;
-      b[i] -= h;
-      LimitConstraints ca, cb;
-      torque.evaluate(objective, a, 0.0, ca);
-      torque.evaluate(objective, b, 0.0, cb);
-      const Eigen::VectorXd fd = (ca.value - cb.value) / (2 * h);
-      for (int j = 0; j < N; ++j) {
-        // A row whose argmax sample (or joint) switches within +-h is not differentiable there.
-        const double one_sided = (ca.value[j] - c.value[j]) / h, other = (c.value[j] - cb.value[j]) / h;
-        if (std::abs(one_sided - other) > 1e-4 * (1.0 + std::abs(fd[j]))) continue;
-        EXPECT_NEAR(c.jacobian(j, i), fd[j], 1e-5 * (1.0 + std::abs(fd[j])))
-            << "degree " << degree << " row " << j << " dt " << i;
-        ++compared;
-      }
-    }
+    const int compared = testing::expect_rows_match_finite_differences(torque, objective, dt, c, 1e-5);
     EXPECT_GT(compared, N * N * 9 / 10);
   }
 }
 
 TEST(TorqueConstraint, PeaksAndRowsAgreeWithDirectSampling) {
   const int N = 8;
-  const TimeJerkObjective objective(joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+  const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
                                     Eigen::VectorXd::Constant(1, 10.0));
   const Dynamics dyn(Robot::ur5e());
   const TorqueConstraint torque(dyn, Robot::ur5e().effort_limits(), 5);

@@ -5,6 +5,8 @@
 #include "timejerk/plan/cartesian_deviation.hpp"
 #include "timejerk/spline/spline.hpp"
 
+#include "test_rows_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -17,20 +19,12 @@
 namespace timejerk {
 namespace {
 
-// A smooth joint path of a UR10, N intervals.
-Eigen::MatrixXd joint_path(int N) {
-  Eigen::MatrixXd W(N + 1, 6);
-  for (int i = 0; i <= N; ++i) {
-    const double s = static_cast<double>(i) / N;
-    for (int k = 0; k < 6; ++k) W(i, k) = 0.8 * std::sin(1.0 + k + 2.5 * s * (1 + 0.3 * k)) - 0.4 * k * s;
-  }
-  return W;
-}
+using testing::smooth_joint_path;
 
 TEST(ToolSpeedConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
   for (int degree : {5, 7}) {
     const int N = 12;
-    const TimeJerkObjective objective(joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+    const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
                                       Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
                                       degree);
     const ToolSpeedConstraint tool(Robot::ur10(), 0.5, 9);
@@ -41,25 +35,8 @@ TEST(ToolSpeedConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) 
     LimitConstraints c;
     tool.evaluate(objective, dt, 0.0, c);  // every row with its gradient
     ASSERT_EQ(c.with_gradient, N);
-    int compared = 0;
-    for (int i = 0; i < N; ++i) {
-      const double h = 1e-6 * dt[i];
-      Eigen::VectorXd a = dt, b = dt;
-      a[i] += h;
-      b[i] -= h;
-      LimitConstraints ca, cb;
-      tool.evaluate(objective, a, 0.0, ca);
-      tool.evaluate(objective, b, 0.0, cb);
-      const Eigen::VectorXd fd = (ca.value - cb.value) / (2 * h);
-      for (int j = 0; j < N; ++j) {
-        const double one_sided = (ca.value[j] - c.value[j]) / h, other = (c.value[j] - cb.value[j]) / h;
-        if (std::abs(one_sided - other) > 1e-4 * (1.0 + std::abs(fd[j]))) continue;
-        // the row's peak is polished to the local maximum: its motion with dt adds nothing
-        EXPECT_NEAR(c.jacobian(j, i), fd[j], 1e-4 * (1.0 + std::abs(fd[j])))
-            << "degree " << degree << " row " << j << " dt " << i;
-        ++compared;
-      }
-    }
+    // (the rows' peaks are polished to their local maxima: their motion with dt adds nothing)
+    const int compared = testing::expect_rows_match_finite_differences(tool, objective, dt, c, 1e-4);
     EXPECT_GT(compared, N * N * 9 / 10);
   }
   EXPECT_THROW(ToolSpeedConstraint(Robot::ur10(), -1.0), std::invalid_argument);
@@ -70,7 +47,7 @@ TEST(ToolSpeedConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) 
 // differences, and their values against dense samples of the speed.
 TEST(ToolSpeedConstraint, ProcessBandRowsMatchFiniteDifferencesAndDenseSamples) {
   const int N = 12;
-  const Eigen::MatrixXd W = joint_path(N);
+  const Eigen::MatrixXd W = smooth_joint_path(N);
   const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
                                     Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1, 7);
   ProcessBand band;
@@ -107,23 +84,8 @@ TEST(ToolSpeedConstraint, ProcessBandRowsMatchFiniteDifferencesAndDenseSamples) 
   }
   for (int j = 0; j < N; ++j)
     if (j < band.first || j > band.last) EXPECT_EQ(c.value[j], -1.0);  // no limit there
-  int compared = 0;
-  for (int i = 0; i < N; ++i) {
-    const double h = 1e-6 * dt[i];
-    Eigen::VectorXd a = dt, b = dt;
-    a[i] += h, b[i] -= h;
-    LimitConstraints ca, cb;
-    tool.evaluate(objective, a, 0.0, ca);
-    tool.evaluate(objective, b, 0.0, cb);
-    for (Eigen::Index r = 0; r < c.value.size(); ++r) {
-      if (c.value[r] == -1.0) continue;
-      const double fd = (ca.value[r] - cb.value[r]) / (2 * h);
-      const double one = (ca.value[r] - c.value[r]) / h, other = (c.value[r] - cb.value[r]) / h;
-      if (std::abs(one - other) > 1e-4 * (1.0 + std::abs(fd))) continue;  // a kink: extreme at an end switches
-      EXPECT_NEAR(c.jacobian(r, i), fd, 1e-4 * (1.0 + std::abs(fd))) << "row " << r << " dt " << i;
-      ++compared;
-    }
-  }
+  // rows at -1 have no limit there
+  const int compared = testing::expect_rows_match_finite_differences(tool, objective, dt, c, 1e-4, -1.0);
   EXPECT_GT(compared, 8 * N * 8 / 10);
   band.first = 10, band.last = 12;  // beyond the objective's intervals
   const ToolSpeedConstraint outside(Robot::ur10(), 1.0, 9, {band});
@@ -138,7 +100,7 @@ TEST(ToolSpeedBound, NeverBelowDenseSamplesAndTight) {
     const int N = 6 + trial;
     Eigen::VectorXd dt(N);
     for (int i = 0; i < N; ++i) dt[i] = u(rng);
-    const JointSpline spline(joint_path(N), dt, trial % 2 ? 7 : 5);
+    const JointSpline spline(smooth_joint_path(N), dt, trial % 2 ? 7 : 5);
     const ToolSpeedBound bound = tool_speed_bound(robot, spline, 1e-3);
     double dense = 0.0;
     const int samples = 20000;
