@@ -59,22 +59,6 @@ def hermite_bernstein(h: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.n
     return data @ hermite_matrix(2 * m + 1).T
 
 
-def derivative(b: np.ndarray, h: np.ndarray) -> np.ndarray:
-    """Bernstein coefficients of d/dt of pieces b (..., d+1) of length h (...,) [s]."""
-    d = b.shape[-1] - 1
-    return d * np.diff(b, axis=-1) / np.asarray(h, dtype=float)[..., None]
-
-
-def elevate(b: np.ndarray, degree: int) -> np.ndarray:
-    """The same polynomials (..., d+1) written with degree >= d Bernstein coefficients."""
-    while b.shape[-1] - 1 < degree:
-        d = b.shape[-1] - 1
-        i = np.arange(1, d + 1) / (d + 1)
-        inner = i * b[..., :-1] + (1 - i) * b[..., 1:]
-        b = np.concatenate([b[..., :1], inner, b[..., -1:]], axis=-1)
-    return b
-
-
 def value(b: np.ndarray, s: np.ndarray) -> np.ndarray:
     """p(s) of pieces b (P, d+1) at s (P,) in [0, 1] (de Casteljau)."""
     work = np.array(b, dtype=float)

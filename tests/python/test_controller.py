@@ -131,7 +131,8 @@ def test_bernstein_pieces_equal_the_controllers_own_formulas(paper, mode):
                                     np.repeat(s, n)).reshape(-1, n) \
             if b.shape[-1] else np.zeros_like(reference)
         assert np.allclose(got, reference, atol=1e-10), (mode, derivative)
-        b = bz.derivative(b, h[i][:, None]) if b.shape[-1] > 1 else b[..., :0]
+        # the product's derivative of the pieces, against the controller's own formulas
+        b = ctl.bernstein_derivative(b, h[i][:, None]) if b.shape[-1] > 1 else b[..., :0]
     # the knots themselves are reproduced (positions always; velocities unless linear)
     p, v, _ = ctl.jtc_sample(knots, knots.t[:-1], mode)
     assert np.allclose(p, knots.q[:-1], atol=1e-13)
