@@ -204,32 +204,41 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
   std::vector<std::array<double, 3>> rows;
   std::vector<std::pair<int, double>> seen;  // (N, ratio)
   std::optional<ProcessSpeedError> refused;  // the last N that could not hold a process speed
-  int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
-  for (int plan = 0; plan < 16; ++plan) {
+  // Plans at n intervals and records it (a plan within the tolerances is the new best); the
+  // ratio of its certified deviation to the tolerances, or nullopt: n cannot hold a process speed.
+  auto plan_at = [&](int n) -> std::optional<double> {
     TaskSettings s = task.settings();
-    s.intervals = N;
+    s.intervals = n;
     std::optional<Result> planned;
     try {
-      planned.emplace(optimize_at(N == task.settings().intervals ? task : task.with_settings(s),
+      planned.emplace(optimize_at(n == task.settings().intervals ? task : task.with_settings(s),
                                   options, callback));
     } catch (const ProcessSpeedError& e) {
-      // too few intervals to hold a process speed: outside, like a deviation above tolerance
       refused.emplace(e);
+      return std::nullopt;
+    }
+    const double ratio = tolerance_ratio(task.settings(), planned->deviation);
+    rows.push_back({static_cast<double>(n), planned->deviation.position,
+                    planned->deviation.orientation});
+    seen.emplace_back(n, ratio);
+    if (ratio <= 1.0) {
+      hi = n;
+      best.emplace(std::move(*planned));
+    }
+    return ratio;
+  };
+  int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
+  for (int plan = 0; plan < 16; ++plan) {
+    const std::optional<double> planned = plan_at(N);
+    if (!planned) {
+      // too few intervals to hold a process speed: outside, like a deviation above tolerance
       lo = std::max(lo, N);
       if (hi <= lo + 1 || lo >= kMaxIntervals) break;
       N = hi <= kMaxIntervals ? (lo + hi) / 2 : std::min(2 * lo, kMaxIntervals);
       continue;
     }
-    Result& r = *planned;
-    const double ratio = tolerance_ratio(task.settings(), r.deviation);
-    rows.push_back({static_cast<double>(N), r.deviation.position, r.deviation.orientation});
-    seen.emplace_back(N, ratio);
-    if (ratio <= 1.0) {
-      hi = N;
-      best.emplace(std::move(r));
-    } else {
-      lo = N;
-    }
+    const double ratio = *planned;
+    if (ratio > 1.0) lo = N;
     if (hi <= lo + 1 || (hi <= kMaxIntervals && hi - lo <= 0.02 * hi)) break;
     if (lo >= kMaxIntervals) break;
     // deviation ~ N^-e: e from the last two plans (2 for a first guess), aim just within
@@ -256,23 +265,8 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
       if (probe < 1 || probe >= hi ||
           std::any_of(seen.begin(), seen.end(), [&](const auto& p) { return p.first == probe; }))
         continue;
-      TaskSettings s = task.settings();
-      s.intervals = probe;
-      std::optional<Result> planned;
-      try {
-        planned.emplace(optimize_at(task.with_settings(s), options, callback));
-      } catch (const ProcessSpeedError&) {
-        continue;  // a probe below the bracket that cannot hold a process speed
-      }
-      Result& r = *planned;
-      const double ratio = tolerance_ratio(task.settings(), r.deviation);
-      rows.push_back({static_cast<double>(probe), r.deviation.position, r.deviation.orientation});
-      seen.emplace_back(probe, ratio);
-      if (ratio <= 1.0) {
-        hi = probe;
-        best.emplace(std::move(r));
-        break;
-      }
+      // (a probe that cannot hold a process speed is passed over)
+      if (const std::optional<double> ratio = plan_at(probe); ratio && *ratio <= 1.0) break;
     }
   if (!best && refused) throw *refused;
   if (!best)
