@@ -320,6 +320,9 @@ MESSAGES = [
     (edit('model = "ur10"', 'model = "ur11"'),
      "robot.model must be one of ur3, ur5, ur10, ur3e, ur5e, ur10e, ur16e (or give `urdf`), "
      "got 'ur11'; did you mean"),
+    (edit('model = "ur10"', "model = [" + ", ".join(["10"] * 1000) + "]"),  # shown, cut short
+     "robot.model must be a non-empty string, got [10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10,"
+     " ...]"),
     (edit('model = "ur10"', 'model = "ur10"\nurdf = "x.urdf"'),
      "[robot] needs either `model` (a built-in arm) or `urdf`, `base` and `tip`, not both"),
     (edit('model = "ur10"', 'urdf = "x.urdf"\nbase = "base_link"'),

@@ -99,7 +99,7 @@ def integer(value: Any, where: str) -> int:
 
 def string(value: Any, where: str) -> str:
     if not isinstance(value, str) or not value:
-        raise ValueError(f"{where} must be a non-empty string, got {value!r}")
+        raise ValueError(f"{where} must be a non-empty string, got {shown(value)}")
     return value
 
 
