@@ -15,15 +15,15 @@ from typing import Any
 
 import numpy as np
 
-from timejerk.errors import UNITS, BoundaryStateError, joint_label
+from timejerk.errors import LIMIT_NAMES, UNITS, BoundaryStateError, joint_label
 
 QUANTITIES = ("velocity", "acceleration", "jerk")
 # The Task settings of the moving ends: (n,) joint values each, None for zero.
 END_STATE_KEYS = tuple(f"{end}_{quantity}" for end in ("start", "end") for quantity in QUANTITIES)
-LIMITS = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax"}
 # A state within this relative excess of its limit counts as on it: a state sampled from a
 # certified trajectory may touch its limit up to the certificate's own rounding.
 ON_LIMIT = 1e-9
+CHECK_RATE = 1000.0  # [Hz] of the check that words a torque excess (its bound is certified)
 
 
 def limits_of(task: Any) -> list[np.ndarray | None]:
@@ -36,7 +36,7 @@ def _error(end: str, joint: int, quantity: str, value: float, limit: float, name
            why: str) -> BoundaryStateError:
     unit = UNITS[quantity]
     message = (f"{end} state: {joint_label(joint, names)} {quantity} {value:.6g} {unit} "
-               f"{why} {LIMITS[quantity]} {limit:.6g} by {abs(value) - limit:.3g} {unit}")
+               f"{why} {LIMIT_NAMES[quantity]} {limit:.6g} by {abs(value) - limit:.3g} {unit}")
     return BoundaryStateError(message, end, joint, quantity, float(value), float(limit))
 
 
@@ -59,8 +59,9 @@ def check_end_states(task: Any) -> None:
 
 def require_within(result: Any) -> Any:
     """result, unless its task has a moving end and the plan is not within the limits: then
-    BoundaryStateError naming the joint and quantity of the largest certified excess (which
-    the moving state forced: the same path at rest can always be slowed down)."""
+    BoundaryStateError naming the joint and quantity (velocity, acceleration, jerk or torque) of
+    the largest certified excess relative to its limit (which the moving state forced: the same
+    path at rest can always be slowed down)."""
     task = result.trajectory.task
     if result.feasible or not task.moving:
         return result
@@ -74,6 +75,12 @@ def require_within(result: Any) -> Any:
         j = int(np.argmax(ratio))
         if worst is None or ratio[j] > worst[0]:
             worst = (ratio[j], j, quantity, peaks[j], limit[j])
+    if task.torque_max is not None:  # the torques' certified bound (the evaluation has none)
+        ratio = np.asarray(result.trajectory.check(CHECK_RATE).torque_bound)
+        j = int(np.argmax(ratio))
+        if ratio[j] > worst[0]:
+            tau_max = np.asarray(task.torque_max)
+            worst = (ratio[j], j, "torque", ratio[j] * tau_max[j], tau_max[j])
     _, j, quantity, value, limit = worst
     end = "start" if np.any(task.start_state) else "end"
     raise _error(end, j, quantity, value, limit, task.joint_names,

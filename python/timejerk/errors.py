@@ -49,8 +49,8 @@ class BoundaryStateError(Error):
         self.value, self.limit, self.excess = value, limit, abs(value) - limit
 
 
-UNITS = {"velocity": "rad/s", "acceleration": "rad/s^2", "jerk": "rad/s^3"}
-LIMIT_NAMES = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax"}
+UNITS = {"velocity": "rad/s", "acceleration": "rad/s^2", "jerk": "rad/s^3", "torque": "N m"}
+LIMIT_NAMES = {"velocity": "vmax", "acceleration": "amax", "jerk": "jmax", "torque": "torque_max"}
 
 
 MAX_SHOWN = 120  # [characters] of one value quoted in a message (a file's value may be huge)

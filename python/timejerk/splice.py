@@ -23,7 +23,7 @@ from timejerk import _core
 from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
 from timejerk.freemotion import FREE_MARGIN, free_layout
 from timejerk.planning import optimize
-from timejerk.retime import check_position_limits, retime
+from timejerk.retime import TORQUE_KEYS, check_position_limits, retime
 
 # [rad] how far a new path's first waypoint may be from the running position and still be
 # taken as that position (it is replaced by it); farther, the running position is prepended.
@@ -133,7 +133,8 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
 
     path: the new joint path (M, n) [rad] from the running position on (its first row is that
     position when within SAME_POSITION, else the position is prepended), planned by
-    timejerk.retime with the running task's limits, weights, degree and robot, one spline
+    timejerk.retime with the running task's limits (its torque limits and dynamics too),
+    weights, degree and robot, one spline
     interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
     the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
     (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...).
@@ -167,7 +168,7 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             q = np.vstack([state[0], q])
         t = old.task
         kwargs = dict(joint_names=list(t.joint_names), vmax=t.vmax, amax=t.amax, jmax=t.jmax,
-                      a=t.a, b=t.b, degree=t.degree)
+                      a=t.a, b=t.b, degree=t.degree, **running_dynamics(t))
         if method is not None:
             kwargs["method"] = method
         kwargs["knots"] = "waypoints"  # the new path is rarely along the running motion
@@ -194,6 +195,16 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
                             [result, new])
 
 
+def running_dynamics(task: Any) -> dict[str, Any]:
+    """The torque limits of the running `task` and the dynamics they were planned with (payload,
+    gravity, friction; retime's keywords, so the samples per interval are retime's default):
+    a splice keeps them, as it keeps v/a/j; {} when the running plan has none."""
+    if task.torque_max is None:
+        return {}
+    settings = {key: getattr(task, key) for key in TORQUE_KEYS if key != "torque_samples"}
+    return {key: value for key, value in settings.items() if value is not None}
+
+
 def usage(evaluation: Any, task: Any) -> float:
     """The largest certified max / limit over the joints and the limited quantities."""
     pairs = [(evaluation.max_velocity, task.vmax), (evaluation.max_acceleration, task.amax)]
@@ -210,7 +221,8 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
     method, sqp = kwargs.pop("method", "sqp"), kwargs.pop("sqp", None)
     kwargs.pop("knots")
     names = kwargs.pop("joint_names")
-    task_args = {k: kwargs.pop(k) for k in ("vmax", "amax", "jmax", "a", "b", "degree")}
+    task_args = {k: kwargs.pop(k) for k in ("vmax", "amax", "jmax", "a", "b", "degree",
+                                            *TORQUE_KEYS) if k in kwargs}
     margin = FREE_MARGIN
     for _ in range(FREE_ATTEMPTS):
         lay = free_layout(state, target, task_args["vmax"], task_args["amax"],
