@@ -193,20 +193,6 @@ double tolerance_ratio(const TaskSettings& s, const CartesianDeviation& d) {
   return ratio;
 }
 
-// Whether the last three plans of a search outside the tolerances grew N by at least 1.5x at
-// each step and the deviation fell by less than 10 % each time: a deviation that does not
-// shrink with N (a discretisation error falls like N^-2 or faster) comes from the boundary
-// states or the path itself, and doubling N up to kMaxIntervals would only take minutes.
-bool stalled(const std::vector<std::pair<int, double>>& seen) {
-  if (seen.size() < 3) return false;
-  for (std::size_t k = seen.size() - 2; k < seen.size(); ++k) {
-    const auto& [n1, r1] = seen[k - 1];
-    const auto& [n2, r2] = seen[k];
-    if (n2 < 1.5 * n1 || r2 < 0.9 * r1) return false;
-  }
-  return true;
-}
-
 // The smallest N within the task's tolerances (see optimize()).
 Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
                              const IterationCallback& callback) {
@@ -262,12 +248,6 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
     }
     const double ratio = *planned;
     if (ratio > 1.0) lo = N;
-    if (!best && stalled(seen))
-      throw Error(concat("the tolerance cannot be met: the certified deviation stays at ",
-                         rows.back()[1], " m, ", rows.back()[2], " rad from ",
-                         seen[seen.size() - 3].first, " to ", N, " intervals (more intervals ",
-                         "do not reduce it: a start or end state moving across the path, or a ",
-                         "path the spline cannot follow)"));
     if (hi <= lo + 1 || (hi <= kMaxIntervals && hi - lo <= 0.02 * hi)) break;
     if (lo >= kMaxIntervals) break;
     // deviation ~ N^-e: e from the last two plans (2 for a first guess), aim just within
