@@ -58,6 +58,9 @@ POLY_LIMITS = dict(vmax=1.5, amax=4.0, jmax=40.0)
 
 
 def polylines():
+    """Rows (path, tolerance, way, T / stop-at-corner optimum, certified deviation, wall [s],
+    CPU [s], feasible, T / retime's T): retime, and Task.from_joint_path(knots="auto") planned
+    by tj.optimize (the same core corner rounds) beside it."""
     rows = []
     for name, W in POLYLINES.items():
         n = W.shape[1]
@@ -65,11 +68,20 @@ def polylines():
         optimum = sum(line_optimum(W[i:i + 2], lim["vmax"], lim["amax"], lim["jmax"])[0]
                       for i in range(len(W) - 1))
         for tol in (0.0, 0.01, 0.05):
-            start = time.perf_counter()
+            wall, cpu = time.perf_counter(), time.process_time()
             r = tj.retime(W, **lim, a=1.0, b=0.0, path_tolerance=tol)
-            wall = time.perf_counter() - start
+            wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
             dev = r.trajectory.check(1000.0).max_joint_deviation
-            rows.append((name, tol, r.total_time / optimum, dev, wall, r.feasible))
+            rows.append((name, tol, "retime", r.total_time / optimum, dev, wall, cpu,
+                         r.feasible, 1.0))
+            wall, cpu = time.perf_counter(), time.process_time()
+            task = tj.Task.from_joint_path(W, knots="auto", path_tolerance=tol, a=1.0, b=0.0,
+                                           **lim)
+            t = tj.optimize(task, "sqp")
+            wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+            dev = t.trajectory.check(1000.0).max_joint_deviation
+            rows.append((name, tol, "Task", t.total_time / optimum, dev, wall, cpu, t.feasible,
+                         t.total_time / r.total_time))
     return rows
 
 
@@ -194,10 +206,11 @@ def main() -> None:
         print(f"      knots='waypoints' on the first {len(old)}: T / optimum median "
               f"{np.median(old):.3f}, max {old.max():.3f}")
     print("2. polylines (v 1.5, a 4, j 40 on every joint), time alone")
-    print(f"   {'path':<32} {'tol':>6} {'T/stop-opt':>10} {'deviation':>10} {'wall':>8}")
-    for name, tol, ratio, dev, wall, ok in polylines():
-        print(f"   {name:<32} {tol:6.3f} {ratio:10.4f} {dev:10.3g} {wall:7.3f}s"
-              + ("" if ok else "  INFEASIBLE"))
+    print(f"   {'path':<32} {'tol':>6} {'way':>6} {'T/stop-opt':>10} {'deviation':>10} "
+          f"{'wall':>8} {'CPU':>8} {'T/retime':>9}")
+    for name, tol, way, ratio, dev, wall, cpu, ok, same in polylines():
+        print(f"   {name:<32} {tol:6.3f} {way:>6} {ratio:10.4f} {dev:10.3g} {wall:7.3f}s "
+              f"{cpu:7.3f}s {same:9.6f}" + ("" if ok else "  INFEASIBLE"))
     print("4. README paths, Panda v/a limits, time alone, beside TOPP-RA (its cubic spline "
           "through the waypoints)")
     for name, knots, tol, T, T_ra, wall, wall_ra, dev, N in readme_paths():

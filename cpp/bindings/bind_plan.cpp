@@ -9,6 +9,7 @@
 #include "timejerk/common/errors.hpp"
 #include "timejerk/plan/cartesian_deviation.hpp"
 #include "timejerk/plan/check.hpp"
+#include "timejerk/plan/corner_rounding.hpp"
 #include "timejerk/plan/path_deviation.hpp"
 #include "timejerk/plan/planner.hpp"
 #include "timejerk/task/task.hpp"
@@ -283,7 +284,14 @@ The engine behind timejerk.optimize: minimise task's time-jerk objective over dt
 [box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
 or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
 GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
+A joint-space task with knots "auto" whose corners are not chosen yet (Task.corner_choice is
+None), planned by an optimising method, gets its corners chosen (optimize_corners): at
+path_tolerance > 0 they are passed without stopping where the certified deviation stays within
+it; the result's task records the choice.
 )doc");
+
+  m.attr("CORNER_ROUNDS") = kCornerRounds;
+  m.attr("SLSQP_MAX_INTERVALS") = kSlsqpMaxIntervals;
 
   py::class_<PathDeviation>(m, "PathDeviation",
                             "What path_deviation found (distances in joint space [rad]).")

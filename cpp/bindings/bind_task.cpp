@@ -218,10 +218,14 @@ waypoint_indices then gives the input waypoints among the knots, and replace() l
 out again for new limits, degree or weights. path_tolerance [rad] (finite, >= 0): the bound on the
 certified distance from the polyline of the waypoints that Trajectory.check reports
 (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
-None (no bound) otherwise. The task's layout rests at every corner, so it holds for any
-tolerance; passing corners without stopping within the tolerance takes planning rounds, which
-timejerk.retime(knots="auto", path_tolerance=...) runs. ValueError for any other knots value
-or a negative or non-finite path_tolerance.
+None (no bound) otherwise. The task's own layout rests at every corner (up to
+REST_LAYOUT_CORNERS corners; above, time alone too gets stretch_layout), so it holds for any
+tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize with an
+optimising method (not "uniform") chooses them in corner rounds, so that at path_tolerance > 0
+corners are passed without stopping, jerk-limited, within the certified tolerance (the result's
+task records flowing_corners and corner_offsets); timejerk.retime(knots="auto") is this task
+and that plan. ValueError for any other knots value or a negative or non-finite
+path_tolerance.
 )doc")
       .def_static("paper", [] { py::gil_scoped_release release; return Task::paper(); },
                   R"doc(
@@ -418,6 +422,55 @@ accel_fraction, jerk_fraction, max_joint_step).
             return t.knots() == KnotPlacement::automatic ? "auto" : "waypoints";
           },
           "How the knots were placed: 'auto' (the task's own layout) or 'waypoints'.")
+      .def_property_readonly(
+          "corners", &Task::corners,
+          "Interior indices of joint_path where the direction changes (corners, reversals).")
+      .def_property_readonly(
+          "joint_path", &Task::joint_path,
+          "(M, n) the merged input waypoints [rad] (with knots 'auto' the user's polyline, else "
+          "waypoints; a Cartesian task: its waypoints).")
+      .def_property_readonly(
+          "flowing_corners",
+          [](const Task& t) -> py::object {
+            if (!t.corner_choice()) return py::none();
+            return py::cast(t.corner_choice()->flowing);
+          },
+          "With knots 'auto': the corners (indices of joint_path) the trajectory passes without "
+          "stopping, as chosen by optimize's corner rounds or with_corners ([]: every corner "
+          "rests); None: not chosen yet.")
+      .def_property_readonly(
+          "corner_offsets",
+          [](const Task& t) -> py::object {
+            if (!t.corner_choice()) return py::none();
+            const auto M = static_cast<Eigen::Index>(t.joint_path().rows());
+            const std::vector<double>& o = t.corner_choice()->offset;
+            Eigen::VectorXd out = Eigen::VectorXd::Zero(M);
+            for (Eigen::Index i = 0; i < M && i < static_cast<Eigen::Index>(o.size()); ++i)
+              out[i] = o[static_cast<std::size_t>(i)];
+            return py::cast(out);
+          },
+          "With chosen corners: (M,) [rad] the distance of the knots that confine each flowing "
+          "corner on its neighbouring segments (0: none); None: not chosen yet.")
+      .def(
+          "with_corners",
+          [](const Task& t, const std::vector<int>& flowing, const py::object& offset) {
+            CornerChoice choice{flowing, {}};
+            if (!offset.is_none()) {
+              const Eigen::VectorXd o = to_vector(offset, "corner_offset");
+              choice.offset.assign(o.data(), o.data() + o.size());
+            }
+            py::gil_scoped_release release;
+            return t.with_corners(std::move(choice));
+          },
+          py::arg("flowing"), py::arg("corner_offset") = py::none(), R"doc(
+A copy of a task with knots "auto" laid out with these corners: flowing (indices of joint_path,
+strictly increasing, each a corner) are passed without stopping on stretch_layout's knots,
+confined by knots at corner_offset[i] [rad] ((M,), 0: none; None: none) from corner i on both
+neighbouring segments; every other corner rests (none flowing: the task's own
+rest-at-every-corner layout). Its corners are then chosen: optimize plans it as it is, without
+corner rounds. ValueError for another task, an index that is no corner, or an offset not
+finite and >= 0.
+)doc")
       .def_property_readonly(
           "path_tolerance",
           [](const Task& t) -> py::object {

@@ -3,6 +3,7 @@
 #include "bind_common.hpp"
 
 #include "timejerk/task/knot_layout.hpp"
+#include "timejerk/task/task.hpp"
 
 #include <optional>
 #include <tuple>
@@ -14,6 +15,7 @@ namespace timejerk::bindings {
 void bind_knot_layout(py::module_& m) {
   m.attr("KNOTS_PER_STRETCH") = kKnotsPerStretch;
   m.attr("DEFAULT_PATH_TOLERANCE") = kDefaultPathTolerance;  // [rad]
+  m.attr("REST_LAYOUT_CORNERS") = kRestLayoutCorners;
   m.def("straight_stretches", &straight_stretches, py::arg("waypoints"), R"doc(
 (first, last) waypoint indices of the maximal straight runs of segments of waypoints (M, n)
 [rad] that keep their direction (a corner or a reversal ends a run; turning below 1e-9 rad).

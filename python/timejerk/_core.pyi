@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CORNER_ROUNDS', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'REST_LAYOUT_CORNERS', 'Result', 'Robot', 'SCurve', 'SLSQP_MAX_INTERVALS', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1597,10 +1597,14 @@ class Task:
         out again for new limits, degree or weights. path_tolerance [rad] (finite, >= 0): the bound on the
         certified distance from the polyline of the waypoints that Trajectory.check reports
         (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
-        None (no bound) otherwise. The task's layout rests at every corner, so it holds for any
-        tolerance; passing corners without stopping within the tolerance takes planning rounds, which
-        timejerk.retime(knots="auto", path_tolerance=...) runs. ValueError for any other knots value
-        or a negative or non-finite path_tolerance.
+        None (no bound) otherwise. The task's own layout rests at every corner (up to
+        REST_LAYOUT_CORNERS corners; above, time alone too gets stretch_layout), so it holds for any
+        tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize with an
+        optimising method (not "uniform") chooses them in corner rounds, so that at path_tolerance > 0
+        corners are passed without stopping, jerk-limited, within the certified tolerance (the result's
+        task records flowing_corners and corner_offsets); timejerk.retime(knots="auto") is this task
+        and that plan. ValueError for any other knots value or a negative or non-finite
+        path_tolerance.
         """
     @staticmethod
     def paper() -> Task:
@@ -1646,6 +1650,16 @@ class Task:
         the geometry or the sampling changed (robot, path, initial_configuration, intervals, duration,
         accel_fraction, jerk_fraction, max_joint_step).
         """
+    def with_corners(self, flowing: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], corner_offset: typing.Any = None) -> Task:
+        """
+        A copy of a task with knots "auto" laid out with these corners: flowing (indices of joint_path,
+        strictly increasing, each a corner) are passed without stopping on stretch_layout's knots,
+        confined by knots at corner_offset[i] [rad] ((M,), 0: none; None: none) from corner i on both
+        neighbouring segments; every other corner rests (none flowing: the task's own
+        rest-at-every-corner layout). Its corners are then chosen: optimize plans it as it is, without
+        corner rounds. ValueError for another task, an index that is no corner, or an offset not
+        finite and >= 0.
+        """
     @property
     def a(self) -> float:
         """
@@ -1672,6 +1686,16 @@ class Task:
         Weight of the jerk measure J in the fitness.
         """
     @property
+    def corner_offsets(self) -> typing.Any:
+        """
+        With chosen corners: (M,) [rad] the distance of the knots that confine each flowing corner on its neighbouring segments (0: none); None: not chosen yet.
+        """
+    @property
+    def corners(self) -> list[int]:
+        """
+        Interior indices of joint_path where the direction changes (corners, reversals).
+        """
+    @property
     def coulomb(self) -> typing.Any:
         """
         (n,) Coulomb friction [N m] of the torque limits (empty: none), or None.
@@ -1695,6 +1719,11 @@ class Task:
     def end_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (3, n) the joint state at the end, rows as start_state (the end_velocity, end_acceleration and end_jerk settings).
+        """
+    @property
+    def flowing_corners(self) -> typing.Any:
+        """
+        With knots 'auto': the corners (indices of joint_path) the trajectory passes without stopping, as chosen by optimize's corner rounds or with_corners ([]: every corner rests); None: not chosen yet.
         """
     @property
     def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -1730,6 +1759,11 @@ class Task:
     def joint_names(self) -> list[str]:
         """
         (n,) joint names (the robot's, or given to from_joint_path).
+        """
+    @property
+    def joint_path(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (M, n) the merged input waypoints [rad] (with knots 'auto' the user's polyline, else waypoints; a Cartesian task: its waypoints).
         """
     @property
     def knots(self) -> str:
@@ -2370,6 +2404,10 @@ def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> R
     [box_lo, box_hi] x the uniform interval with options.swarm (its method set from options.method),
     or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
     GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
+    A joint-space task with knots "auto" whose corners are not chosen yet (Task.corner_choice is
+    None), planned by an optimising method, gets its corners chosen (optimize_corners): at
+    path_tolerance > 0 they are passed without stopping where the certified deviation stays within
+    it; the result's task records the choice.
     """
 def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-06, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> PathDeviation:
     """
@@ -2423,6 +2461,7 @@ def tool_speed_bound(robot: Robot, spline: JointSpline, relative_tolerance: typi
     q', q'' and reach_bounds), halved until within relative_tolerance of the largest speed found.
     """
 CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
+CORNER_ROUNDS: int = 6
 DEFAULT_PATH_TOLERANCE: float = 0.01
 DUPLICATE_TOLERANCE: float = 1e-12
 END_STEP_TOLERANCE: float = 1e-09
@@ -2430,4 +2469,6 @@ JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
 KNOTS_PER_STRETCH: int = 24
 PATH_TOLERANCE_ROUNDING: float = 1e-09
 PROCESS_RIPPLE: float = 0.01
+REST_LAYOUT_CORNERS: int = 20
+SLSQP_MAX_INTERVALS: int = 300
 __version__: str

@@ -19,7 +19,8 @@ trajectory passes through every waypoint, in order; the planner chooses the spli
 
 ``layout`` returns the KnotLayout: knots (K+1, n) [rad], the knots' baseline times (K+1,) [s],
 the rest flags (K+1,) and the indices of the waypoints among the knots (the layout the optimiser
-times, with flowing corners: timejerk.retime's corner rounding). ``rest_layout`` is the layout
+times, with flowing corners: the core's corner rounds, which timejerk.optimize runs on a
+``Task.from_joint_path(knots="auto")`` task and timejerk.retime with it). ``rest_layout`` is the layout
 with a rest at every corner whose times are already near each stretch's time optimum (time
 alone): the rest knots make the stretches independent 1-DoF moves, each timed alone. It is the
 core's (cpp/include/timejerk/task/knot_layout.hpp), as are the stretches, the line limits and
@@ -39,11 +40,13 @@ from timejerk import _core
 #: time optimum (benchmarks/bench_knots.py); time alone at rest corners uses rest_layout. The
 #: core's.
 KNOTS_PER_STRETCH = _core.KNOTS_PER_STRETCH
-#: Rounds of corner choice at path tolerance > 0 (each plans once).
-CORNER_ROUNDS = 6
-#: Up to this many corners, a path tolerance > 0 also plans the stop-at-every-corner layout
-#: and keeps it if it is better (a dense path's corners at every waypoint would make it slow).
-COMPARE_CORNERS = 20
+#: Rounds of corner choice at path tolerance > 0 (the core's corner rounds, which
+#: timejerk.optimize runs on a Task.from_joint_path(knots="auto") task; each plans once).
+CORNER_ROUNDS = _core.CORNER_ROUNDS
+#: Up to this many corners, time alone at rest corners is laid out by rest_layout, and a path
+#: tolerance > 0 also plans the stop-at-every-corner layout and keeps it if it is better (a
+#: dense path's corners at every waypoint would make it slow; the core's).
+COMPARE_CORNERS = _core.REST_LAYOUT_CORNERS
 #: The default path tolerance of a joint path [rad] (the core's, 0.01 rad: about 1 cm at 1 m
 #: from the axis): corners are passed without stopping where the certified deviation stays
 #: within it. 0 stops at every corner (the only way a smooth motion turns a corner exactly),

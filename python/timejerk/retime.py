@@ -116,18 +116,15 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                reduce_tolerance: float | None = None, duration: float | None = None,
                use_times: bool = True, topic: str | None = None,
                max_waypoints: int = MAX_WAYPOINTS, knots: str = "waypoints",
-               flowing: frozenset[int] = frozenset(),
-               corner_offset: dict[int, float] | None = None, timed_stretches: bool = False,
                path_tolerance: float | None = None, **torque: Any) -> JointTask:
     """The joint-space Task of q (see retime), the joint_limits.yaml it read (or None) and
     whether the path's own times shaped its baseline. max_waypoints: the most waypoints (after
     reduce_tolerance) the task may have, else a ValueError before any work on them. knots
-    "waypoints": one spline interval per waypoint pair; "auto": the planner's knots
-    (timejerk.knots.layout; `flowing` and `corner_offset` there); with timed_stretches a rest
-    knot at every corner and each straight stretch's knots and times near its own time optimum
-    (Task.from_joint_path(knots="auto"), the core's rest_layout: the baseline is then the
-    time-alone plan). path_tolerance [rad]: recorded on the task (Task.path_tolerance), None
-    for its default (knots "auto": DEFAULT_PATH_TOLERANCE; "waypoints": no bound)."""
+    "waypoints": one spline interval per waypoint pair; "auto": the task of
+    Task.from_joint_path(knots="auto"), whose knots the core lays out (a rest at every corner
+    until timejerk.optimize chooses the corners). path_tolerance [rad]: recorded on the task
+    (Task.path_tolerance), None for its default (knots "auto": DEFAULT_PATH_TOLERANCE;
+    "waypoints": no bound)."""
 
     a, b = check_weights(a, b)
     if isinstance(max_joint_step, float) and max_joint_step == math.inf:
@@ -168,15 +165,8 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
                     **torque_settings(**torque))
     if path_tolerance is not None:
         settings["path_tolerance"] = path_tolerance
-    if knots == "auto" and timed_stretches:
-        task = _core.Task.from_joint_path(positions, robot, names, duration, knots="auto",
-                                          **settings)
-        return JointTask(task, resolved.file, False)
     if knots == "auto":
-        lay = kn.layout(positions, resolved.vmax, resolved.amax, resolved.jmax,
-                        flowing=set(flowing), corner_offset=corner_offset)
-        task = _core.Task.from_joint_path(lay.knots, robot, names, duration, lay.times,
-                                          rest=lay.rest, waypoint_indices=lay.waypoint_indices,
+        task = _core.Task.from_joint_path(positions, robot, names, duration, knots="auto",
                                           **settings)
         check_end_states(task)
         return JointTask(task, resolved.file, False)
@@ -303,11 +293,12 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     and stays on the polyline (up to 1e-9 rad of rounding). The path's own times are not used.
     Time alone (b = 0) with method "sqp" and no torque limits: a plan that rests at every corner
     (path_tolerance 0, a straight path, or the stop-at-every-corner candidate) is timed by its
-    knots alone, each straight stretch on its own near its time optimum (the task of
-    Task.from_joint_path(knots="auto"); the Result's method is then "uniform": no optimiser
-    runs). Corner rounding at path_tolerance > 0 plans several rounds (each certifies the
-    deviation), so it is retime's, not Task.from_joint_path's: that task rests at every corner.
-    The result's task records path_tolerance (Task.path_tolerance).
+    knots alone, each straight stretch on its own near its time optimum (the Result's method
+    is then "uniform": no optimiser runs). Corner rounding at path_tolerance > 0 plans in rounds
+    in the core, each certifying the deviation (timejerk.optimize on the task of
+    Task.from_joint_path(knots="auto", path_tolerance=...): retime is that task and that plan).
+    The result's task records path_tolerance (Task.path_tolerance) and the corners passed
+    without stopping (Task.flowing_corners, Task.corner_offsets).
     "waypoints": one spline interval per waypoint pair (the behaviour before the planner chose
     knots; path_tolerance is not used), for reproducing.
 
@@ -347,84 +338,17 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     return result
 
 
-def timed_alone(method: Any, optimizer: dict[str, Any], task_args: dict[str, Any]) -> bool:
-    """Whether a rest-at-every-corner plan is timed by its knots alone (timejerk.knots
-    .rest_layout): time alone (b = 0) by the default "sqp" method without SqpOptions, and no
-    torque limits (the torques couple the joints, so a stretch is no 1-DoF move)."""
-    return (_is_sqp(method) and task_args.get("b") == 0 and "sqp" not in optimizer
-            and "start" not in optimizer and task_args.get("torque_max") is None)
-
-
 def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_args):
-    """retime with knots="auto" (see there). At path tolerance 0 every corner is a rest knot. At
-    path_tolerance > 0 corners are passed without stopping: each round plans with the candidate
-    corners flowing, certifies the deviation per segment, and gives a corner next to a segment
-    beyond the tolerance knots at path_tolerance from it, then at a quarter of that, then a
-    stop. The result is the best feasible plan whose certified deviation is within the
-    tolerance; with few corners the stop-at-every-corner plan competes."""
-
-    path = joint_task(q, robot, knots="waypoints", use_times=False, **task_args).task.waypoints
-    # (a stretch timed alone has ~190 knots: not for a dense path's corner at every waypoint)
-    few_corners = len(kn.corners(path)) <= kn.COMPARE_CORNERS
-
-    def plan(flowing=frozenset(), offset=None):
-        if not flowing and timed_alone(method, optimizer, task_args) and few_corners:
-            # every corner rests: each straight stretch is its own 1-DoF rest-to-rest move,
-            # timed near its optimum by its knots alone (no optimiser run)
-            jt = joint_task(q, robot, knots="auto", use_times=False, timed_stretches=True,
-                            path_tolerance=path_tolerance, **task_args)
-            result = optimize(jt.task, "uniform")
-            if result.feasible:  # (certified by the task's scale; else the optimiser's plan)
-                return jt, result
-        jt = joint_task(q, robot, knots="auto", use_times=False, flowing=flowing,
-                        corner_offset=offset, path_tolerance=path_tolerance, **task_args)
-        return jt, plan_task(jt.task, method, optimizer)
-
-    def within(jt, result):
-        deviation = _core.path_deviation(result.trajectory.spline, jt.task.waypoint_indices)
-        return deviation.per_segment <= max(path_tolerance, kn.ON_POLYLINE)
-
-    found = []
-    if path_tolerance > 0:
-        flowing = set(kn.corners(path))
-        offset: dict[int, float] = {}
-        for _ in range(kn.CORNER_ROUNDS if flowing else 0):
-            jt, result = plan(frozenset(flowing), dict(offset))
-            ok = within(jt, result)
-            if result.feasible and ok.all():
-                found.append((jt, result))
-                break
-            # a corner next to a segment beyond the tolerance: knots near it, then nearer,
-            # then a stop
-            for i in {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
-                                                                np.flatnonzero(~ok)}:
-                if i not in flowing:
-                    continue
-                if i not in offset:
-                    offset[i] = path_tolerance
-                elif offset[i] > path_tolerance / 3:
-                    offset[i] *= 0.25
-                else:
-                    flowing.discard(i)
-            if not flowing:
-                break
-        else:
-            if flowing:  # the corners still failing stop; the others keep flowing
-                jt, result = plan(frozenset(flowing), dict(offset))
-                ok = within(jt, result)
-                bad = {int(b) for b in np.flatnonzero(~ok)} | {int(b) + 1 for b in
-                                                              np.flatnonzero(~ok)}
-                jt, result = plan(frozenset(flowing - bad), dict(offset))
-                if result.feasible and within(jt, result).all():
-                    found.append((jt, result))
-        if not found or len(kn.corners(path)) <= kn.COMPARE_CORNERS:
-            found.append(plan())
-    else:
-        found.append(plan())
-    jt, best = min(found, key=lambda f: (not f[1].feasible, f[1].fitness))
-    require_within(best)
+    """retime with knots="auto" (see there): the task of Task.from_joint_path(knots="auto",
+    path_tolerance=...) planned by timejerk.optimize, whose core chooses the corners (rounds at
+    path_tolerance > 0, each certifying the deviation: cpp/include/timejerk/plan/
+    corner_rounding.hpp)."""
+    jt = joint_task(q, robot, knots="auto", use_times=False, path_tolerance=path_tolerance,
+                    **task_args)
+    best = require_within(optimize(jt.task, method, **optimizer))
     if jt.task.moving:  # a moving end may leave the polyline where rest could not
-        deviation = _core.path_deviation(best.trajectory.spline, jt.task.waypoint_indices)
+        deviation = _core.path_deviation(best.trajectory.spline,
+                                         best.trajectory.task.waypoint_indices)
         require_on_path(best, float(deviation.max_deviation), max(path_tolerance,
                                                                    kn.ON_POLYLINE))
     check_position_limits(best)

@@ -1,7 +1,9 @@
 #include "timejerk/plan/planner.hpp"
 
+#include "plan/optimize_at.hpp"
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
+#include "timejerk/plan/corner_rounding.hpp"
 
 #include <algorithm>
 #include <array>
@@ -116,8 +118,10 @@ void require_processes(const Task& task, const TimeJerkObjective& objective,
       b.segment, path.segment_starts()[static_cast<std::size_t>(b.segment)], -1);
 }
 
-Result optimize_at(const Task& task, const PlanOptions& options,
-                   const IterationCallback& callback) {
+}  // namespace
+
+Result detail::optimize_at(const Task& task, const PlanOptions& options,
+                           const IterationCallback& callback) {
   const auto start = std::chrono::steady_clock::now();
   const TimeJerkObjective objective = task.objective();
   const Eigen::VectorXd uniform = task.uniform_dt();
@@ -184,6 +188,10 @@ Result optimize_at(const Task& task, const PlanOptions& options,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
+
+namespace {
+
+using detail::optimize_at;
 
 // The certified deviation of `result` in tolerances (> 1: outside them).
 double tolerance_ratio(const TaskSettings& s, const CartesianDeviation& d) {
@@ -287,6 +295,8 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
   const TaskSettings& s = task.settings();
   if (task.has_path() && (s.tolerance || s.orientation_tolerance) && !s.intervals_fixed)
     return optimize_to_tolerance(task, options, callback);
+  if (chooses_corners(task, options)) return optimize_corners(task, options, callback);
+  if (plans_layout(task, options)) return plan_layout(task, options, callback);
   return optimize_at(task, options, callback);
 }
 

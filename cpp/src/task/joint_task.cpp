@@ -102,13 +102,19 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
 }
 
 void Task::lay_out_knots() {
-  // time alone: each stretch timed alone by its knots; else (the jerk term, or torque or tool
-  // speed limits, which couple the joints) the layout the optimiser times (the time-alone
-  // layout's ~190 knots per stretch, some 1e-5 of its duration apart, leave the jerk term's
-  // optimum far from its start)
-  KnotLayout lay = settings_.b == 0.0 && !torque_ && !tool_speed_
-                       ? rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree)
-                       : stretch_layout(user_waypoints_, vmax_, amax_, jmax_);
+  // time alone at rest corners (up to kRestLayoutCorners of them): each stretch timed alone by
+  // its knots; else (flowing corners, the jerk term, or torque or tool speed limits, which
+  // couple the joints) the layout the optimiser times (the time-alone layout's ~190 knots per
+  // stretch, some 1e-5 of its duration apart, leave the jerk term's optimum far from its start)
+  static const CornerChoice none;
+  const CornerChoice& choice = corner_choice_ ? *corner_choice_ : none;
+  const bool time_alone = settings_.b == 0.0 && !torque_ && !tool_speed_;
+  KnotLayout lay =
+      time_alone && choice.flowing.empty() &&
+              static_cast<int>(corners().size()) <= kRestLayoutCorners
+          ? rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree)
+          : stretch_layout(user_waypoints_, vmax_, amax_, jmax_, kKnotsPerStretch,
+                           choice.flowing, choice.offset);
   if (lay.knots.rows() - 1 > kMaxIntervals)
     argument_error("waypoints", "", "need ", lay.knots.rows(), " knots with knots 'auto', more "
                    "than the ", kMaxIntervals + 1, " a task takes (", user_waypoints_.rows(),
@@ -119,6 +125,46 @@ void Task::lay_out_knots() {
   waypoint_indices_ = std::move(lay.waypoint_indices);
   settings_.intervals = static_cast<int>(waypoints_.rows()) - 1;
   arc_lengths_ = Eigen::VectorXd::Zero(waypoints_.rows());
+}
+
+std::vector<int> Task::corners() const {
+  std::vector<int> out;
+  if (path_) return out;
+  const std::vector<std::pair<int, int>> runs = straight_stretches(joint_path());
+  for (std::size_t k = 1; k < runs.size(); ++k) out.push_back(runs[k].first);
+  return out;
+}
+
+Task Task::with_corners(CornerChoice choice) const {
+  if (path_ || knots_ != KnotPlacement::automatic)
+    argument_error("corners", "", "can only be chosen on a joint-space task with knots 'auto'");
+  const std::vector<int> all = corners();
+  for (std::size_t k = 0; k < choice.flowing.size(); ++k) {
+    const int i = choice.flowing[k];
+    if (!std::binary_search(all.begin(), all.end(), i))
+      argument_error("flowing", concat("[", k, "]"), "must be a corner of the path (a waypoint "
+                     "index where the direction changes), got ", i);
+    if (k > 0 && !(i > choice.flowing[k - 1]))
+      argument_error("flowing", concat("[", k, "]"), "must be greater than flowing[", k - 1,
+                     "] = ", choice.flowing[k - 1], ", got ", i);
+  }
+  const auto M = static_cast<std::size_t>(user_waypoints_.rows());
+  if (!choice.offset.empty() && choice.offset.size() != M)
+    argument_error("corner_offset", "", "must have one entry per waypoint (", M, "), got ",
+                   choice.offset.size());
+  for (std::size_t i = 0; i < choice.offset.size(); ++i)
+    if (!(std::isfinite(choice.offset[i]) && choice.offset[i] >= 0.0))
+      argument_error("corner_offset", concat("[", i, "]"), "must be finite and >= 0 [rad], got ",
+                     choice.offset[i]);
+  Task copy = *this;
+  const bool same = choice.flowing.empty() && (!corner_choice_ || corner_choice_->flowing.empty());
+  copy.corner_choice_ = std::move(choice);
+  if (same) return copy;  // every corner rests either way: the same layout
+  copy.waypoints_ = user_waypoints_;
+  copy.lay_out_knots();
+  copy.baseline_shape();
+  if (copy.auto_duration_) copy.shortest_uniform_duration();
+  return copy;
 }
 
 std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,

@@ -17,7 +17,8 @@
 // 1.0062x; without jmax 1.0068x, at most 1.0116x (benchmarks/bench_knots.py).
 //
 // Corner rounding (passing a corner without stopping, within a path tolerance) needs planning
-// rounds and the certified deviation: it is timejerk.retime's (Python), not this layout's.
+// rounds and the certified deviation: it is the planner's (plan/corner_rounding.hpp), which
+// lays the flowing corners out by stretch_layout.
 #pragma once
 
 #include <Eigen/Core>

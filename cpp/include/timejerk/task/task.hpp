@@ -32,6 +32,24 @@ inline constexpr int kMaxIntervals = 100000;
 inline constexpr double kJointPathMaxJointStep = 1.5707963267948966;  // pi / 2
 /// Consecutive joint-space waypoints within this of each other (every joint) are one [rad].
 inline constexpr double kDuplicateTolerance = 1e-12;
+/// Up to this many corners, time alone at rest corners lays the knots out by rest_layout (each
+/// stretch timed alone, ~190 knots per stretch); above, by stretch_layout (a dense path's corner
+/// at every waypoint would need ~190 knots per waypoint), and the corner rounds at path
+/// tolerance > 0 (plan/corner_rounding.hpp) plan the stop-at-every-corner layout only when
+/// nothing flowing holds the tolerance.
+inline constexpr int kRestLayoutCorners = 20;
+
+/// The corners of a joint path with automatic knots that the trajectory passes without
+/// stopping, plain data (optimize()'s corner rounds choose them; Task::with_corners takes them).
+struct CornerChoice {
+  /// Waypoint indices (into the merged input waypoints, strictly increasing) of the corners
+  /// passed without stopping; every other corner rests.
+  std::vector<int> flowing;
+  /// (M,) [rad], or empty: knots at offset[i] (> 0) from flowing corner i on both neighbouring
+  /// segments confine the curve near it (where less than a third of the gap to the next knot);
+  /// 0: none.
+  std::vector<double> offset;
+};
 
 /// The rows of `waypoints` (M, n) [rad] that remain when consecutive duplicates are merged: row
 /// 0, then every row with some joint more than `tolerance` [rad] (>= 0) from the last row kept
@@ -133,8 +151,11 @@ class Task {
   /// the limits, a rest at every corner: for time alone (b = 0, no torque or tool-speed
   /// limits) rest_layout, each straight stretch timed alone near its time optimum, else
   /// stretch_layout, the knots the optimiser times (times, rest and waypoint_indices must then
-  /// be empty); it sets settings.path_tolerance to kDefaultPathTolerance when unset;
-  /// with_settings lays the knots out again for new limits, degree or weights.
+  /// be empty; above kRestLayoutCorners corners stretch_layout for time alone too); it sets
+  /// settings.path_tolerance to kDefaultPathTolerance when unset; with_settings lays the knots
+  /// out again for new limits, degree or weights (keeping the corner choice). Its corners are
+  /// not chosen yet: optimize() chooses them (plan/corner_rounding.hpp; at path tolerance > 0
+  /// corners are passed without stopping within it), or with_corners.
   static Task from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot,
                               TaskSettings settings, std::vector<std::string> joint_names = {},
                               std::optional<double> duration = std::nullopt,
@@ -189,6 +210,23 @@ class Task {
   const SplineBoundary& boundary() const { return boundary_; }
   /// How the knots were placed (joint-space; waypoints for a Cartesian task).
   KnotPlacement knots() const { return knots_; }
+  /// The merged input waypoints (M, n) [rad] of a joint-space task: with automatic knots the
+  /// user's polyline, else waypoints().
+  const Eigen::MatrixXd& joint_path() const {
+    return knots_ == KnotPlacement::automatic ? user_waypoints_ : waypoints_;
+  }
+  /// The interior indices of joint_path() where the direction changes (the corners and
+  /// reversals; a collinear waypoint is none), increasing.
+  std::vector<int> corners() const;
+  /// With automatic knots: the corner choice of the layout (with_corners, or optimize()'s
+  /// corner rounds), or nullopt: not chosen yet (every corner rests; optimize() with an
+  /// optimising method then chooses, see plan/corner_rounding.hpp).
+  const std::optional<CornerChoice>& corner_choice() const { return corner_choice_; }
+  /// A copy of a task with automatic knots laid out with `choice` (see CornerChoice): the
+  /// flowing corners on stretch_layout's knots, or, with none flowing, the rest-at-every-corner
+  /// layout of from_joint_path. ArgumentError for another task, an index that is no corner or
+  /// an offset that is not finite and >= 0 (or not M entries).
+  Task with_corners(CornerChoice choice) const;
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
@@ -234,6 +272,7 @@ class Task {
   std::vector<int> waypoint_indices_;  // the user's waypoints among the knots, or empty: all
   KnotPlacement knots_ = KnotPlacement::waypoints;
   Eigen::MatrixXd user_waypoints_;  // joint-space, automatic: the merged input waypoints
+  std::optional<CornerChoice> corner_choice_;  // joint-space, automatic: see corner_choice()
 };
 
 }  // namespace timejerk
