@@ -285,9 +285,10 @@ The engine behind timejerk.optimize: minimise task's time-jerk objective over dt
 or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
 GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
 A joint-space task with knots "auto" whose corners are not chosen yet (Task.corner_choice is
-None), planned by an optimising method, gets its corners chosen (optimize_corners): at
-path_tolerance > 0 they are passed without stopping where the certified deviation stays within
-it; the result's task records the choice.
+None) gets its corners chosen, whatever the method (corner rounds: at path_tolerance > 0
+corners are passed without stopping where the certified deviation stays within it; "uniform"
+times each round's layout by its baseline); the result's task records the choice
+(Task.flowing_corners), and a task whose corners are chosen is planned as it is.
 )doc");
 
   m.attr("CORNER_ROUNDS") = kCornerRounds;

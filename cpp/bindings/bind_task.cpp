@@ -220,8 +220,8 @@ certified distance from the polyline of the waypoints that Trajectory.check repo
 (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
 None (no bound) otherwise. The task's own layout rests at every corner (up to
 REST_LAYOUT_CORNERS corners; above, time alone too gets stretch_layout), so it holds for any
-tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize with an
-optimising method (not "uniform") chooses them in corner rounds, so that at path_tolerance > 0
+tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize (any
+method) chooses them in corner rounds, so that at path_tolerance > 0
 corners are passed without stopping, jerk-limited, within the certified tolerance (the result's
 task records flowing_corners and corner_offsets); timejerk.retime(knots="auto") is this task
 and that plan. ValueError for any other knots value or a negative or non-finite

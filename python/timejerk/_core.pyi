@@ -1599,8 +1599,8 @@ class Task:
         (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
         None (no bound) otherwise. The task's own layout rests at every corner (up to
         REST_LAYOUT_CORNERS corners; above, time alone too gets stretch_layout), so it holds for any
-        tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize with an
-        optimising method (not "uniform") chooses them in corner rounds, so that at path_tolerance > 0
+        tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize (any
+        method) chooses them in corner rounds, so that at path_tolerance > 0
         corners are passed without stopping, jerk-limited, within the certified tolerance (the result's
         task records flowing_corners and corner_offsets); timejerk.retime(knots="auto") is this task
         and that plan. ValueError for any other knots value or a negative or non-finite
@@ -2405,9 +2405,10 @@ def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> R
     or return the uniform baseline. callback(iteration, best, mean) runs once per iteration with the
     GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteration.
     A joint-space task with knots "auto" whose corners are not chosen yet (Task.corner_choice is
-    None), planned by an optimising method, gets its corners chosen (optimize_corners): at
-    path_tolerance > 0 they are passed without stopping where the certified deviation stays within
-    it; the result's task records the choice.
+    None) gets its corners chosen, whatever the method (corner rounds: at path_tolerance > 0
+    corners are passed without stopping where the certified deviation stays within it; "uniform"
+    times each round's layout by its baseline); the result's task records the choice
+    (Task.flowing_corners), and a task whose corners are chosen is planned as it is.
     """
 def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-06, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> PathDeviation:
     """

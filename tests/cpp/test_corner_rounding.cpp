@@ -46,7 +46,7 @@ TEST(CornerRounding, PassesCornersWithinTheCertifiedTolerance) {
     const Task task = corner_task(tolerance);
     EXPECT_EQ(task.corners(), (std::vector<int>{2, 3, 4, 5}));
     EXPECT_FALSE(task.corner_choice());
-    EXPECT_TRUE(chooses_corners(task, PlanOptions{}));
+    EXPECT_TRUE(chooses_corners(task));
     const Result r = optimize(task);
     ASSERT_TRUE(r.evaluation.feasible);
     const Task& chosen = r.trajectory.task();
@@ -72,12 +72,7 @@ TEST(CornerRounding, PassesCornersWithinTheCertifiedTolerance) {
   }
 }
 
-TEST(CornerRounding, UniformAndToleranceZeroRestAtEveryCorner) {
-  const Task task = corner_task(0.01);
-  PlanOptions uniform;
-  uniform.method = Method::uniform;
-  EXPECT_FALSE(chooses_corners(task, uniform));
-  EXPECT_FALSE(optimize(task, uniform).trajectory.task().corner_choice());
+TEST(CornerRounding, ToleranceZeroRestsAtEveryCorner) {
   const Result stop = optimize(corner_task(0.0, 0.1));  // with the jerk term: the optimiser
   ASSERT_TRUE(stop.evaluation.feasible);
   EXPECT_LE(path_deviation(stop.trajectory.spline(), stop.trajectory.task().waypoint_indices())

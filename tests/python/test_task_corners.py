@@ -95,16 +95,19 @@ def test_the_corner_rounds_are_deterministic_and_replayable():
     assert np.array_equal(tj.optimize(chosen, "sqp").dt, first.dt)
 
 
-def test_uniform_and_tolerance_zero_keep_every_corner_at_rest():
+def test_tolerance_zero_rests_at_every_corner_and_uniform_rounds_too():
     task, _ = plan(0.01)
-    baseline = tj.optimize(task, "uniform")  # the task's own baseline: no rounds
-    assert baseline.trajectory.task.flowing_corners is None
-    assert baseline.trajectory.check(1000.0).max_joint_deviation <= kn.ON_POLYLINE
     _, stop = plan(0.0)
     assert stop.trajectory.check(1000.0).max_joint_deviation <= kn.ON_POLYLINE
     rest = np.asarray(stop.trajectory.task.rest)
     idx = np.asarray(stop.trajectory.task.waypoint_indices)
     assert rest[idx[task.corners]].all()
+    # "uniform" chooses the corners too (each round's layout at its baseline), as retime's
+    baseline = tj.optimize(task, "uniform")
+    assert baseline.trajectory.task.flowing_corners is not None
+    assert baseline.trajectory.check(1000.0).max_joint_deviation <= 0.01
+    theirs = tj.retime(W, method="uniform", a=1.0, b=0.0, path_tolerance=0.01, **LIMITS)
+    assert np.array_equal(theirs.dt, baseline.dt)
 
 
 @pytest.mark.parametrize("flowing, offset, match", [

@@ -16,9 +16,8 @@ namespace timejerk {
 
 using detail::optimize_at;
 
-bool chooses_corners(const Task& task, const PlanOptions& options) {
-  return !task.has_path() && task.knots() == KnotPlacement::automatic && !task.corner_choice() &&
-         options.method != Method::uniform;
+bool chooses_corners(const Task& task) {
+  return !task.has_path() && task.knots() == KnotPlacement::automatic && !task.corner_choice();
 }
 
 namespace {
@@ -78,9 +77,8 @@ Result plan_time_alone(const Task& task, const PlanOptions& options,
   return better(second, first, total_time) ? std::move(second) : std::move(first);
 }
 
-bool plans_layout(const Task& task, const PlanOptions& options) {
-  return !task.has_path() && task.knots() == KnotPlacement::automatic &&
-         options.method != Method::uniform;
+bool plans_layout(const Task& task) {
+  return !task.has_path() && task.knots() == KnotPlacement::automatic;
 }
 
 Result plan_layout(const Task& task, const PlanOptions& options,

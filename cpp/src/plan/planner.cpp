@@ -295,8 +295,8 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
   const TaskSettings& s = task.settings();
   if (task.has_path() && (s.tolerance || s.orientation_tolerance) && !s.intervals_fixed)
     return optimize_to_tolerance(task, options, callback);
-  if (chooses_corners(task, options)) return optimize_corners(task, options, callback);
-  if (plans_layout(task, options)) return plan_layout(task, options, callback);
+  if (chooses_corners(task)) return optimize_corners(task, options, callback);
+  if (plans_layout(task)) return plan_layout(task, options, callback);
   return optimize_at(task, options, callback);
 }
 

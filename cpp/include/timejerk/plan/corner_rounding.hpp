@@ -25,10 +25,11 @@ inline constexpr int kCornerRounds = 6;
 /// and SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999).
 inline constexpr int kSlsqpMaxIntervals = 300;
 
-/// Whether optimize() chooses the corners of `task` (optimize_corners): a joint-space task
-/// with automatic knots whose corners are not chosen yet (Task::corner_choice), planned by an
-/// optimising method (not uniform: that is the task's own baseline, one evaluation).
-bool chooses_corners(const Task& task, const PlanOptions& options);
+/// Whether optimize() chooses the corners of `task` (optimize_corners), whatever the method (as
+/// a Cartesian tolerance chooses N): a joint-space task with automatic knots whose corners are
+/// not chosen yet (Task::corner_choice). Method uniform then times every round's layout by its
+/// baseline (one evaluation each).
+bool chooses_corners(const Task& task);
 
 /// One plan of `task` at its own knots. Time alone (b = 0) by method sqp with the automatic
 /// algorithm and no start, up to kSlsqpMaxIntervals intervals: the better (feasible first,
@@ -39,8 +40,8 @@ Result plan_time_alone(const Task& task, const PlanOptions& options,
                        const IterationCallback& callback = {});
 
 /// Whether optimize() plans `task` by plan_layout: a joint-space task with automatic knots
-/// whose corners are chosen (Task::corner_choice), by an optimising method.
-bool plans_layout(const Task& task, const PlanOptions& options);
+/// (whose corners are chosen: Task::corner_choice).
+bool plans_layout(const Task& task);
 
 /// One plan of a joint-space task with automatic knots at its own layout (what each corner
 /// round plans, so that the result's task planned again gives the same plan). With every
