@@ -1597,9 +1597,9 @@ class Task:
         out again for new limits, degree or weights. path_tolerance [rad] (finite, >= 0): the bound on the
         certified distance from the polyline of the waypoints that Trajectory.check reports
         (TrajectoryCheck.max_joint_deviation); default DEFAULT_PATH_TOLERANCE (0.01) with knots "auto",
-        None (no bound) otherwise. The task's own layout rests at every corner (up to
-        REST_LAYOUT_CORNERS corners; above, time alone too gets stretch_layout), so it holds for any
-        tolerance. Its corners are not chosen yet (flowing_corners None): timejerk.optimize (any
+        None (no bound) otherwise. The task's own layout rests at every corner, so it holds for any
+        tolerance (above REST_LAYOUT_CORNERS corners time alone too gets stretch_layout, and at
+        path_tolerance > 0 every corner flows there instead: the corner rounds' first layout). Its corners are not chosen yet (flowing_corners None): timejerk.optimize (any
         method) chooses them in corner rounds, so that at path_tolerance > 0
         corners are passed without stopping, jerk-limited, within the certified tolerance (the result's
         task records flowing_corners and corner_offsets); timejerk.retime(knots="auto") is this task

@@ -106,15 +106,15 @@ void Task::lay_out_knots() {
   // its knots; else (flowing corners, the jerk term, or torque or tool speed limits, which
   // couple the joints) the layout the optimiser times (the time-alone layout's ~190 knots per
   // stretch, some 1e-5 of its duration apart, leave the jerk term's optimum far from its start)
-  static const CornerChoice none;
-  const CornerChoice& choice = corner_choice_ ? *corner_choice_ : none;
+  const std::vector<int> flowing = laid_out_flowing();
+  const std::vector<double> none;
+  const std::vector<double>& offset = corner_choice_ ? corner_choice_->offset : none;
   const bool time_alone = settings_.b == 0.0 && !torque_ && !tool_speed_;
   KnotLayout lay =
-      time_alone && choice.flowing.empty() &&
-              static_cast<int>(corners().size()) <= kRestLayoutCorners
+      time_alone && flowing.empty() && static_cast<int>(corners().size()) <= kRestLayoutCorners
           ? rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree)
-          : stretch_layout(user_waypoints_, vmax_, amax_, jmax_, kKnotsPerStretch,
-                           choice.flowing, choice.offset);
+          : stretch_layout(user_waypoints_, vmax_, amax_, jmax_, kKnotsPerStretch, flowing,
+                           offset);
   if (lay.knots.rows() - 1 > kMaxIntervals)
     argument_error("waypoints", "", "need ", lay.knots.rows(), " knots with knots 'auto', more "
                    "than the ", kMaxIntervals + 1, " a task takes (", user_waypoints_.rows(),
@@ -125,6 +125,18 @@ void Task::lay_out_knots() {
   waypoint_indices_ = std::move(lay.waypoint_indices);
   settings_.intervals = static_cast<int>(waypoints_.rows()) - 1;
   arc_lengths_ = Eigen::VectorXd::Zero(waypoints_.rows());
+}
+
+// The corners the layout lets flow: the choice's; before one, none, except at path tolerance
+// > 0 with more than kRestLayoutCorners corners: all (the corner rounds' first layout; a dense
+// path's corner at every waypoint would need kKnotsPerStretch knots per waypoint at rest).
+std::vector<int> Task::laid_out_flowing() const {
+  if (corner_choice_) return corner_choice_->flowing;
+  std::vector<int> all = corners();
+  if (settings_.path_tolerance.value_or(0.0) > 0.0 &&
+      static_cast<int>(all.size()) > kRestLayoutCorners)
+    return all;
+  return {};
 }
 
 std::vector<int> Task::corners() const {
@@ -157,7 +169,7 @@ Task Task::with_corners(CornerChoice choice) const {
       argument_error("corner_offset", concat("[", i, "]"), "must be finite and >= 0 [rad], got ",
                      choice.offset[i]);
   Task copy = *this;
-  const bool same = choice.flowing.empty() && (!corner_choice_ || corner_choice_->flowing.empty());
+  const bool same = choice.flowing.empty() && laid_out_flowing().empty();
   copy.corner_choice_ = std::move(choice);
   if (same) return copy;  // every corner rests either way: the same layout
   copy.waypoints_ = user_waypoints_;

@@ -151,7 +151,8 @@ class Task {
   /// the limits, a rest at every corner: for time alone (b = 0, no torque or tool-speed
   /// limits) rest_layout, each straight stretch timed alone near its time optimum, else
   /// stretch_layout, the knots the optimiser times (times, rest and waypoint_indices must then
-  /// be empty; above kRestLayoutCorners corners stretch_layout for time alone too); it sets
+  /// be empty; above kRestLayoutCorners corners stretch_layout for time alone too, and at path
+  /// tolerance > 0 with every corner flowing, the corner rounds' first layout); it sets
   /// settings.path_tolerance to kDefaultPathTolerance when unset; with_settings lays the knots
   /// out again for new limits, degree or weights (keeping the corner choice). Its corners are
   /// not chosen yet: optimize() chooses them (plan/corner_rounding.hpp; at path tolerance > 0
@@ -219,8 +220,10 @@ class Task {
   /// reversals; a collinear waypoint is none), increasing.
   std::vector<int> corners() const;
   /// With automatic knots: the corner choice of the layout (with_corners, or optimize()'s
-  /// corner rounds), or nullopt: not chosen yet (every corner rests; optimize() with an
-  /// optimising method then chooses, see plan/corner_rounding.hpp).
+  /// corner rounds), or nullopt: not chosen yet (optimize() then chooses, see
+  /// plan/corner_rounding.hpp). The layout before a choice rests at every corner, except at
+  /// path tolerance > 0 with more than kRestLayoutCorners corners: every corner flows (the
+  /// rounds' first layout; a dense path at rest would need kKnotsPerStretch knots per waypoint).
   const std::optional<CornerChoice>& corner_choice() const { return corner_choice_; }
   /// A copy of a task with automatic knots laid out with `choice` (see CornerChoice): the
   /// flowing corners on stretch_layout's knots, or, with none flowing, the rest-at-every-corner
@@ -251,6 +254,7 @@ class Task {
   void moving_uniform_duration(const Evaluation& rest_unit);  // the same with moving ends
   void baseline_shape();             // joint-space: shape_ from the S-curve over the waypoints
   void lay_out_knots();              // joint-space, automatic: the knots of user_waypoints_
+  std::vector<int> laid_out_flowing() const;  // automatic: the corners the layout lets flow
 
   std::optional<Robot> robot_;
   std::optional<Path> path_;
