@@ -30,20 +30,24 @@ from timejerk.testing import line_optimum, random_move
 
 
 def moves(count, rng, jerk):
-    ratios, walls, old = [], [], []
+    """T / optimum, wall and process CPU time [s] per move (the CPU time is the load-robust
+    estimate of an idle machine's wall time: the retime is single-threaded), and the
+    knots="waypoints" ratios of the first 20."""
+    ratios, walls, cpus, old = [], [], [], []
     for k in range(count):
         W, vmax, amax, jmax = random_move(rng, jerk)
         optimum = line_optimum(W, vmax, amax, jmax)[0]
-        start = time.perf_counter()
+        cpu, start = time.process_time(), time.perf_counter()
         result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
         walls.append(time.perf_counter() - start)
+        cpus.append(time.process_time() - cpu)
         assert result.feasible
         ratios.append(result.total_time / optimum)
         if k < 20:
             before = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0,
                                knots="waypoints")
             old.append(before.total_time / optimum)
-    return np.array(ratios), np.array(walls), np.array(old)
+    return np.array(ratios), np.array(walls), np.array(cpus), np.array(old)
 
 
 POLYLINES = {
@@ -185,12 +189,14 @@ def main() -> None:
     rng = np.random.default_rng(16)
     print(f"1. {count} random 2-waypoint rest-to-rest moves (1-7 joints), time alone")
     for jerk in (True, False):
-        ratios, walls, old = moves(count if jerk else count // 2, rng, jerk)
+        ratios, walls, cpus, old = moves(count if jerk else count // 2, rng, jerk)
         label = "with jmax (vs S-curve)" if jerk else "without jmax (vs bang-bang)"
         print(f"   {label}: T / optimum max {ratios.max():.4f}, median {np.median(ratios):.4f},"
-              f" {np.mean(ratios <= 1.01) * 100:.1f} % within 1 %; wall median "
-              f"{1e3 * np.median(walls):.2f} ms, max {1e3 * walls.max():.2f} ms, "
-              f"{np.mean(walls <= 5e-3) * 100:.1f} % <= 5 ms")
+              f" {np.mean(ratios <= 1.01) * 100:.1f} % within 1 %")
+        for name, values in (("CPU", cpus), ("wall", walls)):
+            print(f"      {name:4} per move: median {1e3 * np.median(values):.2f} ms, p99 "
+                  f"{1e3 * np.quantile(values, 0.99):.2f} ms, max {1e3 * values.max():.2f} ms, "
+                  f"{np.mean(values <= 5e-3) * 100:.1f} % <= 5 ms")
         print(f"      knots='waypoints' on the first {len(old)}: T / optimum median "
               f"{np.median(old):.3f}, max {old.max():.3f}")
     print("2. polylines (v 1.5, a 4, j 40 on every joint), time alone")

@@ -108,6 +108,31 @@ def torque_settings(**given: Any) -> dict[str, Any]:
     return {key: value for key, value in given.items() if value is not None}
 
 
+def path_positions(q: Any, robot: _core.Robot | None = None, *, joint_names=None,
+                   max_joint_step: float | None = None, reduce_tolerance: float | None = None,
+                   topic: str | None = None, use_times: bool = True, **_: Any):
+    """The joint path q read and checked as joint_task reads it, without building a task:
+    (JointPath, positions (M, n) [rad] in the robot's joint order after reduce_tolerance
+    (consecutive duplicates merged), joint names, times (M,) [s] or None, max_joint_step
+    checked). The other keywords (joint_task's) are ignored."""
+    if isinstance(max_joint_step, float) and max_joint_step == math.inf:
+        max_joint_step = None  # inf, like None: no guard
+    max_joint_step = optional_number(max_joint_step, "max_joint_step", positive=True, unit="rad")
+    reduce_tolerance = optional_number(reduce_tolerance, "reduce_tolerance", nonnegative=True,
+                                       unit="rad")
+    path = _as_path(q, joint_names, max_joint_step, topic)
+    positions, names = _ordered(path, robot)
+    if names is None:
+        names = list(robot.joint_names) if robot is not None else [
+            f"joint_{j}" for j in range(1, path.dof + 1)]
+    times = path.times if use_times else None
+    if reduce_tolerance is not None:
+        kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
+        positions = positions[kept]
+        times = None if times is None else times[kept]
+    return path, positions, names, times, max_joint_step
+
+
 def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vmax=None,
                amax=None, jmax=None, a: float = 0.9, b: float = 0.1, degree: int = 7,
                joint_limits: Any = None, velocity_scaling: float | None = None,
@@ -130,22 +155,10 @@ def joint_task(q: Any, robot: _core.Robot | None = None, *, joint_names=None, vm
     for its default (knots "auto": DEFAULT_PATH_TOLERANCE; "waypoints": no bound)."""
 
     a, b = check_weights(a, b)
-    if isinstance(max_joint_step, float) and max_joint_step == math.inf:
-        max_joint_step = None  # inf, like None: no guard
-    max_joint_step = optional_number(max_joint_step, "max_joint_step", positive=True, unit="rad")
-    reduce_tolerance = optional_number(reduce_tolerance, "reduce_tolerance", nonnegative=True,
-                                       unit="rad")
     check_knots(knots)
-    path = _as_path(q, joint_names, max_joint_step, topic)
-    positions, names = _ordered(path, robot)
-    if names is None:
-        names = list(robot.joint_names) if robot is not None else [
-            f"joint_{j}" for j in range(1, path.dof + 1)]
-    times = path.times if use_times else None
-    if reduce_tolerance is not None:
-        kept = reduce_waypoints(positions, reduce_tolerance, max_joint_step)
-        positions = positions[kept]
-        times = None if times is None else times[kept]
+    path, positions, names, times, max_joint_step = path_positions(
+        q, robot, joint_names=joint_names, max_joint_step=max_joint_step,
+        reduce_tolerance=reduce_tolerance, topic=topic, use_times=use_times)
     if len(positions) > min(max_waypoints, MAX_WAYPOINTS):
         kept = "" if reduce_tolerance is None else f" (after reduce_tolerance {reduce_tolerance:g})"
         if max_waypoints < MAX_WAYPOINTS:
@@ -363,7 +376,8 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
     stop. The result is the best feasible plan whose certified deviation is within the
     tolerance; with few corners the stop-at-every-corner plan competes."""
 
-    path = joint_task(q, robot, knots="waypoints", use_times=False, **task_args).task.waypoints
+    # (the path's waypoints alone: its corners decide the plans; each plan builds its task)
+    path = path_positions(q, robot, use_times=False, **task_args)[1]
     # (a stretch timed alone has ~190 knots: not for a dense path's corner at every waypoint)
     few_corners = len(kn.corners(path)) <= kn.COMPARE_CORNERS
 

@@ -15,9 +15,8 @@ from timejerk.testing import line_optimum, random_move
 RATE = 20_000.0  # [Hz] the samples the certified deviation is compared with
 # Time alone on a rest-to-rest stretch: its knots follow the smoothed S-curve and their times
 # are scaled onto the certified limits (timejerk.knots.rest_layout); measured on 1000 moves of
-# benchmarks/bench_knots.py: 99.9 % within 1 % of the optimum with jmax, 99.5 % without (the
-# worst, 1.077x, a 1.3 mrad move whose end-ramp knots would be duplicates and are dropped).
-REST_TO_REST_RATIO = 1.02
+# benchmarks/bench_knots.py: every one within 1 % of the optimum, with jmax and without.
+REST_TO_REST_RATIO = 1.01
 
 
 def ruckig_duration(distance, vmax, amax, jmax):
@@ -133,12 +132,35 @@ def test_rest_to_rest_moves_against_ruckig():
     ratios = np.array(ratios)
     assert ratios.min() >= 1 - 1e-6  # certified limits: never faster than the optimum
     assert ratios.max() <= REST_TO_REST_RATIO, (ratios.max(), np.argmax(ratios))
-    assert np.mean(ratios <= 1.01) >= 0.99, np.sort(ratios)[-5:]
+
+
+@pytest.mark.parametrize("step", [1.3e-3, 5.6e-4, 1e-4])
+def test_a_tiny_move_keeps_its_end_ramps_and_its_optimum(step, tmp_path):
+    # The end ramps of a short move are ~1e-13 rad apart, closer than a joint path's duplicate
+    # tolerance (1e-12): the layout keeps them (they are distinct rows), and each knot sits on
+    # the profile at the line parameter its rounded row holds (bench_knots.py's worst moves
+    # were 1.077x and 1.024x before). Below ~0.1 mrad the rows' rounding (an ulp of the joint
+    # angle against the ramps' 1e-13 of the step) costs more: a 10 urad move of two joints
+    # 1.19x.
+    W = np.array([[0.5100382], [0.5100382 + step]]) * np.array([1.0, -2.8])
+    vmax, amax, jmax = np.array([1.919, 3.7]), np.array([13.9, 15.0]), np.array([47.8, 238.0])
+    optimum, (v, a, j) = line_optimum(W, vmax, amax, jmax)
+    assert optimum == pytest.approx(ruckig_duration(1.0, v, a, j), rel=1e-9)
+    result = tj.retime(W, vmax=vmax, amax=amax, jmax=jmax, a=1.0, b=0.0)
+    assert result.feasible
+    assert 1 - 1e-6 <= result.total_time / optimum <= REST_TO_REST_RATIO
+    knots = result.trajectory.task.waypoints
+    assert np.abs(np.diff(knots, axis=0)).max(axis=1).min() < 1e-12  # the ramps are kept
+    file = tmp_path / "tiny.json"  # and a record of them reads back
+    tj.export_json(result, file)
+    back = tj.load_trajectory_json(file)
+    t = np.linspace(0, result.total_time, 101)
+    assert np.array_equal(back.spline.evaluate(t), result.trajectory.spline.evaluate(t))
 
 
 def test_rest_to_rest_moves_without_jerk_limit_against_bang_bang():
     rng = np.random.default_rng(7)
-    for _ in range(30):
+    for _ in range(60):
         W, vmax, amax, _ = random_move(rng, jerk=False)
         optimum, _ = line_optimum(W, vmax, amax, None)
         result = tj.retime(W, vmax=vmax, amax=amax, a=1.0, b=0.0)

@@ -135,17 +135,21 @@ std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::Matri
 }
 
 // A zero-length interval has no valid timing (the optimisers would divide by it), so a held
-// waypoint is one waypoint (distinct_waypoints).
+// waypoint is one waypoint (distinct_waypoints). A knot layout (rest flags or waypoint indices
+// given: the planner's knots, e.g. read back from a record) need only have distinct rows: the
+// end ramps of a short move are closer than kDuplicateTolerance.
 void Task::merge_duplicates() {
   const Eigen::MatrixXd& q = waypoints_;
-  const std::vector<Eigen::Index> keep = distinct_waypoints(q);
+  const bool layout = !rest_.empty() || !waypoint_indices_.empty();
+  const std::vector<Eigen::Index> keep =
+      distinct_waypoints(q, layout ? 0.0 : kDuplicateTolerance);
   if (keep.size() < 2)
     argument_error("waypoints", "", "must hold at least 2 distinct waypoints, all ", q.rows(),
                    " are the same");
   if (static_cast<Eigen::Index>(keep.size()) == q.rows()) return;
   if (!rest_.empty() || !waypoint_indices_.empty())
-    argument_error("waypoints", "", "hold consecutive duplicates (within ", kDuplicateTolerance,
-                   " rad), which a knot layout (rest, waypoint_indices) cannot have");
+    argument_error("waypoints", "", "hold consecutive equal rows, which a knot layout (rest, "
+                   "waypoint_indices) cannot have");
   Eigen::MatrixXd kept(static_cast<Eigen::Index>(keep.size()), q.cols());
   Eigen::VectorXd kept_times(kept.rows());
   for (Eigen::Index k = 0; k < kept.rows(); ++k) {

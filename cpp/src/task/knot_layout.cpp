@@ -46,20 +46,51 @@ double smoothed(const SCurve& profile, double T, double w, double t) {
   return sum;
 }
 
-// Indices of the knots to keep: every one flagged in `keep` (the ends among them), the others
-// only where they are at least kLineKnotGap [rad] from the knot before them and from the next
-// flagged one; `length` the largest joint step of the stretch (s in [0, 1], increasing).
-std::vector<Eigen::Index> thin(const Eigen::VectorXd& s, const std::vector<unsigned char>& keep,
-                               double length) {
-  std::vector<Eigen::Index> fixed;
-  for (Eigen::Index k = 0; k < s.size(); ++k)
-    if (keep[static_cast<std::size_t>(k)]) fixed.push_back(k);
+// A knot's row is w + s d rounded to double: near a rest end of a short move (s ~ 1e-13 at
+// the first knot of an end ramp, |d| ~ 1e-3 rad) the rounding is a large part of the knot's
+// offset, and the spline through the rounded rows swings (measured: a 0.56 mrad move 1.024x
+// its optimum instead of 1.004x). So every knot that is not fixed takes the line parameter its
+// row holds in joint J (the one whose rounding weighs most against the limit it uses), and its
+// time moves to where the smoothed profile reaches that parameter (a secant step for a small
+// shift, else bisection between the last knot kept and the next fixed one): the knots stay on
+// the profile in that joint. A knot that is not fixed is kept only where its
+// row is at least kLineKnotGap [rad] from the last one kept and from the next fixed one (the
+// rows distinct). Returns the kept indices; line.t and line.s hold the snapped values.
+std::vector<Eigen::Index> snap_and_thin(const Eigen::VectorXd& w, const Eigen::VectorXd& d,
+                                        Eigen::Index J, LineKnots& line) {
+  const double length = d.cwiseAbs().maxCoeff();
+  const SCurve profile(1.0, line.v, line.a, line.jerk);
+  Eigen::VectorXd& t = line.t;
+  Eigen::VectorXd& s = line.s;
+  const std::vector<unsigned char>& keep = line.fixed;
   std::vector<Eigen::Index> out = {0};
+  Eigen::Index next = 0;  // the next fixed knot at or after k
   for (Eigen::Index k = 1; k < s.size(); ++k) {
-    auto it = std::lower_bound(fixed.begin(), fixed.end(), k);
-    const Eigen::Index next = it == fixed.end() ? fixed.back() : *it;
-    const double gap = std::min(s[k] - s[k - 1], s[next] - s[k]) * length;
-    if (keep[static_cast<std::size_t>(k)] || gap >= kLineKnotGap) out.push_back(k);
+    if (next < k)
+      for (next = k; !keep[static_cast<std::size_t>(next)]; ++next) {
+      }
+    if (keep[static_cast<std::size_t>(k)]) {
+      out.push_back(k);
+      continue;
+    }
+    const double held = ((w[J] + s[k] * d[J]) - w[J]) / d[J];
+    const Eigen::Index last = out.back();
+    if (!(std::min(held - s[last], s[next] - held) * length >= kLineKnotGap)) continue;
+    const double gap = std::min(s[k] - s[k - 1], s[k + 1] - s[k]);
+    if (std::abs(held - s[k]) <= 1e-3 * gap) {
+      // a small shift: one secant step through the neighbours (its error is second order)
+      t[k] += (held - s[k]) * (t[k + 1] - t[k - 1]) / (s[k + 1] - s[k - 1]);
+    } else {
+      double lo = t[last], hi = t[next];  // the smoothed profile is monotone
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (smoothed(profile, profile.duration(), line.width, mid) < held ? lo : hi) = mid;
+      }
+      t[k] = 0.5 * (lo + hi);
+    }
+    if (!(t[k] > t[last] && t[k] < t[next])) continue;
+    s[k] = held;
+    out.push_back(k);
   }
   return out;
 }
@@ -196,6 +227,10 @@ LineKnots line_knots(const LineLimits& lim, const Eigen::Ref<const Eigen::Vector
   out.t = Eigen::Map<const Eigen::VectorXd>(kept.data(), static_cast<Eigen::Index>(kept.size()));
   out.s = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
   out.fixed = std::move(fixed);
+  out.v = lim.v;
+  out.a = lim.a;
+  out.jerk = jerk;
+  out.width = w;
   return out;
 }
 
@@ -218,7 +253,23 @@ KnotLayout rest_layout(const Eigen::Ref<const Eigen::MatrixXd>& W,
       s_way[i - first - 1] = (W.row(i) - W.row(first)).dot(d.transpose()) / d.dot(d);
     LineKnots line = line_knots(lim, s_way);
     line.fixed.front() = line.fixed.back() = 1;
-    const std::vector<Eigen::Index> kept = thin(line.s, line.fixed, d.cwiseAbs().maxCoeff());
+    // the joint snapped: the largest rounding (an ulp of its positions) per unit of the limit
+    // that binds near a rest end (jerk, else acceleration), weighted by the share of that
+    // limit the line uses
+    Eigen::Index J = 0;
+    double worst = -1.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (d[j] == 0.0) continue;
+      const double limit = jmax ? (*jmax)[j] : amax[j], on_line = jmax ? *lim.j : lim.a;
+      const double top = std::max(std::abs(W(first, j)), std::abs(W(last, j)));
+      const double ulp = std::nextafter(top, std::numeric_limits<double>::infinity()) - top;
+      const double score = ulp / limit * (std::abs(d[j]) * on_line / limit);
+      if (score > worst) {
+        worst = score;
+        J = j;
+      }
+    }
+    const std::vector<Eigen::Index> kept = snap_and_thin(W.row(first).transpose(), d, J, line);
     const auto K = static_cast<Eigen::Index>(kept.size());
     Eigen::VectorXd t(K), s(K);
     for (Eigen::Index k = 0; k < K; ++k) {

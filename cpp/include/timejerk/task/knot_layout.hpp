@@ -37,15 +37,17 @@ inline constexpr double kCollinearAngle = 1e-9;
 /// Half the support of the smoothing kernel, as a fraction of the stretch's S-curve duration.
 inline constexpr double kLineSmoothing = 0.001;
 /// Intervals evenly in time over a stretch.
-inline constexpr int kLineCoarse = 30;
+inline constexpr int kLineCoarse = 45;
 /// Knots across each smoothed switch of the jerk.
 inline constexpr int kLineRamp = 20;
 /// The knots follow an S-curve whose jerk phases are at least this fraction of the bang-bang
 /// duration (without jmax, or with one so large that its acceleration nearly jumps: the spline
 /// cannot follow a jump as closely); it costs at most that fraction of the duration.
 inline constexpr double kLineJerkPhase = 0.003;
-/// Knots closer than this [rad] in every joint are dropped (a task merges rows within 1e-12).
-inline constexpr double kLineKnotGap = 2e-12;
+/// Knots closer than this [rad] in every joint are dropped (about 10 ulp of a joint angle of a
+/// few rad: a knot layout's rows need only be distinct, and the end ramps of a short move are
+/// 1e-13 rad apart).
+inline constexpr double kLineKnotGap = 1e-14;
 
 /// How a joint-space task places its spline knots.
 enum class KnotPlacement {
@@ -90,6 +92,8 @@ double optimal_duration(double distance, const LineLimits& limits);
 struct LineKnots {
   Eigen::VectorXd t, s;
   std::vector<unsigned char> fixed;
+  double v = 0.0, a = 0.0, jerk = 0.0;  ///< the profile's limits [1/s, 1/s^2, 1/s^3]
+  double width = 0.0;                   ///< half the smoothing kernel's support [s]
 };
 LineKnots line_knots(const LineLimits& limits, const Eigen::Ref<const Eigen::VectorXd>& s_fixed);
 
