@@ -120,15 +120,15 @@ def paper() -> None:
     import timejerk as tj
     from timejerk import _core
 
-    print("\n3. Task.paper()")
+    print("\n3. Task.paper() (CPU: process time, the load-robust estimate of an idle wall)")
     task = tj.Task.paper()
     for name, algorithm in (("automatic", _core.SqpAlgorithm.automatic),
                             ("lagrangian", _core.SqpAlgorithm.lagrangian)):
-        start = time.perf_counter()
+        cpu, start = time.process_time(), time.perf_counter()
         r = tj.optimize(task, "sqp", sqp=_core.SqpOptions(algorithm=algorithm))
-        wall = time.perf_counter() - start
-        print(f"sqp {name:11} fitness {r.fitness:.5f}  wall {wall * 1e3:7.1f} ms  "
-              f"evaluations {r.sqp.evaluations}  feasible {r.feasible}")
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+        print(f"sqp {name:11} fitness {r.fitness:.5f}  CPU {cpu * 1e3:7.1f} ms  wall "
+              f"{wall * 1e3:7.1f} ms  evaluations {r.sqp.evaluations}  feasible {r.feasible}")
     logging.getLogger("toppra").setLevel(logging.ERROR)
     q = task.waypoints
     start = time.perf_counter()
@@ -140,18 +140,22 @@ def paper() -> None:
         gridpoints=np.linspace(0.0, 1.0, 4 * len(q) + 1), parametrizer="ParametrizeConstAccel")
     t_ref = inst.compute_trajectory().duration
     wall_ref = time.perf_counter() - start
-    start = time.perf_counter()
-    obj = _core.TimeJerkObjective(q, task.vmax, task.amax, a=1.0, b=0.0)
-    r = _core.sqp_minimize(obj, np.asarray(task.uniform_dt),
-                           _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian))
-    wall = time.perf_counter() - start
-    print(f"time alone on its waypoints: TOPP-RA {t_ref:.4f} s in {wall_ref * 1e3:.1f} ms; "
-          f"lagrangian {r.evaluation.total_time:.4f} s = {r.evaluation.total_time / t_ref:.4f}x "
-          f"in {wall * 1e3:.1f} ms, certified {r.feasible}")
-    start = time.perf_counter()
+    print(f"time alone on its waypoints: TOPP-RA {t_ref:.4f} s in {wall_ref * 1e3:.1f} ms wall")
+    alone = task.replace(a=1.0, b=0.0)
+    for name, algorithm in (("automatic", _core.SqpAlgorithm.automatic),
+                            ("lagrangian", _core.SqpAlgorithm.lagrangian)):
+        # the user-facing call (timejerk.optimize; automatic: SLSQP at this N)
+        cpu, start = time.process_time(), time.perf_counter()
+        r = tj.optimize(alone, "sqp", sqp=_core.SqpOptions(algorithm=algorithm))
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+        print(f"   {name:11} {r.total_time:.4f} s = {r.total_time / t_ref:.4f}x in CPU "
+              f"{cpu * 1e3:.1f} ms, wall {wall * 1e3:.1f} ms ({r.sqp.algorithm.name}), "
+              f"certified {r.feasible}")
+    # (pareto runs time alone on a second thread: its CPU time is both threads')
+    cpu, start = time.process_time(), time.perf_counter()
     front = tj.pareto(task, points=20)
-    wall = time.perf_counter() - start
-    print(f"pareto 20 points: {wall:.3f} s ({len(front)} points)")
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+    print(f"pareto 20 points: wall {wall:.3f} s, CPU {cpu:.3f} s ({len(front)} points)")
     start = time.perf_counter()
     fast = tj.pareto(task, points=20,
                      sqp=_core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian))

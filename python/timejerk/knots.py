@@ -112,12 +112,12 @@ def rest_layout(W: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndar
                 degree: int = 7) -> KnotLayout:
     """The knot layout of the polyline W (M, n) [rad] (no consecutive duplicates) with a rest
     knot at every corner, each straight stretch timed alone (the core's rest_layout: the knots
-    follow the stretch's smoothed S-curve, ~190 per stretch): rest knots make the stretches
+    follow the stretch's smoothed S-curve, ~200 per stretch): rest knots make the stretches
     independent rest-to-rest splines, and on a stretch the spline is the line's 1-DoF spline
     with each joint's limits scaled onto the line, so the times (K+1,) [s] are already within
-    the limits and near each stretch's time optimum (time alone). Measured on 200 random moves
-    (degree 7, no optimiser): 1.0028x the S-curve in median, at most 1.0062x; without jmax
-    1.0068x, at most 1.0116x (benchmarks/bench_knots.py)."""
+    the limits and near each stretch's time optimum (time alone). Measured on 1000 random
+    moves (degree 7, no optimiser): 1.0028x the S-curve in median, at most 1.0057x; without
+    jmax 1.0062x, at most 1.0076x (benchmarks/bench_knots.py)."""
     knots, times, rest, index = _core.rest_layout(W, vmax, amax, jmax, degree)
     return KnotLayout(knots, times, np.asarray(rest, dtype=bool), np.asarray(index, dtype=int))
 

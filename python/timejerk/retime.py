@@ -378,7 +378,7 @@ def _retime_auto(q, robot, *, method, optimizer, path_tolerance: float, **task_a
 
     # (the path's waypoints alone: its corners decide the plans; each plan builds its task)
     path = path_positions(q, robot, use_times=False, **task_args)[1]
-    # (a stretch timed alone has ~190 knots: not for a dense path's corner at every waypoint)
+    # (a stretch timed alone has ~200 knots: not for a dense path's corner at every waypoint)
     few_corners = len(kn.corners(path)) <= kn.COMPARE_CORNERS
 
     def plan(flowing=frozenset(), offset=None):

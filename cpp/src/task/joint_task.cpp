@@ -104,7 +104,7 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
 void Task::lay_out_knots() {
   // time alone: each stretch timed alone by its knots; else (the jerk term, or torque or tool
   // speed limits, which couple the joints) the layout the optimiser times (the time-alone
-  // layout's ~190 knots per stretch, some 1e-5 of its duration apart, leave the jerk term's
+  // layout's ~200 knots per stretch, some 1e-5 of its duration apart, leave the jerk term's
   // optimum far from its start)
   KnotLayout lay = settings_.b == 0.0 && !torque_ && !tool_speed_
                        ? rest_layout(user_waypoints_, vmax_, amax_, jmax_, settings_.degree)

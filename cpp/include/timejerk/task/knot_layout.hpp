@@ -11,10 +11,10 @@
 // rest_layout times each stretch alone: its knots follow the stretch's S-curve smoothed by a
 // triangle kernel (two boxes) of support 2 x kLineSmoothing of its duration, which keeps every
 // limit, makes the jerk continuous and lengthens the move by that support; kLineCoarse
-// intervals evenly in time, and kLineRamp knots across each smoothed switch of the jerk (~190
+// intervals evenly in time, and kLineRamp knots across each smoothed switch of the jerk (~200
 // intervals per stretch). The times are then scaled onto the 1-DoF spline's certified limits.
-// Measured on 200 random moves (degree 7, no optimiser): 1.0028x the S-curve in median, at most
-// 1.0062x; without jmax 1.0068x, at most 1.0116x (benchmarks/bench_knots.py).
+// Measured on 1000 random moves (degree 7, no optimiser): 1.0028x the S-curve in median, at
+// most 1.0057x; without jmax 1.0062x, at most 1.0076x (benchmarks/bench_knots.py).
 //
 // Corner rounding (passing a corner without stopping, within a path tolerance) needs planning
 // rounds and the certified deviation: it is timejerk.retime's (Python), not this layout's.
