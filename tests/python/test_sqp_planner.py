@@ -68,6 +68,21 @@ def test_time_optimal_mode_binds_a_limit_everywhere(paper):
     assert r.total_time <= 1.04 * 5.3160
 
 
+def test_lagrangian_time_alone_leaves_the_rest_end_local_optimum(paper):
+    # One leg ends at 1.0225x TOPP-RA's duration on these waypoints (its intervals next to the
+    # rest ends too long); the second leg from reshaped ends reaches 1.0140x in the same budget.
+    fast = paper.replace(a=1.0, b=0.0)
+    options = tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian)
+    r = tj.optimize(fast, "sqp", sqp=options)
+    assert r.feasible and r.sqp.evaluations <= options.max_evaluations
+    assert r.total_time <= 1.02 * 5.3551  # TOPP-RA, grid 404 (benchmarks/bench_dense.py)
+    assert "two legs" in r.sqp.message
+    best = [it.best_fitness for it in r.sqp.history]
+    assert best[-1] == pytest.approx(r.total_time) and all(np.diff(best) <= 0)
+    again = tj.optimize(fast, "sqp", sqp=options)
+    assert np.array_equal(again.dt, r.dt)
+
+
 @pytest.mark.parametrize("name, method", [("sqp", tj.Method.sqp),
                                           ("hpso+sqp", tj.Method.hpso_sqp)])
 def test_task_files_name_the_sqp_methods(name, method):
