@@ -211,7 +211,7 @@ knots: "waypoints" (default): the rows are the knots, one spline interval per pa
 layout given by rest and waypoint_indices). "auto": the task lays the knots out itself, the
 layout timejerk.retime plans at path tolerance 0, with a rest knot at every corner, so that the
 trajectory stays on the polyline: for time alone (b = 0, no torque limits) rest_layout, each
-straight stretch's knots and times near its own time optimum (~190 knots per stretch), so that
+straight stretch's knots and times near its own time optimum (~200 knots per stretch), so that
 method "uniform" is already near it; else stretch_layout (KNOTS_PER_STRETCH per stretch), the
 knots the optimiser times. times, rest and waypoint_indices cannot be given with it;
 waypoint_indices then gives the input waypoints among the knots, and replace() lays the knots

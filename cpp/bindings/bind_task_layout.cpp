@@ -62,7 +62,7 @@ bang-bang in the acceleration, the limit of the S-curve as j grows).
       py::arg("waypoints"), py::arg("vmax"), py::arg("amax"), py::arg("jmax") = py::none(),
       py::arg("degree") = 7, R"doc(
 The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
-knot at every corner, each straight stretch timed alone (its knots on its smoothed S-curve, ~190
+knot at every corner, each straight stretch timed alone (its knots on its smoothed S-curve, ~200
 per stretch, the times scaled onto the 1-DoF spline's certified limits): (knots (K+1, n) [rad],
 times (K+1,) [s] within vmax, amax, jmax (n,), rest (K+1,) flags, waypoint_indices (M,)). The
 layout of Task.from_joint_path(knots="auto"); timejerk.knots.rest_layout presents it.

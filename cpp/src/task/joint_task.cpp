@@ -104,7 +104,7 @@ Task Task::from_joint_path(Eigen::MatrixXd waypoints, std::optional<Robot> robot
 void Task::lay_out_knots() {
   // time alone at rest corners (up to kRestLayoutCorners of them): each stretch timed alone by
   // its knots; else (flowing corners, the jerk term, or torque or tool speed limits, which
-  // couple the joints) the layout the optimiser times (the time-alone layout's ~190 knots per
+  // couple the joints) the layout the optimiser times (the time-alone layout's ~200 knots per
   // stretch, some 1e-5 of its duration apart, leave the jerk term's optimum far from its start)
   const std::vector<int> flowing = laid_out_flowing();
   const std::vector<double> none;
@@ -193,17 +193,21 @@ std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::Matri
 }
 
 // A zero-length interval has no valid timing (the optimisers would divide by it), so a held
-// waypoint is one waypoint (distinct_waypoints).
+// waypoint is one waypoint (distinct_waypoints). A knot layout (rest flags or waypoint indices
+// given: the planner's knots, e.g. read back from a record) need only have distinct rows: the
+// end ramps of a short move are closer than kDuplicateTolerance.
 void Task::merge_duplicates() {
   const Eigen::MatrixXd& q = waypoints_;
-  const std::vector<Eigen::Index> keep = distinct_waypoints(q);
+  const bool layout = !rest_.empty() || !waypoint_indices_.empty();
+  const std::vector<Eigen::Index> keep =
+      distinct_waypoints(q, layout ? 0.0 : kDuplicateTolerance);
   if (keep.size() < 2)
     argument_error("waypoints", "", "must hold at least 2 distinct waypoints, all ", q.rows(),
                    " are the same");
   if (static_cast<Eigen::Index>(keep.size()) == q.rows()) return;
   if (!rest_.empty() || !waypoint_indices_.empty())
-    argument_error("waypoints", "", "hold consecutive duplicates (within ", kDuplicateTolerance,
-                   " rad), which a knot layout (rest, waypoint_indices) cannot have");
+    argument_error("waypoints", "", "hold consecutive equal rows, which a knot layout (rest, "
+                   "waypoint_indices) cannot have");
   Eigen::MatrixXd kept(static_cast<Eigen::Index>(keep.size()), q.cols());
   Eigen::VectorXd kept_times(kept.rows());
   for (Eigen::Index k = 0; k < kept.rows(); ++k) {

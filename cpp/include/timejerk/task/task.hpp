@@ -33,8 +33,8 @@ inline constexpr double kJointPathMaxJointStep = 1.5707963267948966;  // pi / 2
 /// Consecutive joint-space waypoints within this of each other (every joint) are one [rad].
 inline constexpr double kDuplicateTolerance = 1e-12;
 /// Up to this many corners, time alone at rest corners lays the knots out by rest_layout (each
-/// stretch timed alone, ~190 knots per stretch); above, by stretch_layout (a dense path's corner
-/// at every waypoint would need ~190 knots per waypoint), and the corner rounds at path
+/// stretch timed alone, ~200 knots per stretch); above, by stretch_layout (a dense path's corner
+/// at every waypoint would need ~200 knots per waypoint), and the corner rounds at path
 /// tolerance > 0 (plan/corner_rounding.hpp) plan the stop-at-every-corner layout only when
 /// nothing flowing holds the tolerance.
 inline constexpr int kRestLayoutCorners = 20;
