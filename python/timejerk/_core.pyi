@@ -1590,7 +1590,7 @@ class Task:
         layout given by rest and waypoint_indices). "auto": the task lays the knots out itself, the
         layout timejerk.retime plans at path tolerance 0, with a rest knot at every corner, so that the
         trajectory stays on the polyline: for time alone (b = 0, no torque limits) rest_layout, each
-        straight stretch's knots and times near its own time optimum (~190 knots per stretch), so that
+        straight stretch's knots and times near its own time optimum (~200 knots per stretch), so that
         method "uniform" is already near it; else stretch_layout (KNOTS_PER_STRETCH per stretch), the
         knots the optimiser times. times, rest and waypoint_indices cannot be given with it;
         waypoint_indices then gives the input waypoints among the knots, and replace() lays the knots
@@ -2427,7 +2427,7 @@ def reach_bounds(robot: Robot) -> typing.Annotated[numpy.typing.NDArray[numpy.fl
 def rest_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: typing.Any, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[int], list[int]]:
     """
     The knot layout of the polyline waypoints (M, n) [rad] (no consecutive duplicates) with a rest
-    knot at every corner, each straight stretch timed alone (its knots on its smoothed S-curve, ~190
+    knot at every corner, each straight stretch timed alone (its knots on its smoothed S-curve, ~200
     per stretch, the times scaled onto the 1-DoF spline's certified limits): (knots (K+1, n) [rad],
     times (K+1,) [s] within vmax, amax, jmax (n,), rest (K+1,) flags, waypoint_indices (M,)). The
     layout of Task.from_joint_path(knots="auto"); timejerk.knots.rest_layout presents it.
