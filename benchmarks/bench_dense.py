@@ -16,8 +16,14 @@ TOPP-RA in the same run.
 3. Task.paper(): the sqp planner (a = 0.9, b = 0.1) with the default `automatic` and with
    `lagrangian`; time alone on its waypoints with `lagrangian` beside TOPP-RA (grid 4M);
    pareto 20 points, with the default engines and with the lagrangian engine for every point.
+4. retime's time alone on the dense recorded Panda path of bench_knots.py at M = 50, 100, 200,
+   300: the default engine choice with auto and waypoint knots beside SLSQP and AUGLAG alone.
 
-Usage: python benchmarks/bench_dense.py [--quick]   (--quick: M = 100 and 1000 only)
+Wall and process CPU time are reported side by side (the CPU time is the load-robust estimate
+of an idle machine's wall time for these single-threaded solves).
+
+Usage: python benchmarks/bench_dense.py [--quick] [--skip-paper] [--skip-mid]
+   (--quick: M = 100 and 1000 only, and M = 50-200 in part 4)
 """
 
 import argparse
@@ -47,6 +53,7 @@ before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 if kind == "toppra":
     import toppra, toppra.algorithm, toppra.constraint
     logging.getLogger("toppra").setLevel(logging.ERROR)
+    cpu = time.process_time()
     start = time.perf_counter()
     chord = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(q, axis=0)).max(axis=1))])
     path = toppra.SplineInterpolator(chord / chord[-1], q)
@@ -57,8 +64,10 @@ if kind == "toppra":
         path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
     traj = inst.compute_trajectory()
     wall = time.perf_counter() - start
-    out = {"T": float(traj.duration), "wall": wall, "feasible": True, "jerk": 0.0}
+    out = {"T": float(traj.duration), "wall": wall, "cpu": time.process_time() - cpu,
+           "feasible": True, "jerk": 0.0}
 else:
+    cpu = time.process_time()
     start = time.perf_counter()
     obj = _core.TimeJerkObjective(q, vmax, amax, None if jmax <= 0 else np.full(6, jmax),
                                   a=1.0, b=0.0)
@@ -67,7 +76,8 @@ else:
     r = _core.sqp_minimize(obj, dt0, opts)
     wall = time.perf_counter() - start
     ev = r.evaluation
-    out = {"T": float(ev.total_time), "wall": wall, "feasible": bool(r.feasible),
+    out = {"T": float(ev.total_time), "wall": wall, "cpu": time.process_time() - cpu,
+           "feasible": bool(r.feasible),
            "jerk": float(ev.max_jerk.max()), "evaluations": r.evaluations,
            "coarse": int(re.search(r"and (\d+) on coarser", r.message).group(1))
            if "on coarser" in r.message else 0,
@@ -87,10 +97,12 @@ def child(kind: str, m: int, jmax: float = 0.0) -> dict:
 
 
 def dense(ms) -> None:
-    print("1-2. Smooth 6-joint path, M waypoints, time alone (vmax 1, amax 2)")
-    print(f"{'M':>6} {'TOPP-RA T':>10} {'wall':>8} {'RSS MB':>7} | {'lagrangian T':>12} "
-          f"{'T/TOPP-RA':>9} {'wall':>8} {'wall/TOPP':>9} {'evals':>6} {'coarse':>6} {'RSS MB':>7} | "
-          f"{'jmax':>6} {'T':>8} {'wall':>8} {'x unlim.':>8} {'cert.':>5}")
+    print("1-2. Smooth 6-joint path, M waypoints, time alone (vmax 1, amax 2); wall and process "
+          "CPU time [s] side by side")
+    print(f"{'M':>6} {'TOPP-RA T':>10} {'wall':>7} {'cpu':>7} {'RSS MB':>7} | {'lagrangian T':>12} "
+          f"{'T/TOPP-RA':>9} {'wall':>7} {'cpu':>7} {'wall/TOPP':>9} {'cpu/TOPP':>8} {'evals':>6} "
+          f"{'coarse':>6} {'RSS MB':>7} | {'jmax':>6} {'T':>8} {'wall':>7} {'cpu':>7} "
+          f"{'cpu x unl.':>10} {'cert.':>5}")
     durations = {}
     for m in ms:
         ref = child("toppra", m)
@@ -98,12 +110,12 @@ def dense(ms) -> None:
         jmax = min(20.0, 0.5 * ours["jerk"])
         jerk = child("lagrangian", m, jmax)
         durations[m] = ours["T"]
-        print(f"{m:6d} {ref['T']:10.4f} {ref['wall']:7.3f}s {ref['rss_mb']:7.1f} | "
-              f"{ours['T']:12.4f} {ours['T'] / ref['T']:9.4f} {ours['wall']:7.3f}s "
-              f"{ours['wall'] / ref['wall']:9.2f} {ours['evaluations']:6d} {ours['coarse']:6d} "
-              f"{ours['rss_mb']:7.1f}"
-              f" | {jmax:6.2f} {jerk['T']:8.4f} {jerk['wall']:7.3f}s "
-              f"{jerk['wall'] / ours['wall']:8.2f} {'yes' if jerk['feasible'] else 'NO':>5}")
+        print(f"{m:6d} {ref['T']:10.4f} {ref['wall']:7.3f} {ref['cpu']:7.3f} {ref['rss_mb']:7.1f} | "
+              f"{ours['T']:12.4f} {ours['T'] / ref['T']:9.4f} {ours['wall']:7.3f} {ours['cpu']:7.3f} "
+              f"{ours['wall'] / ref['wall']:9.2f} {ours['cpu'] / ref['cpu']:8.2f} "
+              f"{ours['evaluations']:6d} {ours['coarse']:6d} {ours['rss_mb']:7.1f}"
+              f" | {jmax:6.2f} {jerk['T']:8.4f} {jerk['wall']:7.3f} {jerk['cpu']:7.3f} "
+              f"{jerk['cpu'] / ours['cpu']:10.2f} {'yes' if jerk['feasible'] else 'NO':>5}")
     if 1000 in durations and 10000 in durations:
         change = abs(durations[10000] / durations[1000] - 1.0)
         print(f"duration change M = 1000 -> 10000: {100 * change:.3f} %")
@@ -162,14 +174,59 @@ def paper() -> None:
           f"{ratios[0]:.4f}, the other 19 at most {max(ratios[1:]):.4f}")
 
 
+def mid(ms=(50, 100, 200, 300)) -> None:
+    """4. retime's time alone on the dense recorded Panda path of bench_knots.py (item 4) at M
+    waypoints: the default (the lagrangian engine from 120 intervals, beside SLSQP from 48)
+    with knots "auto" (path_tolerance 0.01) and "waypoints", and the best of SLSQP and AUGLAG
+    (the default below 48 intervals, before up to 300), each beside TOPP-RA."""
+    import numpy as np
+
+    import timejerk as tj
+    from timejerk import _core
+
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
+    from bench_retime import PANDA_AMAX, PANDA_VMAX, panda_path, toppra_time
+
+    print("\n4. retime, time alone, the dense recorded Panda path (Franka's vmax, amax); wall and "
+          "process CPU time [s]")
+    print(f"{'M':>5} {'TOPP-RA T':>9} {'timejerk':34} {'T':>8} {'T/TOPP-RA':>9} {'wall':>7} "
+          f"{'cpu':>7} {'engine':>12}")
+    for m in ms:
+        q = panda_path(m)
+        ref = toppra_time(q, PANDA_VMAX, PANDA_AMAX)[0]
+        cases = [("default, knots='auto'", "auto", None), ("default, knots='waypoints'",
+                                                         "waypoints", None)]
+        cases += [(f"{name}, knots='waypoints'", "waypoints", algorithm) for name, algorithm in
+                  (("SLSQP", _core.SqpAlgorithm.slsqp),
+                   ("AUGLAG", _core.SqpAlgorithm.auglag_lbfgs))]
+        runs = {}
+        for label, knots, algorithm in cases:
+            extra = {} if algorithm is None else {"sqp": _core.SqpOptions(algorithm=algorithm)}
+            cpu, start = time.process_time(), time.perf_counter()
+            r = tj.retime(q, vmax=PANDA_VMAX, amax=PANDA_AMAX, a=1.0, b=0.0, knots=knots,
+                          **extra)
+            wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+            runs[label] = (r, wall, cpu)
+            print(f"{m:5d} {ref:9.4f} {label:34} {r.total_time:8.4f} {r.total_time / ref:9.4f} "
+                  f"{wall:7.3f} {cpu:7.3f} {r.sqp.algorithm.name:>12}", flush=True)
+        nlopt = [runs[k] for k in runs if k.startswith(("SLSQP", "AUGLAG"))]
+        best = min(nlopt, key=lambda x: (not x[0].feasible, x[0].total_time))
+        print(f"{m:5d} {ref:9.4f} {'best of SLSQP and AUGLAG (before)':34} "
+              f"{best[0].total_time:8.4f} {best[0].total_time / ref:9.4f} "
+              f"{sum(x[1] for x in nlopt):7.3f} {sum(x[2] for x in nlopt):7.3f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--skip-paper", action="store_true")
+    parser.add_argument("--skip-mid", action="store_true")
     args = parser.parse_args()
     dense((100, 1000) if args.quick else (100, 1000, 10000))
     if not args.skip_paper:
         paper()
+    if not args.skip_mid:
+        mid((50, 100, 200) if args.quick else (50, 100, 200, 300))
 
 
 if __name__ == "__main__":

@@ -218,21 +218,33 @@ def _is_uniform(method: Any) -> bool:
     return name == "uniform"  # one evaluation, no optimiser
 
 
-SLSQP_MAX_INTERVALS = 300  # SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999
+#: Time alone from this many intervals on runs the O(N) lagrangian engine alone; from
+#: LAGRANGIAN_BESIDE_INTERVALS the best of it and SLSQP; below, the best of SLSQP and AUGLAG.
+#: Measured (benchmarks/README.md, bench_knots.py's dense recorded Panda path and bench_dense.py's
+#: smooth path; CPU time): at M = 200 the lagrangian engine ends at 1.004x TOPP-RA in 0.6 s where
+#: the best of SLSQP and AUGLAG ends at 1.28x in 13 s; at M = 50 and 100 it reaches their
+#: duration (to 2e-4) in a fifth to a sixteenth of their time, except on Task.paper()'s
+#: waypoints (N = 100), where SLSQP ends 1.4 % shorter (1.0086x against 1.0225x TOPP-RA) and
+#: AUGLAG at 2.2x.
+LAGRANGIAN_MIN_INTERVALS = 120
+LAGRANGIAN_BESIDE_INTERVALS = 48
 
 
 def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
-    """Time alone (b = 0) with the gradient planner: up to SLSQP_MAX_INTERVALS intervals the
-    best feasible of its automatic choice (SLSQP) and AUGLAG+LBFGS, both from the baseline;
-    above, the automatic choice alone (the O(N) lagrangian engine; both NLopt engines form a
-    dense constraint Jacobian per evaluation).
-    Neither wins everywhere on joint paths: on benchmarks/bench_retime.py SLSQP reaches 0.99x
-    TOPP-RA's duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG
-    1.02x on the Panda path where SLSQP stops in a local optimum at 1.6x."""
-    if task.intervals > SLSQP_MAX_INTERVALS:  # automatic: the O(N) lagrangian engine
-        return optimize(task, method, **optimizer)
-    runs = [optimize(task, method, sqp=_core.SqpOptions(
-        algorithm=_core.SqpAlgorithm.auglag_lbfgs), **optimizer)]
+    """Time alone (b = 0) with the gradient planner: from LAGRANGIAN_MIN_INTERVALS intervals on
+    the O(N) lagrangian engine alone (both NLopt engines form a dense constraint Jacobian per
+    evaluation, SLSQP a dense QP, and they end in local optima on dense paths); from
+    LAGRANGIAN_BESIDE_INTERVALS the best feasible of it and the automatic choice (SLSQP);
+    below, the best feasible of SLSQP and AUGLAG+LBFGS, both from the baseline.
+    Neither NLopt engine wins everywhere on short joint paths: SLSQP reaches 0.99x TOPP-RA's
+    duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG 1.02x on the
+    Panda path where SLSQP stops in a local optimum at 1.6x (benchmarks/bench_retime.py)."""
+    lagrangian = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)
+    if task.intervals >= LAGRANGIAN_MIN_INTERVALS:
+        return optimize(task, method, sqp=lagrangian, **optimizer)
+    other = lagrangian if task.intervals >= LAGRANGIAN_BESIDE_INTERVALS else _core.SqpOptions(
+        algorithm=_core.SqpAlgorithm.auglag_lbfgs)
+    runs = [optimize(task, method, sqp=other, **optimizer)]
     runs.append(optimize(task, method, **optimizer))
     return min(runs, key=lambda r: (not r.feasible, r.total_time))
 

@@ -1,11 +1,16 @@
-"""Dense joint paths through timejerk.retime: above 300 intervals time alone runs the O(N)
-lagrangian engine; its result is certified, and dense sampling of the trajectory (independent
-of the certificate) stays within the limits."""
+"""Dense joint paths through timejerk.retime: from 120 intervals time alone runs the O(N)
+lagrangian engine alone (from 48 beside SLSQP); its result is certified, dense sampling of the
+trajectory (independent of the certificate) stays within the limits, and the duration converges
+in the sampling."""
+
+import importlib
 
 import numpy as np
 
 import timejerk as tj
 from reference import synthetic_waypoints
+
+rt = importlib.import_module("timejerk.retime")  # (timejerk.retime is also the function)
 
 
 def test_a_dense_path_is_retimed_by_the_lagrangian_engine_within_its_limits():
@@ -33,3 +38,56 @@ def test_the_lagrangian_engine_is_deterministic_through_retime():
     b = tj.retime(q, vmax=1.0, amax=2.0, jmax=20.0, a=1.0, b=0.0)
     assert np.array_equal(a.dt, b.dt)
     assert a.feasible and a.evaluation.max_jerk.max() <= 20.0
+
+
+def _duration_change(q_dense, q_sparse, **limits):
+    dense = tj.retime(q_dense, a=1.0, b=0.0, knots="waypoints", **limits)
+    sparse = tj.retime(q_sparse, a=1.0, b=0.0, knots="waypoints", **limits)
+    assert dense.feasible and sparse.feasible
+    return dense, abs(dense.total_time / sparse.total_time - 1.0)
+
+
+def test_the_duration_converges_in_the_sampling_through_every_engine_choice():
+    # One smooth motion sampled at 101 (SLSQP beside the lagrangian engine), 401 (the
+    # lagrangian engine alone) and 1201 waypoints (from its coarse level of every 4th knot):
+    # the same certified duration to 1 % (measured 0.2 % and 0.5 %).
+    limits = dict(vmax=np.full(6, 1.0), amax=np.full(6, 2.0))
+    mid, change = _duration_change(synthetic_waypoints(400, 6), synthetic_waypoints(100, 6),
+                                   **limits)
+    assert mid.sqp.algorithm == tj.SqpAlgorithm.lagrangian
+    assert change < 0.01
+    dense, change = _duration_change(synthetic_waypoints(1200, 6),
+                                     synthetic_waypoints(100, 6), **limits)
+    assert "coarser levels" in dense.sqp.message
+    assert change < 0.01
+    spline = dense.trajectory.spline  # the coarse start's plan, certified and sampled
+    t = np.linspace(0.0, spline.duration, 400_001)
+    assert (np.abs(spline.evaluate(t, 1)) <= limits["vmax"] * (1 + 1e-9)).all()
+    assert (np.abs(spline.evaluate(t, 2)) <= limits["amax"] * (1 + 1e-9)).all()
+
+
+def test_a_recorded_path_times_alike_with_auto_and_waypoint_knots():
+    # A dense curved path (a corner at every waypoint): the auto layout's knots are its
+    # waypoints, and from LAGRANGIAN_MIN_INTERVALS on both layouts go to the lagrangian engine,
+    # whose forward-backward start does not depend on the layout's baseline times.
+    q = synthetic_waypoints(199, 6)
+    assert q.shape[0] - 1 >= rt.LAGRANGIAN_MIN_INTERVALS
+    limits = dict(vmax=np.full(6, 1.0), amax=np.full(6, 2.0), a=1.0, b=0.0)
+    auto = tj.retime(q, knots="auto", **limits)
+    waypoints = tj.retime(q, knots="waypoints", **limits)
+    assert auto.sqp.algorithm == waypoints.sqp.algorithm == tj.SqpAlgorithm.lagrangian
+    assert auto.feasible and waypoints.feasible
+    assert auto.trajectory.task.intervals == 199
+    assert abs(auto.total_time / waypoints.total_time - 1.0) < 1e-9
+    assert auto.trajectory.check(1000.0).max_joint_deviation <= 0.01
+
+
+def test_between_the_thresholds_the_better_of_slsqp_and_the_lagrangian_engine_is_kept():
+    q = synthetic_waypoints(60, 4)
+    assert rt.LAGRANGIAN_BESIDE_INTERVALS <= 60 < rt.LAGRANGIAN_MIN_INTERVALS
+    limits = dict(vmax=1.0, amax=2.0, a=1.0, b=0.0, knots="waypoints")
+    best = tj.retime(q, **limits)
+    runs = [tj.retime(q, sqp=tj.SqpOptions(algorithm=algorithm), **limits)
+            for algorithm in (tj.SqpAlgorithm.lagrangian, tj.SqpAlgorithm.slsqp)]
+    assert best.feasible
+    assert best.total_time == min(r.total_time for r in runs if r.feasible)
