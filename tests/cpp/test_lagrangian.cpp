@@ -210,7 +210,7 @@ TEST(Lagrangian, DurationConvergesInTheSampling) {
 }
 
 TEST(Lagrangian, DenseTimeAloneFromTheCoarseLevelAgreesWithTheSparse) {
-  // Above 400 intervals time alone starts from every 4th knot's plan, spread back smoothly:
+  // Above 400 intervals time alone starts from every 10th knot's plan, spread back smoothly:
   // the same motion sampled at 401 and 1001 waypoints ends within 1 %, both certified,
   // deterministically.
   std::vector<double> T;

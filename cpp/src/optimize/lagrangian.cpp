@@ -6,7 +6,7 @@
 //      T and J in closed form), and for time alone (b = 0) also a forward-backward pass over
 //      the knots (TOPP on the knot polyline), scaled the same way; the better is kept. Time
 //      alone above kCoarseAbove intervals (without torque rows) also starts from a coarse
-//      level: the same problem on every kCoarseStride-th (4th) knot, solved by this engine
+//      level: the same problem on every kCoarseStride-th knot, solved by this engine
 //      (recursively), its lengths spread back smoothly (starts.cpp), scaled; when that
 //      start wins, the tightening is skipped and the polish stops once it stalls.
 //   2. Time alone only: tightening. Each interval is scaled by its own largest peak ratio
@@ -52,24 +52,19 @@ constexpr double kScalePad = 3e-6;
 // 1562 evaluations; 80 is the least that meets 1.02x there.
 constexpr int kInnerEvaluations = 80;
 // Time alone above this many intervals starts from a coarse level of every kCoarseStride-th
-// knot (coarse_start), which gets 3/4 of the remaining evaluations.
+// knot (coarse_start).
 constexpr int kCoarseAbove = 400;
-// On bench_dense.py's 6-joint path (time alone, max_evaluations 3000; CPU time under load):
-// at M = 1000 stride 10 ended at 11.729 s (1.012x TOPP-RA) in 0.96 s, its M = 100 level's
-// plan spread onto the dense knots losing 8 % that the polish won back slowly; stride 4 ends
-// at 11.708 s (1.011x) in 0.35-0.6 s, its N = 250 level's spread being the result (the polish
-// gains nothing on it); stride 5 11.764 s, stride 3 11.889 s. At M = 10000 stride 4 (levels
-// 2500, 625, 156) ends at 11.754 s (1.0196x) with 3/4 of the budget for the coarse levels,
-// 11.788 s with half; stride 10 onto a stride-4 M = 1000 level 11.860 s, stride 10 on every
-// level 11.760 s.
-constexpr int kCoarseStride = 4;
-// L-BFGS evaluations per subproblem from a coarse level's timing (it only trims there).
-constexpr int kCoarseInnerEvaluations = 20;
+constexpr int kCoarseStride = 10;
 // The polish from a coarse start ends after two subproblems in a row gain less than this
 // (relative) on the plan returned, less than kCoarseStall on a coarse level (a start for a
 // denser one, whose quality carries over).
 constexpr double kStall = 1e-3;
 constexpr double kCoarseStall = 3e-4;
+// Time alone from the engine's own starts ends the same way once two subproblems in a row gain
+// less than this (from the start of the polish). bench_dense.py's 6-joint path at M = 100
+// (max_evaluations 3000, CPU time under load): 11.6276 s (0.994x TOPP-RA) in 533 evaluations,
+// 0.09 s, where it ran on to 11.6245 s in 762, 0.11 s (3e-4: 11.6247 s in 697).
+constexpr double kTimeAloneStall = 1e-3;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -275,10 +270,10 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 
 // The multigrid start for time alone on dense knots: the same problem on every kCoarseStride-th
 // knot (coarse_knots), solved by this engine (recursively coarser while it is still dense) with
-// at most 3/4 of the remaining budget, its lengths spread onto the dense knots (prolong_dt); not
-// yet scaled. Its evaluations count against the budget. Empty when the coarse level fails.
-// On bench_dense.py's 6-joint path at M = 1000 the spread of the N = 250 level's plan, scaled
-// onto the limits, is 11.708 s (1.011x TOPP-RA) where the forward-backward start gives 15.6 s.
+// at most half the budget, its lengths spread onto the dense knots (prolong_dt); not yet
+// scaled. Its evaluations count against the budget. Empty when the coarse level fails.
+// On bench_dense.py's 6-joint path at M = 1000 the spread of the M = 100 optimum (11.634 s),
+// scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
                    int& spent);
@@ -296,7 +291,7 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
   }
   SqpOptions options = run.options;
   const int remaining = options.max_evaluations - run.result.evaluations - run.coarse_evaluations;
-  options.max_evaluations = remaining * 3 / 4;
+  options.max_evaluations = remaining / 2;
   if (options.max_evaluations < 1) return {};
   options.reference_interval = reference * obj.dimension() / K;
   if (options.max_time > 0.0) {
@@ -405,7 +400,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
-    int stalled = 0;
+    int stalled = 0, stalled_alone = 0;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -415,7 +410,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       opt.set_xtol_rel(options.xtol_rel);
       // Short subproblems: the multipliers, not the subproblem's last digits, carry the
       // progress (the peaks switch between located maxima: L-BFGS creeps near the end).
-      opt.set_maxeval(from_coarse ? kCoarseInnerEvaluations : kInnerEvaluations);
+      opt.set_maxeval(kInnerEvaluations);
       double f = 0.0;
       try {
         opt.optimize(z, f);
@@ -455,6 +450,14 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // row gain less than `stall` of the duration (bench_dense.py: M = 10000 gains
       // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
       stalled = gain <= stall * std::abs(run.best) ? stalled + 1 : 0;
+      // Time alone (without torque rows) from the engine's own starts: the same stop at
+      // kTimeAloneStall, on every level (a coarse level's stall at 3e-4 is for its own start).
+      stalled_alone = gain <= kTimeAloneStall * std::abs(run.best) ? stalled_alone + 1 : 0;
+      if (time_alone && !torque && !from_coarse && stalled_alone >= 2 &&
+          std::isfinite(run.best)) {
+        converged = true;
+        break;
+      }
       if (from_coarse && stalled >= 2 && std::isfinite(run.best)) {
         converged = true;
         break;
