@@ -50,7 +50,7 @@ def _duration_change(q_dense, q_sparse, **limits):
 def test_the_duration_converges_in_the_sampling_through_every_engine_choice():
     # One smooth motion sampled at 101 (SLSQP beside the lagrangian engine), 401 (the
     # lagrangian engine alone) and 1201 waypoints (from its coarse level of every 10th knot):
-    # the same certified duration to 1 % (measured 0.2 % and 0.5 %).
+    # the same certified duration to 1 % (measured 0.39 % and 0.74 %).
     limits = dict(vmax=np.full(6, 1.0), amax=np.full(6, 2.0))
     mid, change = _duration_change(synthetic_waypoints(400, 6), synthetic_waypoints(100, 6),
                                    **limits)

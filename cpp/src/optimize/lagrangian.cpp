@@ -451,9 +451,10 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
       stalled = gain <= stall * std::abs(run.best) ? stalled + 1 : 0;
       // Time alone (without torque rows) from the engine's own starts: the same stop at
-      // kTimeAloneStall, on every level (a coarse level's stall at 3e-4 is for its own start).
+      // kTimeAloneStall, on the level returned only (not on a coarse level, whose plan is a
+      // denser level's start: M = 10000 ended 0.07 % longer with the stop on its levels too).
       stalled_alone = gain <= kTimeAloneStall * std::abs(run.best) ? stalled_alone + 1 : 0;
-      if (time_alone && !torque && !from_coarse && stalled_alone >= 2 &&
+      if (time_alone && !torque && !from_coarse && stall == kStall && stalled_alone >= 2 &&
           std::isfinite(run.best)) {
         converged = true;
         break;
