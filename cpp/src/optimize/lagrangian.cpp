@@ -60,6 +60,11 @@ constexpr int kCoarseStride = 10;
 // denser one, whose quality carries over).
 constexpr double kStall = 1e-3;
 constexpr double kCoarseStall = 3e-4;
+// Time alone from the engine's own starts ends the same way once two subproblems in a row gain
+// less than this (from the start of the polish). bench_dense.py's 6-joint path at M = 100
+// (max_evaluations 3000, CPU time under load): 11.6276 s (0.994x TOPP-RA) in 533 evaluations,
+// 0.09 s, where it ran on to 11.6245 s in 762, 0.11 s (3e-4: 11.6247 s in 697).
+constexpr double kTimeAloneStall = 1e-3;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -442,7 +447,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
-    int stalled = 0;
+    int stalled = 0, stalled_alone = 0;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -492,6 +497,15 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // row gain less than `stall` of the duration (bench_dense.py: M = 10000 gains
       // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
       stalled = gain <= stall * std::abs(run.best) ? stalled + 1 : 0;
+      // Time alone (without torque rows) from the engine's own starts: the same stop at
+      // kTimeAloneStall, on the level returned only (not on a coarse level, whose plan is a
+      // denser level's start: M = 10000 ended 0.07 % longer with the stop on its levels too).
+      stalled_alone = gain <= kTimeAloneStall * std::abs(run.best) ? stalled_alone + 1 : 0;
+      if (time_alone && !torque && !from_coarse && stall == kStall && stalled_alone >= 2 &&
+          std::isfinite(run.best)) {
+        converged = true;
+        break;
+      }
       if (from_coarse && stalled >= 2 && std::isfinite(run.best)) {
         converged = true;
         break;
