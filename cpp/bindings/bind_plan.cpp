@@ -289,10 +289,15 @@ None) gets its corners chosen, whatever the method (corner rounds: at path_toler
 corners are passed without stopping where the certified deviation stays within it; "uniform"
 times each round's layout by its baseline); the result's task records the choice
 (Task.flowing_corners), and a task whose corners are chosen is planned as it is.
+Time alone (b = 0) of a joint-space task by method sqp with the automatic algorithm and no
+start: from LAGRANGIAN_MIN_INTERVALS intervals the lagrangian engine alone, from
+LAGRANGIAN_BESIDE_INTERVALS the better of it and SLSQP, below the better of AUGLAG+LBFGS and
+SLSQP (each from the baseline; no engine wins everywhere on joint paths).
 )doc");
 
   m.attr("CORNER_ROUNDS") = kCornerRounds;
-  m.attr("SLSQP_MAX_INTERVALS") = kSlsqpMaxIntervals;
+  m.attr("LAGRANGIAN_MIN_INTERVALS") = kLagrangianMinIntervals;
+  m.attr("LAGRANGIAN_BESIDE_INTERVALS") = kLagrangianBesideIntervals;
 
   py::class_<PathDeviation>(m, "PathDeviation",
                             "What path_deviation found (distances in joint space [rad]).")

@@ -211,52 +211,9 @@ def check_path_tolerance(path_tolerance: Any) -> float:
     return value
 
 
-def _is_sqp(method: Any) -> bool:
-    name = method.name if isinstance(method, _core.Method) else str(method).lower()
-    return name == "sqp"  # (hpso+sqp polishes a swarm's best: one run)
-
-
 def _is_uniform(method: Any) -> bool:
     name = method.name if isinstance(method, _core.Method) else str(method).lower()
     return name == "uniform"  # one evaluation, no optimiser
-
-
-#: Time alone from this many intervals on runs the O(N) lagrangian engine alone; from
-#: LAGRANGIAN_BESIDE_INTERVALS the best of it and SLSQP; below, the best of SLSQP and AUGLAG.
-#: Measured (benchmarks/README.md, bench_knots.py's dense recorded Panda path and bench_dense.py's
-#: smooth path; CPU time): at M = 200 the lagrangian engine ends at 1.004x TOPP-RA in 0.6 s where
-#: the best of SLSQP and AUGLAG ends at 1.28x in 13 s; at M = 50 and 100 it reaches their
-#: duration (to 2e-4) in a fifth to a sixteenth of their time, except on Task.paper()'s
-#: waypoints (N = 100), where SLSQP ends 1.4 % shorter (1.0086x against 1.0225x TOPP-RA) and
-#: AUGLAG at 2.2x.
-LAGRANGIAN_MIN_INTERVALS = 120
-LAGRANGIAN_BESIDE_INTERVALS = 48
-
-
-def _time_alone(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
-    """Time alone (b = 0) with the gradient planner: from LAGRANGIAN_MIN_INTERVALS intervals on
-    the O(N) lagrangian engine alone (both NLopt engines form a dense constraint Jacobian per
-    evaluation, SLSQP a dense QP, and they end in local optima on dense paths); from
-    LAGRANGIAN_BESIDE_INTERVALS the best feasible of it and the automatic choice (SLSQP);
-    below, the best feasible of SLSQP and AUGLAG+LBFGS, both from the baseline.
-    Neither NLopt engine wins everywhere on short joint paths: SLSQP reaches 0.99x TOPP-RA's
-    duration on Task.paper()'s waypoints where AUGLAG stops at 1.5x, and AUGLAG 1.02x on the
-    Panda path where SLSQP stops in a local optimum at 1.6x (benchmarks/bench_retime.py)."""
-    lagrangian = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)
-    if task.intervals >= LAGRANGIAN_MIN_INTERVALS:
-        return optimize(task, method, sqp=lagrangian, **optimizer)
-    other = lagrangian if task.intervals >= LAGRANGIAN_BESIDE_INTERVALS else _core.SqpOptions(
-        algorithm=_core.SqpAlgorithm.auglag_lbfgs)
-    runs = [optimize(task, method, sqp=other, **optimizer)]
-    runs.append(optimize(task, method, **optimizer))
-    return min(runs, key=lambda r: (not r.feasible, r.total_time))
-
-
-def plan_task(task: _core.Task, method: Any, optimizer: dict[str, Any]) -> _core.Result:
-    """optimize(task, method, **optimizer), time alone (b = 0) with the SQP by _time_alone."""
-    if _is_sqp(method) and task.b == 0 and "sqp" not in optimizer:
-        return _time_alone(task, method, optimizer)
-    return optimize(task, method, **optimizer)
 
 
 def check_position_limits(result: Any) -> None:
@@ -358,7 +315,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                                acceleration_scaling=acceleration_scaling, urdf=urdf,
                                max_joint_step=max_joint_step, reduce_tolerance=reduce_tolerance,
                                use_times=use_times, topic=topic, max_waypoints=cap, **torque)
-    result = require_within(plan_task(task, method, optimizer))
+    result = require_within(optimize(task, method, **optimizer))
     check_position_limits(result)
     return result
 

@@ -3,14 +3,11 @@ lagrangian engine alone (from 48 beside SLSQP); its result is certified, dense s
 trajectory (independent of the certificate) stays within the limits, and the duration converges
 in the sampling."""
 
-import importlib
-
 import numpy as np
 
 import timejerk as tj
+from timejerk import _core
 from reference import synthetic_waypoints
-
-rt = importlib.import_module("timejerk.retime")  # (timejerk.retime is also the function)
 
 
 def test_a_dense_path_is_retimed_by_the_lagrangian_engine_within_its_limits():
@@ -71,7 +68,7 @@ def test_a_recorded_path_times_alike_with_auto_and_waypoint_knots():
     # waypoints, and from LAGRANGIAN_MIN_INTERVALS on both layouts go to the lagrangian engine,
     # whose forward-backward start does not depend on the layout's baseline times.
     q = synthetic_waypoints(199, 6)
-    assert q.shape[0] - 1 >= rt.LAGRANGIAN_MIN_INTERVALS
+    assert q.shape[0] - 1 >= _core.LAGRANGIAN_MIN_INTERVALS
     limits = dict(vmax=np.full(6, 1.0), amax=np.full(6, 2.0), a=1.0, b=0.0)
     auto = tj.retime(q, knots="auto", **limits)
     waypoints = tj.retime(q, knots="waypoints", **limits)
@@ -84,7 +81,7 @@ def test_a_recorded_path_times_alike_with_auto_and_waypoint_knots():
 
 def test_between_the_thresholds_the_better_of_slsqp_and_the_lagrangian_engine_is_kept():
     q = synthetic_waypoints(60, 4)
-    assert rt.LAGRANGIAN_BESIDE_INTERVALS <= 60 < rt.LAGRANGIAN_MIN_INTERVALS
+    assert _core.LAGRANGIAN_BESIDE_INTERVALS <= 60 < _core.LAGRANGIAN_MIN_INTERVALS
     limits = dict(vmax=1.0, amax=2.0, a=1.0, b=0.0, knots="waypoints")
     best = tj.retime(q, **limits)
     runs = [tj.retime(q, sqp=tj.SqpOptions(algorithm=algorithm), **limits)

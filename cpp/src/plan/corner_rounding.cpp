@@ -67,12 +67,14 @@ std::set<int> next_to(const std::vector<bool>& ok) {
 
 Result plan_time_alone(const Task& task, const PlanOptions& options,
                        const IterationCallback& callback) {
-  if (!(is_default_sqp(options) && task.settings().b == 0.0 &&
-        task.settings().intervals <= kSlsqpMaxIntervals))
+  if (task.has_path() || !is_default_sqp(options) || task.settings().b != 0.0)
     return optimize_at(task, options, callback);
-  PlanOptions auglag = options;
-  auglag.sqp.algorithm = SqpAlgorithm::auglag_lbfgs;
-  Result first = optimize_at(task, auglag, callback);
+  const int n = task.settings().intervals;
+  PlanOptions other = options;
+  other.sqp.algorithm = n >= kLagrangianBesideIntervals ? SqpAlgorithm::lagrangian
+                                                        : SqpAlgorithm::auglag_lbfgs;
+  Result first = optimize_at(task, other, callback);
+  if (n >= kLagrangianMinIntervals) return first;
   Result second = optimize_at(task, options, callback);
   return better(second, first, total_time) ? std::move(second) : std::move(first);
 }

@@ -306,7 +306,7 @@ Result optimize(const Task& task, const PlanOptions& options, const IterationCal
     return optimize_to_tolerance(task, options, callback);
   if (chooses_corners(task)) return optimize_corners(task, options, callback);
   if (plans_layout(task)) return plan_layout(task, options, callback);
-  return optimize_at(task, options, callback);
+  return plan_time_alone(task, options, callback);
 }
 
 }  // namespace timejerk

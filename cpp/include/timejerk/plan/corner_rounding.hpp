@@ -19,11 +19,19 @@ namespace timejerk {
 
 /// Rounds of corner choice at path tolerance > 0 (each plans once, or twice by plan_time_alone).
 inline constexpr int kCornerRounds = 6;
-/// Up to this many intervals, time alone by the default SQP plans with both SLSQP and
-/// AUGLAG+LBFGS and keeps the better (plan_time_alone); above, the automatic choice alone (the
-/// O(N) lagrangian engine: both NLopt engines form a dense constraint Jacobian per evaluation,
-/// and SLSQP's dense QP grows as N^3: 0.9 s at N = 99, ~9 min at 999).
-inline constexpr int kSlsqpMaxIntervals = 300;
+/// Time alone by the default SQP on a joint path (plan_time_alone): from this many intervals on
+/// the O(N) lagrangian engine alone (both NLopt engines form a dense constraint Jacobian per
+/// evaluation, SLSQP's dense QP grows as N^3, and both end in local optima near their
+/// baseline on dense paths: a recorded 200-waypoint path ended at 1.46x TOPP-RA, the
+/// lagrangian engine at 1.005x; at M = 50 and 100 it reaches their duration to 2e-4 in a fifth
+/// to a sixteenth of their CPU time; benchmarks/bench_dense.py part 4).
+inline constexpr int kLagrangianMinIntervals = 120;
+/// From this many intervals up to kLagrangianMinIntervals the better of the lagrangian engine
+/// and the automatic choice (SLSQP, 1.4 % shorter on Task.paper()'s 101 waypoints); below, the
+/// better of AUGLAG+LBFGS and SLSQP (neither wins everywhere on short joint paths: SLSQP
+/// reaches 0.99x TOPP-RA on Task.paper()'s waypoints where AUGLAG stops at 1.5x, AUGLAG 1.02x
+/// on a Panda path where SLSQP stops at 1.6x; benchmarks/bench_retime.py).
+inline constexpr int kLagrangianBesideIntervals = 48;
 
 /// Whether optimize() chooses the corners of `task` (optimize_corners), whatever the method (as
 /// a Cartesian tolerance chooses N): a joint-space task with automatic knots whose corners are
@@ -31,11 +39,11 @@ inline constexpr int kSlsqpMaxIntervals = 300;
 /// baseline (one evaluation each).
 bool chooses_corners(const Task& task);
 
-/// One plan of `task` at its own knots. Time alone (b = 0) by method sqp with the automatic
-/// algorithm and no start, up to kSlsqpMaxIntervals intervals: the better (feasible first,
-/// then shorter) of AUGLAG+LBFGS and the automatic choice (SLSQP), both from the baseline;
-/// neither wins everywhere on joint paths (benchmarks/bench_retime.py). Otherwise optimize()'s
-/// plan at these knots.
+/// One plan of `task` at its own knots. Time alone (b = 0) of a joint-space task by method sqp
+/// with the automatic algorithm and no start: by the interval count, the lagrangian engine
+/// alone, or the better (feasible first, then shorter) of two engines, both from the baseline
+/// (kLagrangianMinIntervals, kLagrangianBesideIntervals). Otherwise optimize()'s plan at these
+/// knots.
 Result plan_time_alone(const Task& task, const PlanOptions& options,
                        const IterationCallback& callback = {});
 
