@@ -393,5 +393,85 @@ TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchan
   EXPECT_GE(kept, 5) << low;
 }
 
+// The skip decisions carried between evaluations (TorqueSkipCache): reused while every interval
+// stays within 1 % of the lengths they were proven at, proven again beyond; on 200 random
+// timings within 1 % every reused skip is of an interval whose densely sampled peak is below
+// the fraction (within 0.05 of the proven 0.8), and the rows near the fraction and their
+// Jacobian are those of a fresh proof. A reused interval whose knots reach the skip level is
+// sampled densely.
+TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
+  std::mt19937 rng(41);
+  const int N = 60;
+  Eigen::MatrixXd W(N + 1, 6);
+  const Eigen::VectorXd a = uniform(rng, 6, 2.0), b = uniform(rng, 6, 2.0);
+  for (int i = 0; i <= N; ++i) {
+    const double s = static_cast<double>(i) / N;
+    for (int k = 0; k < 6; ++k) W(i, k) = a[k] + (b[k] - a[k]) * s + 0.25 * std::sin(M_PI * s);
+  }
+  const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
+                                    Eigen::VectorXd::Constant(1, 10.0));
+  std::uniform_real_distribution<double> u(0.04, 0.06), wiggle(-0.0099, 0.0099);
+  Eigen::VectorXd dt(N);
+  for (int i = 0; i < N; ++i) dt[i] = u(rng) * (i < N / 3 ? 0.5 : 1.5);
+  const Dynamics dynamics(Robot::ur10e(), DynamicsSettings());
+  LimitConstraints probe;
+  TorqueConstraint(dynamics, Robot::ur10e().effort_limits()).evaluate(objective, dt, 0.0, probe);
+  std::vector<double> ratios(probe.value.data(), probe.value.data() + N);
+  std::nth_element(ratios.begin(), ratios.begin() + N / 2, ratios.end());
+  const Eigen::VectorXd limit = Robot::ur10e().effort_limits() * ((1.0 + ratios[N / 2]) / 0.5);
+  const TorqueConstraint torque(dynamics, limit), dense(dynamics, limit, 200);
+  TorqueSkipCache cache;
+  LimitConstraints rows, fresh, reference;
+  torque.evaluate(objective, dt, 0.9, rows, nullptr, &cache);
+  EXPECT_EQ(cache.proofs, 1);
+  EXPECT_EQ(rows.value, (torque.evaluate(objective, dt, 0.9, fresh), fresh.value));
+  const std::vector<double> proven = cache.skip;
+  int skipped = 0, near = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::VectorXd x = dt;
+    for (int i = 0; i < N; ++i) x[i] *= 1.0 + wiggle(rng);
+    torque.evaluate(objective, x, 0.9, rows, nullptr, &cache);
+    torque.evaluate(objective, x, 0.9, fresh);
+    dense.evaluate(objective, x, 0.0, reference);
+    for (int j = 0; j < N; ++j) {
+      if (proven[static_cast<std::size_t>(j)] >= 0.0) {
+        EXPECT_LT(reference.value[j] + 1.0, 0.85) << trial << " " << j;
+        ++skipped;
+      }
+      if (fresh.value[j] + 1.0 >= 0.86) {
+        EXPECT_EQ(rows.value[j], fresh.value[j]) << trial << " " << j;
+        ++near;
+      }
+      if (fresh.value[j] + 1.0 >= 0.9)
+        EXPECT_EQ((rows.jacobian.row(j) - fresh.jacobian.row(j)).cwiseAbs().maxCoeff(), 0.0)
+            << trial << " " << j;
+    }
+  }
+  EXPECT_EQ(cache.proofs, 1);
+  EXPECT_EQ(cache.reuses, 200);
+  EXPECT_GE(skipped, 200 * 5);
+  EXPECT_GE(near, 200 * 5);
+  // beyond 1 %: proven again
+  torque.evaluate(objective, dt * 1.02, 0.9, rows, nullptr, &cache);
+  EXPECT_EQ(cache.proofs, 2);
+  // a forged cache that claims every interval: those whose knots reach 0.8 are sampled
+  // densely (their rows those of a fresh proof), the others come from their knots
+  cache.dt = dt;
+  cache.skip.assign(static_cast<std::size_t>(N), 0.0);
+  cache.unskipped = 0;
+  torque.evaluate(objective, dt, 0.9, rows, nullptr, &cache);
+  torque.evaluate(objective, dt, 0.9, fresh);
+  LimitConstraints knots;
+  TorqueConstraint(dynamics, limit, 2).evaluate(objective, dt, 0.0, knots);
+  int reached = 0;
+  for (int j = 0; j < N; ++j)
+    if (knots.value[j] + 1.0 >= 0.8) {
+      EXPECT_EQ(rows.value[j], fresh.value[j]) << j;
+      ++reached;
+    }
+  EXPECT_GE(reached, 5);
+  EXPECT_GE(cache.unskipped, reached);
+}
+
 }  // namespace
 }  // namespace timejerk

@@ -16,6 +16,9 @@ constexpr double kSkipMargin = 0.1;
 // at least this many, and at least 1/kGroupShare of the intervals (a block then spans about
 // the same share of the move at any N, and so does its enclosure's width).
 constexpr int kGroup = 8, kGroupShare = 32;
+// A TorqueSkipCache's decisions are reused while every interval length is within this
+// (relative) of the lengths they were proven at.
+constexpr double kReuseChange = 0.01;
 }  // namespace
 
 TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max, int samples)
@@ -37,7 +40,8 @@ TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max
 void TorqueConstraint::compute(const TimeJerkObjective& objective,
                                const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
                                LimitConstraints& out, TorquePeaks* peaks,
-                               const LimitPenalty& penalty, PenalizedTorque* penalized) const {
+                               const LimitPenalty& penalty, PenalizedTorque* penalized,
+                               TorqueSkipCache* reuse) const {
   const int N = objective.dimension(), n = objective.dof();
   if (n != dynamics_.dof())
     argument_message("objective", "objective has ", n, " joints, the torque limits ", dynamics_.dof());
@@ -165,7 +169,15 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   // skip[j]: interval j is proven below skip_below, its enclosure's ratio (else -1). Blocks of
   // kGroup intervals are enclosed together (their boxes' union), halved where that fails.
   std::vector<double> skip(static_cast<std::size_t>(N), -1.0);
-  if (!peaks && skip_below > 0.0) {
+  bool reused = false;
+  if (!peaks && skip_below > 0.0 && reuse && reuse->dt.size() == N &&
+      reuse->skip.size() == static_cast<std::size_t>(N) && reuse->fraction == fraction) {
+    reused = true;
+    for (int j = 0; j < N && reused; ++j)
+      reused = std::abs(dt[j] - reuse->dt[j]) <= kReuseChange * reuse->dt[j];
+    if (reused) skip = reuse->skip, ++reuse->reuses;
+  }
+  if (!peaks && skip_below > 0.0 && !reused) {
     const auto decide = [&](auto&& self, int first, int last) -> void {
       const Row bound = enclosure(first, last);
       if (bound.ratio < skip_below) {
@@ -178,6 +190,12 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     };
     const int group = std::max(kGroup, N / kGroupShare);
     for (int j = 0; j < N; j += group) decide(decide, j, std::min(N - 1, j + group - 1));
+    if (reuse) {
+      reuse->dt = dt;
+      reuse->skip = skip;
+      reuse->fraction = fraction;
+      ++reuse->proofs;
+    }
   }
   bool knot_sampled = false;  // knot_tau holds the previous interval's s = 1
   Eigen::VectorXd knot_tau(n);
@@ -201,17 +219,26 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       // Proven below skip_below: the row (no gradient, no violation) is the larger of its two
       // knots' values, which keeps it a sampled value like the others (the enclosure itself,
       // wider, held the lagrangian engine's tightening back: 15 % longer plans at M = 1000).
+      // A reused decision whose knots reach skip_below is not trusted: sampled densely.
       if (!knot_sampled) {
         state(j, 0.0);
         knot_tau = rne();
+        knot_sampled = true;
       }
-      for (int p = 0; p < n; ++p) consider(p, 0.0, knot_tau[p]);
       state(j, 1.0);
-      knot_tau = rne();
-      for (int p = 0; p < n; ++p) consider(p, 1.0, knot_tau[p]);
-      knot_sampled = true;
-      t0 += dt[j];
-      continue;
+      rne();
+      bool low = true;
+      for (int p = 0; p < n && reused && low; ++p)
+        low = std::abs(knot_tau[p]) < skip_below * torque_max_[p] &&
+              std::abs(tau_at[p]) < skip_below * torque_max_[p];
+      if (low) {
+        for (int p = 0; p < n; ++p) consider(p, 0.0, knot_tau[p]);
+        for (int p = 0; p < n; ++p) consider(p, 1.0, tau_at[p]);
+        knot_tau = tau_at;
+        t0 += dt[j];
+        continue;
+      }
+      ++reuse->unskipped;
     }
     const double step = 1.0 / (samples_ - 1);
     // The knot s = 0 is the previous interval's s = 1 (q, q', q'' are continuous there).
@@ -347,17 +374,18 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
 
 void TorqueConstraint::evaluate(const TimeJerkObjective& objective,
                                 const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
-                                LimitConstraints& out, TorquePeaks* peaks) const {
-  compute(objective, dt, fraction, out, peaks, LimitPenalty(), nullptr);
+                                LimitConstraints& out, TorquePeaks* peaks,
+                                TorqueSkipCache* reuse) const {
+  compute(objective, dt, fraction, out, peaks, LimitPenalty(), nullptr, reuse);
 }
 
 void TorqueConstraint::penalize(const TimeJerkObjective& objective,
                                 const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
                                 const LimitPenalty& penalty, Eigen::VectorXd& rows,
-                                PenalizedTorque& out) const {
+                                PenalizedTorque& out, TorqueSkipCache* reuse) const {
   if (!penalty) argument_message("penalty", "penalty must be callable");
   LimitConstraints c;
-  compute(objective, dt, fraction, c, nullptr, penalty, &out);
+  compute(objective, dt, fraction, c, nullptr, penalty, &out, reuse);
   rows = std::move(c.value);
 }
 

@@ -70,6 +70,7 @@ struct Run {
   const TorqueConstraint* torque = nullptr;
   Eigen::VectorXd torque_rows;  // (N,) |tau| / torque_max - 1 at the last evaluation
   PenalizedTorque pt;
+  TorqueSkipCache torque_cache;  // the torque rows' skip decisions, shared between evaluations
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   double best = kInf, least_violation = kInf;
   int coarse_evaluations = 0;  // spent on coarser levels (coarse_start), not in the history
@@ -100,7 +101,7 @@ struct Run {
         return 0.0;
       };
       torque->penalize(objective, dt, fraction, torque_penalty ? torque_penalty : zero,
-                       torque_rows, pt);
+                       torque_rows, pt, &torque_cache);
       pl.value += pt.penalty;
       pl.penalty += pt.penalty;
       if (pt.with_gradient) pl.gradient += pt.gradient;

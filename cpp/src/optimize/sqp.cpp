@@ -40,6 +40,7 @@ struct Problem {
   Eigen::VectorXd dt;
   Evaluation e;
   LimitConstraints c, torque_rows, tool_rows;
+  TorqueSkipCache torque_cache;  // the torque rows' skip decisions, shared between evaluations
 
   SqpResult* result = nullptr;
   double best = std::numeric_limits<double>::infinity();
@@ -79,7 +80,7 @@ struct Problem {
   // The torque rows after the objective's; they join the acceptance test and the violation.
   void append_torque() {
     torque->evaluate(*objective, dt, std::max(constraint_options.fraction, kTorqueFraction),
-                     torque_rows);
+                     torque_rows, nullptr, &torque_cache);
     append(torque_rows);
   }
 

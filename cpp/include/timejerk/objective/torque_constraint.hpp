@@ -16,7 +16,11 @@
 // Intervals whose torques are proven below `fraction` - 0.1 of their limits (the Newton-Euler in
 // interval arithmetic over the Bernstein ranges of q, q', q'' on blocks of max(8, N / 32)
 // intervals, halved where a block's enclosure is not low enough) are sampled at their knots only:
-// those rows carry no gradient and cannot be violated, so no peak that matters is missed.
+// those rows carry no gradient and cannot be violated, so no peak that matters is missed. A
+// planner run passes a TorqueSkipCache: the decisions are then proven again only once some
+// interval length has moved by more than 1 % since their proof (reused on 80-90 % of the
+// evaluations of the UR5e plans of benchmarks/bench_torque.py), a reused interval whose knot
+// torques reach the skip level being sampled densely.
 // The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
 // The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
 // dtau/dq' and dtau/dq by dual numbers through the same Newton-Euler (Dynamics::partials), and
@@ -34,6 +38,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace timejerk {
 
 /// The sampled peaks of |tau| / torque_max per joint, where they occur.
@@ -41,6 +47,22 @@ struct TorquePeaks {
   Eigen::VectorXd ratio;  ///< (n,) max over the samples of |tau_p| / torque_max_p [-]
   Eigen::VectorXd time;   ///< (n,) the time of that sample [s]
   Eigen::VectorXd torque; ///< (n,) tau_p there (signed) [N m]
+};
+
+/// What consecutive evaluations of one planner run share (evaluate's and penalize's `reuse`):
+/// the skip decisions (intervals proven below `fraction` - 0.1 by the interval Newton-Euler)
+/// and the dt they were proven at. While every interval length stays within 1 % of that dt
+/// they are reused instead of proven again, and a reused interval whose knot torques reach the
+/// skip level is sampled densely all the same. Not a certificate (check()'s certify_torque is):
+/// it only chooses which intervals the rows sample. Owned by one run of one objective, on one
+/// thread; a run's results depend only on its own sequence of evaluations (deterministic).
+struct TorqueSkipCache {
+  Eigen::VectorXd dt;         ///< (N,) where the decisions were proven [s]; empty: none yet
+  std::vector<double> skip;   ///< (N,) the proven enclosure ratio of a skipped interval, else -1
+  double fraction = -1.0;     ///< the fraction they were proven for
+  int proofs = 0;             ///< evaluations that proved the decisions
+  int reuses = 0;             ///< evaluations that reused them
+  int unskipped = 0;          ///< reused intervals sampled densely (their knots reached the level)
 };
 
 /// What TorqueConstraint::penalize returns beside the rows.
@@ -64,8 +86,11 @@ class TorqueConstraint {
   /// their Jacobian (N, N) [1/s] for the rows at or above `fraction` (in [0, 1]); `peaks`, when
   /// given, receives the per-joint peaks. Thread-safe like TimeJerkObjective::evaluate (the
   /// Dynamics serialises its KDL calls).
+  /// `reuse`, when given, carries the skip decisions between the evaluations of one run
+  /// (TorqueSkipCache).
   void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
-                double fraction, LimitConstraints& out, TorquePeaks* peaks = nullptr) const;
+                double fraction, LimitConstraints& out, TorquePeaks* peaks = nullptr,
+                TorqueSkipCache* reuse = nullptr) const;
 
   /// The rows c (N,) of evaluate() into `rows`, the penalty P = penalty(c) (which writes the
   /// weights w = dP/dc, (N,)) and the gradient of sum_j w_j c_j at fixed w: one adjoint solve
@@ -74,12 +99,13 @@ class TorqueConstraint {
   /// the augmented-Lagrangian engine adds to TimeJerkObjective::penalized_limits.
   void penalize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                 double fraction, const LimitPenalty& penalty, Eigen::VectorXd& rows,
-                PenalizedTorque& out) const;
+                PenalizedTorque& out, TorqueSkipCache* reuse = nullptr) const;
 
  private:
   void compute(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                double fraction, LimitConstraints& out, TorquePeaks* peaks,
-               const LimitPenalty& penalty, PenalizedTorque* penalized) const;
+               const LimitPenalty& penalty, PenalizedTorque* penalized,
+               TorqueSkipCache* reuse) const;
 
   Dynamics dynamics_;
   Eigen::VectorXd torque_max_;
