@@ -15,8 +15,9 @@ time (interval Newton-Euler over the spline's certified state ranges; the "certi
 Then: the same with a jerk limit (timejerk only; v, a, j certified over continuous time), a 5 kg
 payload on a built-in UR10e (UR's published mass properties and torque limits) against
 MoveIt's 5 rad/s^2 acceleration guess for UR arms on the same path, and the cost of the torque
-constraints (wall time with / without them, the same engine) at M = 100 (NLopt AUGLAG) and
-M = 1000 waypoints (the O(N) augmented-Lagrangian engine, which automatic runs there).
+constraints (CPU and wall time with / without them, the same engine, without and with the
+check() that certifies each plan) at M = 100 (NLopt AUGLAG) and M = 1000 waypoints (the O(N)
+augmented-Lagrangian engine, which automatic runs there).
 
 Usage: python benchmarks/bench_torque.py
 """
@@ -191,7 +192,8 @@ def section_payload() -> None:
 
 
 def section_cost() -> None:
-    print("== cost: the same plan with / without torque limits (UR5e built-in, time alone)")
+    print("== cost: the same plan with / without torque limits (UR5e built-in, time alone; "
+          "single-threaded; CPU = process time, wall = elapsed)")
     robot = tj.Robot.ur5e()
     for m, algorithm in ((100, tj.SqpAlgorithm.auglag_lbfgs),
                          (1000, tj.SqpAlgorithm.lagrangian)):
@@ -200,17 +202,27 @@ def section_cost() -> None:
         vmax, amax = robot.velocity_limits, np.full(6, AMAX)
         times = {}
         for torque in (False, True):
-            best = np.inf
+            best = (np.inf, np.inf)
             for _ in range(2 if m == 100 else 1):
+                cpu = time.process_time()
                 result, elapsed = ours(waypoints, robot, vmax, amax, torque=torque,
                                        algorithm=algorithm)
-                best = min(best, elapsed)
-            bound = float(result.trajectory.check(1000.0).torque_bound.max()) if torque else 0.0
-            times[torque] = (best, result.total_time, result.evaluations, result.feasible, bound)
-        (t0, T0, e0, f0, _), (t1, T1, e1, f1, b1) = times[False], times[True]
-        print(f"M = {m:5} ({algorithm.name}): without {t0:8.3f} s (T {T0:.4f} s, {e0} "
-              f"evaluations, feasible {f0}), with torque {t1:8.3f} s (T {T1:.4f} s, {e1} "
-              f"evaluations, feasible {f1}, certified peak {b1:.6f}): {t1 / t0:.2f} x")
+                best = min(best, (time.process_time() - cpu, elapsed))
+            cpu, wall = time.process_time(), time.perf_counter()
+            check = result.trajectory.check(1000.0)
+            checked = (time.process_time() - cpu, time.perf_counter() - wall)
+            bound = float(check.torque_bound.max()) if torque else 0.0
+            times[torque] = (best, checked, result.total_time, result.evaluations,
+                             result.feasible and check.within_limits, bound)
+        (c0, k0, T0, e0, f0, _), (c1, k1, T1, e1, f1, b1) = times[False], times[True]
+        print(f"M = {m:5} ({algorithm.name}): without: CPU {c0[0]:.3f} s, wall {c0[1]:.3f} s "
+              f"(T {T0:.4f} s, {e0} evaluations, feasible {f0}); with torque: CPU "
+              f"{c1[0]:.3f} s, wall {c1[1]:.3f} s (T {T1:.4f} s, {e1} evaluations, feasible "
+              f"{f1}, certified peak {b1:.6f})")
+        print(f"         ratio: CPU {c1[0] / c0[0]:.2f} x, wall {c1[1] / c0[1]:.2f} x; with "
+              f"check() after each plan (CPU {k0[0]:.3f} s / {k1[0]:.3f} s): CPU "
+              f"{(c1[0] + k1[0]) / (c0[0] + k0[0]):.2f} x, wall "
+              f"{(c1[1] + k1[1]) / (c0[1] + k0[1]):.2f} x")
 
 
 def main() -> None:

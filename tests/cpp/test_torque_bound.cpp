@@ -374,7 +374,9 @@ TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchan
   ends.evaluate(objective, dt, 0.0, knots);  // the larger knot of each interval
   int low = 0, kept = 0;
   for (int j = 0; j < N; ++j) {
-    EXPECT_LE(skipped.value[j], full.value[j] + 1e-15) << j;
+    // (skipped knots come from the spline's end data, the samples from its polynomials: equal
+    // to rounding)
+    EXPECT_LE(skipped.value[j], full.value[j] + 1e-12) << j;
     // from its knots although its peak is inside: skipped, so proven below 0.8
     if (std::abs(skipped.value[j] - knots.value[j]) < 1e-12 &&
         full.value[j] > knots.value[j] + 1e-9) {
@@ -394,8 +396,8 @@ TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchan
 }
 
 // The skip decisions carried between evaluations (TorqueSkipCache): reused while every interval
-// stays within 1 % of the lengths they were proven at, proven again beyond; on 200 random
-// timings within 1 % every reused skip is of an interval whose densely sampled peak is below
+// stays within 2 % of the lengths they were proven at, proven again beyond; on 200 random
+// timings within 2 % every reused skip is of an interval whose densely sampled peak is below
 // the fraction (within 0.05 of the proven 0.8), and the rows near the fraction and their
 // Jacobian are those of a fresh proof. A reused interval whose knots reach the skip level is
 // sampled densely.
@@ -410,7 +412,7 @@ TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
   }
   const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
                                     Eigen::VectorXd::Constant(1, 10.0));
-  std::uniform_real_distribution<double> u(0.04, 0.06), wiggle(-0.0099, 0.0099);
+  std::uniform_real_distribution<double> u(0.04, 0.06), wiggle(-0.0199, 0.0199);
   Eigen::VectorXd dt(N);
   for (int i = 0; i < N; ++i) dt[i] = u(rng) * (i < N / 3 ? 0.5 : 1.5);
   const Dynamics dynamics(Robot::ur10e(), DynamicsSettings());
@@ -451,8 +453,8 @@ TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
   EXPECT_EQ(cache.reuses, 200);
   EXPECT_GE(skipped, 200 * 5);
   EXPECT_GE(near, 200 * 5);
-  // beyond 1 %: proven again
-  torque.evaluate(objective, dt * 1.02, 0.9, rows, nullptr, &cache);
+  // beyond 2 %: proven again
+  torque.evaluate(objective, dt * 1.03, 0.9, rows, nullptr, &cache);
   EXPECT_EQ(cache.proofs, 2);
   // a forged cache that claims every interval: those whose knots reach 0.8 are sampled
   // densely (their rows those of a fresh proof), the others come from their knots

@@ -18,7 +18,7 @@ constexpr double kSkipMargin = 0.1;
 constexpr int kGroup = 8, kGroupShare = 32;
 // A TorqueSkipCache's decisions are reused while every interval length is within this
 // (relative) of the lengths they were proven at.
-constexpr double kReuseChange = 0.01;
+constexpr double kReuseChange = 0.02;
 }  // namespace
 
 TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max, int samples)
@@ -80,13 +80,17 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     peaks->time.setZero(n);
     peaks->torque.setZero(n);
   }
-  Eigen::VectorXd q(n), qd(n), qdd(n);
+  Eigen::VectorXd q(n), qd(n), qdd(n), q1(n), qd1(n), qdd1(n);  // q1...: at s = 1
   // The polynomials in s of q, q', q'' on one interval (cached: its samples are Horner passes).
   constexpr int kStride = 8;
   // Loaded once per interval and evaluation (the skip test and the samples share them): O(N).
   const std::size_t slot_size = static_cast<std::size_t>(3 * n * kStride);
-  std::vector<double> polys(slot_size * static_cast<std::size_t>(N));
-  std::vector<unsigned char> loaded(static_cast<std::size_t>(N), 0);
+  // Kept per thread: at N = 1000 a fresh 1.1 MB buffer per evaluation was mapped and
+  // page-faulted anew each time.
+  thread_local std::vector<double> polys;
+  thread_local std::vector<unsigned char> loaded;
+  polys.resize(slot_size * static_cast<std::size_t>(N));
+  loaded.assign(static_cast<std::size_t>(N), 0);
   int n_coef[3] = {};
   double* poly = polys.data();
   const auto horner = [](const double* c, int count, double s) {
@@ -220,13 +224,18 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       // knots' values, which keeps it a sampled value like the others (the enclosure itself,
       // wider, held the lagrangian engine's tightening back: 15 % longer plans at M = 1000).
       // A reused decision whose knots reach skip_below is not trusted: sampled densely.
+      // The knots' states from the spline's end data (no polynomial of the interval).
+      for (int k = 0; k < n; ++k) {
+        ws.adjoint.segment_ends(0, k, j, q[k], q1[k]);
+        ws.adjoint.segment_ends(1, k, j, qd[k], qd1[k]);
+        ws.adjoint.segment_ends(2, k, j, qdd[k], qdd1[k]);
+        q[k] += W(j, k), q1[k] += W(j, k);
+      }
       if (!knot_sampled) {
-        state(j, 0.0);
         knot_tau = rne();
         knot_sampled = true;
       }
-      state(j, 1.0);
-      rne();
+      dynamics_.evaluate(q1.data(), qd1.data(), qdd1.data(), tau_at.data());
       bool low = true;
       for (int p = 0; p < n && reused && low; ++p)
         low = std::abs(knot_tau[p]) < skip_below * torque_max_[p] &&

@@ -20,6 +20,9 @@ struct Tables {
   // sum_f E(e,f) x(e,f) V_f for the unknown data e, x = r(e) + r(f) - 2m - 1, and rows 2m..
   // (Q V)_e for e = 1..2m+1 (Q = jerk).
   Eigen::MatrixXd stacked;
+  // ends[d](0, e) = H_e^(d)(0) (mono[d]'s constant row), ends[d](1, e) = H_e^(d)(1) (its
+  // column sums)
+  std::array<Eigen::MatrixXd, 4> ends;
 };
 
 Tables make_tables(int k) {
@@ -41,6 +44,11 @@ Tables make_tables(int k) {
     const int rows = std::max<int>(static_cast<int>(prev.rows()) - 1, 1);
     t.mono[d] = Eigen::MatrixXd::Zero(rows, P);
     for (int l = 1; l < prev.rows(); ++l) t.mono[d].row(l - 1) = l * prev.row(l);
+  }
+  for (int d = 0; d < 4; ++d) {
+    t.ends[d].resize(2, P);
+    t.ends[d].row(0) = t.mono[d].row(0);
+    t.ends[d].row(1) = t.mono[d].colwise().sum();
   }
   const Eigen::MatrixXd& j = t.mono[3];
   t.jerk = Eigen::MatrixXd::Zero(P, P);
@@ -291,6 +299,20 @@ double SplineAdjoint::segment_value(int derivative, int joint, int segment, doub
     if (w != 0.0) v += w * horner(M.col(e).data(), nc, s);
   }
   return v;
+}
+
+void SplineAdjoint::segment_ends(int derivative, int joint, int segment, double& at0,
+                                 double& at1) const {
+  const Tables& t = tables(k_);
+  const Eigen::MatrixXd& E = t.ends[derivative];
+  const double* us = u(segment) + joint;
+  at0 = 0.0, at1 = 0.0;
+  for (int e = 1; e < P_; ++e) {
+    const double w = us[static_cast<std::size_t>(e) * n_] * hp(segment, t.order[e] - derivative);
+    if (w == 0.0) continue;
+    at0 += E(0, e) * w;
+    at1 += E(1, e) * w;
+  }
 }
 
 int SplineAdjoint::segment_polynomial(int derivative, int joint, int segment, double* out) const {

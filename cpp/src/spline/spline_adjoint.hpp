@@ -46,6 +46,10 @@ class SplineAdjoint {
   /// relative to the segment's first waypoint) into `out`; returns their count. Many values
   /// of one segment cost a Horner pass each instead of one segment_value per basis function.
   int segment_polynomial(int derivative, int joint, int segment, double* out) const;
+  /// q^(d) of `joint` at both ends s = 0 and s = 1 of `segment` (as segment_value, d in 0..3,
+  /// d = 0 relative to the segment's first waypoint), from tables of the basis' end values:
+  /// one pass over the end data, where segment_polynomial costs one per coefficient.
+  void segment_ends(int derivative, int joint, int segment, double& at0, double& at1) const;
   /// Adds `weight` times q_joint^(d)(s) on `segment` (d in 0..3, s fixed as dt changes) to
   /// column `column`, which must belong to `joint` (seed_peak is the case weight = sign).
   void seed_value(int column, int derivative, int joint, int segment, double s, double weight);

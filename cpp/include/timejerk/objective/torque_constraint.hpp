@@ -18,7 +18,7 @@
 // intervals, halved where a block's enclosure is not low enough) are sampled at their knots only:
 // those rows carry no gradient and cannot be violated, so no peak that matters is missed. A
 // planner run passes a TorqueSkipCache: the decisions are then proven again only once some
-// interval length has moved by more than 1 % since their proof (reused on 80-90 % of the
+// interval length has moved by more than 2 % since their proof (reused on 80-90 % of the
 // evaluations of the UR5e plans of benchmarks/bench_torque.py), a reused interval whose knot
 // torques reach the skip level being sampled densely.
 // The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
@@ -51,7 +51,7 @@ struct TorquePeaks {
 
 /// What consecutive evaluations of one planner run share (evaluate's and penalize's `reuse`):
 /// the skip decisions (intervals proven below `fraction` - 0.1 by the interval Newton-Euler)
-/// and the dt they were proven at. While every interval length stays within 1 % of that dt
+/// and the dt they were proven at. While every interval length stays within 2 % of that dt
 /// they are reused instead of proven again, and a reused interval whose knot torques reach the
 /// skip level is sampled densely all the same. Not a certificate (check()'s certify_torque is):
 /// it only chooses which intervals the rows sample. Owned by one run of one objective, on one
