@@ -14,9 +14,10 @@
    time-optimal duration with the same per-joint v/a/j limits, and the splice (a = 1, b = 0:
    time alone) onto the straight line to the target sampled at M waypoints. The spline passes
    through every waypoint, so this is the line's time optimum at best, not Ruckig's free one.
-   4b. The free splice (path_tolerance=None: no path, the knots laid by timejerk.freemotion)
-   from running states (position to jerk) to a target at rest, beside Ruckig from the same
-   position, velocity and acceleration (its jerk may jump; the spline keeps the running jerk).
+   4b. The free splice (path_tolerance=None: no path, the core's free_motion) from running
+   states (position to jerk) to a target at rest, beside Ruckig from the same position,
+   velocity and acceleration (its jerk may jump; the spline keeps the running jerk): the
+   duration ratio, and wall and CPU time per splice (and of the core's free_motion alone).
 
 Usage: python benchmarks/bench_splice.py [--states 1000] [--unreachable 200] [--ruckig 200]
        [--free 200] [--only-free] [--quick]
@@ -190,7 +191,7 @@ def free_beside_ruckig(count):
           "to a target at rest (3 joints)")
     rng = np.random.default_rng(4)
     n = 3
-    ratios, times, ok = [], [], 0
+    ratios, walls, cpus, cores, ok = [], [], [], [], 0
     for _ in range(count):
         old = tj.retime(np.cumsum(rng.uniform(-0.4, 0.4, (4, n)), axis=0), **LIMITS,
                         knots="waypoints")
@@ -203,16 +204,23 @@ def free_beside_ruckig(count):
         inp.max_velocity, inp.max_acceleration = [LIMITS["vmax"]] * n, [LIMITS["amax"]] * n
         inp.max_jerk = [LIMITS["jmax"]] * n
         otg.calculate(inp, out)
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         joined = tj.splice(old, at=at, path=q1, path_tolerance=None, a=1.0, b=0.0)
-        times.append(time.perf_counter() - t0)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
+        c0 = time.process_time()
+        tj._core.free_motion(state, q1, LIMITS["vmax"], LIMITS["amax"], LIMITS["jmax"], 7)
+        cores.append(time.process_time() - c0)
         ok += joined.within_limits
         ratios.append(joined.results[-1].total_time / out.duration)
     rs = np.array(ratios)
     print(f"  T / T_ruckig median {np.median(rs):.4f}, min {rs.min():.4f}, max {rs.max():.4f}, "
           f"within 1 %: {np.mean(rs <= 1.01) * 100:.1f} %, within 2 %: "
-          f"{np.mean(rs <= 1.02) * 100:.1f} %, certified {ok}/{count}; wall time median "
-          f"{np.median(times):.2f} s")
+          f"{np.mean(rs <= 1.02) * 100:.1f} %, certified {ok}/{count}")
+    print(f"  per splice: wall median {1e3 * np.median(walls):.1f} ms (p90 "
+          f"{1e3 * np.percentile(walls, 90):.1f}), CPU median {1e3 * np.median(cpus):.1f} ms "
+          f"(p90 {1e3 * np.percentile(cpus, 90):.1f}); of it the core's free_motion CPU median "
+          f"{1e3 * np.median(cores):.1f} ms")
 
 
 def main(argv):

@@ -9,6 +9,7 @@
 #include "timejerk/common/errors.hpp"
 #include "timejerk/plan/cartesian_deviation.hpp"
 #include "timejerk/plan/check.hpp"
+#include "timejerk/plan/free_motion.hpp"
 #include "timejerk/plan/path_deviation.hpp"
 #include "timejerk/plan/planner.hpp"
 #include "timejerk/task/task.hpp"
@@ -360,6 +361,70 @@ rtol relative plus atol [rad] above it).
 )doc");
 }
 
+
+void bind_free_motion(py::module_& m) {
+  py::class_<FreeMotionOptions>(m, "FreeMotionOptions", "Options of free_motion().")
+      .def(py::init([](double smoothing, double margin) {
+             FreeMotionOptions o;
+             o.smoothing = smoothing;
+             o.margin = margin;
+             return o;
+           }),
+           py::arg("smoothing") = FreeMotionOptions{}.smoothing,
+           py::arg("margin") = FreeMotionOptions{}.margin)
+      .def_readwrite("smoothing", &FreeMotionOptions::smoothing,
+                     "Kernel width / the slowest joint's profile duration [1], in (0, 0.5).")
+      .def_readwrite("margin", &FreeMotionOptions::margin,
+                     "Fraction of each limit the profiles use [1], in (0, 1].");
+  py::class_<FreeMotion>(m, "FreeMotion",
+                         "A free motion (free_motion): the knots of a spline from a moving "
+                         "state to one target at rest.")
+      .def_readonly("times", &FreeMotion::times, "(N + 1,) knot times from 0 [s].")
+      .def_readonly("knots", &FreeMotion::knots,
+                    "(N + 1, n) knot positions [rad], the start position to the target.")
+      .def_readonly("joint_durations", &FreeMotion::joint_durations,
+                    "(n,) each joint's time-optimal duration from the state, before smoothing, "
+                    "at margin x the limits [s].")
+      .def_readonly("kernel_width", &FreeMotion::kernel_width,
+                    "Width of the smoothing kernel [s] (the smoothed motion is this longer).")
+      .def_readonly("duration", &FreeMotion::duration, "times[N] [s].")
+      .def("__repr__", [](const FreeMotion& f) {
+        return concat("FreeMotion(duration=", f.duration, ", knots=", f.times.size(), ")");
+      });
+  m.def(
+      "free_motion",
+      [](const ArrayLike& state, const ArrayLike& target, const ArrayLike& vmax,
+         const ArrayLike& amax, const py::object& jmax, int degree,
+         const FreeMotionOptions& options) {
+        const Eigen::VectorXd q1 = to_vector(target, "target");
+        const Eigen::Index n = q1.size();
+        const Eigen::MatrixXd x = to_matrix(state, "state", 4, n);
+        const Eigen::VectorXd v = to_broadcast(vmax, "vmax", n);
+        const Eigen::VectorXd a = to_broadcast(amax, "amax", n);
+        const Eigen::VectorXd j =
+            jmax.is_none() ? Eigen::VectorXd() : to_broadcast(jmax, "jmax", n);
+        py::gil_scoped_release release;
+        return free_motion(x, q1, v, a, j, degree, options);
+      },
+      py::arg("state"), py::arg("target"), py::arg("vmax"), py::arg("amax"),
+      py::arg("jmax") = py::none(), py::arg("degree") = 7,
+      py::arg("options") = FreeMotionOptions{}, R"doc(
+The time-optimal free motion from state (4, n) (rows q [rad], q' [rad/s], q'' [rad/s^2],
+q''' [rad/s^3]) to target (n,) [rad] at rest, nothing but vmax [rad/s], amax [rad/s^2] and
+jmax [rad/s^3] (scalars or (n,); jmax None: no jerk limit) constraining it, as the knots of a
+spline of `degree` (3, 5, 7): per joint the jerk-limited time-optimal profile (a faster joint
+arrives early and rests), smoothed by a B-spline kernel of degree - 3 boxes, which keeps every
+limit and makes it a spline of that degree through its values at the returned knots, starting
+at the state's derivatives exactly. Error when no profile exists from the state.
+)doc");
+  m.def("time_optimal_duration", &time_optimal_duration, py::arg("p0"), py::arg("v0"),
+        py::arg("a0"), py::arg("p1"), py::arg("vmax"), py::arg("amax"), py::arg("jmax"), R"doc(
+One joint's jerk-limited time-optimal duration [s] from position p0 [rad], velocity v0 [rad/s]
+and acceleration a0 [rad/s^2] to p1 [rad] at rest under vmax, amax, jmax (the profile that
+free_motion smooths).
+)doc");
+}
+
 }  // namespace
 
 // After bind_task (a Trajectory is built from a Task) and bind_optimize (PlanOptions holds
@@ -367,6 +432,7 @@ rtol relative plus atol [rad] above it).
 void bind_plan(py::module_& m) {
   bind_trajectory(m);
   bind_planner(m);
+  bind_free_motion(m);
 }
 
 }  // namespace timejerk::bindings

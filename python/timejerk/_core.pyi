@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'FreeMotion', 'FreeMotionOptions', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'free_motion', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'time_optimal_duration', 'tool_speed_bound']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -2313,6 +2313,59 @@ class ToolSpeedBound:
         """
         Time of `attained` [s].
         """
+class FreeMotionOptions:
+    """
+    Options of free_motion().
+    """
+    def __init__(self, smoothing: typing.SupportsFloat | typing.SupportsIndex = 0.003, margin: typing.SupportsFloat | typing.SupportsIndex = 0.9999) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        Fraction of each limit the profiles use [1], in (0, 1].
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def smoothing(self) -> float:
+        """
+        Kernel width / the slowest joint's profile duration [1], in (0, 0.5).
+        """
+    @smoothing.setter
+    def smoothing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FreeMotion:
+    """
+    A free motion (free_motion): the knots of a spline from a moving state to one target at rest.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def duration(self) -> float:
+        """
+        times[N] [s].
+        """
+    @property
+    def joint_durations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) each joint's time-optimal duration from the state, before smoothing, at margin x the limits [s].
+        """
+    @property
+    def kernel_width(self) -> float:
+        """
+        Width of the smoothing kernel [s] (the smoothed motion is this longer).
+        """
+    @property
+    def knots(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N + 1, n) knot positions [rad], the start position to the target.
+        """
+    @property
+    def times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (N + 1,) knot times from 0 [s].
+        """
 def bernstein_value(pieces: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per piece (de Casteljau): (count,) in the unit of p.
@@ -2346,6 +2399,16 @@ def distinct_waypoints(waypoints: numpy.typing.ArrayLike, tolerance: typing.Supp
     row with some joint more than tolerance [rad] (>= 0; default DUPLICATE_TOLERANCE) from the last
     row kept. The one rule of Task.from_joint_path and timejerk.io.joint_path.clean_joint_path.
     Returns the kept row indices, increasing (empty for M = 0).
+    """
+def free_motion(state: numpy.typing.ArrayLike, target: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7, options: FreeMotionOptions = ...) -> FreeMotion:
+    """
+    The time-optimal free motion from state (4, n) (rows q [rad], q' [rad/s], q'' [rad/s^2],
+    q''' [rad/s^3]) to target (n,) [rad] at rest, nothing but vmax [rad/s], amax [rad/s^2] and
+    jmax [rad/s^3] (scalars or (n,); jmax None: no jerk limit) constraining it, as the knots of a
+    spline of `degree` (3, 5, 7): per joint the jerk-limited time-optimal profile (a faster joint
+    arrives early and rests), smoothed by a B-spline kernel of degree - 3 boxes, which keeps every
+    limit and makes it a spline of that degree through its values at the returned knots, starting
+    at the state's derivatives exactly. Error when no profile exists from the state.
     """
 def hermite_bernstein(h: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
@@ -2415,6 +2478,12 @@ def stretch_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: ty
     times (K+1,) [s] (the profiles' baseline), rest (K+1,) flags, waypoint_indices (M,)).
     timejerk.knots.layout presents it; Task.from_joint_path(knots="auto") uses it when b > 0 or
     with torque limits.
+    """
+def time_optimal_duration(p0: typing.SupportsFloat | typing.SupportsIndex, v0: typing.SupportsFloat | typing.SupportsIndex, a0: typing.SupportsFloat | typing.SupportsIndex, p1: typing.SupportsFloat | typing.SupportsIndex, vmax: typing.SupportsFloat | typing.SupportsIndex, amax: typing.SupportsFloat | typing.SupportsIndex, jmax: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    One joint's jerk-limited time-optimal duration [s] from position p0 [rad], velocity v0 [rad/s]
+    and acceleration a0 [rad/s^2] to p1 [rad] at rest under vmax, amax, jmax (the profile that
+    free_motion smooths).
     """
 def tool_speed_bound(robot: Robot, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> ToolSpeedBound:
     """

@@ -138,8 +138,9 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
     (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...).
     path_tolerance=None: no path, one target at rest (path (n,), or (M, n) whose last row is
-    the target): nothing but the limits constrains the motion; the new spline's knots are laid
-    on the limits' free motion (timejerk.freemotion) and their times then optimised.
+    the target): nothing but the limits constrains the motion; the new spline is the limits'
+    time-optimal free motion (the core's free_motion, timejerk.freemotion), its knot times
+    then optimised when the objective weights jerk (b > 0).
     task: instead, a Task (joint or Cartesian)
     whose first waypoint is the running position; it is planned with its own limits from the
     running state. Raises BoundaryStateError when the state at `at` is beyond the new limits or
@@ -223,9 +224,12 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
         if peak <= 1.0:
             break  # the optimiser starts within the limits (certified)
         margin *= 0.9999 / peak  # the peaks between the samples: a little more room
-    # the layout itself (its uniform dt is the task's baseline), and the dt optimiser from it
-    # (its box in multiples of that dt): the better certified one
-    runs = [optimize(task, "uniform"), optimize(task, method, sqp=sqp, **kwargs)]
+    # the layout itself (its dt is the task's baseline): the limits' time-optimal motion; with
+    # jerk in the objective (b > 0) also the dt optimiser from it (its box in multiples of that
+    # dt), the better certified one
+    runs = [optimize(task, "uniform")]
+    if task_args["b"] > 0:
+        runs.append(optimize(task, method, sqp=sqp, **kwargs))
     result = require_within(min(runs, key=lambda r: (not r.feasible, r.fitness)))
     check_position_limits(result)
     return result

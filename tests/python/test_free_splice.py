@@ -6,47 +6,116 @@ import numpy as np
 import pytest
 
 import timejerk as tj
+from timejerk import _core
 from timejerk.endstate import state_at
 
 LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
 
 
-def ruckig_duration(ruckig, q0, v0, a0, q1):
+def ruckig_duration(ruckig, q0, v0, a0, q1, limits=LIMITS):
     n = len(q0)
     otg, inp, out = ruckig.Ruckig(n), ruckig.InputParameter(n), ruckig.Trajectory(n)
     inp.current_position, inp.current_velocity = list(q0), list(v0)
     inp.current_acceleration, inp.target_position = list(a0), list(q1)
-    inp.max_velocity, inp.max_acceleration = [LIMITS["vmax"]] * n, [LIMITS["amax"]] * n
-    inp.max_jerk = [LIMITS["jmax"]] * n
+    inp.max_velocity = list(np.broadcast_to(limits["vmax"], n))
+    inp.max_acceleration = list(np.broadcast_to(limits["amax"], n))
+    inp.max_jerk = list(np.broadcast_to(limits["jmax"], n))
     otg.calculate(inp, out)
     return out.duration
 
 
-@pytest.mark.parametrize("seed", range(4))
-def test_free_splice_is_certified_and_near_ruckigs_optimum(seed):
+def test_one_joint_profile_is_ruckigs_time_optimum():
+    # 1000 states from which a stop is possible within the limits (v + a|a| / 2J within vmax),
+    # random limits: the core's 1-DoF duration is Ruckig's to 1e-9
     ruckig = pytest.importorskip("ruckig")
+    rng = np.random.default_rng(7)
+    done = 0
+    while done < 1000:
+        v_max, a_max, j_max = rng.uniform(0.5, 3.0), rng.uniform(0.5, 5.0), rng.uniform(2.0, 50.0)
+        v0, a0 = rng.uniform(-v_max, v_max), rng.uniform(-a_max, a_max)
+        if abs(v0 + a0 * abs(a0) / (2 * j_max)) > v_max:
+            continue
+        p1 = rng.uniform(-2.0, 2.0) * rng.choice([1e-3, 0.1, 1.0])
+        T = _core.time_optimal_duration(0.0, v0, a0, p1, v_max, a_max, j_max)
+        ref = ruckig_duration(ruckig, [0.0], [v0], [a0], [p1],
+                              dict(vmax=v_max, amax=a_max, jmax=j_max))
+        assert T == pytest.approx(ref, rel=1e-9, abs=1e-12), (v0, a0, p1, v_max, a_max, j_max)
+        done += 1
+
+
+def _cases(count, n=3, seed=11):
+    """count running states (10 per running plan, at uniform random times) and targets."""
     rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < count:
+        old = tj.retime(np.cumsum(rng.uniform(-0.4, 0.4, (4, n)), axis=0), **LIMITS,
+                        knots="waypoints")
+        for _ in range(10):
+            at = rng.uniform(0.05, 0.95) * old.trajectory.duration
+            state = state_at(old.trajectory, at)
+            out.append((old, at, state, state[0] + rng.uniform(-1.5, 1.5, n)))
+    return out[:count]
+
+
+def test_free_splice_is_certified_and_near_ruckigs_optimum_on_200_cases():
+    ruckig = pytest.importorskip("ruckig")
     n = 3
-    old = tj.retime(np.cumsum(rng.uniform(-0.4, 0.4, (4, n)), axis=0), **LIMITS,
+    ratios = []
+    for old, at, state, q1 in _cases(200, n):
+        joined = tj.splice(old, at=at, path=q1, path_tolerance=None, a=1.0, b=0.0)
+        new = joined.results[-1]
+        assert joined.within_limits and new.feasible
+        # the junction: q, q', q'', q''' of the new part equal the running state there
+        spline = new.trajectory.spline
+        start = np.array([spline.evaluate([0.0], d)[0] for d in range(4)])
+        np.testing.assert_allclose(start[:3], state[:3], rtol=0, atol=1e-9)
+        # the jerk to 1e-8 of jmax: the spline's first intervals are ~1 ms, where its Bernstein
+        # form keeps fewer digits of the jerk (measured: up to 1.1e-8 rad/s^3)
+        np.testing.assert_allclose(start[3], state[3], rtol=0, atol=1e-8 * LIMITS["jmax"])
+        end = np.array([spline.evaluate([new.total_time], d)[0] for d in range(4)])
+        np.testing.assert_allclose(end, np.vstack([q1, np.zeros((3, n))]), rtol=0, atol=1e-9)
+        T = ruckig_duration(ruckig, state[0], state[1], state[2], q1)
+        own = max(ruckig_duration(ruckig, state[0][[j]], state[1][[j]], state[2][[j]], q1[[j]])
+                  for j in range(n))
+        assert new.total_time >= own * (1 - 1e-9)  # no joint faster than its own optimum
+        ratios.append(new.total_time / T)
+    ratios = np.array(ratios)
+    # though the spline's jerk is continuous and starts at the running jerk, where Ruckig's
+    # jumps: within 1 % on at least 95 % of the cases (measured 96.7 % of 60; the rest are the
+    # cases where the certificate asked for a smaller margin), within 5 % on all
+    assert np.median(ratios) <= 1.008
+    assert np.mean(ratios <= 1.01) >= 0.95, np.sort(ratios)[-12:]
+    assert ratios.max() <= 1.05, (ratios.max(), int(np.argmax(ratios)))
+
+
+def test_free_motion_keeps_the_limits_and_starts_at_the_state_at_degree_5():
+    old = tj.retime(np.array([[0.0, 0.0], [0.4, -0.3], [0.9, 0.2]]), **LIMITS, degree=5,
                     knots="waypoints")
-    at = rng.uniform(0.2, 0.8) * old.trajectory.duration
+    at = 0.4 * old.trajectory.duration
     state = state_at(old.trajectory, at)
-    q1 = state[0] + rng.uniform(-1.5, 1.5, n)
-    joined = tj.splice(old, at=at, path=q1, path_tolerance=None, a=1.0, b=0.0)
+    joined = tj.splice(old, at=at, path=[1.5, -1.0], path_tolerance=None, a=1.0, b=0.0)
     new = joined.results[-1]
     assert joined.within_limits and new.feasible
-    # the junction: q, q', q'', q''' of the new part equal the running state there
-    start = np.array([new.trajectory.spline.evaluate([0.0], d)[0] for d in range(4)])
-    np.testing.assert_allclose(start, state, rtol=0, atol=1e-9)
-    end = np.array([new.trajectory.spline.evaluate([new.total_time], d)[0] for d in range(4)])
-    np.testing.assert_allclose(end, np.vstack([q1, np.zeros((3, n))]), rtol=0, atol=1e-9)
-    T = ruckig_duration(ruckig, state[0], state[1], state[2], q1)
-    own = max(ruckig_duration(ruckig, state[0][[j]], state[1][[j]], state[2][[j]], q1[[j]])
-              for j in range(n))
-    assert new.total_time >= own * (1 - 1e-9)  # no joint faster than its own optimum
-    # within 1 % though the spline's jerk is continuous and starts at the running jerk, where
-    # Ruckig's jumps
-    assert new.total_time <= 1.01 * T
+    spline = new.trajectory.spline
+    start = np.array([spline.evaluate([0.0], d)[0] for d in range(3)])
+    np.testing.assert_allclose(start, state[:3], rtol=0, atol=1e-9)
+    own = max(_core.time_optimal_duration(state[0, j], state[1, j], state[2, j],
+                                          [1.5, -1.0][j], 1.0, 2.0, 10.0) for j in range(2))
+    assert own <= new.total_time <= 1.01 * own
+
+
+def test_free_motion_is_deterministic_and_refuses_malformed_input():
+    state = np.array([[0.0, 0.1], [0.3, -0.2], [0.5, 0.1], [1.0, -2.0]])
+    a = _core.free_motion(state, [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    b = _core.free_motion(state, [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    assert np.array_equal(a.knots, b.knots) and np.array_equal(a.times, b.times)
+    assert a.duration == pytest.approx(a.joint_durations.max(), rel=0.01)
+    with pytest.raises(ValueError, match="amax"):
+        _core.free_motion(state, [1.0, -1.0], 1.0, [2.0, -1.0], 10.0, 7)
+    with pytest.raises(ValueError, match="state"):
+        _core.free_motion(state[:3], [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    with pytest.raises(ValueError, match="degree"):
+        _core.free_motion(state, [1.0, -1.0], 1.0, 2.0, 10.0, 6)
 
 
 def test_free_splice_takes_one_target_only_its_last_row():
