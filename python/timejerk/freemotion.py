@@ -18,6 +18,8 @@ from timejerk import _core
 
 # Fraction of each limit the profiles use (room for the certificate's rounding).
 FREE_MARGIN = _core.FreeMotionOptions().margin
+# Kernel width / the slowest joint's duration.
+FREE_SMOOTHING = _core.FreeMotionOptions().smoothing
 
 
 class FreeLayout(NamedTuple):
@@ -28,10 +30,12 @@ class FreeLayout(NamedTuple):
 
 
 def free_layout(state: np.ndarray, target: np.ndarray, vmax: np.ndarray, amax: np.ndarray,
-                jmax: np.ndarray | None, degree: int, margin: float = FREE_MARGIN) -> FreeLayout:
+                jmax: np.ndarray | None, degree: int, margin: float = FREE_MARGIN,
+                smoothing: float = FREE_SMOOTHING) -> FreeLayout:
     """The layout from state (4, n): q [rad], q' [rad/s], q'' [rad/s^2], q''' [rad/s^3], to
     target (n,) [rad] at rest, under per-joint vmax, amax, jmax (None: no jerk limit) for a
-    spline of `degree`; margin: the fraction of each limit the profiles use."""
+    spline of `degree`; margin: the fraction of each limit the profiles use; smoothing: the
+    kernel's width over the slowest joint's duration."""
     motion = _core.free_motion(np.asarray(state, dtype=float), np.asarray(target, dtype=float),
-                               vmax, amax, jmax, degree, _core.FreeMotionOptions(margin=margin))
+                               vmax, amax, jmax, degree, _core.FreeMotionOptions(smoothing=smoothing, margin=margin))
     return FreeLayout(np.asarray(motion.knots), np.diff(np.asarray(motion.times)))

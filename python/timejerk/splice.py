@@ -21,7 +21,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
-from timejerk.freemotion import FREE_MARGIN, free_layout
+from timejerk.freemotion import FREE_MARGIN, FREE_SMOOTHING, free_layout
 from timejerk.planning import optimize
 from timejerk.retime import check_position_limits, retime
 
@@ -31,7 +31,10 @@ SAME_POSITION = 1e-9
 # Relative mismatch of two chained states (per quantity, against its limit) taken as equal.
 CHAIN_TOLERANCE = 1e-9
 # Layouts tried for a free motion, each with the room its predecessor's certified peaks asked.
-FREE_ATTEMPTS = 4
+FREE_ATTEMPTS = 6
+# A certified peak above this multiple of its limit re-lays the free motion with another
+# kernel width (in the first half of the attempts), a smaller one with a smaller margin.
+FREE_REKNOT = 1.002
 
 
 class Part(NamedTuple):
@@ -212,10 +215,11 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
     kwargs.pop("knots")
     names = kwargs.pop("joint_names")
     task_args = {k: kwargs.pop(k) for k in ("vmax", "amax", "jmax", "a", "b", "degree")}
-    margin = FREE_MARGIN
-    for _ in range(FREE_ATTEMPTS):
+    margin, smoothing = FREE_MARGIN, FREE_SMOOTHING
+    for attempt in range(FREE_ATTEMPTS):
         lay = free_layout(state, target, task_args["vmax"], task_args["amax"],
-                          task_args["jmax"], task_args["degree"], margin=margin)
+                          task_args["jmax"], task_args["degree"], margin=margin,
+                          smoothing=smoothing)
         times = np.r_[0.0, np.cumsum(lay.dt)]  # the task's baseline is the layout's dt
         task = _core.Task.from_joint_path(lay.knots, robot, names, float(times[-1]), times,
                                           **task_args, **start)
@@ -223,7 +227,12 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
         peak = usage(task.objective.evaluate(lay.dt), task)
         if peak <= 1.0:
             break  # the optimiser starts within the limits (certified)
-        margin *= 0.9999 / peak  # the peaks between the samples: a little more room
+        if peak > FREE_REKNOT and attempt < FREE_ATTEMPTS // 2:
+            # knots so close that the task merged them (the spline misses a breakpoint):
+            # another kernel width moves the breakpoints apart
+            smoothing *= 1.37
+        else:
+            margin *= 0.9999 / peak  # the spline's rounding: a little more room
     # the layout itself (its dt is the task's baseline): the limits' time-optimal motion; with
     # jerk in the objective (b > 0) also the dt optimiser from it (its box in multiples of that
     # dt), the better certified one

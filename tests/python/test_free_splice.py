@@ -57,7 +57,7 @@ def _cases(count, n=3, seed=11):
     return out[:count]
 
 
-def test_free_splice_is_certified_and_near_ruckigs_optimum_on_200_cases():
+def test_free_splice_is_certified_and_within_one_percent_of_ruckig_on_200_cases():
     ruckig = pytest.importorskip("ruckig")
     n = 3
     ratios = []
@@ -69,10 +69,10 @@ def test_free_splice_is_certified_and_near_ruckigs_optimum_on_200_cases():
         spline = new.trajectory.spline
         start = np.array([spline.evaluate([0.0], d)[0] for d in range(4)])
         np.testing.assert_allclose(start[:3], state[:3], rtol=0, atol=1e-9)
-        # the jerk to 1e-6 of jmax only: the spline's first intervals are ~1 ms or shorter,
-        # where the core's spline keeps fewer digits of the jerk (measured on these 200 cases:
-        # 99 % within 2.4e-8 rad/s^3, the largest 2.1e-6)
-        np.testing.assert_allclose(start[3], state[3], rtol=0, atol=1e-6 * LIMITS["jmax"])
+        # the jerk to 1e-8 of jmax: the spline's first intervals are ~1 ms, where the core's
+        # spline keeps fewer digits of the jerk (measured on these 200 cases: 99 % within
+        # 1.4e-8 rad/s^3, the largest 5.5e-8)
+        np.testing.assert_allclose(start[3], state[3], rtol=0, atol=1e-8 * LIMITS["jmax"])
         end = np.array([spline.evaluate([new.total_time], d)[0] for d in range(4)])
         np.testing.assert_allclose(end, np.vstack([q1, np.zeros((3, n))]), rtol=0, atol=1e-9)
         T = ruckig_duration(ruckig, state[0], state[1], state[2], q1)
@@ -81,13 +81,9 @@ def test_free_splice_is_certified_and_near_ruckigs_optimum_on_200_cases():
         assert new.total_time >= own * (1 - 1e-9)  # no joint faster than its own optimum
         ratios.append(new.total_time / T)
     ratios = np.array(ratios)
-    # though the spline's jerk is continuous and starts at the running jerk, where Ruckig's
-    # jumps: measured median 1.0051, 96 % within 1 %, the largest 1.141 (the cases where the
-    # core's spline through the knots overshot a limit and the motion was re-laid at a
-    # smaller margin): the 1 % does not hold on all 200
-    assert np.median(ratios) <= 1.008
-    assert np.mean(ratios <= 1.01) >= 0.95, np.sort(ratios)[-12:]
-    assert ratios.max() <= 1.2, (ratios.max(), int(np.argmax(ratios)))
+    # within 1 % on every case, though the spline's jerk is continuous and starts at the
+    # running jerk, where Ruckig's jumps (measured: median 1.0032, the largest 1.0075)
+    assert ratios.max() <= 1.01, (ratios.max(), int(np.argmax(ratios)))
 
 
 def test_free_motion_keeps_the_limits_and_starts_at_the_state_at_degree_5():

@@ -250,9 +250,9 @@ double total(const Phases& ph) {
   return T;
 }
 
-constexpr double kGrading = 2.0;
-constexpr double kSameKnot = 1e-11;  // [rad], above the task's duplicate tolerance
-constexpr double kShortest = 2e-3;   // of the mean interval, above the task's floor  // largest length ratio of neighbouring intervals
+constexpr double kGrading = 2.0;  // largest length ratio of neighbouring intervals
+constexpr double kSameKnot = 1.001e-12;  // [rad]: the task's duplicate tolerance (1e-12)
+constexpr double kShortest = 1.001e-3;   // of the mean interval: the task's floor (1e-3)
 
 // One joint's motion before smoothing: the cubic P on t < 0, the profile from 0, rest after.
 class Raw {

@@ -17,7 +17,9 @@
 // values that very motion. Before t = 0 the profile continues as the cubic P whose convolution
 // is the running state's Taylor cubic, so the smoothed motion starts at q, q', q'', q''' exactly;
 // each joint's profile starts from P's state at 0. The smoothed motion is w longer; it rests at
-// the target from its end on.
+// the target from its end on. Intervals more than twice a neighbour are halved (the spline
+// system keeps its digits), and knots a task would merge (positions within its duplicate
+// tolerance, intervals below its floor) are dropped.
 #pragma once
 
 #include <Eigen/Core>
