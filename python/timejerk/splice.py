@@ -21,7 +21,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
-from timejerk.freemotion import FREE_MARGIN, free_layout
+from timejerk.freemotion import FREE_MARGIN, FREE_SMOOTHING, free_layout
 from timejerk.planning import optimize
 from timejerk.retime import TORQUE_KEYS, check_position_limits, retime
 
@@ -31,7 +31,10 @@ SAME_POSITION = 1e-9
 # Relative mismatch of two chained states (per quantity, against its limit) taken as equal.
 CHAIN_TOLERANCE = 1e-9
 # Layouts tried for a free motion, each with the room its predecessor's certified peaks asked.
-FREE_ATTEMPTS = 4
+FREE_ATTEMPTS = 6
+# A certified peak above this multiple of its limit re-lays the free motion with another
+# kernel width (in the first half of the attempts), a smaller one with a smaller margin.
+FREE_REKNOT = 1.002
 
 
 class Part(NamedTuple):
@@ -139,8 +142,9 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
     (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...).
     path_tolerance=None: no path, one target at rest (path (n,), or (M, n) whose last row is
-    the target): nothing but the limits constrains the motion; the new spline's knots are laid
-    on the limits' free motion (timejerk.freemotion) and their times then optimised.
+    the target): nothing but the limits constrains the motion; the new spline is the limits'
+    time-optimal free motion (the core's free_motion, timejerk.freemotion), its knot times
+    then optimised when the objective weights jerk (b > 0).
     task: instead, a Task (joint or Cartesian)
     whose first waypoint is the running position; it is planned with its own limits from the
     running state. Raises BoundaryStateError when the state at `at` is beyond the new limits or
@@ -223,10 +227,11 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
     names = kwargs.pop("joint_names")
     task_args = {k: kwargs.pop(k) for k in ("vmax", "amax", "jmax", "a", "b", "degree",
                                             *TORQUE_KEYS) if k in kwargs}
-    margin = FREE_MARGIN
-    for _ in range(FREE_ATTEMPTS):
+    margin, smoothing = FREE_MARGIN, FREE_SMOOTHING
+    for attempt in range(FREE_ATTEMPTS):
         lay = free_layout(state, target, task_args["vmax"], task_args["amax"],
-                          task_args["jmax"], task_args["degree"], margin=margin)
+                          task_args["jmax"], task_args["degree"], margin=margin,
+                          smoothing=smoothing)
         times = np.r_[0.0, np.cumsum(lay.dt)]  # the task's baseline is the layout's dt
         task = _core.Task.from_joint_path(lay.knots, robot, names, float(times[-1]), times,
                                           **task_args, **start)
@@ -234,10 +239,18 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
         peak = usage(task.objective.evaluate(lay.dt), task)
         if peak <= 1.0:
             break  # the optimiser starts within the limits (certified)
-        margin *= 0.9999 / peak  # the peaks between the samples: a little more room
-    # the layout itself (its uniform dt is the task's baseline), and the dt optimiser from it
-    # (its box in multiples of that dt): the better certified one
-    runs = [optimize(task, "uniform"), optimize(task, method, sqp=sqp, **kwargs)]
+        if peak > FREE_REKNOT and attempt < FREE_ATTEMPTS // 2:
+            # knots so close that the task merged them (the spline misses a breakpoint):
+            # another kernel width moves the breakpoints apart
+            smoothing *= 1.37
+        else:
+            margin *= 0.9999 / peak  # the spline's rounding: a little more room
+    # the layout itself (its dt is the task's baseline): the limits' time-optimal motion; with
+    # jerk in the objective (b > 0) or torque limits (which the layout does not know) also the
+    # dt optimiser from it (its box in multiples of that dt), the better certified one
+    runs = [optimize(task, "uniform")]
+    if task_args["b"] > 0 or task.torque_max is not None:
+        runs.append(optimize(task, method, sqp=sqp, **kwargs))
     result = require_within(min(runs, key=lambda r: (not r.feasible, r.fitness)))
     check_position_limits(result)
     return result
