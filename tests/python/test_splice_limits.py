@@ -77,3 +77,16 @@ def test_a_tolerance_a_state_across_the_path_cannot_meet_is_refused_at_once():
     # the search stops at the first N beyond the limits; it doubled N up to the 100,000
     # intervals cap before, which took minutes
     assert int(re.search(r"at (\d+) intervals", str(info.value)).group(1)) <= 1000
+
+
+def test_a_free_splice_keeps_the_torque_limits(running):
+    # path_tolerance=None: the limits' free motion knows v/a/j only; the dt optimiser then
+    # times it within the running plan's torques
+    robot, old, at, state, new_path = running
+    joined = tj.splice(old, at=at, path=new_path[-1], path_tolerance=None)
+    task = joined.results[-1].trajectory.task
+    np.testing.assert_array_equal(task.torque_max, old.trajectory.task.torque_max)
+    assert joined.within_limits
+    assert _torque_ratio(joined, robot).max() <= 1.0 + 1e-6
+    end = joined.evaluate(np.array([joined.duration]))
+    np.testing.assert_allclose(end[0], new_path[-1], atol=1e-9)
