@@ -11,14 +11,18 @@ gradient planner (sqp) plans Task.paper().replace(tolerance=...), which searches
 Then the tool-speed limit: Task.paper() with tool_speed_max = 0.15 m/s planned by the SQP from
 the uniform start (the default) against the best of 10 starts (uniform dt scaled by a seeded
 random factor in [0.5, 2] per interval), its certified peak tool speed (check()) and the peak
-sampled at 20 kHz, and the wall time of the plan.
+sampled at 20 kHz, and the wall and process CPU time of the plan (best of 3; CPU time is the
+load-robust estimate of the idle wall time on the shared machine).
+
+Then a tool-acceleration limit: Task.paper() with tool_acceleration_max = 0.3 m/s^2, its
+certified peak (check()) against 20 kHz samples, T and the times.
 
 Then a process speed: Task.paper() with 0.08 m/s on its ramp line (path.segments[3]): T, the
-ramp's tool speed range and ripple measured at 10 kHz (timejerk.certify.process), the largest
-change between neighbouring samples, check()'s verdict, the wall time; and the speeds the
-limits refuse (ProcessSpeedError before planning, or from the plan).
+ramp's tool speed range and ripple certified over continuous time (check().process) beside the
+ripple measured at 10 kHz (timejerk.certify.process), check()'s verdict, the wall time; and the
+speeds the limits refuse (ProcessSpeedError before planning, or from the plan).
 
-Usage: python benchmarks/bench_process.py [--quick] [--process-only]
+Usage: python benchmarks/bench_process.py [--quick] [--process-only] [--tool-only]
 """
 
 import sys
@@ -41,6 +45,10 @@ def main() -> None:
     paper = tj.Task.paper()
     if "--process-only" in sys.argv:
         process_speed(paper)
+        return
+    if "--tool-only" in sys.argv:
+        tool_speed(paper, quick)
+        tool_acceleration(paper)
         return
     print("tolerance  N chosen  tried                      search [s]  plan at N [s]  "
           "certified [mm]  20 kHz [mm]  ratio  brute-force N  chosen/brute")
@@ -65,6 +73,7 @@ def main() -> None:
               f"{plan_time:13.3f}  {1e3 * certified:14.5f}  {1e3 * dense:11.5f}  "
               f"{certified / dense:5.3f}  {brute:13d}  {chosen / brute:12.3f}")
     tool_speed(paper, quick)
+    tool_acceleration(paper)
     process_speed(paper)
 
 
@@ -72,8 +81,8 @@ def process_speed(paper) -> None:
     from timejerk.certify.process import process_ripple
 
     print("\nprocess speed on path.segments[3] (the ramp line)")
-    print("speed [m/s]  T [s]  wall [s]  evaluations  min [m/s]  max [m/s]  ripple 10 kHz [%]  "
-          "step [m/s]  within limits")
+    print("speed [m/s]  T [s]  wall [s]  evaluations  certified min..max [m/s]  certified "
+          "ripple [%]  10 kHz min..max [m/s]  ripple 10 kHz [%]  check [s]  within limits")
     for speed in (0.04, 0.08, 0.12, 0.2, 0.3):
         segments = list(paper.path.segments)
         segments[3] = segments[3].with_speed(speed)
@@ -86,18 +95,27 @@ def process_speed(paper) -> None:
             print(f"{speed:11g}  ProcessSpeedError: {error}")
             continue
         [band] = process_ripple(result.trajectory)
+        start = time.perf_counter()
+        checked = result.trajectory.check()
+        check_time = time.perf_counter() - start
+        [certified] = checked.process
         print(f"{speed:11g}  {result.total_time:5.3f}  {wall:8.3f}  {result.evaluations:11d}  "
-              f"{band.minimum:9.6f}  {band.maximum:9.6f}  {100 * band.ripple:17.4f}  "
-              f"{band.step:10.2e}  {result.trajectory.check().within_limits}")
+              f"{certified.minimum:.6f}..{certified.maximum:.6f}  "
+              f"{100 * certified.ripple:18.4f}  {band.minimum:.6f}..{band.maximum:.6f}  "
+              f"{100 * band.ripple:17.4f}  {check_time:9.3f}  {checked.within_limits} "
+              f"({certified.evaluations} Jacobians)")
 
 
 def tool_speed(paper, quick: bool) -> None:
     import numpy as np
 
     task = paper.replace(tool_speed_max=0.15)
-    start = time.perf_counter()
-    result = tj.optimize(task, METHOD)
-    wall = time.perf_counter() - start
+    times = []
+    for _ in range(3):
+        start, cpu = time.perf_counter(), time.process_time()
+        result = tj.optimize(task, METHOD)
+        times.append((time.perf_counter() - start, time.process_time() - cpu))
+    wall, cpu = min(t[0] for t in times), min(t[1] for t in times)
     checked = result.trajectory.check()
     samples = result.trajectory.sample(20000.0)
     dense = max(np.linalg.norm(task.robot.jacobian(q)[:3] @ qd)
@@ -112,11 +130,37 @@ def tool_speed(paper, quick: bool) -> None:
             best = min(best, other.total_time)
     print(f"\ntool_speed_max 0.15 m/s: T = {result.total_time:.4f} s (unlimited "
           f"{tj.optimize(paper, METHOD).total_time:.4f} s; path / limit "
-          f"{paper.path.length / 0.15:.4f} s), wall {wall:.3f} s, {result.evaluations} evaluations")
+          f"{paper.path.length / 0.15:.4f} s), wall {wall:.3f} s, CPU {cpu:.3f} s (best of 3), "
+          f"{result.evaluations} evaluations ({1e3 * cpu / result.evaluations:.2f} ms CPU each), "
+          f"{result.sqp.message}")
     print(f"  certified peak {checked.tool_speed.certified:.6f} m/s, 20 kHz peak {dense:.6f} m/s, "
           f"within limits {checked.within_limits}")
     print(f"  best of {len(starts)} other starts {best:.4f} s: default / best = "
           f"{result.total_time / best:.5f}; starts {', '.join(f'{t:.4f}' for t in starts)}")
+
+
+def tool_acceleration(paper) -> None:
+    import numpy as np
+
+    limit = 0.3
+    task = paper.replace(tool_acceleration_max=limit)
+    start, cpu = time.perf_counter(), time.process_time()
+    result = tj.optimize(task, METHOD)
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+    free = tj.optimize(paper, METHOD).trajectory.check().tool_acceleration.certified
+    start = time.perf_counter()
+    checked = result.trajectory.check()
+    check_time = time.perf_counter() - start
+    samples = result.trajectory.sample(20000.0)
+    dense = max(np.linalg.norm(tj.tool_acceleration(task.robot.jacobian(q), qd, qdd))
+                for q, qd, qdd in zip(samples.q, samples.qd, samples.qdd))
+    bound = checked.tool_acceleration
+    print(f"\ntool_acceleration_max {limit:g} m/s^2: T = {result.total_time:.4f} s (unlimited "
+          f"peak {free:.4f} m/s^2), wall {wall:.3f} s, CPU {cpu:.3f} s, {result.evaluations} "
+          f"evaluations, {result.sqp.message}")
+    print(f"  certified peak {bound.certified:.6f} m/s^2 ({bound.evaluations} Jacobians, check "
+          f"{check_time:.3f} s), 20 kHz peak {dense:.6f} m/s^2, certified / sampled "
+          f"{bound.certified / dense:.5f}, within limits {checked.within_limits}")
 
 
 def _timed(fn) -> float:

@@ -17,6 +17,9 @@
 #include <vector>
 
 namespace timejerk::bindings {
+
+void bind_tool_bounds(py::module_& m);  // bind_plan_tool.cpp
+
 namespace {
 
 py::array_t<double> vector_array(const std::vector<double>& v) {
@@ -90,6 +93,16 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("tool_speed", &TrajectoryCheck::tool_speed,
                     "With a robot: the certified peak tool speed (ToolSpeedBound: certified "
                     "[m/s], attained, time [s]); part of within_limits with a tool_speed_max.")
+      .def_readonly("tool_acceleration", &TrajectoryCheck::tool_acceleration,
+                    "With a robot: the certified peak tool acceleration (ToolAccelerationBound: "
+                    "certified [m/s^2], attained, time [s]); part of within_limits with a "
+                    "tool_acceleration_max.")
+      .def_readonly("process", &TrajectoryCheck::process,
+                    "One ProcessCertificate per process segment (path order; empty without "
+                    "them): the tool speed range certified over continuous time and its ripple.")
+      .def_readonly("within_process", &TrajectoryCheck::within_process,
+                    "Every certified process ripple <= 0.01 (True without process segments; "
+                    "part of within_limits).")
       .def_readonly("max_position_deviation", &TrajectoryCheck::max_position_deviation,
                     "Max distance of the executed tool position from the path [m] (0 for a "
                     "joint-space task: it has no path).")
@@ -298,28 +311,6 @@ GIL; a falsy return cancels; Ctrl-C raises KeyboardInterrupt within one iteratio
       .def("__repr__", [](const PathDeviation& d) {
         return concat("PathDeviation(max_deviation=", d.max_deviation, ")");
       });
-  py::class_<ToolSpeedBound>(m, "ToolSpeedBound",
-                             "The certified peak tool (flange) speed of a trajectory.")
-      .def_readonly("certified", &ToolSpeedBound::certified,
-                    "Certified max of |J_v(q) q'| over [0, T] [m/s].")
-      .def_readonly("attained", &ToolSpeedBound::attained,
-                    "The largest speed at an evaluated point [m/s] (a lower bound).")
-      .def_readonly("time", &ToolSpeedBound::time, "Time of `attained` [s].")
-      .def_readonly("evaluations", &ToolSpeedBound::evaluations, "Jacobian evaluations.")
-      .def("__repr__", [](const ToolSpeedBound& b) {
-        return concat("ToolSpeedBound(certified=", b.certified, ", time=", b.time, ")");
-      });
-  m.def(
-      "tool_speed_bound",
-      [](const Robot& robot, const JointSpline& spline, double relative_tolerance) {
-        py::gil_scoped_release release;
-        return tool_speed_bound(robot, spline, relative_tolerance);
-      },
-      py::arg("robot"), py::arg("spline"), py::arg("relative_tolerance") = 1e-3, R"doc(
-The certified peak tool (flange) speed |J_v(q(t)) q'(t)| [m/s] of the JointSpline on `robot`:
-a first-order bound |v(c)| + r |p''|max per sub-interval (|p''|max from the Bernstein hulls of
-q', q'' and reach_bounds), halved until within relative_tolerance of the largest speed found.
-)doc");
   m.def("reach_bounds", &reach_bounds, py::arg("robot"), R"doc(
 (n,) the constants C_j [m] of the certified Cartesian deviation: |dp/dq_j| <= C_j and
 |d2p/dq_j dq_k| <= C_max(j,k) for the flange position p in every configuration (revolute: the
@@ -365,6 +356,7 @@ rtol relative plus atol [rad] above it).
 // After bind_task (a Trajectory is built from a Task) and bind_optimize (PlanOptions holds
 // SwarmOptions and SqpOptions, Result their results).
 void bind_plan(py::module_& m) {
+  bind_tool_bounds(m);  // before the check that holds its results
   bind_trajectory(m);
   bind_planner(m);
 }

@@ -304,6 +304,15 @@ accel_fraction, jerk_fraction, max_joint_step).
           "Tool (flange) speed limit [m/s], or None: planner constraint rows at tool_samples "
           "points per interval, certified over continuous time by check().")
       .def_property_readonly(
+          "tool_acceleration_max",
+          [](const Task& t) -> py::object {
+            return t.settings().tool_acceleration_max
+                       ? py::cast(*t.settings().tool_acceleration_max)
+                       : py::none();
+          },
+          "Tool (flange) acceleration limit [m/s^2], or None: planner constraint rows at "
+          "tool_samples points per interval, certified over continuous time by check().")
+      .def_property_readonly(
           "process_bands",
           [](const Task& t) {
             py::list out;

@@ -75,6 +75,9 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.dynamics.coulomb = value.is_none() ? Eigen::VectorXd() : to_vector(value, "coulomb");
   } else if (name == "tool_speed_max") {
     s.tool_speed_max = value.is_none() ? std::nullopt : std::optional(to_double(value, name));
+  } else if (name == "tool_acceleration_max") {
+    s.tool_acceleration_max =
+        value.is_none() ? std::nullopt : std::optional(to_double(value, name));
   } else if (name == "tool_samples") {
     s.tool_samples = to_int(value, name);
   } else if (name == "torque_samples") {

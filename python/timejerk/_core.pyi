@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessCertificate', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolAccelerationBound', 'ToolSpeedBound', 'ToolSpeedRange', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_acceleration', 'tool_acceleration_bound', 'tool_speed_bound', 'tool_speed_range']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1812,6 +1812,11 @@ class Task:
         Largest certified distance of FK(q(t)) from the path [m], or None. With one (and intervals not given) optimize() picks the smallest N that meets it.
         """
     @property
+    def tool_acceleration_max(self) -> typing.Any:
+        """
+        Tool (flange) acceleration limit [m/s^2], or None: planner constraint rows at tool_samples points per interval, certified over continuous time by check().
+        """
+    @property
     def tool_samples(self) -> int:
         """
         Samples per interval of the tool-speed rows.
@@ -1855,6 +1860,160 @@ class Task:
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (N+1, n) joint waypoints [rad].
+        """
+class ToolSpeedBound:
+    """
+    The certified peak tool (flange) speed of a trajectory.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained(self) -> float:
+        """
+        The largest speed at an evaluated point [m/s] (a lower bound).
+        """
+    @property
+    def certified(self) -> float:
+        """
+        Certified max of |J_v(q) q'| over [0, T] [m/s].
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Jacobian evaluations.
+        """
+    @property
+    def time(self) -> float:
+        """
+        Time of `attained` [s].
+        """
+class ToolSpeedRange:
+    """
+    The certified lowest and highest tool speed over a time window.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained_maximum(self) -> float:
+        """
+        The highest speed at an evaluated point [m/s] (<= maximum).
+        """
+    @property
+    def attained_minimum(self) -> float:
+        """
+        The lowest speed at an evaluated point [m/s] (>= minimum).
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Jacobian evaluations.
+        """
+    @property
+    def maximum(self) -> float:
+        """
+        Certified highest tool speed over the window [m/s].
+        """
+    @property
+    def maximum_time(self) -> float:
+        """
+        Time of attained_maximum [s].
+        """
+    @property
+    def minimum(self) -> float:
+        """
+        Certified lowest tool speed over the window [m/s].
+        """
+    @property
+    def minimum_time(self) -> float:
+        """
+        Time of attained_minimum [s].
+        """
+class ToolAccelerationBound:
+    """
+    The certified peak tool (flange) acceleration of a trajectory.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained(self) -> float:
+        """
+        The largest acceleration at an evaluated point [m/s^2] (a lower bound).
+        """
+    @property
+    def certified(self) -> float:
+        """
+        Certified max of |p''(t)| over [0, T] [m/s^2].
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Jacobian evaluations.
+        """
+    @property
+    def time(self) -> float:
+        """
+        Time of `attained` [s].
+        """
+class ProcessCertificate:
+    """
+    The tool speed on one process segment, certified over continuous time on the window of its speed band.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attained_maximum(self) -> float:
+        """
+        The highest speed at an evaluated point [m/s].
+        """
+    @property
+    def attained_minimum(self) -> float:
+        """
+        The lowest speed at an evaluated point [m/s].
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        Window end [s].
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        Jacobian evaluations.
+        """
+    @property
+    def maximum(self) -> float:
+        """
+        Certified highest tool speed in the window [m/s].
+        """
+    @property
+    def minimum(self) -> float:
+        """
+        Certified lowest tool speed in the window [m/s].
+        """
+    @property
+    def ripple(self) -> float:
+        """
+        Certified max |v / speed - 1| over the window [-] (part of within_limits: <= 0.01).
+        """
+    @property
+    def segment(self) -> int:
+        """
+        0-based path segment.
+        """
+    @property
+    def speed(self) -> float:
+        """
+        Process speed [m/s].
+        """
+    @property
+    def spread(self) -> float:
+        """
+        (maximum - minimum) / speed [-].
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        Window start [s].
         """
 class CartesianDeviation:
     """
@@ -1973,6 +2132,11 @@ class TrajectoryCheck:
         (n, 2) certified lowest and highest position per joint over [0, T] [rad].
         """
     @property
+    def process(self) -> list[ProcessCertificate]:
+        """
+        One ProcessCertificate per process segment (path order; empty without them): the tool speed range certified over continuous time and its ripple.
+        """
+    @property
     def rate_hz(self) -> float:
         """
         Sampling rate [Hz].
@@ -1993,7 +2157,12 @@ class TrajectoryCheck:
         (n,) max |q'| over the samples [rad/s].
         """
     @property
-    def tool_speed(self) -> ...:
+    def tool_acceleration(self) -> ToolAccelerationBound:
+        """
+        With a robot: the certified peak tool acceleration (ToolAccelerationBound: certified [m/s^2], attained, time [s]); part of within_limits with a tool_acceleration_max.
+        """
+    @property
+    def tool_speed(self) -> ToolSpeedBound:
         """
         With a robot: the certified peak tool speed (ToolSpeedBound: certified [m/s], attained, time [s]); part of within_limits with a tool_speed_max.
         """
@@ -2031,6 +2200,11 @@ class TrajectoryCheck:
     def within_position_limits(self) -> bool:
         """
         position_range lies within position_limits (part of within_limits).
+        """
+    @property
+    def within_process(self) -> bool:
+        """
+        Every certified process ripple <= 0.01 (True without process segments; part of within_limits).
         """
     @property
     def within_tolerance(self) -> bool:
@@ -2287,32 +2461,6 @@ class PathDeviation:
         """
         Time of the largest attained distance [s].
         """
-class ToolSpeedBound:
-    """
-    The certified peak tool (flange) speed of a trajectory.
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def attained(self) -> float:
-        """
-        The largest speed at an evaluated point [m/s] (a lower bound).
-        """
-    @property
-    def certified(self) -> float:
-        """
-        Certified max of |J_v(q) q'| over [0, T] [m/s].
-        """
-    @property
-    def evaluations(self) -> int:
-        """
-        Jacobian evaluations.
-        """
-    @property
-    def time(self) -> float:
-        """
-        Time of `attained` [s].
-        """
 def bernstein_value(pieces: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     p(s) of Bernstein pieces (count, degree + 1) at s (count,) in [0, 1], one point per piece (de Casteljau): (count,) in the unit of p.
@@ -2416,11 +2564,31 @@ def stretch_layout(waypoints: numpy.typing.ArrayLike, vmax: typing.Any, amax: ty
     timejerk.knots.layout presents it; Task.from_joint_path(knots="auto") uses it when b > 0 or
     with torque limits.
     """
+def tool_acceleration(jacobian: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    (3,) the flange acceleration p'' [m/s^2] (base frame) from the geometric Jacobian (6, n)
+    (Robot.jacobian at q), the joint rates qd (n,) [rad/s] and accelerations qdd (n,) [rad/s^2]:
+    J_v qdd + sum_ab (J_w,min(a,b) x J_v,max(a,b)) qd_a qd_b, exact.
+    """
+def tool_acceleration_bound(robot: Robot, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> ToolAccelerationBound:
+    """
+    The certified peak tool (flange) acceleration |p''(t)| [m/s^2] of the JointSpline on `robot`:
+    |p''(c)| + r |p'''|max per sub-interval (|p'''|max from the Bernstein hulls and reach_bounds),
+    halved until within relative_tolerance of the largest value found.
+    """
 def tool_speed_bound(robot: Robot, spline: JointSpline, relative_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> ToolSpeedBound:
     """
     The certified peak tool (flange) speed |J_v(q(t)) q'(t)| [m/s] of the JointSpline on `robot`:
     a first-order bound |v(c)| + r |p''|max per sub-interval (|p''|max from the Bernstein hulls of
     q', q'' and reach_bounds), halved until within relative_tolerance of the largest speed found.
+    """
+def tool_speed_range(robot: Robot, spline: JointSpline, t0: typing.SupportsFloat | typing.SupportsIndex, t1: typing.SupportsFloat | typing.SupportsIndex, tolerance: typing.SupportsFloat | typing.SupportsIndex) -> ToolSpeedRange:
+    """
+    The certified lowest and highest tool (flange) speed |J_v(q(t)) q'(t)| [m/s] of the JointSpline
+    on `robot` over the window [t0, t1] [s] (0 <= t0 <= t1 <= T): a second-order enclosure from
+    both sides per sub-interval (the velocity and the exact acceleration at its centre, a jerk bound
+    from the Bernstein hulls of q', q'', q''' and reach_bounds), halved until within `tolerance`
+    [m/s] (> 0) of the extremes found at evaluated points.
     """
 CERTIFIED_RELATIVE_TOLERANCE: float = 1e-06
 DEFAULT_PATH_TOLERANCE: float = 0.01

@@ -50,6 +50,13 @@ def test_the_ramp_line_is_held_at_its_speed_within_one_percent(ramp, paper):
     [measured] = process_ripple(result.trajectory)
     assert measured.ripple <= 0.01
     assert measured.ripple == pytest.approx(np.max(np.abs(v / 0.08 - 1)), abs=1e-5)
+    # certified over continuous time: never inside the 10 kHz samples, within 1e-5 v of them
+    [certified] = result.trajectory.check().process
+    assert certified.segment == 3 and certified.speed == 0.08
+    assert certified.minimum <= v.min() and certified.maximum >= v.max()
+    assert certified.minimum >= v.min() - 2e-5 * 0.08 and certified.maximum <= v.max() + 2e-5 * 0.08
+    assert measured.ripple <= certified.ripple <= 0.01
+    assert certified.spread == pytest.approx((certified.maximum - certified.minimum) / 0.08)
     assert measured.step < 1e-3 * 0.08  # the samples are dense against the 1 % band
     # elsewhere the plan is free: faster than the speed somewhere, and not slower than needed
     uniform = tj.optimize(paper, "uniform")
@@ -116,7 +123,9 @@ def test_plan_prints_the_ripple_and_the_figure_draws_the_band(ramp, tmp_path, ca
     assert code == 0, out
     [line] = [row for row in out.splitlines() if row.strip().startswith("process")]
     [measured] = process_ripple(result.trajectory)
-    assert "segments[3] at 0.08 m/s" in line and f"ripple {100 * measured.ripple:.3g} %" in line
+    [certified] = result.trajectory.check().process
+    assert "segments[3] at 0.08 m/s" in line and f"ripple {100 * certified.ripple:.3g} %" in line
+    assert f"measured {100 * measured.ripple:.3g} %" in line and "certified" in line
     assert "speed <= " in out  # the certified peak
 
 
@@ -143,3 +152,33 @@ def test_the_servoj_stream_keeps_the_process_speed_at_500_hz(ramp, tmp_path):
     assert np.max(np.abs(chord[inside] / 0.08 - 1)) == pytest.approx(stream.ripple, abs=2e-4)
     with pytest.raises(ValueError, match="period"):
         stream_ripple(result.trajectory, 0.0)
+
+
+def test_the_certified_ripple_holds_against_100_khz_samples_around_its_extremes(ramp):
+    """100 kHz (Jacobian speeds) in 20 ms windows about the certified extremes' times, and the
+    JSON record keeps the certificate."""
+    task, result = ramp
+    trajectory = result.trajectory
+    [certified] = trajectory.check().process
+    rng = tj.tool_speed_range(task.robot, trajectory.spline, certified.start_time,
+                              certified.end_time, 1e-5 * 0.08)
+    assert rng.minimum == certified.minimum and rng.maximum == certified.maximum
+    for at in (rng.minimum_time, rng.maximum_time):
+        t = np.clip(np.linspace(at - 0.01, at + 0.01, 2001), certified.start_time,
+                    certified.end_time)
+        q, qd = trajectory.spline.evaluate(t, 0), trajectory.spline.evaluate(t, 1)
+        v = np.array([np.linalg.norm(task.robot.jacobian(a)[:3] @ b) for a, b in zip(q, qd)])
+        assert certified.minimum <= v.min() and v.max() <= certified.maximum
+
+
+def test_a_ripple_beyond_one_percent_fails_the_check(paper):
+    """A uniform timing does not hold the process speed: check() names the ripple."""
+    from timejerk.certify.check import violations
+
+    task = with_speed(paper, 3, 0.08)
+    result = tj.optimize(task, "uniform")
+    checked = result.trajectory.check()
+    [certified] = checked.process
+    assert certified.ripple > 0.01 and not checked.within_process and not checked.within_limits
+    assert any("certified ripple" in v and "path.segments[3]" in v
+               for v in violations(checked, task))

@@ -2,8 +2,10 @@
 
 #include "objective_workspace.hpp"
 #include "timejerk/common/errors.hpp"
+#include "timejerk/kinematics/tool_acceleration.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -36,9 +38,20 @@ ToolSpeedConstraint::ToolSpeedConstraint(Robot robot, double tool_speed_max, int
   }
 }
 
+ToolSpeedConstraint::ToolSpeedConstraint(Robot robot, double tool_speed_max, int samples,
+                                         std::vector<ProcessBand> bands,
+                                         double tool_acceleration_max)
+    : ToolSpeedConstraint(std::move(robot), tool_speed_max, samples, std::move(bands)) {
+  if (!(tool_acceleration_max > 0.0))
+    argument_error("tool_acceleration_max", "", "must be > 0 [m/s^2], got ",
+                   tool_acceleration_max);
+  tool_acceleration_max_ = tool_acceleration_max;
+}
+
 int ToolSpeedConstraint::rows(int N) const {
   int count = N;
   for (const ProcessBand& b : bands_) count += b.last - b.first + 1;
+  if (std::isfinite(tool_acceleration_max_)) count += N;
   return count;
 }
 
@@ -59,10 +72,12 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
   const RowMatrixXd increments = W.bottomRows(N) - W.topRows(N);
   ws.adjoint.prepare(ws.system, increments, ws.derivatives);
 
-  // Each row: interval j, sign +1 (upper: peak / limit - 1) or -1 (lower: 1 - min / limit).
+  // Each row: interval j, sign +1 (upper: peak / limit - 1) or -1 (lower: 1 - min / limit),
+  // of the tool speed or (accel) of the tool acceleration.
   struct Row {
     int j;
     double sign, limit;
+    bool accel = false;
   };
   std::vector<Row> rows;
   rows.reserve(static_cast<std::size_t>(this->rows(N)));
@@ -75,12 +90,37 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
       rows[j].limit = std::min(free_limit, (1.0 + kProcessRipple - kProcessMargin) * b.speed);
       rows.push_back({j, -1.0, (1.0 - kProcessRipple + kProcessMargin) * b.speed});
     }
+  const bool accel_rows = std::isfinite(tool_acceleration_max_);
+  if (accel_rows)
+    for (int j = 0; j < N; ++j)
+      rows.push_back({j, 1.0, (1.0 - kToolAccelerationMargin) * tool_acceleration_max_, true});
 
-  Eigen::VectorXd q(n), qd(n);
-  const auto state = [&](int j, double s) {
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  // The polynomials in s of q (relative to the interval's first waypoint), q' and q'' of one
+  // interval, built once per interval: each value is then one Horner pass (the hot loop).
+  constexpr int kMaxCoefficients = 8;  // degree 7
+  std::vector<double> poly(static_cast<std::size_t>(3 * n * kMaxCoefficients));
+  std::array<int, 3> count{};
+  int cached = -1, cached_orders = 0;
+  const auto horner = [](const double* c, int m, double s) {
+    double v = 0.0;
+    for (int l = m - 1; l >= 0; --l) v = v * s + c[l];
+    return v;
+  };
+  const auto state = [&](int j, double s, bool accel) {
+    const int orders = accel ? 3 : 2;
+    if (j != cached || orders > cached_orders) {
+      for (int d = 0; d < orders; ++d)
+        for (int k = 0; k < n; ++k)
+          count[d] = ws.adjoint.segment_polynomial(
+              d, k, j, poly.data() + static_cast<std::size_t>((d * n + k) * kMaxCoefficients));
+      cached = j, cached_orders = orders;
+    }
     for (int k = 0; k < n; ++k) {
-      q[k] = W(j, k) + ws.adjoint.segment_value(0, k, j, s);
-      qd[k] = ws.adjoint.segment_value(1, k, j, s);
+      const double* c = poly.data() + static_cast<std::size_t>(k * kMaxCoefficients);
+      q[k] = W(j, k) + horner(c, count[0], s);
+      qd[k] = horner(c + n * kMaxCoefficients, count[1], s);
+      if (accel) qdd[k] = horner(c + 2 * n * kMaxCoefficients, count[2], s);
     }
   };
   // J_v(q) qd; a built-in arm's closed-form Jacobian without allocations (the hot loop)
@@ -92,17 +132,34 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
     }
     return Eigen::Vector3d(robot_.jacobian(at).topRows(3) * rate);
   };
-  const auto speed_at = [&](int j, double s) {
-    state(j, s);
-    return velocity(q, qd).norm();
+  // p'' (tool_acceleration.hpp) from the Jacobian at `at`
+  const auto acceleration = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& rate,
+                                const Eigen::VectorXd& second) {
+    if (ur) {
+      const Vector6d q6 = at;
+      const Matrix6d J = ur_jacobian(*ur, q6);
+      return tool_acceleration(J, rate, second);
+    }
+    return tool_acceleration(robot_.jacobian(at), rate, second);
+  };
+  const auto value_at = [&](int j, double s, bool accel) {
+    state(j, s, accel);
+    return accel ? acceleration(q, qd, qdd).norm() : velocity(q, qd).norm();
   };
   const std::size_t R = rows.size();
   std::vector<double> value(R, 0.0), where(R, 0.0), sampled(samples_);
   const double step = 1.0 / (samples_ - 1);
   for (std::size_t r = 0; r < R; ++r) {
-    const auto [j, sign, limit] = rows[r];
-    // f = sign * speed, maximised: the peak for an upper row, the minimum for a lower row
-    const auto f = [&, j = j, sign = sign](double s) { return sign * speed_at(j, s); };
+    const auto [j, sign, limit, accel] = rows[r];
+    if (!std::isfinite(limit)) {  // no limit on this row (only process bands are planned)
+      value[r] = -1.0, where[r] = -1.0;
+      continue;
+    }
+    // f = sign * speed (or acceleration), maximised: the peak for an upper row, the minimum
+    // for a lower row
+    const auto f = [&, j = j, sign = sign, accel = accel](double s) {
+      return sign * value_at(j, s, accel);
+    };
     int best = 0;
     for (int l = 0; l < samples_; ++l) {
       sampled[l] = f(l * step);
@@ -124,7 +181,8 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
     };
     // A row that gets a gradient: its extreme polished to the local one in s (Newton steps
     // on central differences), where the fixed-s gradient is exact (envelope theorem).
-    const bool gradient = sign < 0.0 || row_value(top) >= fraction - 1.0 || limit < free_limit;
+    const bool gradient =
+        sign < 0.0 || row_value(top) >= fraction - 1.0 || (!accel && limit < free_limit);
     if (gradient && at_top > 0.0 && at_top < 1.0) {
       const double lo = std::max(0.0, at_top - step), hi = std::min(1.0, at_top + step);
       constexpr double delta = 1e-4;
@@ -141,8 +199,8 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
       const double v = f(at);
       if (v >= top) top = v, at_top = at;
     }
-    value[r] = std::isfinite(limit) ? row_value(top) : -1.0;
-    where[r] = gradient && std::isfinite(limit) ? at_top : -1.0;  // -1: no gradient
+    value[r] = row_value(top);
+    where[r] = gradient ? at_top : -1.0;  // -1: no gradient
   }
   out.value.resize(static_cast<Eigen::Index>(R));
   std::vector<std::size_t> active;
@@ -163,7 +221,28 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
     const Row& row = rows[active[a]];
     const int j = row.j;
     const double s = where[active[a]];
-    state(j, s);
+    state(j, s, row.accel);
+    if (row.accel) {
+      const Eigen::MatrixXd J = robot_.jacobian(q);
+      const Eigen::Vector3d p2 = tool_acceleration(J, qd, qdd);
+      const double norm = p2.norm();
+      if (!(norm > 0.0)) continue;
+      const Eigen::Vector3d u = p2 * (row.sign / (norm * row.limit));
+      const Eigen::VectorXd d_qdd = J.topRows(3).transpose() * u;
+      for (int k = 0; k < n; ++k) {
+        Eigen::VectorXd qp = q, qm = q, rp = qd, rm = qd;
+        qp[k] += kStep, qm[k] -= kStep;
+        rp[k] += 1.0, rm[k] -= 1.0;  // p'' is quadratic in q': central differences are exact
+        const double d_q =
+            u.dot(acceleration(qp, qd, qdd) - acceleration(qm, qd, qdd)) / (2.0 * kStep);
+        const double d_qd = 0.5 * u.dot(acceleration(q, rp, qdd) - acceleration(q, rm, qdd));
+        const int c = static_cast<int>(a) * n + k;
+        ws.adjoint.seed_value(c, 0, k, j, s, d_q);
+        ws.adjoint.seed_value(c, 1, k, j, s, d_qd);
+        ws.adjoint.seed_value(c, 2, k, j, s, d_qdd[k]);
+      }
+      continue;
+    }
     const Eigen::MatrixXd Jv = robot_.jacobian(q).topRows(3);
     const Eigen::Vector3d v = Jv * qd;
     const double norm = v.norm();

@@ -60,7 +60,9 @@ struct Problem {
     objective->limit_constraints(dt, constraint_options, e, c);
     if (torque) append_torque();
     if (tool_speed) {
-      tool_speed->evaluate(*objective, dt, constraint_options.fraction, tool_rows);
+      // as for the torque rows: a row below 0.9 of its limit is not located (no gradient)
+      tool_speed->evaluate(*objective, dt, std::max(constraint_options.fraction, kTorqueFraction),
+                           tool_rows);
       append(tool_rows);
     }
     cached = true;

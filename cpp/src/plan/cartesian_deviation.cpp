@@ -2,6 +2,7 @@
 
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
+#include "tool_hull.hpp"
 
 #include <Eigen/Geometry>
 
@@ -40,13 +41,10 @@ Eigen::VectorXd reach_bounds(const Robot& robot) {
 
 namespace {
 
-// Value of a Bernstein polynomial with coefficients b at u in [0, 1] (de Casteljau).
-double bezier(const Eigen::VectorXd& b, double u, Eigen::VectorXd& work) {
-  work = b;
-  for (Eigen::Index level = b.size() - 1; level > 0; --level)
-    for (Eigen::Index i = 0; i < level; ++i) work[i] = (1.0 - u) * work[i] + u * work[i + 1];
-  return work[0];
-}
+using detail::acceleration_bound;
+using detail::bezier;
+using detail::interval_hulls;
+using detail::IntervalHull;
 
 // One path segment as seen by the bound.
 struct Candidate {
@@ -117,41 +115,6 @@ struct Piece {
   double u0, u1;  // local times in [0, 1] of the interval
   int depth;
 };
-
-// One interval of a spline: the Bernstein coefficients of every joint's q [rad] and q' [rad/s]
-// over u in [0, 1], and the hull bounds V >= max |q_j'| [rad/s], A >= max |q_j''| [rad/s^2].
-struct IntervalHull {
-  std::vector<Eigen::VectorXd> position, velocity;
-  Eigen::VectorXd V, A;
-};
-
-std::vector<IntervalHull> interval_hulls(const JointSpline& spline) {
-  const int N = spline.intervals(), n = spline.dof();
-  std::vector<IntervalHull> hull(N);
-  for (int i = 0; i < N; ++i) {
-    IntervalHull& h = hull[i];
-    h.position.resize(n), h.velocity.resize(n), h.V.resize(n), h.A.resize(n);
-    for (int j = 0; j < n; ++j) {
-      h.position[j] = spline.bernstein(j, i, 0).array() + spline.waypoints()(i, j);
-      h.velocity[j] = spline.bernstein(j, i, 1);
-      h.V[j] = h.velocity[j].cwiseAbs().maxCoeff();
-      h.A[j] = spline.bernstein(j, i, 2).cwiseAbs().maxCoeff();
-    }
-  }
-  return hull;
-}
-
-// Bound on the tool's acceleration [m/s^2] over an interval, from its hull bounds and the reach
-// bounds C (reach_bounds): sum_j C_j |q_j''| + sum_jk C_max(j,k) |q_j'| |q_k'|.
-double acceleration_bound(const Eigen::VectorXd& C, const IntervalHull& h) {
-  double accel = 0.0;
-  const Eigen::Index n = h.V.size();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    accel += C[j] * h.A[j];
-    for (Eigen::Index k = 0; k < n; ++k) accel += C[std::max(j, k)] * h.V[j] * h.V[k];
-  }
-  return accel;
-}
 
 }  // namespace
 
@@ -335,58 +298,6 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
   }
   out.position = std::max(target_p(), loose_p);
   out.orientation = options.orientation ? std::max(target_o(), loose_o) : 0.0;
-  return out;
-}
-
-ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
-                                double relative_tolerance, int max_depth,
-                                int max_evaluations) {
-  require_positive(relative_tolerance, "relative_tolerance");
-  const int N = spline.intervals(), n = spline.dof();
-  if (n != robot.dof())
-    argument_error("spline", "", "has ", n, " joints, the robot ", robot.dof());
-  const Eigen::VectorXd C = reach_bounds(robot);
-  const Eigen::VectorXd times = spline.times();
-  ToolSpeedBound out;
-  const std::vector<IntervalHull> hull = interval_hulls(spline);
-  std::vector<double> accel_bound(N);
-  for (int i = 0; i < N; ++i) accel_bound[i] = acceleration_bound(C, hull[i]);
-  Eigen::VectorXd q(n), qd(n), work;
-  // the bound on [u0, u1] of interval i (and the attained speed at its centre)
-  auto bound = [&](int i, double u0, double u1) {
-    const double uc = 0.5 * (u0 + u1), h = spline.dt()[i];
-    for (int j = 0; j < n; ++j) {
-      q[j] = bezier(hull[i].position[j], uc, work);
-      qd[j] = bezier(hull[i].velocity[j], uc, work);
-    }
-    const double v = (robot.jacobian(q).topRows(3) * qd).norm();
-    ++out.evaluations;
-    if (v > out.attained) out.attained = v, out.time = times[i] + uc * h;
-    return v + 0.5 * (u1 - u0) * h * accel_bound[i];
-  };
-  struct Open {
-    int interval;
-    double u0, u1, bound;
-    int depth;
-  };
-  std::vector<Open> open;
-  for (int i = N - 1; i >= 0; --i) open.push_back(Open{i, 0.0, 1.0, bound(i, 0.0, 1.0), 0});
-  double loose = 0.0;
-  while (!open.empty()) {
-    const Open piece = open.back();
-    open.pop_back();
-    if (piece.bound <= out.attained * (1.0 + relative_tolerance)) continue;
-    if (piece.depth >= max_depth || out.evaluations >= max_evaluations) {
-      loose = std::max(loose, piece.bound);
-      continue;
-    }
-    const double um = 0.5 * (piece.u0 + piece.u1);
-    open.push_back(Open{piece.interval, um, piece.u1, bound(piece.interval, um, piece.u1),
-                        piece.depth + 1});
-    open.push_back(Open{piece.interval, piece.u0, um, bound(piece.interval, piece.u0, um),
-                        piece.depth + 1});
-  }
-  out.certified = std::max(out.attained * (1.0 + relative_tolerance), loose);
   return out;
 }
 

@@ -103,6 +103,30 @@ TrajectoryCheck check_trajectory(const Trajectory& trajectory, double rate) {
     const ToolSpeedConstraint* limit = task.tool_speed();
     out.tool_speed = tool_speed_bound(task.robot(), trajectory.spline(), limit ? 1e-3 : 1e-2);
     if (limit && out.tool_speed.certified > limit->tool_speed_max()) out.within_limits = false;
+    const bool accel_limit = limit && std::isfinite(limit->tool_acceleration_max());
+    out.tool_acceleration =
+        tool_acceleration_bound(task.robot(), trajectory.spline(), accel_limit ? 1e-3 : 1e-2);
+    if (accel_limit && out.tool_acceleration.certified > limit->tool_acceleration_max())
+      out.within_limits = false;
+    if (limit) {
+      const Eigen::VectorXd knots = trajectory.times();
+      for (const ProcessBand& b : limit->bands()) {
+        ProcessCertificate c;
+        c.segment = b.segment, c.speed = b.speed;
+        c.start_time = knots[b.first], c.end_time = knots[b.last + 1];
+        const ToolSpeedRange range =
+            tool_speed_range(task.robot(), trajectory.spline(), c.start_time, c.end_time,
+                             kProcessCertificateTolerance * b.speed);
+        c.minimum = range.minimum, c.maximum = range.maximum;
+        c.attained_minimum = range.attained_minimum, c.attained_maximum = range.attained_maximum;
+        c.ripple = std::max(c.maximum / b.speed - 1.0, 1.0 - c.minimum / b.speed);
+        c.spread = (c.maximum - c.minimum) / b.speed;
+        c.evaluations = range.evaluations;
+        if (!(c.ripple <= kProcessRipple)) out.within_process = false;
+        out.process.push_back(c);
+      }
+      out.within_limits = out.within_limits && out.within_process;
+    }
   }
   if (!task.has_path()) {  // a joint-space task: its polyline in joint space
     out.max_joint_deviation =

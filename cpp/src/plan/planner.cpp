@@ -2,6 +2,7 @@
 
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/validate.hpp"
+#include "tool_start.hpp"
 
 #include <algorithm>
 #include <array>
@@ -143,7 +144,12 @@ Result optimize_at(const Task& task, const PlanOptions& options,
       sqp_options.margin = std::max(sqp_options.margin, kProcessSqpMargin);
     Eigen::VectorXd from =
         options.method == Method::sqp && options.start.size() > 0 ? options.start : run.x;
-    if (options.method == Method::sqp && options.start.size() == 0) process_start(task, from);
+    if (options.method == Method::sqp && options.start.size() == 0) {
+      process_start(task, from);
+      // a tool limit without process bands: a start that already respects it (tool_start.hpp)
+      if (task.tool_speed() && task.tool_speed()->bands().empty())
+        from = detail::tool_start(objective, *task.tool_speed(), from);
+    }
     sqp = sqp_minimize(objective, from, sqp_options, task.torque(), task.tool_speed());
     run.x = sqp.dt;
     run.evaluations += sqp.evaluations;

@@ -118,7 +118,9 @@ void Task::plan_processes() {
       *robot_,
       settings_.tool_speed_max ? *settings_.tool_speed_max
                                : std::numeric_limits<double>::infinity(),
-      settings_.tool_samples, std::move(bands));
+      settings_.tool_samples, std::move(bands),
+      settings_.tool_acceleration_max ? *settings_.tool_acceleration_max
+                                      : std::numeric_limits<double>::infinity());
 }
 
 }  // namespace timejerk

@@ -163,12 +163,25 @@ void Task::broadcast_limits() {
                                                        limit, settings_.torque_samples);
   }
   tool_speed_.reset();
-  if (settings_.tool_speed_max) {
+  if (settings_.tool_acceleration_max &&
+      !(std::isfinite(*settings_.tool_acceleration_max) && *settings_.tool_acceleration_max > 0.0))
+    argument_error("tool_acceleration_max", "", "must be finite and > 0 [m/s^2], got ",
+                   *settings_.tool_acceleration_max);
+  if (settings_.tool_speed_max || settings_.tool_acceleration_max) {
+    const char* key = settings_.tool_speed_max ? "tool_speed_max" : "tool_acceleration_max";
     if (!robot_)
-      argument_error("tool_speed_max", "", "needs a robot (its kinematics); this joint-space "
-                     "task has none");
-    tool_speed_ = std::make_shared<const ToolSpeedConstraint>(*robot_, *settings_.tool_speed_max,
-                                                              settings_.tool_samples);
+      argument_error(key, "", "needs a robot (its kinematics); this joint-space task has none");
+    if (settings_.tool_speed_max &&
+        !(std::isfinite(*settings_.tool_speed_max) && *settings_.tool_speed_max > 0.0))
+      argument_error("tool_speed_max", "", "must be finite and > 0 [m/s], got ",
+                     *settings_.tool_speed_max);
+    tool_speed_ = std::make_shared<const ToolSpeedConstraint>(
+        *robot_,
+        settings_.tool_speed_max ? *settings_.tool_speed_max
+                                 : std::numeric_limits<double>::infinity(),
+        settings_.tool_samples, std::vector<ProcessBand>(),
+        settings_.tool_acceleration_max ? *settings_.tool_acceleration_max
+                                        : std::numeric_limits<double>::infinity());
   }
   check_position_settings();
   for (const auto& [value, name] : {std::pair(settings_.tolerance, "tolerance"),

@@ -54,6 +54,16 @@ def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
             and check.tool_speed.certified > task.tool_speed_max:
         found.append(f"certified tool speed {check.tool_speed.certified:.6g} m/s > "
                      f"tool_speed_max {task.tool_speed_max:g} m/s (t = {check.tool_speed.time:.4g} s)")
+    if task.robot is not None and task.tool_acceleration_max is not None \
+            and check.tool_acceleration.certified > task.tool_acceleration_max:
+        found.append(f"certified tool acceleration {check.tool_acceleration.certified:.6g} m/s^2 "
+                     f"> tool_acceleration_max {task.tool_acceleration_max:g} m/s^2 "
+                     f"(t = {check.tool_acceleration.time:.4g} s)")
+    for band in check.process:
+        if band.ripple > 0.01:
+            found.append(f"certified ripple {100 * band.ripple:.4g} % > 1 % on the process "
+                         f"segment path.segments[{band.segment}] at {band.speed:g} m/s (tool "
+                         f"speed {band.minimum:.6g}..{band.maximum:.6g} m/s)")
     deviation = check.certified_deviation
     if task.tolerance is not None and deviation.position > task.tolerance:
         found.append(f"certified Cartesian deviation {1e3 * deviation.position:.4g} mm > "

@@ -96,7 +96,8 @@ def plan(args: argparse.Namespace) -> int:
     if isinstance(loaded, str):
         return fail("plan", loaded)
     task = loaded.task
-    for flag, key in (("tolerance", "tolerance"), ("tool_speed_max", "tool_speed_max")):
+    for flag, key in (("tolerance", "tolerance"), ("tool_speed_max", "tool_speed_max"),
+                      ("tool_acceleration_max", "tool_acceleration_max")):
         if getattr(args, flag, None) is not None:  # a tolerance picks N unless the file fixes it
             try:
                 task = task.replace(**{key: getattr(args, flag)})
@@ -154,11 +155,18 @@ def plan(args: argparse.Namespace) -> int:
     limit = "" if task.tool_speed_max is None else f" (limit {task.tool_speed_max:g} m/s)"
     rows.append(("tool", f"speed <= {speed.certified:.4g} m/s certified{limit}, attained "
                                f"{speed.attained:.4g} m/s at t = {speed.time:.4g} s"))
-    for band in process_ripple(result.trajectory):
-        rows.append(("process", f"segments[{band.segment}] at {band.speed:g} m/s: measured "
-                                f"{band.minimum:.5g}..{band.maximum:.5g} m/s at "
-                                f"{band.rate_hz / 1000:g} kHz, ripple {100 * band.ripple:.3g} % "
-                                f"(t = {band.start_time:.4g}..{band.end_time:.4g} s)"))
+    accel = checked.tool_acceleration
+    limit = "" if task.tool_acceleration_max is None \
+        else f" (limit {task.tool_acceleration_max:g} m/s^2)"
+    rows.append(("", f"acceleration <= {accel.certified:.4g} m/s^2 certified{limit}, attained "
+                     f"{accel.attained:.4g} m/s^2 at t = {accel.time:.4g} s"))
+    for band, measured in zip(checked.process, process_ripple(result.trajectory)):
+        rows.append(("process", f"segments[{band.segment}] at {band.speed:g} m/s: "
+                                f"{band.minimum:.6g}..{band.maximum:.6g} m/s certified, ripple "
+                                f"{100 * band.ripple:.3g} % (limit 1 %; measured "
+                                f"{100 * measured.ripple:.3g} % at "
+                                f"{measured.rate_hz / 1000:g} kHz; "
+                                f"t = {band.start_time:.4g}..{band.end_time:.4g} s)"))
     if "urscript" in formats:
         rows.append(("servoj", servoj_line(result, args.period)))
     print(f"{args.task}: planned")

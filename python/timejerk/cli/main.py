@@ -99,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--tool-speed-max", type=float, default=None,
                       help="tool (flange) speed limit [m/s], certified over continuous time "
                            "(overrides [limits] tool_speed_max)")
+    plan.add_argument("--tool-acceleration-max", type=float, default=None,
+                      help="tool (flange) acceleration limit [m/s^2], certified over continuous "
+                           "time (overrides [limits] tool_acceleration_max)")
     plan.add_argument("--tool-speed-figure", action="store_true",
                       help="also write DIR/<task>_tool_speed.png (tool speed along the path)")
     plan.add_argument("--quiet", action="store_true", help="no progress bar")

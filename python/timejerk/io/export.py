@@ -191,6 +191,15 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
                   "tool_speed_peak_time": checked.tool_speed.time,
                   "tool_speed_max": None if task.robot is None or task.tool_speed_max is None
                   else task.tool_speed_max,
+                  "tool_acceleration_certified": checked.tool_acceleration.certified,
+                  "tool_acceleration_peak_time": checked.tool_acceleration.time,
+                  "tool_acceleration_max": None if task.robot is None
+                  or task.tool_acceleration_max is None else task.tool_acceleration_max,
+                  # the process segments' tool speed, certified over continuous time
+                  "process": [{"segment": b.segment, "speed": b.speed, "minimum": b.minimum,
+                               "maximum": b.maximum, "ripple": b.ripple, "spread": b.spread,
+                               "start_time": b.start_time, "end_time": b.end_time}
+                              for b in checked.process],
                   "tolerance_mm": None if task.path is None or task.tolerance is None
                   else 1e3 * task.tolerance,
                   "orientation_tolerance_deg": None if task.path is None

@@ -39,6 +39,8 @@ SETTING_TABLES = {"intervals": "timing", "duration": "timing", "accel_fraction":
                   "tolerance": "timing", "orientation_tolerance": "timing",
                   # a tool (flange) speed limit [m/s] (beyond the paper)
                   "tool_speed_max": "limits", "tool_samples": "limits",
+                  # a tool (flange) acceleration limit [m/s^2] (beyond the paper)
+                  "tool_acceleration_max": "limits",
                   # moving ends (beyond the paper's rest to rest): joint values [rad/s^r]
                   **{key: "ends" for key in END_STATE_KEYS}}
 # The tables of Task settings, in file order.

@@ -208,8 +208,12 @@ def dump_task(task: _core.Task, *, optimizer: dict[str, Any] | None = None,
     lines += torque_lines(task)
     if task.tool_speed_max is not None:
         lines.append(_line("tool_speed_max", task.tool_speed_max, "[m/s] tool (flange) speed"))
-        if task.tool_samples != 16:
-            lines.append(_line("tool_samples", task.tool_samples, "per interval"))
+    if task.tool_acceleration_max is not None:
+        lines.append(_line("tool_acceleration_max", task.tool_acceleration_max,
+                           "[m/s^2] tool (flange) acceleration"))
+    if (task.tool_speed_max is not None or task.tool_acceleration_max is not None) \
+            and task.tool_samples != 16:
+        lines.append(_line("tool_samples", task.tool_samples, "per interval"))
     lines += ["", "[objective]",
               _line("a", task.a, "fitness = a T + b J"),
               _line("b", task.b),

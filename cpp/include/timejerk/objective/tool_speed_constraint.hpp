@@ -19,6 +19,12 @@
 //   c = 1 - min over the samples of interval j of v / ((1 - kProcessRipple + kProcessMargin) v_p),
 // its minimum located like the peaks. The gradient is the chain rule through the spline's adjoint at fixed s:
 // dv/dq' = u^T J_v, dv/dq = u^T d(J_v q')/dq (central differences of the Jacobian), u = v / |v|.
+//
+// A tool-acceleration limit adds N more rows last, c_j = max over interval j of
+// |p''| / ((1 - kToolAccelerationMargin) tool_acceleration_max) - 1, with p'' the flange
+// acceleration exact from the Jacobian (tool_acceleration.hpp), located like the speed peaks;
+// its gradient: dp''/dq'' = J_v, dp''/dq' by central differences (p'' is quadratic in q', so
+// they are exact up to rounding), dp''/dq by central differences of the Jacobian.
 #pragma once
 
 #include "timejerk/kinematics/robot.hpp"
@@ -26,6 +32,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace timejerk {
@@ -36,6 +43,8 @@ inline constexpr double kToolSpeedMargin = 2e-3;
 inline constexpr double kProcessRipple = 0.01;
 /// Fraction of a process speed its rows leave free on each side for what the samples miss [-].
 inline constexpr double kProcessMargin = 2e-3;
+/// Fraction of tool_acceleration_max the sampled rows leave free for the certified bound [-].
+inline constexpr double kToolAccelerationMargin = 2e-3;
 
 /// The intervals first..last (0-based, inclusive) that cover process segment `segment`, whose
 /// tool speed is `speed` [m/s].
@@ -53,14 +62,21 @@ class ToolSpeedConstraint {
   /// tool_speed_max may be +inf (none beside the bands).
   ToolSpeedConstraint(Robot robot, double tool_speed_max, int samples,
                       std::vector<ProcessBand> bands);
+  /// With a tool-acceleration limit `tool_acceleration_max` [m/s^2] (> 0; +inf: none) too.
+  ToolSpeedConstraint(Robot robot, double tool_speed_max, int samples,
+                      std::vector<ProcessBand> bands, double tool_acceleration_max);
   const Robot& robot() const { return robot_; }
   /// [m/s]; +inf when only process bands are planned.
   double tool_speed_max() const { return tool_speed_max_; }
   int samples() const { return samples_; }
+  /// [m/s^2]; +inf without a tool-acceleration limit.
+  double tool_acceleration_max() const { return tool_acceleration_max_; }
   const std::vector<ProcessBand>& bands() const { return bands_; }
-  /// N + the number of intervals in the bands: the row count for N intervals.
+  /// N + the number of intervals in the bands (+ N with a tool-acceleration limit): the row
+  /// count for N intervals.
   int rows(int N) const;
-  /// The rows(N) rows c (N upper rows, then the bands' lower rows) at `dt` (N,) [s] for
+  /// The rows(N) rows c (N upper rows, then the bands' lower rows, then with a
+  /// tool-acceleration limit its N rows) at `dt` (N,) [s] for
   /// `objective`'s waypoints and their Jacobian (rows(N), N) [1/s] for the rows at or above `fraction` - 1 (in [0, 1]) and every band row.
   void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                 double fraction, LimitConstraints& out) const;
@@ -70,6 +86,7 @@ class ToolSpeedConstraint {
   double tool_speed_max_;
   int samples_;
   std::vector<ProcessBand> bands_;
+  double tool_acceleration_max_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace timejerk

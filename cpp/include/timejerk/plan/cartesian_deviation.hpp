@@ -30,6 +30,7 @@
 
 #include "timejerk/spline/spline.hpp"
 #include "timejerk/task/task.hpp"
+#include "timejerk/plan/tool_bounds.hpp"
 
 #include <Eigen/Core>
 
@@ -63,24 +64,6 @@ struct CartesianDeviation {
 /// beyond joint j plus the travel of prismatic joints beyond it; prismatic: 1). ArgumentError
 /// for a prismatic joint without finite position limits.
 Eigen::VectorXd reach_bounds(const Robot& robot);
-
-/// What tool_speed_bound() found.
-struct ToolSpeedBound {
-  double certified = 0.0;  ///< certified max of |J_v(q(t)) q'(t)| over [0, T] [m/s]
-  double attained = 0.0;   ///< the largest speed at an evaluated point [m/s]
-  double time = 0.0;       ///< t of `attained` [s]
-  int evaluations = 0;     ///< Jacobian evaluations
-};
-
-/// The certified peak tool (flange) speed of `spline` on `robot`: on a sub-interval of radius
-/// r about c, |v(t)| <= |v(c)| + r |p''|max (|p''|max as in the file comment, from the
-/// interval's Bernstein hulls), halved until every bound is within `relative_tolerance` of the
-/// largest speed found (then never below the true peak, at most that fraction above it).
-/// At most `max_evaluations` Jacobians: beyond them the open sub-intervals keep their (still
-/// certified, looser) bounds.
-ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
-                                double relative_tolerance = 1e-3, int max_depth = 40,
-                                int max_evaluations = 400000);
 
 /// The certified deviation of `spline` (the task's waypoints at some dt) from the path of
 /// `task` (a Cartesian task). ArgumentError for a joint-space task or a spline of other

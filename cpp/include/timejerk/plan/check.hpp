@@ -9,11 +9,35 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace timejerk {
 
 /// An end acceleration step above this fraction of amax breaks a jmax (a step is an unbounded
 /// jerk); below it, it is the rounding of a spline that ends at rest.
 inline constexpr double kEndStepTolerance = 1e-9;
+
+/// The tool speed on one process segment (Segment::speed), certified over continuous time on
+/// the window of the intervals that cover it (its speed band, Task::tool_speed()->bands()):
+/// the lowest and highest tool speed there (tool_speed_range, tool_bounds.hpp, refined to
+/// kProcessCertificateTolerance of the process speed).
+struct ProcessCertificate {
+  int segment = -1;         ///< 0-based path segment
+  double speed = 0.0;       ///< process speed [m/s]
+  double minimum = 0.0;     ///< certified lowest tool speed in the window [m/s]
+  double maximum = 0.0;     ///< certified highest tool speed in the window [m/s]
+  /// certified max |v / speed - 1| over the window [-]: max(maximum / speed - 1,
+  /// 1 - minimum / speed); within_limits needs it <= kProcessRipple
+  double ripple = 0.0;
+  double spread = 0.0;      ///< (maximum - minimum) / speed [-]
+  double attained_minimum = 0.0, attained_maximum = 0.0;  ///< at evaluated points [m/s]
+  double start_time = 0.0;  ///< window start (the first covering interval's knot) [s]
+  double end_time = 0.0;    ///< window end [s]
+  int evaluations = 0;      ///< Jacobian evaluations
+};
+
+/// The certified process-speed range is refined to this fraction of the process speed [-].
+inline constexpr double kProcessCertificateTolerance = 1e-5;
 
 /// What check() found: sampled and certified maxima against the task's limits, and how far the
 /// executed tool path strays from the task's path.
@@ -54,6 +78,14 @@ struct TrajectoryCheck {
   /// (tool_speed_bound; to 1e-3 relative with a tool_speed_max, else 1e-2); within_limits also
   /// needs tool_speed.certified <= tool_speed_max.
   ToolSpeedBound tool_speed;
+  /// With a robot: the certified peak tool acceleration |p''| (tool_acceleration_bound; to
+  /// 1e-3 relative with a tool_acceleration_max, else 1e-2); within_limits also needs
+  /// tool_acceleration.certified <= tool_acceleration_max.
+  ToolAccelerationBound tool_acceleration;
+  /// One per process segment (in path order; empty without them); within_limits also needs
+  /// every ripple <= kProcessRipple.
+  std::vector<ProcessCertificate> process;
+  bool within_process = true;  ///< every process ripple <= kProcessRipple (true without one)
   /// A joint-space task: the certified max distance [rad] in joint space of q(t) from the
   /// polyline of the user's waypoints (path_deviation.hpp); 0 for a Cartesian task.
   double max_joint_deviation = 0.0;

@@ -83,6 +83,10 @@ struct TaskSettings {
   /// continuous time by check(). Needs a robot.
   std::optional<double> tool_speed_max;
   int tool_samples = 16;  ///< samples per interval of the tool-speed rows, in [2, 1000]
+  /// Optional tool (flange) acceleration limit |p''| [m/s^2] (beyond the paper): rows of the
+  /// planners beside the tool-speed rows (same samples), certified over continuous time by
+  /// check() (tool_bounds.hpp). Needs a robot.
+  std::optional<double> tool_acceleration_max;
   /// The joint state at the start and at the end (beyond the paper, which starts and ends at
   /// rest): (n,) each, or empty for zero. Velocities [rad/s] for every degree, accelerations
   /// [rad/s^2] for degrees 5 and 7, jerks [rad/s^3] for degree 7 only (a lower degree cannot fix
