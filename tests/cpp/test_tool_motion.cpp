@@ -116,6 +116,36 @@ TEST(ToolAccelerationRows, JacobianMatchesFiniteDifferencesAndDenseSamples) {
   EXPECT_THROW(ToolSpeedConstraint(Robot::ur10(), 1.0, 9, {}, -1.0), std::invalid_argument);
 }
 
+// penalize(): the penalty's value and the gradient of sum_r w_r c_r from one weighted adjoint
+// solve equal the weighted rows of evaluate()'s Jacobian (speed and acceleration rows).
+TEST(ToolSpeedConstraint, PenalizeEqualsTheWeightedJacobian) {
+  const int N = 12;
+  const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+                                    Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1, 7);
+  const ToolSpeedConstraint tool(Robot::ur10(), 0.5, 12, {}, 20.0);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.08, 0.2), w(0.0, 2.0);
+  Eigen::VectorXd dt(N);
+  for (int i = 0; i < N; ++i) dt[i] = u(rng);
+  LimitConstraints c;
+  tool.evaluate(objective, dt, 0.0, c);
+  Eigen::VectorXd weights(c.value.size());
+  for (Eigen::Index r = 0; r < weights.size(); ++r) weights[r] = r % 3 == 1 ? 0.0 : w(rng);
+  const LimitPenalty penalty = [&](const Eigen::VectorXd& rows, Eigen::VectorXd& out) {
+    out = weights;
+    return weights.dot(rows);
+  };
+  Eigen::VectorXd rows;
+  PenalizedTorque p;
+  tool.penalize(objective, dt, 0.0, penalty, rows, p);
+  EXPECT_LT((rows - c.value).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NEAR(p.penalty, weights.dot(c.value), 1e-12);
+  const Eigen::VectorXd expected = c.jacobian.transpose() * weights;
+  EXPECT_LT((p.gradient - expected).cwiseAbs().maxCoeff(),
+            1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()));
+  EXPECT_EQ(p.with_gradient, 2 * N - (2 * N + 1) / 3);  // the rows of nonzero weight
+}
+
 // Dense speeds and accelerations of `spline` at the times `t`.
 void dense(const Robot& robot, const JointSpline& spline, const Eigen::VectorXd& t,
            Eigen::VectorXd& speed, Eigen::VectorXd& accel) {

@@ -58,6 +58,22 @@ int ToolSpeedConstraint::rows(int N) const {
 void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
                                    const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
                                    LimitConstraints& out) const {
+  compute(objective, dt, fraction, nullptr, out, nullptr);
+}
+
+void ToolSpeedConstraint::penalize(const TimeJerkObjective& objective,
+                                   const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                                   const LimitPenalty& penalty, Eigen::VectorXd& rows,
+                                   PenalizedTorque& out) const {
+  LimitConstraints c;
+  compute(objective, dt, fraction, &penalty, c, &out);
+  rows = std::move(c.value);
+}
+
+void ToolSpeedConstraint::compute(const TimeJerkObjective& objective,
+                                  const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
+                                  const LimitPenalty* penalty, LimitConstraints& out,
+                                  PenalizedTorque* penalized) const {
   const int N = objective.dimension(), n = objective.dof();
   if (n != robot_.dof())
     argument_error("objective", "", "has ", n, " joints, the robot ", robot_.dof());
@@ -203,17 +219,31 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
     where[r] = gradient ? at_top : -1.0;  // -1: no gradient
   }
   out.value.resize(static_cast<Eigen::Index>(R));
+  for (std::size_t r = 0; r < R; ++r) out.value[static_cast<Eigen::Index>(r)] = value[r];
+  // Penalized: the weights w = dP/dc, one column per joint for the whole weighted sum (rows of
+  // weight 0 add nothing); else n columns per row with a gradient.
+  Eigen::VectorXd weight = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(R));
+  if (penalized) {
+    weight.setZero();
+    penalized->penalty = (*penalty)(out.value, weight);
+    penalized->gradient.setZero(N);
+    penalized->with_gradient = 0;
+  }
   std::vector<std::size_t> active;
   std::vector<int> columns;
-  for (std::size_t r = 0; r < R; ++r) {
-    out.value[static_cast<Eigen::Index>(r)] = value[r];
-    if (where[r] >= 0.0) {
+  for (std::size_t r = 0; r < R; ++r)
+    if (where[r] >= 0.0 && weight[static_cast<Eigen::Index>(r)] != 0.0) {
       active.push_back(r);
-      for (int k = 0; k < n; ++k) columns.push_back(k);
+      if (!penalized)
+        for (int k = 0; k < n; ++k) columns.push_back(k);
     }
+  if (penalized) {
+    penalized->with_gradient = static_cast<int>(active.size());
+    for (int k = 0; k < n; ++k) columns.push_back(k);
+  } else {
+    out.jacobian.setZero(static_cast<Eigen::Index>(R), N);
+    out.with_gradient = static_cast<int>(active.size());
   }
-  out.jacobian.setZero(static_cast<Eigen::Index>(R), N);
-  out.with_gradient = static_cast<int>(active.size());
   if (active.empty()) return;
   ws.adjoint.begin(columns);
   constexpr double kStep = 1e-6;  // [rad], central differences of J_v q' in q
@@ -221,13 +251,15 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
     const Row& row = rows[active[a]];
     const int j = row.j;
     const double s = where[active[a]];
+    const double w = weight[static_cast<Eigen::Index>(active[a])];
+    const int base = penalized ? 0 : static_cast<int>(a) * n;  // the row's first column
     state(j, s, row.accel);
     if (row.accel) {
       const Eigen::MatrixXd J = robot_.jacobian(q);
       const Eigen::Vector3d p2 = tool_acceleration(J, qd, qdd);
       const double norm = p2.norm();
       if (!(norm > 0.0)) continue;
-      const Eigen::Vector3d u = p2 * (row.sign / (norm * row.limit));
+      const Eigen::Vector3d u = p2 * (w * row.sign / (norm * row.limit));
       const Eigen::VectorXd d_qdd = J.topRows(3).transpose() * u;
       for (int k = 0; k < n; ++k) {
         Eigen::VectorXd qp = q, qm = q, rp = qd, rm = qd;
@@ -236,7 +268,7 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
         const double d_q =
             u.dot(acceleration(qp, qd, qdd) - acceleration(qm, qd, qdd)) / (2.0 * kStep);
         const double d_qd = 0.5 * u.dot(acceleration(q, rp, qdd) - acceleration(q, rm, qdd));
-        const int c = static_cast<int>(a) * n + k;
+        const int c = base + k;
         ws.adjoint.seed_value(c, 0, k, j, s, d_q);
         ws.adjoint.seed_value(c, 1, k, j, s, d_qd);
         ws.adjoint.seed_value(c, 2, k, j, s, d_qdd[k]);
@@ -248,19 +280,23 @@ void ToolSpeedConstraint::evaluate(const TimeJerkObjective& objective,
     const double norm = v.norm();
     if (!(norm > 0.0)) continue;
     // d row / d speed = sign / limit for both kinds of row
-    const Eigen::Vector3d u = v * (row.sign / (norm * row.limit));
+    const Eigen::Vector3d u = v * (w * row.sign / (norm * row.limit));
     const Eigen::VectorXd d_qd = Jv.transpose() * u;
     for (int k = 0; k < n; ++k) {
       Eigen::VectorXd qp = q, qm = q;
       qp[k] += kStep, qm[k] -= kStep;
       const Eigen::Vector3d dv = (velocity(qp, qd) - velocity(qm, qd)) / (2.0 * kStep);
-      const int c = static_cast<int>(a) * n + k;
+      const int c = base + k;
       ws.adjoint.seed_value(c, 0, k, j, s, u.dot(dv));
       ws.adjoint.seed_value(c, 1, k, j, s, d_qd[k]);
     }
   }
   ws.gradients.resize(static_cast<Eigen::Index>(columns.size()), N);
   ws.adjoint.finish(ws.gradients.data());
+  if (penalized) {
+    penalized->gradient = ws.gradients.colwise().sum().transpose();
+    return;
+  }
   for (std::size_t a = 0; a < active.size(); ++a)
     out.jacobian.row(static_cast<Eigen::Index>(active[a])) =
         ws.gradients.middleRows(static_cast<Eigen::Index>(a) * n, n).colwise().sum();

@@ -70,6 +70,11 @@ struct Run {
   const TorqueConstraint* torque = nullptr;
   Eigen::VectorXd torque_rows;  // (N,) |tau| / torque_max - 1 at the last evaluation
   PenalizedTorque pt;
+  // Tool rows without process bands (ToolSpeedConstraint: N speed rows, then N acceleration
+  // rows with a tool_acceleration_max), penalised like the torque rows.
+  const ToolSpeedConstraint* tool = nullptr;
+  Eigen::VectorXd tool_rows;
+  PenalizedTorque ptool;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   double best = kInf, least_violation = kInf;
   int coarse_evaluations = 0;  // spent on coarser levels (coarse_start), not in the history
@@ -91,14 +96,25 @@ struct Run {
   // One evaluation of the certified objective and the penalized limits at dt (and the torque
   // rows, penalised by `torque_penalty`), tracked.
   void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty,
-                const LimitPenalty& torque_penalty = LimitPenalty()) {
+                const LimitPenalty& torque_penalty = LimitPenalty(),
+                const LimitPenalty& tool_penalty = LimitPenalty()) {
     check_budget();
     objective.penalized_limits(dt, fraction, penalty, e, pl);
+    static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+      w.setZero(c.size());
+      return 0.0;
+    };
+    if (tool) {
+      tool->penalize(objective, dt, fraction, tool_penalty ? tool_penalty : zero, tool_rows,
+                     ptool);
+      pl.value += ptool.penalty;
+      pl.penalty += ptool.penalty;
+      if (ptool.with_gradient) pl.gradient += ptool.gradient;
+      const double excess = tool_rows.cwiseMax(0.0).sum();
+      e.violation += excess;
+      e.feasible = e.feasible && excess == 0.0;
+    }
     if (torque) {
-      static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
-        w.setZero(c.size());
-        return 0.0;
-      };
       torque->penalize(objective, dt, fraction, torque_penalty ? torque_penalty : zero,
                        torque_rows, pt);
       pl.value += pt.penalty;
@@ -136,7 +152,21 @@ struct Run {
     }
     // the inertial torques scale like the accelerations (gravity does not: scaled() iterates)
     if (torque) s = std::max(s, std::sqrt(std::max(1.0 + torque_rows.maxCoeff(), 0.0)));
+    if (tool) s = std::max(s, tool_ratio());
     return s * (1.0 + kScalePad);
+  }
+
+  // The largest time-scale ratio of the tool rows (speed: 1 + c, acceleration: sqrt(1 + c)),
+  // of interval j only when j >= 0.
+  double tool_ratio(int j = -1) const {
+    const Eigen::Index N = objective.dimension();
+    double r = 0.0;
+    for (Eigen::Index m = 0; m < tool_rows.size(); ++m) {
+      if (j >= 0 && m % N != j) continue;
+      const double c = std::max(1.0 + tool_rows[m], 0.0);
+      r = std::max(r, m < N ? c : std::sqrt(c));
+    }
+    return r;
   }
 
   // dt (evaluated last, e holds its maxima) scaled onto the limits and evaluated; for b > 0 the
@@ -192,6 +222,7 @@ Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterat
           r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
         }
       if (run.torque) r = std::max(r, std::sqrt(std::max(1.0 + run.torque_rows[j], 0.0)));
+      if (run.tool) r = std::max(r, run.tool_ratio(j));
       rho[j] = std::log(std::clamp(r, kClampLo, 1.0 / kClampLo));
     }
     // Smoothed over neighbours (1/4, 1/2, 1/4 in log): an interval's peak also depends on its
@@ -221,9 +252,9 @@ Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterat
 struct Polish {
   Run* run = nullptr;
   double reference = 1.0, scale = 1.0, mu = 1.0, margin = 0.0, fraction = 0.5;
-  Eigen::VectorXd lambda, torque_lambda, dt;
+  Eigen::VectorXd lambda, torque_lambda, tool_lambda, dt;
   std::exception_ptr error;
-  LimitPenalty penalty, torque_penalty;
+  LimitPenalty penalty, torque_penalty, tool_penalty;
 
   // The PHR term of rows c with multipliers `l`.
   double phr(const Eigen::VectorXd& c, Eigen::VectorXd& w, Eigen::VectorXd& l) const {
@@ -246,6 +277,9 @@ struct Polish {
     torque_penalty = [this](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
       return phr(c, w, torque_lambda);
     };
+    tool_penalty = [this](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+      return phr(c, w, tool_lambda);
+    };
   }
 };
 
@@ -253,7 +287,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   auto& P = *static_cast<Polish*>(data);
   try {
     for (unsigned i = 0; i < n; ++i) P.dt[i] = P.reference * std::exp(x[i]);
-    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty);
+    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty, P.tool_penalty);
     if (grad)
       for (unsigned i = 0; i < n; ++i) grad[i] = P.run->pl.gradient[i] * P.dt[i] / P.scale;
     return P.run->pl.value / P.scale;
@@ -271,7 +305,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 // scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent);
+                   int& spent, const ToolSpeedConstraint* tool = nullptr);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -314,9 +348,10 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
-                              const SqpOptions& options, const TorqueConstraint* torque) {
+                              const SqpOptions& options, const TorqueConstraint* torque,
+                              const ToolSpeedConstraint* tool) {
   int spent = 0;
-  return minimize(objective, start, options, torque, kStall, spent);
+  return minimize(objective, start, options, torque, kStall, spent, tool);
 }
 
 namespace {
@@ -325,12 +360,13 @@ namespace {
 // from a coarse start; `spent`: the evaluations of this level and every coarser one.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent) {
+                   int& spent, const ToolSpeedConstraint* tool) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
   Run run{objective, options, result};
   run.torque = torque;
+  run.tool = tool;
   const LimitPenalty none;
   // Rows below 0.9 of their limit are not located (their PHR weight is zero unless their
   // multiplier is large): half the cost per evaluation at M = 1000, the same result.
@@ -357,7 +393,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         }
       } catch (const Error&) {  // a spline the double precision cannot hold: skip this start
       }
-      if (!torque && N > kCoarseAbove) {
+      if (!torque && !tool && N > kCoarseAbove) {
         Eigen::VectorXd y = coarse_start(run, x, reference0);
         if (y.size() == N) {
           run.evaluate(y, fraction, none);
@@ -418,7 +454,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // The subproblem's end point: its constraints, then scaled onto the limits.
       for (int i = 0; i < N; ++i) P.dt[i] = P.reference * std::exp(z[i]);
       run.evaluate(P.dt, fraction, none);
-      const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows;
+      const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows, cs = run.tool_rows;
       run.scaled(P.dt, fraction, none);
       // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
       double violation = 0.0;
@@ -435,6 +471,14 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
           P.torque_lambda[m] = std::max(0.0, P.torque_lambda[m] + P.mu * g);
         }
       }
+      if (tool) {
+        if (P.tool_lambda.size() != cs.size()) P.tool_lambda.setZero(cs.size());
+        for (Eigen::Index m = 0; m < cs.size(); ++m) {
+          const double g = cs[m] + P.margin;
+          violation = std::max(violation, std::abs(std::max(g, -P.tool_lambda[m] / P.mu)));
+          P.tool_lambda[m] = std::max(0.0, P.tool_lambda[m] + P.mu * g);
+        }
+      }
       const double gain = previous_best - run.best;
       if (violation < 1e-6 && std::isfinite(run.best) &&
           gain <= options.ftol_rel * std::abs(run.best)) {
@@ -444,8 +488,11 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // From a coarse level's timing the polish only trims: it ends when two subproblems in a
       // row gain less than `stall` of the duration (bench_dense.py: M = 10000 gains
       // nothing on its start, M = 1000 creeps by 1e-5 per subproblem after its first 1.5 %).
+      // With tool rows likewise: each subproblem then gains less and less as the located peaks
+      // of the N tool rows switch (Task.paper() at 0.15 m/s: +0.08 % on the fitness after ~300
+      // evaluations, where the ftol_rel end takes ~850).
       stalled = gain <= stall * std::abs(run.best) ? stalled + 1 : 0;
-      if (from_coarse && stalled >= 2 && std::isfinite(run.best)) {
+      if ((from_coarse || tool) && stalled >= 2 && std::isfinite(run.best)) {
         converged = true;
         break;
       }

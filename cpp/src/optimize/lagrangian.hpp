@@ -7,11 +7,14 @@
 namespace timejerk {
 
 /// sqp_minimize with SqpAlgorithm::lagrangian (options validated, start checked); `torque`
-/// (optional): its N rows are penalised beside the objective's (TorqueConstraint::penalize).
+/// (optional): its N rows are penalised beside the objective's (TorqueConstraint::penalize);
+/// `tool` (optional, without process bands): likewise its tool-speed and tool-acceleration
+/// rows (ToolSpeedConstraint::penalize), the uniform scale onto the limits counting them.
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
                               const SqpOptions& options,
-                              const TorqueConstraint* torque = nullptr);
+                              const TorqueConstraint* torque = nullptr,
+                              const ToolSpeedConstraint* tool = nullptr);
 
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference

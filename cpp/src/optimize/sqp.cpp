@@ -198,23 +198,26 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   require_size(start, N, "start");
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
+  const bool banded = tool_speed && !tool_speed->bands().empty();
   if (algorithm == SqpAlgorithm::automatic)
     // A process band (two-sided tool-speed rows) goes to SLSQP: AUGLAG's penalty subproblems
-    // end just outside the band on Task.paper() (0.2 % off), SLSQP converges inside it.
-    algorithm = N > kLagrangianIntervals && !tool_speed ? SqpAlgorithm::lagrangian
-                : objective.b() > 0.0 && !(tool_speed && !tool_speed->bands().empty())
-                    ? SqpAlgorithm::auglag_lbfgs
-                    : SqpAlgorithm::slsqp;
+    // end just outside the band on Task.paper() (0.2 % off), SLSQP converges inside it. A tool
+    // limit without bands goes to the lagrangian engine: its rows enter one weighted adjoint
+    // solve per evaluation, where the NLopt engines need their dense Jacobian (n adjoint
+    // columns per row).
+    algorithm = (N > kLagrangianIntervals || tool_speed) && !banded ? SqpAlgorithm::lagrangian
+                : objective.b() > 0.0 && !banded ? SqpAlgorithm::auglag_lbfgs
+                                                  : SqpAlgorithm::slsqp;
   if (torque && torque->dynamics().dof() != objective.dof())
     argument_error("torque", "", "has ", torque->dynamics().dof(), " joints, the objective ",
                    objective.dof());
   if (algorithm == SqpAlgorithm::lagrangian) {
-    // The lagrangian engine penalises the objective's limit rows and the torque rows; the
-    // tool-speed rows are constraints of the NLopt engines only.
-    if (tool_speed)
-      argument_error("algorithm", "", "lagrangian does not take a tool-speed limit; use "
-                     "automatic, auglag_lbfgs or slsqp");
-    return lagrangian_minimize(objective, start, options, torque);
+    // The lagrangian engine penalises the objective's limit rows, the torque rows and the tool
+    // rows; the two-sided process bands are constraints of the NLopt engines only.
+    if (banded)
+      argument_error("algorithm", "", "lagrangian does not take process speeds; use "
+                     "automatic or slsqp");
+    return lagrangian_minimize(objective, start, options, torque, tool_speed);
   }
   SqpResult result;
   Problem P;

@@ -29,6 +29,7 @@
 
 #include "timejerk/kinematics/robot.hpp"
 #include "timejerk/objective/objective.hpp"
+#include "timejerk/objective/torque_constraint.hpp"
 
 #include <Eigen/Core>
 
@@ -80,8 +81,19 @@ class ToolSpeedConstraint {
   /// `objective`'s waypoints and their Jacobian (rows(N), N) [1/s] for the rows at or above `fraction` - 1 (in [0, 1]) and every band row.
   void evaluate(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
                 double fraction, LimitConstraints& out) const;
+  /// The rows(N) rows at `dt` into `rows`, and P = penalty(rows) with the gradient (N,) of
+  /// sum_r w_r c_r, w = dP/dc fixed, from one adjoint solve with n columns (rows located from
+  /// `fraction` - 1, as evaluate()): what the augmented-Lagrangian engine adds to
+  /// TimeJerkObjective::penalized_limits, like TorqueConstraint::penalize.
+  void penalize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+                double fraction, const LimitPenalty& penalty, Eigen::VectorXd& rows,
+                PenalizedTorque& out) const;
 
  private:
+  void compute(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& dt,
+               double fraction, const LimitPenalty* penalty, LimitConstraints& out,
+               PenalizedTorque* penalized) const;
+
   Robot robot_;
   double tool_speed_max_;
   int samples_;
