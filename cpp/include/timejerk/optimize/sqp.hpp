@@ -48,7 +48,9 @@ enum class SqpAlgorithm {
   /// weighs the jerk (b > 0) and slsqp for time alone (b = 0), where the objective is linear,
   /// every limit binds, and AUGLAG's penalty subproblems stall far from the optimum (8.45 s
   /// against SLSQP's 5.40 s on Task.paper()), and slsqp with process speeds (their two-sided
-  /// tool-speed band, which AUGLAG ends just outside).
+  /// tool-speed band, which AUGLAG ends just outside). A tool-speed or tool-acceleration limit
+  /// without process speeds runs lagrangian at any N (its rows enter one weighted adjoint
+  /// solve; the NLopt engines need their dense Jacobian, n adjoint columns per row).
   automatic,
 };
 
