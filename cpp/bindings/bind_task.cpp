@@ -343,6 +343,17 @@ accel_fraction, jerk_fraction, max_joint_step).
               "end_acceleration and end_jerk settings).")
       .def_property_readonly("moving", [](const Task& t) { return !t.boundary().rest(); },
                              "True when a start or end state is not rest.")
+      .def_property_readonly("start_path_motion", [](const Task& t) {
+             const PathMotion& m = t.start_motion();
+             return Eigen::Vector4d(m.speed, m.acceleration, m.across, m.turn_across);
+           }, "(4,) a Cartesian task's start state along its path: the tool's speed along the "
+              "tangent s' [m/s] (where its time scale starts), acceleration s'' [m/s^2], speed "
+              "across the path [m/s], turn away from the path's orientation [rad/s]; zero at "
+              "rest and for a joint-space task.")
+      .def_property_readonly("end_path_motion", [](const Task& t) {
+             const PathMotion& m = t.end_motion();
+             return Eigen::Vector4d(m.speed, m.acceleration, m.across, m.turn_across);
+           }, "(4,) the same for the end state.")
       .def_property_readonly("vmax", &Task::vmax, "(n,) joint velocity limits [rad/s].")
       .def_property_readonly("amax", &Task::amax, "(n,) joint acceleration limits [rad/s^2].")
       .def_property_readonly("jmax", [](const Task& t) { return optional_vector(t.jmax()); },
@@ -394,7 +405,9 @@ accel_fraction, jerk_fraction, max_joint_step).
       .def_property_readonly(
           "time_scale",
           [](const Task& t) { return t.has_path() ? py::cast(t.time_scale()) : py::none(); },
-          "The S-curve s(t) over the path length and duration (None for a joint-space task).")
+          "The paper's S-curve s(t) over the path length and duration (None for a joint-space "
+          "task). A Cartesian task with a moving end samples a scale from its path speeds "
+          "instead (start_path_motion; arc_lengths holds the samples).")
       .def_property_readonly("uniform_dt", &Task::uniform_dt,
                              "(N,) the baseline dt, summing to duration [s]: all equal to "
                              "duration / N (joint-space: the S-curve over the waypoints).")

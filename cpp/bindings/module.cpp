@@ -1,6 +1,8 @@
 // timejerk._core: the compiled core. Private; python/timejerk/__init__.py re-exports the API.
 #include "bind_common.hpp"
 
+#include <pybind11/eval.h>
+
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/interrupt.hpp"
 #include "timejerk/common/version.hpp"
@@ -15,6 +17,25 @@ PyObject* error_type = nullptr;
 PyObject* unreachable_type = nullptr;
 PyObject* process_speed_type = nullptr;
 PyObject* argument_type = nullptr;
+PyObject* boundary_type = nullptr;
+
+// BoundaryStateError is raised by the core and by the Python layers above it with the same
+// constructor, so it is a Python class (timejerk.errors re-exports it).
+constexpr const char* kBoundaryStateError = R"py(
+class BoundaryStateError(Error):
+    """A start or end state that no trajectory within the limits can take: already beyond a
+    limit, one from which the planner found no trajectory within the limits that follows the
+    path (e.g. too fast to stop before a reversal), or one that moves the tool across a
+    Cartesian path. Nothing was written. Fields: end ("start" or "end"), joint (0-based, -1: the
+    tool's motion over all joints), quantity ("velocity", "acceleration", "jerk", "torque",
+    "path deviation" [m/s across a Cartesian path or rad across a joint path], "orientation
+    deviation" [rad/s]), value and limit in its unit, excess = |value| - limit (> 0)."""
+
+    def __init__(self, message, end, joint, quantity, value, limit):
+        super().__init__(message)
+        self.end, self.joint, self.quantity = end, joint, quantity
+        self.value, self.limit, self.excess = value, limit, abs(value) - limit
+)py";
 
 py::object index_or_none(int index) {
   if (index < 0) return py::none();
@@ -71,6 +92,12 @@ void bind_errors(py::module_& m) {
       "segment it concerns, or None). str(error) reads '<argument><element> <reason>', after a "
       "context such as 'Line: ' or 'SwarmOptions.'.",
       argument_defaults);
+  py::dict scope;
+  scope["Error"] = py::handle(error_type);
+  scope["__name__"] = "timejerk._core";
+  py::exec(kBoundaryStateError, scope);
+  boundary_type = py::object(scope["BoundaryStateError"]).release().ptr();  // kept, as the others
+  m.attr("BoundaryStateError") = scope["BoundaryStateError"];
   // Newest first: this translator runs before pybind11's own (std::invalid_argument ->
   // ValueError), so ArgumentError keeps its fields.
   py::register_exception_translator([](std::exception_ptr p) {
@@ -95,6 +122,10 @@ void bind_errors(py::module_& m) {
       fields["arc_length"] = e.arc_length;
       fields["joint"] = index_or_none(e.joint);
       raise(process_speed_type, e.what(), fields);
+    } catch (const BoundaryStateError& e) {
+      py::object error = py::reinterpret_borrow<py::object>(boundary_type)(
+          e.what(), e.end, e.joint, e.quantity, e.value, e.limit);
+      PyErr_SetObject(boundary_type, error.ptr());
     } catch (const Error& e) {
       PyErr_SetString(error_type, e.what());
     }

@@ -1,8 +1,9 @@
 """The errors of timejerk and the one place that words a broken limit.
 
 ``Error`` (the base of every timejerk error), ``ArgumentError`` (a ``ValueError`` naming the
-argument) and ``UnreachableError`` come from the core; the limit errors below are raised above
-it: ``TrajectoryLimitError`` (an export's check), ``PositionLimitError`` (a retimed trajectory
+argument), ``UnreachableError`` and ``BoundaryStateError`` (a moving start or end state no
+trajectory can take; raised by the core and above it) come from the core; the limit errors
+below are raised above it: ``TrajectoryLimitError`` (an export's check), ``PositionLimitError`` (a retimed trajectory
 leaves its position limits) and ``ControllerLimitError`` (no knots keep what a controller
 executes within the limits).
 
@@ -17,7 +18,7 @@ import reprlib
 from collections.abc import Sequence
 from typing import Any
 
-from timejerk._core import ArgumentError, Error, UnreachableError
+from timejerk._core import ArgumentError, BoundaryStateError, Error, UnreachableError
 
 __all__ = ["ArgumentError", "BoundaryStateError", "ControllerLimitError", "Error", "PositionLimitError",
            "TrajectoryLimitError", "UnreachableError", "exceeds", "joint_label", "leaves", "shown"]
@@ -33,20 +34,6 @@ class PositionLimitError(Error):
 
 class ControllerLimitError(Error):
     """The executed curve cannot be kept within the limits with the knots allowed."""
-
-
-class BoundaryStateError(Error):
-    """A start or end state that no trajectory within the limits can take: already beyond a
-    limit, or one from which the planner found no trajectory within the limits that follows
-    the path (e.g. too fast to stop before a reversal). Nothing was written. Fields: end
-    ("start" or "end"), joint (0-based), quantity ("velocity", "acceleration", "jerk"), value
-    and limit in its unit, excess = |value| - limit (> 0)."""
-
-    def __init__(self, message: str, end: str, joint: int, quantity: str, value: float,
-                 limit: float):
-        super().__init__(message)
-        self.end, self.joint, self.quantity = end, joint, quantity
-        self.value, self.limit, self.excess = value, limit, abs(value) - limit
 
 
 UNITS = {"velocity": "rad/s", "acceleration": "rad/s^2", "jerk": "rad/s^3", "torque": "N m"}

@@ -5,6 +5,7 @@ beyond the limits, splicing and chaining."""
 import numpy as np
 import pytest
 from scipy.interpolate import make_interp_spline
+from scipy.spatial.transform import Rotation
 
 import timejerk as tj
 from timejerk import _core
@@ -211,10 +212,22 @@ def test_json_record_round_trips_the_end_states(tmp_path):
                                    r.trajectory.spline.evaluate(t, d), atol=1e-12)
 
 
+def _along_path(task, s, rate):
+    """The joint rates (n,) that move the tool along task's path at s at `rate` [m/s or m/s^2]
+    along the tangent, turning with the path's orientation (a Cartesian task's end state must
+    be along its path)."""
+    path = task.path
+    q = np.asarray(task.waypoints)[0 if s == 0 else -1]
+    h = 1e-4 if s == 0 else -1e-4
+    r0, r1 = (Rotation.from_quat(path.orientation(x)) for x in (s, s + h))
+    twist = np.r_[rate * np.asarray(path.tangent(s)), rate * (r1 * r0.inv()).as_rotvec() / h]
+    return np.linalg.lstsq(np.asarray(task.robot.jacobian(q)), twist, rcond=None)[0]
+
+
 def test_task_file_round_trips_the_end_states_of_a_cartesian_task(tmp_path):
     task = tj.Task.paper()
-    moving = task.replace(start_velocity=[0.01, -0.02, 0.0, 0.0, 0.01, 0.0],
-                          end_acceleration=[0.0, 0.0, 0.05, 0.0, 0.0, 0.0])
+    moving = task.replace(start_velocity=_along_path(task, 0.0, 0.02),
+                          end_acceleration=_along_path(task, task.path.length, -0.05))
     text = tj.dump_task(moving)
     assert "[ends]" in text and "start_velocity" in text and "end_acceleration" in text
     file = tmp_path / "moving.toml"

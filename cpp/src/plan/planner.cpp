@@ -216,6 +216,11 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
     } catch (const ProcessSpeedError& e) {
       refused.emplace(e);
       return std::nullopt;
+    } catch (const UnreachableError&) {
+      // A coarser sampling than one already planned whose waypoints jump more than
+      // max_joint_step: too few intervals, outside like a deviation above tolerance.
+      if (rows.empty()) throw;
+      return std::nullopt;
     }
     const double ratio = tolerance_ratio(task.settings(), planned->deviation);
     // From rest a plan can always slow down; from a moving state more intervals shorten the

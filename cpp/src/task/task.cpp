@@ -48,9 +48,15 @@ SCurve make_time_scale(const Path& path, const TaskSettings& s) {
 }
 
 bool same_sampling(const TaskSettings& x, const TaskSettings& y) {
+  // The end states set a moving task's time scale (moving_task.cpp).
+  auto same = [](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    return u.size() == v.size() && u == v;
+  };
   return x.intervals == y.intervals && x.duration == y.duration &&
          x.accel_fraction == y.accel_fraction && x.jerk_fraction == y.jerk_fraction &&
-         x.max_joint_step == y.max_joint_step;
+         x.max_joint_step == y.max_joint_step && same(x.start_velocity, y.start_velocity) &&
+         same(x.start_acceleration, y.start_acceleration) &&
+         same(x.end_velocity, y.end_velocity) && same(x.end_acceleration, y.end_acceleration);
 }
 
 }  // namespace
@@ -69,6 +75,7 @@ Task::Task(Robot robot, Path path, Eigen::VectorXd initial_configuration, TaskSe
   joint_names_ = robot_->joint_names();
   waypoints_.resize(0, robot_->dof());
   broadcast_limits();
+  moving_time_scale_from_states();
   solve_waypoints();
   plan_processes();
 }
@@ -223,6 +230,7 @@ Task Task::with_settings(const TaskSettings& settings) const {
   copy.broadcast_limits();
   if (!same_sampling(settings_, settings)) {
     copy.time_scale_ = make_time_scale(*path_, settings);
+    copy.moving_time_scale_from_states();
     copy.solve_waypoints();
   } else if (settings.position_limits) {
     copy.check_joint_path();  // the same waypoints against the new position limits
@@ -316,7 +324,9 @@ void Task::solve_waypoints() {
   for (int i = 0; i <= N; ++i) {
     if (i % 256 == 255) poll_interrupt();  // Ctrl-C stops a large N within ~10 ms
     // The last sample is the path's end exactly, not the S-curve's rounding of it.
-    const double s = i == N ? path_->length() : time_scale_->evaluate(t[i]).position;
+    const double s = i == N ? path_->length()
+                     : moving_scale_ ? moving_scale_->evaluate(t[i]).position
+                                     : time_scale_->evaluate(t[i]).position;
     arc_lengths_[i] = s;
     Eigen::VectorXd q;
     try {

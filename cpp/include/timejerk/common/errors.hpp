@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace timejerk {
 
@@ -44,6 +45,22 @@ class ProcessSpeedError : public Error {
   int segment = -1;         ///< 0-based index of the process segment
   double arc_length = 0.0;  ///< arc length along the path of the first failing point [m]
   int joint = -1;           ///< 0-based joint that fails there (-1: none, e.g. a rest start)
+};
+
+/// A moving start or end state that no trajectory can take (beyond the paper, which starts and
+/// ends at rest): e.g. a Cartesian task whose start state moves the tool across its path.
+/// Bound as timejerk.BoundaryStateError, with the fields of its Python constructor.
+class BoundaryStateError : public Error {
+ public:
+  BoundaryStateError(const std::string& message, std::string end, int joint,
+                     std::string quantity, double value, double limit)
+      : Error(message), end(std::move(end)), joint(joint), quantity(std::move(quantity)),
+        value(value), limit(limit) {}
+  std::string end;       ///< "start" or "end"
+  int joint = -1;        ///< 0-based joint, -1: over all joints (the tool's motion)
+  std::string quantity;  ///< "velocity", ..., "path deviation" ([m/s] across the path)
+  double value = 0.0;    ///< the state's value in the unit of `quantity`
+  double limit = 0.0;    ///< what it may reach; value exceeds it
 };
 
 /// Malformed input (ValueError in Python, timejerk.ArgumentError): what() is

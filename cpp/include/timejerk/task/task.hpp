@@ -13,6 +13,7 @@
 #include "timejerk/objective/torque_constraint.hpp"
 #include "timejerk/path/path.hpp"
 #include "timejerk/kinematics/robot.hpp"
+#include "timejerk/path/moving_scurve.hpp"
 #include "timejerk/path/scurve.hpp"
 #include "timejerk/task/knot_layout.hpp"
 
@@ -96,6 +97,25 @@ struct TaskSettings {
   std::optional<double> path_tolerance;
 };
 
+/// The motion along a Cartesian path that a joint end state implies (beyond the paper): the
+/// tool's velocity J(q) q' split into its part along the path's tangent and the rest.
+struct PathMotion {
+  double speed = 0.0;         ///< s' [m/s]: the tool's velocity along the path's tangent
+  double acceleration = 0.0;  ///< s'' [m/s^2]: its acceleration along the tangent
+  double across = 0.0;        ///< |tool velocity - s' tangent| [m/s]
+  double turn_across = 0.0;   ///< |angular velocity - s' (the path's turn per metre)| [rad/s]
+};
+
+/// A start or end state of a Cartesian task whose tool motion leaves the path faster than
+/// this [m/s] (beyond kAcrossPathRelative of its speed along it) is refused
+/// (BoundaryStateError, "path deviation"): no trajectory can start or end on the path with it.
+inline constexpr double kAcrossPathSpeed = 1e-3;
+/// The same, relative to the tool's speed along the path [-].
+inline constexpr double kAcrossPathRelative = 0.02;
+/// The angular counterpart [rad/s] of kAcrossPathSpeed: the tool's angular velocity may differ
+/// from the path's turn at speed s' by this, plus kAcrossPathRelative of its own magnitude.
+inline constexpr double kAcrossPathTurn = 1e-2;
+
 /// An immutable planning task. Construction validates everything and solves the waypoints;
 /// a Task that exists is reachable along its whole path on one IK branch.
 class Task {
@@ -168,8 +188,17 @@ class Task {
   /// settings().position_limits, +-inf where neither has one.
   Eigen::MatrixX2d position_limits() const;
 
-  /// The S-curve s(t) over the path length and settings().duration.
+  /// The S-curve s(t) over the path length and settings().duration (the paper's, at rest).
   const SCurve& time_scale() const;
+  /// A Cartesian task with a moving start or end: the time scale its waypoints sample, from the
+  /// path speeds its end states imply (start_motion(), end_motion()); nullptr at rest (the
+  /// waypoints then sample time_scale()).
+  const MovingSCurve* moving_time_scale() const {
+    return moving_scale_ ? &*moving_scale_ : nullptr;
+  }
+  /// A Cartesian task: the path motion of the start and end states (zero at rest).
+  const PathMotion& start_motion() const { return start_motion_; }
+  const PathMotion& end_motion() const { return end_motion_; }
   /// (N,) the baseline interval lengths [s], summing to duration: all equal to duration / N
   /// (the waypoints sample the S-curve at uniform times); for a joint-space task the S-curve
   /// over its waypoints (see from_joint_path).
@@ -204,7 +233,8 @@ class Task {
  private:
   Task() = default;
   void broadcast_limits();       // broadcasts and checks the limits of settings_
-  void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_
+  void solve_waypoints();   // arc_lengths_ and waypoints_ from time_scale_ or moving_scale_
+  void moving_time_scale_from_states();  // moving_scale_ and the motions (moving_task.cpp)
   void plan_processes();    // the process segments' bands into tool_speed_ (process_task.cpp)
   void check_joint_path() const;  // waypoints finite, within the position limits, steps
   void check_position_settings() const;  // settings_.position_limits: (n, 2), lower < upper
@@ -227,6 +257,8 @@ class Task {
   std::shared_ptr<const TorqueConstraint> torque_;
   std::shared_ptr<const ToolSpeedConstraint> tool_speed_;
   std::optional<SCurve> time_scale_;  // none for a joint-space task
+  std::optional<MovingSCurve> moving_scale_;  // Cartesian with moving ends only
+  PathMotion start_motion_, end_motion_;
   Eigen::VectorXd arc_lengths_;
   Eigen::MatrixXd waypoints_;
   SplineBoundary boundary_;           // settings_' end states, (3, n) each or empty
