@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'BoundaryStateError', 'CERTIFIED_RELATIVE_TOLERANCE', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessSpeedError', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolSpeedBound', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'tool_speed_bound']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -41,6 +41,18 @@ class ArgumentError(ValueError):
     element: typing.ClassVar[str] = ''
     reason: typing.ClassVar[str] = ''
     segment = None
+class BoundaryStateError(Error):
+    """
+    A start or end state that no trajectory within the limits can take: already beyond a
+        limit, one from which the planner found no trajectory within the limits that follows the
+        path (e.g. too fast to stop before a reversal), or one that moves the tool across a
+        Cartesian path. Nothing was written. Fields: end ("start" or "end"), joint (0-based, -1: the
+        tool's motion over all joints), quantity ("velocity", "acceleration", "jerk", "torque",
+        "path deviation" [m/s across a Cartesian path or rad across a joint path], "orientation
+        deviation" [rad/s]), value and limit in its unit, excess = |value| - limit (> 0).
+    """
+    def __init__(self, message, end, joint, quantity, value, limit):
+        ...
 class JointType(enum.Enum):
     """
     Kind of a movable joint (continuous = revolute without limits).
@@ -1692,6 +1704,11 @@ class Task:
         T_uniform, the duration of the S-curve time scale [s].
         """
     @property
+    def end_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        """
+        (4,) the same for the end state.
+        """
+    @property
     def end_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (3, n) the joint state at the end, rows as start_state (the end_velocity, end_acceleration and end_jerk settings).
@@ -1792,6 +1809,11 @@ class Task:
         The robot (None for a joint-space task without one).
         """
     @property
+    def start_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        """
+        (4,) a Cartesian task's start state along its path: the tool's speed along the tangent s' [m/s] (where its time scale starts), acceleration s'' [m/s^2], speed across the path [m/s], turn away from the path's orientation [rad/s]; zero at rest and for a joint-space task.
+        """
+    @property
     def start_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (3, n) the joint state at the start: velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] (zero at rest; the start_velocity, start_acceleration and start_jerk settings).
@@ -1799,7 +1821,7 @@ class Task:
     @property
     def time_scale(self) -> typing.Any:
         """
-        The S-curve s(t) over the path length and duration (None for a joint-space task).
+        The paper's S-curve s(t) over the path length and duration (None for a joint-space task). A Cartesian task with a moving end samples a scale from its path speeds instead (start_path_motion; arc_lengths holds the samples).
         """
     @property
     def times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

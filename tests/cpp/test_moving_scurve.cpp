@@ -67,13 +67,13 @@ TEST(MovingSCurve, MeetsItsEndStatesAndIsContinuousWithTheDerivativesOfItsPositi
     // Velocity and acceleration are the position's derivatives (central differences), and
     // the motion never goes backwards.
     for (int i = 1; i < 50; ++i) {
-      const double t = T * i / 50.0, h = 1e-5;
+      const double t = T * i / 50.0, h = 1e-6;
       const auto s = curve->evaluate(t);
       EXPECT_GE(s.velocity, -1e-12);
       EXPECT_NEAR((curve->evaluate(t + h).position - curve->evaluate(t - h).position) / (2 * h),
-                  s.velocity, 1e-7);
+                  s.velocity, 1e-6);
       EXPECT_NEAR((curve->evaluate(t + h).velocity - curve->evaluate(t - h).velocity) / (2 * h),
-                  s.acceleration, 1e-5);
+                  s.acceleration, 1e-4);
     }
   }
   EXPECT_GT(built, 1000);

@@ -45,14 +45,18 @@ MovingSCurve::MovingSCurve(double distance, double duration, Ends start, Ends en
     argument_error("jerk_fraction", "", "must be in (0, 0.5], got ", jerk_fraction);
   accel_fraction_ = accel_fraction;
   jerk_fraction_ = jerk_fraction;
+  // A velocity below zero by more than rounding (the end's own 0 comes out at -1e-17).
+  const auto reverses = [&](double low) {
+    return !(low >= -1e-12 * std::max({1.0, start.velocity, end.velocity, std::abs(cruise_)}));
+  };
   const double low = setup(duration);
-  if (!(low >= -1e-12 * std::max({1.0, start.velocity, end.velocity, std::abs(cruise_)}))) {
+  if (reverses(low)) {
     // The longest duration that keeps every velocity >= 0, by bisection (for the message).
     MovingSCurve probe = *this;
     double lo = 0.0, hi = duration;
     for (int it = 0; it < 60; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (probe.setup(mid) >= 0.0 ? lo : hi) = mid;
+      (reverses(probe.setup(mid)) ? hi : lo) = mid;
     }
     argument_error("duration", "", duration, " s is too long for a path of ", distance,
                    " m that starts at ", start.velocity, " m/s and ends at ", end.velocity,
