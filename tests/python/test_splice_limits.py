@@ -3,7 +3,6 @@ start: the torque limits and the dynamics they were planned with (payload, gravi
 to the new part, and a tolerance that a state moving across the path cannot meet is refused at
 once instead of doubling N up to the interval cap."""
 
-import re
 
 import numpy as np
 import pytest
@@ -72,8 +71,10 @@ def test_a_tolerance_a_state_across_the_path_cannot_meet_is_refused_at_once():
     assert abs(tool_velocity[1]) > 0.1  # moving along y, the new line goes up z
     across = tj.Task(robot, tj.Path([tj.Line(p, p + [0.0, 0.0, 0.1], R, R)]), state[0],
                      tolerance=1e-4, duration=2.0, vmax=3.0, amax=10.0)
-    with pytest.raises(tj.Error, match="moving across the path") as info:
+    # refused before any planning (the tolerance search once doubled N up to the 100,000
+    # intervals cap on it, which took minutes)
+    with pytest.raises(tj.BoundaryStateError, match="across the path") as info:
         tj.splice(old, at=at, task=across)
-    # the search stops at the first N beyond the limits; it doubled N up to the 100,000
-    # intervals cap before, which took minutes
-    assert int(re.search(r"at (\d+) intervals", str(info.value)).group(1)) <= 1000
+    assert info.value.quantity == "path deviation" and info.value.end == "start"
+    assert info.value.value == pytest.approx(np.hypot(tool_velocity[0], tool_velocity[1]),
+                                             rel=1e-9)
