@@ -146,3 +146,16 @@ def test_an_along_path_state_of_an_arc_with_a_turning_tool_is_accepted():
     speed, _, across, turn_across = task.start_path_motion
     assert speed == pytest.approx(0.1, rel=1e-12) and across < 1e-12 and turn_across < 1e-8
     assert task.arc_lengths[1] / (2.0 / 50) == pytest.approx(0.1, rel=0.02)
+
+
+def test_a_task_at_rest_keeps_the_papers_s_curve_bit_for_bit(running):
+    robot, _, _, state = running
+    task, _ = _new_task(robot, state, [0, 1, 0], intervals=40)
+    s = np.asarray(task.arc_lengths)
+    np.testing.assert_array_equal(s[:-1], task.time_scale.evaluate(task.times[:-1])[:, 0])
+    moved = task.replace(start_velocity=state[1])
+    assert not np.array_equal(moved.arc_lengths, s)
+    back = moved.replace(start_velocity=np.zeros(6))
+    np.testing.assert_array_equal(back.arc_lengths, s)
+    np.testing.assert_array_equal(back.waypoints, task.waypoints)
+    assert not back.moving and np.all(np.asarray(back.start_path_motion) == 0.0)
