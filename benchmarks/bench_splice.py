@@ -1,8 +1,13 @@
 """Replanning while moving (`timejerk.splice`, beyond the paper).
 
-1. Speed: splices onto 20- and 200-waypoint remainders (6 joints) at random times of a running
-   20-waypoint plan: wall time per splice (median, 90th percentile), and the engines side by
-   side on the same splices (the default lagrangian, slsqp, automatic).
+1. Speed: splices onto 20- and 200-waypoint paths (6 joints): wall and process CPU time per
+   splice (median, 90th percentile) side by side (the machine is shared: CPU time is the
+   load-robust estimate), and the new part's duration against the best of 10 perturbed starts
+   on the first 5. Three kinds: a new random path from a random time of a running 20-waypoint
+   plan (the engines side by side: the default lagrangian, slsqp, automatic); the running
+   plan's own remaining waypoints from a time in its first interval ("remainder"); the same
+   with its last three waypoints moved ("moved goal"). The last two start from the running
+   plan's timing (splice.shared_timing).
 2. Random moving states: states sampled from running plans (random random-walk paths, random
    times), each spliced onto a new random 20-waypoint path: how many succeed and are certified
    (JoinedTrajectory.within_limits), and the new part's duration and fitness against the best
@@ -46,11 +51,42 @@ def running(rng, M=20):
     return tj.retime(walk(rng, M), **LIMITS, knots="waypoints")
 
 
-def speed(count):
-    print("## 1. splice wall time (6 joints, vmax 1, amax 2, jmax 10, a 0.9, b 0.1)")
+def _timed(call):
+    t0, c0 = time.perf_counter(), time.process_time()
+    out = call()
+    return out, time.perf_counter() - t0, time.process_time() - c0
+
+
+def _best_of(task, starts=10):
+    """The best feasible of `starts` lagrangian solves of task from log-normally perturbed
+    baselines (the reference the splice is held to)."""
+    base = np.asarray(task.uniform_dt)
+    best = None
+    for s in range(starts):
+        start = base * np.exp(np.random.default_rng(1000 + s).normal(0, 0.3, base.size))
+        r = tj.optimize(task, "sqp", start=start,
+                        sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian))
+        if r.feasible and (best is None or r.fitness < best.fitness):
+            best = r
+    return best
+
+
+def _row(M, name, walls, cpus, ok, n, ratios=None):
+    line = (f"  {M:4d} waypoints  {name:26s} wall median {1e3 * np.median(walls):7.1f} ms "
+            f"p90 {1e3 * np.percentile(walls, 90):7.1f} ms | CPU median "
+            f"{1e3 * np.median(cpus):7.1f} ms p90 {1e3 * np.percentile(cpus, 90):7.1f} ms | "
+            f"certified {ok}/{n}")
+    if ratios:
+        line += f" | T / best of 10: median {np.median(ratios):.4f} max {np.max(ratios):.4f}"
+    print(line)
+
+
+def speed(count, quality=5):
+    print("## 1. splice time, wall and process CPU side by side (6 joints, vmax 1, amax 2, "
+          "jmax 10, a 0.9, b 0.1)")
     rng = np.random.default_rng(0)
     old = running(rng)
-    engines = {"default": None, "lagrangian": tj.SqpAlgorithm.lagrangian, "slsqp": tj.SqpAlgorithm.slsqp,
+    engines = {"default": None, "slsqp": tj.SqpAlgorithm.slsqp,
                "automatic": tj.SqpAlgorithm.automatic}
     for M in (20, 200):
         cases = []
@@ -62,17 +98,37 @@ def speed(count):
                 use = cases[:5]  # ~10 s each
             else:
                 use = cases
-            times, ok, T = [], 0, []
-            for at, path in use:
+            walls, cpus, ok, ratios = [], [], 0, []
+            for k, (at, path) in enumerate(use):
                 extra = {} if algorithm is None else {"sqp": tj.SqpOptions(algorithm=algorithm)}
-                t0 = time.perf_counter()
-                joined = tj.splice(old, at=at, path=path, **extra)
-                times.append(time.perf_counter() - t0)
+                joined, wall, cpu = _timed(lambda: tj.splice(old, at=at, path=path, **extra))
+                walls.append(wall)
+                cpus.append(cpu)
                 ok += joined.within_limits
-                T.append(joined.results[-1].total_time)
-            print(f"  {M:4d} waypoints  {name:22s} median {1e3 * np.median(times):8.1f} ms  "
-                  f"p90 {1e3 * np.percentile(times, 90):8.1f} ms  certified {ok}/{len(use)}  "
-                  f"mean T {np.mean(T):.4f} s")
+                if algorithm is None and k < quality:
+                    new = joined.results[-1]
+                    ratios.append(new.total_time / _best_of(new.trajectory.task).total_time)
+            _row(M, f"new path, {name}", walls, cpus, ok, len(use), ratios)
+        # a replan along the running plan's own path: its remaining waypoints from a time in
+        # its first interval on, as they are ("remainder") and with the last three moved by up
+        # to 0.15 rad per joint ("moved goal"): the running plan's timing is the start
+        plan = tj.retime(walk(rng, M + 2), **LIMITS, knots="waypoints")
+        times, knots = np.asarray(plan.trajectory.spline.times), np.asarray(plan.trajectory.waypoints)
+        for name in ("remainder", "moved goal"):
+            walls, cpus, ok, ratios = [], [], 0, []
+            for k in range(count):
+                at = rng.uniform(0.05, 0.95) * times[1]
+                path = np.vstack([state_at(plan.trajectory, at)[0], knots[1:]])
+                if name == "moved goal":
+                    path[-3:] += rng.uniform(-0.15, 0.15, (3, N_JOINTS))
+                joined, wall, cpu = _timed(lambda: tj.splice(plan, at=at, path=path))
+                walls.append(wall)
+                cpus.append(cpu)
+                ok += joined.within_limits
+                if k < quality:
+                    new = joined.results[-1]
+                    ratios.append(new.total_time / _best_of(new.trajectory.task).total_time)
+            _row(M, f"running path, {name}", walls, cpus, ok, count, ratios)
 
 
 def moving_states(count, starts=10):
@@ -233,8 +289,10 @@ def main(argv):
     speed(args.speed)
     moving_states(args.states)
     unreachable(args.unreachable)
-    beside_ruckig(args.ruckig)
-    free_beside_ruckig(args.free)
+    if args.ruckig:
+        beside_ruckig(args.ruckig)
+    if args.free:
+        free_beside_ruckig(args.free)
     return 0
 
 

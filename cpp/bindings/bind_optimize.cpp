@@ -112,6 +112,10 @@ void bind_sqp(py::module_& m) {
               "Relative fitness tolerance.");
   float_field(options, "xtol_rel", &SqpOptions::xtol_rel,
               "Relative tolerance on log dt.");
+  float_field(options, "stall_rel", &SqpOptions::stall_rel,
+              "Lagrangian engine: the polish also ends once two subproblems in a row gain "
+              "less than this (relative) on the best certified fitness, in [0, 1); 0 "
+              "(default): only ftol_rel's test.");
   options.def_property(
       "max_evaluations", [](const SqpOptions& o) { return o.max_evaluations; },
       [](SqpOptions& o, const IntLike& v) { o.max_evaluations = to_int(v, "max_evaluations"); },

@@ -1029,6 +1029,14 @@ class SqpOptions:
     def reference_interval(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
+    def stall_rel(self) -> float:
+        """
+        Lagrangian engine: the polish also ends once two subproblems in a row gain less than this (relative) on the best certified fitness, in [0, 1); 0 (default): only ftol_rel's test.
+        """
+    @stall_rel.setter
+    def stall_rel(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
     def xtol_rel(self) -> float:
         """
         Relative tolerance on log dt.

@@ -22,8 +22,9 @@ import numpy as np
 from timejerk import _core
 from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
 from timejerk.freemotion import FREE_MARGIN, free_layout
+from timejerk.io.joint_path import JointPath
 from timejerk.planning import optimize
-from timejerk.retime import check_position_limits, retime
+from timejerk.retime import DEFAULT_METHOD, check_position_limits, joint_task, plan_task, retime
 
 # [rad] how far a new path's first waypoint may be from the running position and still be
 # taken as that position (it is replaced by it); farther, the running position is prepended.
@@ -32,6 +33,13 @@ SAME_POSITION = 1e-9
 CHAIN_TOLERANCE = 1e-9
 # Layouts tried for a free motion, each with the room its predecessor's certified peaks asked.
 FREE_ATTEMPTS = 4
+# The lagrangian engine's polish ends once a subproblem within the limits gains less than this
+# on the best certified fitness (SqpOptions.stall_rel): the subproblem that would confirm a
+# converged point costs as much as the one that found it. Measured in bench_splice.py.
+SPLICE_STALL = 1e-4
+# The options with which a splice onto the running plan's own knots starts from its timing
+# (every other retime option plans from the task's baseline, as retime does).
+WARM_OPTIONS = frozenset({"a", "b", "vmax", "amax", "jmax", "sqp", "method"})
 
 
 class Part(NamedTuple):
@@ -175,10 +183,14 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             # the O(N) engine, measured in bench_splice.py: on 30 splices onto 20 waypoints it
             # found every best fitness where SLSQP (25 % faster) ended 18 % worse on one, and
             # from 200 waypoints on it is 10 to 40 times faster than the NLopt engines
-            kwargs["sqp"] = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)
+            kwargs["sqp"] = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian,
+                                             stall_rel=SPLICE_STALL)
         kwargs.update(options)
+        shared = shared_timing(old, at, q)
         if free:
             new = _free(q[-1], state, t.robot, kwargs, start)
+        elif shared.size and set(options) <= WARM_OPTIONS and t.torque_max is None:
+            new = _warm(q, t.robot, kwargs, start, shared, t)
         else:
             new = retime(q, t.robot, **kwargs, **start)
     else:
@@ -192,6 +204,92 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     return JoinedTrajectory([Part(old, 0.0, at, 0.0),
                              Part(new.trajectory, 0.0, new.trajectory.duration, at)],
                             [result, new])
+
+
+def shared_timing(old: Any, at: float, q: np.ndarray) -> np.ndarray:
+    """(k,) [s] the running trajectory `old`'s interval lengths for the first k intervals of the
+    new path q (q[0] its position at `at`) that run along its own knots: the rest of the knot
+    interval holding `at`, then the intervals after it, while q's rows are old's next knots
+    (within SAME_POSITION). k = 0 when q[1] is not old's next knot. A replan usually keeps the
+    path ahead (a new goal further on, new limits): there the running plan's timing, cut at
+    `at`, is the plan's own, and the new spline from the running state with it is the old one
+    (one polynomial across the junction)."""
+    times = np.asarray(old.spline.times)
+    knots = np.asarray(old.waypoints)
+    i = int(np.searchsorted(times, at, side="right"))
+    out: list[float] = []
+    while (len(out) < len(q) - 1 and i < len(knots)
+           and np.max(np.abs(q[len(out) + 1] - knots[i])) <= SAME_POSITION):
+        out.append(times[i] - (at if not out else times[i - 1]))
+        i += 1
+    return np.array(out)
+
+
+def _same_limits(a: Any, b: Any) -> bool:
+    pairs = [(a.vmax, b.vmax), (a.amax, b.amax), (a.a, b.a), (a.b, b.b), (a.degree, b.degree)]
+    if (a.jmax is None) != (b.jmax is None):
+        return False
+    if a.jmax is not None:
+        pairs.append((a.jmax, b.jmax))
+    return all(np.array_equal(np.asarray(x), np.asarray(y)) for x, y in pairs)
+
+
+def _kept(timed: Any, shared: np.ndarray) -> Any:
+    """The Result of method "uniform" on `timed` (the new task with the running plan's timing
+    `shared` as its baseline) when it is certified within the limits at exactly that timing,
+    else None."""
+    result = optimize(timed, "uniform")
+    dt = np.asarray(result.trajectory.dt)
+    if not (result.feasible and dt.shape == shared.shape
+            and np.allclose(dt, shared, rtol=1e-12, atol=0)):
+        return None  # (a baseline interval below its floor, 1e-3 of the mean: not the timing)
+    return result
+
+
+def _warm(q: np.ndarray, robot: Any, kwargs: dict[str, Any], start: dict[str, Any],
+          shared: np.ndarray, running: Any) -> Any:
+    """The plan of q from the running state, started from the running plan's timing on its
+    first shared.size intervals (shared_timing) and, at its pace, the task's baseline after
+    them. When every interval is shared and the limits and weights are the running plan's,
+    that timing itself is the plan (one certified evaluation, no optimiser): the running plan
+    cut at the splice is optimal for what remains of it but for the derivatives beyond the
+    spline's start rows, which the polish measured to gain at most 0.7 % on (bench_splice.py)."""
+    kwargs = dict(kwargs)
+    method = kwargs.pop("method", DEFAULT_METHOD)
+    sqp = kwargs.pop("sqp", None)
+    kwargs.pop("knots")
+    task = joint_task(q, robot, knots="waypoints", use_times=False, **kwargs, **start).task
+    if shared.size == task.intervals and _same_limits(task, running):
+        times = np.r_[0.0, np.cumsum(shared)]
+        timed = joint_task(JointPath(q, None, times, np.arange(len(q))), robot,
+                           knots="waypoints", duration=float(times[-1]), **kwargs,
+                           **start).task
+        kept = _kept(timed, shared)
+        if kept is not None:
+            check_position_limits(kept)
+            return kept
+    dt = np.array(task.uniform_dt)
+    # the intervals after the shared ones at the running plan's pace (the baseline's own pace
+    # is the slowest uniform scale's, often several times slower)
+    dt[shared.size:] *= shared.sum() / dt[:shared.size].sum()
+    dt[:shared.size] = shared
+    optimizer: dict[str, Any] = {"start": dt}
+    if sqp is not None:
+        # the box (in the baseline's longest interval) must hold the start's shortest, the rest
+        # of the running interval, which may be short: else it is clamped off the old timing
+        sqp = _core.SqpOptions(**{f: getattr(sqp, f) for f in SQP_FIELDS})
+        reference = float(np.max(task.uniform_dt))  # the planner's box reference
+        sqp.box_lo = min(sqp.box_lo, 0.5 * float(dt.min()) / reference)
+        sqp.box_hi = max(sqp.box_hi, 2.0 * float(dt.max()) / reference)
+        optimizer["sqp"] = sqp
+    result = require_within(plan_task(task, method, optimizer))
+    check_position_limits(result)
+    return result
+
+
+SQP_FIELDS = ("algorithm", "reference_interval", "box_lo", "box_hi", "ftol_rel", "xtol_rel",
+              "stall_rel", "max_evaluations", "max_time", "margin", "gradient_fraction",
+              "per_joint")
 
 
 def usage(evaluation: Any, task: Any) -> float:

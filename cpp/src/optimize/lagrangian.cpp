@@ -60,6 +60,11 @@ constexpr int kCoarseStride = 10;
 // denser one, whose quality carries over).
 constexpr double kStall = 1e-3;
 constexpr double kCoarseStall = 3e-4;
+// With SqpOptions::stall_rel: this many subproblems in a row without that gain end the polish.
+// One stops too early (on 8 splices onto 20 waypoints a first subproblem that gained nothing
+// ended a run 22 % above the converged fitness); two matched the converged plans to 1e-4 with
+// 20 % fewer evaluations (14 % at 200 waypoints).
+constexpr int kStallCount = 2;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -395,7 +400,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
-    int stalled = 0;
+    int stalled = 0, stalled_rel = 0;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -438,6 +443,13 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       const double gain = previous_best - run.best;
       if (violation < 1e-6 && std::isfinite(run.best) &&
           gain <= options.ftol_rel * std::abs(run.best)) {
+        converged = true;
+        break;
+      }
+      // A fast plan (stall_rel > 0): the subproblems in a row that gained less than stall_rel
+      // on the best certified fitness end the polish, whatever the multipliers still move.
+      stalled_rel = gain <= options.stall_rel * std::abs(run.best) ? stalled_rel + 1 : 0;
+      if (options.stall_rel > 0.0 && std::isfinite(run.best) && stalled_rel >= kStallCount) {
         converged = true;
         break;
       }

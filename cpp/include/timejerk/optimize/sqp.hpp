@@ -67,6 +67,12 @@ struct SqpOptions {
   double box_hi = 5.0;   ///< upper bound of every dt_i in reference intervals [-], > box_lo
   double ftol_rel = 1e-8;  ///< stop when the fitness changes by less than this, relatively
   double xtol_rel = 1e-9;   ///< stop when log dt changes by less than this, relatively
+  /// Lagrangian engine only: its polish also ends once two subproblems in a row gain less than
+  /// this (relative) on the best certified fitness, whatever the multipliers still move; 0:
+  /// only ftol_rel's test (which also asks the multipliers to settle). For a plan needed fast
+  /// (a splice): the subproblems that confirm a converged point cost as much as those that
+  /// found it.
+  double stall_rel = 0.0;
   int max_evaluations = 1000;  ///< objective+gradient evaluations, >= 1
   double max_time = 0.0;       ///< wall-clock cap [s]; 0: none
   /// The model's limits are (1 - margin) x limit, in [0, 0.5). The certified bounds sit at most
