@@ -24,7 +24,7 @@
    position, velocity and acceleration (its jerk may jump; the spline keeps the running jerk).
 
 Usage: python benchmarks/bench_splice.py [--states 1000] [--unreachable 200] [--ruckig 200]
-       [--free 200] [--only-free] [--quick]
+       [--free 200] [--only-free] [--default-engine-only] [--quick]
 """
 
 import argparse
@@ -81,13 +81,13 @@ def _row(M, name, walls, cpus, ok, n, ratios=None):
     print(line)
 
 
-def speed(count, quality=5):
+def speed(count, quality=5, engines=True):
     print("## 1. splice time, wall and process CPU side by side (6 joints, vmax 1, amax 2, "
           "jmax 10, a 0.9, b 0.1)")
     rng = np.random.default_rng(0)
     old = running(rng)
     engines = {"default": None, "slsqp": tj.SqpAlgorithm.slsqp,
-               "automatic": tj.SqpAlgorithm.automatic}
+               "automatic": tj.SqpAlgorithm.automatic} if engines else {"default": None}
     for M in (20, 200):
         cases = []
         for _ in range(count):
@@ -107,7 +107,9 @@ def speed(count, quality=5):
                 ok += joined.within_limits
                 if algorithm is None and k < quality:
                     new = joined.results[-1]
-                    ratios.append(new.total_time / _best_of(new.trajectory.task).total_time)
+                    best = _best_of(new.trajectory.task)
+                    if best is not None:
+                        ratios.append(new.total_time / best.total_time)
             _row(M, f"new path, {name}", walls, cpus, ok, len(use), ratios)
         # a replan along the running plan's own path: its remaining waypoints from a time in
         # its first interval on, as they are ("remainder") and with the last three moved by up
@@ -115,7 +117,7 @@ def speed(count, quality=5):
         plan = tj.retime(walk(rng, M + 2), **LIMITS, knots="waypoints")
         times, knots = np.asarray(plan.trajectory.spline.times), np.asarray(plan.trajectory.waypoints)
         for name in ("remainder", "moved goal"):
-            walls, cpus, ok, ratios = [], [], 0, []
+            walls, cpus, ok, ratios, none = [], [], 0, [], 0
             for k in range(count):
                 at = rng.uniform(0.05, 0.95) * times[1]
                 path = np.vstack([state_at(plan.trajectory, at)[0], knots[1:]])
@@ -127,8 +129,15 @@ def speed(count, quality=5):
                 ok += joined.within_limits
                 if k < quality:
                     new = joined.results[-1]
-                    ratios.append(new.total_time / _best_of(new.trajectory.task).total_time)
+                    best = _best_of(new.trajectory.task)
+                    if best is None:
+                        none += 1  # no start of the 10 reached a certified plan
+                    else:
+                        ratios.append(new.total_time / best.total_time)
             _row(M, f"running path, {name}", walls, cpus, ok, count, ratios)
+            if none:
+                print(f"        ({none} of {min(quality, count)}: none of the 10 starts found a "
+                      "certified plan)")
 
 
 def moving_states(count, starts=10):
@@ -279,6 +288,8 @@ def main(argv):
     p.add_argument("--speed", type=int, default=30)
     p.add_argument("--free", type=int, default=200)
     p.add_argument("--only-free", action="store_true")
+    p.add_argument("--default-engine-only", action="store_true",
+                   help="section 1 without the slsqp and automatic rows (minutes at 200)")
     p.add_argument("--quick", action="store_true")
     args = p.parse_args(argv)
     if args.quick:
@@ -286,7 +297,7 @@ def main(argv):
     if args.only_free:
         free_beside_ruckig(args.free)
         return 0
-    speed(args.speed)
+    speed(args.speed, engines=not args.default_engine_only)
     moving_states(args.states)
     unreachable(args.unreachable)
     if args.ruckig:

@@ -225,13 +225,18 @@ def shared_timing(old: Any, at: float, q: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def _same_limits(a: Any, b: Any) -> bool:
-    pairs = [(a.vmax, b.vmax), (a.amax, b.amax), (a.a, b.a), (a.b, b.b), (a.degree, b.degree)]
-    if (a.jmax is None) != (b.jmax is None):
-        return False
-    if a.jmax is not None:
-        pairs.append((a.jmax, b.jmax))
-    return all(np.array_equal(np.asarray(x), np.asarray(y)) for x, y in pairs)
+def _same_limits(kwargs: dict[str, Any], running: Any) -> bool:
+    """Whether the task settings `kwargs` (vmax, amax, jmax, a, b, degree) are the running
+    task's."""
+    for key in ("vmax", "amax", "jmax", "a", "b", "degree"):
+        mine, theirs = kwargs.get(key), getattr(running, key)
+        if (mine is None) != (theirs is None):
+            return False
+        if mine is not None and not np.array_equal(
+                np.broadcast_to(np.asarray(mine, dtype=float), np.shape(theirs)),
+                np.asarray(theirs, dtype=float)):
+            return False
+    return True
 
 
 def _kept(timed: Any, shared: np.ndarray) -> Any:
@@ -258,8 +263,8 @@ def _warm(q: np.ndarray, robot: Any, kwargs: dict[str, Any], start: dict[str, An
     method = kwargs.pop("method", DEFAULT_METHOD)
     sqp = kwargs.pop("sqp", None)
     kwargs.pop("knots")
-    task = joint_task(q, robot, knots="waypoints", use_times=False, **kwargs, **start).task
-    if shared.size == task.intervals and _same_limits(task, running):
+    if shared.size == len(q) - 1 and _same_limits(kwargs, running):
+        # (the task at that timing only: its given duration spares the baseline's scan)
         times = np.r_[0.0, np.cumsum(shared)]
         timed = joint_task(JointPath(q, None, times, np.arange(len(q))), robot,
                            knots="waypoints", duration=float(times[-1]), **kwargs,
@@ -268,6 +273,7 @@ def _warm(q: np.ndarray, robot: Any, kwargs: dict[str, Any], start: dict[str, An
         if kept is not None:
             check_position_limits(kept)
             return kept
+    task = joint_task(q, robot, knots="waypoints", use_times=False, **kwargs, **start).task
     dt = np.array(task.uniform_dt)
     # the intervals after the shared ones at the running plan's pace (the baseline's own pace
     # is the slowest uniform scale's, often several times slower)
