@@ -144,7 +144,11 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     timejerk.retime with the running task's limits, weights, degree and robot, one spline
     interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
     the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
-    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...).
+    (without torque limits; its polish ends once two subproblems gain less than SPLICE_STALL);
+    **options go to retime (knots, path_tolerance, sqp, ...). Where the path runs along the
+    running plan's own knots (shared_timing) and options set at most a, b, the limits and sqp,
+    the plan starts from the running plan's timing there; along all of them under the running
+    limits and weights that timing is the plan (method "uniform").
     path_tolerance=None: no path, one target at rest (path (n,), or (M, n) whose last row is
     the target): nothing but the limits constrains the motion; the new spline's knots are laid
     on the limits' free motion (timejerk.freemotion) and their times then optimised.

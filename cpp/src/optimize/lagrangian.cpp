@@ -60,10 +60,11 @@ constexpr int kCoarseStride = 10;
 // denser one, whose quality carries over).
 constexpr double kStall = 1e-3;
 constexpr double kCoarseStall = 3e-4;
-// With SqpOptions::stall_rel: this many subproblems in a row without that gain end the polish.
-// One stops too early (on 8 splices onto 20 waypoints a first subproblem that gained nothing
-// ended a run 22 % above the converged fitness); two matched the converged plans to 1e-4 with
-// 20 % fewer evaluations (14 % at 200 waypoints).
+// With SqpOptions::stall_rel: this many subproblems in a row without that gain, after one that
+// gained, end the polish. One stops too early (on 8 splices onto 20 waypoints a first
+// subproblem that gained nothing ended a run 22 % above the converged fitness); two matched the
+// converged plans to 1e-4 with 20 % fewer evaluations (14 % at 200 waypoints), but counted from
+// the start they ended 3 of 1000 random splices up to 37 % long (bench_splice.py).
 constexpr int kStallCount = 2;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
@@ -401,6 +402,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
     int stalled = 0, stalled_rel = 0;
+    bool gained = false;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -448,7 +450,10 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       }
       // A fast plan (stall_rel > 0): the subproblems in a row that gained less than stall_rel
       // on the best certified fitness end the polish, whatever the multipliers still move.
-      stalled_rel = gain <= options.stall_rel * std::abs(run.best) ? stalled_rel + 1 : 0;
+      // (counted only once a subproblem has gained: from a start far off, the first ones may
+      // gain nothing while the multipliers build up)
+      if (gain > options.stall_rel * std::abs(run.best)) gained = true;
+      stalled_rel = gained && gain <= options.stall_rel * std::abs(run.best) ? stalled_rel + 1 : 0;
       if (options.stall_rel > 0.0 && std::isfinite(run.best) && stalled_rel >= kStallCount) {
         converged = true;
         break;
