@@ -33,10 +33,11 @@ SAME_POSITION = 1e-9
 CHAIN_TOLERANCE = 1e-9
 # Layouts tried for a free motion, each with the room its predecessor's certified peaks asked.
 FREE_ATTEMPTS = 4
-# The lagrangian engine's polish ends once a subproblem within the limits gains less than this
-# on the best certified fitness (SqpOptions.stall_rel): the subproblem that would confirm a
-# converged point costs as much as the one that found it. Measured in bench_splice.py.
-SPLICE_STALL = 1e-4
+# SqpOptions.stall_rel of a splice's lagrangian engine: 0, its polish converges fully. A stall
+# test on the best certified fitness saved 20 % of the evaluations at 20 waypoints (14 % at
+# 200) but ended 4 of 1000 random splices (bench_splice.py's section 2) 1-37 % long, at 1e-4
+# and at 1e-6 alike: two subproblems in a row may add no certified point before later ones do.
+SPLICE_STALL = 0.0
 # The options with which a splice onto the running plan's own knots starts from its timing
 # (every other retime option plans from the task's baseline, as retime does).
 WARM_OPTIONS = frozenset({"a", "b", "vmax", "amax", "jmax", "sqp", "method"})
@@ -144,8 +145,7 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     timejerk.retime with the running task's limits, weights, degree and robot, one spline
     interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
     the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
-    (without torque limits; its polish ends once two subproblems gain less than SPLICE_STALL);
-    **options go to retime (knots, path_tolerance, sqp, ...). Where the path runs along the
+    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...). Where the path runs along the
     running plan's own knots (shared_timing) and options set at most a, b, the limits and sqp,
     the plan starts from the running plan's timing there; along all of them under the running
     limits and weights that timing is the plan (method "uniform").

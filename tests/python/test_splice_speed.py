@@ -1,6 +1,6 @@
 """What makes a splice fast, held to the plan it must stay as good as: the lagrangian engine's
-stall test (SqpOptions.stall_rel) against its full convergence and against the best of 10
-perturbed starts, and the warm start from the running plan's own timing when the new path runs
+stall test (SqpOptions.stall_rel; not used by splice) against its full convergence, splices
+against the best of 10 perturbed starts, and the warm start from the running plan's own timing when the new path runs
 along its knots (splice.shared_timing)."""
 
 import numpy as np
@@ -9,7 +9,7 @@ import pytest
 import timejerk as tj
 from timejerk import _core
 from timejerk.endstate import state_at
-from timejerk.splice import SPLICE_STALL, shared_timing, splice
+from timejerk.splice import shared_timing, splice
 
 LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
 LAGRANGIAN = _core.SqpAlgorithm.lagrangian
@@ -51,7 +51,7 @@ def test_stall_saves_evaluations_and_keeps_the_plan():
                                           start_jerk=state[3])
         full = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=LAGRANGIAN))
         fast = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=LAGRANGIAN,
-                                                          stall_rel=SPLICE_STALL))
+                                                          stall_rel=1e-4))
         assert fast.feasible and fast.evaluations <= full.evaluations
         assert fast.fitness <= full.fitness * (1 + 2e-3)
         saved += full.evaluations - fast.evaluations
