@@ -63,8 +63,10 @@ constexpr double kCoarseStall = 3e-4;
 // With SqpOptions::stall_rel: this many subproblems in a row without that gain, after one that
 // gained, end the polish. One stops too early (on 8 splices onto 20 waypoints a first
 // subproblem that gained nothing ended a run 22 % above the converged fitness); two matched the
-// converged plans to 1e-4 with 20 % fewer evaluations (14 % at 200 waypoints), but counted from
-// the start they ended 3 of 1000 random splices up to 37 % long (bench_splice.py).
+// converged plans to 1e-4 with 20 % fewer evaluations (14 % at 200 waypoints), but ended 4 of
+// 1000 random splices 1-37 % long (bench_splice.py), counted from the start or after a gain and
+// at stall_rel 1e-4 or 1e-6 alike: two subproblems may add no certified point before later ones
+// do. So it is an option for callers that trade that risk for speed; splice does not.
 constexpr int kStallCount = 2;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached

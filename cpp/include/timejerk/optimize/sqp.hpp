@@ -69,9 +69,10 @@ struct SqpOptions {
   double xtol_rel = 1e-9;   ///< stop when log dt changes by less than this, relatively
   /// Lagrangian engine only: its polish also ends once two subproblems in a row gain less than
   /// this (relative) on the best certified fitness, whatever the multipliers still move; 0:
-  /// only ftol_rel's test (which also asks the multipliers to settle). For a plan needed fast
-  /// (a splice): the subproblems that confirm a converged point cost as much as those that
-  /// found it.
+  /// only ftol_rel's test (which also asks the multipliers to settle). Counted once one
+  /// subproblem has gained. Faster (20 % fewer evaluations on 20-waypoint splices) but not
+  /// safe: it ended 4 of 1000 random splices 1-37 % long (a plateau of the certified best
+  /// while the multipliers still move).
   double stall_rel = 0.0;
   int max_evaluations = 1000;  ///< objective+gradient evaluations, >= 1
   double max_time = 0.0;       ///< wall-clock cap [s]; 0: none
