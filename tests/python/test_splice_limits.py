@@ -3,7 +3,6 @@ start: the torque limits and the dynamics they were planned with (payload, gravi
 to the new part, and a tolerance that a state moving across the path cannot meet is refused at
 once instead of doubling N up to the interval cap."""
 
-
 import numpy as np
 import pytest
 

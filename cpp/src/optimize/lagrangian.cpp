@@ -65,6 +65,14 @@ constexpr double kCoarseStall = 3e-4;
 // (max_evaluations 3000, CPU time under load): 11.6276 s (0.994x TOPP-RA) in 533 evaluations,
 // 0.09 s, where it ran on to 11.6245 s in 762, 0.11 s (3e-4: 11.6247 s in 697).
 constexpr double kTimeAloneStall = 1e-3;
+// With SqpOptions::stall_rel: this many subproblems in a row without that gain, after one that
+// gained, end the polish. One stops too early (on 8 splices onto 20 waypoints a first
+// subproblem that gained nothing ended a run 22 % above the converged fitness); two matched the
+// converged plans to 1e-4 with 20 % fewer evaluations (14 % at 200 waypoints), but ended 4 of
+// 1000 random splices 1-37 % long (bench_splice.py), counted from the start or after a gain and
+// at stall_rel 1e-4 or 1e-6 alike: two subproblems may add no certified point before later ones
+// do. So it is an option for callers that trade that risk for speed; splice does not.
+constexpr int kStallCount = 2;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -484,7 +492,8 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
-    int stalled = 0, stalled_alone = 0;
+    int stalled = 0, stalled_alone = 0, stalled_rel = 0;
+    bool gained = false;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -535,6 +544,16 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       const double gain = previous_best - run.best;
       if (violation < 1e-6 && std::isfinite(run.best) &&
           gain <= options.ftol_rel * std::abs(run.best)) {
+        converged = true;
+        break;
+      }
+      // A fast plan (stall_rel > 0): the subproblems in a row that gained less than stall_rel
+      // on the best certified fitness end the polish, whatever the multipliers still move.
+      // (counted only once a subproblem has gained: from a start far off, the first ones may
+      // gain nothing while the multipliers build up)
+      if (gain > options.stall_rel * std::abs(run.best)) gained = true;
+      stalled_rel = gained && gain <= options.stall_rel * std::abs(run.best) ? stalled_rel + 1 : 0;
+      if (options.stall_rel > 0.0 && std::isfinite(run.best) && stalled_rel >= kStallCount) {
         converged = true;
         break;
       }
