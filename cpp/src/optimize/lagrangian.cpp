@@ -360,64 +360,16 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 
 }  // namespace
 
-// Time alone on up to this many intervals (no torque rows) runs in two legs: the polish with
-// kFirstLeg of the budget, then once more from its best point with the intervals at both rest
-// ends reshaped (each end interval x kEndStretch, the kEndLayer - 1 next to it x kEndShrink).
-// Why: the polish ends in a local optimum where the intervals next to a rest end stay long
-// (Task.paper()'s waypoints: intervals 1-8 up to 35 % longer, the first 2 % shorter than
-// SLSQP's optimum's; 1.0225x TOPP-RA from any start tried); shortening one of them alone
-// raises the acceleration near the rest, together with a longer end interval it does not.
-// Measured there (default budget 1000): 1.0225x -> 1.0140x in the same 1000 evaluations
-// (bench_dense.py); a coarse level and N > kRestartUpTo (the dense paths) are not affected.
-constexpr int kRestartUpTo = 300;
-constexpr double kFirstLeg = 0.3, kEndStretch = 1.1, kEndShrink = 0.8;
-constexpr int kEndLayer = 3;
-
-SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
-                              const Eigen::Ref<const Eigen::VectorXd>& start,
-                              const SqpOptions& options, const TorqueConstraint* torque,
-                              const ToolSpeedConstraint* tool) {
+SqpResult lagrangian_run(const TimeJerkObjective& objective,
+                         const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
+                         const TorqueConstraint* torque, const ToolSpeedConstraint* tool) {
   int spent = 0;
-  const int N = objective.dimension();
-  if (objective.b() > 0.0 || torque || tool || N > kRestartUpTo || N < 2 * kEndLayer + 2 ||
-      options.max_evaluations < 20)
-    return minimize(objective, start, options, torque, kStall, spent, tool);
-  SqpOptions leg = options;
-  leg.max_evaluations = static_cast<int>(kFirstLeg * options.max_evaluations);
-  SqpResult first = minimize(objective, start, leg, torque, kStall, spent, tool);
-  leg.max_evaluations = options.max_evaluations - first.evaluations;
-  if (!first.feasible || leg.max_evaluations < 1) {
-    if (first.feasible) return first;
-    return minimize(objective, start, options, torque, kStall, spent, tool);
-  }
-  Eigen::VectorXd from = first.dt;
-  from[0] *= kEndStretch;
-  from[N - 1] *= kEndStretch;
-  for (int i = 1; i < kEndLayer; ++i) {
-    from[i] *= kEndShrink;
-    from[N - 1 - i] *= kEndShrink;
-  }
-  SqpResult second = minimize(objective, from, leg, torque, kStall, spent, tool);
-  const bool better = second.feasible && second.evaluation.fitness < first.evaluation.fitness;
-  SqpResult out = better ? second : first;
-  out.evaluations = first.evaluations + second.evaluations;
-  out.history = first.history;
-  const double best = out.history.empty() ? kInf : out.history.back().best_fitness;
-  for (SqpIteration it : second.history) {
-    it.evaluation += first.evaluations;
-    it.best_fitness = std::min(it.best_fitness, best);
-    out.history.push_back(it);
-  }
-  if (!better) out.status = second.status == SqpStatus::max_evaluations ? second.status : out.status;
-  out.message = concat(better ? second.message : first.message, " (two legs: ", first.evaluations,
-                       " + ", second.evaluations, " evaluations, the ",
-                       better ? "second" : "first", "'s end kept)");
-  return out;
+  return minimize(objective, start, options, torque, kStall, spent, tool);
 }
 
 namespace {
 
-// lagrangian_minimize; `stall`: the polish's relative gain per subproblem below which it ends
+// lagrangian_run; `stall`: the polish's relative gain per subproblem below which it ends
 // from a coarse start; `spent`: the evaluations of this level and every coarser one.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,

@@ -16,6 +16,13 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const TorqueConstraint* torque = nullptr,
                               const ToolSpeedConstraint* tool = nullptr);
 
+/// One run of the engine (lagrangian.cpp's header comment): lagrangian_minimize without its
+/// two legs for time alone on few intervals (lagrangian_legs.cpp).
+SqpResult lagrangian_run(const TimeJerkObjective& objective,
+                         const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
+                         const TorqueConstraint* torque = nullptr,
+                         const ToolSpeedConstraint* tool = nullptr);
+
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference
 /// path derivatives, at rest at both ends), not yet certified.
