@@ -88,6 +88,34 @@ struct Piece {
   double lo, hi;  // the piece's bounds
 };
 
+// The certified upper bound of a quantity over intervals 0..N-1 of a spline: bound(i, u0, u1)
+// returns an upper bound on [u0, u1] of interval i (and raises `attained`, the largest value
+// met, and `evaluations`); pieces are halved depth first until each bound is within
+// relative_tolerance of `attained`, a piece at max_depth or past max_evaluations counting as
+// its bound.
+template <class Bound>
+double refine_upper(int N, Bound& bound, const double& attained, const int& evaluations,
+                    double relative_tolerance, int max_depth, int max_evaluations) {
+  std::vector<Piece> open;
+  for (int i = N - 1; i >= 0; --i) open.push_back(Piece{i, 0.0, 1.0, 0, 0.0, bound(i, 0.0, 1.0)});
+  double loose = 0.0;
+  while (!open.empty()) {
+    const Piece piece = open.back();
+    open.pop_back();
+    if (piece.hi <= attained * (1.0 + relative_tolerance)) continue;
+    if (piece.depth >= max_depth || evaluations >= max_evaluations) {
+      loose = std::max(loose, piece.hi);
+      continue;
+    }
+    const double um = 0.5 * (piece.u0 + piece.u1);
+    open.push_back(Piece{piece.interval, um, piece.u1, piece.depth + 1, 0.0,
+                         bound(piece.interval, um, piece.u1)});
+    open.push_back(Piece{piece.interval, piece.u0, um, piece.depth + 1, 0.0,
+                         bound(piece.interval, piece.u0, um)});
+  }
+  return std::max(attained * (1.0 + relative_tolerance), loose);
+}
+
 void require_spline(const Robot& robot, const JointSpline& spline) {
   if (spline.dof() != robot.dof())
     argument_error("spline", "", "has ", spline.dof(), " joints, the robot ", robot.dof());
@@ -120,24 +148,8 @@ ToolSpeedBound tool_speed_bound(const Robot& robot, const JointSpline& spline,
     if (v > out.attained) out.attained = v, out.time = times[i] + uc * h;
     return v + 0.5 * (u1 - u0) * h * accel_bound[i];
   };
-  std::vector<Piece> open;
-  for (int i = N - 1; i >= 0; --i) open.push_back(Piece{i, 0.0, 1.0, 0, 0.0, bound(i, 0.0, 1.0)});
-  double loose = 0.0;
-  while (!open.empty()) {
-    const Piece piece = open.back();
-    open.pop_back();
-    if (piece.hi <= out.attained * (1.0 + relative_tolerance)) continue;
-    if (piece.depth >= max_depth || out.evaluations >= max_evaluations) {
-      loose = std::max(loose, piece.hi);
-      continue;
-    }
-    const double um = 0.5 * (piece.u0 + piece.u1);
-    open.push_back(Piece{piece.interval, um, piece.u1, piece.depth + 1, 0.0,
-                         bound(piece.interval, um, piece.u1)});
-    open.push_back(Piece{piece.interval, piece.u0, um, piece.depth + 1, 0.0,
-                         bound(piece.interval, piece.u0, um)});
-  }
-  out.certified = std::max(out.attained * (1.0 + relative_tolerance), loose);
+  out.certified = refine_upper(N, bound, out.attained, out.evaluations, relative_tolerance,
+                               max_depth, max_evaluations);
   return out;
 }
 
@@ -234,24 +246,8 @@ ToolAccelerationBound tool_acceleration_bound(const Robot& robot, const JointSpl
     if (a > out.attained) out.attained = a, out.time = times[i] + uc * h;
     return a + 0.5 * (u1 - u0) * h * p3[i];
   };
-  std::vector<Piece> open;
-  for (int i = N - 1; i >= 0; --i) open.push_back(Piece{i, 0.0, 1.0, 0, 0.0, bound(i, 0.0, 1.0)});
-  double loose = 0.0;
-  while (!open.empty()) {
-    const Piece piece = open.back();
-    open.pop_back();
-    if (piece.hi <= out.attained * (1.0 + relative_tolerance)) continue;
-    if (piece.depth >= max_depth || out.evaluations >= max_evaluations) {
-      loose = std::max(loose, piece.hi);
-      continue;
-    }
-    const double um = 0.5 * (piece.u0 + piece.u1);
-    open.push_back(Piece{piece.interval, um, piece.u1, piece.depth + 1, 0.0,
-                         bound(piece.interval, um, piece.u1)});
-    open.push_back(Piece{piece.interval, piece.u0, um, piece.depth + 1, 0.0,
-                         bound(piece.interval, piece.u0, um)});
-  }
-  out.certified = std::max(out.attained * (1.0 + relative_tolerance), loose);
+  out.certified = refine_upper(N, bound, out.attained, out.evaluations, relative_tolerance,
+                               max_depth, max_evaluations);
   return out;
 }
 
