@@ -16,6 +16,37 @@
 
 namespace timejerk::testing {
 
+/// A chain of fixed, revolute and prismatic joints with tilted axes and rotated origins, every
+/// link massive (base "base", tip "e"): the kinematics and dynamics tests' non-UR robot.
+inline const char* const mixed_urdf = R"(<?xml version="1.0"?>
+<robot name="mixed">
+  <link name="base"/>
+  <link name="a"><inertial><origin xyz="0.01 0.02 0.1" rpy="0.1 0.2 0.3"/><mass value="3"/>
+    <inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0.002" izz="0.01"/></inertial></link>
+  <link name="b"><inertial><origin xyz="0.2 0 0.01"/><mass value="2"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial></link>
+  <link name="c"><inertial><origin xyz="0 0.1 0"/><mass value="1.5"/>
+    <inertia ixx="0.005" ixy="0" ixz="0.001" iyy="0.004" iyz="0" izz="0.006"/></inertial></link>
+  <link name="d"><inertial><origin xyz="0.03 0 0.05"/><mass value="0.8"/>
+    <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.001"/></inertial></link>
+  <link name="e"><inertial><origin xyz="0 0 0.02"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+    <origin xyz="0 0 0.2" rpy="0 0 0.4"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
+  <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/>
+    <origin xyz="0.1 0 0.3" rpy="0.3 -0.2 0.1"/><axis xyz="0.6 0 0.8"/>
+    <limit lower="-1" upper="1" effort="200" velocity="1"/></joint>
+  <joint name="mount" type="fixed"><parent link="b"/><child link="c"/>
+    <origin xyz="0.3 0.05 0" rpy="0 0.5 0"/></joint>
+  <joint name="j3" type="revolute"><parent link="c"/><child link="d"/>
+    <origin xyz="0 0.2 0.1" rpy="-0.4 0 0.2"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="50" velocity="3"/></joint>
+  <joint name="j4" type="revolute"><parent link="d"/><child link="e"/>
+    <origin xyz="0.1 0 0.05" rpy="0 0 0"/><axis xyz="0.48 0.6 0.64"/>
+    <limit lower="-3" upper="3" effort="20" velocity="3"/></joint>
+</robot>)";
+
 /// Uniform in [lo, hi) from a 64-bit draw.
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);

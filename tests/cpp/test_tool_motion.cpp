@@ -7,6 +7,7 @@
 #include "timejerk/plan/tool_bounds.hpp"
 #include "timejerk/spline/spline.hpp"
 
+#include "test_robot_support.hpp"
 #include "test_rows_support.hpp"
 
 #include <gtest/gtest.h>
@@ -21,28 +22,9 @@
 namespace timejerk {
 namespace {
 
-using testing::smooth_joint_path;
+using testing::mixed_urdf;
 
-// Revolute and prismatic joints with tilted axes and rotated origins.
-const char* const mixed_urdf = R"(<?xml version="1.0"?>
-<robot name="mixed">
-  <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="d"/>
-  <link name="e"/>
-  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
-    <origin xyz="0 0 0.2" rpy="0 0 0.4"/><axis xyz="0 0 1"/>
-    <limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
-  <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/>
-    <origin xyz="0.1 0 0.3" rpy="0.3 -0.2 0.1"/><axis xyz="0.6 0 0.8"/>
-    <limit lower="-1" upper="1" effort="200" velocity="1"/></joint>
-  <joint name="mount" type="fixed"><parent link="b"/><child link="c"/>
-    <origin xyz="0.3 0.05 0" rpy="0 0.5 0"/></joint>
-  <joint name="j3" type="revolute"><parent link="c"/><child link="d"/>
-    <origin xyz="0 0.2 0.1" rpy="-0.4 0 0.2"/><axis xyz="0 1 0"/>
-    <limit lower="-3" upper="3" effort="50" velocity="3"/></joint>
-  <joint name="j4" type="revolute"><parent link="d"/><child link="e"/>
-    <origin xyz="0.1 0 0.05" rpy="0 0 0"/><axis xyz="0.48 0.6 0.64"/>
-    <limit lower="-3" upper="3" effort="20" velocity="3"/></joint>
-</robot>)";
+using testing::smooth_joint_path;
 
 Eigen::VectorXd uniform(std::mt19937& rng, int n, double half) {
   std::uniform_real_distribution<double> u(-half, half);
