@@ -159,14 +159,7 @@ def moving_states(count, starts=10):
         ok += joined.within_limits
         new = joined.results[-1]
         task = new.trajectory.task
-        base = np.asarray(task.uniform_dt)
-        best = None
-        for s in range(starts):
-            start = base * np.exp(np.random.default_rng(1000 + s).normal(0, 0.3, base.size))
-            r = tj.optimize(task, "sqp", start=start,
-                            sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian))
-            if r.feasible and (best is None or r.fitness < best.fitness):
-                best = r
+        best = _best_of(task, starts)
         if best is not None:
             t_ratio.append(new.total_time / best.total_time)
             f_ratio.append(new.fitness / best.fitness)

@@ -313,6 +313,27 @@ TEST(Interval, OutwardStepsEqualNextafter) {
   EXPECT_TRUE(std::isnan(interval_detail::down(std::nan(""))));
 }
 
+// A smooth 6-joint sweep with a bow over N intervals (limits v 3, a 10), its waypoints drawn from
+// rng.
+TimeJerkObjective sweep_objective(std::mt19937& rng, int N) {
+  Eigen::MatrixXd W(N + 1, 6);
+  const Eigen::VectorXd a = uniform(rng, 6, 2.0), b = uniform(rng, 6, 2.0);
+  for (int i = 0; i <= N; ++i) {
+    const double s = static_cast<double>(i) / N;
+    for (int k = 0; k < 6; ++k) W(i, k) = a[k] + (b[k] - a[k]) * s + 0.25 * std::sin(M_PI * s);
+  }
+  return TimeJerkObjective(W, Eigen::VectorXd::Constant(1, 3.0),
+                           Eigen::VectorXd::Constant(1, 10.0));
+}
+
+// Its timing: a fast first third, then a slow stretch (random lengths around 0.05 s).
+Eigen::VectorXd sweep_dt(std::mt19937& rng, int N) {
+  std::uniform_real_distribution<double> u(0.04, 0.06);
+  Eigen::VectorXd dt(N);
+  for (int i = 0; i < N; ++i) dt[i] = u(rng) * (i < N / 3 ? 0.5 : 1.5);
+  return dt;
+}
+
 // With a gradient fraction the rows of intervals whose interval enclosure is below fraction -
 // 0.1 come from their knots only: every such interval's densely sampled peak (200 samples) is
 // below that margin, its row is at most the full row, and the rows near the fraction and
@@ -320,18 +341,8 @@ TEST(Interval, OutwardStepsEqualNextafter) {
 TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchanged) {
   std::mt19937 rng(37);
   const int N = 60;
-  // a smooth joint sweep with a bow, a fast stretch then a slow one
-  Eigen::MatrixXd W(N + 1, 6);
-  const Eigen::VectorXd a = uniform(rng, 6, 2.0), b = uniform(rng, 6, 2.0);
-  for (int i = 0; i <= N; ++i) {
-    const double s = static_cast<double>(i) / N;
-    for (int k = 0; k < 6; ++k) W(i, k) = a[k] + (b[k] - a[k]) * s + 0.25 * std::sin(M_PI * s);
-  }
-  const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
-                                    Eigen::VectorXd::Constant(1, 10.0));
-  std::uniform_real_distribution<double> u(0.04, 0.06);
-  Eigen::VectorXd dt(N);
-  for (int i = 0; i < N; ++i) dt[i] = u(rng) * (i < N / 3 ? 0.5 : 1.5);
+  const TimeJerkObjective objective = sweep_objective(rng, N);
+  const Eigen::VectorXd dt = sweep_dt(rng, N);
   const Dynamics dynamics(Robot::ur10e(), DynamicsSettings());
   LimitConstraints probe;
   TorqueConstraint(dynamics, Robot::ur10e().effort_limits()).evaluate(objective, dt, 0.0, probe);
@@ -378,17 +389,9 @@ TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchan
 TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
   std::mt19937 rng(41);
   const int N = 60;
-  Eigen::MatrixXd W(N + 1, 6);
-  const Eigen::VectorXd a = uniform(rng, 6, 2.0), b = uniform(rng, 6, 2.0);
-  for (int i = 0; i <= N; ++i) {
-    const double s = static_cast<double>(i) / N;
-    for (int k = 0; k < 6; ++k) W(i, k) = a[k] + (b[k] - a[k]) * s + 0.25 * std::sin(M_PI * s);
-  }
-  const TimeJerkObjective objective(W, Eigen::VectorXd::Constant(1, 3.0),
-                                    Eigen::VectorXd::Constant(1, 10.0));
-  std::uniform_real_distribution<double> u(0.04, 0.06), wiggle(-0.0199, 0.0199);
-  Eigen::VectorXd dt(N);
-  for (int i = 0; i < N; ++i) dt[i] = u(rng) * (i < N / 3 ? 0.5 : 1.5);
+  const TimeJerkObjective objective = sweep_objective(rng, N);
+  std::uniform_real_distribution<double> wiggle(-0.0199, 0.0199);
+  const Eigen::VectorXd dt = sweep_dt(rng, N);
   const Dynamics dynamics(Robot::ur10e(), DynamicsSettings());
   LimitConstraints probe;
   TorqueConstraint(dynamics, Robot::ur10e().effort_limits()).evaluate(objective, dt, 0.0, probe);
