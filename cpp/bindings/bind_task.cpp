@@ -1,4 +1,6 @@
-// The task domain: timejerk.Task (the planning task and its waypoints). The plan domain's
+// The task domain: timejerk.Task (the planning task and its waypoints). Its keyword settings
+// are read in bind_task_settings.cpp, its knot-layout members (rest, knots, corners,
+// flowing_corners, with_corners, ...) are bound in bind_task_layout.cpp. The plan domain's
 // Trajectory, check and planner are bound in bind_plan.cpp. Task files are read and written by
 // timejerk.taskfile (load_task, dump_task): the core does not know the layer above it.
 #include "bind_common.hpp"
@@ -17,6 +19,8 @@
 namespace timejerk::bindings {
 
 void bind_knot_layout(py::module_& m);  // bind_task_layout.cpp
+// The Task's knot-layout members (bind_task_layout.cpp).
+void bind_task_layout_members(py::class_<Task>& task);
 // Sets the TaskSettings field `name` from a Python value (bind_task_settings.cpp).
 void set_setting(TaskSettings& s, const std::string& name, const py::handle& value);
 
@@ -132,7 +136,7 @@ Task make_joint_task(const ArrayLike& waypoints, const py::object& robot,
 }
 
 void bind_task_class(py::module_& m) {
-  py::class_<Task>(m, "Task", R"doc(
+  py::class_<Task> task(m, "Task", R"doc(
 An immutable planning task: a robot, a Cartesian path, the S-curve time scale that samples it at
 N + 1 uniform times, the joint limits, the fitness weights and the spline degree. Construction
 solves the joint waypoints by IK with branch continuity (each waypoint is the solution closest to
@@ -142,8 +146,8 @@ Raises ValueError for malformed settings and timejerk.UnreachableError when a wa
 reached, lies outside the joint position limits, or jumps more than max_joint_step [rad] from its
 neighbour (a singularity or a branch change on the way); the message names the waypoint index,
 the joint and the jump, and the error's fields waypoint, joint and segment give them 0-based.
-)doc")
-      .def(py::init([](const Robot& robot, const Path& path, const ArrayLike& q0,
+)doc");
+  task.def(py::init([](const Robot& robot, const Path& path, const ArrayLike& q0,
                        const py::kwargs& settings) {
              return make_task(robot, path, q0, settings);
            }),
@@ -430,79 +434,10 @@ accel_fraction, jerk_fraction, max_joint_step).
           "arc_lengths",
           [](const Task& t) { return t.has_path() ? py::cast(t.arc_lengths()) : py::none(); },
           "(N+1,) arc lengths s(t_i) of the waypoints [m] (None for a joint-space task).")
-      .def_property_readonly("waypoints", &Task::waypoints, "(N+1, n) joint waypoints [rad].")
-      .def_property_readonly("rest", [](const Task& t) {
-             Eigen::Array<bool, Eigen::Dynamic, 1> out(t.waypoints().rows());
-             for (Eigen::Index i = 0; i < out.size(); ++i)
-               out[i] = i == 0 || i + 1 == out.size() ||
-                        (!t.rest().empty() && t.rest()[static_cast<std::size_t>(i)] != 0);
-             return out;
-           }, "(N+1,) bools: True at the knots where the trajectory stops (the ends always).")
-      .def_property_readonly(
-          "knots",
-          [](const Task& t) {
-            return t.knots() == KnotPlacement::automatic ? "auto" : "waypoints";
-          },
-          "How the knots were placed: 'auto' (the task's own layout) or 'waypoints'.")
-      .def_property_readonly(
-          "corners", &Task::corners,
-          "Interior indices of joint_path where the direction changes (corners, reversals).")
-      .def_property_readonly(
-          "joint_path", &Task::joint_path,
-          "(M, n) the merged input waypoints [rad] (with knots 'auto' the user's polyline, else "
-          "waypoints; a Cartesian task: its waypoints).")
-      .def_property_readonly(
-          "flowing_corners",
-          [](const Task& t) -> py::object {
-            if (!t.corner_choice()) return py::none();
-            return py::cast(t.corner_choice()->flowing);
-          },
-          "With knots 'auto': the corners (indices of joint_path) the trajectory passes without "
-          "stopping, as chosen by optimize's corner rounds or with_corners ([]: every corner "
-          "rests); None: not chosen yet.")
-      .def_property_readonly(
-          "corner_offsets",
-          [](const Task& t) -> py::object {
-            if (!t.corner_choice()) return py::none();
-            const auto M = static_cast<Eigen::Index>(t.joint_path().rows());
-            const std::vector<double>& o = t.corner_choice()->offset;
-            Eigen::VectorXd out = Eigen::VectorXd::Zero(M);
-            for (Eigen::Index i = 0; i < M && i < static_cast<Eigen::Index>(o.size()); ++i)
-              out[i] = o[static_cast<std::size_t>(i)];
-            return py::cast(out);
-          },
-          "With chosen corners: (M,) [rad] the distance of the knots that confine each flowing "
-          "corner on its neighbouring segments (0: none); None: not chosen yet.")
-      .def(
-          "with_corners",
-          [](const Task& t, const std::vector<int>& flowing, const py::object& offset) {
-            CornerChoice choice{flowing, {}};
-            if (!offset.is_none()) {
-              const Eigen::VectorXd o = to_vector(offset, "corner_offset");
-              choice.offset.assign(o.data(), o.data() + o.size());
-            }
-            py::gil_scoped_release release;
-            return t.with_corners(std::move(choice));
-          },
-          py::arg("flowing"), py::arg("corner_offset") = py::none(), R"doc(
-A copy of a task with knots "auto" laid out with these corners: flowing (indices of joint_path,
-strictly increasing, each a corner) are passed without stopping on stretch_layout's knots,
-confined by knots at corner_offset[i] [rad] ((M,), 0: none; None: none) from corner i on both
-neighbouring segments; every other corner rests (none flowing: the task's own
-rest-at-every-corner layout). Its corners are then chosen: optimize plans it as it is, without
-corner rounds. ValueError for another task, an index that is no corner, or an offset not
-finite and >= 0.
-)doc")
-      .def_property_readonly(
-          "path_tolerance",
-          [](const Task& t) -> py::object {
-            const auto& tol = t.settings().path_tolerance;
-            return tol ? py::cast(*tol) : py::none();
-          },
-          "The bound on the certified distance from the waypoints' polyline [rad], or None.")
-      .def_property_readonly("waypoint_indices", &Task::waypoint_indices,
-                             "The knot indices of the user's waypoints (first 0, last N).")
-      .def_property_readonly("objective", &Task::objective,
+      .def_property_readonly("waypoints", &Task::waypoints, "(N+1, n) joint waypoints [rad].");
+  // The knot layout's members (rest, knots, corners, flowing_corners, ...): bind_task_layout.cpp.
+  bind_task_layout_members(task);
+  task.def_property_readonly("objective", &Task::objective,
                              "The TimeJerkObjective of these waypoints, limits, weights, degree.")
       .def("__copy__", [](const Task& t) { return t; })
       .def("__deepcopy__", [](const Task& t, const py::dict&) { return t; }, py::arg("memo"))

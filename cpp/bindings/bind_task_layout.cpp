@@ -1,5 +1,7 @@
-// The task domain's knot layout (knot_layout.hpp): the functions timejerk.knots presents. The
-// Task class and Task.from_joint_path(knots=...) are bound in bind_task.cpp.
+// The task domain's knot layout (knot_layout.hpp): the functions timejerk.knots presents, and
+// the Task's members that describe its layout (rest knots, knot placement, corners and the
+// chosen flowing corners). The rest of the Task class and Task.from_joint_path(knots=...) are
+// bound in bind_task.cpp, which calls bind_task_layout_members on its class.
 #include "bind_common.hpp"
 
 #include "timejerk/task/knot_layout.hpp"
@@ -100,5 +102,82 @@ with torque limits.
 )doc");
 }
 
+// The Task's knot-layout members, on the class bind_task.cpp creates.
+void bind_task_layout_members(py::class_<Task>& task) {
+  task.def_property_readonly(
+          "rest",
+          [](const Task& t) {
+            Eigen::Array<bool, Eigen::Dynamic, 1> out(t.waypoints().rows());
+            for (Eigen::Index i = 0; i < out.size(); ++i)
+              out[i] = i == 0 || i + 1 == out.size() ||
+                       (!t.rest().empty() && t.rest()[static_cast<std::size_t>(i)] != 0);
+            return out;
+          },
+          "(N+1,) bools: True at the knots where the trajectory stops (the ends always).")
+      .def_property_readonly(
+          "knots",
+          [](const Task& t) {
+            return t.knots() == KnotPlacement::automatic ? "auto" : "waypoints";
+          },
+          "How the knots were placed: 'auto' (the task's own layout) or 'waypoints'.")
+      .def_property_readonly(
+          "corners", &Task::corners,
+          "Interior indices of joint_path where the direction changes (corners, reversals).")
+      .def_property_readonly(
+          "joint_path", &Task::joint_path,
+          "(M, n) the merged input waypoints [rad] (with knots 'auto' the user's polyline, else "
+          "waypoints; a Cartesian task: its waypoints).")
+      .def_property_readonly(
+          "flowing_corners",
+          [](const Task& t) -> py::object {
+            if (!t.corner_choice()) return py::none();
+            return py::cast(t.corner_choice()->flowing);
+          },
+          "With knots 'auto': the corners (indices of joint_path) the trajectory passes without "
+          "stopping, as chosen by optimize's corner rounds or with_corners ([]: every corner "
+          "rests); None: not chosen yet.")
+      .def_property_readonly(
+          "corner_offsets",
+          [](const Task& t) -> py::object {
+            if (!t.corner_choice()) return py::none();
+            const auto M = static_cast<Eigen::Index>(t.joint_path().rows());
+            const std::vector<double>& o = t.corner_choice()->offset;
+            Eigen::VectorXd out = Eigen::VectorXd::Zero(M);
+            for (Eigen::Index i = 0; i < M && i < static_cast<Eigen::Index>(o.size()); ++i)
+              out[i] = o[static_cast<std::size_t>(i)];
+            return py::cast(out);
+          },
+          "With chosen corners: (M,) [rad] the distance of the knots that confine each flowing "
+          "corner on its neighbouring segments (0: none); None: not chosen yet.")
+      .def(
+          "with_corners",
+          [](const Task& t, const std::vector<int>& flowing, const py::object& offset) {
+            CornerChoice choice{flowing, {}};
+            if (!offset.is_none()) {
+              const Eigen::VectorXd o = to_vector(offset, "corner_offset");
+              choice.offset.assign(o.data(), o.data() + o.size());
+            }
+            py::gil_scoped_release release;
+            return t.with_corners(std::move(choice));
+          },
+          py::arg("flowing"), py::arg("corner_offset") = py::none(), R"doc(
+A copy of a task with knots "auto" laid out with these corners: flowing (indices of joint_path,
+strictly increasing, each a corner) are passed without stopping on stretch_layout's knots,
+confined by knots at corner_offset[i] [rad] ((M,), 0: none; None: none) from corner i on both
+neighbouring segments; every other corner rests (none flowing: the task's own
+rest-at-every-corner layout). Its corners are then chosen: optimize plans it as it is, without
+corner rounds. ValueError for another task, an index that is no corner, or an offset not
+finite and >= 0.
+)doc")
+      .def_property_readonly(
+          "path_tolerance",
+          [](const Task& t) -> py::object {
+            const auto& tol = t.settings().path_tolerance;
+            return tol ? py::cast(*tol) : py::none();
+          },
+          "The bound on the certified distance from the waypoints' polyline [rad], or None.")
+      .def_property_readonly("waypoint_indices", &Task::waypoint_indices,
+                             "The knot indices of the user's waypoints (first 0, last N).");
+}
 
 }  // namespace timejerk::bindings
