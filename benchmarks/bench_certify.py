@@ -28,7 +28,8 @@ def pieces(trajectory, mode):
     h, pos = ctl.executed_bernstein(knots, mode)
     out, b = [], pos
     for _ in range(3):
-        b = ctl._derivative(b, h[:, None]) if b.shape[-1] > 1 else np.zeros(b.shape[:2] + (1,))
+        b = (ctl.bernstein_derivative(b, h[:, None]) if b.shape[-1] > 1
+             else np.zeros(b.shape[:2] + (1,)))
         out.append(np.ascontiguousarray(b.reshape(-1, b.shape[-1])))
     return out, np.ascontiguousarray(pos.reshape(-1, pos.shape[-1])), pos.shape[1]
 

@@ -14,6 +14,7 @@ import bernstein_reference as bz
 import timejerk as tj
 from timejerk import _core
 from timejerk.certify import controller as ctl
+from timejerk.certify import executed
 from timejerk.certify import servoj
 from timejerk.errors import leaves
 
@@ -111,7 +112,7 @@ def test_elevation_keeps_the_polynomial():
     b = rng.normal(size=(4, 6))
     s = rng.uniform(size=4)
     np.testing.assert_allclose(_core.bernstein_value(b, s), bz.value(b, s), atol=1e-14)
-    assert np.allclose(_core.bernstein_value(ctl._elevate(b, 7), s), bz.value(b, s), atol=1e-13)
+    assert np.allclose(_core.bernstein_value(executed._elevate(b, 7), s), bz.value(b, s), atol=1e-13)
 
 
 # ---- the executed curve ----
@@ -238,7 +239,7 @@ def test_position_ranges_are_certified_against_dense_samples(paper):
     assert np.all(lo >= q.min(0) - TOL * span - 1e-12) and np.all(hi <= q.max(0) + TOL * span + 1e-12)
     # the spline's own pieces (JointSpline.position_range) and the reference agree
     ref_lo, ref_hi = bz.value_range(
-        ctl._ours_bernstein(paper.spline, paper.times[:-1], paper.times[1:]).reshape(-1, 8),
+        executed._ours_bernstein(paper.spline, paper.times[:-1], paper.times[1:]).reshape(-1, 8),
         np.tile(np.arange(6), paper.spline.intervals), 6, rtol=1e-12)
     assert np.all(np.abs(lo - ref_lo) <= TOL * span + 1e-12)
     assert np.all(np.abs(hi - ref_hi) <= TOL * span + 1e-12)

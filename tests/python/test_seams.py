@@ -91,7 +91,7 @@ LAYERS = [
     ["timejerk.endstate"],
     ["timejerk.io", "timejerk.io.files", "timejerk.io.yaml_document"],
     ["timejerk.io.reading", "timejerk.io.values"],
-    ["timejerk.io.joint_csv"],
+    ["timejerk.io.joint_csv", "timejerk.certify.executed"],
     ["timejerk.io.joint_limits", "timejerk.planning", "timejerk.certify",
      "timejerk.certify.check", "timejerk.certify.controller", "timejerk.certify.process"],
     ["timejerk.certify.servoj"],

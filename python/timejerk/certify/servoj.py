@@ -3,7 +3,7 @@
 The stream is one ``servoj(q, t=period)`` per controller period h: the samples of
 ``Trajectory.sample(1 / h)``; ``servoj_certificate`` bounds what the controller's straight-line
 reference between them asks (see ServojCertificate). The knots, the spline evaluation and the
-certified deviation are the controller model's (``timejerk.certify.controller``).
+certified deviation are the controller model's (``timejerk.certify.executed``).
 """
 
 from __future__ import annotations
@@ -14,8 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from timejerk.certify.controller import (NS, Interpolation, Verdict, evaluate_spline, knot_deviation,
-                                         knots_at, limits_of, spline_of)
+from timejerk.certify.controller import Verdict, limits_of
+from timejerk.certify.executed import (NS, Interpolation, evaluate_spline, knot_deviation,
+                                       knots_at, spline_of)
 from timejerk.errors import exceeds
 
 
