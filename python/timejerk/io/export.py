@@ -232,6 +232,12 @@ def _json_text(x: Any, trajectory: _core.Trajectory, checked: _core.TrajectoryCh
             record["joint_space"]["waypoint_indices"] = list(task.waypoint_indices)
         if task.path_tolerance is not None:  # the bound the deviation is checked against
             record["joint_space"]["path_tolerance"] = task.path_tolerance
+        if task.knots == "auto":  # the task's own layout: rebuilt from the user's polyline
+            record["joint_space"]["knots"] = "auto"
+            record["joint_space"]["joint_path"] = task.joint_path.tolist()
+            if task.flowing_corners is not None:  # the corners its plan passes without stopping
+                record["joint_space"]["flowing_corners"] = list(task.flowing_corners)
+                record["joint_space"]["corner_offsets"] = task.corner_offsets.tolist()
         record["check"]["max_joint_deviation"] = checked.max_joint_deviation
     return json.dumps(record, indent=1) + "\n"
 

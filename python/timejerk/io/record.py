@@ -4,7 +4,8 @@
 task file's text and the whole record; ``.spline()`` rebuilds the exact JointSpline (rest knots
 and end states included). ``load_trajectory_json(path)`` rebuilds the Trajectory: the task
 re-solved from the stored task file (checked to reproduce the stored waypoints), or for a retime
-export the joint-space task of the stored waypoints, limits, knots and end states. Every number
+export the joint-space task of the stored waypoints, limits, knots and end states (with knots
+"auto": of the stored polyline, laid out again with its stored flowing corners). Every number
 goes through the one reader (``timejerk.io.values``); a malformed field is a ValueError naming it.
 """
 
@@ -39,11 +40,22 @@ def _position_limits(value: Any, where: str, n: int) -> np.ndarray:
                      for j, (lo, hi) in enumerate(value)])
 
 
-def _indices(value: Any, where: str, count: int) -> list[int]:
-    """A list of knot indices in [0, count); ValueError naming `where` otherwise."""
+def _indices(value: Any, where: str, count: int, what: str = "knot indices") -> list[int]:
+    """A list of indices in [0, count); ValueError naming `where` otherwise."""
     if not isinstance(value, list):
-        raise ValueError(f"{where} must be a list of knot indices, got {shown(value)}")
+        raise ValueError(f"{where} must be a list of {what}, got {shown(value)}")
     return [integer(v, f"{where}[{k}]", 0, count - 1) for k, v in enumerate(value)]
+
+
+def check_waypoints(task: _core.Task, record: TrajectoryRecord, what: str) -> None:
+    """timejerk.Error "<what> <gap> rad from the stored waypoints" when the rebuilt task's
+    waypoints (N+1, n) [rad] are not the record's to 1e-12 rad (another timejerk version?): the
+    record's spline() is then the exact stored trajectory."""
+    gap = (np.abs(task.waypoints - record.waypoints).max()
+           if task.waypoints.shape == record.waypoints.shape else math.inf)
+    if not gap <= 1e-12:
+        raise _core.Error(f"{what} {gap:.3g} rad from the stored waypoints; "
+                          "read_trajectory_json(path).spline() is the stored trajectory")
 
 
 def end_states(record: TrajectoryRecord, n: int) -> dict[str, np.ndarray]:
@@ -68,9 +80,38 @@ def end_states(record: TrajectoryRecord, n: int) -> dict[str, np.ndarray]:
     return out
 
 
+def torque_settings(limits: dict[str, Any], where: str, n: int) -> dict[str, Any]:
+    """The Task settings of the record's torque limits (limits.dynamics, as
+    ``timejerk.io.export.dynamics_record`` writes them): torque_max (n,) [N m], payload (mass
+    [kg], center_of_mass (3,) [m], inertia (3, 3) [kg m^2]), gravity (3,) [m/s^2], viscous
+    [N m s/rad] and coulomb [N m] friction (n,) where given, torque_samples; {} without torque
+    limits. Each number through the one reader; ValueError naming the field."""
+    dynamics = limits.get("dynamics")
+    if dynamics is None:
+        return {}
+    where = f"{where}: limits.dynamics"
+    if not isinstance(dynamics, dict) or not isinstance(dynamics.get("payload"), dict):
+        raise ValueError(f"{where} must be a table with a payload table, got {shown(dynamics)}")
+    payload = dynamics["payload"]
+    out = {"torque_max": real_array(dynamics["torque_max"], f"{where}.torque_max", 1),
+           "gravity": real_array(dynamics["gravity"], f"{where}.gravity", 1),
+           "payload": {"mass": number(payload["mass"], f"{where}.payload.mass",
+                                      nonnegative=True, unit="kg"),
+                       "center_of_mass": real_array(payload["center_of_mass"],
+                                                    f"{where}.payload.center_of_mass", 1),
+                       "inertia": real_array(payload["inertia"], f"{where}.payload.inertia", 2)},
+           "torque_samples": integer(dynamics["torque_samples"], f"{where}.torque_samples", 1)}
+    for key in ("viscous", "coulomb"):  # [] where the task had none
+        friction = real_array(dynamics[key], f"{where}.{key}", 1)
+        if friction.size:
+            out[key] = friction
+    return out
+
+
 def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
     """The Trajectory of a retime export: Task.from_joint_path of the stored waypoints and
-    limits (the built-in robot's position limits included), at the stored dt."""
+    limits (the built-in robot's position limits and the torque limits included), at the stored
+    dt."""
     meta, where = record.metadata, record.source
     try:
         space, limits = meta["joint_space"], meta["limits"]
@@ -103,14 +144,47 @@ def _joint_space_trajectory(record: TrajectoryRecord) -> _core.Trajectory:
         if tolerance is not None:
             tolerance = number(tolerance, f"{where}: joint_space.path_tolerance",
                                nonnegative=True, unit="rad")
-        task = _core.Task.from_joint_path(
-            record.waypoints, robot, list(meta["joint_names"]), rest=rest,
-            waypoint_indices=indices, **bounds, **weights, degree=record.degree,
-            max_joint_step=step, position_limits=position, path_tolerance=tolerance,
-            **end_states(record, n))
+        settings = dict(**bounds, **weights, degree=record.degree, max_joint_step=step,
+                        position_limits=position, path_tolerance=tolerance,
+                        **end_states(record, n),
+                        # a URDF robot is not rebuilt, nor then its torque limits
+                        **(torque_settings(limits, where, n) if robot else {}))
+        names = list(meta["joint_names"])
+        placement = space.get("knots", "waypoints")  # older records: the stored knots
+        if placement == "auto":
+            task = _auto_knots_task(record, robot, names, settings)
+        elif placement == "waypoints":
+            task = _core.Task.from_joint_path(record.waypoints, robot, names, rest=rest,
+                                              waypoint_indices=indices, **settings)
+        else:
+            raise ValueError(f"{where}: joint_space.knots must be 'auto' or 'waypoints', got "
+                             f"{shown(placement)}")
         return _core.Trajectory(task, record.dt)
     except (KeyError, TypeError) as error:
         raise ValueError(f"{where}: missing or malformed field {error}") from None
+
+
+def _auto_knots_task(record: TrajectoryRecord, robot: _core.Robot | None, names: list[str],
+                     settings: dict[str, Any]) -> _core.Task:
+    """The task of a knots "auto" export: Task.from_joint_path(knots="auto") of the stored
+    polyline joint_path (M, n) [rad] with its stored corner choice (flowing_corners, indices of
+    joint_path; corner_offsets (M,) [rad]), so that the task keeps its layout and corners.
+    timejerk.Error when it lays out knots other than the stored waypoints (by more than 1e-12
+    rad): ``read_trajectory_json(path).spline()`` is then the exact stored trajectory."""
+    space, where = record.metadata["joint_space"], f"{record.source}: joint_space"
+    n = record.waypoints.shape[1]
+    polyline = real_array(space["joint_path"], f"{where}.joint_path")
+    if polyline.ndim != 2 or polyline.shape[1] != n:
+        raise ValueError(f"{where}.joint_path must be (M, {n}) [rad], got shape "
+                         f"{polyline.shape}")
+    task = _core.Task.from_joint_path(polyline, robot, names, knots="auto", **settings)
+    if "flowing_corners" in space:  # chosen by the plan's corner rounds (None: not yet)
+        flowing = _indices(space["flowing_corners"], f"{where}.flowing_corners", len(polyline),
+                           "joint_path indices")
+        offsets = real_array(space["corner_offsets"], f"{where}.corner_offsets", 1)
+        task = task.with_corners(flowing, offsets)
+    check_waypoints(task, record, f"{where}: the stored joint path lays out knots")
+    return task
 
 
 @dataclasses.dataclass(frozen=True)
@@ -190,10 +264,5 @@ def load_trajectory_json(path: str | pathlib.Path) -> _core.Trajectory:
     if record.degree != degree:
         raise ValueError(f"{path}: degree {record.degree} but its task's objective.degree is "
                          f"{degree}; read_trajectory_json(path).spline() is the stored trajectory")
-    gap = (np.abs(task.waypoints - record.waypoints).max()
-           if task.waypoints.shape == record.waypoints.shape else math.inf)
-    if not gap <= 1e-12:
-        raise _core.Error(f"{path}: the stored task re-solves to waypoints {gap:.3g} rad from the "
-                          "stored ones; read_trajectory_json(path).spline() is the stored "
-                          "trajectory")
+    check_waypoints(task, record, f"{path}: the stored task re-solves to waypoints")
     return _core.Trajectory(task, record.dt)
