@@ -183,8 +183,6 @@ def mid(ms=(50, 100, 200, 300)) -> None:
     waypoints: the default (the lagrangian engine from 120 intervals, beside SLSQP from 48)
     with knots "auto" (path_tolerance 0.01) and "waypoints", and the best of SLSQP and AUGLAG
     (the default below 48 intervals, before up to 300), each beside TOPP-RA."""
-    import numpy as np
-
     import timejerk as tj
     from timejerk import _core
 

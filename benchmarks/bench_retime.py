@@ -14,7 +14,6 @@ Usage: python benchmarks/bench_retime.py [--method sqp] [--quick]
 
 import argparse
 import logging
-import math
 import time
 
 import numpy as np

@@ -14,6 +14,7 @@ Writes benchmarks/out/bench_swarm.json (not committed).
 """
 
 import argparse
+import importlib.util
 import json
 import logging
 import pathlib
@@ -132,9 +133,7 @@ def main(argv: list[str]) -> int:
             {"threads": threads, "wall_time": tpy, "fitness": rpy.fitness})
 
     print(f"3. pyswarms GlobalBestPSO, same budget, NumPy Rastrigin ({iterations} iterations)")
-    try:
-        import pyswarms  # noqa: F401
-    except ImportError:
+    if importlib.util.find_spec("pyswarms") is None:
         print("  (skipped: pyswarms not installed)")
         return 0
     for cost in (args.cost_us, 0.0):

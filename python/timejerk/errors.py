@@ -3,9 +3,9 @@
 ``Error`` (the base of every timejerk error), ``ArgumentError`` (a ``ValueError`` naming the
 argument), ``UnreachableError`` and ``BoundaryStateError`` (a moving start or end state no
 trajectory can take; raised by the core and above it) come from the core; the limit errors
-below are raised above it: ``TrajectoryLimitError`` (an export's check), ``PositionLimitError`` (a retimed trajectory
-leaves its position limits) and ``ControllerLimitError`` (no knots keep what a controller
-executes within the limits).
+below are raised above it: ``TrajectoryLimitError`` (an export's check),
+``PositionLimitError`` (a retimed trajectory leaves its position limits) and
+``ControllerLimitError`` (no knots keep what a controller executes within the limits).
 
 ``exceeds`` and ``leaves`` build every "joint j ... > limit" message, for the trajectory's check,
 the controller and servoj certificates and the command line alike. They only word a verdict;
@@ -20,8 +20,9 @@ from typing import Any
 
 from timejerk._core import ArgumentError, BoundaryStateError, Error, UnreachableError
 
-__all__ = ["ArgumentError", "BoundaryStateError", "ControllerLimitError", "Error", "PositionLimitError",
-           "TrajectoryLimitError", "UnreachableError", "exceeds", "joint_label", "leaves", "shown"]
+__all__ = ["ArgumentError", "BoundaryStateError", "ControllerLimitError", "Error",
+           "PositionLimitError", "TrajectoryLimitError", "UnreachableError", "exceeds",
+           "joint_label", "leaves", "shown"]
 
 
 class TrajectoryLimitError(Error):

@@ -36,6 +36,7 @@ def free_layout(state: np.ndarray, target: np.ndarray, vmax: np.ndarray, amax: n
     target (n,) [rad] at rest, under per-joint vmax, amax, jmax (None: no jerk limit) for a
     spline of `degree`; margin: the fraction of each limit the profiles use; smoothing: the
     kernel's width over the slowest joint's duration."""
+    options = _core.FreeMotionOptions(smoothing=smoothing, margin=margin)
     motion = _core.free_motion(np.asarray(state, dtype=float), np.asarray(target, dtype=float),
-                               vmax, amax, jmax, degree, _core.FreeMotionOptions(smoothing=smoothing, margin=margin))
+                               vmax, amax, jmax, degree, options)
     return FreeLayout(np.asarray(motion.knots), np.diff(np.asarray(motion.times)))

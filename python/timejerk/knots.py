@@ -20,9 +20,9 @@ trajectory passes through every waypoint, in order; the planner chooses the spli
 ``layout`` returns the KnotLayout: knots (K+1, n) [rad], the knots' baseline times (K+1,) [s],
 the rest flags (K+1,) and the indices of the waypoints among the knots (the layout the optimiser
 times, with flowing corners: the core's corner rounds, which timejerk.optimize runs on a
-``Task.from_joint_path(knots="auto")`` task and timejerk.retime with it). ``rest_layout`` is the layout
-with a rest at every corner whose times are already near each stretch's time optimum (time
-alone): the rest knots make the stretches independent 1-DoF moves, each timed alone. It is the
+``Task.from_joint_path(knots="auto")`` task and timejerk.retime with it). ``rest_layout`` is the
+layout with a rest at every corner whose times are already near each stretch's time optimum
+(time alone): the rest knots make the stretches independent 1-DoF moves, each timed alone. It is the
 core's (cpp/include/timejerk/task/knot_layout.hpp), as are the stretches, the line limits and
 the 1-DoF optimum; ``Task.from_joint_path(knots="auto")`` builds its task on it.
 """

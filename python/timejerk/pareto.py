@@ -23,7 +23,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.planning import optimize, plan_method
-from timejerk.io.files import shown
+from timejerk.errors import shown
 
 
 @dataclasses.dataclass(frozen=True)

@@ -118,7 +118,8 @@ def optimize(
     from the uniform dt or `start` (N,) [s]) or "hpso+sqp" (HPSO at the given budget, then SQP
     from its best); or a Method. sqp: SqpOptions (algorithm, box, tolerances,
     max_evaluations); time-optimal planning is ``optimize(task.replace(a=1, b=0), "sqp")``; on a
-    joint-space task that picks its engine by the interval count (timejerk._core.optimize). **options: box_lo, box_hi (the search box, in multiples of the uniform interval) and
+    joint-space task that picks its engine by the interval count (timejerk._core.optimize).
+    **options: box_lo, box_hi (the search box, in multiples of the uniform interval) and
     any SwarmOptions field: seed, particles, iterations, threads (the budget; Table I: 100 x
     400; the same seed gives bit-identical results for any thread count), c1, c2, inertia,
     subgroups, initialization="box", constraint_handling="penalty", ... Defaults: those of

@@ -262,9 +262,10 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     gravity (3,) [m/s^2] in the base frame (default (0, 0, -9.81)), viscous [N m s/rad] and
     coulomb [N m] friction per joint (tau += viscous qd + coulomb sign(qd)); the torques come
     from the robot's inverse dynamics, planned at the task's torque_samples points per
-    interval, and the result's check() certifies them over continuous time. At most MAX_PLANNED_WAYPOINTS (5,001)
-    waypoints after reduce_tolerance reach an optimising method (MAX_WAYPOINTS for "uniform"),
-    checked before the task is built: a ValueError saying how to lower the count otherwise.
+    interval, and the result's check() certifies them over continuous time. At most
+    MAX_PLANNED_WAYPOINTS (5,001) waypoints after reduce_tolerance reach an optimising method
+    (MAX_WAYPOINTS for "uniform"), checked before the task is built: a ValueError saying how to
+    lower the count otherwise.
 
     knots: "auto" (default): the planner chooses the spline's knots apart from the waypoints
     (timejerk.knots): the trajectory passes through every waypoint and between waypoints i and

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 import timejerk as tj
-from timejerk import _core
 
 DOWN = np.diag([1.0, -1.0, -1.0])  # tool z pointing down
 

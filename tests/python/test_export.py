@@ -10,9 +10,10 @@ import pytest
 
 import timejerk
 from timejerk import Robot, Task, Trajectory
-from timejerk.io import export
-from timejerk.io.export import (TrajectoryLimitError, controller_period, export_all, export_csv,
-                             export_json, export_urscript)
+from timejerk.certify.check import violations
+from timejerk.errors import TrajectoryLimitError
+from timejerk.io.export import (controller_period, export_all, export_csv, export_json,
+                                export_urscript)
 from timejerk.io.record import load_trajectory_json, read_trajectory_json
 
 SERVOJ = re.compile(r"^  servoj\(\[([^\]]*)\], 0, 0, ([0-9.e-]+), ([0-9.]+), ([0-9.]+)\)$")
@@ -198,7 +199,7 @@ def test_exports_refuse_a_trajectory_beyond_its_limits(tmp_path, infeasible, wri
 
 def test_violations_name_every_joint_over_its_limit(infeasible):
     checked = infeasible.check(1000.0)
-    found = export.violations(checked, infeasible.task)
+    found = violations(checked, infeasible.task)
     over = np.nonzero(checked.certified.max_acceleration > 2.0)[0]
     assert [f.split(" ")[1] for f in found if "acceleration" in f] == [str(j + 1) for j in over]
 

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import timejerk as tj
-from timejerk.io import files, ros
+from timejerk import errors
+from timejerk.io import ros
 from timejerk.io.joint_limits import read_joint_limits, urdf_joint_names
 from timejerk.io.joint_path import clean_joint_path, read_joint_path, reduce_waypoints
 from hostile_support import (NAMES, Q, UR10, write_bag, cli_error, write_csv, joint_state_cdr,
@@ -114,7 +115,7 @@ def test_yaml_alias_bomb_in_a_joint_path(tmp_path, field):
 
 def test_yaml_alias_bomb_in_joint_limits(tmp_path):
     text = "cartesian_limits: {" + ", ".join(
-        [f"a0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9]"] + [
+        ["a0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9]"] + [
             f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]" for i in range(1, 9)]) + \
         "}\njoint_limits:\n  " + NAMES[0] + ":\n    max_velocity: *a8\n"
     file = tmp_path / "joint_limits.yaml"
@@ -124,11 +125,11 @@ def test_yaml_alias_bomb_in_joint_limits(tmp_path):
 
 
 def test_shown_values_are_short_whatever_their_size():
-    assert len(files.shown(list(range(10**6)))) <= files.MAX_SHOWN
-    assert len(files.shown("x" * 10**7)) <= files.MAX_SHOWN
-    assert len(files.shown(np.zeros((1000, 1000)))) <= files.MAX_SHOWN
-    assert len(files.shown(10**4000)) <= files.MAX_SHOWN
-    assert files.shown(np.float64(1.5)) == "1.5" and files.shown([1.0, 2]) == "[1.0, 2]"
+    assert len(errors.shown(list(range(10**6)))) <= errors.MAX_SHOWN
+    assert len(errors.shown("x" * 10**7)) <= errors.MAX_SHOWN
+    assert len(errors.shown(np.zeros((1000, 1000)))) <= errors.MAX_SHOWN
+    assert len(errors.shown(10**4000)) <= errors.MAX_SHOWN
+    assert errors.shown(np.float64(1.5)) == "1.5" and errors.shown([1.0, 2]) == "[1.0, 2]"
 
 
 def test_a_fifo_urdf_is_refused_without_blocking(tmp_path):

@@ -12,7 +12,7 @@ from typing import Any
 
 from timejerk import _core
 from timejerk.errors import TrajectoryLimitError, exceeds, joint_label, leaves
-from timejerk.io.values import MAX_RATE_HZ, check_rate  # noqa: F401  (re-exported)
+from timejerk.io.values import check_rate
 
 # samples of one check (~200 B each: 400 MB, a few seconds); 2000 s at the usual 1 kHz
 MAX_CHECK_SAMPLES = 2_000_000
@@ -53,7 +53,8 @@ def violations(check: _core.TrajectoryCheck, task: _core.Task) -> list[str]:
     if task.robot is not None and task.tool_speed_max is not None \
             and check.tool_speed.certified > task.tool_speed_max:
         found.append(f"certified tool speed {check.tool_speed.certified:.6g} m/s > "
-                     f"tool_speed_max {task.tool_speed_max:g} m/s (t = {check.tool_speed.time:.4g} s)")
+                     f"tool_speed_max {task.tool_speed_max:g} m/s "
+                     f"(t = {check.tool_speed.time:.4g} s)")
     if task.robot is not None and task.tool_acceleration_max is not None \
             and check.tool_acceleration.certified > task.tool_acceleration_max:
         found.append(f"certified tool acceleration {check.tool_acceleration.certified:.6g} m/s^2 "

@@ -30,7 +30,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
-from timejerk.errors import exceeds, joint_label, leaves
+from timejerk.errors import exceeds, leaves
 
 
 @dataclasses.dataclass(frozen=True)
@@ -94,7 +94,8 @@ def certify_replacement(old: Any, at: float, new: Any, old_knots: ctl.Knots | No
     vel = ctl.bernstein_derivative(pos, h[:, None])
     acc = ctl.bernstein_derivative(vel, h[:, None]) if vel.shape[-1] > 1 else np.zeros((K1, n, 1))
     start = np.asarray(old_t.task.start_state)
-    velocity_jumps, acceleration_jumps = ctl.knot_jumps(vel, start[0]), ctl.knot_jumps(acc, start[1])
+    velocity_jumps = ctl.knot_jumps(vel, start[0])
+    acceleration_jumps = ctl.knot_jumps(acc, start[1])
     task = new_t.task
     lowest, highest = (np.asarray(v) for v in _core.certified_range(
         np.ascontiguousarray(pos.reshape(K1 * n, -1)), np.tile(np.arange(n), K1), n))

@@ -27,7 +27,8 @@ from timejerk import _core
 from timejerk.certify.controller import certify_controller
 from timejerk.certify.process import process_ripple
 from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
-from timejerk.io.export import FORMATS, check_folder, check_rate, export_all, servo_period, violations
+from timejerk.certify.check import violations
+from timejerk.io.export import FORMATS, check_folder, check_rate, export_all, servo_period
 from timejerk.planning import optimize, plan_options
 from timejerk.taskfile import TaskFile, load_task_file
 from timejerk.certify.check import checked as check_trajectory
@@ -144,7 +145,9 @@ def plan(args: argparse.Namespace) -> int:
     checked = check_trajectory(result, rate, "--check-rate")  # bounded, once per run
     if checked.torque_ratio.size:
         rows.append(torque_row(checked, task))
-    rows.append(("check", f"{'1 kHz' if rate == 1000 else f'{rate:g} Hz'}: {'within limits' if checked.within_limits else 'FAILED'}; "
+    rate_text = "1 kHz" if rate == 1000 else f"{rate:g} Hz"
+    verdict = "within limits" if checked.within_limits else "FAILED"
+    rows.append(("check", f"{rate_text}: {verdict}; "
                           f"Cartesian deviation max {1e3 * checked.max_position_deviation:.4g} mm "
                           f"(t = {checked.worst_time:.4g} s), orientation "
                           f"{math.degrees(checked.max_orientation_deviation):.3g} deg"))

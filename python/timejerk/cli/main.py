@@ -39,6 +39,7 @@ def _one_line_warning(message: Any, category: Any, filename: str, lineno: int, f
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The parser of the `timejerk` command and its subcommands (defaults from the core's)."""
     from timejerk._core import PlanOptions, __version__
 
     plan_defaults = PlanOptions()
@@ -133,7 +134,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     elif args.command == "splice":
         from timejerk.cli.splice import run
     else:
-        from timejerk.cli.commands import pareto as run_pareto, plan as run_plan, validate as run_validate
+        from timejerk.cli.commands import (pareto as run_pareto, plan as run_plan,
+                                           validate as run_validate)
 
         run = {"plan": run_plan, "pareto": run_pareto}.get(args.command, run_validate)
     shown_before, warnings.showwarning = warnings.showwarning, _one_line_warning
@@ -146,8 +148,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"timejerk {args.command}: {' '.join(str(error).split())}", file=sys.stderr)
         return 1
     except (MemoryError, RecursionError) as error:
-        print(f"timejerk {args.command}: out of {'memory' if isinstance(error, MemoryError) else 'stack'}"
-              f": the input is too large", file=sys.stderr)
+        what = "memory" if isinstance(error, MemoryError) else "stack"
+        print(f"timejerk {args.command}: out of {what}: the input is too large", file=sys.stderr)
         return 1
     finally:
         warnings.showwarning = shown_before

@@ -26,9 +26,10 @@ from typing import Any
 
 from timejerk import _core
 from timejerk.certify import controller as ctl
-from timejerk.certify.check import check_samples, checked as check_trajectory
-from timejerk.cli.common import fail, parse_formats, peak_rows, print_rows, servoj_line, torque_row
-from timejerk.io.export import check_folder, check_rate, export_all, servo_period, violations
+from timejerk.certify.check import check_samples, checked as check_trajectory, violations
+from timejerk.cli.common import (fail, parse_formats, peak_rows, print_rows, servoj_line,
+                                 torque_row)
+from timejerk.io.export import check_folder, check_rate, export_all, servo_period
 from timejerk.io.ros import check_knot_rate
 from timejerk.endstate import END_STATE_KEYS
 from timejerk.retime import DEFAULT_METHOD, PositionLimitError, retime
@@ -132,8 +133,8 @@ def _limit(text: str | None, name: str) -> Any:
     try:
         values = [float(v) for v in text.split(",")]
     except ValueError:
-        raise ValueError(f"--{name} must be a number or comma-separated numbers, got {shown(text)}") \
-            from None
+        raise ValueError(f"--{name} must be a number or comma-separated numbers, got "
+                         f"{shown(text)}") from None
     return values[0] if len(values) == 1 else values
 
 
@@ -203,7 +204,8 @@ def _plan(args: argparse.Namespace, formats: list[str]) -> Any:
     if "urscript" in formats and (args.period is not None or robot is not None):
         servo_period(robot_task(robot), args.period)
     limits = {name: _limit(getattr(args, name), name) for name in ("vmax", "amax", "jmax")}
-    optimizer = {k: getattr(args, k) for k in ("seed", "iterations") if getattr(args, k) is not None}
+    optimizer = {k: getattr(args, k) for k in ("seed", "iterations")
+                 if getattr(args, k) is not None}
     result = retime(args.path, robot, method=args.method or DEFAULT_METHOD, **limits,
                     **torque_arguments(args), a=args.a, b=args.b, degree=args.degree,
                     joint_limits=args.joint_limits,

@@ -13,8 +13,8 @@ Cartesian path between the waypoints. Writers take a ``Result`` or a ``Trajector
 - ``export_json(x, path)``: waypoints (N+1, n), dt (N,), times, the spline degree, the limits, the
   task file's text, the result (T, J, fitness, feasible, method, seed, evaluations, ...), the
   check and the timejerk version. ``timejerk.io.record.read_trajectory_json(path).spline()``
-  rebuilds the exact JointSpline; ``load_trajectory_json(path)`` the Trajectory (re-solving the task, checked to
-  reproduce the stored waypoints).
+  rebuilds the exact JointSpline; ``load_trajectory_json(path)`` the Trajectory (re-solving the
+  task, checked to reproduce the stored waypoints).
 - ``export_urscript(x, path, period=None)``: a UR program that ``movej``s to the start
   configuration, then plays the trajectory with one ``servoj`` per sample at the controller period
   (0.008 s on CB-series arms ur3/ur5/ur10, 0.002 s on e-series ur3e/ur5e/ur10e/ur16e; derived
@@ -48,9 +48,7 @@ from typing import Any
 import numpy as np
 
 from timejerk import _core
-from timejerk.certify.check import (MAX_RATE_HZ, TrajectoryLimitError, check, check_rate, held,
-                                     trajectory_of,
-                       violations)
+from timejerk.certify.check import check, check_rate, held, trajectory_of
 from timejerk.errors import shown
 from timejerk.io.files import atomic_write_set, check_folder, output_folder
 from timejerk.io import ros

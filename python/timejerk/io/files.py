@@ -40,7 +40,6 @@ import tomllib
 from collections.abc import Iterator, Sequence
 from typing import IO, Any
 
-from timejerk.errors import MAX_SHOWN, shown  # noqa: F401  (the message formatter, also imported from here)
 
 MAX_TEXT_BYTES = 16 * 1024 * 1024  # [B] task files (a few kB); callers may pass more
 MAX_DEPTH = 64                     # arrays/tables: the task file needs 4, a JSON record 3

@@ -21,7 +21,7 @@ import string
 
 import numpy as np
 
-from timejerk.io.files import shown
+from timejerk.errors import shown
 from timejerk.io.reading import read_file
 from timejerk.io.values import cell, is_cell_number
 

@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from timejerk.io.files import shown
+from timejerk.errors import shown
 from timejerk.io.values import check_limit, number
 from timejerk.io.reading import read_file
 from timejerk.io.yaml_document import load_yaml
@@ -123,7 +123,8 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
         raise ValueError(f"{source}: must be a mapping with a 'joint_limits' key")
     for key in data:
         if key not in TOP_KEYS:
-            raise ValueError(f"{source}: unknown key {shown(key)}{_near(str(key)[:100], TOP_KEYS)}")
+            raise ValueError(f"{source}: unknown key {shown(key)}"
+                             f"{_near(str(key)[:100], TOP_KEYS)}")
     v_scale = scaling("velocity_scaling", velocity_scaling,
                       scaling(f"{source}: default_velocity_scaling_factor",
                               data.get("default_velocity_scaling_factor", 1.0), 1.0))

@@ -75,7 +75,8 @@ def clean_joint_path(q, joint_names: Sequence[str] | None = None, times=None,
     bad = np.argwhere(~np.isfinite(q))
     if len(bad):
         i, j = bad[0]
-        raise ValueError(f"{source}: waypoint {i} joint {_joint(joint_names, j)} is {float(q[i, j])!r}")
+        raise ValueError(f"{source}: waypoint {i} joint {_joint(joint_names, j)} is "
+                         f"{float(q[i, j])!r}")
     if joint_names is not None:
         joint_names = _joint_names(joint_names, q.shape[1], source)
     if max_joint_step is not None:

@@ -6,8 +6,8 @@ Exports: ``export_ros_yaml(result, path)`` writes the message in the form ``ros2
 path)"`` and action-goal files take; ``export_bag(result, path, topic=..., storage="mcap")``
 writes a bag directory (rosbag2 format version 9) holding that one message. Both first check the
 trajectory (``timejerk.io.export.check``) and then choose the knots with
-``timejerk.certify.controller.controller_knots``: our waypoints, or a uniform ``rate_hz`` grid, refined
-until the curve joint_trajectory_controller rebuilds from them (quintic from positions,
+``timejerk.certify.controller.controller_knots``: our waypoints, or a uniform ``rate_hz`` grid,
+refined until the curve joint_trajectory_controller rebuilds from them (quintic from positions,
 velocities and accelerations) keeps every limit. Each point holds our trajectory's exact
 position [rad], velocity [rad/s] and acceleration [rad/s^2] at its ``time_from_start`` (whole
 nanoseconds, as builtin_interfaces/Duration stores them); header.stamp is zero (start on

@@ -7,7 +7,7 @@ through one of these, so every one is checked the same way:
   ``str``, ``complex``, None refused), finite and within float range (a 400-digit YAML integer
   is refused, never an ``OverflowError``), optionally > 0 / >= 0 / in [lo, hi]. ``ValueError``
   names ``where`` (an argument's name or a file's key path, e.g. ``path.yaml:
-  points[3].positions[2]``) and the value, shortened by ``timejerk.io.files.shown``.
+  points[3].positions[2]``) and the value, shortened by ``timejerk.errors.shown``.
 - ``integer(value, where, lo, hi)``: an int (not bool) in [lo, hi].
 - ``cell(text, where)``: a CSV cell: a decimal number as text (no ``nan``/``inf``, no hex).
 - ``real_array(value, where)``: a float64 NumPy array of finite numbers; bool, complex, object
@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from timejerk.io.files import shown
+from timejerk.errors import shown
 
 FLOAT_MAX = 1.7976931348623157e308
 _MAX_CELL = 64  # characters of one CSV number: 17 significant digits need ~25
@@ -219,5 +219,6 @@ def check_rate(rate_hz: float, name: str = "rate_hz") -> float:
     if isinstance(rate_hz, bool) or not isinstance(rate_hz, numbers.Real):
         raise ValueError(f"{name} must be a number [Hz], got {shown(rate_hz)}")
     if not (math.isfinite(rate_hz) and 0 < rate_hz <= MAX_RATE_HZ):
-        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got {shown(rate_hz)}")
+        raise ValueError(f"{name} must be finite and in (0, {MAX_RATE_HZ:g}] Hz, got "
+                         f"{shown(rate_hz)}")
     return float(rate_hz)

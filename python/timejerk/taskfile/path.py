@@ -14,7 +14,8 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.rotations import rpy_to_quaternion
-from timejerk.taskfile.schema import SEGMENT_KEYS, check_keys, number, rekeyed, vector
+from timejerk.planning import rekeyed
+from timejerk.taskfile.schema import SEGMENT_KEYS, check_keys, number, vector
 
 
 def parse_path(table: Any) -> _core.Path:

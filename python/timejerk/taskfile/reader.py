@@ -12,12 +12,11 @@ import numpy as np
 
 from timejerk import _core, limits
 from timejerk.io.files import loads_toml, read_text
-from timejerk.planning import method_names, optimize, plan_method, plan_options
+from timejerk.planning import method_names, optimize, plan_method, plan_options, rekeyed
 from timejerk.taskfile.path import parse_path
 from timejerk.taskfile.schema import (INTEGER_SETTINGS, LIMIT_FILE_KEYS, ROBOTS, SCHEMA,
-                     SETTING_TABLE_NAMES, SETTING_TABLES,
-                     check_keys, friction, integer, limit, number, payload, rekeyed, string,
-                     torque_max, vector)
+                                      SETTING_TABLE_NAMES, SETTING_TABLES, check_keys, friction,
+                                      integer, limit, number, payload, string, torque_max, vector)
 from timejerk.taskfile.writer import dump_task
 
 

@@ -20,7 +20,7 @@ from timejerk import _core
 from timejerk.errors import shown
 from timejerk.io import values
 from timejerk.endstate import END_STATE_KEYS
-from timejerk.planning import PLAN_OPTIONS, SWARM_OPTIONS, rekeyed
+from timejerk.planning import PLAN_OPTIONS, SWARM_OPTIONS
 
 ROBOTS = tuple(_core.Robot.builtin_names())  # the core's built-in arms
 _FIRST = ("seed", "particles", "iterations", "threads")
