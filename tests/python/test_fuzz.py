@@ -15,6 +15,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import timejerk
+from fuzz_support import mutated_text
 from timejerk import JointSpline, Robot, Task, Trajectory
 from timejerk.io import export
 from timejerk.io import record as record_module
@@ -26,7 +27,6 @@ EXAMPLES = {name: (TASKS / name).read_text(encoding="utf-8")
 FUZZ = settings(max_examples=150, deadline=None, database=None, derandomize=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
-NUMBER = re.compile(r"-?\d+(\.\d+)?(e-?\d+)?")
 ODD_NUMBERS = ["0", "-0.0", "1e308", "-1e308", "1e-320", "nan", "inf", "-inf", "2147483648",
                "9223372036854775808", "1e200", "-1", "3", "7", "1000000", "0.5", "\"x\"", "[]",
                "{}", "true", "[1e300, 1e300, 1e300, 1e300]"]
@@ -47,28 +47,9 @@ def _assert_certified_above_samples(task, dt):
 
 @st.composite
 def mutated_task_text(draw):
+    """One of the example task files, mutated (fuzz_support.mutated_text)."""
     text = draw(st.sampled_from(sorted(EXAMPLES.values())))
-    for _ in range(draw(st.integers(1, 4))):
-        kind = draw(st.sampled_from(["number", "delete", "insert", "line"]))
-        if kind == "number":
-            spans = [m.span() for m in NUMBER.finditer(text)]
-            a, b = draw(st.sampled_from(spans))
-            text = text[:a] + draw(st.sampled_from(ODD_NUMBERS)) + text[b:]
-        elif kind == "delete":
-            a = draw(st.integers(0, len(text) - 1))
-            text = text[:a] + text[a + draw(st.integers(1, 40)):]
-        elif kind == "insert":
-            a = draw(st.integers(0, len(text)))
-            piece = draw(st.one_of(st.sampled_from(ODD_TEXT), st.text(max_size=8)))
-            text = text[:a] + piece + text[a:]
-        else:
-            lines = text.splitlines(keepends=True)
-            i, j = draw(st.integers(0, len(lines) - 1)), draw(st.integers(0, len(lines) - 1))
-            lines[i], lines[j] = lines[j], lines[i]
-            if draw(st.booleans()):
-                lines.insert(i, lines[j])
-            text = "".join(lines)
-    return text
+    return draw(mutated_text(text, ODD_NUMBERS, ODD_TEXT))
 
 
 def small_sampling(text):

@@ -6,7 +6,6 @@ one bounded line. The counts are listed in the README's "Guarantees"."""
 
 import atexit
 import pathlib
-import re
 import shutil
 import tempfile
 
@@ -17,6 +16,7 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore
 
 import timejerk as tj
+from fuzz_support import mutated_text
 from timejerk.io import ros
 from timejerk.io.joint_limits import JointLimits, read_joint_limits
 from timejerk.io.joint_path import JointPath, read_joint_path
@@ -42,7 +42,6 @@ LIMITS = ("default_velocity_scaling_factor: 0.5\ndefault_acceleration_scaling_fa
               "    has_acceleration_limits: true\n    max_acceleration: 3.5\n"
               "    has_position_limits: true\n    min_position: -6.28\n    max_position: 6.28\n"
               for name in NAMES))
-NUMBER = re.compile(r"-?\d+(\.\d+)?(e-?\d+)?")
 ODD_NUMBERS = ["0", "-0.0", "1e308", "-1e308", "1e-320", "nan", ".nan", "inf", ".inf", "-.inf",
                "9" * 400, "2147483648", "9223372036854775808", "-1", "true", "null", "'1'",
                "0x10", "1_000", "[]", "{}", "[1, 2]", "*a", "&a 1", "1.3x", "1e400", "~"]
@@ -51,29 +50,9 @@ ODD_TEXT = ["[", "]", "{", "}", ",", ":", "- ", "&a ", "*a", "*b", "!!python/obj
             "é", "\udcff", "[" * 200, "{a: " * 100, "a: &b [1, 2]\n", "<<: *b\n", "t,", "x" * 300]
 
 
-@st.composite
-def mutated(draw, text):
-    for _ in range(draw(st.integers(1, 4))):
-        kind = draw(st.sampled_from(["number", "delete", "insert", "line"]))
-        if kind == "number":
-            spans = [m.span() for m in NUMBER.finditer(text)] or [(0, 0)]
-            a, b = draw(st.sampled_from(spans))
-            text = text[:a] + draw(st.sampled_from(ODD_NUMBERS)) + text[b:]
-        elif kind == "delete" and text:
-            a = draw(st.integers(0, len(text) - 1))
-            text = text[:a] + text[a + draw(st.integers(1, 40)):]
-        elif kind == "insert":
-            a = draw(st.integers(0, len(text)))
-            text = text[:a] + draw(st.one_of(st.sampled_from(ODD_TEXT),
-                                             st.text(max_size=8))) + text[a:]
-        else:
-            lines = text.splitlines(keepends=True) or [""]
-            i, j = draw(st.integers(0, len(lines) - 1)), draw(st.integers(0, len(lines) - 1))
-            lines[i], lines[j] = lines[j], lines[i]
-            if draw(st.booleans()):
-                lines.insert(i, lines[j])
-            text = "".join(lines)
-    return text
+def mutated(text):
+    """Mutations of `text` (fuzz_support.mutated_text) with this file's odd numbers and text."""
+    return mutated_text(text, ODD_NUMBERS, ODD_TEXT)
 
 
 def _assert_value_error_or(call, kind):
