@@ -14,6 +14,7 @@ the verdict itself is the core's (``TrajectoryCheck.within_limits``) or the cert
 
 from __future__ import annotations
 
+import difflib
 import reprlib
 from collections.abc import Sequence
 from typing import Any
@@ -22,7 +23,7 @@ from timejerk._core import ArgumentError, BoundaryStateError, Error, Unreachable
 
 __all__ = ["ArgumentError", "BoundaryStateError", "ControllerLimitError", "Error",
            "PositionLimitError", "TrajectoryLimitError", "UnreachableError", "exceeds",
-           "joint_label", "leaves", "shown"]
+           "did_you_mean", "joint_label", "leaves", "shown"]
 
 
 class TrajectoryLimitError(Error):
@@ -64,6 +65,13 @@ def shown(value: Any) -> str:
         except Exception:  # a hostile __repr__
             text = f"<{type(value).__name__}>"
     return text if len(text) <= MAX_SHOWN else text[:MAX_SHOWN - 3] + "..."
+
+
+def did_you_mean(name: str, options: Sequence[str]) -> str:
+    """"; did you mean 'x'?" for the option closest to a misspelt name (difflib, similarity >=
+    0.6; the name cut at 100 characters so that the work is bounded), else ""."""
+    near = difflib.get_close_matches(str(name)[:100], list(options), n=1, cutoff=0.6)
+    return f"; did you mean {near[0]!r}?" if near else ""
 
 
 def joint_label(j: int, joint_names: Sequence[str] | None = None) -> str:

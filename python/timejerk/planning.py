@@ -10,12 +10,12 @@ it), and ``PlanOptions.validate()`` checks the fields that depend on each other.
 
 from __future__ import annotations
 
-import difflib
 import sys
 from collections.abc import Callable
 from typing import Any
 
 from timejerk import _core
+from timejerk.errors import did_you_mean
 
 # The SwarmOptions fields, in declaration order (the struct's bound properties); `method` comes
 # from the plan's method.
@@ -58,9 +58,8 @@ def plan_method(method: str | _core.Method) -> _core.Method:
 
 
 def _unknown(name: str, known: tuple[str, ...]) -> ValueError:
-    near = difflib.get_close_matches(name, known, n=1)
-    hint = f"; did you mean '{near[0]}'?" if near else ""
-    return ValueError(f"unknown optimizer option '{name}'{hint}")
+    """ValueError "unknown optimizer option 'x'" and the closest known option."""
+    return ValueError(f"unknown optimizer option '{name}'{did_you_mean(name, known)}")
 
 
 def swarm_options(**options: Any) -> _core.SwarmOptions:

@@ -28,7 +28,6 @@ no jerk scaling factor).
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 import pathlib
 from collections.abc import Sequence
@@ -36,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from timejerk.errors import shown
+from timejerk.errors import did_you_mean, shown
 from timejerk.io.values import check_limit, number
 from timejerk.io.reading import read_file
 from timejerk.io.yaml_document import load_yaml
@@ -83,11 +82,6 @@ class JointLimits:
         return self.jmax if self.has("jmax").any() else None
 
 
-def _near(name: str, options: Sequence[str]) -> str:
-    near = difflib.get_close_matches(name, list(options), n=1, cutoff=0.6)
-    return f"; did you mean {near[0]!r}?" if near else ""
-
-
 def scaling(name: str, value: Any, default: float) -> float:
     """A scaling factor in (0, 1]; None -> default."""
     if value is None:
@@ -123,8 +117,7 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
         raise ValueError(f"{source}: must be a mapping with a 'joint_limits' key")
     for key in data:
         if key not in TOP_KEYS:
-            raise ValueError(f"{source}: unknown key {shown(key)}"
-                             f"{_near(str(key)[:100], TOP_KEYS)}")
+            raise ValueError(f"{source}: unknown key {shown(key)}{did_you_mean(key, TOP_KEYS)}")
     v_scale = scaling("velocity_scaling", velocity_scaling,
                       scaling(f"{source}: default_velocity_scaling_factor",
                               data.get("default_velocity_scaling_factor", 1.0), 1.0))
@@ -145,13 +138,13 @@ def parse_joint_limits(data: Any, joint_names: Sequence[str], *,
             if name in other_joints:
                 continue
             raise ValueError(f"{source}: joint_limits has unknown joint {shown(name)}"
-                             f"{_near(str(name)[:100], names)} (joints: {', '.join(names)})")
+                             f"{did_you_mean(name, names)} (joints: {', '.join(names)})")
         if not isinstance(entry, dict):
             raise ValueError(f"{where} must be a mapping of limits, got {shown(entry)}")
         for key in entry:
             if key not in JOINT_KEYS:
                 raise ValueError(f"{where}: unknown key {shown(key)}"
-                                 f"{_near(str(key)[:100], JOINT_KEYS)}")
+                                 f"{did_you_mean(key, JOINT_KEYS)}")
         j = index[name]
         for flag, key, target, scale in (("has_velocity_limits", "max_velocity", "vmax", v_scale),
                                          ("has_acceleration_limits", "max_acceleration", "amax",

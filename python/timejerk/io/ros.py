@@ -21,7 +21,6 @@ return a ``RosJointPath`` (joint names, positions (M, n) [rad], times (M,) [s] o
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 import os
 import pathlib
@@ -34,7 +33,7 @@ import yaml
 from timejerk import _core
 from timejerk.certify import controller as ctl
 from timejerk.certify.check import check, held, trajectory_of
-from timejerk.errors import shown
+from timejerk.errors import did_you_mean, shown
 from timejerk.io.files import atomic_write_set, output_folder
 from timejerk.io.values import integer, number
 from timejerk.io.reading import read_file
@@ -269,8 +268,8 @@ class RosJointPath:
 
 
 def _unknown(where: str, key: str, allowed: Sequence[str]) -> ValueError:
-    near = difflib.get_close_matches(key[:100], allowed, n=1)
-    hint = f"; did you mean {near[0]!r}?" if near else f" (allowed: {', '.join(allowed)})"
+    """ValueError "<where>: unknown key 'x'" and the closest allowed key, or all of them."""
+    hint = did_you_mean(key, allowed) or f" (allowed: {', '.join(allowed)})"
     return ValueError(f"{where}: unknown key {shown(key)}{hint}")
 
 

@@ -3,7 +3,6 @@ key by key, into a Task; the core's structured errors re-keyed to the file's key
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import pathlib
 import tomllib
 from typing import Any
@@ -11,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from timejerk import _core, limits
+from timejerk.errors import did_you_mean
 from timejerk.io.files import loads_toml, read_text
 from timejerk.planning import method_names, optimize, plan_method, plan_options, rekeyed
 from timejerk.taskfile.path import parse_path
@@ -92,10 +92,8 @@ def _robot(table: dict[str, Any], base_dir: pathlib.Path) -> tuple[_core.Robot, 
     if "model" in table:
         model = string(table["model"], "robot.model")
         if model not in ROBOTS:
-            near = difflib.get_close_matches(model.lower(), ROBOTS, n=1)
-            hint = f"; did you mean '{near[0]}'?" if near else ""
             raise ValueError(f"robot.model must be one of {', '.join(ROBOTS)} (or give `urdf`), "
-                             f"got {model!r}{hint}")
+                             f"got {model!r}{did_you_mean(model.lower(), ROBOTS)}")
         for key in ("base", "tip"):
             if key in table:
                 raise ValueError(f"robot.{key} is only used with `urdf`")
