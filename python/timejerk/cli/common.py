@@ -1,5 +1,5 @@
-"""What the commands share: the error line, the --export list, the report rows (peaks against
-the limits) and the servoj line."""
+"""What the commands share: the error line, the --export list, the --period and --check-rate
+options, the report rows (peaks against the limits) and the servoj line."""
 
 from __future__ import annotations
 
@@ -19,6 +19,17 @@ def fail(command: str, message: str) -> int:
     """Prints 'timejerk COMMAND: message' to stderr; the exit code 1."""
     print(f"timejerk {command}: {message}", file=sys.stderr)
     return 1
+
+
+def add_period_and_check_rate(p: Any) -> None:
+    """--period (the URScript servoj period [s]) and --check-rate (the sample rate [Hz] of the
+    check beside the certified maxima) on the argparse parser p: plan's and retime's alike."""
+    p.add_argument("--period", type=float, default=None,
+                   help="URScript servoj period [s] (default from the robot: 0.008 CB-series, "
+                        "0.002 e-series)")
+    p.add_argument("--check-rate", type=float, default=1000.0,
+                   help="sample rate of the check beside the certified maxima [Hz] (default "
+                        "1000; lower it for very long trajectories)")
 
 
 def parse_formats(text: str, allowed: Sequence[str]) -> list[str]:

@@ -41,6 +41,7 @@ def _one_line_warning(message: Any, category: Any, filename: str, lineno: int, f
 def build_parser() -> argparse.ArgumentParser:
     """The parser of the `timejerk` command and its subcommands (defaults from the core's)."""
     from timejerk._core import PlanOptions, __version__
+    from timejerk.cli.common import add_period_and_check_rate
 
     plan_defaults = PlanOptions()
     d = plan_defaults.swarm
@@ -88,12 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
                       help="comma-separated formats: csv, json, urscript, yaml (a ROS 2 "
                            "JointTrajectory), or none (default csv,json,urscript)")
     plan.add_argument("--rate", type=float, default=500.0, help="CSV sample rate [Hz] (500)")
-    plan.add_argument("--period", type=float, default=None,
-                      help="URScript servoj period [s] (default from the robot: 0.008 CB-series, "
-                           "0.002 e-series)")
-    plan.add_argument("--check-rate", type=float, default=1000.0,
-                      help="sample rate of the check beside the certified maxima [Hz] (default "
-                           "1000; lower it for very long trajectories)")
+    add_period_and_check_rate(plan)
     plan.add_argument("--tolerance", type=float, default=None,
                       help="certified Cartesian deviation [m]: picks the smallest N that meets it "
                            "(unless the task file sets [timing] intervals)")

@@ -27,8 +27,8 @@ from typing import Any
 from timejerk import _core
 from timejerk.certify import controller as ctl
 from timejerk.certify.check import check_samples, checked as check_trajectory, violations
-from timejerk.cli.common import (fail, parse_formats, peak_rows, print_rows, servoj_line,
-                                 torque_row)
+from timejerk.cli.common import (add_period_and_check_rate, fail, parse_formats, peak_rows,
+                                 print_rows, servoj_line, torque_row)
 from timejerk.io.export import check_folder, check_rate, export_all, servo_period
 from timejerk.io.ros import check_knot_rate
 from timejerk.endstate import END_STATE_KEYS
@@ -89,15 +89,10 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--reduce-tolerance", type=float, default=None,
                    help="first drop waypoints within this of the polyline through the rest "
                         "[rad] (dense paths)")
-    p.add_argument("--period", type=float, default=None,
-                   help="URScript servoj period [s] (default from the robot: 0.008 CB-series, "
-                        "0.002 e-series)")
     p.add_argument("--knot-rate", type=float, default=None,
                    help="start the exported knots from this uniform rate [Hz] instead of the "
                         "waypoints (refined until the controller's curve keeps the limits)")
-    p.add_argument("--check-rate", type=float, default=1000.0,
-                   help="sample rate of the check beside the certified maxima [Hz] (default "
-                        "1000; lower it for very long trajectories)")
+    add_period_and_check_rate(p)
     add_end_state_arguments(p)
     p.add_argument("--out", default="results", help="output directory (default results/)")
     p.add_argument("--export", default="csv,json,yaml,bag",
