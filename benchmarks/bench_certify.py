@@ -6,7 +6,8 @@ faster). The pieces are those of ``certify_controller``: the executed quintic (a
 of Task.paper()'s uniform trajectory with its waypoints as knots (100 intervals x 6 joints),
 differentiated to q', q'', q''' (per-interval maxima) and its position range per joint; and the
 whole ``certify_controller`` call. diff/peak: the largest difference of the two upper bounds
-over the largest bound (tolerance 1e-6 in the kernel, 1e-9 in the reference).
+over the largest bound (tolerance 1e-6 in the kernel, 1e-9 in the reference; the bare
+difference where every bound is 0, as for the linear pieces' q'' and q''').
 """
 
 import pathlib
@@ -47,7 +48,8 @@ def main() -> None:
             core = lambda b=b: _core.certified_max_abs(b)  # noqa: E731
             t_ref, t_core = best_time(ref, repeat=5), best_time(core, repeat=5)
             up_ref, up_core = ref()[0], np.asarray(core()[0])
-            diff = np.max(np.abs(up_core - up_ref)) / np.max(np.abs(up_ref))  # of the peak
+            peak = np.max(np.abs(up_ref))  # 0 for the linear pieces' q'', q''': absolute
+            diff = np.max(np.abs(up_core - up_ref)) / (peak if peak > 0 else 1.0)
             print(f"  {mode.name + ' max |' + name + '| per interval':28s} {len(b):6d} "
                   f"{t_ref * 1e6:11.1f} {t_core * 1e6:10.1f} {t_ref / t_core:7.1f} {diff:13.2e}")
         groups = np.tile(np.arange(n), len(pos) // n)
