@@ -66,9 +66,11 @@ void bind_sqp(py::module_& m) {
       .value("lagrangian", SqpAlgorithm::lagrangian,
              "Our augmented Lagrangian, O(N) per iteration (dense paths; time alone).")
       .value("automatic", SqpAlgorithm::automatic,
-             "Default: lagrangian above 300 intervals; else auglag_lbfgs when b > 0, slsqp for "
-             "time alone (b = 0).")
+             "Default: lagrangian above 300 intervals and for time alone (b = 0) without "
+             "torque rows from LAGRANGIAN_TIME_ALONE_INTERVALS; else auglag_lbfgs when b > 0, "
+             "slsqp for time alone.")
       .finalize();
+  m.attr("LAGRANGIAN_TIME_ALONE_INTERVALS") = kLagrangianTimeAloneIntervals;
   py::native_enum<SqpStatus>(m, "SqpStatus", "enum.Enum", "How sqp_minimize ended.")
       .value("converged", SqpStatus::converged, "Tolerance reached; dt certified feasible.")
       .value("max_evaluations", SqpStatus::max_evaluations,

@@ -304,9 +304,10 @@ corners are passed without stopping where the certified deviation stays within i
 times each round's layout by its baseline); the result's task records the choice
 (Task.flowing_corners), and a task whose corners are chosen is planned as it is.
 Time alone (b = 0) of a joint-space task by method sqp with the automatic algorithm and no
-start: from LAGRANGIAN_MIN_INTERVALS intervals the lagrangian engine alone, from
-LAGRANGIAN_BESIDE_INTERVALS the better of it and SLSQP, below the better of AUGLAG+LBFGS and
-SLSQP (each from the baseline; no engine wins everywhere on joint paths).
+start: from LAGRANGIAN_BESIDE_INTERVALS intervals the lagrangian engine alone (with torque
+limits from LAGRANGIAN_MIN_INTERVALS, from LAGRANGIAN_BESIDE_INTERVALS the better of it and
+SLSQP), below the better of AUGLAG+LBFGS and SLSQP (each from the baseline; no engine wins
+everywhere on short joint paths).
 )doc");
 
   m.attr("CORNER_ROUNDS") = kCornerRounds;

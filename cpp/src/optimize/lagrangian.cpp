@@ -319,7 +319,8 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 // scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool = nullptr);
+                   int& spent, const ToolSpeedConstraint* tool = nullptr,
+                   int inner = kInnerEvaluations);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -362,18 +363,21 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
-                         const TorqueConstraint* torque, const ToolSpeedConstraint* tool) {
+                         const TorqueConstraint* torque, const ToolSpeedConstraint* tool,
+                         int inner_evaluations) {
   int spent = 0;
-  return minimize(objective, start, options, torque, kStall, spent, tool);
+  return minimize(objective, start, options, torque, kStall, spent, tool,
+                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations);
 }
 
 namespace {
 
 // lagrangian_run; `stall`: the polish's relative gain per subproblem below which it ends
-// from a coarse start; `spent`: the evaluations of this level and every coarser one.
+// from a coarse start; `spent`: the evaluations of this level and every coarser one; `inner`:
+// the L-BFGS evaluations per subproblem.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool) {
+                   int& spent, const ToolSpeedConstraint* tool, int inner) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -455,7 +459,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       opt.set_xtol_rel(options.xtol_rel);
       // Short subproblems: the multipliers, not the subproblem's last digits, carry the
       // progress (the peaks switch between located maxima: L-BFGS creeps near the end).
-      opt.set_maxeval(kInnerEvaluations);
+      opt.set_maxeval(inner);
       double f = 0.0;
       try {
         opt.optimize(z, f);

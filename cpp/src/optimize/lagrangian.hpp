@@ -17,11 +17,13 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const ToolSpeedConstraint* tool = nullptr);
 
 /// One run of the engine (lagrangian.cpp's header comment): lagrangian_minimize without its
-/// two legs for time alone on few intervals (lagrangian_legs.cpp).
+/// two legs for time alone on few intervals (lagrangian_legs.cpp). `inner_evaluations`: the
+/// L-BFGS evaluations per augmented-Lagrangian subproblem of the polish (0: the engine's
+/// default, 80).
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque = nullptr,
-                         const ToolSpeedConstraint* tool = nullptr);
+                         const ToolSpeedConstraint* tool = nullptr, int inner_evaluations = 0);
 
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference

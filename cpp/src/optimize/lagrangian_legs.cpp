@@ -18,9 +18,16 @@ namespace timejerk {
 // raises the acceleration near the rest, together with a longer end interval it does not.
 // Measured there (default budget 1000): 1.0225x -> 1.0140x in the same 1000 evaluations
 // (bench_dense.py); a coarse level and N > kRestartUpTo (the dense paths) are not affected.
+// The second leg's subproblems are kSecondLegInner L-BFGS evaluations long (the engine's 80
+// elsewhere): from the reshaped ends the polish creeps, each short subproblem gaining less than
+// the stop's 0.1 %, where longer ones carry on towards SLSQP's optimum. Task.paper()'s
+// waypoints (default budget 1000; SLSQP's best of 10 starts 5.40112 s): 5.43157 s (0.57 %
+// above) -> 5.41134 s (0.19 %); 120 / 200 / 240 gave 0.31 / 0.21 / 0.37 %, 160 in both legs
+// 0.13 % but 10 % more evaluations on the M = 100 paths of bench_dense.py, where the first
+// leg already ends within 0.05 % of their best of 10 starts.
 constexpr int kRestartUpTo = 300;
 constexpr double kFirstLeg = 0.3, kEndStretch = 1.1, kEndShrink = 0.8;
-constexpr int kEndLayer = 3;
+constexpr int kEndLayer = 3, kSecondLegInner = 160;
 
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
@@ -45,7 +52,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     from[i] *= kEndShrink;
     from[N - 1 - i] *= kEndShrink;
   }
-  SqpResult second = lagrangian_run(objective, from, leg, torque, tool);
+  SqpResult second = lagrangian_run(objective, from, leg, torque, tool, kSecondLegInner);
   const bool better = second.feasible && second.evaluation.fitness < first.evaluation.fitness;
   SqpResult out = better ? second : first;
   out.evaluations = first.evaluations + second.evaluations;

@@ -202,13 +202,19 @@ SqpResult sqp_minimize(const TimeJerkObjective& objective,
   require_positive(start, "start");
   SqpAlgorithm algorithm = options.algorithm;
   const bool banded = tool_speed && !tool_speed->bands().empty();
+  // Time alone without torque rows from kLagrangianTimeAloneIntervals: the lagrangian engine
+  // (its two legs end within 0.2 % of SLSQP's best of 10 starts on Task.paper()'s 101
+  // waypoints, within 0.4 % of SLSQP on the paths of 49-121 waypoints of bench_dense.py, in a
+  // tenth of SLSQP's time).
+  const bool alone = !(objective.b() > 0.0) && !torque && N >= kLagrangianTimeAloneIntervals;
   if (algorithm == SqpAlgorithm::automatic)
     // A process band (two-sided tool-speed rows) goes to SLSQP: AUGLAG's penalty subproblems
     // end just outside the band on Task.paper() (0.2 % off), SLSQP converges inside it. A tool
     // limit without bands goes to the lagrangian engine: its rows enter one weighted adjoint
     // solve per evaluation, where the NLopt engines need their dense Jacobian (n adjoint
     // columns per row).
-    algorithm = (N > kLagrangianIntervals || tool_speed) && !banded ? SqpAlgorithm::lagrangian
+    algorithm = (N > kLagrangianIntervals || tool_speed || alone) && !banded
+                    ? SqpAlgorithm::lagrangian
                 : objective.b() > 0.0 && !banded ? SqpAlgorithm::auglag_lbfgs
                                                   : SqpAlgorithm::slsqp;
   if (torque && torque->dynamics().dof() != objective.dof())

@@ -74,7 +74,8 @@ Result plan_time_alone(const Task& task, const PlanOptions& options,
   other.sqp.algorithm = n >= kLagrangianBesideIntervals ? SqpAlgorithm::lagrangian
                                                         : SqpAlgorithm::auglag_lbfgs;
   Result first = optimize_at(task, other, callback);
-  if (n >= kLagrangianMinIntervals) return first;
+  if (n >= kLagrangianMinIntervals || (n >= kLagrangianBesideIntervals && !task.torque()))
+    return first;
   Result second = optimize_at(task, options, callback);
   return better(second, first, total_time) ? std::move(second) : std::move(first);
 }

@@ -44,15 +44,21 @@ enum class SqpAlgorithm {
   /// does not apply (its rows are always per joint).
   lagrangian,
   /// The default: lagrangian above 300 intervals (the NLopt engines' dense constraint
-  /// Jacobian costs O(N^2) per evaluation there); up to 300, auglag_lbfgs when the fitness
-  /// weighs the jerk (b > 0) and slsqp for time alone (b = 0), where the objective is linear,
-  /// every limit binds, and AUGLAG's penalty subproblems stall far from the optimum (8.45 s
-  /// against SLSQP's 5.40 s on Task.paper()), and slsqp with process speeds (their two-sided
+  /// Jacobian costs O(N^2) per evaluation there) and for time alone (b = 0) without torque
+  /// rows from kLagrangianTimeAloneIntervals (within 0.2 % of SLSQP's optimum on
+  /// Task.paper() in a tenth of its time); otherwise auglag_lbfgs when the fitness weighs the
+  /// jerk (b > 0) and slsqp for time alone, where the objective is linear, every limit binds,
+  /// and AUGLAG's penalty subproblems stall far from the optimum (8.45 s against SLSQP's
+  /// 5.40 s on Task.paper()), and slsqp with process speeds (their two-sided
   /// tool-speed band, which AUGLAG ends just outside). A tool-speed or tool-acceleration limit
   /// without process speeds runs lagrangian at any N (its rows enter one weighted adjoint
   /// solve; the NLopt engines need their dense Jacobian, n adjoint columns per row).
   automatic,
 };
+
+/// From this many intervals `automatic` runs time alone (b = 0, no torque rows, no process
+/// speeds) by the lagrangian engine (benchmarks/bench_dense.py part 3; below, SLSQP).
+inline constexpr int kLagrangianTimeAloneIntervals = 48;
 
 enum class SqpStatus {
   converged,        ///< the solver's tolerance test passed; `dt` certified feasible

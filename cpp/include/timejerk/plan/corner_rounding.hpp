@@ -26,12 +26,14 @@ inline constexpr int kCornerRounds = 6;
 /// lagrangian engine at 1.005x; at M = 50 and 100 it reaches their duration to 2e-4 in a fifth
 /// to a sixteenth of their CPU time; benchmarks/bench_dense.py part 4).
 inline constexpr int kLagrangianMinIntervals = 120;
-/// From this many intervals up to kLagrangianMinIntervals the better of the lagrangian engine
-/// and the automatic choice (SLSQP, 1.4 % shorter on Task.paper()'s 101 waypoints); below, the
+/// From this many intervals the lagrangian engine alone without torque rows (its two legs end
+/// within 0.2 % of SLSQP's best of 10 starts on Task.paper()'s 101 waypoints and within 0.4 %
+/// of SLSQP on bench_dense.py's paths of 49-121 waypoints), and with torque rows up to
+/// kLagrangianMinIntervals the better of it and the automatic choice (SLSQP); below, the
 /// better of AUGLAG+LBFGS and SLSQP (neither wins everywhere on short joint paths: SLSQP
 /// reaches 0.99x TOPP-RA on Task.paper()'s waypoints where AUGLAG stops at 1.5x, AUGLAG 1.02x
 /// on a Panda path where SLSQP stops at 1.6x; benchmarks/bench_retime.py).
-inline constexpr int kLagrangianBesideIntervals = 48;
+inline constexpr int kLagrangianBesideIntervals = kLagrangianTimeAloneIntervals;
 
 /// Whether optimize() chooses the corners of `task` (optimize_corners), whatever the method (as
 /// a Cartesian tolerance chooses N): a joint-space task with automatic knots whose corners are
@@ -40,9 +42,10 @@ inline constexpr int kLagrangianBesideIntervals = 48;
 bool chooses_corners(const Task& task);
 
 /// One plan of `task` at its own knots. Time alone (b = 0) of a joint-space task by method sqp
-/// with the automatic algorithm and no start: by the interval count, the lagrangian engine
-/// alone, or the better (feasible first, then shorter) of two engines, both from the baseline
-/// (kLagrangianMinIntervals, kLagrangianBesideIntervals). Otherwise optimize()'s plan at these
+/// with the automatic algorithm and no start: by the interval count and the torque rows, the
+/// lagrangian engine alone, or the better (feasible first, then shorter) of two engines, both
+/// from the baseline (kLagrangianMinIntervals, kLagrangianBesideIntervals). Otherwise
+/// optimize()'s plan at these
 /// knots.
 Result plan_time_alone(const Task& task, const PlanOptions& options,
                        const IterationCallback& callback = {});
