@@ -156,7 +156,8 @@ def paper() -> None:
     alone = task.replace(a=1.0, b=0.0)
     for name, algorithm in (("automatic", _core.SqpAlgorithm.automatic),
                             ("lagrangian", _core.SqpAlgorithm.lagrangian)):
-        # the user-facing call (timejerk.optimize; automatic: SLSQP at this N)
+        # the user-facing call (timejerk.optimize; automatic: the lagrangian engine from 48
+        # intervals for time alone)
         cpu, start = time.process_time(), time.perf_counter()
         r = tj.optimize(alone, "sqp", sqp=_core.SqpOptions(algorithm=algorithm))
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu

@@ -5,11 +5,11 @@ The fitness a T + b J weighs the total time T against the jerk measure J. Sweepi
 planner, warm-started from its neighbour's dt, traces the front: T rises and J falls as b grows.
 The weighted points are swept from the jerk-heavy end towards time alone: they are smooth
 problems (AUGLAG + L-BFGS solves them from a neighbour in tens of milliseconds). Time alone
-(SLSQP, every limit binding) needs ~210 evaluations from any start, its neighbour's dt or the
-uniform one, so it runs from the uniform dt on a second thread beside the sweep (the core
-releases the GIL). No result depends on the threads; the front takes about as long as the
-longer of the two (0.80-0.87 s on Task.paper() against 1.12-1.19 s on one thread; an idle
-2-core machine, benchmarks/bench_sqp.py).
+(every limit binding; the lagrangian engine from 48 intervals, SLSQP below) does not gain from
+its neighbour's dt (its engine starts from its own forward-backward timing), so it runs from
+the uniform dt on a second thread beside the sweep (the core releases the GIL). No result
+depends on the threads. On Task.paper() the front takes 0.61 s of CPU time, time alone 0.1 s
+of it (benchmarks/bench_dense.py part 3).
 """
 
 from __future__ import annotations

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import timejerk as tj
+from timejerk import _core
 from timejerk.cli import main
 from timejerk.pareto import pareto
 from timejerk.taskfile import parse_task_file
@@ -55,7 +56,9 @@ def test_a_start_is_never_made_worse(paper):
 def test_time_optimal_mode_binds_a_limit_everywhere(paper):
     fast = paper.replace(a=1.0, b=0.0)
     r = tj.optimize(fast, "sqp")
-    assert r.sqp.algorithm is tj.SqpAlgorithm.slsqp and r.feasible
+    # automatic: the lagrangian engine for time alone from LAGRANGIAN_TIME_ALONE_INTERVALS
+    assert fast.intervals >= _core.LAGRANGIAN_TIME_ALONE_INTERVALS
+    assert r.sqp.algorithm is tj.SqpAlgorithm.lagrangian and r.feasible
     assert r.fitness == pytest.approx(r.total_time)
     # no uniform timing is as fast: the fastest feasible uniform scale by bisection
     lo, hi = 0.01, 1.0
@@ -70,7 +73,8 @@ def test_time_optimal_mode_binds_a_limit_everywhere(paper):
 
 def test_lagrangian_time_alone_leaves_the_rest_end_local_optimum(paper):
     # One leg ends at 1.0225x TOPP-RA's duration on these waypoints (its intervals next to the
-    # rest ends too long); the second leg from reshaped ends reaches 1.0140x in the same budget.
+    # rest ends too long); the second leg from reshaped ends, with longer subproblems, reaches
+    # 1.0105x in the same budget.
     fast = paper.replace(a=1.0, b=0.0)
     options = tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian)
     r = tj.optimize(fast, "sqp", sqp=options)
@@ -81,6 +85,23 @@ def test_lagrangian_time_alone_leaves_the_rest_end_local_optimum(paper):
     assert best[-1] == pytest.approx(r.total_time) and all(np.diff(best) <= 0)
     again = tj.optimize(fast, "sqp", sqp=options)
     assert np.array_equal(again.dt, r.dt)
+
+
+def test_time_alone_is_within_half_a_percent_of_the_best_of_its_starts(paper):
+    # From any feasible start: the default time alone from the uniform dt and from log-normal
+    # perturbations of it (its own forward-backward start competes with the given one), against
+    # the best of them and of SLSQP from the uniform dt (5.40112 s, the best of 10 starts of
+    # SLSQP in benchmarks/README.md).
+    fast = paper.replace(a=1.0, b=0.0)
+    rng = np.random.default_rng(7)
+    starts = [None] + [paper.uniform_dt * np.exp(rng.normal(0.0, 0.3, paper.intervals))
+                       for _ in range(4)]
+    runs = [tj.optimize(fast, "sqp", **({} if s is None else {"start": s})) for s in starts]
+    slsqp = tj.optimize(fast, "sqp", sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.slsqp))
+    assert all(r.feasible and r.sqp.algorithm is tj.SqpAlgorithm.lagrangian for r in runs)
+    assert slsqp.feasible and slsqp.total_time == pytest.approx(5.40112, abs=1e-4)
+    best = min([r.total_time for r in runs] + [slsqp.total_time])
+    assert max(r.total_time for r in runs) <= 1.005 * best
 
 
 @pytest.mark.parametrize("name, method", [("sqp", tj.Method.sqp),
