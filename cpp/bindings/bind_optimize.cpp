@@ -220,6 +220,9 @@ void bind_enums(py::module_& m) {
              "a start")
       .value("hpso_sqp", Method::hpso_sqp,
              "beyond the paper: HPSO at the given budget, then SQP from its best")
+      .value("knots", Method::knots,
+             "reported, not asked for: time alone of a joint path whose corners all rest, "
+             "timed by its knots (each straight stretch near its time optimum; no optimiser)")
       .finalize();
   py::native_enum<Initialization>(m, "Initialization", "enum.Enum", "How the swarm starts.")
       .value("box", Initialization::box, "every particle uniform in [lo, hi]")

@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'BoundaryStateError', 'CERTIFIED_RELATIVE_TOLERANCE', 'CORNER_ROUNDS', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'FreeMotion', 'FreeMotionOptions', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'LAGRANGIAN_BESIDE_INTERVALS', 'LAGRANGIAN_MIN_INTERVALS', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessCertificate', 'ProcessSpeedError', 'REST_LAYOUT_CORNERS', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolAccelerationBound', 'ToolSpeedBound', 'ToolSpeedRange', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'free_motion', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'time_optimal_duration', 'tool_acceleration', 'tool_acceleration_bound', 'tool_speed_bound', 'tool_speed_range']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'BoundaryStateError', 'CERTIFIED_RELATIVE_TOLERANCE', 'CORNER_ROUNDS', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'FreeMotion', 'FreeMotionOptions', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'LAGRANGIAN_BESIDE_INTERVALS', 'LAGRANGIAN_MIN_INTERVALS', 'LAGRANGIAN_TIME_ALONE_INTERVALS', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessCertificate', 'ProcessSpeedError', 'REST_LAYOUT_CORNERS', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolAccelerationBound', 'ToolSpeedBound', 'ToolSpeedRange', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'free_motion', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'time_optimal_duration', 'tool_acceleration', 'tool_acceleration_bound', 'tool_speed_bound', 'tool_speed_range']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -1139,6 +1139,7 @@ class Method(enum.Enum):
     """
     hpso: typing.ClassVar[Method]
     hpso_sqp: typing.ClassVar[Method]
+    knots: typing.ClassVar[Method]
     pso: typing.ClassVar[Method]
     sqp: typing.ClassVar[Method]
     uniform: typing.ClassVar[Method]
@@ -2651,9 +2652,10 @@ def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> R
     times each round's layout by its baseline); the result's task records the choice
     (Task.flowing_corners), and a task whose corners are chosen is planned as it is.
     Time alone (b = 0) of a joint-space task by method sqp with the automatic algorithm and no
-    start: from LAGRANGIAN_MIN_INTERVALS intervals the lagrangian engine alone, from
-    LAGRANGIAN_BESIDE_INTERVALS the better of it and SLSQP, below the better of AUGLAG+LBFGS and
-    SLSQP (each from the baseline; no engine wins everywhere on joint paths).
+    start: from LAGRANGIAN_BESIDE_INTERVALS intervals the lagrangian engine alone (with torque
+    limits from LAGRANGIAN_MIN_INTERVALS, from LAGRANGIAN_BESIDE_INTERVALS the better of it and
+    SLSQP), below the better of AUGLAG+LBFGS and SLSQP (each from the baseline; no engine wins
+    everywhere on short joint paths).
     """
 def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-06, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> PathDeviation:
     """
@@ -2741,6 +2743,7 @@ JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
 KNOTS_PER_STRETCH: int = 24
 LAGRANGIAN_BESIDE_INTERVALS: int = 48
 LAGRANGIAN_MIN_INTERVALS: int = 120
+LAGRANGIAN_TIME_ALONE_INTERVALS: int = 48
 PATH_TOLERANCE_ROUNDING: float = 1e-09
 PROCESS_RIPPLE: float = 0.01
 REST_LAYOUT_CORNERS: int = 20

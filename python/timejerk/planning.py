@@ -37,12 +37,15 @@ def rekeyed(error: Any, key: str, text: str | None = None) -> Any:
 
 # Names accepted beside the Method members' (task files write HPSO then SQP as "hpso+sqp").
 METHOD_ALIASES = {"hpso+sqp": "hpso_sqp"}
+# Methods a result reports but a plan cannot ask for (Method.knots: timed by its knots).
+REPORTED_ONLY = ("knots",)
 
 
 def method_names(quote: str = "'") -> str:
     """"'uniform', 'pso', 'hpso', 'sqp' or 'hpso+sqp'": the Method values, for messages."""
     alias = {v: k for k, v in METHOD_ALIASES.items()}
-    names = [f"{quote}{alias.get(name, name)}{quote}" for name in _core.Method.__members__]
+    names = [f"{quote}{alias.get(name, name)}{quote}" for name in _core.Method.__members__
+             if name not in REPORTED_ONLY]
     return ", ".join(names[:-1]) + f" or {names[-1]}" if len(names) > 1 else names[0]
 
 
@@ -52,7 +55,7 @@ def plan_method(method: str | _core.Method) -> _core.Method:
         return method
     if isinstance(method, str):
         name = METHOD_ALIASES.get(method.lower(), method.lower())
-        if name in _core.Method.__members__:
+        if name in _core.Method.__members__ and name not in REPORTED_ONLY:
             return _core.Method[name]
     raise ValueError(f"method must be {method_names()}, got {method!r}")
 

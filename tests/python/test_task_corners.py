@@ -125,3 +125,26 @@ def test_with_corners_names_a_bad_choice(flowing, offset, match):
 def test_with_corners_needs_knots_auto():
     with pytest.raises(tj.ArgumentError, match="knots 'auto'"):
         tj.Task.from_joint_path(W, **LIMITS).with_corners([])
+
+
+def test_a_plan_timed_by_its_knots_reports_method_knots():
+    # Time alone at tolerance 0: every corner rests and the default SQP times the layout by its
+    # knots (no optimiser). It reports Method.knots; its dt are the layout's baseline times,
+    # which method uniform gives on the same layout; nobody can ask for knots.
+    _, stop = plan(0.0)
+    assert stop.method is tj.Method.knots and stop.feasible
+    assert stop.sqp.evaluations == 0
+    chosen = stop.trajectory.task
+    baseline = tj.optimize(chosen, "uniform")
+    assert baseline.method is tj.Method.uniform
+    assert np.array_equal(baseline.dt, stop.dt) and np.array_equal(chosen.uniform_dt, stop.dt)
+    assert tj.optimize(chosen, "sqp").method is tj.Method.knots  # planned again: the same
+    with pytest.raises(ValueError, match="method must be 'uniform', 'pso', 'hpso', 'sqp' or "
+                                         "'hpso\\+sqp', got 'knots'"):
+        tj.optimize(chosen, "knots")
+    with pytest.raises(tj.ArgumentError, match="knots is what a plan timed by its knots reports"):
+        tj.optimize(chosen, tj.Method.knots)
+    # with the jerk weighed the SQP runs
+    weighed = tj.optimize(tj.Task.from_joint_path(W, knots="auto", path_tolerance=0.0, **LIMITS),
+                          "sqp")
+    assert weighed.method is tj.Method.sqp and weighed.sqp.evaluations > 0

@@ -97,6 +97,7 @@ Result plan_layout(const Task& task, const PlanOptions& options,
     PlanOptions uniform = options;
     uniform.method = Method::uniform;
     Result r = optimize_at(task, uniform, callback);
+    r.method = Method::knots;  // what planned it (not the uniform dt of method uniform)
     if (r.evaluation.feasible) return r;  // (certified by the task's own scale)
   }
   return plan_time_alone(task, options, callback);

@@ -25,6 +25,9 @@ void validate(const PlanOptions& options) {
                    ", box_hi = ", options.box_hi);
   if (static_cast<int>(options.method) < 0 || static_cast<int>(options.method) >= kMethodCount)
     argument_error("method", "", "is not a valid Method, got ", static_cast<int>(options.method));
+  if (options.method == Method::knots)
+    argument_error("method", "", "knots is what a plan timed by its knots reports, not a method "
+                   "to ask for; use uniform (the task's baseline times) or sqp");
   if (is_swarm_method(options.method) || options.method == Method::hpso_sqp) {
     SwarmOptions swarm = options.swarm;
     swarm.method = options.method == Method::hpso_sqp ? Method::hpso : options.method;

@@ -124,7 +124,8 @@ def plan(args: argparse.Namespace) -> int:
     uniform = task.objective.evaluate(task.uniform_dt)
     ev = result.evaluation
     particles = plan_options(**settings).swarm.particles
-    budget = ("" if result.method in (_core.Method.uniform, _core.Method.sqp) else
+    budget = ("" if result.method in (_core.Method.uniform, _core.Method.sqp,
+                                      _core.Method.knots) else
               f", {particles} particles x {plan_options(**settings).swarm.iterations} "
               "iterations")
     if result.method in (_core.Method.sqp, _core.Method.hpso_sqp):

@@ -17,10 +17,15 @@ enum class Method {
   // Beyond the paper: the gradient planner (sqp.hpp).
   sqp,       ///< SQP (NLopt) with exact adjoint gradients from the uniform dt (or a start).
   hpso_sqp,  ///< HPSO at the given budget, then SQP from its best ("hpso+sqp" in task files).
+  /// Reported, not asked for: time alone by the default SQP of a joint path whose corners all
+  /// rest, timed by its knots (each straight stretch near its 1-DoF time optimum; no optimiser
+  /// runs, the SQP would only move it away from there: corner_rounding.hpp, plan_layout).
+  /// PlanOptions and SwarmOptions refuse it.
+  knots,
 };
 
 /// Number of Method values (for validation of values cast from integers).
-inline constexpr int kMethodCount = 5;
+inline constexpr int kMethodCount = 6;
 
 /// Whether optimize() runs the SQP (sqp, hpso_sqp).
 constexpr bool is_sqp_method(Method method) {
@@ -32,8 +37,8 @@ constexpr bool is_swarm_method(Method method) {
   return method == Method::pso || method == Method::hpso;
 }
 
-/// "uniform", "pso", "hpso", "sqp", "hpso_sqp" (the names in C++ and Python; task files also
-/// accept "hpso+sqp").
+/// "uniform", "pso", "hpso", "sqp", "hpso_sqp", "knots" (the names in C++ and Python; task
+/// files also accept "hpso+sqp").
 std::string to_string(Method value);
 
 }  // namespace timejerk
