@@ -524,7 +524,8 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // kTimeAloneStall, on the level returned only (not on a coarse level, whose plan is a
       // denser level's start: M = 10000 ended 0.07 % longer with the stop on its levels too).
       stalled_alone = gain <= kTimeAloneStall * std::abs(run.best) ? stalled_alone + 1 : 0;
-      if (time_alone && !torque && !tool && !from_coarse && stall == kStall && stalled_alone >= 2 &&
+      if (time_alone && !torque && !tool && !from_coarse && stall == kStall &&
+          stalled_alone * inner >= 2 * kInnerEvaluations &&
           std::isfinite(run.best)) {
         converged = true;
         break;
