@@ -259,15 +259,25 @@ TEST(Lagrangian, CoarseKnotsKeepTheEndsAndEveryRestKnot) {
   EXPECT_LT((smooth - wave).cwiseAbs().maxCoeff(), 0.3);
 }
 
-TEST(Lagrangian, AutomaticPicksItAboveThreeHundredIntervals) {
+TEST(Lagrangian, AutomaticPicksItAboveThreeHundredIntervalsAndForTimeAlone) {
   const TimeJerkObjective obj = problem(301, 2, 7, false, 1.0, 0.0);
   SqpOptions o;
   o.max_evaluations = 5;
   EXPECT_EQ(timejerk::sqp_minimize(obj, Eigen::VectorXd::Constant(301, 0.05), o).algorithm,
             SqpAlgorithm::lagrangian);
-  const TimeJerkObjective small = problem(300, 2, 7, false, 1.0, 0.0);
+  // at most 300: with b > 0 AUGLAG, time alone the lagrangian engine from
+  // kLagrangianTimeAloneIntervals and SLSQP below
+  const TimeJerkObjective small = problem(300, 2, 7, false, 0.9, 0.1);
   EXPECT_EQ(timejerk::sqp_minimize(small, Eigen::VectorXd::Constant(300, 0.05), o).algorithm,
-            SqpAlgorithm::slsqp);
+            SqpAlgorithm::auglag_lbfgs);
+  const int n = timejerk::kLagrangianTimeAloneIntervals;
+  const TimeJerkObjective alone = problem(n, 2, 7, false, 1.0, 0.0);
+  EXPECT_EQ(timejerk::sqp_minimize(alone, Eigen::VectorXd::Constant(n, 0.05), o).algorithm,
+            SqpAlgorithm::lagrangian);
+  const TimeJerkObjective short_alone = problem(n - 1, 2, 7, false, 1.0, 0.0);
+  EXPECT_EQ(
+      timejerk::sqp_minimize(short_alone, Eigen::VectorXd::Constant(n - 1, 0.05), o).algorithm,
+      SqpAlgorithm::slsqp);
 }
 
 }  // namespace
