@@ -22,7 +22,11 @@ TOPP-RA in the same run.
 Wall and process CPU time are reported side by side (the CPU time is the load-robust estimate
 of an idle machine's wall time for these single-threaded solves).
 
-Usage: python benchmarks/bench_dense.py [--quick] [--skip-paper] [--skip-mid]
+5. Time alone from 10 starts on the ~100-interval paths (Task.paper()'s waypoints, part 4's
+   Panda path and part 1's smooth path at M = 100): the default engine's worst against the
+   best of it and SLSQP.
+
+Usage: python benchmarks/bench_dense.py [--quick] [--skip-paper] [--skip-mid] [--skip-robust]
    (--quick: M = 100 and 1000 only, and M = 50-200 in part 4)
 """
 
@@ -221,17 +225,75 @@ def mid(ms=(50, 100, 200, 300)) -> None:
               f"{sum(x[1] for x in nlopt):7.3f} {sum(x[2] for x in nlopt):7.3f}")
 
 
+def robust(starts: int = 10) -> None:
+    """5. Time alone from `starts` starts (the uniform dt and log-normal perturbations of it,
+    sigma 0.3, seed 1) on the ~100-interval paths: Task.paper()'s waypoints (timejerk.optimize),
+    the Panda path of part 4 and part 1's smooth path at M = 100 (waypoint knots,
+    sqp_minimize), the default engine beside SLSQP; the default's worst against the best of
+    all."""
+    import numpy as np
+
+    import timejerk as tj
+    from timejerk import _core
+
+    here = __import__("pathlib").Path(__file__).resolve().parent
+    sys.path[:0] = [str(here), str(here.parent / "tests" / "python")]
+    from bench_retime import PANDA_AMAX, PANDA_VMAX, panda_path
+    from reference import synthetic_waypoints
+
+    print(f"\n5. Time alone from {starts} starts (default engine and SLSQP; CPU per solve)")
+    alone = tj.Task.paper().replace(a=1.0, b=0.0)
+    objectives = {
+        "panda M = 100": _core.TimeJerkObjective(panda_path(100), PANDA_VMAX, PANDA_AMAX, None,
+                                                 a=1.0, b=0.0),
+        "smooth M = 100": _core.TimeJerkObjective(synthetic_waypoints(99), np.ones(6),
+                                                  np.full(6, 2.0), None, a=1.0, b=0.0)}
+
+    def solve(name, algorithm, start):
+        options = _core.SqpOptions(algorithm=algorithm)
+        cpu = time.process_time()
+        if name == "Task.paper()":
+            r = tj.optimize(alone, "sqp", sqp=options, start=start)
+            out = (r.total_time, r.feasible, r.sqp.algorithm.name)
+        else:
+            r = _core.sqp_minimize(objectives[name], start, options)
+            out = (r.evaluation.total_time, r.feasible, r.algorithm.name)
+        return out + (time.process_time() - cpu,)
+
+    rng = np.random.default_rng(1)
+    for name in ("Task.paper()", "panda M = 100", "smooth M = 100"):
+        base = (np.asarray(alone.uniform_dt) if name == "Task.paper()"
+                else np.full(objectives[name].dimension, 0.05))
+        runs = {"default": [], "slsqp": []}
+        for k in range(starts):
+            start = base if k == 0 else base * np.exp(rng.normal(0.0, 0.3, base.size))
+            runs["default"].append(solve(name, _core.SqpAlgorithm.automatic, start))
+            runs["slsqp"].append(solve(name, _core.SqpAlgorithm.slsqp, start))
+        feasible = [r[0] for rs in runs.values() for r in rs if r[1]]
+        best = min(feasible)
+        worst = max(r[0] if r[1] else float("inf") for r in runs["default"])
+        slsqp = min(r[0] if r[1] else float("inf") for r in runs["slsqp"])
+        print(f"{name:15} best of all {best:.5f} s (SLSQP's best {slsqp:.5f}); "
+              f"default ({runs['default'][0][2]}) worst {worst:.5f} s = "
+              f"{100 * (worst / best - 1):.3f} % above, CPU <= "
+              f"{max(r[3] for r in runs['default']):.3f} s (SLSQP <= "
+              f"{max(r[3] for r in runs['slsqp']):.3f} s)", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--skip-paper", action="store_true")
     parser.add_argument("--skip-mid", action="store_true")
+    parser.add_argument("--skip-robust", action="store_true")
     args = parser.parse_args()
     dense((100, 1000) if args.quick else (100, 1000, 10000))
     if not args.skip_paper:
         paper()
     if not args.skip_mid:
         mid((50, 100, 200) if args.quick else (50, 100, 200, 300))
+    if not args.skip_robust:
+        robust()
 
 
 if __name__ == "__main__":
