@@ -79,12 +79,17 @@ def test_a_recorded_path_times_alike_with_auto_and_waypoint_knots():
     assert auto.trajectory.check(1000.0).max_joint_deviation <= 0.01
 
 
-def test_between_the_thresholds_the_better_of_slsqp_and_the_lagrangian_engine_is_kept():
+def test_between_the_thresholds_the_lagrangian_engine_alone_meets_slsqp():
+    # Without torque limits time alone runs the lagrangian engine alone from
+    # LAGRANGIAN_BESIDE_INTERVALS (= the automatic rule's LAGRANGIAN_TIME_ALONE_INTERVALS); it
+    # ends within 0.5 % of SLSQP's optimum here, in a fraction of its time.
     q = synthetic_waypoints(60, 4)
     assert _core.LAGRANGIAN_BESIDE_INTERVALS <= 60 < _core.LAGRANGIAN_MIN_INTERVALS
+    assert _core.LAGRANGIAN_BESIDE_INTERVALS == _core.LAGRANGIAN_TIME_ALONE_INTERVALS
     limits = dict(vmax=1.0, amax=2.0, a=1.0, b=0.0, knots="waypoints")
-    best = tj.retime(q, **limits)
-    runs = [tj.retime(q, sqp=tj.SqpOptions(algorithm=algorithm), **limits)
-            for algorithm in (tj.SqpAlgorithm.lagrangian, tj.SqpAlgorithm.slsqp)]
-    assert best.feasible
-    assert best.total_time == min(r.total_time for r in runs if r.feasible)
+    default = tj.retime(q, **limits)
+    lagrangian = tj.retime(q, sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian), **limits)
+    slsqp = tj.retime(q, sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.slsqp), **limits)
+    assert default.feasible and default.sqp.algorithm is tj.SqpAlgorithm.lagrangian
+    assert np.array_equal(default.dt, lagrangian.dt)
+    assert default.total_time <= 1.005 * min(r.total_time for r in (default, slsqp) if r.feasible)

@@ -19,8 +19,9 @@ namespace timejerk {
 
 /// Rounds of corner choice at path tolerance > 0 (each plans once, or twice by plan_time_alone).
 inline constexpr int kCornerRounds = 6;
-/// Time alone by the default SQP on a joint path (plan_time_alone): from this many intervals on
-/// the O(N) lagrangian engine alone (both NLopt engines form a dense constraint Jacobian per
+/// Time alone by the default SQP on a joint path with torque limits (plan_time_alone; without
+/// them from kLagrangianBesideIntervals): from this many intervals on the O(N) lagrangian
+/// engine alone (both NLopt engines form a dense constraint Jacobian per
 /// evaluation, SLSQP's dense QP grows as N^3, and both end in local optima near their
 /// baseline on dense paths: a recorded 200-waypoint path ended at 1.46x TOPP-RA, the
 /// lagrangian engine at 1.005x; at M = 50 and 100 it reaches their duration to 2e-4 in a fifth
