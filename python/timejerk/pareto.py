@@ -4,12 +4,13 @@ The fitness a T + b J weighs the total time T against the jerk measure J. Sweepi
 (a = 1 - w, b = w, w from 0, time alone, to `w_max`) and solving each point with the gradient
 planner, warm-started from its neighbour's dt, traces the front: T rises and J falls as b grows.
 The weighted points are swept from the jerk-heavy end towards time alone: they are smooth
-problems (AUGLAG + L-BFGS solves them from a neighbour in tens of milliseconds). Time alone
+problems (AUGLAG + L-BFGS solves them from a neighbour in tens of milliseconds; near time
+alone, NEAR_TIME_ALONE, the lagrangian engine from LAGRANGIAN_TIME_ALONE_INTERVALS). Time alone
 (every limit binding; the lagrangian engine from 48 intervals, SLSQP below) does not gain from
 its neighbour's dt (its engine starts from its own forward-backward timing), so it runs from
 the uniform dt on a second thread beside the sweep (the core releases the GIL). No result
-depends on the threads. On Task.paper() the front takes 0.61 s of CPU time, time alone 0.1 s
-of it (benchmarks/bench_dense.py part 3).
+depends on the threads. On Task.paper() the front of 20 points takes about 0.5 s of CPU time,
+time alone 0.1 s of it (benchmarks/bench_dense.py part 3).
 """
 
 from __future__ import annotations
@@ -46,6 +47,12 @@ class ParetoPoint:
 
 
 MAX_POINTS = 1000  # points of one front: each is a gradient solve (tens of ms to seconds)
+# Weighted points with b at most this are solved by the lagrangian engine unless `sqp` is given:
+# near time alone AUGLAG's penalty subproblems creep (Task.paper(), from its neighbour: b = 0.047
+# took 682 evaluations, 0.6 s of CPU, 40 % of the sweep; the lagrangian engine 0.14 s, its
+# fitness 1.7e-4 above; b = 0.095: 0.05 s against 0.11 s, 1.3e-6 above). Above it AUGLAG is as
+# fast or faster (benchmarks/bench_dense.py part 3).
+NEAR_TIME_ALONE = 0.1
 
 
 def weights(points: int, w_max: float = 0.9) -> list[tuple[float, float]]:
@@ -66,7 +73,8 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
     method: "sqp" (time alone from the uniform dt; the jerk-heavy end w_max from the uniform dt
     and each next one towards time alone from its neighbour's dt) or "hpso+sqp" (the
     jerk-heavy end by HPSO then SQP, the others as with "sqp"). **options: timejerk.optimize
-    keywords (sqp=SqpOptions(...), box, and for hpso+sqp the swarm's budget and seed).
+    keywords (sqp=SqpOptions(...), box, and for hpso+sqp the swarm's budget and seed). Without
+    `sqp`, the weighted points with b <= NEAR_TIME_ALONE run the lagrangian engine.
     """
     if not isinstance(task, _core.Task):
         raise TypeError(f"task must be a timejerk.Task, got {type(task).__name__}")
@@ -88,7 +96,11 @@ def pareto(task: _core.Task, points: int = 20, method: str | _core.Method = "sqp
             if not front:
                 result = optimize(weighted, first, **options)
             else:
-                result = optimize(weighted, _core.Method.sqp, start=start, **sqp_options)
+                near = ({"sqp": _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian)}
+                        if "sqp" not in sqp_options and b <= NEAR_TIME_ALONE and
+                        task.intervals >= _core.LAGRANGIAN_TIME_ALONE_INTERVALS else {})
+                result = optimize(weighted, _core.Method.sqp, start=start, **sqp_options,
+                                  **near)
             front.append(ParetoPoint(a, b, result))
             start = result.dt
         front.append(ParetoPoint(1.0, 0.0, time_alone.result()))

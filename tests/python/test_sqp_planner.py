@@ -152,6 +152,28 @@ def test_pareto_front_is_monotone_and_warm_started(paper):
         pareto(task, method="hpso")
 
 
+def test_pareto_near_time_alone_runs_the_lagrangian_engine(paper):
+    # The weighted points with b <= NEAR_TIME_ALONE run the lagrangian engine (AUGLAG creeps
+    # there), the others AUGLAG; the point next to time alone against AUGLAG from the same
+    # neighbour's dt.
+    from timejerk.pareto import NEAR_TIME_ALONE
+
+    task = paper.replace(intervals=60)
+    front = pareto(task, points=20)
+    assert front_is_monotone(front) and all(p.result.feasible for p in front)
+    for p in front[1:]:
+        assert p.result.sqp.algorithm is (tj.SqpAlgorithm.lagrangian if p.b <= NEAR_TIME_ALONE
+                                          else tj.SqpAlgorithm.auglag_lbfgs)
+    near = front[1]
+    assert 0.0 < near.b <= NEAR_TIME_ALONE < front[3].b
+    auglag = tj.optimize(task.replace(a=near.a, b=near.b), "sqp", start=front[2].result.dt,
+                         sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.auglag_lbfgs))
+    assert near.result.fitness <= (1.0 + 5e-4) * auglag.fitness
+    # a given `sqp` holds for every point
+    given = pareto(task, points=20, sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.auglag_lbfgs))
+    assert all(p.result.sqp.algorithm is tj.SqpAlgorithm.auglag_lbfgs for p in given[1:])
+
+
 def test_pareto_command_writes_csv_and_figure(capsys, tmp_path):
     file = tmp_path / "small.toml"
     file.write_text(BASE + '\n[optimizer]\nparticles = 8\niterations = 5\n')
