@@ -66,9 +66,11 @@ void bind_sqp(py::module_& m) {
       .value("lagrangian", SqpAlgorithm::lagrangian,
              "Our augmented Lagrangian, O(N) per iteration (dense paths; time alone).")
       .value("automatic", SqpAlgorithm::automatic,
-             "Default: lagrangian above 300 intervals; else auglag_lbfgs when b > 0, slsqp for "
-             "time alone (b = 0).")
+             "Default: lagrangian above 300 intervals and for time alone (b = 0) without "
+             "torque rows from LAGRANGIAN_TIME_ALONE_INTERVALS; else auglag_lbfgs when b > 0, "
+             "slsqp for time alone.")
       .finalize();
+  m.attr("LAGRANGIAN_TIME_ALONE_INTERVALS") = kLagrangianTimeAloneIntervals;
   py::native_enum<SqpStatus>(m, "SqpStatus", "enum.Enum", "How sqp_minimize ended.")
       .value("converged", SqpStatus::converged, "Tolerance reached; dt certified feasible.")
       .value("max_evaluations", SqpStatus::max_evaluations,
@@ -218,6 +220,9 @@ void bind_enums(py::module_& m) {
              "a start")
       .value("hpso_sqp", Method::hpso_sqp,
              "beyond the paper: HPSO at the given budget, then SQP from its best")
+      .value("knots", Method::knots,
+             "reported, not asked for: time alone of a joint path whose corners all rest, "
+             "timed by its knots (each straight stretch near its time optimum; no optimiser)")
       .finalize();
   py::native_enum<Initialization>(m, "Initialization", "enum.Enum", "How the swarm starts.")
       .value("box", Initialization::box, "every particle uniform in [lo, hi]")

@@ -74,7 +74,8 @@ Result plan_time_alone(const Task& task, const PlanOptions& options,
   other.sqp.algorithm = n >= kLagrangianBesideIntervals ? SqpAlgorithm::lagrangian
                                                         : SqpAlgorithm::auglag_lbfgs;
   Result first = optimize_at(task, other, callback);
-  if (n >= kLagrangianMinIntervals) return first;
+  if (n >= kLagrangianMinIntervals || (n >= kLagrangianBesideIntervals && !task.torque()))
+    return first;
   Result second = optimize_at(task, options, callback);
   return better(second, first, total_time) ? std::move(second) : std::move(first);
 }
@@ -96,6 +97,7 @@ Result plan_layout(const Task& task, const PlanOptions& options,
     PlanOptions uniform = options;
     uniform.method = Method::uniform;
     Result r = optimize_at(task, uniform, callback);
+    r.method = Method::knots;  // what planned it (not the uniform dt of method uniform)
     if (r.evaluation.feasible) return r;  // (certified by the task's own scale)
   }
   return plan_time_alone(task, options, callback);
