@@ -73,6 +73,12 @@ constexpr double kTimeAloneStall = 1e-3;
 // at stall_rel 1e-4 or 1e-6 alike: two subproblems may add no certified point before later ones
 // do. So it is an option for callers that trade that risk for speed; splice does not.
 constexpr int kStallCount = 2;
+// A run given a rival fitness (lagrangian_run) ends after this many subproblems of the polish
+// when its best certified fitness is not below the rival's. bench_dense.py's 6-joint path at
+// M = 100 / 150 / 300: the second leg of time alone beats the first only at its end if at all
+// (+0.013 % at M = 100, in 523 more evaluations); on Task.paper()'s waypoints it beats the
+// first within its second subproblem and goes on to 1.0140x TOPP-RA (1.0225x after the first).
+constexpr int kRivalSubproblems = 3;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -319,7 +325,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 // scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool = nullptr);
+                   int& spent, const ToolSpeedConstraint* tool = nullptr, double rival = kInf);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -362,9 +368,10 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
-                         const TorqueConstraint* torque, const ToolSpeedConstraint* tool) {
+                         const TorqueConstraint* torque, const ToolSpeedConstraint* tool,
+                         double rival) {
   int spent = 0;
-  return minimize(objective, start, options, torque, kStall, spent, tool);
+  return minimize(objective, start, options, torque, kStall, spent, tool, rival);
 }
 
 namespace {
@@ -373,7 +380,7 @@ namespace {
 // from a coarse start; `spent`: the evaluations of this level and every coarser one.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool) {
+                   int& spent, const ToolSpeedConstraint* tool, double rival) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -527,6 +534,12 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       }
       if ((from_coarse || tool) && stalled >= 2 && std::isfinite(run.best)) {
         converged = true;
+        break;
+      }
+      // A rival fitness (lagrangian_legs.cpp's second leg): not beaten within
+      // kRivalSubproblems subproblems, the run ends.
+      if (outer + 1 >= kRivalSubproblems && !(run.best < rival)) {
+        stop = "the rival not beaten";
         break;
       }
       previous_best = run.best;

@@ -4,6 +4,8 @@
 
 #include "timejerk/optimize/sqp.hpp"
 
+#include <limits>
+
 namespace timejerk {
 
 /// sqp_minimize with SqpAlgorithm::lagrangian (options validated, start checked); `torque`
@@ -17,11 +19,14 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const ToolSpeedConstraint* tool = nullptr);
 
 /// One run of the engine (lagrangian.cpp's header comment): lagrangian_minimize without its
-/// two legs for time alone on few intervals (lagrangian_legs.cpp).
+/// two legs for time alone on few intervals (lagrangian_legs.cpp). `rival`: a fitness to beat;
+/// when the polish's first few subproblems (kRivalSubproblems) have not found a certified point
+/// below it, the run ends there (status stalled).
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque = nullptr,
-                         const ToolSpeedConstraint* tool = nullptr);
+                         const ToolSpeedConstraint* tool = nullptr,
+                         double rival = std::numeric_limits<double>::infinity());
 
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference

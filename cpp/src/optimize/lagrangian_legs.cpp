@@ -45,7 +45,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     from[i] *= kEndShrink;
     from[N - 1 - i] *= kEndShrink;
   }
-  SqpResult second = lagrangian_run(objective, from, leg, torque, tool);
+  SqpResult second = lagrangian_run(objective, from, leg, torque, tool, first.evaluation.fitness);
   const bool better = second.feasible && second.evaluation.fitness < first.evaluation.fitness;
   SqpResult out = better ? second : first;
   out.evaluations = first.evaluations + second.evaluations;

@@ -94,10 +94,74 @@ double polish(const double* d1, const double* d2, int n1, double lo, double hi, 
   return s;
 }
 
+// horner() and polish() with the coefficient count NC at compile time (unrolled; the same
+// operations in the same order, so the same bits).
+template <int NC>
+double horner_fixed(const double* c, double s) {
+  double v = 0.0;
+  for (int l = NC - 1; l >= 0; --l) v = v * s + c[l];
+  return v;
+}
+
+template <int N1>
+double polish_fixed(const double* d1, const double* d2, double lo, double hi, double flo) {
+  double s = 0.5 * (lo + hi);
+  for (int it = 0; it < 60; ++it) {
+    const double f = horner_fixed<N1>(d1, s);
+    if (f == 0.0) return s;
+    if ((f < 0.0) == (flo < 0.0)) lo = s; else hi = s;
+    const double fp = N1 > 1 ? horner_fixed<N1 - 1>(d2, s) : 0.0;
+    double next = fp != 0.0 ? s - f / fp : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - s) <= 1e-16 || hi - lo <= 1e-16) return next;
+    s = next;
+  }
+  return s;
+}
+
+constexpr int kPeakGrid = 16;  // segment_peak's bracketing grid in s
+
+// SplineAdjoint::segment_peak for NC = k + 1 - d >= 3 coefficients and P end data at compile
+// time: the grid's values first (independent Horner passes, which the compiler interleaves),
+// then the same scan as the general loop, so the same peak to the bit. `mono` is
+// Tables::mono[d] (NC, P) column-major, `us` the segment's unscaled end data of the joint
+// (stride n), `hp` the segment's powers h^e at e = 0.
+template <int NC, int P>
+SegmentPeak peak_fixed(const double* mono, const int* order, const double* us, int n,
+                       const double* hp, int derivative, int joint, int segment) {
+  constexpr int N1 = NC - 1;
+  double c[NC] = {0}, d1[N1] = {0}, d2[N1] = {0};
+  for (int e = 1; e < P; ++e) {
+    const double w = us[static_cast<std::size_t>(e) * n] * hp[order[e] - derivative];
+    if (w == 0.0) continue;
+    for (int l = 0; l < NC; ++l) c[l] += mono[e * NC + l] * w;
+  }
+  for (int l = 1; l < NC; ++l) d1[l - 1] = l * c[l];
+  for (int l = 1; l + 1 < NC; ++l) d2[l - 1] = l * d1[l];
+  SegmentPeak best{derivative, joint, segment, 0.0, c[0]};
+  auto consider = [&](double s) {
+    const double v = horner_fixed<NC>(c, s);
+    if (std::abs(v) > std::abs(best.value)) best = SegmentPeak{derivative, joint, segment, s, v};
+  };
+  consider(1.0);
+  double f[kPeakGrid + 1];
+  for (int g = 0; g <= kPeakGrid; ++g)
+    f[g] = horner_fixed<N1>(d1, static_cast<double>(g) / kPeakGrid);
+  double s0 = 0.0;
+  for (int g = 1; g <= kPeakGrid; ++g) {
+    const double s1 = static_cast<double>(g) / kPeakGrid, f0 = f[g - 1], f1 = f[g];
+    if (f0 == 0.0) consider(s0);
+    else if ((f0 < 0.0) != (f1 < 0.0) && f1 != 0.0)
+      consider(polish_fixed<N1>(d1, d2, s0, s1, f0));
+    s0 = s1;
+  }
+  return best;
+}
+
 }  // namespace
 
 // The per-segment work of prepare(); NJ > 0 fixes the joint count at compile time.
-template <int M, int NJ>
+template <int M, int NJ, bool Jerk>
 void SplineAdjoint::prepare_segments(const RowMatrixXd& increments,
                                      const RowMatrixXd& derivatives) {
   const int n = NJ > 0 ? NJ : n_;
@@ -119,7 +183,7 @@ void SplineAdjoint::prepare_segments(const RowMatrixXd& increments,
         v[p] = w * src[p];
       }
     }
-    for (int r = 0; r < R; ++r) {
+    for (int r = 0; r < (Jerk ? R : 2 * m_); ++r) {
       double* out = S + static_cast<std::size_t>(r) * n;
       std::fill(out, out + n, 0.0);
       for (int f = 0; f < F; ++f) {
@@ -139,6 +203,7 @@ void SplineAdjoint::prepare_segments(const RowMatrixXd& increments,
       const double* in = S + static_cast<std::size_t>(q) * n;
       for (int p = 0; p < n; ++p) out[p] = w * in[p];
     }
+    if (!Jerk) continue;
     double* jh = jerk_h_.data() + static_cast<std::size_t>(j) * n;
     std::fill(jh, jh + n, 0.0);
     for (int e = 1; e < P_; ++e) {
@@ -157,7 +222,7 @@ void SplineAdjoint::prepare_segments(const RowMatrixXd& increments,
 // prepare_segments with compile-time sizes: the tables are copied to fixed-size locals and the
 // outputs written through local pointers, so the compiler keeps the products in registers (no
 // reloads for fear of aliasing through the members); same formulas as below.
-template <int M, int NJ>
+template <int M, int NJ, bool Jerk>
 void SplineAdjoint::prepare_fixed(const RowMatrixXd& increments, const RowMatrixXd& derivatives) {
   constexpr int P = 2 * M + 2, F = P - 1, R = 2 * M + F;
   using Row = Eigen::Array<double, 1, NJ>;
@@ -186,7 +251,7 @@ void SplineAdjoint::prepare_fixed(const RowMatrixXd& increments, const RowMatrix
     }
     // Summed in the order of the general loop (f = 0, 1, ...): bit-identical results.
     Eigen::Matrix<double, R, NJ, Eigen::RowMajor> S;
-    for (int r = 0; r < R; ++r) {
+    for (int r = 0; r < (Jerk ? R : 2 * M); ++r) {
       Row a = Row::Zero();
       for (int f = 0; f < F; ++f) a += stacked(r, f) * V.row(f).array();
       S.row(r) = a.matrix();
@@ -196,6 +261,7 @@ void SplineAdjoint::prepare_fixed(const RowMatrixXd& increments, const RowMatrix
       const int e = q < M ? 1 + q : M + 2 + (q - M);
       Eigen::Map<Row>(dgj + q * NJ) = hp[order[e] - 2 * M - 2] * S.row(q).array();
     }
+    if (!Jerk) continue;
     Row jh = Row::Zero();
     double* juj = ju_all + static_cast<std::size_t>(j) * P * NJ;
     for (int e = 1; e < P; ++e) {
@@ -208,7 +274,7 @@ void SplineAdjoint::prepare_fixed(const RowMatrixXd& increments, const RowMatrix
 }
 
 void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& increments,
-                            const RowMatrixXd& derivatives) {
+                            const RowMatrixXd& derivatives, bool jerk) {
   system_ = &system;
   increments_ = &increments;
   derivatives_ = &derivatives;
@@ -232,9 +298,22 @@ void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& incre
   dg_.resize(static_cast<std::size_t>(N_) * 2 * m_ * n_);
   jerk_u_.resize(static_cast<std::size_t>(N_) * P_ * n_);
   jerk_h_.resize(static_cast<std::size_t>(N_) * n_);
-  if (n_ == 6 && m_ == 3) prepare_fixed<3, 6>(increments, derivatives);  // k = 7, 6 joints
-  else if (n_ == 6 && m_ == 2) prepare_fixed<2, 6>(increments, derivatives);
-  else prepare_segments<0, 0>(increments, derivatives);
+  prepare_tables(jerk);
+}
+
+void SplineAdjoint::prepare_tables(bool jerk) {
+  const RowMatrixXd& increments = *increments_;
+  const RowMatrixXd& derivatives = *derivatives_;
+  jerk_ready_ = jerk;
+  if (jerk) {
+    if (n_ == 6 && m_ == 3) prepare_fixed<3, 6, true>(increments, derivatives);  // k = 7, 6 joints
+    else if (n_ == 6 && m_ == 2) prepare_fixed<2, 6, true>(increments, derivatives);
+    else prepare_segments<0, 0, true>(increments, derivatives);
+  } else {
+    if (n_ == 6 && m_ == 3) prepare_fixed<3, 6, false>(increments, derivatives);
+    else if (n_ == 6 && m_ == 2) prepare_fixed<2, 6, false>(increments, derivatives);
+    else prepare_segments<0, 0, false>(increments, derivatives);
+  }
 }
 
 int SplineAdjoint::row(int segment, int e) const {
@@ -248,6 +327,16 @@ SegmentPeak SplineAdjoint::segment_peak(int derivative, int joint, int segment) 
   const Eigen::MatrixXd& M = t.mono[derivative];
   const int nc = static_cast<int>(M.rows());  // k + 1 - d coefficients
   const int P = 2 * m_ + 2;
+  if (k_ == 7) {  // the planners' degree: the unrolled kernel (same bits)
+    const double* us = u(segment) + joint;
+    const double* h = hpow_.data() + static_cast<std::size_t>(segment) * kSpan + kOffset;
+    switch (derivative) {
+      case 1: return peak_fixed<7, 8>(M.data(), t.order.data(), us, n_, h, 1, joint, segment);
+      case 2: return peak_fixed<6, 8>(M.data(), t.order.data(), us, n_, h, 2, joint, segment);
+      case 3: return peak_fixed<5, 8>(M.data(), t.order.data(), us, n_, h, 3, joint, segment);
+      default: break;
+    }
+  }
   double c[8] = {0}, d1[8] = {0}, d2[8] = {0};
   const double* us = u(segment) + joint;
   for (int e = 1; e < P; ++e) {
@@ -265,10 +354,9 @@ SegmentPeak SplineAdjoint::segment_peak(int derivative, int joint, int segment) 
   consider(1.0);
   const int n1 = nc - 1;  // coefficients of c'
   if (n1 >= 2) {          // c' is not constant: its roots are the interior extrema
-    constexpr int kGrid = 16;
     double s0 = 0.0, f0 = horner(d1, n1, 0.0);
-    for (int g = 1; g <= kGrid; ++g) {
-      const double s1 = static_cast<double>(g) / kGrid;
+    for (int g = 1; g <= kPeakGrid; ++g) {
+      const double s1 = static_cast<double>(g) / kPeakGrid;
       const double f1 = horner(d1, n1, s1);
       if (f0 == 0.0) consider(s0);
       else if ((f0 < 0.0) != (f1 < 0.0) && f1 != 0.0) consider(polish(d1, d2, n1, s0, s1, f0));
@@ -366,6 +454,7 @@ void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak, double weight
 }
 
 void SplineAdjoint::seed_jerk_integrals(const double* weights) {
+  if (!jerk_ready_) prepare_tables(true);  // prepared without the jerk tables: the same values
   if (weights) {
     seed_weighted_jerk(weights);
     return;

@@ -30,9 +30,11 @@ struct SegmentPeak {
 class SplineAdjoint {
  public:
   /// Precomputes the per-segment data for `system` (assembled, factored) and its solution.
-  /// The references must stay valid until the last call.
+  /// The references must stay valid until the last call. `jerk` false skips the jerk
+  /// integrals' tables (about half the work; time alone never seeds them):
+  /// seed_jerk_integrals() then builds them itself, with the same values.
   void prepare(const SplineSystem& system, const RowMatrixXd& increments,
-               const RowMatrixXd& derivatives);
+               const RowMatrixXd& derivatives, bool jerk = true);
 
   /// The maximum of |q^(d)| of `joint` on `segment` (closed interval), located to ~1e-15 in s
   /// by bracketing the roots of the derivative and polishing them (Newton with bisection
@@ -70,9 +72,10 @@ class SplineAdjoint {
   // The unscaled end data of a segment, (2m+2, n): u[e * n + p].
   const double* u(int segment) const { return u_.data() + static_cast<std::size_t>(segment) * P_ * n_; }
   int row(int segment, int e) const;              // derivatives row of end datum e, -1 if none
-  template <int M, int NJ>
+  void prepare_tables(bool jerk);  // the per-segment tables of prepare()
+  template <int M, int NJ, bool Jerk>
   void prepare_fixed(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
-  template <int M, int NJ>
+  template <int M, int NJ, bool Jerk>
   void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
   void contract(int C);
   void seed_weighted_jerk(const double* weights);
@@ -92,6 +95,7 @@ class SplineAdjoint {
   std::vector<double> jerk_u_;  // (N, 2m+2, n): d I_j / d u_e (I_j: segment j's jerk integral)
   std::vector<double> jerk_h_;  // (N, n): d I_j / d h at fixed u
   std::vector<double> segment_;  // one segment's scaled end data and Tables::stacked times them
+  bool jerk_ready_ = false;   // jerk_u_ and jerk_h_ hold the prepared spline's tables
   bool grouped_ = false;      // joints_[c] == c mod n
   std::vector<int> joints_;
   RowMatrixXd lambda_;        // ((N+1) m, C): seeds, then adjoint solutions
