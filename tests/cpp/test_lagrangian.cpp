@@ -3,9 +3,12 @@
 // limit_constraints' per-joint Jacobian; the lagrangian engine of sqp_minimize against SLSQP on
 // small problems, from several starts, certified, deterministic.
 #include "optimize/lagrangian.hpp"
+#include "spline/spline_adjoint.hpp"
 #include "test_spline_support.hpp"
 #include "timejerk/objective/objective.hpp"
 #include "timejerk/optimize/sqp.hpp"
+#include "timejerk/spline/spline.hpp"
+#include "timejerk/spline/spline_system.hpp"
 
 #include <gtest/gtest.h>
 
@@ -113,6 +116,84 @@ TEST(PenalizedLimits, RowsBelowTheFractionCarryNoGradient) {
   for (Eigen::Index m = 0; m < pl.constraints.size(); ++m) EXPECT_LT(pl.constraints[m], -0.01);
 }
 
+// Every row located (fraction 0): each c is a segment's peak of |q_p^(d)| over its limit, minus
+// 1. Against 4001 samples per segment of the spline (JointSpline, its own coefficients): the
+// located peak is at least every sample and within the sampling error above the largest.
+// Degree 7 runs the unrolled peak kernel, degree 5 the general one.
+TEST(PenalizedLimits, PeaksAreTheSegmentMaximaOfDenseSamples) {
+  for (int degree : {7, 5}) {
+    for (int dof : {6, 4}) {
+      const int N = 9;
+      const TimeJerkObjective obj = problem(N, dof, degree, true, 1.0, 0.0);
+      timejerk::testing::Rng rng(5 + degree + dof);
+      const Eigen::VectorXd dt = timejerk::testing::random_dt(N, rng, 0.3, 0.5, 1.5);
+      Evaluation e;
+      PenalizedLimits pl;
+      const Eigen::VectorXd w = Eigen::VectorXd::Zero(3 * N * dof);
+      obj.penalized_limits(dt, 0.0, linear(w), e, pl);
+      ASSERT_EQ(pl.located, 3 * N * dof);
+      const timejerk::JointSpline spline(obj.waypoints(), dt, degree);
+      const Eigen::VectorXd t0 = spline.times();
+      constexpr int kSamples = 4000;
+      for (int d = 1; d <= 3; ++d) {
+        const Eigen::VectorXd limit = d == 1 ? obj.vmax() : d == 2 ? obj.amax() : *obj.jmax();
+        for (int j = 0; j < N; ++j) {
+          Eigen::VectorXd t(kSamples + 1);
+          for (int i = 0; i <= kSamples; ++i)
+            t[i] = std::min(t0[j] + dt[j] * i / kSamples, t0[j + 1]);
+          const Eigen::MatrixXd v = spline.evaluate(t, d);
+          for (int p = 0; p < dof; ++p) {
+            const double peak = (1.0 + pl.constraints[((d - 1) * N + j) * dof + p]) * limit[p];
+            const double sampled = v.col(p).cwiseAbs().maxCoeff();
+            EXPECT_GE(peak, sampled * (1.0 - 1e-12)) << degree << " " << d << " " << j << " " << p;
+            EXPECT_LE(peak, sampled * (1.0 + 1e-6) + 1e-12) << degree << " " << d << " " << j;
+          }
+        }
+      }
+    }
+  }
+}
+
+// prepare() without the jerk tables (time alone's evaluations): seed_jerk_integrals builds them
+// on demand, and the gradient is bit-identical to the one prepared with them.
+TEST(SplineAdjoint, JerkTablesOnDemandGiveTheSameGradient) {
+  for (int degree : {7, 5, 3}) {
+    for (int dof : {6, 3}) {
+      const int N = 14;
+      const Eigen::MatrixXd q = timejerk::testing::synthetic_waypoints(N, dof);
+      timejerk::testing::Rng rng(17);
+      const Eigen::VectorXd dt = timejerk::testing::random_dt(N, rng);
+      timejerk::SplineSystem system(degree);
+      system.assemble(dt);
+      timejerk::RowMatrixXd increments, derivatives;
+      timejerk::SplineSystem::increments(q, increments);
+      system.solve(increments, derivatives);
+      std::vector<int> joints(static_cast<std::size_t>(dof));
+      for (int p = 0; p < dof; ++p) joints[p] = p;
+      std::vector<double> weights(static_cast<std::size_t>(dof));
+      for (int p = 0; p < dof; ++p) weights[p] = 0.5 + p;
+      for (bool weighted : {false, true}) {
+        timejerk::RowMatrixXd out[2];
+        for (int eager = 0; eager < 2; ++eager) {
+          timejerk::SplineAdjoint adjoint;
+          adjoint.prepare(system, increments, derivatives, eager == 1);
+          adjoint.begin(joints);
+          adjoint.seed_peak(0, adjoint.segment_peak(2, 0, 3), 0.7);
+          adjoint.seed_jerk_integrals(weighted ? weights.data() : nullptr);
+          out[eager].resize(dof, N);
+          adjoint.finish(out[eager].data());
+        }
+        for (int p = 0; p < dof; ++p)
+          for (int i = 0; i < N; ++i) {
+            EXPECT_EQ(out[0](p, i), out[1](p, i)) << degree << " " << p << " " << i;
+            EXPECT_TRUE(std::isfinite(out[0](p, i)));
+          }
+        EXPECT_GT(out[1].cwiseAbs().maxCoeff(), 0.0);
+      }
+    }
+  }
+}
+
 SqpOptions lagrangian_options() {
   SqpOptions o;
   o.algorithm = SqpAlgorithm::lagrangian;
@@ -183,6 +264,30 @@ TEST(Lagrangian, IsDeterministicAndRespectsTheBudget) {
   EXPECT_LE(c.evaluations, 7);
   EXPECT_EQ(c.status, SqpStatus::max_evaluations);
   expect_certified(obj, c);
+}
+
+// A rival fitness that the run does not beat ends it after three subproblems of the polish:
+// the same evaluations as the unrivalled run up to there (deterministic), far fewer of them,
+// status stalled; an infinite rival changes nothing.
+TEST(Lagrangian, ARivalNotBeatenEndsTheRun) {
+  const int N = 40;
+  const TimeJerkObjective obj = problem(N, 6, 7, false, 1.0, 0.0);
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(N, 0.5);
+  const auto free = timejerk::lagrangian_run(obj, start, lagrangian_options());
+  const auto inf = timejerk::lagrangian_run(obj, start, lagrangian_options(), nullptr, nullptr,
+                                            std::numeric_limits<double>::infinity());
+  ASSERT_EQ(inf.evaluations, free.evaluations);
+  EXPECT_EQ(inf.evaluation.fitness, free.evaluation.fitness);
+  const auto beaten = timejerk::lagrangian_run(obj, start, lagrangian_options(), nullptr, nullptr,
+                                               free.evaluation.fitness * 2.0);
+  EXPECT_EQ(beaten.evaluations, free.evaluations);  // beaten at once: the rule never acts
+  const auto held = timejerk::lagrangian_run(obj, start, lagrangian_options(), nullptr, nullptr,
+                                             0.5 * free.evaluation.fitness);
+  expect_certified(obj, held);
+  EXPECT_EQ(held.status, SqpStatus::stalled);
+  ASSERT_LT(held.evaluations, free.evaluations);
+  for (int i = 0; i < held.evaluations; ++i)
+    EXPECT_EQ(held.history[i].fitness, free.history[i].fitness) << i;
 }
 
 TEST(Lagrangian, ForwardBackwardStartIsPositiveAndFinite) {
