@@ -4,6 +4,7 @@
 // small problems, from several starts, certified, deterministic.
 #include "optimize/lagrangian.hpp"
 #include "spline/spline_adjoint.hpp"
+#include "timejerk/common/errors.hpp"
 #include "test_spline_support.hpp"
 #include "timejerk/objective/objective.hpp"
 #include "timejerk/optimize/sqp.hpp"
@@ -151,6 +152,53 @@ TEST(PenalizedLimits, PeaksAreTheSegmentMaximaOfDenseSamples) {
         }
       }
     }
+  }
+}
+
+// flat_below: a PHR term (multipliers on some rows) is flat with zero weight below
+// -lambda / mu - margin; rows whose hull bound lies below that are not located, and the value
+// and gradient are bit-identical to those with every row located; the skipped rows hold their
+// hull bound, at least the located c (to rounding).
+TEST(PenalizedLimits, RowsFlatInThePenaltyNeedNoPeak) {
+  for (bool jerk : {false, true}) {
+    const int N = 30, dof = 6;
+    const TimeJerkObjective obj = problem(N, dof, 7, jerk, 1.0, jerk ? 0.1 : 0.0);
+    timejerk::testing::Rng rng(23);
+    const Eigen::VectorXd dt = timejerk::testing::random_dt(N, rng, 0.25, 0.6, 1.4);
+    const Eigen::Index count = static_cast<Eigen::Index>(obj.limited_quantities()) * N * dof;
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(count);
+    for (Eigen::Index m = 0; m < count; m += 7) lambda[m] = 0.02 * rng.uniform(0.0, 1.0);
+    const double mu = 3.0, margin = 1e-5;
+    const timejerk::LimitPenalty phr = [&](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+      double v = 0.0;
+      for (Eigen::Index m = 0; m < c.size(); ++m) {
+        const double g = c[m] + margin, t = lambda[m] + mu * g;
+        if (t > 0.0) {
+          v += lambda[m] * g + 0.5 * mu * g * g;
+          w[m] = t;
+        } else {
+          v -= 0.5 * lambda[m] * lambda[m] / mu;
+        }
+      }
+      return v;
+    };
+    Eigen::VectorXd flat(count);
+    for (Eigen::Index m = 0; m < count; ++m) flat[m] = -lambda[m] / mu - margin - 1e-9;
+    Evaluation e0, e1;
+    PenalizedLimits all, screened;
+    obj.penalized_limits(dt, 0.5, phr, e0, all);
+    obj.penalized_limits(dt, 0.5, phr, e1, screened, &flat);
+    EXPECT_LT(screened.located, all.located);
+    EXPECT_GT(screened.located, 0);
+    EXPECT_EQ(screened.value, all.value);
+    for (int i = 0; i < N; ++i) EXPECT_EQ(screened.gradient[i], all.gradient[i]) << i;
+    for (Eigen::Index m = 0; m < count; ++m)
+      EXPECT_GE(screened.constraints[m], all.constraints[m] - 1e-12)
+          << m << " " << screened.constraints[m] - all.constraints[m];
+    EXPECT_GT(all.weights.cwiseAbs().sum(), 0.0);  // some rows are active: a real test
+    Eigen::VectorXd short_flat(3);
+    EXPECT_THROW(obj.penalized_limits(dt, 0.5, phr, e1, screened, &short_flat),
+                 timejerk::ArgumentError);
   }
 }
 

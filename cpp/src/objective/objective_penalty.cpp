@@ -17,13 +17,18 @@ namespace timejerk {
 
 void TimeJerkObjective::penalized_limits(const Eigen::Ref<const Eigen::VectorXd>& dt,
                                          double fraction, const LimitPenalty& penalty,
-                                         Evaluation& out, PenalizedLimits& result) const {
+                                         Evaluation& out, PenalizedLimits& result,
+                                         const Eigen::VectorXd* flat_below) const {
   require_intervals(dt, dimension());
   if (!(fraction >= 0.0 && fraction <= 1.0))
     argument_message("fraction", "fraction must be in [0, 1], got ", fraction);
   evaluate_into(dt, out);
   const int N = dimension(), n = dof(), Q = limited_quantities();
   const Eigen::Index count = static_cast<Eigen::Index>(Q) * N * n;
+  if (flat_below && flat_below->size() != count)
+    argument_message("flat_below", "flat_below must have ", count, " entries, got ",
+                     flat_below->size());
+  const double* flat = flat_below ? flat_below->data() : nullptr;
   ObjectiveWorkspace& ws = objective_workspace(degree_);
   ws.adjoint.prepare(ws.system, increments_, ws.derivatives, b_ > 0.0);
   ws.prepared = this;
@@ -39,7 +44,7 @@ void TimeJerkObjective::penalized_limits(const Eigen::Ref<const Eigen::VectorXd>
         const std::size_t r = (static_cast<std::size_t>(q) * N + j) * n + p;
         const double hull = ws.hulls[r] / limit[p];  // hulls are ordered (d-1, j, p) too
         SegmentPeak& pk = ws.peaks[r];
-        if (hull >= fraction) {
+        if (hull >= fraction && !(flat && hull - 1.0 < flat[r])) {
           pk = ws.adjoint.segment_peak(d, p, j);
           result.constraints[static_cast<Eigen::Index>(r)] = std::abs(pk.value) / limit[p] - 1.0;
           ++located;

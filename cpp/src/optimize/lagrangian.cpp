@@ -117,9 +117,10 @@ struct Run {
   // rows, penalised by `torque_penalty`), tracked.
   void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty,
                 const LimitPenalty& torque_penalty = LimitPenalty(),
-                const LimitPenalty& tool_penalty = LimitPenalty()) {
+                const LimitPenalty& tool_penalty = LimitPenalty(),
+                const Eigen::VectorXd* flat_below = nullptr) {
     check_budget();
-    objective.penalized_limits(dt, fraction, penalty, e, pl);
+    objective.penalized_limits(dt, fraction, penalty, e, pl, flat_below);
     static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
       w.setZero(c.size());
       return 0.0;
@@ -273,6 +274,16 @@ struct Polish {
   Run* run = nullptr;
   double reference = 1.0, scale = 1.0, mu = 1.0, margin = 0.0, fraction = 0.5;
   Eigen::VectorXd lambda, torque_lambda, tool_lambda, dt;
+  // Per limit row: below this c its PHR term is -lambda^2 / (2 mu) with zero weight, whatever
+  // c is (lambda + mu (c + margin) <= 0), so penalized_limits need not locate its peak
+  // (flat_rows; the same value and gradient to the bit, ~5x fewer peaks located).
+  Eigen::VectorXd flat;
+
+  // flat for the current lambda and mu, 1e-9 inside the kink (rounding in the test).
+  void flat_rows() {
+    flat.resize(lambda.size());
+    for (Eigen::Index m = 0; m < lambda.size(); ++m) flat[m] = -lambda[m] / mu - margin - 1e-9;
+  }
   std::exception_ptr error;
   LimitPenalty penalty, torque_penalty, tool_penalty;
 
@@ -307,7 +318,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   auto& P = *static_cast<Polish*>(data);
   try {
     for (unsigned i = 0; i < n; ++i) P.dt[i] = P.reference * std::exp(x[i]);
-    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty, P.tool_penalty);
+    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty, P.tool_penalty, &P.flat);
     if (grad)
       for (unsigned i = 0; i < n; ++i) grad[i] = P.run->pl.gradient[i] * P.dt[i] / P.scale;
     return P.run->pl.value / P.scale;
@@ -463,6 +474,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // Short subproblems: the multipliers, not the subproblem's last digits, carry the
       // progress (the peaks switch between located maxima: L-BFGS creeps near the end).
       opt.set_maxeval(kInnerEvaluations);
+      P.flat_rows();
       double f = 0.0;
       try {
         opt.optimize(z, f);

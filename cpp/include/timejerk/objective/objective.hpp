@@ -132,9 +132,13 @@ class TimeJerkObjective {
   /// sum comes from one adjoint solve with n right-hand sides, each joint's peaks and jerk
   /// integral seeded with their weights: O(N) time and memory per call (3 N n peak rows at most;
   /// rows below `fraction` of their limit are not located). Thread-safe like evaluate().
+  /// `flat_below` (count,) or nullptr: neither is a row whose hull bound (hull / limit - 1, an
+  /// upper bound of its c) is below flat_below[m]; it holds that bound. For a penalty that is
+  /// constant in c_m with zero weight below flat_below[m] (the PHR term of an inactive row)
+  /// the value and gradient are those of the located rows, to the bit.
   void penalized_limits(const Eigen::Ref<const Eigen::VectorXd>& dt, double fraction,
-                        const LimitPenalty& penalty, Evaluation& out,
-                        PenalizedLimits& result) const;
+                        const LimitPenalty& penalty, Evaluation& out, PenalizedLimits& result,
+                        const Eigen::VectorXd* flat_below = nullptr) const;
 
   /// Number of limited quantities (2, or 3 with jmax) and rows of limit_constraints().
   int limited_quantities() const { return jmax_ ? 3 : 2; }
