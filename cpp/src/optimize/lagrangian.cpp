@@ -73,6 +73,12 @@ constexpr double kTimeAloneStall = 1e-3;
 // at stall_rel 1e-4 or 1e-6 alike: two subproblems may add no certified point before later ones
 // do. So it is an option for callers that trade that risk for speed; splice does not.
 constexpr int kStallCount = 2;
+// A run given a rival fitness (lagrangian_run) ends after this many subproblems of the polish
+// when its best certified fitness is not below the rival's. bench_dense.py's 6-joint path at
+// M = 100 / 150 / 300: the second leg of time alone beats the first only at its end if at all
+// (+0.013 % at M = 100, in 523 more evaluations); on Task.paper()'s waypoints it beats the
+// first within its second subproblem and goes on to 1.0140x TOPP-RA (1.0225x after the first).
+constexpr int kRivalSubproblems = 3;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -111,9 +117,10 @@ struct Run {
   // rows, penalised by `torque_penalty`), tracked.
   void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty,
                 const LimitPenalty& torque_penalty = LimitPenalty(),
-                const LimitPenalty& tool_penalty = LimitPenalty()) {
+                const LimitPenalty& tool_penalty = LimitPenalty(),
+                const Eigen::VectorXd* flat_below = nullptr) {
     check_budget();
-    objective.penalized_limits(dt, fraction, penalty, e, pl);
+    objective.penalized_limits(dt, fraction, penalty, e, pl, flat_below);
     static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
       w.setZero(c.size());
       return 0.0;
@@ -267,6 +274,16 @@ struct Polish {
   Run* run = nullptr;
   double reference = 1.0, scale = 1.0, mu = 1.0, margin = 0.0, fraction = 0.5;
   Eigen::VectorXd lambda, torque_lambda, tool_lambda, dt;
+  // Per limit row: below this c its PHR term is -lambda^2 / (2 mu) with zero weight, whatever
+  // c is (lambda + mu (c + margin) <= 0), so penalized_limits need not locate its peak
+  // (flat_rows; the same value and gradient to the bit, ~5x fewer peaks located).
+  Eigen::VectorXd flat;
+
+  // flat for the current lambda and mu, 1e-9 inside the kink (rounding in the test).
+  void flat_rows() {
+    flat.resize(lambda.size());
+    for (Eigen::Index m = 0; m < lambda.size(); ++m) flat[m] = -lambda[m] / mu - margin - 1e-9;
+  }
   std::exception_ptr error;
   LimitPenalty penalty, torque_penalty, tool_penalty;
 
@@ -301,7 +318,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   auto& P = *static_cast<Polish*>(data);
   try {
     for (unsigned i = 0; i < n; ++i) P.dt[i] = P.reference * std::exp(x[i]);
-    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty, P.tool_penalty);
+    P.run->evaluate(P.dt, P.fraction, P.penalty, P.torque_penalty, P.tool_penalty, &P.flat);
     if (grad)
       for (unsigned i = 0; i < n; ++i) grad[i] = P.run->pl.gradient[i] * P.dt[i] / P.scale;
     return P.run->pl.value / P.scale;
@@ -320,7 +337,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
                    int& spent, const ToolSpeedConstraint* tool = nullptr,
-                   int inner = kInnerEvaluations);
+                   int inner = kInnerEvaluations, double rival = kInf);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -364,10 +381,10 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque, const ToolSpeedConstraint* tool,
-                         int inner_evaluations) {
+                         int inner_evaluations, double rival) {
   int spent = 0;
   return minimize(objective, start, options, torque, kStall, spent, tool,
-                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations);
+                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations, rival);
 }
 
 namespace {
@@ -377,7 +394,7 @@ namespace {
 // the L-BFGS evaluations per subproblem.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool, int inner) {
+                   int& spent, const ToolSpeedConstraint* tool, int inner, double rival) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -460,6 +477,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // Short subproblems: the multipliers, not the subproblem's last digits, carry the
       // progress (the peaks switch between located maxima: L-BFGS creeps near the end).
       opt.set_maxeval(inner);
+      P.flat_rows();
       double f = 0.0;
       try {
         opt.optimize(z, f);
@@ -532,6 +550,12 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       }
       if ((from_coarse || tool) && stalled >= 2 && std::isfinite(run.best)) {
         converged = true;
+        break;
+      }
+      // A rival fitness (lagrangian_legs.cpp's second leg): not beaten within
+      // kRivalSubproblems subproblems, the run ends.
+      if (outer + 1 >= kRivalSubproblems && !(run.best < rival)) {
+        stop = "the rival not beaten";
         break;
       }
       previous_best = run.best;

@@ -4,6 +4,8 @@
 
 #include "timejerk/optimize/sqp.hpp"
 
+#include <limits>
+
 namespace timejerk {
 
 /// sqp_minimize with SqpAlgorithm::lagrangian (options validated, start checked); `torque`
@@ -19,11 +21,14 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
 /// One run of the engine (lagrangian.cpp's header comment): lagrangian_minimize without its
 /// two legs for time alone on few intervals (lagrangian_legs.cpp). `inner_evaluations`: the
 /// L-BFGS evaluations per augmented-Lagrangian subproblem of the polish (0: the engine's
-/// default, 80).
+/// default, 80). `rival`: a fitness to beat; when the polish's first few subproblems
+/// (kRivalSubproblems) have not found a certified point below it, the run ends there (status
+/// stalled).
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque = nullptr,
-                         const ToolSpeedConstraint* tool = nullptr, int inner_evaluations = 0);
+                         const ToolSpeedConstraint* tool = nullptr, int inner_evaluations = 0,
+                         double rival = std::numeric_limits<double>::infinity());
 
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference

@@ -52,7 +52,8 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     from[i] *= kEndShrink;
     from[N - 1 - i] *= kEndShrink;
   }
-  SqpResult second = lagrangian_run(objective, from, leg, torque, tool, kSecondLegInner);
+  SqpResult second = lagrangian_run(objective, from, leg, torque, tool, kSecondLegInner,
+                                    first.evaluation.fitness);
   const bool better = second.feasible && second.evaluation.fitness < first.evaluation.fitness;
   SqpResult out = better ? second : first;
   out.evaluations = first.evaluations + second.evaluations;
