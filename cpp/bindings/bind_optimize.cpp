@@ -112,9 +112,10 @@ void bind_sqp(py::module_& m) {
               "Relative fitness tolerance.");
   float_field(options, "xtol_rel", &SqpOptions::xtol_rel,
               "Relative tolerance on log dt.");
-  float_field(options, "stall_rel", &SqpOptions::stall_rel,
-              "Lagrangian engine: the polish also ends once two subproblems in a row gain "
-              "less than this (relative) on the best certified fitness, in [0, 1); 0 "
+  float_field(options, "gap_rel", &SqpOptions::gap_rel,
+              "Lagrangian engine: the polish also ends at a settled subproblem (violation "
+              "and complementarity below 1e-3) whose end, scaled onto the limits, is "
+              "certified within this (relative) of the end's own fitness, in [0, 1); 0 "
               "(default): only ftol_rel's test.");
   options.def_property(
       "max_evaluations", [](const SqpOptions& o) { return o.max_evaluations; },

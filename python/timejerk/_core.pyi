@@ -993,6 +993,14 @@ class SqpOptions:
     def ftol_rel(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
+    def gap_rel(self) -> float:
+        """
+        Lagrangian engine: the polish also ends at a settled subproblem (violation and complementarity below 1e-3) whose end, scaled onto the limits, is certified within this (relative) of the end's own fitness, in [0, 1); 0 (default): only ftol_rel's test.
+        """
+    @gap_rel.setter
+    def gap_rel(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
     def gradient_fraction(self) -> float:
         """
         Constraint rows below this fraction of their limit carry no gradient.
@@ -1039,14 +1047,6 @@ class SqpOptions:
         """
     @reference_interval.setter
     def reference_interval(self, arg1: typing.SupportsFloat) -> None:
-        ...
-    @property
-    def stall_rel(self) -> float:
-        """
-        Lagrangian engine: the polish also ends once two subproblems in a row gain less than this (relative) on the best certified fitness, in [0, 1); 0 (default): only ftol_rel's test.
-        """
-    @stall_rel.setter
-    def stall_rel(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def xtol_rel(self) -> float:

@@ -37,11 +37,12 @@ FREE_ATTEMPTS = 6
 # A certified peak above this multiple of its limit re-lays the free motion with another
 # kernel width (in the first half of the attempts), a smaller one with a smaller margin.
 FREE_REKNOT = 1.002
-# SqpOptions.stall_rel of a splice's lagrangian engine: 0, its polish converges fully. A stall
-# test on the best certified fitness saved 20 % of the evaluations at 20 waypoints (14 % at
-# 200) but ended 4 of 1000 random splices (bench_splice.py's section 2) 1-37 % long, at 1e-4
-# and at 1e-6 alike: two subproblems in a row may add no certified point before later ones do.
-SPLICE_STALL = 0.0
+# SqpOptions.gap_rel of a splice's lagrangian engine: its polish ends at a settled subproblem
+# whose end certifies within 1e-4 of its own fitness (bench_splice.py: 27-30 % fewer
+# evaluations than full convergence, within 1e-4 of its fitness). (A stall test on the best
+# certified fitness, tried before, ended 4 of 1000 random splices 1-37 % long: two subproblems
+# in a row may certify nothing before later ones do; this test asks the end itself to certify.)
+SPLICE_GAP = 1e-4
 # The options with which a splice onto the running plan's own knots starts from its timing
 # (every other retime option plans from the task's baseline, as retime does).
 WARM_OPTIONS = frozenset({"a", "b", "vmax", "amax", "jmax", "sqp", "method"})
@@ -194,7 +195,7 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             # found every best fitness where SLSQP (25 % faster) ended 18 % worse on one, and
             # from 200 waypoints on it is 10 to 40 times faster than the NLopt engines
             kwargs["sqp"] = _core.SqpOptions(algorithm=_core.SqpAlgorithm.lagrangian,
-                                             stall_rel=SPLICE_STALL)
+                                             gap_rel=SPLICE_GAP)
         kwargs.update(options)
         shared = shared_timing(old, at, q)
         if free:
@@ -314,7 +315,7 @@ def _warm(q: np.ndarray, robot: Any, kwargs: dict[str, Any], start: dict[str, An
 
 
 SQP_FIELDS = ("algorithm", "reference_interval", "box_lo", "box_hi", "ftol_rel", "xtol_rel",
-              "stall_rel", "max_evaluations", "max_time", "margin", "gradient_fraction",
+              "gap_rel", "max_evaluations", "max_time", "margin", "gradient_fraction",
               "per_joint")
 
 

@@ -195,6 +195,33 @@ TEST(Lagrangian, ForwardBackwardStartIsPositiveAndFinite) {
   expect_certified(standing, r);
 }
 
+TEST(Lagrangian, ForwardBackwardStartLeavesAMovingStartAtItsSpeed) {
+  // A straight line of 3 joints along the unit direction u, N equal chords ds: the pass
+  // accelerates at amax / max|u_p| from the start's path speed, x_1 = x_0 + 2 ds amax / max|u_p|,
+  // so the first interval is 2 ds / (sqrt(x_0) + sqrt(x_1)) (far from vmax and the braking at
+  // the end); x_0 = 0 at rest, (v0 . u)^2 for a start velocity v0, 0 for one against the path.
+  const int N = 20, n = 3;
+  const Eigen::Vector3d u = Eigen::Vector3d(0.6, -0.8, 0.0);
+  Eigen::MatrixXd q(N + 1, n);
+  for (int i = 0; i <= N; ++i) q.row(i) = (i / static_cast<double>(N)) * u.transpose();
+  const double ds = 1.0 / N, amax = 2.0, climb = 2.0 * ds * amax / 0.8;
+  auto first = [&](const Eigen::Vector3d& v0, bool moving) {
+    timejerk::SplineBoundary boundary;
+    boundary.start = timejerk::RowMatrixXd::Zero(3, n);
+    boundary.start.row(0) = v0.transpose();
+    boundary.end = timejerk::RowMatrixXd::Zero(3, n);
+    const TimeJerkObjective obj(q, Eigen::VectorXd::Constant(n, 10.0),
+                                Eigen::VectorXd::Constant(n, amax), std::nullopt, 0.9, 0.1, 7,
+                                {}, boundary);
+    return timejerk::forward_backward_start(obj, moving)[0];
+  };
+  const Eigen::Vector3d v0 = 0.5 * u + Eigen::Vector3d(0.0, 0.0, 0.3);  // partly across
+  const double x0 = 0.25;  // (v0 . u)^2
+  EXPECT_NEAR(first(v0, true), 2.0 * ds / (std::sqrt(x0) + std::sqrt(x0 + climb)), 1e-12);
+  EXPECT_NEAR(first(v0, false), 2.0 * ds / std::sqrt(climb), 1e-12);  // at rest
+  EXPECT_NEAR(first(-v0, true), 2.0 * ds / std::sqrt(climb), 1e-12);  // against the path
+}
+
 TEST(Lagrangian, DurationConvergesInTheSampling) {
   // One smooth 6-joint path sampled at 101 and 401 waypoints: the same motion, so time alone
   // must give nearly the same certified duration (1 %; measured 0.7 %).

@@ -1,5 +1,5 @@
 """What makes a splice fast, held to the plan it must stay as good as: the lagrangian engine's
-stall test (SqpOptions.stall_rel; not used by splice) against its full convergence, splices
+gap test (SqpOptions.gap_rel, splice's SPLICE_GAP) against its full convergence, splices
 against the best of 10 perturbed starts, and the warm start from the running plan's own timing when the new path runs
 along its knots (splice.shared_timing)."""
 
@@ -9,7 +9,7 @@ import pytest
 import timejerk as tj
 from timejerk import _core
 from timejerk.endstate import state_at
-from timejerk.splice import shared_timing, splice
+from timejerk.splice import SPLICE_GAP, shared_timing, splice
 
 LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
 LAGRANGIAN = _core.SqpAlgorithm.lagrangian
@@ -31,31 +31,36 @@ def _best_of_ten(task):
     return best
 
 
-def test_stall_rel_is_validated_by_name():
+def test_gap_rel_is_validated_by_name():
     task = _core.Task.from_joint_path(np.array([[0.0], [0.5], [0.2]]), vmax=1.0, amax=2.0)
     for bad in (-1e-3, 1.0, float("nan")):
-        with pytest.raises(ValueError, match="stall_rel"):
-            tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=LAGRANGIAN, stall_rel=bad))
-    assert tj.SqpOptions().stall_rel == 0.0  # the default keeps ftol_rel's test alone
+        with pytest.raises(ValueError, match="gap_rel"):
+            tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=LAGRANGIAN, gap_rel=bad))
+    assert tj.SqpOptions().gap_rel == 0.0  # the default keeps ftol_rel's test alone
 
 
-def test_stall_saves_evaluations_and_keeps_the_plan():
+@pytest.mark.parametrize("M", [20, 200])
+def test_the_gap_test_saves_evaluations_and_keeps_the_plan(M):
+    # against the fully converged engine from the same start: every plan certified and within
+    # 1e-3 of its fitness (measured: 2e-5 at 20 waypoints, 1e-4 at 200), fewer evaluations
+    # in all (measured: 27-30 %)
     rng = np.random.default_rng(5)
     old = tj.retime(_walk(rng, 20, 6), **LIMITS, knots="waypoints")
-    saved = 0
-    for _ in range(6):
+    saved = total = 0
+    for _ in range(6 if M == 20 else 2):
         at = rng.uniform(0.05, 0.95) * old.trajectory.duration
         state = state_at(old.trajectory, at)
-        task = _core.Task.from_joint_path(_walk(rng, 20, 6, state[0]), **LIMITS,
+        task = _core.Task.from_joint_path(_walk(rng, M, 6, state[0]), **LIMITS,
                                           start_velocity=state[1], start_acceleration=state[2],
                                           start_jerk=state[3])
         full = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=LAGRANGIAN))
         fast = tj.optimize(task, "sqp", sqp=tj.SqpOptions(algorithm=LAGRANGIAN,
-                                                          stall_rel=1e-4))
-        assert fast.feasible and fast.evaluations <= full.evaluations
-        assert fast.fitness <= full.fitness * (1 + 2e-3)
+                                                          gap_rel=SPLICE_GAP))
+        assert full.feasible and fast.feasible and fast.evaluations <= full.evaluations
+        assert fast.fitness <= full.fitness * (1 + 1e-3)
         saved += full.evaluations - fast.evaluations
-    assert saved > 0
+        total += full.evaluations
+    assert saved >= 0.15 * total
 
 
 def test_splices_stay_within_two_percent_of_ten_starts():

@@ -8,7 +8,9 @@
 //      alone above kCoarseAbove intervals (without torque rows) also starts from a coarse
 //      level: the same problem on every kCoarseStride-th knot, solved by this engine
 //      (recursively), its lengths spread back smoothly (starts.cpp), scaled; when that
-//      start wins, the tightening is skipped and the polish stops once it stalls.
+//      start wins, the tightening is skipped and the polish stops once it stalls. With jerk in
+//      the fitness (b > 0) from a moving end state: also the forward-backward pass, from the
+//      end states' speeds along the path.
 //   2. Time alone only: tightening. Each interval is scaled by its own largest peak ratio
 //      (peak / limit)^(1/d) over its joints and limited quantities (a Jacobi fixed point of
 //      "every interval touches a limit", which the time-optimal timing satisfies), damped, then
@@ -19,7 +21,8 @@
 //      in z = log(dt / reference)) with the gradient of the whole Lagrangian from one adjoint
 //      solve (TimeJerkObjective::penalized_limits); multipliers updated, the penalty raised
 //      when the violation does not fall. Each subproblem's end point is scaled onto the limits
-//      and certified.
+//      and certified. It ends when the multipliers settled (ftol_rel), or with
+//      SqpOptions::gap_rel once a settled subproblem's end certifies within gap_rel of itself.
 // Acceptance is by the certified bounds only, as in the NLopt engines: the result is the best
 // certified-feasible point evaluated, whatever phase produced it.
 // With torque limits their N rows (TorqueConstraint, at its samples) join every phase: the
@@ -65,14 +68,13 @@ constexpr double kCoarseStall = 3e-4;
 // (max_evaluations 3000, CPU time under load): 11.6276 s (0.994x TOPP-RA) in 533 evaluations,
 // 0.09 s, where it ran on to 11.6245 s in 762, 0.11 s (3e-4: 11.6247 s in 697).
 constexpr double kTimeAloneStall = 1e-3;
-// With SqpOptions::stall_rel: this many subproblems in a row without that gain, after one that
-// gained, end the polish. One stops too early (on 8 splices onto 20 waypoints a first
-// subproblem that gained nothing ended a run 22 % above the converged fitness); two matched the
-// converged plans to 1e-4 with 20 % fewer evaluations (14 % at 200 waypoints), but ended 4 of
-// 1000 random splices 1-37 % long (bench_splice.py), counted from the start or after a gain and
-// at stall_rel 1e-4 or 1e-6 alike: two subproblems may add no certified point before later ones
-// do. So it is an option for callers that trade that risk for speed; splice does not.
-constexpr int kStallCount = 2;
+// With SqpOptions::gap_rel: the PHR measure of infeasibility and complementarity below which a
+// subproblem's end counts as settled (its multipliers near the optimum's). On 30 + 10 splices
+// onto 20 / 200 waypoints (bench_splice.py's cases), with gap_rel 1e-4: 1e-3 ended within
+// 2e-5 / 1e-4 of the converged fitness in 27 % / 30 % fewer evaluations; 3e-3 (gap 3e-4) within
+// 7e-5 / 3e-4. Subproblems of 25 evaluations instead of kInnerEvaluations met the same test up
+// to 1 % above the converged fitness: the test needs the subproblem itself well solved.
+constexpr double kGapViolation = 1e-3;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -421,6 +423,21 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // 2. Tightening (not from a coarse level's timing: near the optimum already, and its
       // Jacobi step is unstable on dense knots).
       if (std::isfinite(fx) && !from_coarse) x = tighten(run, x, fraction, 400, 1.0, 15);
+    } else if (!objective.boundary().rest()) {
+      // With jerk in the fitness from a moving end: the forward-backward pass from the end
+      // states' path speeds too (the uniform scale of the baseline, which a moving end does not
+      // scale exactly, starts 2.5-5.6x above the optimum of a 200-waypoint splice, this 1.2x),
+      // no tightening (it gained nothing on those splices).
+      try {
+        Eigen::VectorXd y = forward_backward_start(objective, true);
+        run.evaluate(y, fraction, none);
+        y = run.scaled(y, fraction, none);
+        if (run.e.feasible && run.e.fitness < fx) {
+          x = y;
+          fx = run.e.fitness;
+        }
+      } catch (const Error&) {
+      }
     }
     if (result.feasible) x = result.dt;
     // 3. Polish.
@@ -444,8 +461,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
-    int stalled = 0, stalled_alone = 0, stalled_rel = 0;
-    bool gained = false;
+    int stalled = 0, stalled_alone = 0;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -469,7 +485,11 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       for (int i = 0; i < N; ++i) P.dt[i] = P.reference * std::exp(z[i]);
       run.evaluate(P.dt, fraction, none);
       const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows, cs = run.tool_rows;
+      const double end_fitness = run.e.fitness;
       run.scaled(P.dt, fraction, none);
+      // the end scaled onto the limits: certified, and the best so far
+      const bool end_certified = run.e.feasible && run.e.fitness <= run.best;
+      const double scaled_fitness = run.e.fitness;
       // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
       double violation = 0.0;
       for (Eigen::Index m = 0; m < c.size(); ++m) {
@@ -494,18 +514,17 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         }
       }
       const double gain = previous_best - run.best;
-      if (violation < 1e-6 && std::isfinite(run.best) &&
-          gain <= options.ftol_rel * std::abs(run.best)) {
+      // A fast plan (gap_rel > 0): this subproblem settled (violation below kGapViolation)
+      // and its end, scaled onto the limits, certified within gap_rel of its own fitness.
+      // Unlike a stall of the certified best, this cannot end on subproblems that certify
+      // nothing while the multipliers still move: it asks the end itself to certify.
+      if (options.gap_rel > 0.0 && end_certified && violation < kGapViolation &&
+          scaled_fitness <= end_fitness * (1.0 + options.gap_rel)) {
         converged = true;
         break;
       }
-      // A fast plan (stall_rel > 0): the subproblems in a row that gained less than stall_rel
-      // on the best certified fitness end the polish, whatever the multipliers still move.
-      // (counted only once a subproblem has gained: from a start far off, the first ones may
-      // gain nothing while the multipliers build up)
-      if (gain > options.stall_rel * std::abs(run.best)) gained = true;
-      stalled_rel = gained && gain <= options.stall_rel * std::abs(run.best) ? stalled_rel + 1 : 0;
-      if (options.stall_rel > 0.0 && std::isfinite(run.best) && stalled_rel >= kStallCount) {
+      if (violation < 1e-6 && std::isfinite(run.best) &&
+          gain <= options.ftol_rel * std::abs(run.best)) {
         converged = true;
         break;
       }

@@ -25,8 +25,10 @@ SqpResult lagrangian_run(const TimeJerkObjective& objective,
 
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference
-/// path derivatives, at rest at both ends), not yet certified.
-Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective);
+/// path derivatives, at rest at both ends, or with `moving_ends` at a moving end at the speed
+/// of its velocity along the path's tangent), not yet certified.
+Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective,
+                                       bool moving_ends = false);
 
 /// The knots of a coarser level (starts.cpp): 0, every `stride`-th knot, every rest knot,
 /// N, ascending.

@@ -176,8 +176,8 @@ void validate(const SqpOptions& o) {
                    kMinIntervalLength, ", ", kMaxIntervalLength, "] s, got ", o.reference_interval);
   if (!(o.ftol_rel >= 0.0)) argument_error("ftol_rel", "", "must be >= 0, got ", o.ftol_rel);
   if (!(o.xtol_rel >= 0.0)) argument_error("xtol_rel", "", "must be >= 0, got ", o.xtol_rel);
-  if (!(o.stall_rel >= 0.0 && o.stall_rel < 1.0))
-    argument_error("stall_rel", "", "must be in [0, 1), got ", o.stall_rel);
+  if (!(o.gap_rel >= 0.0 && o.gap_rel < 1.0))
+    argument_error("gap_rel", "", "must be in [0, 1), got ", o.gap_rel);
   if (o.max_evaluations < 1)
     argument_error("max_evaluations", "", "must be >= 1, got ", o.max_evaluations);
   if (!(o.max_time >= 0.0)) argument_error("max_time", "", "must be >= 0, got ", o.max_time);

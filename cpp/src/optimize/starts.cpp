@@ -21,7 +21,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
+Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective, bool moving_ends) {
   const Eigen::MatrixXd& q = objective.waypoints();
   const int N = objective.dimension(), n = objective.dof();
   const Eigen::VectorXd &vmax = objective.vmax(), &amax = objective.amax();
@@ -81,7 +81,18 @@ Eigen::VectorXd forward_backward_start(const TimeJerkObjective& objective) {
     }
     mvc[i] = x;
   }
-  mvc[0] = mvc[N] = 0.0;  // rest at both ends
+  // The ends: at rest, or at a moving end the path speed of its velocity along the path's
+  // tangent there (d1 is a unit chord direction: the least-squares fit of v = d1 s'), within
+  // the curve.
+  auto end_speed = [&](int row, int i) {
+    const SplineBoundary& boundary = objective.boundary();
+    const RowMatrixXd& state = row == 0 ? boundary.start : boundary.end;
+    if (!moving_ends || state.rows() == 0) return 0.0;
+    const double along = std::max(state.row(0).dot(d1.row(i)), 0.0);
+    return std::min(along * along, mvc[i]);
+  };
+  mvc[0] = end_speed(0, 0);
+  mvc[N] = end_speed(1, N);
   Eigen::VectorXd x = mvc;
   for (int i = 0; i < N; ++i) {  // forward: the fastest acceleration from x_i
     double lo, hi;

@@ -69,13 +69,13 @@ struct SqpOptions {
   double box_hi = 5.0;   ///< upper bound of every dt_i in reference intervals [-], > box_lo
   double ftol_rel = 1e-8;  ///< stop when the fitness changes by less than this, relatively
   double xtol_rel = 1e-9;   ///< stop when log dt changes by less than this, relatively
-  /// Lagrangian engine only: its polish also ends once two subproblems in a row gain less than
-  /// this (relative) on the best certified fitness, whatever the multipliers still move; 0:
-  /// only ftol_rel's test (which also asks the multipliers to settle). Counted once one
-  /// subproblem has gained. Faster (20 % fewer evaluations on 20-waypoint splices) but not
-  /// safe: it ended 4 of 1000 random splices 1-37 % long (a plateau of the certified best
-  /// while the multipliers still move).
-  double stall_rel = 0.0;
+  /// Lagrangian engine only, in [0, 1): its polish also ends at a subproblem that settled (the
+  /// augmented Lagrangian's measure of infeasibility and complementarity below 1e-3) whose end,
+  /// scaled onto the limits, is certified and within this (relative) of the end's own
+  /// fitness; 0: only ftol_rel's test (which asks the multipliers to settle to 1e-6). 1e-4
+  /// (splice's): 27-30 % fewer evaluations on splices onto 20 and 200 waypoints, within 1e-4
+  /// of the converged fitness.
+  double gap_rel = 0.0;
   int max_evaluations = 1000;  ///< objective+gradient evaluations, >= 1
   double max_time = 0.0;       ///< wall-clock cap [s]; 0: none
   /// The model's limits are (1 - margin) x limit, in [0, 0.5). The certified bounds sit at most
