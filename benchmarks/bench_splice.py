@@ -72,11 +72,13 @@ def _best_of(task, starts=10):
     return best
 
 
-def _row(M, name, walls, cpus, ok, n, ratios=None):
+def _row(M, name, walls, cpus, ok, n, ratios=None, evaluations=None):
     line = (f"  {M:4d} waypoints  {name:26s} wall median {1e3 * np.median(walls):7.1f} ms "
             f"p90 {1e3 * np.percentile(walls, 90):7.1f} ms | CPU median "
             f"{1e3 * np.median(cpus):7.1f} ms p90 {1e3 * np.percentile(cpus, 90):7.1f} ms | "
             f"certified {ok}/{n}")
+    if evaluations:
+        line += f" | evaluations median {np.median(evaluations):.0f}"
     if ratios:
         line += f" | T / best of 10: median {np.median(ratios):.4f} max {np.max(ratios):.4f}"
     print(line)
@@ -99,19 +101,20 @@ def speed(count, quality=5, engines=True):
                 use = cases[:5]  # ~10 s each
             else:
                 use = cases
-            walls, cpus, ok, ratios = [], [], 0, []
+            walls, cpus, ok, ratios, evaluations = [], [], 0, [], []
             for k, (at, path) in enumerate(use):
                 extra = {} if algorithm is None else {"sqp": tj.SqpOptions(algorithm=algorithm)}
                 joined, wall, cpu = _timed(lambda: tj.splice(old, at=at, path=path, **extra))
                 walls.append(wall)
                 cpus.append(cpu)
                 ok += joined.within_limits
+                evaluations.append(joined.results[-1].sqp.evaluations)
                 if algorithm is None and k < quality:
                     new = joined.results[-1]
                     best = _best_of(new.trajectory.task)
                     if best is not None:
                         ratios.append(new.total_time / best.total_time)
-            _row(M, f"new path, {name}", walls, cpus, ok, len(use), ratios)
+            _row(M, f"new path, {name}", walls, cpus, ok, len(use), ratios, evaluations)
         # a replan along the running plan's own path: its remaining waypoints from a time in
         # its first interval on, as they are ("remainder") and with the last three moved by up
         # to 0.15 rad per joint ("moved goal"): the running plan's timing is the start
