@@ -293,6 +293,24 @@ void Task::moving_uniform_duration(const Evaluation& rest_unit) {
   };
   double best = c0, least = std::numeric_limits<double>::infinity(), below = 0.0;
   bool found = false;
+  // The feasible scales are usually one interval around the rest scale c0: from c0 the walk
+  // by quarter-octaves, down while feasible or up while not, brackets its lower end in a few
+  // evaluations, where the scan from 2^-10 c0 up takes ~40-60 (1-2 ms of a 20-waypoint splice,
+  // ~7 ms of a 200-waypoint one). Without a bracket, that scan.
+  {
+    const bool feasible = at(c0).feasible;
+    double previous = c0;
+    for (int k = 1; k <= (feasible ? 40 : 24); ++k) {
+      const double c = c0 * std::pow(2.0, (feasible ? -k : k) / 4.0);
+      if (at(c).feasible != feasible) {
+        best = feasible ? previous : c;
+        below = feasible ? c : previous;
+        found = true;
+        break;
+      }
+      previous = c;
+    }
+  }
   for (int k = -40; k <= 24 && !found; ++k) {
     const double c = c0 * std::pow(2.0, k / 4.0);
     const Evaluation e = at(c);
