@@ -137,3 +137,22 @@ def test_a_moved_goal_on_the_running_path_is_certified_and_within_two_percent():
         new = joined.results[-1]
         assert joined.within_limits
         assert new.total_time <= 1.02 * _best_of_ten(new.trajectory.task).total_time
+
+
+def test_the_moving_baseline_is_the_shortest_feasible_uniform_scale():
+    # The moving Task's baseline (its scale bracketed by a walk from the rest scale) against a
+    # scan of every quarter octave below it down to 2^-10 and a step of 1e-7 below: the
+    # baseline certifies, nothing below it does.
+    rng = np.random.default_rng(10)
+    old = tj.retime(_walk(rng, 20, 6), **LIMITS, knots="waypoints")
+    for _ in range(8):
+        at = rng.uniform(0.0, 1.0) * old.trajectory.duration
+        state = state_at(old.trajectory, at)
+        task = _core.Task.from_joint_path(_walk(rng, 20, 6, state[0]), **LIMITS,
+                                          start_velocity=state[1], start_acceleration=state[2],
+                                          start_jerk=state[3])
+        dt, objective = np.asarray(task.uniform_dt), task.objective
+        assert objective.evaluate(dt).feasible
+        assert not objective.evaluate(dt * (1 - 1e-7)).feasible
+        for k in range(-40, 0):
+            assert not objective.evaluate(dt * 2.0 ** (k / 4)).feasible
