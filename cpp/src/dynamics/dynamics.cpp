@@ -82,6 +82,7 @@ rne::Chain make_rne_chain(const std::vector<ChainSegment>& segments,
     const Eigen::Vector3d& c = body.center_of_mass;
     link.I = body.inertia +
              body.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    rne::prepare_link(link);
     chain.links.push_back(link);
     if (s.movable) ++chain.dof;
   }
@@ -199,7 +200,7 @@ Eigen::MatrixXd Dynamics::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q
 
 void Dynamics::evaluate(const double* q, const double* qd, const double* qdd,
                         double* tau) const {
-  rne::inverse_dynamics<double>(impl_->rne_chain, q, qd, qdd, tau);
+  rne::inverse_dynamics_values(impl_->rne_chain, q, qd, qdd, tau);
 }
 
 void Dynamics::enclose(const Interval* q, const Interval* qd, const Interval* qdd, Interval* tau,

@@ -13,8 +13,10 @@
 #include "timejerk/dynamics/interval.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace timejerk::rne {
@@ -28,7 +30,18 @@ struct Link {
   double m = 0.0;      // [kg]
   Eigen::Vector3d h;   // m c [kg m]
   Eigen::Matrix3d I;   // about the frame origin [kg m^2]
+  // R [a]x and R a a^T: the origin rotation times Rodrigues' terms, so that
+  // R Rot(a, q) = c R + s RK + (1 - c) RA (inverse_dynamics_values; set by prepare_link)
+  Eigen::Matrix3d RK = Eigen::Matrix3d::Zero(), RA = Eigen::Matrix3d::Zero();
 };
+
+/// Fills the link's precomputed rotation terms from R and a.
+inline void prepare_link(Link& k) {
+  Eigen::Matrix3d K;
+  K << 0.0, -k.a[2], k.a[1], k.a[2], 0.0, -k.a[0], -k.a[1], k.a[0], 0.0;
+  k.RK = k.R * K;
+  k.RA = k.R * (k.a * k.a.transpose());
+}
 
 struct Chain {
   std::vector<Link> links;
@@ -185,6 +198,85 @@ void inverse_dynamics(const Chain& chain, const T* q, const T* qd, const T* qdd,
   for (int i = 0; i < chain.dof; ++i) {
     if (chain.viscous.size()) tau[i] = tau[i] + chain.viscous[i] * qd[i];
     if (coulomb && chain.coulomb.size()) tau[i] = tau[i] + chain.coulomb[i] * sign(qd[i]);
+  }
+}
+
+/// inverse_dynamics on doubles, the same recursion specialised for values: each joint's frame
+/// change is one 3x3 matrix E = R Rot(a, q) (from the link's precomputed RK, RA) applied to the
+/// four propagated vectors and, on the way back, to the body's wrench, where the generic
+/// template applies R and Rodrigues' formula to each vector. Equal to inverse_dynamics<double>
+/// (and KDL's) to rounding; 2x fewer operations per link.
+inline void inverse_dynamics_values(const Chain& chain, const double* q, const double* qd,
+                                    const double* qdd, double* tau, bool coulomb = true) {
+  using Vec = Eigen::Vector3d;
+  using Mat = Eigen::Matrix3d;
+  const std::size_t L = chain.links.size();
+  std::array<Mat, kStackLinks> e_stack;
+  std::array<std::array<Vec, 2>, kStackLinks> w_stack;
+  std::vector<Mat> e_heap;
+  std::vector<std::array<Vec, 2>> w_heap;
+  if (L > kStackLinks) e_heap.resize(L), w_heap.resize(L);
+  Mat* E = L > kStackLinks ? e_heap.data() : e_stack.data();
+  std::array<Vec, 2>* w = L > kStackLinks ? w_heap.data() : w_stack.data();
+  Vec v = Vec::Zero(), om = Vec::Zero(), acc = -chain.gravity, alpha = Vec::Zero();
+  int j = 0;
+  for (std::size_t i = 0; i < L; ++i) {
+    const Link& k = chain.links[i];
+    double qi = 0.0, qdi = 0.0, qddi = 0.0;
+    if (k.movable) qi = q[j], qdi = qd[j], qddi = qdd[j], ++j;
+    if (k.movable && !k.prismatic) {
+      const double c = std::cos(qi), s = std::sin(qi);
+      E[i] = c * k.R + s * k.RK + (1.0 - c) * k.RA;
+    } else {
+      E[i] = k.R;
+    }
+    const Mat& Et = E[i];
+    Vec v_p = Et.transpose() * (v - k.p.cross(om));
+    Vec a_p = Et.transpose() * (acc - k.p.cross(alpha));
+    om = Et.transpose() * om;
+    alpha = Et.transpose() * alpha;
+    if (k.movable && k.prismatic) {
+      const Vec shift = qi * k.a;
+      v_p -= shift.cross(om);
+      a_p -= shift.cross(alpha);
+    }
+    v = v_p, acc = a_p;
+    if (k.movable) {
+      const Vec sqd = qdi * k.a, sqdd = qddi * k.a;
+      if (k.prismatic) {
+        v += sqd;
+        acc += sqdd + om.cross(sqd);
+      } else {
+        om += sqd;
+        alpha += sqdd + om.cross(sqd);
+        acc += v.cross(sqd);
+      }
+    }
+    const Vec iv_f = k.m * v - k.h.cross(om);
+    const Vec iv_n = k.I * om + k.h.cross(v);
+    const Vec ia_f = k.m * acc - k.h.cross(alpha);
+    const Vec ia_n = k.I * alpha + k.h.cross(acc);
+    w[i][0] = ia_f + om.cross(iv_f);
+    w[i][1] = ia_n + om.cross(iv_n) + v.cross(iv_f);
+  }
+  for (std::size_t r = L; r-- > 0;) {
+    const Link& k = chain.links[r];
+    const Vec& f = w[r][0];
+    const Vec& n = w[r][1];
+    if (k.movable) {
+      --j;
+      tau[j] = k.prismatic ? k.a.dot(f) : k.a.dot(n);
+    }
+    if (r == 0) break;
+    const Vec fo = E[r] * f;
+    Vec no = (k.movable && k.prismatic) ? Vec(E[r] * (n + (q[j] * k.a).cross(f))) : Vec(E[r] * n);
+    no += k.p.cross(fo);
+    w[r - 1][0] += fo;
+    w[r - 1][1] += no;
+  }
+  for (int i = 0; i < chain.dof; ++i) {
+    if (chain.viscous.size()) tau[i] += chain.viscous[i] * qd[i];
+    if (coulomb && chain.coulomb.size()) tau[i] += chain.coulomb[i] * sign(qd[i]);
   }
 }
 
