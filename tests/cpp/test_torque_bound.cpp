@@ -86,6 +86,37 @@ TEST(TemplatedRne, PrismaticAndFixedJointsOfAUrdfChainEqualKdl) {
   }
 }
 
+TEST(TemplatedRne, QuadraticFormAtFixedPositionsEqualsNewtonEuler) {
+  // tau = g(q) + M(q) q'' + sum c_kl q'_k q'_l + friction, its terms from the Newton-Euler at q:
+  // equal to it (and KDL's) at any rates, with payload, friction and a tilted gravity, on UR
+  // arms and the mixed revolute / prismatic / fixed chain.
+  std::mt19937 rng(21);
+  const Robot mixed = Robot::from_urdf(mixed_urdf, "base", "e");
+  for (const Robot& r : {Robot::ur5e(), Robot::ur10e(), mixed}) {
+    const Dynamics d(r, loaded());
+    const int n = r.dof();
+    ASSERT_EQ(d.form_size(), n + n * n + n * (n * (n + 1) / 2));
+    std::vector<double> form(static_cast<std::size_t>(d.form_size()));
+    for (int trial = 0; trial < 100; ++trial) {
+      const Eigen::VectorXd q = uniform(rng, n, 3.0);
+      d.quadratic_form(q.data(), form.data());
+      for (int rates = 0; rates < 5; ++rates) {
+        const Eigen::VectorXd qd = uniform(rng, n, 3.0), qdd = uniform(rng, n, 20.0);
+        Eigen::VectorXd ours(n), rne(n);
+        d.evaluate_form(form.data(), qd.data(), qdd.data(), ours.data());
+        d.evaluate(q.data(), qd.data(), qdd.data(), rne.data());
+        const Eigen::VectorXd kdl = d.inverse_dynamics(q, qd, qdd);
+        const double scale = 1.0 + kdl.cwiseAbs().maxCoeff();
+        EXPECT_LT((ours - rne).cwiseAbs().maxCoeff(), 1e-12 * scale) << r.name();
+        EXPECT_LT((ours - kdl).cwiseAbs().maxCoeff(), 1e-12 * scale) << r.name();
+      }
+      // its M is the mass matrix
+      const Eigen::Map<const Eigen::MatrixXd> M(form.data() + n, n, n);
+      EXPECT_LT((M - d.mass_matrix(q)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + M.norm()));
+    }
+  }
+}
+
 TEST(TemplatedRne, IntervalBoxesEncloseEveryPointInside) {
   std::mt19937 rng(13);
   const Dynamics d(Robot::ur10e(), loaded());
@@ -403,7 +434,10 @@ TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
   LimitConstraints rows, fresh, reference;
   torque.evaluate(objective, dt, 0.9, rows, nullptr, &cache);
   EXPECT_EQ(cache.proofs, 1);
-  EXPECT_EQ(rows.value, (torque.evaluate(objective, dt, 0.9, fresh), fresh.value));
+  // (the cache's knots come from their quadratic forms: equal to a fresh run's Newton-Euler
+  // to rounding)
+  torque.evaluate(objective, dt, 0.9, fresh);
+  EXPECT_LT((rows.value - fresh.value).cwiseAbs().maxCoeff(), 1e-12);
   const std::vector<double> proven = cache.skip;
   int skipped = 0, near = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -418,11 +452,14 @@ TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
         ++skipped;
       }
       if (fresh.value[j] + 1.0 >= 0.86) {
-        EXPECT_EQ(rows.value[j], fresh.value[j]) << trial << " " << j;
+        EXPECT_NEAR(rows.value[j], fresh.value[j], 1e-12) << trial << " " << j;
         ++near;
       }
+      // (the polish locates a peak to 1e-6 in s; from knots equal to rounding it may stop one
+      // Newton step apart: the value is stationary there, its gradient moves to first order)
       if (fresh.value[j] + 1.0 >= 0.9)
-        EXPECT_EQ((rows.jacobian.row(j) - fresh.jacobian.row(j)).cwiseAbs().maxCoeff(), 0.0)
+        EXPECT_LT((rows.jacobian.row(j) - fresh.jacobian.row(j)).cwiseAbs().maxCoeff(),
+                  1e-6 * (1.0 + fresh.jacobian.row(j).cwiseAbs().maxCoeff()))
             << trial << " " << j;
     }
   }
@@ -445,7 +482,7 @@ TEST(TorqueConstraint, ReusedSkipsStayBelowTheFractionAndKeepTheRowsNearIt) {
   int reached = 0;
   for (int j = 0; j < N; ++j)
     if (knots.value[j] + 1.0 >= 0.8) {
-      EXPECT_EQ(rows.value[j], fresh.value[j]) << j;
+      EXPECT_NEAR(rows.value[j], fresh.value[j], 1e-12) << j;
       ++reached;
     }
   EXPECT_GE(reached, 5);

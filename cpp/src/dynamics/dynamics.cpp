@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <mutex>
+#include <vector>
 
 namespace timejerk {
 namespace {
@@ -201,6 +202,76 @@ Eigen::MatrixXd Dynamics::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q
 void Dynamics::evaluate(const double* q, const double* qd, const double* qdd,
                         double* tau) const {
   rne::inverse_dynamics_values(impl_->rne_chain, q, qd, qdd, tau);
+}
+
+int Dynamics::form_size() const {
+  const int n = impl_->rne_chain.dof;
+  return n + n * n + n * (n * (n + 1) / 2);
+}
+
+void Dynamics::quadratic_form(const double* q, double* form) const {
+  const int n = impl_->rne_chain.dof;
+  rne::Chain rigid = impl_->rne_chain;  // without friction; then without gravity
+  rigid.viscous.resize(0);
+  rigid.coulomb.resize(0);
+  std::vector<double> zero(static_cast<std::size_t>(n), 0.0), e = zero, e2 = zero,
+      h(static_cast<std::size_t>(n));
+  rne::inverse_dynamics_values(rigid, q, zero.data(), zero.data(), form);  // g
+  rigid.gravity.setZero();
+  double* M = form + n;
+  for (int k = 0; k < n; ++k) {
+    e[static_cast<std::size_t>(k)] = 1.0;
+    rne::inverse_dynamics_values(rigid, q, zero.data(), e.data(), M + k * n);
+    e[static_cast<std::size_t>(k)] = 0.0;
+  }
+  // h(q') = C(q)[q', q'] is a quadratic form: c_kk = h(e_k), c_kl = h(e_k + e_l) - c_kk - c_ll.
+  double* C = M + n * n;
+  std::vector<double> diagonal(static_cast<std::size_t>(n * n));
+  for (int k = 0; k < n; ++k) {
+    e[static_cast<std::size_t>(k)] = 1.0;
+    rne::inverse_dynamics_values(rigid, q, e.data(), zero.data(), &diagonal[static_cast<std::size_t>(k * n)]);
+    e[static_cast<std::size_t>(k)] = 0.0;
+  }
+  int pair = 0;
+  for (int k = 0; k < n; ++k)
+    for (int l = k; l < n; ++l, ++pair) {
+      double* c = C + pair * n;
+      if (l == k) {
+        for (int p = 0; p < n; ++p) c[p] = diagonal[static_cast<std::size_t>(k * n + p)];
+        continue;
+      }
+      e2[static_cast<std::size_t>(k)] = e2[static_cast<std::size_t>(l)] = 1.0;
+      rne::inverse_dynamics_values(rigid, q, e2.data(), zero.data(), h.data());
+      e2[static_cast<std::size_t>(k)] = e2[static_cast<std::size_t>(l)] = 0.0;
+      for (int p = 0; p < n; ++p)
+        c[p] = h[static_cast<std::size_t>(p)] - diagonal[static_cast<std::size_t>(k * n + p)] -
+               diagonal[static_cast<std::size_t>(l * n + p)];
+    }
+}
+
+void Dynamics::evaluate_form(const double* form, const double* qd, const double* qdd,
+                             double* tau) const {
+  const rne::Chain& chain = impl_->rne_chain;
+  const int n = chain.dof;
+  const double* M = form + n;
+  const double* C = M + n * n;
+  for (int p = 0; p < n; ++p) tau[p] = form[p];
+  for (int k = 0; k < n; ++k) {
+    const double a = qdd[k];
+    const double* m = M + k * n;
+    for (int p = 0; p < n; ++p) tau[p] += m[p] * a;
+  }
+  int pair = 0;
+  for (int k = 0; k < n; ++k)
+    for (int l = k; l < n; ++l, ++pair) {
+      const double w = qd[k] * qd[l];
+      const double* c = C + pair * n;
+      for (int p = 0; p < n; ++p) tau[p] += c[p] * w;
+    }
+  for (int i = 0; i < n; ++i) {
+    if (chain.viscous.size()) tau[i] += chain.viscous[i] * qd[i];
+    if (chain.coulomb.size()) tau[i] += chain.coulomb[i] * sign(qd[i]);
+  }
 }
 
 void Dynamics::enclose(const Interval* q, const Interval* qd, const Interval* qdd, Interval* tau,

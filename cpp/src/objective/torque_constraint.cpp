@@ -116,6 +116,27 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     }
   };
   Eigen::VectorXd tau_at(n);
+  // The knots' quadratic forms (built once per planner run and waypoints): their torques
+  // without the Newton-Euler.
+  const double* forms = nullptr;
+  const auto form_size = static_cast<std::size_t>(dynamics_.form_size());
+  if (reuse) {
+    if (reuse->knots.rows() != W.rows() || reuse->knots.cols() != W.cols() || reuse->knots != W) {
+      reuse->forms.resize(form_size * static_cast<std::size_t>(W.rows()));
+      Eigen::VectorXd at(n);
+      for (Eigen::Index i = 0; i < W.rows(); ++i) {
+        at = W.row(i).transpose();
+        dynamics_.quadratic_form(at.data(), &reuse->forms[form_size * static_cast<std::size_t>(i)]);
+      }
+      reuse->knots = W;
+    }
+    forms = reuse->forms.data();
+  }
+  const auto knot_torque = [&](int i, const double* rate, const double* acceleration,
+                               double* out) {
+    dynamics_.evaluate_form(forms + form_size * static_cast<std::size_t>(i), rate, acceleration,
+                            out);
+  };
   // The templated RNE (equal to KDL's to rounding, no lock, no allocation).
   const auto rne = [&]() -> const Eigen::VectorXd& {
     dynamics_.evaluate(q.data(), qd.data(), qdd.data(), tau_at.data());
@@ -225,17 +246,26 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       // wider, held the lagrangian engine's tightening back: 15 % longer plans at M = 1000).
       // A reused decision whose knots reach skip_below is not trusted: sampled densely.
       // The knots' states from the spline's end data (no polynomial of the interval).
+      // With the knots' forms q is not needed (the waypoints).
       for (int k = 0; k < n; ++k) {
-        ws.adjoint.segment_ends(0, k, j, q[k], q1[k]);
+        if (!forms) ws.adjoint.segment_ends(0, k, j, q[k], q1[k]);
         ws.adjoint.segment_ends(1, k, j, qd[k], qd1[k]);
         ws.adjoint.segment_ends(2, k, j, qdd[k], qdd1[k]);
-        q[k] += W(j, k), q1[k] += W(j, k);
+        if (!forms) q[k] += W(j, k), q1[k] += W(j, k);
       }
       if (!knot_sampled) {
-        knot_tau = rne();
+        if (forms) {
+          knot_torque(j, qd.data(), qdd.data(), knot_tau.data());
+        } else {
+          knot_tau = rne();
+        }
         knot_sampled = true;
       }
-      dynamics_.evaluate(q1.data(), qd1.data(), qdd1.data(), tau_at.data());
+      if (forms) {
+        knot_torque(j + 1, qd1.data(), qdd1.data(), tau_at.data());
+      } else {
+        dynamics_.evaluate(q1.data(), qd1.data(), qdd1.data(), tau_at.data());
+      }
       bool low = true;
       for (int p = 0; p < n && reused && low; ++p)
         low = std::abs(knot_tau[p]) < skip_below * torque_max_[p] &&
@@ -254,7 +284,12 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     if (knot_sampled) tau.row(0) = knot_tau.transpose();
     for (int l = knot_sampled ? 1 : 0; l < samples_; ++l) {
       state(j, l * step);
-      tau.row(l) = rne().transpose();
+      if (forms && (l == 0 || l == samples_ - 1)) {
+        knot_torque(l == 0 ? j : j + 1, qd.data(), qdd.data(), tau_at.data());
+        tau.row(l) = tau_at.transpose();
+      } else {
+        tau.row(l) = rne().transpose();
+      }
     }
     for (int l = 0; l < samples_; ++l)
       for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));

@@ -81,6 +81,17 @@ class Dynamics {
   /// lock (the planner's samples); equal to inverse_dynamics to rounding.
   void evaluate(const double* q, const double* qd, const double* qdd, double* tau) const;
 
+  /// At a fixed q the inverse dynamics is a quadratic in the rates: tau = g(q) + M(q) q'' +
+  /// sum_{k<=l} c_kl(q) q'_k q'_l + friction(q'). form_size() = n + n^2 + n n(n+1)/2 doubles
+  /// hold g (n,), M (n, n) and the c_kl (n, n(n+1)/2), column-major, pairs ordered (0,0),
+  /// (0,1), ..., (0,n-1), (1,1), ...: written by quadratic_form at q [rad] (1 + n + n(n+1)/2
+  /// Newton-Euler calls), read by evaluate_form (no trigonometry, ~n^3/2 multiply-adds), which
+  /// equals evaluate(q, qd, qdd) to rounding. For states at fixed positions (a spline's knots)
+  /// evaluated again and again.
+  int form_size() const;
+  void quadratic_form(const double* q, double* form) const;
+  void evaluate_form(const double* form, const double* qd, const double* qdd, double* tau) const;
+
   /// An enclosure of tau (n,) [N m] over every state in the box q x qd x qdd (n Intervals each,
   /// [rad], [rad/s], [rad/s^2]): the templated RNE in outward-rounded interval arithmetic;
   /// without the Coulomb step when `coulomb` is false.

@@ -63,6 +63,11 @@ struct TorqueSkipCache {
   int proofs = 0;             ///< evaluations that proved the decisions
   int reuses = 0;             ///< evaluations that reused them
   int unskipped = 0;          ///< reused intervals sampled densely (their knots reached the level)
+  /// The knots' torques from Dynamics::quadratic_form at each waypoint (q is fixed there, only
+  /// q' and q'' move with dt): `knots` (N+1, n) the waypoints they are of (empty: none yet),
+  /// `forms` their forms, one after the other. Equal to the Newton-Euler to rounding.
+  Eigen::MatrixXd knots;
+  std::vector<double> forms;
 };
 
 /// What TorqueConstraint::penalize returns beside the rows.
