@@ -229,7 +229,8 @@ void Dynamics::quadratic_form(const double* q, double* form) const {
   std::vector<double> diagonal(static_cast<std::size_t>(n * n));
   for (int k = 0; k < n; ++k) {
     e[static_cast<std::size_t>(k)] = 1.0;
-    rne::inverse_dynamics_values(rigid, q, e.data(), zero.data(), &diagonal[static_cast<std::size_t>(k * n)]);
+    rne::inverse_dynamics_values(rigid, q, e.data(), zero.data(),
+                                 &diagonal[static_cast<std::size_t>(k * n)]);
     e[static_cast<std::size_t>(k)] = 0.0;
   }
   int pair = 0;

@@ -1,6 +1,7 @@
 // Internal: the recursive Newton-Euler inverse dynamics templated on the scalar, over the same
 // chain data as KDL's ChainIdSolver_RNE (dynamics.cpp builds both from Robot::segments() and the
-// payload). One implementation gives doubles (the planner's samples), Dual<double, K> (exact
+// payload). One implementation gives doubles (inverse_dynamics_values below is the same recursion
+// specialised for them: the planner's samples), Dual<double, K> (exact
 // dtau/dq and dtau/dq'), Interval (an enclosure of tau over a box of states) and
 // Dual<Interval, 1> (an enclosure of dtau/dt for the mean-value form).
 //

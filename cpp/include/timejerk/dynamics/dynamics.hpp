@@ -12,8 +12,9 @@
 //
 // Two implementations of the same recursive Newton-Euler on the same chain data: KDL's (the
 // public inverse_dynamics and mass_matrix) and a templated one (rne.hpp: evaluate, partials,
-// enclose, enclose_rate), which runs on doubles, dual numbers and intervals alike; the tests
-// hold them equal to 1e-12.
+// enclose, enclose_rate), which runs on dual numbers and intervals alike, with its recursion
+// specialised for doubles (evaluate: one frame matrix per joint); the tests hold them equal to
+// 1e-12.
 //
 // Thread-safety: KDL's solvers keep scratch state, so the KDL methods lock an internal mutex; a
 // Dynamics may be shared across threads (calls then run one at a time) or copied per thread.
@@ -77,8 +78,9 @@ class Dynamics {
                 Eigen::VectorXd& tau, Eigen::MatrixXd& dq, Eigen::MatrixXd& dqd,
                 Eigen::MatrixXd& mass) const;
 
-  /// tau (n,) [N m] by the templated RNE in double: unchecked pointers to n entries each, no
-  /// lock (the planner's samples); equal to inverse_dynamics to rounding.
+  /// tau (n,) [N m] by the RNE specialised for doubles (rne::inverse_dynamics_values):
+  /// unchecked pointers to n entries each, no lock (the planner's samples); equal to
+  /// inverse_dynamics to rounding.
   void evaluate(const double* q, const double* qd, const double* qdd, double* tau) const;
 
   /// At a fixed q the inverse dynamics is a quadratic in the rates: tau = g(q) + M(q) q'' +

@@ -21,7 +21,9 @@
 // interval length has moved by more than 2 % since their proof (reused on 80-90 % of the
 // evaluations of the UR5e plans of benchmarks/bench_torque.py), a reused interval whose knot
 // torques reach the skip level being sampled densely.
-// The samples run the templated Newton-Euler (Dynamics::evaluate, equal to KDL's to rounding).
+// The samples run the Newton-Euler on doubles (Dynamics::evaluate, equal to KDL's to rounding);
+// with a TorqueSkipCache the knots' samples come from per-waypoint quadratic forms
+// (Dynamics::quadratic_form, built once per run: q is fixed at the knots).
 // The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
 // dtau/dq' and dtau/dq by dual numbers through the same Newton-Euler (Dynamics::partials), and
 // dq^(d)(s)/ddt from the adjoint of the factored spline system (one right-hand side per joint
