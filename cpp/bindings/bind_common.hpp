@@ -90,10 +90,11 @@ Eigen::MatrixXd to_matrix(const py::handle& obj, const std::string& name, Eigen:
 
 /// A SplineBoundary from two (3, n) matrices (velocity, acceleration, jerk rows) or None (rest).
 inline SplineBoundary to_boundary(const py::handle& start, const py::handle& end,
-                                  Eigen::Index dof) {
+                                  Eigen::Index dof, const py::handle& higher = py::none()) {
   SplineBoundary b;
   if (!start.is_none()) b.start = to_matrix(start, "start_state", 3, dof);
   if (!end.is_none()) b.end = to_matrix(end, "end_state", 3, dof);
+  if (!higher.is_none()) b.start_higher = to_matrix(higher, "start_higher", -1, dof);
   return b;
 }
 

@@ -108,14 +108,15 @@ violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 i
       .def(py::init([](const ArrayLike& waypoints, const ArrayLike& vmax, const ArrayLike& amax,
                        const std::optional<ArrayLike>& jmax, double a, double b,
                        const IntLike& degree, const py::object& rest,
-                       const py::object& start_state, const py::object& end_state) {
+                       const py::object& start_state, const py::object& end_state,
+                       const py::object& start_higher) {
              Eigen::MatrixXd Q = to_matrix(waypoints, "waypoints");
              Eigen::VectorXd v = to_vector(vmax, "vmax", -1, true);
              Eigen::VectorXd acc = to_vector(amax, "amax", -1, true);
              std::optional<Eigen::VectorXd> j;
              if (jmax && !jmax->is_none()) j = to_vector(*jmax, "jmax", -1, true);
              std::vector<unsigned char> flags = to_flags(rest, "rest", Q.rows());
-             SplineBoundary boundary = to_boundary(start_state, end_state, Q.cols());
+             SplineBoundary boundary = to_boundary(start_state, end_state, Q.cols(), start_higher);
              return TimeJerkObjective(std::move(Q), std::move(v), std::move(acc), std::move(j), a,
                                       b, to_int(degree, "degree"), std::move(flags),
                                       std::move(boundary));
@@ -123,12 +124,14 @@ violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 i
            py::arg("waypoints"), py::arg("vmax"), py::arg("amax"), py::arg("jmax") = py::none(),
            py::arg("a") = 0.9, py::arg("b") = 0.1, py::arg("degree") = 7,
            py::arg("rest") = py::none(), py::kw_only(), py::arg("start_state") = py::none(),
-           py::arg("end_state") = py::none(),
+           py::arg("end_state") = py::none(), py::arg("start_higher") = py::none(),
            "waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: "
            "(n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; "
            "rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); "
            "start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration "
-           "[rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0).")
+           "[rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0); start_higher: None "
+           "or (m, n) derivatives m+1..2m at the start [rad/s^r] (the full start state: knots "
+           "1..m are then free knots, their waypoint rows not interpolated).")
       .def_property_readonly("dimension", &TimeJerkObjective::dimension, "N, the length of dt.")
       .def_property_readonly("dof", &TimeJerkObjective::dof, "Number of joints n.")
       .def_property_readonly("waypoints", &TimeJerkObjective::waypoints, "(N+1, n) [rad].")

@@ -144,22 +144,25 @@ time (Bernstein convex hulls with branch and bound), not sampled.
 )doc")
       .def(py::init([](const ArrayLike& waypoints, const ArrayLike& dt, const IntLike& degree_obj,
                        const py::object& rest, const py::object& start_state,
-                       const py::object& end_state) {
+                       const py::object& end_state, const py::object& start_higher) {
              const int degree = to_int(degree_obj, "degree");
              const Eigen::MatrixXd Q = to_matrix(waypoints, "waypoints");
              const Eigen::VectorXd h = to_vector(dt, "dt", -1, true);
              std::vector<unsigned char> flags = to_flags(rest, "rest", Q.rows());
-             SplineBoundary boundary = to_boundary(start_state, end_state, Q.cols());
+             SplineBoundary boundary = to_boundary(start_state, end_state, Q.cols(), start_higher);
              py::gil_scoped_release release;
              return JointSpline(Q, h, degree, std::move(flags), std::move(boundary));
            }),
            py::arg("waypoints"), py::arg("dt"), py::arg("degree") = 7,
            py::arg("rest") = py::none(), py::kw_only(), py::arg("start_state") = py::none(),
-           py::arg("end_state") = py::none(),
+           py::arg("end_state") = py::none(), py::arg("start_higher") = py::none(),
            "waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; "
            "rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); "
            "start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration "
-           "[rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0).")
+           "[rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0); start_higher: "
+           "None or (m, n) derivatives m+1..2m at t = 0 [rad/s^r] (the full start state, so "
+           "that q .. q^(k-1) continue a running motion: knots 1..m are then free knots whose "
+           "positions are solved; waypoints returns them).")
       .def_property_readonly("rest", [](const JointSpline& s) {
              Eigen::Array<bool, Eigen::Dynamic, 1> out(s.intervals() + 1);
              for (Eigen::Index i = 0; i < out.size(); ++i)

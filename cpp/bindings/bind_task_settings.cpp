@@ -84,6 +84,8 @@ void set_setting(TaskSettings& s, const std::string& name, const py::handle& val
     s.torque_samples = to_int(value, name);
   } else if (Eigen::VectorXd* state = end_state_field(s, name)) {
     *state = value.is_none() ? Eigen::VectorXd() : to_vector(value, name);
+  } else if (name == "start_higher") {
+    s.start_higher = value.is_none() ? RowMatrixXd() : RowMatrixXd(to_matrix(value, name));
   } else if (name == "path_tolerance") {
     s.path_tolerance = value.is_none() ? std::nullopt : std::optional(to_double(value, name));
   } else {

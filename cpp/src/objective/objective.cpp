@@ -69,7 +69,15 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
   ObjectiveWorkspace& ws = objective_workspace(degree_);
   ws.prepared = nullptr;
   ws.system.assemble(dt, rest_, boundary_);
-  ws.system.solve(increments_, ws.derivatives);
+  if (boundary_.free_knots() == 0) {
+    ws.system.solve(increments_, ws.derivatives);
+    ws.increments = &increments_;
+  } else {
+    ws.free_increments = increments_;
+    ws.system.solve_free(ws.free_increments, ws.derivatives);
+    ws.increments = &ws.free_increments;
+  }
+  const RowMatrixXd& increments = *ws.increments;
   // No coefficient is stored: the scan gives the jerk integrals and the hull bounds, and the
   // maxima recompute only the segments they refine.
   ws.jerk_integrals.resize(n);
@@ -77,7 +85,7 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
   ws.lowers.resize(static_cast<std::size_t>(3) * n);
   ws.maxima.resize(n);
 
-  ws.system.scan(increments_, ws.derivatives, ws.jerk_integrals.data(), ws.hulls.data(),
+  ws.system.scan(increments, ws.derivatives, ws.jerk_integrals.data(), ws.hulls.data(),
                  ws.lowers.data());
 
   double T = 0.0;
@@ -95,7 +103,7 @@ void TimeJerkObjective::evaluate_into(const Eigen::Ref<const Eigen::VectorXd>& d
   for (int d = 1; d <= 3; ++d) {
     const Eigen::VectorXd* limits = this->limits(d);
     Eigen::VectorXd& max = d == 1 ? out.max_velocity : d == 2 ? out.max_acceleration : out.max_jerk;
-    ws.system.maxima(increments_, ws.derivatives, ws.hulls.data(), ws.lowers.data(), d,
+    ws.system.maxima(increments, ws.derivatives, ws.hulls.data(), ws.lowers.data(), d,
                      limits ? limits->data() : nullptr, ws.maxima.data());
     for (int p = 0; p < n; ++p) {
       const double bound = ws.maxima[p].bound;

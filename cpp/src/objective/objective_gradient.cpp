@@ -31,7 +31,7 @@ void jerk_gradient(const RowMatrixXd& g, const std::vector<double>& integrals, d
 void TimeJerkObjective::gradient_into(Evaluation& out, bool maxima) const {
   const int N = dimension(), n = dof();
   ObjectiveWorkspace& ws = objective_workspace(degree_);
-  ws.adjoint.prepare(ws.system, increments_, ws.derivatives);
+  ws.adjoint.prepare(ws.system, *ws.increments, ws.derivatives);
   ws.columns.clear();
   for (int p = 0; p < n; ++p) ws.columns.push_back(p);
   std::vector<SegmentPeak> peaks;
@@ -82,7 +82,7 @@ void TimeJerkObjective::limit_constraints(const Eigen::Ref<const Eigen::VectorXd
   const int N = dimension(), n = dof(), Q = limited_quantities();
   const int per = options.per_joint ? n : 1;
   ObjectiveWorkspace& ws = objective_workspace(degree_);
-  ws.adjoint.prepare(ws.system, increments_, ws.derivatives);
+  ws.adjoint.prepare(ws.system, *ws.increments, ws.derivatives);
   ws.prepared = this;
   ws.prepared_waypoints = waypoints_;
   constraints.value.resize(static_cast<Eigen::Index>(Q) * N * per);

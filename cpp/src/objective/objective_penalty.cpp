@@ -25,7 +25,7 @@ void TimeJerkObjective::penalized_limits(const Eigen::Ref<const Eigen::VectorXd>
   const int N = dimension(), n = dof(), Q = limited_quantities();
   const Eigen::Index count = static_cast<Eigen::Index>(Q) * N * n;
   ObjectiveWorkspace& ws = objective_workspace(degree_);
-  ws.adjoint.prepare(ws.system, increments_, ws.derivatives);
+  ws.adjoint.prepare(ws.system, *ws.increments, ws.derivatives);
   ws.prepared = this;
   ws.prepared_waypoints = waypoints_;
   result.constraints.resize(count);

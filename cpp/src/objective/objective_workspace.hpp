@@ -15,6 +15,10 @@ namespace timejerk {
 struct ObjectiveWorkspace {
   SplineSystem system;
   RowMatrixXd derivatives;
+  // The waypoint increments of the last solve: the objective's own, or with a full start state
+  // (SplineBoundary::start_higher) `free_increments`, its free knots solved.
+  const RowMatrixXd* increments = nullptr;
+  RowMatrixXd free_increments;
   std::vector<double> jerk_integrals, hulls, lowers;
   std::vector<MaxAbsResult> maxima;
   SplineAdjoint adjoint;  // the gradient path only
@@ -27,6 +31,17 @@ struct ObjectiveWorkspace {
   const void* prepared = nullptr;
   Eigen::MatrixXd prepared_waypoints;  // its waypoints then (an address can be reused)
 };
+
+// The waypoints of the last solve on this thread: `given` (the objective's), with a full start
+// state its free knots 1..m at their solved positions (a copy in `out`).
+inline const Eigen::MatrixXd& solved_waypoints(const Eigen::MatrixXd& given, int free_knots,
+                                               const ObjectiveWorkspace& ws,
+                                               Eigen::MatrixXd& out) {
+  if (free_knots == 0) return given;
+  out = given;
+  for (int j = 0; j < free_knots; ++j) out.row(j + 1) = out.row(j) + ws.increments->row(j);
+  return out;
+}
 
 inline ObjectiveWorkspace& objective_workspace(int degree) {
   thread_local ObjectiveWorkspace ws;

@@ -84,8 +84,10 @@ void ToolSpeedConstraint::compute(const TimeJerkObjective& objective,
                    bands_.back().last);
   objective.evaluate(dt);  // validates dt; leaves its spline in this thread's workspace
   ObjectiveWorkspace& ws = objective_workspace(objective.degree());
-  const Eigen::MatrixXd& W = objective.waypoints();
-  const RowMatrixXd increments = W.bottomRows(N) - W.topRows(N);
+  Eigen::MatrixXd solved;
+  const Eigen::MatrixXd& W =
+      solved_waypoints(objective.waypoints(), objective.boundary().free_knots(), ws, solved);
+  const RowMatrixXd increments = *ws.increments;
   ws.adjoint.prepare(ws.system, increments, ws.derivatives);
 
   // Each row: interval j, sign +1 (upper: peak / limit - 1) or -1 (lower: 1 - min / limit),

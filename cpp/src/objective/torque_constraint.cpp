@@ -48,7 +48,7 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   if (!(fraction >= 0.0 && fraction <= 1.0))
     argument_message("fraction", "fraction must be in [0, 1], got ", fraction);
   ObjectiveWorkspace& ws = objective_workspace(objective.degree());
-  const Eigen::MatrixXd& W = objective.waypoints();
+  const Eigen::MatrixXd& given = objective.waypoints();
   // Right after the objective's limit rows at this dt (the planners' order) its spline and
   // adjoint are shared; else solved here (which validates dt).
   RowMatrixXd increments;
@@ -56,8 +56,11 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   const bool shared =
       ws.prepared == &objective && ws.system.dt().size() == dt.size() && ws.system.dt() == dt &&
       ws.system.rest() == objective.rest() &&
-      ws.prepared_waypoints.rows() == W.rows() && ws.prepared_waypoints.cols() == W.cols() &&
-      ws.prepared_waypoints == W && boundary.start.rows() == objective.boundary().start.rows() &&
+      ws.prepared_waypoints.rows() == given.rows() &&
+      ws.prepared_waypoints.cols() == given.cols() && ws.prepared_waypoints == given &&
+      boundary.start_higher.rows() == objective.boundary().start_higher.rows() &&
+      boundary.start_higher.cols() == objective.boundary().start_higher.cols() &&
+      boundary.start_higher == objective.boundary().start_higher && boundary.start.rows() == objective.boundary().start.rows() &&
       boundary.start.cols() == objective.boundary().start.cols() &&
       boundary.start == objective.boundary().start &&
       boundary.end.rows() == objective.boundary().end.rows() &&
@@ -65,9 +68,12 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       boundary.end == objective.boundary().end;
   if (!shared) {
     objective.evaluate(dt);
-    increments = W.bottomRows(N) - W.topRows(N);
+    increments = *ws.increments;
     ws.adjoint.prepare(ws.system, increments, ws.derivatives);
   }
+  Eigen::MatrixXd solved;
+  const Eigen::MatrixXd& W =
+      solved_waypoints(given, objective.boundary().free_knots(), ws, solved);
 
   struct Row {
     double ratio = -1.0;

@@ -28,7 +28,10 @@ JointSpline::JointSpline(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
   system_ = SplineSystem(degree);
   system_.assemble(dt_, rest_, boundary_);
   SplineSystem::increments(waypoints_, increments_);
-  system_.solve(increments_, derivatives_);
+  system_.solve_free(increments_, derivatives_);
+  // With a full start state the free knots' positions are solved: the waypoints hold them.
+  for (int j = 0; j < boundary_.free_knots(); ++j)
+    waypoints_.row(j + 1) = waypoints_.row(j) + increments_.row(j);
   coefficients_.assign(pieces_size(N, dof()), 0.0);
   jerk_integral_.resize(dof());
   hulls_.resize(static_cast<std::size_t>(3) * N * dof());

@@ -217,6 +217,7 @@ void SplineAdjoint::prepare(const SplineSystem& system, const RowMatrixXd& incre
   m_ = system.order();
   k_ = system.degree();
   P_ = 2 * m_ + 2;
+  free_ = system.boundary().free_knots();
   const Eigen::VectorXd& dt = system.dt();
   hpow_.resize(static_cast<std::size_t>(N_) * kSpan);
   for (int j = 0; j < N_; ++j) {
@@ -286,6 +287,7 @@ void SplineAdjoint::begin(const std::vector<int>& joints) {
   for (int c = 0; c < C && grouped_; ++c) grouped_ = joints[c] == c % n_;
   lambda_.setZero(static_cast<Eigen::Index>(N_ + 1) * m_, C);
   direct_.setZero(N_, C);
+  if (free_) free_seeds_.setZero(free_ + 1, C);
 }
 
 double SplineAdjoint::segment_value(int derivative, int joint, int segment, double s) const {
@@ -343,8 +345,12 @@ void SplineAdjoint::seed_value(int column, int derivative, int joint, int segmen
     direct += weight * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + joint];
     const int r = row(j, e);
     if (r >= 0) lambda_(r, column) += weight * a * hp(j, x);
+    else if (e == m_ + 1 && j <= free_) free_seeds_(j, column) += weight * a * hp(j, x);
   }
   direct_(j, column) += direct;
+  // A position is relative to the segment's first waypoint, which is free on segments 1..m.
+  if (d == 0 && j <= free_)
+    for (int i = 0; i < j; ++i) free_seeds_(i, column) += weight;
 }
 
 void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak, double weight) {
@@ -361,6 +367,7 @@ void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak, double weight
     direct += sign * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + peak.joint];
     const int r = row(j, e);
     if (r >= 0) lambda_(r, column) += sign * a * hp(j, x);
+    else if (e == m_ + 1 && j <= free_) free_seeds_(j, column) += sign * a * hp(j, x);
   }
   direct_(j, column) += direct;
 }
@@ -378,7 +385,13 @@ void SplineAdjoint::seed_jerk_integrals(const double* weights) {
   double* direct = direct_.data();
   for (int j = 0; j < N_; ++j) {
     for (int e = 1; e < P; ++e) {
-      if (e == m + 1) continue;  // the increment: no unknown
+      if (e == m + 1) {  // the increment: no unknown, but for the free knots'
+        if (j <= free_) {
+          const double* ju = ju_all + (static_cast<std::size_t>(j) * P + e) * n;
+          for (int p = 0; p < n; ++p) free_seeds_(j, p) += ju[p];
+        }
+        continue;
+      }
       const int r = e <= m ? j * m + e - 1 : (j + 1) * m + (e - m - 2);
       const double* ju = ju_all + (static_cast<std::size_t>(j) * P + e) * n;
       double* l = lambda + static_cast<std::size_t>(r) * C;
@@ -397,7 +410,13 @@ void SplineAdjoint::seed_weighted_jerk(const double* weights) {
   const int n = n_, m = m_, P = P_;
   for (int j = 0; j < N_; ++j) {
     for (int e = 1; e < P; ++e) {
-      if (e == m + 1) continue;
+      if (e == m + 1) {
+        if (j <= free_) {
+          const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P + e) * n;
+          for (int p = 0; p < n; ++p) free_seeds_(j, p) += weights[p] * ju[p];
+        }
+        continue;
+      }
       const int r = e <= m ? j * m + e - 1 : (j + 1) * m + (e - m - 2);
       const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P + e) * n;
       double* l = lambda_.data() + static_cast<std::size_t>(r) * C;
@@ -447,9 +466,19 @@ void SplineAdjoint::contract_grouped(int C) {
   }
 }
 
+void SplineAdjoint::contract_any(int C) {
+  if (grouped_ && n_ == 6 && m_ == 3) contract_grouped<3, 6>(C);
+  else if (grouped_ && n_ == 6 && m_ == 2) contract_grouped<2, 6>(C);
+  else contract(C);
+}
+
 void SplineAdjoint::finish(double* out) {
   const int C = static_cast<int>(joints_.size());
   if (C == 0) return;
+  if (free_) {
+    finish_free(out);
+    return;
+  }
   // The end knots hold no unknowns: their seeds do not enter.
   lambda_.topRows(m_).setZero();
   lambda_.bottomRows(m_).setZero();

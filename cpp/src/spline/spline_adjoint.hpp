@@ -75,6 +75,9 @@ class SplineAdjoint {
   template <int M, int NJ>
   void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
   void contract(int C);
+  // finish() with a full start state (spline_adjoint_free.cpp): the bordered transpose.
+  void finish_free(double* out);
+  void contract_any(int C);  // contract_grouped or contract
   void seed_weighted_jerk(const double* weights);
   template <int M, int NJ>
   void contract_grouped(int C);
@@ -96,6 +99,10 @@ class SplineAdjoint {
   std::vector<int> joints_;
   RowMatrixXd lambda_;        // ((N+1) m, C): seeds, then adjoint solutions
   RowMatrixXd direct_;        // (N, C): partial derivatives at fixed x, then the gradients
+  // With a full start state (SplineBoundary::start_higher): m free knots, and the seeds of the
+  // increments y_{j+1} - y_j of segments 0..m ((m+1, C)), which then depend on the free positions.
+  int free_ = 0;
+  RowMatrixXd free_seeds_;
 };
 
 }  // namespace timejerk

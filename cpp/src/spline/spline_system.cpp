@@ -76,7 +76,8 @@ void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index
 }
 
 bool SplineBoundary::rest() const {
-  return (start.size() == 0 || start.isZero(0.0)) && (end.size() == 0 || end.isZero(0.0));
+  return (start.size() == 0 || start.isZero(0.0)) && (end.size() == 0 || end.isZero(0.0)) &&
+         start_higher.size() == 0;
 }
 
 void require_boundary(const SplineBoundary& boundary, int degree, int dof) {
@@ -100,6 +101,18 @@ void require_boundary(const SplineBoundary& boundary, int degree, int dof) {
                          " (its spline fixes derivatives 1..", m, " at the ends only), got ",
                          b(r, p));
       }
+  }
+  const RowMatrixXd& h = boundary.start_higher;
+  if (h.size() != 0) {
+    if (h.rows() != m || h.cols() != dof)
+      argument_error("start_higher", "", "must be (", m, ", ", dof, ") (derivatives ", m + 1,
+                     "..", 2 * m, " per joint for degree ", degree, "), got (", h.rows(), ", ",
+                     h.cols(), ")");
+    for (int r = 0; r < m; ++r)
+      for (int p = 0; p < dof; ++p)
+        if (!std::isfinite(h(r, p)))
+          argument_error("start_higher", concat("[", r, ", ", p, "]"), "must be finite, got ",
+                         h(r, p));
   }
 }
 
@@ -202,6 +215,7 @@ void SplineSystem::assemble_matrix(const Eigen::Ref<const Eigen::VectorXd>& dt) 
 void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt) {
   rest_.clear();
   boundary_ = SplineBoundary{};
+  assemble_free_start();
   assemble_matrix(dt);
   matrix_.factor();
 }
@@ -210,6 +224,7 @@ void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
                             const std::vector<unsigned char>& rest) {
   boundary_ = SplineBoundary{};
   assemble_rest(dt, rest);
+  assemble_free_start();
 }
 
 void SplineSystem::assemble_rest(const Eigen::Ref<const Eigen::VectorXd>& dt,
@@ -242,7 +257,9 @@ void SplineSystem::assemble(const Eigen::Ref<const Eigen::VectorXd>& dt,
   } else {
     boundary_.start = boundary.start;
     boundary_.end = boundary.end;
+    boundary_.start_higher = boundary.start_higher;
   }
+  assemble_free_start();
 }
 
 void SplineSystem::boundary_rhs(RowMatrixXd& derivatives) const {

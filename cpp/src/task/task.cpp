@@ -137,6 +137,7 @@ void Task::broadcast_limits() {
                               settings_.start_jerk, n, "start_");
   boundary_.end = end_state(settings_.end_velocity, settings_.end_acceleration,
                             settings_.end_jerk, n, "end_");
+  boundary_.start_higher = settings_.start_higher;
   require_boundary(boundary_, settings_.degree, static_cast<int>(n));
   vmax_ = broadcast(settings_.vmax, n, "vmax");
   amax_ = broadcast(settings_.amax, n, "amax");

@@ -62,15 +62,28 @@ void require_intervals(const Eigen::Ref<const Eigen::VectorXd>& dt, Eigen::Index
 /// row-major, rows velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3]; an empty matrix is
 /// rest (all zero). A spline of degree k = 2m+1 fixes rows 0..m-1; the rows beyond must be zero
 /// (require_boundary).
+///
+/// Full start state (beyond the end rows; the junction of a splice): `start_higher` (m, n)
+/// row-major, rows d^(m+1) q / dt^(m+1) .. d^(2m) q / dt^(2m) at t_0 [rad/s^r] (k = 7: the 4th,
+/// 5th and 6th derivatives; k = 5: the 3rd and 4th; k = 3: the 2nd), or empty. With it the
+/// spline starts with all of q, q', ..., q^(k-1) given, so that it continues a C^(k-1) motion,
+/// and stays a C^(k-1) spline of degree k: the m knots 1..m are then free knots, their positions
+/// solved (the waypoint rows given for them are ignored), and the m rows "q^(m+1..2m)(t_0) =
+/// start_higher" close the system (spline_free_start.cpp). Needs N >= m + 1 and no rest flag on
+/// knots 1..m.
 struct SplineBoundary {
   RowMatrixXd start, end;
-  /// True when both ends rest (empty or all zero).
+  RowMatrixXd start_higher;
+  /// True when both ends rest (empty or all zero) and no start_higher is given.
   bool rest() const;
+  /// m when start_higher is given (knots 1..m are free), else 0.
+  int free_knots() const { return static_cast<int>(start_higher.rows()); }
 };
 
 /// Throws ArgumentError unless each of `boundary`'s matrices is empty or (3, dof), finite, with
 /// zero rows from m = (degree - 1) / 2 on (a cubic cannot fix an end acceleration, a quintic an
-/// end jerk); the message names start_/end_ and the quantity.
+/// end jerk), and start_higher is empty or (m, dof) and finite; the message names start_/end_
+/// and the quantity.
 void require_boundary(const SplineBoundary& boundary, int degree, int dof);
 
 /// Number of derivative orders (0..3) kept per segment by SplineSystem::pieces.
@@ -125,6 +138,29 @@ class SplineSystem {
   /// The waypoint increments y_{j+1} - y_j (N, n) [rad], the form in which the positions enter.
   static void increments(const Eigen::Ref<const Eigen::MatrixXd>& waypoints, RowMatrixXd& out);
 
+  /// With boundary().start_higher (free knots 1..m): as solve(), and the free knots' positions
+  /// too: rows 0..m of `increments` (N, n) are replaced by the solved y_{j+1} - y_j (the rows
+  /// given are only a first guess). The m start rows hold to rounding: the correction is
+  /// repeated once (iterative refinement). Without start_higher it is solve().
+  void solve_free(RowMatrixXd& increments, RowMatrixXd& derivatives) const;
+
+  /// (m, m) the free start's matrix G (start rows r = m+1..2m, scaled by h_0^r, against the
+  /// free positions 1..m), empty without start_higher: the adjoint's bordered solve.
+  const Eigen::MatrixXd& free_matrix() const { return free_matrix_; }
+
+  /// The start rows of segment 0, scaled by h_0^r (r = m+1..2m): `out` (m, n) row-major gets
+  /// h_0^r q^(r)(t_0) = sum_e start_table()(r-m-1, e) h_0^order(e) u_e per joint from the
+  /// segment's end data u (`increments` row 0, the knot rows of `derivatives`).
+  void start_rows(const RowMatrixXd& increments, const RowMatrixXd& derivatives,
+                  RowMatrixXd& out) const;
+  /// (m, 2m+2) H_e^(r)(0) of the unit Hermite segment for r = m+1..2m (rows) and its end data
+  /// e = 0..2m+1 (columns; order(e) = e for e <= m, e - m - 1 beyond).
+  const Eigen::MatrixXd& start_table() const { return start_table_; }
+  /// The adjoint of the free positions' coupling: `out` (m, C) row-major gets R^T lambda, R the
+  /// derivative of the right-hand side (the interior rows) with respect to the free positions
+  /// 1..m, for `lambda` ((N+1) m, C) row-major in the layout of solve()'s derivatives.
+  void free_coupling_transpose(const RowMatrixXd& lambda, RowMatrixXd& out) const;
+
   /// Knot derivatives of the spline with waypoint `increments` (N, n): `derivatives` becomes
   /// ((N+1) m, n) row-major, row i*m + r-1 holding d^r q / dt^r at t_i [rad/s^r] for every joint;
   /// the rows of t_0 and t_N are the boundary's (zero at rest). Requires assemble().
@@ -178,7 +214,12 @@ class SplineSystem {
   // Writes the right-hand side into the interior rows of `derivatives` (zero end rows); returns n.
   Eigen::Index rhs(const RowMatrixXd& increments, RowMatrixXd& derivatives) const;
 
+  // The free start (spline_free_start.cpp): G and its inverse after assemble().
+  void assemble_free_start();
+
   const HermiteBasis* basis_;
+  Eigen::MatrixXd free_matrix_, free_inverse_;  // (m, m) or empty
+  Eigen::MatrixXd start_table_;                 // (m, 2m+2): H_e^(r)(0), r = m+1..2m
   Eigen::VectorXd dt_;
   BlockTridiagonal matrix_;
   std::vector<double> powers_;   // (N, 2m+2): h_j^-e

@@ -112,6 +112,12 @@ struct TaskSettings {
   /// them: ArgumentError when nonzero).
   Eigen::VectorXd start_velocity, start_acceleration, start_jerk;
   Eigen::VectorXd end_velocity, end_acceleration, end_jerk;
+  /// The start's higher derivatives (beyond the paper; a splice's full running state): (m, n)
+  /// row-major, d^(m+1) q .. d^(2m) q at t_0 [rad/s^r] for degree k = 2m+1 (k = 7: 4th to 6th,
+  /// k = 5: 3rd and 4th, k = 3: the acceleration), or empty. With it the trajectory starts with
+  /// all of q .. q^(k-1) and knots 1..m are free knots (SplineBoundary::start_higher): their
+  /// waypoint rows are a first guess, not interpolated.
+  RowMatrixXd start_higher;
   /// A joint-space task: the bound [rad] (finite, >= 0) on the certified distance of the
   /// trajectory from the polyline of the user's waypoints (check_trajectory reports it;
   /// kDefaultPathTolerance for knots automatic), or nullopt: none. Not a setting of a
