@@ -354,6 +354,12 @@ accel_fraction, jerk_fraction, max_joint_step).
              return b.size() ? Eigen::MatrixXd(b) : Eigen::MatrixXd::Zero(3, t.dof());
            }, "(3, n) the joint state at the end, rows as start_state (the end_velocity, "
               "end_acceleration and end_jerk settings).")
+      .def_property_readonly("start_higher", [](const Task& t) -> py::object {
+             const RowMatrixXd& h = t.boundary().start_higher;
+             if (h.size() == 0) return py::none();
+             return py::cast(Eigen::MatrixXd(h));
+           }, "(m, n) the start's derivatives m+1..2m [rad/s^r] (degree 2m+1; the start_higher "
+              "setting: knots 1..m are then free knots), or None.")
       .def_property_readonly("moving", [](const Task& t) { return !t.boundary().rest(); },
                              "True when a start or end state is not rest.")
       .def_property_readonly("start_path_motion", [](const Task& t) {

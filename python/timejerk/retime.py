@@ -102,7 +102,7 @@ TORQUE_KEYS = ("torque_max", "payload", "gravity", "viscous", "coulomb", "torque
 def torque_settings(**given: Any) -> dict[str, Any]:
     """The Task settings of the torque limits and the end states (END_STATE_KEYS) among
     `given` (None values dropped); TypeError for an unknown keyword."""
-    unknown = sorted(set(given) - set(TORQUE_KEYS) - set(END_STATE_KEYS))
+    unknown = sorted(set(given) - set(TORQUE_KEYS) - set(END_STATE_KEYS) - {"start_higher"})
     if unknown:
         raise TypeError(f"unexpected keyword argument '{unknown[0]}'")
     return {key: value for key, value in given.items() if value is not None}
@@ -239,7 +239,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
            path_tolerance: float = DEFAULT_PATH_TOLERANCE, knots: str = "auto",
            start_velocity: Any = None, start_acceleration: Any = None, start_jerk: Any = None,
            end_velocity: Any = None, end_acceleration: Any = None, end_jerk: Any = None,
-           **optimizer: Any) -> _core.Result:
+           start_higher: Any = None, **optimizer: Any) -> _core.Result:
     """Times the joint path q under the limits; returns the optimiser's Result.
 
     q: (M, n) [rad] waypoints, a JointPath, or a file (CSV, JointTrajectory YAML, rosbag2);
@@ -291,7 +291,9 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
     within the limits, raises timejerk.BoundaryStateError naming the joint, the quantity and
     the excess (timejerk.endstate); with knots="auto" also one whose plan leaves the path by
     more than path_tolerance (certified): a start velocity across the path, or too fast to stop
-    at a reversal.
+    at a reversal. start_higher: None or (m, n) the start's derivatives m+1..2m [rad/s^r]
+    (degree 2m+1; a splice's full running state, Task.start_higher): rows 1..m of q are then
+    free knots, a first guess the spline does not pass through.
     """
     check_knots(knots)
     path_tolerance = check_path_tolerance(path_tolerance)
@@ -299,7 +301,7 @@ def retime(q: Any, robot: _core.Robot | None = None, *, method: str = DEFAULT_ME
                   coulomb=coulomb, start_velocity=start_velocity,
                   start_acceleration=start_acceleration, start_jerk=start_jerk,
                   end_velocity=end_velocity, end_acceleration=end_acceleration,
-                  end_jerk=end_jerk)
+                  end_jerk=end_jerk, start_higher=start_higher)
     cap = MAX_WAYPOINTS if _is_uniform(method) else MAX_PLANNED_WAYPOINTS
     if knots == "auto":
         return _retime_auto(q, robot, method=method, joint_names=joint_names, vmax=vmax,

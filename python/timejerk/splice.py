@@ -4,9 +4,12 @@ meet at speed.
 ``splice(result, at=t, path=q_new)`` plans the new path from the running trajectory's exact
 state at t (position, velocity, acceleration and, at degree 7, jerk: the new spline's boundary
 rows), and returns the ``JoinedTrajectory``: the old trajectory on [0, t], then the new one.
-The junction is continuous in every derivative the new spline's start fixes (degree 7: q to
-q''', degree 5: q to q'', degree 3: q and q'). ``chain([a, b, ...])`` joins plans whose end and
-start states match.
+The new spline also takes the running plan's derivatives m+1..2m there (degree k = 2m+1:
+Task.start_higher, its knots 1..m then free knots, solved rather than interpolated), so the
+junction is C^(k-1): q to q^(6) at degree 7, q to q^(4) at degree 5, q to q'' at degree 3. A
+path splice inserts those m knots into its first interval; a Cartesian task's first m samples
+after the start become them. ``chain([a, b, ...])`` joins plans whose end and start states
+match.
 
 The joined trajectory is certified part by part: each part's certified maxima (its own spline,
 over its whole duration, so an upper bound over the piece used) against its task's limits.
@@ -139,6 +142,36 @@ def _new_start(old_task: Any, state: np.ndarray) -> dict[str, Any]:
     return start
 
 
+def higher_state(trajectory: Any, t: float) -> np.ndarray:
+    """(m, n) the derivatives m+1..2m of `trajectory` (degree 2m+1) at time t [rad/s^r], from
+    its spline's pieces: with state_at's four rows the full state a C^(k-1) splice continues."""
+    m = (trajectory.task.degree - 1) // 2
+    times = np.array([float(t)])
+    return np.vstack([trajectory.spline.evaluate(times, d)[0] for d in range(m + 1, 2 * m + 1)])
+
+
+# Where with_free_knots puts the free knots in the first interval (fractions of it): the
+# first sub-interval long, because the spline's pieces hold q^(r) at the junction to about
+# eps |dq| r! / h^r (h that sub-interval), the rest short, next to the first waypoint.
+FREE_FRACTIONS = {1: (0.75,), 2: (0.7, 0.85), 3: (0.7, 0.8, 0.9)}
+
+
+def with_free_knots(q: np.ndarray, m: int) -> np.ndarray:
+    """q (M, n) with m knots inserted between its first two rows (at FREE_FRACTIONS): the
+    free knots of a full start state (Task.start_higher), a first guess of their positions,
+    which the spline solves and does not pass through."""
+    inner = [q[0] + (q[1] - q[0]) * f for f in FREE_FRACTIONS.get(m, ())]
+    return np.vstack([q[:1], *inner, q[1:]]) if inner else q
+
+
+def split_first(dt: np.ndarray, m: int) -> np.ndarray:
+    """dt (k,) with its first interval split as with_free_knots splits it."""
+    if dt.size == 0 or m == 0:
+        return dt
+    edges = np.r_[0.0, FREE_FRACTIONS[m], 1.0]
+    return np.r_[np.diff(edges) * dt[0], dt[1:]]
+
+
 def splice(result: Any, at: float, path: Any = None, task: Any = None,
            method: str | None = None, **options: Any) -> JoinedTrajectory:
     """The running plan `result` (a Result, or a Trajectory such as load_trajectory_json
@@ -171,6 +204,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
         raise ValueError(f"at must be in [0, T = {old.duration!r}] s, got {at!r}")
     state = state_at(old, at)
     start = _new_start(old.task, state)
+    m = (old.task.degree - 1) // 2
+    # the rest of the running state, q^(m+1..2m): the new spline starts with all of q..q^(k-1)
+    # (its knots 1..m free), so that the junction is C^(k-1)
+    full = dict(start, start_higher=higher_state(old, at))
     free = "path_tolerance" in options and options["path_tolerance"] is None
     if free and path is not None:
         options.pop("path_tolerance")
@@ -198,17 +235,20 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
         kwargs.update(options)
         shared = shared_timing(old, at, q)
         if free:
-            new = _free(q[-1], state, t.robot, kwargs, start)
-        elif shared.size and set(options) <= WARM_OPTIONS and t.torque_max is None:
-            new = _warm(q, t.robot, kwargs, start, shared, t)
-        else:
+            new = _free(q[-1], state, t.robot, kwargs, full)
+        elif kwargs["knots"] != "waypoints":
+            # (a layout of the core's own knots has no free knots to give: C^m at the junction)
             new = retime(q, t.robot, **kwargs, **start)
+        elif shared.size and set(options) <= WARM_OPTIONS and t.torque_max is None:
+            new = _warm(with_free_knots(q, m), t.robot, kwargs, full, split_first(shared, m), t)
+        else:
+            new = retime(with_free_knots(q, m), t.robot, **kwargs, **full)
     else:
         first = np.asarray(task.waypoints)[0]
         if np.max(np.abs(first - state[0])) > 1e-6:
             raise ValueError(f"task must start at the running position {state[0].tolist()} "
                              f"[rad], its first waypoint is {first.tolist()}")
-        moving = task.replace(**start)
+        moving = task.replace(**full)
         check_end_states(moving)
         new = require_within(optimize(moving, method, **options))
     return JoinedTrajectory([Part(old, 0.0, at, 0.0),

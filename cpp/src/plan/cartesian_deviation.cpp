@@ -126,8 +126,13 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
   require_nonnegative(options.position_floor, "position_floor");
   require_nonnegative(options.orientation_floor, "orientation_floor");
   const int N = spline.intervals(), n = spline.dof();
-  if (spline.waypoints().rows() != task.waypoints().rows() || n != task.dof() ||
-      spline.waypoints() != task.waypoints())
+  // (with a full start state knots 1..m are free: the spline solved their positions)
+  const int free = task.boundary().free_knots();
+  const Eigen::Index rows = task.waypoints().rows();
+  const Eigen::Index tail = rows - 1 - free;
+  if (spline.waypoints().rows() != rows || n != task.dof() || tail < 1 ||
+      spline.waypoints().row(0) != task.waypoints().row(0) ||
+      spline.waypoints().bottomRows(tail) != task.waypoints().bottomRows(tail))
     argument_error("spline", "", "must interpolate the task's waypoints");
   const Robot& robot = task.robot();
   const Path& path = task.path();

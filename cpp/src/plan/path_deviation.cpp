@@ -38,9 +38,15 @@ struct Piece {
 
 }  // namespace
 
-PathDeviation path_deviation(const JointSpline& spline, const std::vector<int>& waypoint_indices,
+PathDeviation path_deviation(const JointSpline& spline, const std::vector<int>& given_indices,
                              double rtol, double atol, int max_depth) {
   const int N = spline.intervals(), n = spline.dof(), k = spline.degree();
+  // A full start state's free knots 1..m are no waypoints of the path (their positions are the
+  // spline's): the deviation between the start and the next waypoint is from that segment.
+  const int free = spline.boundary().free_knots();
+  std::vector<int> waypoint_indices;
+  for (int i : given_indices)
+    if (i < 1 || i > free) waypoint_indices.push_back(i);
   const auto M = static_cast<int>(waypoint_indices.size());
   if (M < 2 || waypoint_indices.front() != 0 || waypoint_indices.back() != N)
     argument_message("waypoint_indices", "waypoint_indices must run from 0 to ", N, " (", M, " entries)");

@@ -213,7 +213,9 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
   const auto start = std::chrono::steady_clock::now();
   if (options.start.size() > 0)
     argument_error("start", "", "cannot be given when a tolerance chooses N (its size is N)");
-  int lo = 0, hi = kMaxIntervals + 1;  // largest N known outside, smallest known within
+  // A full start state needs its free knots and a waypoint after them: N >= m + 1.
+  const int fewest = task.boundary().free_knots() + 1;
+  int lo = fewest - 1, hi = kMaxIntervals + 1;  // largest N known outside, smallest known within
   std::optional<Result> best;
   std::vector<std::array<double, 3>> rows;
   std::vector<std::pair<int, double>> seen;  // (N, ratio)
@@ -255,7 +257,7 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
     }
     return ratio;
   };
-  int N = std::clamp(task.settings().intervals, 1, kMaxIntervals);
+  int N = std::clamp(task.settings().intervals, fewest, kMaxIntervals);
   for (int plan = 0; plan < 16; ++plan) {
     const std::optional<double> planned = plan_at(N);
     if (!planned) {
@@ -283,14 +285,14 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
     if (next <= lo || next >= top) next = top > kMaxIntervals ? std::min(2 * lo, kMaxIntervals)
                                                              : (lo + top) / 2;
     if (next <= lo || next >= hi) next = (lo + hi) / 2;
-    N = std::clamp(next, 1, kMaxIntervals);
+    N = std::clamp(next, fewest, kMaxIntervals);
   }
   // The certified deviation of an optimised dt is not monotone in N (each N has its own
   // optimum, within ~15 % of a smooth trend): probe below the bracket, smallest first.
   if (best)
     for (double fraction : {0.82, 0.86, 0.9, 0.94, 0.97}) {
       const int probe = static_cast<int>(std::floor(fraction * hi));
-      if (probe < 1 || probe >= hi ||
+      if (probe < fewest || probe >= hi ||
           std::any_of(seen.begin(), seen.end(), [&](const auto& p) { return p.first == probe; }))
         continue;
       // (a probe that cannot hold a process speed is passed over)

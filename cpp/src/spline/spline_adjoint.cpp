@@ -345,11 +345,11 @@ void SplineAdjoint::seed_value(int column, int derivative, int joint, int segmen
     direct += weight * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + joint];
     const int r = row(j, e);
     if (r >= 0) lambda_(r, column) += weight * a * hp(j, x);
-    else if (e == m_ + 1 && j <= free_) free_seeds_(j, column) += weight * a * hp(j, x);
+    else if (free_ && e == m_ + 1 && j <= free_) free_seeds_(j, column) += weight * a * hp(j, x);
   }
   direct_(j, column) += direct;
   // A position is relative to the segment's first waypoint, which is free on segments 1..m.
-  if (d == 0 && j <= free_)
+  if (free_ && d == 0 && j <= free_)
     for (int i = 0; i < j; ++i) free_seeds_(i, column) += weight;
 }
 
@@ -367,7 +367,7 @@ void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak, double weight
     direct += sign * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + peak.joint];
     const int r = row(j, e);
     if (r >= 0) lambda_(r, column) += sign * a * hp(j, x);
-    else if (e == m_ + 1 && j <= free_) free_seeds_(j, column) += sign * a * hp(j, x);
+    else if (free_ && e == m_ + 1 && j <= free_) free_seeds_(j, column) += sign * a * hp(j, x);
   }
   direct_(j, column) += direct;
 }
@@ -386,7 +386,7 @@ void SplineAdjoint::seed_jerk_integrals(const double* weights) {
   for (int j = 0; j < N_; ++j) {
     for (int e = 1; e < P; ++e) {
       if (e == m + 1) {  // the increment: no unknown, but for the free knots'
-        if (j <= free_) {
+        if (free_ && j <= free_) {
           const double* ju = ju_all + (static_cast<std::size_t>(j) * P + e) * n;
           for (int p = 0; p < n; ++p) free_seeds_(j, p) += ju[p];
         }
@@ -411,7 +411,7 @@ void SplineAdjoint::seed_weighted_jerk(const double* weights) {
   for (int j = 0; j < N_; ++j) {
     for (int e = 1; e < P; ++e) {
       if (e == m + 1) {
-        if (j <= free_) {
+        if (free_ && j <= free_) {
           const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P + e) * n;
           for (int p = 0; p < n; ++p) free_seeds_(j, p) += weights[p] * ju[p];
         }

@@ -26,6 +26,8 @@ struct PathDeviation {
   double worst_time = 0.0;      ///< t of the largest attained distance [s]
 };
 
+/// (Knots 1..m of a spline with a full start state, SplineBoundary::start_higher, are skipped:
+/// free knots are no waypoints.)
 /// The certified deviation of `spline` from the polyline through its knots `waypoint_indices`
 /// (M,) (strictly increasing, first 0, last N; the knots there are the waypoints).
 /// per_segment[i] is never below the true maximum and at most rtol relative plus atol [rad]
