@@ -8,7 +8,7 @@ The new spline also takes the running plan's derivatives m+1..2m there (degree k
 Task.start_higher, its knots 1..m then free knots, solved rather than interpolated), so the
 junction is C^(k-1): q to q^(6) at degree 7, q to q^(4) at degree 5, q to q'' at degree 3. A
 path splice inserts those m knots into its first interval; a Cartesian task's first m samples
-after the start become them. ``chain([a, b, ...])`` joins plans whose end and start states
+after the start become them. A free motion (path_tolerance=None) keeps its own start (C^m). ``chain([a, b, ...])`` joins plans whose end and start states
 match.
 
 The joined trajectory is certified part by part: each part's certified maxima (its own spline,
@@ -235,7 +235,9 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
         kwargs.update(options)
         shared = shared_timing(old, at, q)
         if free:
-            new = _free(q[-1], state, t.robot, kwargs, full)
+            # (its knots 1..m lie ~1 ms apart, where forcing q^(m+1..2m) bends the jerk past
+            # jmax: the free motion keeps its own start, C^m at the junction)
+            new = _free(q[-1], state, t.robot, kwargs, start)
         elif kwargs["knots"] != "waypoints":
             # (a layout of the core's own knots has no free knots to give: C^m at the junction)
             new = retime(q, t.robot, **kwargs, **start)

@@ -152,8 +152,13 @@ def _running(rng, degree, n=3):
 
 
 # Measured worst relative junction errors per order (on the cases below) with room: 1e-9 up
-# to q^(4); at degree 7 q^(5) and q^(6) over the short first intervals keep fewer digits.
-PATH_BOUNDS = {5: [1e-9] * 5, 7: [1e-9] * 4 + [1e-8, 1e-6, 3e-5]}
+# to q^(4) (measured 1.6e-10 at degree 5, 3.4e-10 at degree 7); at degree 7 q^(5) and q^(6)
+# (1.5e-8, 9.2e-7) over the ~20 ms free-knot intervals the optimiser chooses: the pieces keep
+# q^(r) at a segment's start to ~eps |h q'| r! / h^r, however exactly the start rows hold.
+# Cartesian tasks (their free knots are the first samples): 1.4e-7 (degree 5, q^(4)); 3.8e-8,
+# 4.8e-6, 5.3e-4 (degree 7, q^(4..6)).
+CARTESIAN_BOUNDS = {5: [1e-9] * 4 + [1e-6], 7: [1e-9] * 4 + [1e-7, 1e-5, 2e-3]}
+PATH_BOUNDS = {5: [1e-9] * 5, 7: [1e-9] * 5 + [1e-7, 1e-5]}
 
 
 @pytest.mark.parametrize("degree", [5, 7])
@@ -181,14 +186,51 @@ def test_a_splice_onto_the_running_path_is_the_running_plan(degree):
     # the running plan cut at `at` is one polynomial across the junction: with the full state
     # and its own timing the new spline is that plan (no derivative jumps at all)
     rng = np.random.default_rng(500 + degree)
+    worst = np.zeros(degree)
     for _ in range(60):
         old, at = _running(rng, degree)
         times = np.asarray(old.trajectory.spline.times)
         i = int(np.searchsorted(times, at, side="right"))
         joined = tj.splice(old, at=at, path=np.asarray(old.trajectory.waypoints)[i:])
         assert joined.within_limits
+        if joined.results[-1].method != "uniform":
+            worst = np.maximum(worst, _junction(joined))
+            continue  # (the running timing was not kept: optimised from it)
         t = np.linspace(at, old.trajectory.duration, 50)
         for r in range(4):
             np.testing.assert_allclose(joined.evaluate(t, r), old.trajectory.spline.evaluate(t, r),
                                        rtol=0, atol=1e-7 * _scale(old.trajectory, r))
-        assert np.all(_junction(joined)[:5] <= 1e-9)
+        worst = np.maximum(worst, _junction(joined))
+    print(f"degree {degree} own-path splices, worst relative junction per order:",
+          " ".join(f"{w:.1e}" for w in worst))
+    assert np.all(worst <= PATH_BOUNDS[degree])
+
+
+SEED = np.array([2.02, -0.85, 1.62, 0.81, 1.57, 0.45])
+
+
+@pytest.mark.parametrize("degree", [5, 7])
+def test_a_cartesian_splice_is_c_k_minus_1_at_the_junction(degree):
+    robot = tj.Robot.ur10()
+    T0 = np.asarray(robot.fk(SEED))
+    p, R = T0[:3, 3], T0[:3, :3]
+    old = tj.optimize(tj.Task(robot, tj.Path([tj.Line(p, p + [0.0, 0.15, 0.0], R, R)]), SEED,
+                              intervals=20, duration=3.0, vmax=3.0, amax=10.0, degree=degree),
+                      "sqp")
+    rng = np.random.default_rng(700 + degree)
+    worst = np.zeros(degree)
+    for _ in range(12):
+        at = rng.uniform(0.2, 0.8) * old.total_time
+        state = state_at(old.trajectory, at)
+        T = np.asarray(robot.fk(state[0]))
+        line = tj.Line(T[:3, 3], T[:3, 3] + [0.0, rng.uniform(0.05, 0.2), 0.0], T[:3, :3],
+                       T[:3, :3])
+        task = tj.Task(robot, tj.Path([line]), state[0], intervals=int(rng.integers(8, 30)),
+                       duration=2.0, vmax=3.0, amax=10.0, degree=degree)
+        joined = tj.splice(old, at=at, task=task)
+        assert joined.within_limits
+        assert joined.results[-1].trajectory.task.start_higher is not None
+        worst = np.maximum(worst, _junction(joined))
+    print(f"degree {degree} Cartesian splices, worst relative junction per order:",
+          " ".join(f"{w:.1e}" for w in worst))
+    assert np.all(worst <= CARTESIAN_BOUNDS[degree])

@@ -22,6 +22,7 @@ struct Tables {
   double lc[M + 1][M + 1];     // left end data -> c_0..c_M
   double rc[M + 1][M + 1];     // right end data -> c_K..c_(K-M)
   double chol[K - 2][K - 2];  // R, upper triangular, with R^T R = Bernstein Gram of degree K-3
+  double taylor[K][K];        // left Taylor data h^r q^(r)(0), r < K -> c_0..c_(K-1)
 
   // Built once per degree (thread-safe static initialisation).
   static const Tables& get() {
@@ -35,6 +36,14 @@ struct Tables {
         lc[i][r] = basis.to_bernstein(i, r);
         rc[i][r] = basis.to_bernstein(K - i, M + 1 + r);
       }
+    // c_i = sum_r C(i, r) (K-r)!/K! h^r q^(r)(0) (the rows of to_bernstein beyond M too)
+    for (int i = 0; i < K; ++i) {
+      double falling = 1.0;
+      for (int r = 0; r < K; ++r) {
+        taylor[i][r] = r <= i ? binomial(i, r) / falling : 0.0;
+        falling *= K - r;
+      }
+    }
     const Eigen::MatrixXd R = basis.jerk_gram.llt().matrixU();
     for (int i = 0; i < K - 2; ++i)
       for (int l = 0; l < K - 2; ++l) chol[i][l] = R(i, l);
@@ -84,6 +93,28 @@ struct Segment {
     scale[3] = scale[2] * ((K - 2) * ih);
   }
 
+  // A full start state's first segment (SplineBoundary::start_higher, `higher` (M, n) at
+  // joint p0): c_(M+1)..c_(K-1) from the start's Taylor data instead of knot 1's, the same
+  // polynomial (q^(0..2M)(0) and q(1) fix it) without the cancellation of the right end's data
+  // in the derivatives at the junction.
+  void taylor_start(const Tables<K>& t, double h, const double* x, const double* higher, int n) {
+    using CMap = Eigen::Map<const V>;
+    V ua[K];
+    double hr = 1.0;
+    for (int r = 1; r < K; ++r) {
+      hr *= h;
+      ua[r] = hr * (r <= M ? CMap(x + static_cast<std::size_t>(r - 1) * n)
+                           : CMap(higher + static_cast<std::size_t>(r - M - 1) * n));
+    }
+    for (int i = M + 1; i < K; ++i) {
+      c0[i] = t.taylor[i][1] * ua[1];
+      for (int r = 2; r <= i; ++r) c0[i] += t.taylor[i][r] * ua[r];
+    }
+    for (int i = 0; i < K; ++i) d1[i] = c0[i + 1] - c0[i];
+    for (int i = 0; i < K - 1; ++i) d2[i] = d1[i + 1] - d1[i];
+    for (int i = 0; i < K - 2; ++i) d3[i] = d2[i + 1] - d2[i];
+  }
+
   // The closed-form jerk integral over the segment: h F_3^2 |R d3|^2 (R^T R = Gram).
   V jerk_integral(const Tables<K>& t, double h) const {
     V e = V::Zero();
@@ -105,7 +136,7 @@ struct Segment {
 template <int K, int W, int NT>
 void chunk(const Tables<K>& t, const Eigen::VectorXd& dt, const RowMatrixXd& increments,
            const RowMatrixXd& derivatives, int p0, double* out, double* jerk, double* hulls,
-           double* lowers) {
+           double* lowers, const double* higher) {
   using V = Eigen::Array<double, W, 1>;
   using OMap = Eigen::Map<V>;
   constexpr int S = kBernsteinStride;
@@ -115,8 +146,9 @@ void chunk(const Tables<K>& t, const Eigen::VectorXd& dt, const RowMatrixXd& inc
   V acc = V::Zero();
   V lo[3] = {V::Zero(), V::Zero(), V::Zero()};
   for (int j = 0; j < N; ++j) {
-    const Segment<K, W> seg(t, dt[j], derivatives.data() + p0,
-                            increments.data() + static_cast<std::size_t>(j) * n + p0, j, n);
+    Segment<K, W> seg(t, dt[j], derivatives.data() + p0,
+                      increments.data() + static_cast<std::size_t>(j) * n + p0, j, n);
+    if (higher && j == 0) seg.taylor_start(t, dt[0], derivatives.data() + p0, higher + p0, n);
     acc += seg.jerk_integral(t, dt[j]);
     if (out)
       for (int d = 0; d < kPieceDerivatives; ++d) {
@@ -144,28 +176,29 @@ void chunk(const Tables<K>& t, const Eigen::VectorXd& dt, const RowMatrixXd& inc
 template <int K>
 void all_chunks(const Eigen::VectorXd& dt,
                 const RowMatrixXd& increments, const RowMatrixXd& derivatives, double* out,
-                double* jerk, double* hulls, double* lowers) {
+                double* jerk, double* hulls, double* lowers, const double* higher) {
   const Tables<K>& t = Tables<K>::get();
   const int n = static_cast<int>(increments.cols());
   if (n == 6) {  // the common arm: compile-time offsets
     for (int p0 = 0; p0 < 6; p0 += 2)
-      chunk<K, 2, 6>(t, dt, increments, derivatives, p0, out, jerk, hulls, lowers);
+      chunk<K, 2, 6>(t, dt, increments, derivatives, p0, out, jerk, hulls, lowers, higher);
     return;
   }
   int p0 = 0;
   for (; p0 + 2 <= n; p0 += 2)
-    chunk<K, 2, 0>(t, dt, increments, derivatives, p0, out, jerk, hulls, lowers);
-  for (; p0 < n; ++p0) chunk<K, 1, 0>(t, dt, increments, derivatives, p0, out, jerk, hulls, lowers);
+    chunk<K, 2, 0>(t, dt, increments, derivatives, p0, out, jerk, hulls, lowers, higher);
+  for (; p0 < n; ++p0) chunk<K, 1, 0>(t, dt, increments, derivatives, p0, out, jerk, hulls, lowers, higher);
 }
 
 template <int K>
 void one_segment(const Eigen::VectorXd& dt,
                  const RowMatrixXd& increments, const RowMatrixXd& derivatives, int j, int p,
-                 int d, double* out) {
+                 int d, double* out, const double* higher) {
   const Tables<K>& t = Tables<K>::get();
   const int n = static_cast<int>(increments.cols());
-  const Segment<K, 1> seg(t, dt[j], derivatives.data() + p,
-                          increments.data() + static_cast<std::size_t>(j) * n + p, j, n);
+  Segment<K, 1> seg(t, dt[j], derivatives.data() + p,
+                    increments.data() + static_cast<std::size_t>(j) * n + p, j, n);
+  if (higher && j == 0) seg.taylor_start(t, dt[0], derivatives.data() + p, higher + p, n);
   for (int i = 0; i <= K - d; ++i) out[i] = seg.coefficient(d, i)[0];
 }
 
@@ -203,7 +236,7 @@ struct Candidates {
 template <int K, int D>
 void maxima_of(const Eigen::VectorXd& dt, const RowMatrixXd& increments,
                const RowMatrixXd& derivatives, const double* hull, const double* lower,
-               const double* limits, MaxAbsResult* results) {
+               const double* limits, MaxAbsResult* results, const double* higher) {
   const int N = static_cast<int>(dt.size()), n = static_cast<int>(increments.cols());
   thread_local Candidates c;
   c.segments.resize(static_cast<std::size_t>(n) * N);
@@ -224,7 +257,7 @@ void maxima_of(const Eigen::VectorXd& dt, const RowMatrixXd& increments,
   for (int p = 0; p < n; ++p) {
     const std::size_t at = static_cast<std::size_t>(p) * N;
     const auto fetch = [&](int k, double* coefficients) {
-      one_segment<K>(dt, increments, derivatives, c.segments[at + k], p, D, coefficients);
+      one_segment<K>(dt, increments, derivatives, c.segments[at + k], p, D, coefficients, higher);
     };
     const double limit = limits ? limits[p] : std::numeric_limits<double>::infinity();
     results[p] = bb::branch_and_bound<K + 1 - D>(c.counts[p], c.hulls.data() + at, fetch,
@@ -235,11 +268,14 @@ void maxima_of(const Eigen::VectorXd& dt, const RowMatrixXd& increments,
 template <int K>
 void maxima_of(int d, const Eigen::VectorXd& dt, const RowMatrixXd& increments,
                const RowMatrixXd& derivatives, const double* hull, const double* lower,
-               const double* limits, MaxAbsResult* results) {
+               const double* limits, MaxAbsResult* results, const double* higher) {
   switch (d) {
-    case 1: return maxima_of<K, 1>(dt, increments, derivatives, hull, lower, limits, results);
-    case 2: return maxima_of<K, 2>(dt, increments, derivatives, hull, lower, limits, results);
-    default: return maxima_of<K, 3>(dt, increments, derivatives, hull, lower, limits, results);
+    case 1:
+      return maxima_of<K, 1>(dt, increments, derivatives, hull, lower, limits, results, higher);
+    case 2:
+      return maxima_of<K, 2>(dt, increments, derivatives, hull, lower, limits, results, higher);
+    default:
+      return maxima_of<K, 3>(dt, increments, derivatives, hull, lower, limits, results, higher);
   }
 }
 
@@ -272,9 +308,9 @@ void SplineSystem::pieces(const RowMatrixXd& increments, const RowMatrixXd& deri
   double* c = coefficients;
   double* J = jerk_integrals;
   switch (degree()) {
-    case 3: all_chunks<3>(dt_, increments, derivatives, c, J, hulls, lowers); break;
-    case 5: all_chunks<5>(dt_, increments, derivatives, c, J, hulls, lowers); break;
-    default: all_chunks<7>(dt_, increments, derivatives, c, J, hulls, lowers); break;
+    case 3: all_chunks<3>(dt_, increments, derivatives, c, J, hulls, lowers, higher()); break;
+    case 5: all_chunks<5>(dt_, increments, derivatives, c, J, hulls, lowers, higher()); break;
+    default: all_chunks<7>(dt_, increments, derivatives, c, J, hulls, lowers, higher()); break;
   }
   require_finite_integrals(J, increments.cols());
 }
@@ -284,9 +320,9 @@ void SplineSystem::scan(const RowMatrixXd& increments, const RowMatrixXd& deriva
   check_shapes(intervals(), increments, derivatives, order());
   double* J = jerk_integrals;
   switch (degree()) {
-    case 3: all_chunks<3>(dt_, increments, derivatives, nullptr, J, hulls, lowers); break;
-    case 5: all_chunks<5>(dt_, increments, derivatives, nullptr, J, hulls, lowers); break;
-    default: all_chunks<7>(dt_, increments, derivatives, nullptr, J, hulls, lowers); break;
+    case 3: all_chunks<3>(dt_, increments, derivatives, nullptr, J, hulls, lowers, higher()); break;
+    case 5: all_chunks<5>(dt_, increments, derivatives, nullptr, J, hulls, lowers, higher()); break;
+    default: all_chunks<7>(dt_, increments, derivatives, nullptr, J, hulls, lowers, higher()); break;
   }
   require_finite_integrals(J, increments.cols());
 }
@@ -301,9 +337,12 @@ void SplineSystem::segment_coefficients(const RowMatrixXd& increments,
   if (derivative < 0 || derivative > 3)
     argument_error("derivative", "", "must be in 0..3, got ", derivative);
   switch (degree()) {
-    case 3: return one_segment<3>(dt_, increments, derivatives, segment, joint, derivative, out);
-    case 5: return one_segment<5>(dt_, increments, derivatives, segment, joint, derivative, out);
-    default: return one_segment<7>(dt_, increments, derivatives, segment, joint, derivative, out);
+    case 3: return one_segment<3>(dt_, increments, derivatives, segment, joint, derivative, out,
+                                       higher());
+    case 5: return one_segment<5>(dt_, increments, derivatives, segment, joint, derivative, out,
+                                       higher());
+    default: return one_segment<7>(dt_, increments, derivatives, segment, joint, derivative, out,
+                                       higher());
   }
 }
 
@@ -317,9 +356,12 @@ void SplineSystem::maxima(const RowMatrixXd& increments, const RowMatrixXd& deri
   const double* hull = hulls + static_cast<std::size_t>(d - 1) * N * n;
   const double* lower = lowers + static_cast<std::size_t>(d - 1) * n;
   switch (degree()) {
-    case 3: return maxima_of<3>(d, dt_, increments, derivatives, hull, lower, limits, results);
-    case 5: return maxima_of<5>(d, dt_, increments, derivatives, hull, lower, limits, results);
-    default: return maxima_of<7>(d, dt_, increments, derivatives, hull, lower, limits, results);
+    case 3: return maxima_of<3>(d, dt_, increments, derivatives, hull, lower, limits, results,
+                                        higher());
+    case 5: return maxima_of<5>(d, dt_, increments, derivatives, hull, lower, limits, results,
+                                        higher());
+    default: return maxima_of<7>(d, dt_, increments, derivatives, hull, lower, limits, results,
+                                        higher());
   }
 }
 

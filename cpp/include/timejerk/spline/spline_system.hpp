@@ -216,6 +216,10 @@ class SplineSystem {
 
   // The free start (spline_free_start.cpp): G and its inverse after assemble().
   void assemble_free_start();
+  // start_higher's data for the pieces' first segment (its Taylor form), or nullptr.
+  const double* higher() const {
+    return boundary_.free_knots() ? boundary_.start_higher.data() : nullptr;
+  }
 
   const HermiteBasis* basis_;
   Eigen::MatrixXd free_matrix_, free_inverse_;  // (m, m) or empty
