@@ -668,9 +668,9 @@ class JointSpline:
     accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
     time (Bernstein convex hulls with branch and bound), not sampled.
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None, start_higher: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0).
+        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0); start_higher: None or (m, n) derivatives m+1..2m at t = 0 [rad/s^r] (the full start state, so that q .. q^(k-1) continue a running motion: knots 1..m are then free knots whose positions are solved; waypoints returns them).
         """
     def __repr__(self) -> str:
         ...
@@ -865,9 +865,9 @@ class TimeJerkObjective:
     maxima certified over continuous time; feasible iff every certified maximum is within its limit.
     violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 iff feasible).
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None, start_higher: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0).
+        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0); start_higher: None or (m, n) derivatives m+1..2m at the start [rad/s^r] (the full start state: knots 1..m are then free knots, their waypoint rows not interpolated).
         """
     def __repr__(self) -> str:
         ...
@@ -1849,6 +1849,11 @@ class Task:
     def robot(self) -> typing.Any:
         """
         The robot (None for a joint-space task without one).
+        """
+    @property
+    def start_higher(self) -> typing.Any:
+        """
+        (m, n) the start's derivatives m+1..2m [rad/s^r] (degree 2m+1; the start_higher setting: knots 1..m are then free knots), or None.
         """
     @property
     def start_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
