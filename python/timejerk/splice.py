@@ -24,6 +24,7 @@ import numpy as np
 
 from timejerk import _core
 from timejerk.endstate import QUANTITIES, check_end_states, limits_of, require_within, state_at
+from timejerk.errors import BoundaryStateError
 from timejerk.freemotion import FREE_MARGIN, FREE_SMOOTHING, free_layout
 from timejerk.io.joint_path import JointPath
 from timejerk.planning import optimize
@@ -242,20 +243,42 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             # (a layout of the core's own knots has no free knots to give: C^m at the junction)
             new = retime(q, t.robot, **kwargs, **start)
         elif shared.size and set(options) <= WARM_OPTIONS and t.torque_max is None:
-            new = _warm(with_free_knots(q, m), t.robot, kwargs, full, split_first(shared, m), t)
+            new = _full_or_not(
+                lambda: _warm(with_free_knots(q, m), t.robot, kwargs, full,
+                              split_first(shared, m), t),
+                lambda: _warm(q, t.robot, kwargs, start, shared, t))
         else:
-            new = retime(with_free_knots(q, m), t.robot, **kwargs, **full)
+            new = _full_or_not(lambda: retime(with_free_knots(q, m), t.robot, **kwargs, **full),
+                               lambda: retime(q, t.robot, **kwargs, **start))
     else:
         first = np.asarray(task.waypoints)[0]
         if np.max(np.abs(first - state[0])) > 1e-6:
             raise ValueError(f"task must start at the running position {state[0].tolist()} "
                              f"[rad], its first waypoint is {first.tolist()}")
-        moving = task.replace(**full)
-        check_end_states(moving)
-        new = require_within(optimize(moving, method, **options))
+        # a Cartesian task's first m samples become the free knots (a joint-space task's rows
+        # are the user's waypoints: it keeps them, C^m at the junction), given enough of them
+        enough = task.path is not None and (task.tolerance is not None or
+                                             task.intervals >= m + 1)
+
+        def plan(state_rows: dict[str, Any]) -> Any:
+            moving = task.replace(**state_rows)
+            check_end_states(moving)
+            return require_within(optimize(moving, method, **options))
+        new = (_full_or_not(lambda: plan(full), lambda: plan(start)) if enough
+               else plan(start))
     return JoinedTrajectory([Part(old, 0.0, at, 0.0),
                              Part(new.trajectory, 0.0, new.trajectory.duration, at)],
                             [result, new])
+
+
+def _full_or_not(full: Any, ends: Any) -> Any:
+    """full(): the plan from the full running state (C^(k-1) at the junction); when no plan
+    within the limits starts with it (its free knots bend the first interval too hard), ends():
+    the plan from the end rows only (C^m), as a splice planned before the full state."""
+    try:
+        return full()
+    except BoundaryStateError:
+        return ends()
 
 
 def running_dynamics(task: Any) -> dict[str, Any]:

@@ -9,7 +9,7 @@ import pytest
 import timejerk as tj
 from timejerk import _core
 from timejerk.endstate import state_at
-from timejerk.splice import shared_timing, splice
+from timejerk.splice import shared_timing, splice, split_first
 
 LIMITS = dict(vmax=1.0, amax=2.0, jmax=10.0)
 LAGRANGIAN = _core.SqpAlgorithm.lagrangian
@@ -102,9 +102,11 @@ def test_a_splice_onto_the_running_path_is_no_worse_than_the_running_plan(fracti
     joined = splice(old, at=at, path=path)
     new = joined.results[-1]
     assert joined.within_limits
-    remainder = new.trajectory.task.objective.evaluate(shared_timing(tr, at, path))
+    # (the new task has 3 free knots in its first interval: the timing split as splice does)
+    remainder = new.trajectory.task.objective.evaluate(split_first(shared_timing(tr, at, path), 3))
     assert remainder.feasible
-    assert new.fitness <= remainder.fitness * (1 + 1e-12)
+    # (1e-9: the kept timing's intervals come back from its cumulative times)
+    assert new.fitness <= remainder.fitness * (1 + 1e-9)
     # the remainder at the running plan's timing is the running curve itself
     spline = _core.JointSpline(path, shared_timing(tr, at, path), 7, start_state=state[1:])
     t = np.linspace(0.0, spline.duration, 50)
