@@ -52,6 +52,8 @@ class SplineAdjoint {
   void segment_ends(int derivative, int joint, int segment, double& at0, double& at1) const;
   /// Adds `weight` times q_joint^(d)(s) on `segment` (d in 0..3, s fixed as dt changes) to
   /// column `column`, which must belong to `joint` (seed_peak is the case weight = sign).
+  /// With a full start state (free knots 1..m) a d = 0 value is the absolute position: the
+  /// segment's first waypoint, free on segments 1..m, is differentiated too.
   void seed_value(int column, int derivative, int joint, int segment, double s, double weight);
 
   /// Starts `columns` functions; column c belongs to joint joints[c].
