@@ -30,7 +30,7 @@ void TimeJerkObjective::penalized_limits(const Eigen::Ref<const Eigen::VectorXd>
                      flat_below->size());
   const double* flat = flat_below ? flat_below->data() : nullptr;
   ObjectiveWorkspace& ws = objective_workspace(degree_);
-  ws.adjoint.prepare(ws.system, increments_, ws.derivatives, b_ > 0.0);
+  ws.adjoint.prepare(ws.system, *ws.increments, ws.derivatives, b_ > 0.0);
   ws.prepared = this;
   ws.prepared_waypoints = waypoints_;
   result.constraints.resize(count);

@@ -54,6 +54,8 @@ class SplineAdjoint {
   void segment_ends(int derivative, int joint, int segment, double& at0, double& at1) const;
   /// Adds `weight` times q_joint^(d)(s) on `segment` (d in 0..3, s fixed as dt changes) to
   /// column `column`, which must belong to `joint` (seed_peak is the case weight = sign).
+  /// With a full start state (free knots 1..m) a d = 0 value is the absolute position: the
+  /// segment's first waypoint, free on segments 1..m, is differentiated too.
   void seed_value(int column, int derivative, int joint, int segment, double s, double weight);
 
   /// Starts `columns` functions; column c belongs to joint joints[c].
@@ -78,6 +80,9 @@ class SplineAdjoint {
   template <int M, int NJ, bool Jerk>
   void prepare_segments(const RowMatrixXd& increments, const RowMatrixXd& derivatives);
   void contract(int C);
+  // finish() with a full start state (spline_adjoint_free.cpp): the bordered transpose.
+  void finish_free(double* out);
+  void contract_any(int C);  // contract_grouped or contract
   void seed_weighted_jerk(const double* weights);
   template <int M, int NJ>
   void contract_grouped(int C);
@@ -100,6 +105,10 @@ class SplineAdjoint {
   std::vector<int> joints_;
   RowMatrixXd lambda_;        // ((N+1) m, C): seeds, then adjoint solutions
   RowMatrixXd direct_;        // (N, C): partial derivatives at fixed x, then the gradients
+  // With a full start state (SplineBoundary::start_higher): m free knots, and the seeds of the
+  // increments y_{j+1} - y_j of segments 0..m ((m+1, C)), which then depend on the free positions.
+  int free_ = 0;
+  RowMatrixXd free_seeds_;
 };
 
 }  // namespace timejerk
