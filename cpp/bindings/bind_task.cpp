@@ -362,15 +362,18 @@ accel_fraction, jerk_fraction, max_joint_step).
                              "True when a start or end state is not rest.")
       .def_property_readonly("start_path_motion", [](const Task& t) {
              const PathMotion& m = t.start_motion();
-             return Eigen::Vector4d(m.speed, m.acceleration, m.across, m.turn_across);
-           }, "(4,) a Cartesian task's start state along its path: the tool's speed along the "
+             return Eigen::Matrix<double, 5, 1>(m.speed, m.acceleration, m.across,
+                                                m.turn_across, m.acceleration_across);
+           }, "(5,) a Cartesian task's start state along its path: the tool's speed along the "
               "tangent s' [m/s] (where its time scale starts), acceleration s'' [m/s^2], speed "
-              "across the path [m/s], turn away from the path's orientation [rad/s]; zero at "
+              "across the path [m/s], turn away from the path's orientation [rad/s], "
+              "acceleration across the path beyond its centripetal s'^2 / r [m/s^2]; zero at "
               "rest and for a joint-space task.")
       .def_property_readonly("end_path_motion", [](const Task& t) {
              const PathMotion& m = t.end_motion();
-             return Eigen::Vector4d(m.speed, m.acceleration, m.across, m.turn_across);
-           }, "(4,) the same for the end state.")
+             return Eigen::Matrix<double, 5, 1>(m.speed, m.acceleration, m.across,
+                                                m.turn_across, m.acceleration_across);
+           }, "(5,) the same for the end state.")
       .def_property_readonly("vmax", &Task::vmax, "(n,) joint velocity limits [rad/s].")
       .def_property_readonly("amax", &Task::amax, "(n,) joint acceleration limits [rad/s^2].")
       .def_property_readonly("jmax", [](const Task& t) { return optional_vector(t.jmax()); },

@@ -26,10 +26,12 @@ class BoundaryStateError(Error):
     """A start or end state that no trajectory within the limits can take: already beyond a
     limit, one from which the planner found no trajectory within the limits that follows the
     path (e.g. too fast to stop before a reversal), or one that moves the tool across a
-    Cartesian path. Nothing was written. Fields: end ("start" or "end"), joint (0-based, -1: the
-    tool's motion over all joints), quantity ("velocity", "acceleration", "jerk", "torque",
-    "path deviation" [m/s across a Cartesian path or rad across a joint path], "orientation
-    deviation" [rad/s]), value and limit in its unit, excess = |value| - limit (> 0)."""
+    Cartesian path or accelerates it off it. Nothing was written. Fields: end ("start" or
+    "end"), joint (0-based, -1: the tool's motion over all joints), quantity ("velocity",
+    "acceleration", "jerk", "torque", "path deviation" [m/s across a Cartesian path or rad across
+    a joint path], "path deviation acceleration" [m/s^2 across a Cartesian path, beyond its
+    centripetal part], "orientation deviation" [rad/s]), value and limit in its unit, excess =
+    |value| - limit (> 0)."""
 
     def __init__(self, message, end, joint, quantity, value, limit):
         super().__init__(message)

@@ -45,7 +45,7 @@ def test_the_time_scale_starts_at_the_running_path_speed(running):
     moving = task.replace(start_velocity=state[1], start_acceleration=state[2],
                           start_jerk=state[3])
     v = _tool_speed(robot, old, at)
-    speed, _, across, _ = moving.start_path_motion
+    speed, _, across, _, _ = moving.start_path_motion
     assert abs(speed - v[1]) < 1e-7 and across == pytest.approx(np.hypot(v[0], v[2]), abs=1e-7)
     assert speed > 0.15
     # the first waypoints are spaced as the motion runs: s(t) ~ s'(0) t, not ~ t^3 from rest
@@ -143,7 +143,7 @@ def test_an_along_path_state_of_an_arc_with_a_turning_tool_is_accepted():
     qd = np.linalg.solve(np.asarray(robot.jacobian(SEED)), twist)
     task = tj.Task(robot, path, SEED, intervals=50, duration=2.0, vmax=3.0, amax=10.0,
                    start_velocity=qd)
-    speed, _, across, turn_across = task.start_path_motion
+    speed, _, across, turn_across, _ = task.start_path_motion
     assert speed == pytest.approx(0.1, rel=1e-12) and across < 1e-12 and turn_across < 1e-8
     assert task.arc_lengths[1] / (2.0 / 50) == pytest.approx(0.1, rel=0.02)
 

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <variant>
 
 namespace timejerk {
 
@@ -29,6 +30,16 @@ Eigen::Vector3d turn_per_metre(const Path& path, double s) {
   return turn.axis() * (turn.angle() / h);
 }
 
+// The path's curvature vector d(tangent)/ds at s [1/m]: zero on a line, 1/r towards the centre
+// on an arc (exact, from the segment's own geometry).
+Eigen::Vector3d curvature(const Path& path, double s) {
+  const auto [index, local] = path.locate(s);
+  const Segment& segment = path.segments()[index];
+  if (const auto* arc = std::get_if<Arc>(&segment))
+    return (arc->center() - arc->position(local)) / (arc->radius() * arc->radius());
+  return Eigen::Vector3d::Zero();
+}
+
 // The path motion of the joint state (q, qd, qdd) at arc length s.
 PathMotion path_motion(const Robot& robot, const Path& path, double s, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
@@ -45,6 +56,10 @@ PathMotion path_motion(const Robot& robot, const Path& path, double s, const Eig
   m.speed = t.dot(v);
   m.acceleration = t.dot(a);  // an arc's centripetal part is normal to t
   m.across = (v - m.speed * t).norm();
+  // what is left of the tool's acceleration once the path's own is taken out: s'' along the
+  // tangent and the centripetal s'^2 kappa n that its curvature needs at this speed
+  m.acceleration_across = (a - m.acceleration * t - m.speed * m.speed * curvature(path, s)).norm();
+  m.tool_acceleration = a.norm();
   m.turn_across = (w - m.speed * turn_per_metre(path, s)).norm();
   return m;
 }
@@ -81,6 +96,26 @@ void Task::moving_time_scale_from_states() {
                  " rad/s by ", m.turn_across - turn, " rad/s; a Cartesian task must ",
                  end == "start" ? "start" : "end", " along the running motion"),
           end, -1, "orientation deviation", m.turn_across, turn);
+    // An acceleration across the path is held to the across speed a state may have: over the
+    // time scale's first (last) jerk phase Tj, in which it turns the state's path acceleration
+    // s'' into its own, an across acceleration a adds a Tj of speed across the path, which must
+    // stay within `allowed` (a state that would be refused for its speed Tj later is refused
+    // now). Tj does not depend on N, so a tolerance search that changes N never meets this
+    // check half-way. The relative part is the speed check's: kAcrossPathRelative of the
+    // tool's whole acceleration (the running plan's own bend about its path between waypoints
+    // and J q'' rounding).
+    const double tj = settings_.duration * settings_.accel_fraction * settings_.jerk_fraction;
+    const double accel_allowed = allowed / tj + kAcrossPathRelative * m.tool_acceleration;
+    if (m.acceleration_across > accel_allowed)
+      throw BoundaryStateError(
+          concat(end, " state cannot be followed along the path: it accelerates the tool ",
+                 m.acceleration_across, " m/s^2 across the path (beyond the centripetal ",
+                 m.speed * m.speed * curvature(*path_, s).norm(), " m/s^2 of its curvature at ",
+                 m.speed, " m/s along it, s = ", s, " m), more than ", accel_allowed,
+                 " m/s^2 by ", m.acceleration_across - accel_allowed,
+                 " m/s^2; a Cartesian task must ", end == "start" ? "start" : "end",
+                 " along the running motion"),
+          end, -1, "path deviation acceleration", m.acceleration_across, accel_allowed);
     m.speed = std::max(0.0, m.speed);
     return m;
   };

@@ -58,7 +58,9 @@ class BoundaryStateError : public Error {
         value(value), limit(limit) {}
   std::string end;       ///< "start" or "end"
   int joint = -1;        ///< 0-based joint, -1: over all joints (the tool's motion)
-  std::string quantity;  ///< "velocity", ..., "path deviation" ([m/s] across the path)
+  /// "velocity", ..., "path deviation" ([m/s] across the path), "path deviation
+  /// acceleration" ([m/s^2] across it beyond its centripetal part)
+  std::string quantity;
   double value = 0.0;    ///< the state's value in the unit of `quantity`
   double limit = 0.0;    ///< what it may reach; value exceeds it
 };

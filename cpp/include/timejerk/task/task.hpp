@@ -126,6 +126,10 @@ struct PathMotion {
   double acceleration = 0.0;  ///< s'' [m/s^2]: its acceleration along the tangent
   double across = 0.0;        ///< |tool velocity - s' tangent| [m/s]
   double turn_across = 0.0;   ///< |angular velocity - s' (the path's turn per metre)| [rad/s]
+  /// |tool acceleration - s'' tangent - s'^2 (the path's curvature vector)| [m/s^2]: the
+  /// acceleration that leaves the path (J q'' + dJ/dt q' minus what following it needs)
+  double acceleration_across = 0.0;
+  double tool_acceleration = 0.0;  ///< |J q'' + dJ/dt q'| [m/s^2]
 };
 
 /// A start or end state of a Cartesian task whose tool motion leaves the path faster than

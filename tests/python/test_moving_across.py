@@ -1,0 +1,225 @@
+"""A Cartesian task's moving start and end states against its path: seeded random states along
+and across lines and arcs at both ends. A state moving or accelerating the tool across the path
+(beyond the core's allowance, restated here from its rule) is a BoundaryStateError naming the
+quantity and the excess, before anything is planned or written; a state along the path, with an
+across acceleration within the allowance, plans, and the plan is certified within the limits and
+the tolerance."""
+
+import re
+
+import numpy as np
+import pytest
+
+import timejerk as tj
+from timejerk.endstate import state_at
+
+SEED = np.array([2.02, -0.85, 1.62, 0.81, 1.57, 0.45])
+DURATION, TOLERANCE = 2.0, 1e-4
+# the core's allowance (task.hpp, moving_task.cpp), restated: across speed 1 mm/s + 2 % of the
+# speed along; across acceleration that speed per jerk phase Tj of the time scale + 2 % of the
+# tool's acceleration
+ACROSS_SPEED, RELATIVE = 1e-3, 0.02
+TJ = DURATION * 0.25 / 3.0
+
+
+def _robot_and_pose():
+    robot = tj.Robot.ur10()
+    T0 = np.asarray(robot.fk(SEED))
+    return robot, T0[:3, 3], T0[:3, :3]
+
+
+def _paths():
+    robot, p, R = _robot_and_pose()
+    d = np.array([0.1, 0.05, -0.08]) / np.linalg.norm([0.1, 0.05, -0.08])
+    centre = p + [0.0, 0.1, 0.0]
+    return robot, {
+        "line": (tj.Path([tj.Line(p, p + 0.15 * d, R, R)]), None),
+        "arc": (tj.Path([tj.Arc.from_center(centre, [0, 0, 1], 1.5, p, R, R)]), centre),
+        "tilted arc": (tj.Path([tj.Arc.from_center(centre, [0, 0.6, 0.8], 1.2, p, R, R)]),
+                       centre),
+    }
+
+
+ROBOT, PATHS = _paths()
+
+
+def _curvature(path, centre, axis, s):
+    # kappa n [1/m] from the circle's own centre and axis (not the core's arc)
+    if centre is None:
+        return np.zeros(3)
+    x = np.asarray(path.position(s))
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    r = (x - centre) - ((x - centre) @ axis) * axis  # from the axis to the point
+    return -r / (r @ r)
+
+
+AXES = {"line": None, "arc": [0, 0, 1], "tilted arc": [0, 0.6, 0.8]}
+
+
+def _joint_state(q, tool_velocity, tool_acceleration, h=1e-6):
+    """(q', q'') whose tool velocity is J q' and tool acceleration J q'' + dJ/dt q' (the
+    angular parts zero: these paths hold the orientation)."""
+    J = np.asarray(ROBOT.jacobian(q))
+    qd = np.linalg.solve(J, np.r_[tool_velocity, 0.0, 0.0, 0.0])
+    dJ = (np.asarray(ROBOT.jacobian(q + h * qd)) - np.asarray(ROBOT.jacobian(q - h * qd))) / (2 * h)
+    qdd = np.linalg.solve(J, np.r_[tool_acceleration, 0.0, 0.0, 0.0] - dJ @ qd)
+    return qd, qdd
+
+
+def _unit_normal(rng, t):
+    n = np.cross(t, rng.normal(size=3))
+    return n / np.linalg.norm(n)
+
+
+def _case(rng, kind, across):
+    """A random state at a random end of path `kind`: (task at rest, end, q', q'', the across
+    speed and acceleration given, the allowance of each)."""
+    path, centre = PATHS[kind]
+    task = tj.Task(ROBOT, path, SEED, intervals=20, duration=DURATION, vmax=3.0, amax=10.0,
+                   tolerance=TOLERANCE)
+    end = "start" if rng.random() < 0.5 else "end"
+    s = 0.0 if end == "start" else path.length
+    q = np.asarray(task.waypoints[0 if end == "start" else -1])
+    t = np.asarray(path.tangent(s))
+    speed, along = rng.uniform(0.02, 0.25), rng.uniform(-0.5, 0.5)
+    v_allowed = ACROSS_SPEED + RELATIVE * speed
+    v_across = a_across = 0.0
+    if across == "velocity":
+        v_across = v_allowed * rng.uniform(1.5, 20.0)
+    a_allowed_base = v_allowed / TJ
+    if across == "acceleration":
+        a_across = a_allowed_base * rng.uniform(1.5, 20.0)
+    elif across is None:
+        a_across = a_allowed_base * rng.uniform(0.0, 0.7)  # within the allowance
+    v = speed * t + v_across * _unit_normal(rng, t)
+    a = (along * t + speed ** 2 * _curvature(path, centre, AXES[kind], s)
+         + a_across * _unit_normal(rng, t))
+    qd, qdd = _joint_state(q, v, a)
+    a_allowed = a_allowed_base + RELATIVE * np.linalg.norm(a)
+    return task, end, qd, qdd, (v_across, v_allowed), (a_across, a_allowed)
+
+
+def _moving(task, end, qd, qdd):
+    return task.replace(**{f"{end}_velocity": qd, f"{end}_acceleration": qdd})
+
+
+@pytest.mark.parametrize("across", ["velocity", "acceleration"])
+def test_every_state_across_the_path_is_refused_naming_the_quantity_and_the_excess(across):
+    rng = np.random.default_rng(11 if across == "velocity" else 12)
+    counts = {}
+    for case in range(240):
+        kind = list(PATHS)[case % 3]
+        task, end, qd, qdd, (v, v_allowed), (a, a_allowed) = _case(rng, kind, across)
+        with pytest.raises(tj.BoundaryStateError) as caught:
+            _moving(task, end, qd, qdd)
+        e = caught.value
+        assert e.end == end and e.joint == -1, str(e)
+        if across == "velocity":
+            assert e.quantity == "path deviation", str(e)
+            assert e.value == pytest.approx(v, rel=1e-6) and e.limit == pytest.approx(
+                v_allowed, rel=1e-9)
+        else:
+            assert e.quantity == "path deviation acceleration", str(e)
+            assert e.value == pytest.approx(a, rel=1e-5, abs=1e-7)
+            assert e.limit == pytest.approx(a_allowed, rel=1e-5)
+            assert "m/s^2 across the path" in str(e)
+        assert e.excess == pytest.approx(e.value - e.limit) and e.excess > 0
+        worded = re.search(r"more than (\S+) m/s(?:\^2)? .*?by (\S+) m/s", str(e))
+        assert worded, str(e)  # the message words the limit and the excess
+        assert float(worded.group(1)) == pytest.approx(e.limit, rel=1e-5)
+        assert float(worded.group(2)) == pytest.approx(e.excess, rel=1e-5)
+        counts[(kind, end)] = counts.get((kind, end), 0) + 1
+    assert len(counts) == 6 and min(counts.values()) >= 20  # every path at both ends
+
+
+def test_every_state_along_the_path_is_taken_with_its_path_motion():
+    # the accepted side of the same rule, on hundreds of states: the task is made and reports
+    # the path motion the state was built with
+    rng = np.random.default_rng(13)
+    for case in range(300):
+        kind = list(PATHS)[case % 3]
+        task, end, qd, qdd, _, (a, a_allowed) = _case(rng, kind, None)
+        moving = _moving(task, end, qd, qdd)
+        motion = np.asarray(moving.start_path_motion if end == "start" else moving.end_path_motion)
+        assert motion[2] < 1e-9 and motion[3] < 1e-9  # nothing across in speed or turn
+        assert motion[4] == pytest.approx(a, rel=1e-5, abs=1e-7) and motion[4] < a_allowed
+
+
+def test_states_along_the_path_plan_and_are_certified_within_limits_and_tolerance():
+    rng = np.random.default_rng(14)
+    worst = 0.0
+    for case in range(24):
+        kind = list(PATHS)[case % 3]
+        task, end, qd, qdd, _, (a, _) = _case(rng, kind, None)
+        result = tj.optimize(_moving(task, end, qd, qdd), "sqp")
+        check = result.trajectory.check(1000.0)
+        assert result.feasible and check.within_limits, (kind, end)
+        assert result.deviation.position <= TOLERANCE, (kind, end, a)
+        assert check.certified_deviation.position <= TOLERANCE * (1 + 1e-9)
+        worst = max(worst, result.deviation.position)
+        # the plan starts (ends) in the given state
+        spline = result.trajectory.spline
+        at = [0.0] if end == "start" else [result.trajectory.duration]
+        np.testing.assert_allclose(spline.evaluate(at, 1)[0], qd, atol=1e-9)
+        np.testing.assert_allclose(spline.evaluate(at, 2)[0], qdd, atol=1e-8)
+    print(f"largest certified deviation {worst:.3g} m (tolerance {TOLERANCE:g} m)")
+
+
+def test_the_cli_refuses_a_task_file_accelerating_across_the_path(tmp_path, capsys):
+    from timejerk.cli.main import main
+
+    rng = np.random.default_rng(15)
+    task, end, qd, qdd, _, (a, _) = _case(rng, "arc", "acceleration")
+    # dump the task with the state's velocity only (accepted), then put the acceleration in
+    text = tj.dump_task(task.replace(**{f"{end}_velocity": qd}))
+    file = tmp_path / "across.toml"
+    key = f"{end}_velocity = "
+    assert key in text
+    line = f"{end}_acceleration = [{', '.join(repr(float(x)) for x in qdd)}]\n"
+    file.write_text(text.replace(key, line + key, 1))
+    out = tmp_path / "out"
+    code = main(["plan", str(file), "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 1
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "accelerates the tool" in lines[0] and "m/s^2 across the path" in lines[0]
+    assert not out.exists() or not any(out.iterdir())
+
+
+def _running_arc():
+    # a plan along an arc of radius 0.1 m: at a quarter of it the tool runs fast with its
+    # centripetal acceleration
+    robot, p, R = _robot_and_pose()
+    arc = tj.Arc.from_center(p + [0.0, 0.1, 0.0], [0, 0, 1], 2.0, p, R, R)
+    old = tj.optimize(tj.Task(robot, tj.Path([arc]), SEED, intervals=20, duration=3.0,
+                              vmax=3.0, amax=10.0), "sqp")
+    return robot, old
+
+
+def test_a_splice_onto_a_path_the_running_acceleration_leaves_is_refused():
+    robot, old = _running_arc()
+    at = 0.5 * old.total_time
+    state = state_at(old.trajectory, at)
+    T = np.asarray(robot.fk(state[0]))
+    x, R = T[:3, 3], T[:3, :3]
+    v = (np.asarray(robot.jacobian(state[0])) @ state[1])[:3]
+    direction = v / np.linalg.norm(v)
+    # the tangent line at the running point: the velocity is along it, the centripetal
+    # acceleration of the arc (v^2 / r, about 2.5 m/s^2 here) is across it
+    line = tj.Task(robot, tj.Path([tj.Line(x, x + 0.1 * direction, R, R)]), state[0],
+                   duration=2.0, vmax=3.0, amax=10.0, tolerance=1e-4)
+    with pytest.raises(tj.BoundaryStateError) as caught:
+        tj.splice(old, at=at, task=line)
+    e = caught.value
+    assert e.end == "start" and e.quantity == "path deviation acceleration" and e.joint == -1
+    assert e.value == pytest.approx(np.linalg.norm(v) ** 2 / 0.1, rel=0.05) and e.excess > 0
+    # onto the same circle from there the running state is along the path: it is taken,
+    # planned and certified within the tolerance
+    arc = tj.Arc.from_center(np.asarray(old.trajectory.task.path.position(0.0)) + [0, 0.1, 0],
+                             [0, 0, 1], 0.6, x, R, R)
+    on = tj.Task(robot, tj.Path([arc]), state[0], duration=2.0, vmax=3.0, amax=10.0,
+                 tolerance=1e-4)
+    joined = tj.splice(old, at=at, task=on)
+    new = joined.results[1]
+    assert new.feasible and joined.within_limits and new.deviation.position <= 1e-4
