@@ -81,19 +81,23 @@ def _case(rng, kind, across):
     s = 0.0 if end == "start" else path.length
     q = np.asarray(task.waypoints[0 if end == "start" else -1])
     t = np.asarray(path.tangent(s))
-    speed, along = rng.uniform(0.02, 0.25), rng.uniform(-0.5, 0.5)
+    # speeding up from the start, slowing into the end (a 2 s time scale over 0.15 m would
+    # otherwise have to reverse: a ValueError of its own)
+    speed, along = rng.uniform(0.02, 0.12), rng.uniform(0.0, 0.5)
+    along = along if end == "start" else -along
     v_allowed = ACROSS_SPEED + RELATIVE * speed
     v_across = a_across = 0.0
     if across == "velocity":
         v_across = v_allowed * rng.uniform(1.5, 20.0)
     a_allowed_base = v_allowed / TJ
-    if across == "acceleration":
-        a_across = a_allowed_base * rng.uniform(1.5, 20.0)
-    elif across is None:
-        a_across = a_allowed_base * rng.uniform(0.0, 0.7)  # within the allowance
+    a_path = along * t + speed ** 2 * _curvature(path, centre, AXES[kind], s)
+    n = _unit_normal(rng, t)
+    # f times the allowance, which itself grows with the tool's acceleration: a fixed point
+    f = {"acceleration": rng.uniform(1.5, 20.0), None: rng.uniform(0.0, 0.7)}.get(across, 0.0)
+    for _ in range(60):
+        a_across = f * (a_allowed_base + RELATIVE * np.linalg.norm(a_path + a_across * n))
     v = speed * t + v_across * _unit_normal(rng, t)
-    a = (along * t + speed ** 2 * _curvature(path, centre, AXES[kind], s)
-         + a_across * _unit_normal(rng, t))
+    a = a_path + a_across * n
     qd, qdd = _joint_state(q, v, a)
     a_allowed = a_allowed_base + RELATIVE * np.linalg.norm(a)
     return task, end, qd, qdd, (v_across, v_allowed), (a_across, a_allowed)
@@ -206,7 +210,7 @@ def test_a_splice_onto_a_path_the_running_acceleration_leaves_is_refused():
     v = (np.asarray(robot.jacobian(state[0])) @ state[1])[:3]
     direction = v / np.linalg.norm(v)
     # the tangent line at the running point: the velocity is along it, the centripetal
-    # acceleration of the arc (v^2 / r, about 2.5 m/s^2 here) is across it
+    # acceleration of the arc (v^2 / r) is across it
     line = tj.Task(robot, tj.Path([tj.Line(x, x + 0.1 * direction, R, R)]), state[0],
                    duration=2.0, vmax=3.0, amax=10.0, tolerance=1e-4)
     with pytest.raises(tj.BoundaryStateError) as caught:
