@@ -181,13 +181,11 @@ def test_the_cli_refuses_a_task_file_accelerating_across_the_path(tmp_path, caps
 
     rng = np.random.default_rng(15)
     task, end, qd, qdd, _, (a, _) = _case(rng, "arc", "acceleration")
-    # dump the task with the state's velocity only (accepted), then put the acceleration in
-    text = tj.dump_task(task.replace(**{f"{end}_velocity": qd}))
+    # the task at rest, with the state as its [ends] table
     file = tmp_path / "across.toml"
-    key = f"{end}_velocity = "
-    assert key in text
-    line = f"{end}_acceleration = [{', '.join(repr(float(x)) for x in qdd)}]\n"
-    file.write_text(text.replace(key, line + key, 1))
+    rows = "".join(f"{end}_{name} = [{', '.join(repr(float(x)) for x in value)}]\n"
+                   for name, value in (("velocity", qd), ("acceleration", qdd)))
+    file.write_text(tj.dump_task(task) + "\n[ends]\n" + rows)
     out = tmp_path / "out"
     code = main(["plan", str(file), "--out", str(out)])
     err = capsys.readouterr().err
