@@ -46,10 +46,12 @@ class BoundaryStateError(Error):
     A start or end state that no trajectory within the limits can take: already beyond a
         limit, one from which the planner found no trajectory within the limits that follows the
         path (e.g. too fast to stop before a reversal), or one that moves the tool across a
-        Cartesian path. Nothing was written. Fields: end ("start" or "end"), joint (0-based, -1: the
-        tool's motion over all joints), quantity ("velocity", "acceleration", "jerk", "torque",
-        "path deviation" [m/s across a Cartesian path or rad across a joint path], "orientation
-        deviation" [rad/s]), value and limit in its unit, excess = |value| - limit (> 0).
+        Cartesian path or accelerates it off it. Nothing was written. Fields: end ("start" or
+        "end"), joint (0-based, -1: the tool's motion over all joints), quantity ("velocity",
+        "acceleration", "jerk", "torque", "path deviation" [m/s across a Cartesian path or rad across
+        a joint path], "path deviation acceleration" [m/s^2 across a Cartesian path, beyond its
+        centripetal part], "orientation deviation" [rad/s]), value and limit in its unit, excess =
+        |value| - limit (> 0).
     """
     def __init__(self, message, end, joint, quantity, value, limit):
         ...
@@ -1736,9 +1738,9 @@ class Task:
         T_uniform, the duration of the S-curve time scale [s].
         """
     @property
-    def end_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def end_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
-        (4,) the same for the end state.
+        (5,) the same for the end state.
         """
     @property
     def end_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
@@ -1851,9 +1853,9 @@ class Task:
         The robot (None for a joint-space task without one).
         """
     @property
-    def start_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    def start_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
-        (4,) a Cartesian task's start state along its path: the tool's speed along the tangent s' [m/s] (where its time scale starts), acceleration s'' [m/s^2], speed across the path [m/s], turn away from the path's orientation [rad/s]; zero at rest and for a joint-space task.
+        (5,) a Cartesian task's start state along its path: the tool's speed along the tangent s' [m/s] (where its time scale starts), acceleration s'' [m/s^2], speed across the path [m/s], turn away from the path's orientation [rad/s], acceleration across the path beyond its centripetal s'^2 / r [m/s^2]; zero at rest and for a joint-space task.
         """
     @property
     def start_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
