@@ -140,9 +140,16 @@ def test_an_along_path_state_of_an_arc_with_a_turning_tool_is_accepted():
     path = tj.Path([arc])
     turn = Rotation.from_matrix(end_R @ R.T).as_rotvec() / path.length  # [rad/m], base frame
     twist = np.r_[0.1 * np.asarray(path.tangent(0.0)), 0.1 * turn]
-    qd = np.linalg.solve(np.asarray(robot.jacobian(SEED)), twist)
+    J = np.asarray(robot.jacobian(SEED))
+    qd = np.linalg.solve(J, twist)
+    # with the arc's centripetal acceleration 0.1^2 / 0.1 towards its centre (q'' = 0 would
+    # accelerate the tool by dJ/dt q' alone, off the arc): J q'' = a - dJ/dt q'
+    h = 1e-6
+    dJ = (np.asarray(robot.jacobian(SEED + h * qd)) - np.asarray(robot.jacobian(SEED - h * qd)))
+    inward = (p + [0.0, 0.1, 0.0] - p) / 0.1
+    qdd = np.linalg.solve(J, np.r_[0.1 ** 2 / 0.1 * inward, 0, 0, 0] - dJ @ qd / (2 * h))
     task = tj.Task(robot, path, SEED, intervals=50, duration=2.0, vmax=3.0, amax=10.0,
-                   start_velocity=qd)
+                   start_velocity=qd, start_acceleration=qdd)
     speed, _, across, turn_across, _ = task.start_path_motion
     assert speed == pytest.approx(0.1, rel=1e-12) and across < 1e-12 and turn_across < 1e-8
     assert task.arc_lengths[1] / (2.0 / 50) == pytest.approx(0.1, rel=0.02)
@@ -153,9 +160,9 @@ def test_a_task_at_rest_keeps_the_papers_s_curve_bit_for_bit(running):
     task, _ = _new_task(robot, state, [0, 1, 0], intervals=40)
     s = np.asarray(task.arc_lengths)
     np.testing.assert_array_equal(s[:-1], task.time_scale.evaluate(task.times[:-1])[:, 0])
-    moved = task.replace(start_velocity=state[1])
+    moved = task.replace(start_velocity=state[1], start_acceleration=state[2])
     assert not np.array_equal(moved.arc_lengths, s)
-    back = moved.replace(start_velocity=np.zeros(6))
+    back = moved.replace(start_velocity=np.zeros(6), start_acceleration=np.zeros(6))
     np.testing.assert_array_equal(back.arc_lengths, s)
     np.testing.assert_array_equal(back.waypoints, task.waypoints)
     assert not back.moving and np.all(np.asarray(back.start_path_motion) == 0.0)
