@@ -8,7 +8,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'BoundaryStateError', 'CERTIFIED_RELATIVE_TOLERANCE', 'CORNER_ROUNDS', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'FreeMotion', 'FreeMotionOptions', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'LAGRANGIAN_BESIDE_INTERVALS', 'LAGRANGIAN_MIN_INTERVALS', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessCertificate', 'ProcessSpeedError', 'REST_LAYOUT_CORNERS', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolAccelerationBound', 'ToolSpeedBound', 'ToolSpeedRange', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'free_motion', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'time_optimal_duration', 'tool_acceleration', 'tool_acceleration_bound', 'tool_speed_bound', 'tool_speed_range']
+__all__: list[str] = ['Arc', 'ArgumentError', 'BenchmarkFunction', 'BenchmarkFunctionKind', 'BoundaryHandling', 'BoundaryStateError', 'CERTIFIED_RELATIVE_TOLERANCE', 'CORNER_ROUNDS', 'CartesianDeviation', 'ConstraintHandling', 'CrossoverWeights', 'DEFAULT_PATH_TOLERANCE', 'DUPLICATE_TOLERANCE', 'Dynamics', 'END_STEP_TOLERANCE', 'Error', 'Evaluation', 'EvaluationBatch', 'FreeMotion', 'FreeMotionOptions', 'InertiaSchedule', 'Initialization', 'JOINT_PATH_MAX_JOINT_STEP', 'JointSpline', 'JointType', 'KNOTS_PER_STRETCH', 'LAGRANGIAN_BESIDE_INTERVALS', 'LAGRANGIAN_MIN_INTERVALS', 'LAGRANGIAN_TIME_ALONE_INTERVALS', 'Line', 'Method', 'PATH_TOLERANCE_ROUNDING', 'PROCESS_RIPPLE', 'ParticleSwarm', 'Path', 'PathDeviation', 'Payload', 'PlanOptions', 'ProcessCertificate', 'ProcessSpeedError', 'REST_LAYOUT_CORNERS', 'Result', 'Robot', 'SCurve', 'SqpAlgorithm', 'SqpIteration', 'SqpOptions', 'SqpResult', 'SqpStatus', 'SwarmOptions', 'SwarmResult', 'SwarmStatus', 'Task', 'TimeJerkObjective', 'ToolAccelerationBound', 'ToolSpeedBound', 'ToolSpeedRange', 'Trajectory', 'TrajectoryCheck', 'TrajectorySamples', 'UnreachableError', 'bernstein_value', 'cartesian_deviation', 'certified_max_abs', 'certified_range', 'distinct_waypoints', 'free_motion', 'hermite_bernstein', 'line_limits', 'optimal_duration', 'optimize', 'path_deviation', 'reach_bounds', 'rest_layout', 'sqp_minimize', 'straight_stretches', 'stretch_layout', 'time_optimal_duration', 'tool_acceleration', 'tool_acceleration_bound', 'tool_speed_bound', 'tool_speed_range']
 class Error(RuntimeError):
     """
     Base class of timejerk's errors: a well-formed but impossible request.
@@ -670,9 +670,9 @@ class JointSpline:
     accelerations zero, and its jerk jumps at every knot). Maxima are certified over continuous
     time (Bernstein convex hulls with branch and bound), not sampled.
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, dt: numpy.typing.ArrayLike, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None, start_higher: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0).
+        waypoints: (N+1, n) [rad], N >= 1; dt: (N,) [s], finite and > 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at t = 0 and t = T (rows beyond m must be 0); start_higher: None or (m, n) derivatives m+1..2m at t = 0 [rad/s^r] (the full start state, so that q .. q^(k-1) continue a running motion: knots 1..m are then free knots whose positions are solved; waypoints returns them).
         """
     def __repr__(self) -> str:
         ...
@@ -867,9 +867,9 @@ class TimeJerkObjective:
     maxima certified over continuous time; feasible iff every certified maximum is within its limit.
     violation = sum over joints and limited quantities of max(0, max/limit - 1) (0 iff feasible).
     """
-    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None) -> None:
+    def __init__(self, waypoints: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, a: typing.SupportsFloat | typing.SupportsIndex = 0.9, b: typing.SupportsFloat | typing.SupportsIndex = 0.1, degree: typing.SupportsIndex = 7, rest: typing.Any = None, *, start_state: typing.Any = None, end_state: typing.Any = None, start_higher: typing.Any = None) -> None:
         """
-        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0).
+        waypoints: (N+1, n) [rad]; vmax [rad/s], amax [rad/s^2], jmax [rad/s^3] or None: (n,) or a scalar, > 0; a [1/s], b [s^3/rad]: weights >= 0; degree: 3, 5 or 7; rest: None or (N+1,) bools, True where the spline stops (derivatives 1..m zero); start_state, end_state: None (rest) or (3, n) velocity [rad/s], acceleration [rad/s^2], jerk [rad/s^3] at the ends (rows beyond m must be 0); start_higher: None or (m, n) derivatives m+1..2m at the start [rad/s^r] (the full start state: knots 1..m are then free knots, their waypoint rows not interpolated).
         """
     def __repr__(self) -> str:
         ...
@@ -995,6 +995,14 @@ class SqpOptions:
     def ftol_rel(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
+    def gap_rel(self) -> float:
+        """
+        Lagrangian engine: the polish also ends at a settled subproblem (violation and complementarity below 1e-3) whose end, scaled onto the limits, is certified within this (relative) of the end's own fitness, in [0, 1); 0 (default): only ftol_rel's test.
+        """
+    @gap_rel.setter
+    def gap_rel(self, arg1: typing.SupportsFloat) -> None:
+        ...
+    @property
     def gradient_fraction(self) -> float:
         """
         Constraint rows below this fraction of their limit carry no gradient.
@@ -1041,14 +1049,6 @@ class SqpOptions:
         """
     @reference_interval.setter
     def reference_interval(self, arg1: typing.SupportsFloat) -> None:
-        ...
-    @property
-    def stall_rel(self) -> float:
-        """
-        Lagrangian engine: the polish also ends once two subproblems in a row gain less than this (relative) on the best certified fitness, in [0, 1); 0 (default): only ftol_rel's test.
-        """
-    @stall_rel.setter
-    def stall_rel(self, arg1: typing.SupportsFloat) -> None:
         ...
     @property
     def xtol_rel(self) -> float:
@@ -1141,6 +1141,7 @@ class Method(enum.Enum):
     """
     hpso: typing.ClassVar[Method]
     hpso_sqp: typing.ClassVar[Method]
+    knots: typing.ClassVar[Method]
     pso: typing.ClassVar[Method]
     sqp: typing.ClassVar[Method]
     uniform: typing.ClassVar[Method]
@@ -1851,6 +1852,11 @@ class Task:
     def robot(self) -> typing.Any:
         """
         The robot (None for a joint-space task without one).
+        """
+    @property
+    def start_higher(self) -> typing.Any:
+        """
+        (m, n) the start's derivatives m+1..2m [rad/s^r] (degree 2m+1; the start_higher setting: knots 1..m are then free knots), or None.
         """
     @property
     def start_path_motion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
@@ -2653,9 +2659,10 @@ def optimize(task: Task, options: PlanOptions, callback: typing.Any = None) -> R
     times each round's layout by its baseline); the result's task records the choice
     (Task.flowing_corners), and a task whose corners are chosen is planned as it is.
     Time alone (b = 0) of a joint-space task by method sqp with the automatic algorithm and no
-    start: from LAGRANGIAN_MIN_INTERVALS intervals the lagrangian engine alone, from
-    LAGRANGIAN_BESIDE_INTERVALS the better of it and SLSQP, below the better of AUGLAG+LBFGS and
-    SLSQP (each from the baseline; no engine wins everywhere on joint paths).
+    start: from LAGRANGIAN_BESIDE_INTERVALS intervals the lagrangian engine alone (with torque
+    limits from LAGRANGIAN_MIN_INTERVALS, from LAGRANGIAN_BESIDE_INTERVALS the better of it and
+    SLSQP), below the better of AUGLAG+LBFGS and SLSQP (each from the baseline; no engine wins
+    everywhere on short joint paths).
     """
 def path_deviation(spline: JointSpline, waypoint_indices: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-06, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> PathDeviation:
     """
@@ -2743,6 +2750,7 @@ JOINT_PATH_MAX_JOINT_STEP: float = 1.5707963267948966
 KNOTS_PER_STRETCH: int = 24
 LAGRANGIAN_BESIDE_INTERVALS: int = 48
 LAGRANGIAN_MIN_INTERVALS: int = 120
+LAGRANGIAN_TIME_ALONE_INTERVALS: int = 48
 PATH_TOLERANCE_ROUNDING: float = 1e-09
 PROCESS_RIPPLE: float = 0.01
 REST_LAYOUT_CORNERS: int = 20
