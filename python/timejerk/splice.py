@@ -247,10 +247,14 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
             new = _full_or_not(
                 lambda: _warm(with_free_knots(q, m), t.robot, kwargs, full,
                               split_first(shared, m), t),
-                lambda: _warm(q, t.robot, kwargs, start, shared, t))
+                lambda: _warm(q, t.robot, kwargs, start, shared, t),
+                lambda dt: _warm(with_free_knots(q, m), t.robot, kwargs, full,
+                                 split_first(dt, m), t))
         else:
             new = _full_or_not(lambda: retime(with_free_knots(q, m), t.robot, **kwargs, **full),
-                               lambda: retime(q, t.robot, **kwargs, **start))
+                               lambda: retime(q, t.robot, **kwargs, **start),
+                               lambda dt: _warm(with_free_knots(q, m), t.robot, kwargs, full,
+                                                split_first(dt, m), t))
     else:
         first = np.asarray(task.waypoints)[0]
         if np.max(np.abs(first - state[0])) > 1e-6:
@@ -272,14 +276,24 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
                             [result, new])
 
 
-def _full_or_not(full: Any, ends: Any) -> Any:
+def _full_or_not(full: Any, ends: Any, warm: Any = None) -> Any:
     """full(): the plan from the full running state (C^(k-1) at the junction); when no plan
     within the limits starts with it (its free knots bend the first interval too hard), ends():
-    the plan from the end rows only (C^m), as a splice planned before the full state."""
+    the plan from the end rows only (C^m), as a splice planned before the full state; given
+    `warm`, the full state is first tried once more from that plan's timing, warm(dt): the
+    optimiser's own start can miss a full-state plan that the end-row plan's timing leads to
+    (one of 150 seeded splices onto 3-waypoint paths at degree 7, tests/python/
+    test_splice_junction.py)."""
     try:
         return full()
     except BoundaryStateError:
-        return ends()
+        planned = ends()
+    if warm is not None:
+        try:
+            return warm(np.diff(np.asarray(planned.trajectory.spline.times)))
+        except BoundaryStateError:
+            pass
+    return planned
 
 
 def running_dynamics(task: Any) -> dict[str, Any]:

@@ -31,6 +31,7 @@
 // acceleration's, and the polish penalises them with their own multipliers, their gradient from
 // one more adjoint solve with n columns (TorqueConstraint::penalize).
 #include "lagrangian.hpp"
+#include "lagrangian_run.hpp"
 
 #include "timejerk/common/errors.hpp"
 #include "timejerk/common/interrupt.hpp"
@@ -46,10 +47,8 @@
 namespace timejerk {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// Uniform scales land this far inside the limits: the certified bounds are at most 1e-6
-// relative above the true maxima, so 3e-6 keeps the scaled point certified feasible.
-constexpr double kScalePad = 3e-6;
+using namespace lagrangian_detail;
+
 // Per augmented-Lagrangian subproblem. On bench_dense.py's M = 1000 path: 20 / 40 / 80 / 120
 // evaluations end at 12.04 / 11.85 / 11.78 / 11.75 s (TOPP-RA 11.585) in 707 / 695 / 1292 /
 // 1562 evaluations; 80 is the least that meets 1.02x there.
@@ -81,195 +80,6 @@ constexpr double kGapViolation = 1e-3;
 // (+0.013 % at M = 100, in 523 more evaluations); on Task.paper()'s waypoints it beats the
 // first within its second subproblem and goes on to 1.0140x TOPP-RA (1.0225x after the first).
 constexpr int kRivalSubproblems = 3;
-
-struct Budget {};  // thrown when max_evaluations or max_time is reached
-
-struct Run {
-  const TimeJerkObjective& objective;
-  const SqpOptions& options;
-  SqpResult& result;
-  const TorqueConstraint* torque = nullptr;
-  Eigen::VectorXd torque_rows;  // (N,) |tau| / torque_max - 1 at the last evaluation
-  PenalizedTorque pt;
-  TorqueSkipCache torque_cache;  // the torque rows' skip decisions, shared between evaluations
-  // Tool rows without process bands (ToolSpeedConstraint: N speed rows, then N acceleration
-  // rows with a tool_acceleration_max), penalised like the torque rows.
-  const ToolSpeedConstraint* tool = nullptr;
-  Eigen::VectorXd tool_rows;
-  PenalizedTorque ptool;
-  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
-  double best = kInf, least_violation = kInf;
-  int coarse_evaluations = 0;  // spent on coarser levels (coarse_start), not in the history
-  bool out_of_budget = false;
-  Evaluation e;
-  PenalizedLimits pl;
-
-  void check_budget() {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (result.evaluations + coarse_evaluations >= options.max_evaluations ||
-        (options.max_time > 0.0 && elapsed >= options.max_time)) {
-      out_of_budget = true;
-      throw Budget{};
-    }
-    poll_interrupt();
-  }
-
-  // One evaluation of the certified objective and the penalized limits at dt (and the torque
-  // rows, penalised by `torque_penalty`), tracked.
-  void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty,
-                const LimitPenalty& torque_penalty = LimitPenalty(),
-                const LimitPenalty& tool_penalty = LimitPenalty(),
-                const Eigen::VectorXd* flat_below = nullptr) {
-    check_budget();
-    objective.penalized_limits(dt, fraction, penalty, e, pl, flat_below);
-    static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
-      w.setZero(c.size());
-      return 0.0;
-    };
-    if (tool) {
-      tool->penalize(objective, dt, fraction, tool_penalty ? tool_penalty : zero, tool_rows,
-                     ptool);
-      pl.value += ptool.penalty;
-      pl.penalty += ptool.penalty;
-      if (ptool.with_gradient) pl.gradient += ptool.gradient;
-      const double excess = tool_rows.cwiseMax(0.0).sum();
-      e.violation += excess;
-      e.feasible = e.feasible && excess == 0.0;
-    }
-    if (torque) {
-      torque->penalize(objective, dt, fraction, torque_penalty ? torque_penalty : zero,
-                       torque_rows, pt, &torque_cache);
-      pl.value += pt.penalty;
-      pl.penalty += pt.penalty;
-      if (pt.with_gradient) pl.gradient += pt.gradient;
-      const double excess = torque_rows.cwiseMax(0.0).sum();
-      e.violation += excess;
-      e.feasible = e.feasible && excess == 0.0;
-    }
-    ++result.evaluations;
-    if (e.feasible && e.fitness < best) {
-      best = e.fitness;
-      keep(dt);
-    } else if (!std::isfinite(best) && e.violation < least_violation) {
-      least_violation = e.violation;
-      keep(dt);
-    }
-    result.history.push_back({result.evaluations, e.fitness, e.violation, best});
-  }
-
-  void keep(const Eigen::VectorXd& dt) {
-    result.dt = dt;
-    result.evaluation = e;
-    result.feasible = e.feasible;
-  }
-
-  // The uniform factor s that puts the certified maxima of e on their limits (s < 1 shrinks).
-  double limit_scale() const {
-    double s = 0.0;
-    const int n = objective.dof();
-    for (int p = 0; p < n; ++p) {
-      s = std::max(s, e.max_velocity[p] / objective.vmax()[p]);
-      s = std::max(s, std::sqrt(e.max_acceleration[p] / objective.amax()[p]));
-      if (objective.jmax()) s = std::max(s, std::cbrt(e.max_jerk[p] / (*objective.jmax())[p]));
-    }
-    // the inertial torques scale like the accelerations (gravity does not: scaled() iterates)
-    if (torque) s = std::max(s, std::sqrt(std::max(1.0 + torque_rows.maxCoeff(), 0.0)));
-    if (tool) s = std::max(s, tool_ratio());
-    return s * (1.0 + kScalePad);
-  }
-
-  // The largest time-scale ratio of the tool rows (speed: 1 + c, acceleration: sqrt(1 + c)),
-  // of interval j only when j >= 0.
-  double tool_ratio(int j = -1) const {
-    const Eigen::Index N = objective.dimension();
-    double r = 0.0;
-    for (Eigen::Index m = 0; m < tool_rows.size(); ++m) {
-      if (j >= 0 && m % N != j) continue;
-      const double c = std::max(1.0 + tool_rows[m], 0.0);
-      r = std::max(r, m < N ? c : std::sqrt(c));
-    }
-    return r;
-  }
-
-  // dt (evaluated last, e holds its maxima) scaled onto the limits and evaluated; for b > 0 the
-  // scale only grows (shrinking trades J for T, which the polish decides).
-  Eigen::VectorXd scaled(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& none) {
-    double s = limit_scale();
-    if (objective.b() > 0.0 && e.feasible) s = std::max(s, 1.0);
-    if (!(s > 0.0) || !std::isfinite(s)) return dt;
-    Eigen::VectorXd out = dt * s;
-    evaluate(out, fraction, none);
-    for (int retry = 0; retry < 3 && !e.feasible; ++retry) {  // round-off at the limit
-      out *= 1.0 + 1e-5;
-      evaluate(out, fraction, none);
-    }
-    // Torques over their limit after the scale (gravity does not scale): slow down further.
-    for (int retry = 0; torque && retry < 20 && !e.feasible && torque_rows.maxCoeff() > 0.0;
-         ++retry) {
-      out *= std::sqrt(1.0 + torque_rows.maxCoeff()) * (1.0 + 1e-4);
-      evaluate(out, fraction, none);
-    }
-    return out;
-  }
-};
-
-// Phase 2: per-interval tightening for time alone; `x` certified feasible. A damped Jacobi
-// iteration y <- y * rho^gamma, rho_j the largest (peak / limit)^(1/d) of interval j over its
-// joints and limited quantities, towards "every interval touches a limit" (which the
-// time-optimal timing satisfies). Each iterate is judged by its duration after the uniform
-// scale onto the certified limits, s T(y) (exact: time scaling is exact), one evaluation per
-// iterate; the iteration is not monotone, so the best iterate is kept and certified at the
-// end. Stops after `patience` iterates without a gain of 1e-6.
-Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
-                        double gamma, int patience) {
-  const TimeJerkObjective& obj = run.objective;
-  const int N = obj.dimension(), n = obj.dof(), Q = obj.limited_quantities();
-  const LimitPenalty none;
-  run.evaluate(x, fraction, none);
-  Eigen::VectorXd y = x, rho(N), smooth(N), best_y = x;
-  // Per-step factors within [0.8, 1.25] and half the log-ratio from the neighbours: on the
-  // 6-joint M = 1000 path of benchmarks/bench_dense.py these reach 1.023x TOPP-RA after the
-  // polish where unsmoothed steps in [0.5, 2] stop at 1.054x.
-  constexpr double kClampLo = 0.8, smoothing = 0.5;
-  double best = run.limit_scale() * run.e.total_time;
-  int since = 0;
-  for (int it = 0; it < iterations && since < patience; ++it) {
-    const Eigen::VectorXd& c = run.pl.constraints;
-    for (int j = 0; j < N; ++j) {
-      double r = 0.0;
-      for (int q = 0; q < Q; ++q)
-        for (int p = 0; p < n; ++p) {
-          const double ratio =
-              std::max(1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p], 0.0);
-          r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
-        }
-      if (run.torque) r = std::max(r, std::sqrt(std::max(1.0 + run.torque_rows[j], 0.0)));
-      if (run.tool) r = std::max(r, run.tool_ratio(j));
-      rho[j] = std::log(std::clamp(r, kClampLo, 1.0 / kClampLo));
-    }
-    // Smoothed over neighbours (1/4, 1/2, 1/4 in log): an interval's peak also depends on its
-    // neighbours' lengths, and the odd-even mode of the plain Jacobi step does not settle.
-    for (int j = 0; j < N; ++j) {
-      const double l = rho[std::max(j - 1, 0)], r = rho[std::min(j + 1, N - 1)];
-      smooth[j] = std::exp(gamma * (smoothing * 0.5 * (l + r) + (1.0 - smoothing) * rho[j]));
-    }
-    y = y.cwiseProduct(smooth);
-    run.evaluate(y, fraction, none);
-    const double fy = run.limit_scale() * run.e.total_time;
-    if (fy < best * (1.0 - 1e-6)) {
-      since = 0;
-    } else {
-      ++since;
-    }
-    if (fy < best) {
-      best = fy;
-      best_y = y;
-    }
-  }
-  run.evaluate(best_y, fraction, none);
-  return run.scaled(best_y, fraction, none);
-}
 
 // Phase 3 state: the PHR augmented Lagrangian and NLopt's L-BFGS on it.
 struct Polish {

@@ -1,4 +1,5 @@
 #include "spline_adjoint.hpp"
+#include "adjoint_tables.hpp"
 
 #include "timejerk/spline/bernstein.hpp"
 
@@ -7,23 +8,12 @@
 #include <cmath>
 
 namespace timejerk {
+
 namespace {
 
-// Power-basis forms of the degree-k Hermite basis: p(s) = sum_e H_e(s) d_e with the scaled end
-// data d_e = h^r(e) u_e (u the t-derivatives, r(e) the derivative order of datum e).
-struct Tables {
-  int k = 0, m = 0;
-  std::vector<int> order;                     // r(e), (2m+2)
-  std::array<Eigen::MatrixXd, 4> mono;        // mono[d](l, e): coefficient of s^l in H_e^(d)
-  Eigen::MatrixXd jerk;                       // int_0^1 H_e''' H_f''' ds, (2m+2, 2m+2)
-  // Acting on the scaled end data V_f = h^r(f) u_f, f = 1..2m+1 (u_0 = 0): rows 0..2m-1 give
-  // sum_f E(e,f) x(e,f) V_f for the unknown data e, x = r(e) + r(f) - 2m - 1, and rows 2m..
-  // (Q V)_e for e = 1..2m+1 (Q = jerk).
-  Eigen::MatrixXd stacked;
-  // ends[d](0, e) = H_e^(d)(0) (mono[d]'s constant row), ends[d](1, e) = H_e^(d)(1) (its
-  // column sums)
-  std::array<Eigen::MatrixXd, 4> ends;
-};
+using adjoint_detail::Tables;
+using adjoint_detail::horner;
+using adjoint_detail::tables;
 
 Tables make_tables(int k) {
   const HermiteBasis& basis = HermiteBasis::get(k);
@@ -64,17 +54,6 @@ Tables make_tables(int k) {
   }
   t.stacked.bottomRows(F) = t.jerk.bottomRightCorner(F, F);
   return t;
-}
-
-const Tables& tables(int k) {
-  static const std::array<Tables, 3> all{make_tables(3), make_tables(5), make_tables(7)};
-  return all[(k - 3) / 2];
-}
-
-double horner(const double* c, int n_coef, double s) {
-  double v = 0.0;
-  for (int l = n_coef - 1; l >= 0; --l) v = v * s + c[l];
-  return v;
 }
 
 // A root of c' in [lo, hi] where c' changes sign (c'(lo) = flo): Newton on c' with a bisection
@@ -159,6 +138,13 @@ SegmentPeak peak_fixed(const double* mono, const int* order, const double* us, i
 }
 
 }  // namespace
+
+namespace adjoint_detail {
+const Tables& tables(int k) {
+  static const std::array<Tables, 3> all{make_tables(3), make_tables(5), make_tables(7)};
+  return all[(k - 3) / 2];
+}
+}  // namespace adjoint_detail
 
 // The per-segment work of prepare(); NJ > 0 fixes the joint count at compile time.
 template <int M, int NJ, bool Jerk>
@@ -417,104 +403,6 @@ int SplineAdjoint::segment_polynomial(int derivative, int joint, int segment, do
     for (int l = 0; l < nc; ++l) out[l] += M(l, e) * w;
   }
   return nc;
-}
-
-void SplineAdjoint::seed_value(int column, int derivative, int joint, int segment, double s,
-                               double weight) {
-  const Tables& t = tables(k_);
-  const Eigen::MatrixXd& M = t.mono[derivative];
-  const int nc = static_cast<int>(M.rows());
-  const int P = 2 * m_ + 2, j = segment, d = derivative;
-  double direct = 0.0;
-  for (int e = 0; e < P; ++e) {
-    const double a = horner(M.col(e).data(), nc, s);
-    if (a == 0.0) continue;
-    const int x = t.order[e] - d;
-    direct += weight * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + joint];
-    const int r = row(j, e);
-    if (r >= 0) lambda_(r, column) += weight * a * hp(j, x);
-    else if (free_ && e == m_ + 1 && j <= free_) free_seeds_(j, column) += weight * a * hp(j, x);
-  }
-  direct_(j, column) += direct;
-  // A position is relative to the segment's first waypoint, which is free on segments 1..m.
-  if (free_ && d == 0 && j <= free_)
-    for (int i = 0; i < j; ++i) free_seeds_(i, column) += weight;
-}
-
-void SplineAdjoint::seed_peak(int column, const SegmentPeak& peak, double weight) {
-  const Tables& t = tables(k_);
-  const Eigen::MatrixXd& M = t.mono[peak.derivative];
-  const int nc = static_cast<int>(M.rows());
-  const int P = 2 * m_ + 2, j = peak.segment, d = peak.derivative;
-  const double sign = peak.value >= 0.0 ? weight : -weight;
-  double direct = 0.0;
-  for (int e = 0; e < P; ++e) {
-    const double a = horner(M.col(e).data(), nc, peak.s);  // H_e^(d)(s*)
-    if (a == 0.0) continue;
-    const int x = t.order[e] - d;
-    direct += sign * a * x * hp(j, x - 1) * u(j)[static_cast<std::size_t>(e) * n_ + peak.joint];
-    const int r = row(j, e);
-    if (r >= 0) lambda_(r, column) += sign * a * hp(j, x);
-    else if (free_ && e == m_ + 1 && j <= free_) free_seeds_(j, column) += sign * a * hp(j, x);
-  }
-  direct_(j, column) += direct;
-}
-
-void SplineAdjoint::seed_jerk_integrals(const double* weights) {
-  if (!jerk_ready_) prepare_tables(true);  // prepared without the jerk tables: the same values
-  if (weights) {
-    seed_weighted_jerk(weights);
-    return;
-  }
-  const int C = static_cast<int>(joints_.size());
-  const int n = n_, m = m_, P = P_;
-  const double* ju_all = jerk_u_.data();
-  const double* jh_all = jerk_h_.data();
-  double* lambda = lambda_.data();
-  double* direct = direct_.data();
-  for (int j = 0; j < N_; ++j) {
-    for (int e = 1; e < P; ++e) {
-      if (e == m + 1) {  // the increment: no unknown, but for the free knots'
-        if (free_ && j <= free_) {
-          const double* ju = ju_all + (static_cast<std::size_t>(j) * P + e) * n;
-          for (int p = 0; p < n; ++p) free_seeds_(j, p) += ju[p];
-        }
-        continue;
-      }
-      const int r = e <= m ? j * m + e - 1 : (j + 1) * m + (e - m - 2);
-      const double* ju = ju_all + (static_cast<std::size_t>(j) * P + e) * n;
-      double* l = lambda + static_cast<std::size_t>(r) * C;
-      for (int p = 0; p < n; ++p) l[p] += ju[p];
-    }
-    const double* jh = jh_all + static_cast<std::size_t>(j) * n;
-    double* d = direct + static_cast<std::size_t>(j) * C;
-    for (int p = 0; p < n; ++p) d[p] += jh[p];
-  }
-}
-
-// seed_jerk_integrals with per-joint weights (a separate loop: the unweighted one stays
-// bit-identical to its history).
-void SplineAdjoint::seed_weighted_jerk(const double* weights) {
-  const int C = static_cast<int>(joints_.size());
-  const int n = n_, m = m_, P = P_;
-  for (int j = 0; j < N_; ++j) {
-    for (int e = 1; e < P; ++e) {
-      if (e == m + 1) {
-        if (free_ && j <= free_) {
-          const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P + e) * n;
-          for (int p = 0; p < n; ++p) free_seeds_(j, p) += weights[p] * ju[p];
-        }
-        continue;
-      }
-      const int r = e <= m ? j * m + e - 1 : (j + 1) * m + (e - m - 2);
-      const double* ju = jerk_u_.data() + (static_cast<std::size_t>(j) * P + e) * n;
-      double* l = lambda_.data() + static_cast<std::size_t>(r) * C;
-      for (int p = 0; p < n; ++p) l[p] += weights[p] * ju[p];
-    }
-    const double* jh = jerk_h_.data() + static_cast<std::size_t>(j) * n;
-    double* d = direct_.data() + static_cast<std::size_t>(j) * C;
-    for (int p = 0; p < n; ++p) d[p] += weights[p] * jh[p];
-  }
 }
 
 // The contraction of finish() for any column layout.

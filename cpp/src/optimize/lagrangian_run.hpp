@@ -1,0 +1,163 @@
+// Internal: one run's state of the augmented-Lagrangian engine (lagrangian.cpp's header
+// comment): its tracked evaluations, the uniform scale onto the limits, and the time-alone
+// tightening (lagrangian_tighten.cpp), apart from the polish that lagrangian.cpp drives.
+#pragma once
+
+#include "timejerk/common/interrupt.hpp"
+#include "timejerk/optimize/sqp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace timejerk::lagrangian_detail {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Uniform scales land this far inside the limits: the certified bounds are at most 1e-6
+// relative above the true maxima, so 3e-6 keeps the scaled point certified feasible.
+constexpr double kScalePad = 3e-6;
+
+struct Budget {};  // thrown when max_evaluations or max_time is reached
+
+struct Run {
+  const TimeJerkObjective& objective;
+  const SqpOptions& options;
+  SqpResult& result;
+  const TorqueConstraint* torque = nullptr;
+  Eigen::VectorXd torque_rows;  // (N,) |tau| / torque_max - 1 at the last evaluation
+  PenalizedTorque pt;
+  TorqueSkipCache torque_cache;  // the torque rows' skip decisions, shared between evaluations
+  // Tool rows without process bands (ToolSpeedConstraint: N speed rows, then N acceleration
+  // rows with a tool_acceleration_max), penalised like the torque rows.
+  const ToolSpeedConstraint* tool = nullptr;
+  Eigen::VectorXd tool_rows;
+  PenalizedTorque ptool;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  double best = kInf, least_violation = kInf;
+  int coarse_evaluations = 0;  // spent on coarser levels (coarse_start), not in the history
+  bool out_of_budget = false;
+  Evaluation e;
+  PenalizedLimits pl;
+
+  void check_budget() {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (result.evaluations + coarse_evaluations >= options.max_evaluations ||
+        (options.max_time > 0.0 && elapsed >= options.max_time)) {
+      out_of_budget = true;
+      throw Budget{};
+    }
+    poll_interrupt();
+  }
+
+  // One evaluation of the certified objective and the penalized limits at dt (and the torque
+  // rows, penalised by `torque_penalty`), tracked.
+  void evaluate(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& penalty,
+                const LimitPenalty& torque_penalty = LimitPenalty(),
+                const LimitPenalty& tool_penalty = LimitPenalty(),
+                const Eigen::VectorXd* flat_below = nullptr) {
+    check_budget();
+    objective.penalized_limits(dt, fraction, penalty, e, pl, flat_below);
+    static const LimitPenalty zero = [](const Eigen::VectorXd& c, Eigen::VectorXd& w) {
+      w.setZero(c.size());
+      return 0.0;
+    };
+    if (tool) {
+      tool->penalize(objective, dt, fraction, tool_penalty ? tool_penalty : zero, tool_rows,
+                     ptool);
+      pl.value += ptool.penalty;
+      pl.penalty += ptool.penalty;
+      if (ptool.with_gradient) pl.gradient += ptool.gradient;
+      const double excess = tool_rows.cwiseMax(0.0).sum();
+      e.violation += excess;
+      e.feasible = e.feasible && excess == 0.0;
+    }
+    if (torque) {
+      torque->penalize(objective, dt, fraction, torque_penalty ? torque_penalty : zero,
+                       torque_rows, pt, &torque_cache);
+      pl.value += pt.penalty;
+      pl.penalty += pt.penalty;
+      if (pt.with_gradient) pl.gradient += pt.gradient;
+      const double excess = torque_rows.cwiseMax(0.0).sum();
+      e.violation += excess;
+      e.feasible = e.feasible && excess == 0.0;
+    }
+    ++result.evaluations;
+    if (e.feasible && e.fitness < best) {
+      best = e.fitness;
+      keep(dt);
+    } else if (!std::isfinite(best) && e.violation < least_violation) {
+      least_violation = e.violation;
+      keep(dt);
+    }
+    result.history.push_back({result.evaluations, e.fitness, e.violation, best});
+  }
+
+  void keep(const Eigen::VectorXd& dt) {
+    result.dt = dt;
+    result.evaluation = e;
+    result.feasible = e.feasible;
+  }
+
+  // The uniform factor s that puts the certified maxima of e on their limits (s < 1 shrinks).
+  double limit_scale() const {
+    double s = 0.0;
+    const int n = objective.dof();
+    for (int p = 0; p < n; ++p) {
+      s = std::max(s, e.max_velocity[p] / objective.vmax()[p]);
+      s = std::max(s, std::sqrt(e.max_acceleration[p] / objective.amax()[p]));
+      if (objective.jmax()) s = std::max(s, std::cbrt(e.max_jerk[p] / (*objective.jmax())[p]));
+    }
+    // the inertial torques scale like the accelerations (gravity does not: scaled() iterates)
+    if (torque) s = std::max(s, std::sqrt(std::max(1.0 + torque_rows.maxCoeff(), 0.0)));
+    if (tool) s = std::max(s, tool_ratio());
+    return s * (1.0 + kScalePad);
+  }
+
+  // The largest time-scale ratio of the tool rows (speed: 1 + c, acceleration: sqrt(1 + c)),
+  // of interval j only when j >= 0.
+  double tool_ratio(int j = -1) const {
+    const Eigen::Index N = objective.dimension();
+    double r = 0.0;
+    for (Eigen::Index m = 0; m < tool_rows.size(); ++m) {
+      if (j >= 0 && m % N != j) continue;
+      const double c = std::max(1.0 + tool_rows[m], 0.0);
+      r = std::max(r, m < N ? c : std::sqrt(c));
+    }
+    return r;
+  }
+
+  // dt (evaluated last, e holds its maxima) scaled onto the limits and evaluated; for b > 0 the
+  // scale only grows (shrinking trades J for T, which the polish decides).
+  Eigen::VectorXd scaled(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& none) {
+    double s = limit_scale();
+    if (objective.b() > 0.0 && e.feasible) s = std::max(s, 1.0);
+    if (!(s > 0.0) || !std::isfinite(s)) return dt;
+    Eigen::VectorXd out = dt * s;
+    evaluate(out, fraction, none);
+    for (int retry = 0; retry < 3 && !e.feasible; ++retry) {  // round-off at the limit
+      out *= 1.0 + 1e-5;
+      evaluate(out, fraction, none);
+    }
+    // Torques over their limit after the scale (gravity does not scale): slow down further.
+    for (int retry = 0; torque && retry < 20 && !e.feasible && torque_rows.maxCoeff() > 0.0;
+         ++retry) {
+      out *= std::sqrt(1.0 + torque_rows.maxCoeff()) * (1.0 + 1e-4);
+      evaluate(out, fraction, none);
+    }
+    return out;
+  }
+};
+
+// Phase 2: per-interval tightening for time alone; `x` certified feasible. A damped Jacobi
+// iteration y <- y * rho^gamma, rho_j the largest (peak / limit)^(1/d) of interval j over its
+// joints and limited quantities, towards "every interval touches a limit" (which the
+// time-optimal timing satisfies). Each iterate is judged by its duration after the uniform
+// scale onto the certified limits, s T(y) (exact: time scaling is exact), one evaluation per
+// iterate; the iteration is not monotone, so the best iterate is kept and certified at the
+// end. Stops after `patience` iterates without a gain of 1e-6.
+Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
+                        double gamma, int patience);
+
+}  // namespace timejerk::lagrangian_detail
