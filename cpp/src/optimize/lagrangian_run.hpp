@@ -66,22 +66,12 @@ struct Run {
     if (tool) {
       tool->penalize(objective, dt, fraction, tool_penalty ? tool_penalty : zero, tool_rows,
                      ptool);
-      pl.value += ptool.penalty;
-      pl.penalty += ptool.penalty;
-      if (ptool.with_gradient) pl.gradient += ptool.gradient;
-      const double excess = tool_rows.cwiseMax(0.0).sum();
-      e.violation += excess;
-      e.feasible = e.feasible && excess == 0.0;
+      absorb(ptool, tool_rows);
     }
     if (torque) {
       torque->penalize(objective, dt, fraction, torque_penalty ? torque_penalty : zero,
                        torque_rows, pt, &torque_cache);
-      pl.value += pt.penalty;
-      pl.penalty += pt.penalty;
-      if (pt.with_gradient) pl.gradient += pt.gradient;
-      const double excess = torque_rows.cwiseMax(0.0).sum();
-      e.violation += excess;
-      e.feasible = e.feasible && excess == 0.0;
+      absorb(pt, torque_rows);
     }
     ++result.evaluations;
     if (e.feasible && e.fitness < best) {
@@ -92,6 +82,17 @@ struct Run {
       keep(dt);
     }
     result.history.push_back({result.evaluations, e.fitness, e.violation, best});
+  }
+
+  // Extra rows (tool or torque), penalised as `p`, added to the evaluation: their penalty and
+  // gradient to the Lagrangian, their excess over the limits (`rows` > 0) to the violation.
+  void absorb(const PenalizedTorque& p, const Eigen::VectorXd& rows) {
+    pl.value += p.penalty;
+    pl.penalty += p.penalty;
+    if (p.with_gradient) pl.gradient += p.gradient;
+    const double excess = rows.cwiseMax(0.0).sum();
+    e.violation += excess;
+    e.feasible = e.feasible && excess == 0.0;
   }
 
   void keep(const Eigen::VectorXd& dt) {
