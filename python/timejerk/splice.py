@@ -6,10 +6,12 @@ state at t (position, velocity, acceleration and, at degree 7, jerk: the new spl
 rows), and returns the ``JoinedTrajectory``: the old trajectory on [0, t], then the new one.
 The new spline also takes the running plan's derivatives m+1..2m there (degree k = 2m+1:
 Task.start_higher, its knots 1..m then free knots, solved rather than interpolated), so the
-junction is C^(k-1): q to q^(6) at degree 7, q to q^(4) at degree 5, q to q'' at degree 3. A
-path splice inserts those m knots into its first interval; a Cartesian task's first m samples
-after the start become them. A free motion (path_tolerance=None) keeps its own start (C^m). ``chain([a, b, ...])`` joins plans whose end and start states
-match.
+junction is C^(k-1): q to q^(6) at degree 7, q to q^(4) at degree 5, q to q'' at degree 3
+(in floating point q^(5), q^(6) match to ~1e-6 of their scale: the pieces hold q^(r) at a
+segment's start to ~eps |h q'| r! / h^r, tests/python/test_splice_junction.py). A path splice
+inserts those m knots into its first interval; a Cartesian task's first m samples after the
+start become them. A free motion (path_tolerance=None) keeps its own start (C^m).
+``chain([a, b, ...])`` joins plans whose end and start states match.
 
 The joined trajectory is certified part by part: each part's certified maxima (its own spline,
 over its whole duration, so an upper bound over the piece used) against its task's limits.
@@ -182,13 +184,13 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
     path: the new joint path (M, n) [rad] from the running position on (its first row is that
     position when within SAME_POSITION, else the position is prepended), planned by
     timejerk.retime with the running task's limits (its torque limits and dynamics too),
-    weights, degree and robot, one spline
-    interval per waypoint pair (knots="auto" with a path_tolerance certifies the deviation from
-    the new polyline, which a motion across it rarely keeps) and the O(N) lagrangian engine
-    (without torque limits); **options go to retime (knots, path_tolerance, sqp, ...). Where the path runs along the
-    running plan's own knots (shared_timing) and options set at most a, b, the limits and sqp,
-    the plan starts from the running plan's timing there; along all of them under the running
-    limits and weights that timing is the plan (method "uniform").
+    weights, degree and robot, one spline interval per waypoint pair (knots="auto" with a
+    path_tolerance certifies the deviation from the new polyline, which a motion across it
+    rarely keeps) and the O(N) lagrangian engine (without torque limits); **options go to
+    retime (knots, path_tolerance, sqp, ...). Where the path runs along the running plan's own
+    knots (shared_timing) and options set at most a, b, the limits and sqp, the plan starts
+    from the running plan's timing there; along all of them under the running limits and
+    weights that timing is the plan (method "uniform").
     path_tolerance=None: no path, one target at rest (path (n,), or (M, n) whose last row is
     the target): nothing but the limits constrains the motion; the new spline is the limits'
     time-optimal free motion (the core's free_motion, timejerk.freemotion), its knot times
