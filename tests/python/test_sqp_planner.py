@@ -206,13 +206,16 @@ def test_ctrl_c_stops_the_sqp(paper):
     import threading
     import time
 
-    fast = paper.replace(a=1.0, b=0.0)  # SLSQP, ~1 s at N = 100
+    # SLSQP asked for by name, ~1 s at N = 100 (time alone's default engine there, the
+    # lagrangian one, can end on its own stop rules within the 0.15 s before the signal)
+    fast = paper.replace(a=1.0, b=0.0)
     timer = threading.Timer(0.15, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            tj.optimize(fast, "sqp", sqp=tj.SqpOptions(max_evaluations=100000, ftol_rel=0,
+            tj.optimize(fast, "sqp", sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.slsqp,
+                                                       max_evaluations=100000, ftol_rel=0,
                                                        xtol_rel=0))
     finally:
         timer.cancel()
