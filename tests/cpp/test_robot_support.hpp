@@ -52,6 +52,14 @@ inline double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
 }
 
+// (n,) uniform in [-half, half] per entry.
+inline Eigen::VectorXd uniform(std::mt19937& rng, int n, double half) {
+  std::uniform_real_distribution<double> u(-half, half);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = u(rng);
+  return v;
+}
+
 /// n joint values uniform in [lo, hi).
 inline Eigen::VectorXd random_q(std::mt19937_64& rng, int n, double lo = -M_PI,
                                 double hi = M_PI) {

@@ -26,12 +26,7 @@ using testing::mixed_urdf;
 
 using testing::smooth_joint_path;
 
-Eigen::VectorXd uniform(std::mt19937& rng, int n, double half) {
-  std::uniform_real_distribution<double> u(-half, half);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
+using testing::uniform;
 
 // p'' from the Jacobian against central differences of the velocity J_v(q(t)) q'(t) along
 // q(t) = q + t qd + t^2 qdd / 2, on a UR arm and on a chain with a prismatic joint.

@@ -23,12 +23,7 @@ namespace {
 
 using testing::mixed_urdf;
 
-Eigen::VectorXd uniform(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) x[i] = u(rng);
-  return x;
-}
+using testing::uniform;
 
 DynamicsSettings loaded() {
   DynamicsSettings s;
