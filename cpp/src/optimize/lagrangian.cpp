@@ -149,7 +149,8 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
                    int& spent, const ToolSpeedConstraint* tool = nullptr,
-                   int inner = kInnerEvaluations, double rival = kInf);
+                   int inner = kInnerEvaluations, double rival = kInf,
+                   const PolishPace* pace = nullptr, PolishPace* record = nullptr);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -193,10 +194,12 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque, const ToolSpeedConstraint* tool,
-                         int inner_evaluations, double rival) {
+                         int inner_evaluations, double rival, const PolishPace* pace,
+                         PolishPace* record) {
   int spent = 0;
   return minimize(objective, start, options, torque, kStall, spent, tool,
-                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations, rival);
+                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations, rival, pace,
+                  record);
 }
 
 namespace {
@@ -206,7 +209,9 @@ namespace {
 // the L-BFGS evaluations per subproblem.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool, int inner, double rival) {
+                   int& spent, const ToolSpeedConstraint* tool, int inner, double rival,
+                   const PolishPace* pace, PolishPace* record) {
+  if (record) *record = PolishPace{inner, {}};
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -346,6 +351,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         }
       }
       const double gain = previous_best - run.best;
+      if (record) record->best.push_back(run.best);
       // A fast plan (gap_rel > 0): this subproblem settled (violation below kGapViolation)
       // and its end, scaled onto the limits, certified within gap_rel of its own fitness.
       // Unlike a stall of the certified best, this cannot end on subproblems that certify
@@ -386,6 +392,20 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       if (outer + 1 >= kRivalSubproblems && !(run.best < rival)) {
         stop = "the rival not beaten";
         break;
+      }
+      // Behind the rival's pace (lagrangian_legs.cpp's second leg after a first that ended on
+      // its own stop rules): after as many L-BFGS evaluations of subproblems the rival was
+      // already lower, so this run climbs the same slope again rather than a better one.
+      if (pace && !pace->best.empty() && pace->inner > 0 && !(run.best < rival)) {
+        const long done = static_cast<long>(outer + 1) * inner / pace->inner;
+        if (done >= 1) {
+          const std::size_t k = static_cast<std::size_t>(
+              std::min<long>(done, static_cast<long>(pace->best.size())) - 1);
+          if (run.best > pace->best[k]) {
+            stop = "behind the rival's pace";
+            break;
+          }
+        }
       }
       previous_best = run.best;
       if (violation > 0.25 * previous_violation) P.mu *= 3.0;
