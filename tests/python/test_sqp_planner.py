@@ -71,6 +71,19 @@ def test_time_optimal_mode_binds_a_limit_everywhere(paper):
     assert r.total_time <= 1.04 * 5.3160
 
 
+def test_lagrangian_weighted_plan_reaches_auglags_optimum_in_long_subproblems(paper):
+    # The weighted optimum (a = 0.9, b = 0.1) has no limit row active: once a subproblem ends
+    # with none active and zero multipliers, the next goes on longer rather than restarting
+    # L-BFGS's memory (8.20748005 in 512 evaluations when every subproblem was 80 long).
+    options = tj.SqpOptions(algorithm=tj.SqpAlgorithm.lagrangian)
+    r = tj.optimize(paper, "sqp", sqp=options)
+    auglag = tj.optimize(paper, "sqp", sqp=tj.SqpOptions(algorithm=tj.SqpAlgorithm.auglag_lbfgs))
+    assert r.status is tj.SqpStatus.converged and r.feasible
+    assert r.trajectory.check(1000.0).within_limits
+    assert r.fitness <= 8.20748 and r.fitness <= (1.0 + 1e-7) * auglag.fitness
+    assert r.sqp.evaluations <= 450
+
+
 def test_lagrangian_time_alone_leaves_the_rest_end_local_optimum(paper):
     # One leg ends at 1.0225x TOPP-RA's duration on these waypoints (its intervals next to the
     # rest ends too long); the second leg from reshaped ends, with longer subproblems, reaches

@@ -80,6 +80,9 @@ constexpr double kGapViolation = 1e-3;
 // (+0.013 % at M = 100, in 523 more evaluations); on Task.paper()'s waypoints it beats the
 // first within its second subproblem and goes on to 1.0140x TOPP-RA (1.0225x after the first).
 constexpr int kRivalSubproblems = 3;
+// A subproblem after one that ended with no row active grows to at most this many times the
+// inner evaluations.
+constexpr int kLongestSubproblem = 4;
 
 // Phase 3 state: the PHR augmented Lagrangian and NLopt's L-BFGS on it.
 struct Polish {
@@ -297,7 +300,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     const double hi = std::max(std::log(options.box_hi * box_reference / P.reference),
                                *std::max_element(z.begin(), z.end()));
     double previous_violation = kInf, previous_best = run.best;
-    int stalled = 0, stalled_alone = 0;
+    int stalled = 0, stalled_alone = 0, length = inner;
     for (int outer = 0; outer < 30; ++outer) {
       nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(N));
       opt.set_lower_bounds(std::vector<double>(N, lo));
@@ -307,7 +310,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       opt.set_xtol_rel(options.xtol_rel);
       // Short subproblems: the multipliers, not the subproblem's last digits, carry the
       // progress (the peaks switch between located maxima: L-BFGS creeps near the end).
-      opt.set_maxeval(inner);
+      opt.set_maxeval(length);
       P.flat_rows();
       double f = 0.0;
       try {
@@ -408,6 +411,9 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         }
       }
       previous_best = run.best;
+      // No row active and every multiplier zero: the next subproblem is this one again, so it
+      // goes on longer instead of restarting L-BFGS's memory every `inner` evaluations.
+      length = violation == 0.0 ? std::min(2 * length, kLongestSubproblem * inner) : inner;
       if (violation > 0.25 * previous_violation) P.mu *= 3.0;
       previous_violation = violation;
     }
