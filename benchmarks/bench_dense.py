@@ -166,8 +166,8 @@ def paper() -> None:
         r = tj.optimize(alone, "sqp", sqp=_core.SqpOptions(algorithm=algorithm))
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu
         print(f"   {name:11} {r.total_time:.4f} s = {r.total_time / t_ref:.4f}x in CPU "
-              f"{cpu * 1e3:.1f} ms, wall {wall * 1e3:.1f} ms ({r.sqp.algorithm.name}), "
-              f"certified {r.feasible}")
+              f"{cpu * 1e3:.1f} ms, wall {wall * 1e3:.1f} ms, {r.sqp.evaluations} evaluations "
+              f"({r.sqp.algorithm.name}), certified {r.feasible}")
     # (pareto runs time alone on a second thread: its CPU time is both threads')
     cpu, start = time.process_time(), time.perf_counter()
     front = tj.pareto(task, points=20)
@@ -252,10 +252,10 @@ def robust(starts: int = 10) -> None:
         cpu = time.process_time()
         if name == "Task.paper()":
             r = tj.optimize(alone, "sqp", sqp=options, start=start)
-            out = (r.total_time, r.feasible, r.sqp.algorithm.name)
+            out = (r.total_time, r.feasible, r.sqp.algorithm.name, r.sqp.evaluations)
         else:
             r = _core.sqp_minimize(objectives[name], start, options)
-            out = (r.evaluation.total_time, r.feasible, r.algorithm.name)
+            out = (r.evaluation.total_time, r.feasible, r.algorithm.name, r.evaluations)
         return out + (time.process_time() - cpu,)
 
     rng = np.random.default_rng(1)
@@ -274,8 +274,9 @@ def robust(starts: int = 10) -> None:
         print(f"{name:15} best of all {best:.5f} s (SLSQP's best {slsqp:.5f}); "
               f"default ({runs['default'][0][2]}) worst {worst:.5f} s = "
               f"{100 * (worst / best - 1):.3f} % above, CPU <= "
-              f"{max(r[3] for r in runs['default']):.3f} s (SLSQP <= "
-              f"{max(r[3] for r in runs['slsqp']):.3f} s)", flush=True)
+              f"{max(r[4] for r in runs['default']):.3f} s, evaluations <= "
+              f"{max(r[3] for r in runs['default'])} (SLSQP <= "
+              f"{max(r[4] for r in runs['slsqp']):.3f} s)", flush=True)
 
 
 def main() -> None:
