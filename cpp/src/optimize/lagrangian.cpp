@@ -23,6 +23,8 @@
 //      when the violation does not fall. Each subproblem's end point is scaled onto the limits
 //      and certified. It ends when the multipliers settled (ftol_rel), or with
 //      SqpOptions::gap_rel once a settled subproblem's end certifies within gap_rel of itself.
+//      After a subproblem with no row active (zero multipliers) the next one is the same
+//      function, so it runs longer (kLongestSubproblem) rather than restarting L-BFGS.
 // Acceptance is by the certified bounds only, as in the NLopt engines: the result is the best
 // certified-feasible point evaluated, whatever phase produced it.
 // With torque limits their N rows (TorqueConstraint, at its samples) join every phase: the
