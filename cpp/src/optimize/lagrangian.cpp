@@ -154,8 +154,7 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
                    int& spent, const ToolSpeedConstraint* tool = nullptr,
-                   int inner = kInnerEvaluations, double rival = kInf,
-                   const PolishPace* pace = nullptr, PolishPace* record = nullptr);
+                   int inner = kInnerEvaluations, double rival = kInf);
 
 Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
   const TimeJerkObjective& obj = run.objective;
@@ -199,12 +198,10 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque, const ToolSpeedConstraint* tool,
-                         int inner_evaluations, double rival, const PolishPace* pace,
-                         PolishPace* record) {
+                         int inner_evaluations, double rival) {
   int spent = 0;
   return minimize(objective, start, options, torque, kStall, spent, tool,
-                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations, rival, pace,
-                  record);
+                  inner_evaluations > 0 ? inner_evaluations : kInnerEvaluations, rival);
 }
 
 namespace {
@@ -214,9 +211,7 @@ namespace {
 // the L-BFGS evaluations per subproblem.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
                    const SqpOptions& options, const TorqueConstraint* torque, double stall,
-                   int& spent, const ToolSpeedConstraint* tool, int inner, double rival,
-                   const PolishPace* pace, PolishPace* record) {
-  if (record) *record = PolishPace{inner, {}};
+                   int& spent, const ToolSpeedConstraint* tool, int inner, double rival) {
   const int N = objective.dimension();
   SqpResult result;
   result.algorithm = SqpAlgorithm::lagrangian;
@@ -356,7 +351,6 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         }
       }
       const double gain = previous_best - run.best;
-      if (record) record->best.push_back(run.best);
       // A fast plan (gap_rel > 0): this subproblem settled (violation below kGapViolation)
       // and its end, scaled onto the limits, certified within gap_rel of its own fitness.
       // Unlike a stall of the certified best, this cannot end on subproblems that certify
@@ -397,20 +391,6 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       if (outer + 1 >= kRivalSubproblems && !(run.best < rival)) {
         stop = "the rival not beaten";
         break;
-      }
-      // Behind the rival's pace (lagrangian_legs.cpp's second leg after a first that ended on
-      // its own stop rules): after as many L-BFGS evaluations of subproblems the rival was
-      // already lower, so this run climbs the same slope again rather than a better one.
-      if (pace && !pace->best.empty() && pace->inner > 0 && !(run.best < rival)) {
-        const long done = static_cast<long>(outer + 1) * inner / pace->inner;
-        if (done >= 1) {
-          const std::size_t k = static_cast<std::size_t>(
-              std::min<long>(done, static_cast<long>(pace->best.size())) - 1);
-          if (run.best > pace->best[k]) {
-            stop = "behind the rival's pace";
-            break;
-          }
-        }
       }
       previous_best = run.best;
       // No row active and every multiplier zero: the next subproblem is this one again, so it

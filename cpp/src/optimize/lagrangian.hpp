@@ -5,7 +5,6 @@
 #include "timejerk/optimize/sqp.hpp"
 
 #include <limits>
-#include <vector>
 
 namespace timejerk {
 
@@ -19,28 +18,17 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const TorqueConstraint* torque = nullptr,
                               const ToolSpeedConstraint* tool = nullptr);
 
-/// The certified best fitness of a run's polish after each of its subproblems, each of
-/// `inner` L-BFGS evaluations: the pace a rival run set (lagrangian_run).
-struct PolishPace {
-  int inner = 0;
-  std::vector<double> best;
-};
-
 /// One run of the engine (lagrangian.cpp's header comment): lagrangian_minimize without its
 /// two legs for time alone on few intervals (lagrangian_legs.cpp). `inner_evaluations`: the
 /// L-BFGS evaluations per augmented-Lagrangian subproblem of the polish (0: the engine's
 /// default, 80). `rival`: a fitness to beat; when the polish's first few subproblems
 /// (kRivalSubproblems) have not found a certified point below it, the run ends there (status
-/// stalled). `pace` (optional, with a finite rival): the rival's own pace; the run also ends
-/// at the first subproblem after which it is neither below the rival nor ahead of the pace,
-/// its best above the rival's after as many L-BFGS evaluations of subproblems (the rival's
-/// last entry once they run out). `record` (optional): this run's pace, filled.
+/// stalled).
 SqpResult lagrangian_run(const TimeJerkObjective& objective,
                          const Eigen::Ref<const Eigen::VectorXd>& start, const SqpOptions& options,
                          const TorqueConstraint* torque = nullptr,
                          const ToolSpeedConstraint* tool = nullptr, int inner_evaluations = 0,
-                         double rival = std::numeric_limits<double>::infinity(),
-                         const PolishPace* pace = nullptr, PolishPace* record = nullptr);
+                         double rival = std::numeric_limits<double>::infinity());
 
 /// A time-alone start (N,) [s] by a forward-backward pass over the knots (TOPP on the knot
 /// polyline: path speed limited by the velocity and acceleration limits with finite-difference

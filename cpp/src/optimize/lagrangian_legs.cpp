@@ -25,21 +25,9 @@ namespace timejerk {
 // above) -> 5.41134 s (0.19 %); 120 / 200 / 240 gave 0.31 / 0.21 / 0.37 %, 160 in both legs
 // 0.13 % but 10 % more evaluations on the M = 100 paths of bench_dense.py, where the first
 // leg already ends within 0.05 % of their best of 10 starts.
-// After a first leg that ended on its own stop rules (converged, not out of budget), the
-// second also ends once it is behind the first's pace (lagrangian_run's `pace`): its best above
-// the first's after as many L-BFGS evaluations of subproblems. Such a second leg climbs the
-// first's slope again. bench_dense.py's M = 100 path (budget 3000): after its first subproblem
-// 11.7712 s against the first leg's 11.6801 s after two of 80; it never beat the first leg
-// (11.6276 s), and the rule cuts the plan from 1050 to 726 evaluations, the same plan.
-// Task.paper()'s waypoints with budget 3000 (first leg converged at 5.4762 s): 5.4755 s after
-// the first subproblem, 1 % ahead of the first's 5.5315 s, going on to 5.4125 s. A first leg
-// cut by its budget (default budget 1000 on these paths) leaves the rival rule alone: there
-// the second leg continues the first (smooth M = 100: behind its pace after one subproblem,
-// 11.6289 s in the end against the first's 11.6603 s).
 constexpr int kRestartUpTo = 300;
 constexpr double kFirstLeg = 0.3, kEndStretch = 1.1, kEndShrink = 0.8;
 constexpr int kEndLayer = 3, kSecondLegInner = 160;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
                               const Eigen::Ref<const Eigen::VectorXd>& start,
@@ -51,8 +39,7 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     return lagrangian_run(objective, start, options, torque, tool);
   SqpOptions leg = options;
   leg.max_evaluations = static_cast<int>(kFirstLeg * options.max_evaluations);
-  PolishPace pace;
-  SqpResult first = lagrangian_run(objective, start, leg, torque, tool, 0, kInf, nullptr, &pace);
+  SqpResult first = lagrangian_run(objective, start, leg, torque, tool);
   leg.max_evaluations = options.max_evaluations - first.evaluations;
   if (!first.feasible || leg.max_evaluations < 1) {
     if (first.feasible) return first;
@@ -65,9 +52,8 @@ SqpResult lagrangian_minimize(const TimeJerkObjective& objective,
     from[i] *= kEndShrink;
     from[N - 1 - i] *= kEndShrink;
   }
-  SqpResult second =
-      lagrangian_run(objective, from, leg, torque, tool, kSecondLegInner, first.evaluation.fitness,
-                     first.status == SqpStatus::converged ? &pace : nullptr);
+  SqpResult second = lagrangian_run(objective, from, leg, torque, tool, kSecondLegInner,
+                                    first.evaluation.fitness);
   const bool better = second.feasible && second.evaluation.fitness < first.evaluation.fitness;
   SqpResult out = better ? second : first;
   out.evaluations = first.evaluations + second.evaluations;
