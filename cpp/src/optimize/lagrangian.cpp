@@ -218,6 +218,9 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
   // multiplier is large): half the cost per evaluation at M = 1000, the same result.
   const double fraction = std::max(options.gradient_fraction, 0.9);
   const bool time_alone = !(objective.b() > 0.0);
+  // Local lengthening instead of only the uniform scale (stretched(): the coarse start and
+  // each subproblem's end) where a jerk limit binds.
+  const bool stretch = time_alone && objective.jmax() && !torque && !tool;
   std::string stop;
   bool converged = false, from_coarse = false;
   try {
@@ -243,7 +246,13 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         Eigen::VectorXd y = coarse_start(run, x, reference0);
         if (y.size() == N) {
           run.evaluate(y, fraction, none);
-          y = run.scaled(y, fraction, none);
+          Eigen::VectorXd local;
+          if (stretch) {
+            const Eigen::VectorXd c = run.pl.constraints;
+            local = stretched(run, y, c, run.limit_scale() * run.e.total_time, fraction);
+            if (local.size() == 0) run.evaluate(y, fraction, none);
+          }
+          y = local.size() == N ? local : run.scaled(y, fraction, none);
           if (run.e.feasible && run.e.fitness < fx) {
             x = y;
             fx = run.e.fitness;
@@ -317,11 +326,13 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       for (int i = 0; i < N; ++i) P.dt[i] = P.reference * std::exp(z[i]);
       run.evaluate(P.dt, fraction, none);
       const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows, cs = run.tool_rows;
-      const double end_fitness = run.e.fitness;
+      const double end_fitness = run.e.fitness, uniform = run.limit_scale() * run.e.total_time;
       run.scaled(P.dt, fraction, none);
       // the end scaled onto the limits: certified, and the best so far
       const bool end_certified = run.e.feasible && run.e.fitness <= run.best;
       const double scaled_fitness = run.e.fitness;
+      // the end lengthened locally, then scaled: another certified candidate
+      if (stretch) stretched(run, P.dt, c, uniform, fraction);
       // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
       double violation = 0.0;
       for (Eigen::Index m = 0; m < c.size(); ++m) {

@@ -161,4 +161,20 @@ struct Run {
 Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
                         double gamma, int patience);
 
+// With a jerk limit (time alone, no torque or tool rows): an evaluated point `y` whose limit
+// rows are `constraints` (PenalizedLimits::constraints at y) and whose duration after the
+// uniform scale onto the limits is `uniform` [s], lengthened locally instead: each interval j
+// by the largest (1 + c)^(1/d) of the rows exceeding their limits around it, spread smoothly
+// over the neighbouring intervals, for up to stretch_rounds() evaluations; the round whose
+// uniform-scale estimate is least is then scaled onto the limits (Run::scaled) and returned.
+// Why: a uniform scale pays for the worst row over the whole motion. On dense knots with a
+// binding jerk limit the rows that exceed are local (the spread coarse start's first intervals
+// at a rest end, 6.8x the jerk limit; a stretch of velocity rows at each subproblem's end),
+// and the uniform scale lost 1.98x / 1.1x of the duration there.
+Eigen::VectorXd stretched(Run& run, const Eigen::VectorXd& y, const Eigen::VectorXd& constraints,
+                          double uniform, double fraction);
+
+// The evaluations stretched() spends at most (besides Run::scaled's).
+constexpr int stretch_rounds() { return 6; }
+
 }  // namespace timejerk::lagrangian_detail

@@ -2,6 +2,10 @@
 // header comment), on a run's tracked evaluations (lagrangian_run.hpp).
 #include "lagrangian_run.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace timejerk::lagrangian_detail {
 
 Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
@@ -51,6 +55,83 @@ Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterat
     }
   }
   run.evaluate(best_y, fraction, none);
+  return run.scaled(best_y, fraction, none);
+}
+
+}  // namespace timejerk::lagrangian_detail
+
+namespace timejerk::lagrangian_detail {
+namespace {
+
+// out[j] = the mean of x over [j - b, j + b], the ends replicated (prefix sums: O(N)).
+void box_mean(const Eigen::VectorXd& x, int b, Eigen::VectorXd& out, std::vector<double>& sums) {
+  const int N = static_cast<int>(x.size());
+  sums.assign(static_cast<std::size_t>(N) + 2 * b + 1, 0.0);
+  for (int i = 0; i < N + 2 * b; ++i)
+    sums[i + 1] = sums[i] + x[std::clamp(i - b, 0, N - 1)];
+  out.resize(N);
+  for (int j = 0; j < N; ++j) out[j] = (sums[j + 2 * b + 1] - sums[j]) / (2 * b + 1);
+}
+
+}  // namespace
+
+Eigen::VectorXd stretched(Run& run, const Eigen::VectorXd& y0, const Eigen::VectorXd& constraints,
+                          double uniform, double fraction) {
+  const TimeJerkObjective& obj = run.objective;
+  const int N = obj.dimension(), n = obj.dof(), Q = obj.limited_quantities();
+  const LimitPenalty none;
+  // The spread: three box means of half-width b (a quadratic B-spline of half-width 3b, so a
+  // lengthened block turns into a C^2 ramp of the interval lengths: the jerk of the spline
+  // through dense knots follows their second differences) over the largest lengthening within
+  // 3b intervals (so that each exceeding interval gets all of its own). 3b ~ 1 % of the knots:
+  // on bench_dense.py's 6-joint path with jmax 20 the coarse start of M = 1000 (999 intervals)
+  // stretched by half-widths 5 / 8 / 10 / 15 / 20 (one smoothing pass, cosine kernel) ended at
+  // 18.84 (unstable) / 12.88 / 12.19 / 12.24 / 12.31 s (uniformly scaled: 23.51 s), and
+  // M = 100's subproblem ends by 2 / 5 / 10 at 11.7916 / 11.7950 / 11.8056 s.
+  const int b = std::max(1, (N + 150) / 300), W = 3 * b;
+  // At most this factor per round: a larger one, itself a sharp change of the lengths, raises
+  // the jerk it was meant to lower (half-width 5 above).
+  const double step = std::log(1.25);
+  Eigen::VectorXd y = y0, best_y = y0, g(N), wide(N), a(N), c2(N);
+  std::vector<double> sums;
+  Eigen::VectorXd c = constraints;
+  double best = uniform;
+  bool last_best = false;  // run.e holds best_y's evaluation
+  for (int round = 0; round < stretch_rounds(); ++round) {
+    double top = 0.0;
+    for (int j = 0; j < N; ++j) {
+      double r = 1.0;
+      for (int q = 0; q < Q; ++q)
+        for (int p = 0; p < n; ++p) {
+          const double ratio = 1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p];
+          if (ratio > 1.0) r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
+        }
+      g[j] = std::min(std::log(r), step);
+      top = std::max(top, g[j]);
+    }
+    // Nothing exceeds beyond the certification's round-off: the uniform scale finishes.
+    if (!(top > 1e-9)) break;
+    wide.setZero();
+    for (int j = 0; j < N; ++j) {
+      if (g[j] <= 0.0) continue;
+      for (int i = std::max(j - W, 0); i <= std::min(j + W, N - 1); ++i)
+        wide[i] = std::max(wide[i], g[j]);
+    }
+    box_mean(wide, b, a, sums);
+    box_mean(a, b, c2, sums);
+    box_mean(c2, b, a, sums);
+    y = y.cwiseProduct(a.array().exp().matrix());
+    run.evaluate(y, fraction, none);
+    const double estimate = run.limit_scale() * run.e.total_time;
+    last_best = estimate < best;
+    if (last_best) {
+      best = estimate;
+      best_y = y;
+    }
+    c = run.pl.constraints;
+  }
+  if (!(best < uniform)) return {};
+  if (!last_best) run.evaluate(best_y, fraction, none);
   return run.scaled(best_y, fraction, none);
 }
 
