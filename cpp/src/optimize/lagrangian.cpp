@@ -218,9 +218,11 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
   // multiplier is large): half the cost per evaluation at M = 1000, the same result.
   const double fraction = std::max(options.gradient_fraction, 0.9);
   const bool time_alone = !(objective.b() > 0.0);
-  // Local lengthening instead of only the uniform scale (stretched(): the coarse start and
-  // each subproblem's end) where a jerk limit binds.
-  const bool stretch = time_alone && objective.jmax() && !torque && !tool;
+  // Local lengthening besides the uniform scale (stretched(): the coarse start and each
+  // subproblem's end) where a jerk limit binds; at rest ends only (where it was measured: a
+  // moving end's splice counts its evaluations, and the uniform scale is exact only at rest).
+  const bool stretch =
+      time_alone && objective.jmax() && !torque && !tool && objective.boundary().rest();
   std::string stop;
   bool converged = false, from_coarse = false;
   try {
