@@ -23,6 +23,9 @@
 //      when the violation does not fall. Each subproblem's end point is scaled onto the limits
 //      and certified. It ends when the multipliers settled (ftol_rel), or with
 //      SqpOptions::gap_rel once a settled subproblem's end certifies within gap_rel of itself.
+// With a jerk limit (time alone at rest ends, no torque or tool rows) the coarse start and each
+// subproblem's end are also lengthened locally where their rows exceed the limits, then scaled
+// (stretched(), lagrangian_tighten.cpp): the uniform scale pays for a local excess everywhere.
 // Acceptance is by the certified bounds only, as in the NLopt engines: the result is the best
 // certified-feasible point evaluated, whatever phase produced it.
 // With torque limits their N rows (TorqueConstraint, at its samples) join every phase: the

@@ -1,5 +1,6 @@
-// The time-alone tightening of the augmented-Lagrangian engine (phase 2 of lagrangian.cpp's
-// header comment), on a run's tracked evaluations (lagrangian_run.hpp).
+// The per-interval steps of the augmented-Lagrangian engine on a run's tracked evaluations
+// (lagrangian_run.hpp): the time-alone tightening (phase 2 of lagrangian.cpp's header comment)
+// and the local lengthening onto the limits with a jerk limit (stretched).
 #include "lagrangian_run.hpp"
 
 #include <algorithm>
@@ -84,10 +85,11 @@ Eigen::VectorXd stretched(Run& run, const Eigen::VectorXd& y0, const Eigen::Vect
   // lengthened block turns into a C^2 ramp of the interval lengths: the jerk of the spline
   // through dense knots follows their second differences) over the largest lengthening within
   // 3b intervals (so that each exceeding interval gets all of its own). 3b ~ 1 % of the knots:
-  // on bench_dense.py's 6-joint path with jmax 20 the coarse start of M = 1000 (999 intervals)
-  // stretched by half-widths 5 / 8 / 10 / 15 / 20 (one smoothing pass, cosine kernel) ended at
-  // 18.84 (unstable) / 12.88 / 12.19 / 12.24 / 12.31 s (uniformly scaled: 23.51 s), and
-  // M = 100's subproblem ends by 2 / 5 / 10 at 11.7916 / 11.7950 / 11.8056 s.
+  // on bench_dense.py's 6-joint path with jmax 20, a first version (one cosine smoothing pass
+  // of half-width w, no cap per round) stretched the coarse start of M = 1000 (999 intervals;
+  // uniformly scaled: 23.51 s) with w = 5 / 8 / 10 / 15 / 20 into plans of 18.84 (unstable) /
+  // 12.88 / 12.19 / 12.24 / 12.31 s, and M = 100's subproblem ends with w = 2 / 5 / 10 into
+  // 11.7916 / 11.7950 / 11.8056 s; this version (3b = 9 there): 12.19 s and 11.7930 s.
   const int b = std::max(1, (N + 150) / 300), W = 3 * b;
   // At most this factor per round: a larger one, itself a sharp change of the lengths, raises
   // the jerk it was meant to lower (half-width 5 above).
