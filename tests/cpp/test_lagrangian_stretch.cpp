@@ -62,7 +62,7 @@ TEST(Stretch, IsCertifiedAndNeverLongerThanTheUniformScale) {
     q.row(0).setZero();
     for (int i = 1; i <= N; ++i)
       for (int p = 0; p < n; ++p) q(i, p) = q(i - 1, p) + rng.uniform(-0.05, 0.1);
-    const Eigen::VectorXd dt = timejerk::testing::random_dt(N, rng, 0.02, 0.5, 1.5);
+    const Eigen::VectorXd dt = timejerk::testing::random_dt(N, rng, 0.005, 0.5, 1.5);
     const TimeJerkObjective probe(q, Eigen::VectorXd::Ones(n), Eigen::VectorXd::Ones(n),
                                   Eigen::VectorXd::Ones(n), 1.0, 0.0, 7);
     const timejerk::Evaluation start = probe.evaluate(dt);
