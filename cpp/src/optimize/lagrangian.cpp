@@ -25,6 +25,9 @@
 //      SqpOptions::gap_rel once a settled subproblem's end certifies within gap_rel of itself.
 //      After a subproblem with no row active (zero multipliers) the next one is the same
 //      function, so it runs longer (kLongestSubproblem) rather than restarting L-BFGS.
+// With a jerk limit (time alone at rest ends, no torque or tool rows) the coarse start and each
+// subproblem's end are also lengthened locally where their rows exceed the limits, then scaled
+// (stretched(), lagrangian_tighten.cpp): the uniform scale pays for a local excess everywhere.
 // Acceptance is by the certified bounds only, as in the NLopt engines: the result is the best
 // certified-feasible point evaluated, whatever phase produced it.
 // With torque limits their N rows (TorqueConstraint, at its samples) join every phase: the
@@ -223,6 +226,11 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
   // multiplier is large): half the cost per evaluation at M = 1000, the same result.
   const double fraction = std::max(options.gradient_fraction, 0.9);
   const bool time_alone = !(objective.b() > 0.0);
+  // Local lengthening besides the uniform scale (stretched(): the coarse start and each
+  // subproblem's end) where a jerk limit binds; at rest ends only (where it was measured: a
+  // moving end's splice counts its evaluations, and the uniform scale is exact only at rest).
+  const bool stretch =
+      time_alone && objective.jmax() && !torque && !tool && objective.boundary().rest();
   std::string stop;
   bool converged = false, from_coarse = false;
   try {
@@ -248,7 +256,13 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         Eigen::VectorXd y = coarse_start(run, x, reference0);
         if (y.size() == N) {
           run.evaluate(y, fraction, none);
-          y = run.scaled(y, fraction, none);
+          Eigen::VectorXd local;
+          if (stretch) {
+            const Eigen::VectorXd c = run.pl.constraints;
+            local = stretched(run, y, c, run.limit_scale() * run.e.total_time, fraction);
+            if (local.size() == 0) run.evaluate(y, fraction, none);
+          }
+          y = local.size() == N ? local : run.scaled(y, fraction, none);
           if (run.e.feasible && run.e.fitness < fx) {
             x = y;
             fx = run.e.fitness;
@@ -322,11 +336,13 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       for (int i = 0; i < N; ++i) P.dt[i] = P.reference * std::exp(z[i]);
       run.evaluate(P.dt, fraction, none);
       const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows, cs = run.tool_rows;
-      const double end_fitness = run.e.fitness;
+      const double end_fitness = run.e.fitness, uniform = run.limit_scale() * run.e.total_time;
       run.scaled(P.dt, fraction, none);
       // the end scaled onto the limits: certified, and the best so far
       const bool end_certified = run.e.feasible && run.e.fitness <= run.best;
       const double scaled_fitness = run.e.fitness;
+      // the end lengthened locally, then scaled: another certified candidate
+      if (stretch) stretched(run, P.dt, c, uniform, fraction);
       // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
       double violation = 0.0;
       for (Eigen::Index m = 0; m < c.size(); ++m) {
