@@ -7,7 +7,8 @@
 //      the knots (TOPP on the knot polyline), scaled the same way; the better is kept. Time
 //      alone above kCoarseAbove intervals (without torque rows) also starts from a coarse
 //      level: the same problem on every kCoarseStride-th knot, solved by this engine
-//      (recursively), its lengths spread back smoothly (starts.cpp), scaled; when that
+//      (recursively), its lengths spread back smoothly and lengthened locally where they
+//      exceed the limits (starts.cpp), scaled; when that
 //      start wins, the tightening is skipped and the polish stops once it stalls. With jerk in
 //      the fitness (b > 0) from a moving end state: also the forward-backward pass, from the
 //      end states' speeds along the path.
@@ -62,6 +63,17 @@ constexpr int kCoarseStride = 10;
 // denser one, whose quality carries over).
 constexpr double kStall = 1e-3;
 constexpr double kCoarseStall = 3e-4;
+// The spread coarse timing's local fit (fit_locally): at most kFitSteps lengthenings, each
+// reaching kFitReach neighbours on either side; kept when its uniform scale onto the limits
+// ends within kFitLoss of the coarse level's duration. bench_dense.py's 6-joint path: at
+// M = 1500 the plain spread needs a uniform 1.029 (its duration 11.945 s, the polish then ends
+// at 11.936 s, 1.030x TOPP-RA), the fitted one starts at 11.638 s, 0.43 % above the coarse
+// level's 11.588 s (reach 10 / 40: 1.029 / 0.59 %). At M = 1000 the fit lands 1.7 % above the
+// coarse level and the polish from it stops earlier (1.021x where the plain spread reaches
+// 1.012x): kept only within 0.5 %.
+constexpr int kFitSteps = 6;
+constexpr int kFitReach = 20;
+constexpr double kFitLoss = 5e-3;
 // Time alone from the engine's own starts ends the same way once two subproblems in a row gain
 // less than this (from the start of the polish). bench_dense.py's 6-joint path at M = 100
 // (max_evaluations 3000, CPU time under load): 11.6276 s (0.994x TOPP-RA) in 533 evaluations,
@@ -142,8 +154,10 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
 
 // The multigrid start for time alone on dense knots: the same problem on every kCoarseStride-th
 // knot (coarse_knots), solved by this engine (recursively coarser while it is still dense) with
-// at most half the budget, its lengths spread onto the dense knots (prolong_dt); not yet
-// scaled. Its evaluations count against the budget. Empty when the coarse level fails.
+// at most half the budget, its lengths spread onto the dense knots (prolong_dt, near the rest
+// knots in the forward-backward pass's shape) and fitted locally onto the limits (fit_locally)
+// when that loses little; not yet scaled. Its evaluations count against the budget. Empty when
+// the coarse level fails.
 // On bench_dense.py's 6-joint path at M = 1000 the spread of the M = 100 optimum (11.634 s),
 // scaled onto the limits, starts at 12.49 s where the forward-backward start gives 15.6 s.
 SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Eigen::VectorXd>& start,
@@ -151,7 +165,8 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
                    int& spent, const ToolSpeedConstraint* tool = nullptr,
                    int inner = kInnerEvaluations, double rival = kInf);
 
-Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference) {
+Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double reference,
+                             double fraction) {
   const TimeJerkObjective& obj = run.objective;
   const std::vector<int> knots = coarse_knots(obj, kCoarseStride);
   const int K = static_cast<int>(knots.size()) - 1;
@@ -180,6 +195,25 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
         minimize(coarse, restrict_dt(knots, start), options, nullptr, kCoarseStall, spent);
     run.coarse_evaluations += spent;
     if (!r.feasible) return {};
+    // The spread shaped by the forward-backward pass near the rest knots, fitted locally
+    // onto the limits; kept when its uniform scale onto the limits stays within kFitLoss of
+    // the coarse duration. Else the plain spread, as if the fit had not run: its points do not
+    // stay the run's best either (the polish would start from them, without the coarse
+    // start's stop).
+    const double best = run.best, least = run.least_violation;
+    const Eigen::VectorXd kept_dt = run.result.dt;
+    const Evaluation kept_evaluation = run.result.evaluation;
+    const bool kept_feasible = run.result.feasible;
+    const Eigen::VectorXd fitted =
+        fit_locally(run, prolong_dt(knots, r.dt, rest_shape(obj, knots, kCoarseStride)),
+                    fraction, kFitSteps, kFitReach);
+    if (run.limit_scale() * run.e.total_time <= (1.0 + kFitLoss) * r.evaluation.total_time)
+      return fitted;
+    run.best = best;
+    run.least_violation = least;
+    run.result.dt = kept_dt;
+    run.result.evaluation = kept_evaluation;
+    run.result.feasible = kept_feasible;
     return prolong_dt(knots, r.dt);
   } catch (const Error&) {  // a coarse spline the double precision cannot hold
     return {};
@@ -240,7 +274,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       } catch (const Error&) {  // a spline the double precision cannot hold: skip this start
       }
       if (!torque && !tool && N > kCoarseAbove) {
-        Eigen::VectorXd y = coarse_start(run, x, reference0);
+        Eigen::VectorXd y = coarse_start(run, x, reference0, fraction);
         if (y.size() == N) {
           run.evaluate(y, fraction, none);
           y = run.scaled(y, fraction, none);

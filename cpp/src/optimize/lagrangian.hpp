@@ -47,6 +47,16 @@ Eigen::VectorXd restrict_dt(const std::vector<int>& knots, const Eigen::VectorXd
 /// Coarse interval lengths (K,) [s] between `knots` spread smoothly onto the fine intervals
 /// (knots.back(),) [s]: a natural cubic spline of the rates (length per fine interval) in the
 /// knot index, within [1/2, 2] of each coarse interval's own rate.
-Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd& coarse_dt);
+/// With `shape` (knots.back(),) > 0 [-]: the rates are per unit of shape instead of per fine
+/// interval (a coarse interval's fine lengths in proportion to shape, smoothly across).
+Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd& coarse_dt,
+                           const Eigen::VectorXd& shape = Eigen::VectorXd());
+
+/// A shape for prolong_dt (knots.back(),) [-]: near the rest knots (both ends and every rest
+/// knot; fully within `reach` intervals, fading out over the next 2 `reach`) the fine-scale
+/// shape of the forward-backward pass (forward_backward_start over its own spread from the
+/// coarse knots), 1 elsewhere.
+Eigen::VectorXd rest_shape(const TimeJerkObjective& objective, const std::vector<int>& knots,
+                           int reach);
 
 }  // namespace timejerk

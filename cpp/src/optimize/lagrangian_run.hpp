@@ -129,6 +129,24 @@ struct Run {
     return r;
   }
 
+  // The time-scale ratio of interval j at the last evaluation: the largest (peak / limit)^(1/d)
+  // over its joints and limited quantities (d = 1, 2, 3 for velocity, acceleration, jerk; the
+  // torque rows count like an acceleration, the tool rows by tool_ratio).
+  double interval_ratio(int j) const {
+    const int N = objective.dimension(), n = objective.dof(), Q = objective.limited_quantities();
+    const Eigen::VectorXd& c = pl.constraints;
+    double r = 0.0;
+    for (int q = 0; q < Q; ++q)
+      for (int p = 0; p < n; ++p) {
+        const double ratio =
+            std::max(1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p], 0.0);
+        r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
+      }
+    if (torque) r = std::max(r, std::sqrt(std::max(1.0 + torque_rows[j], 0.0)));
+    if (tool) r = std::max(r, tool_ratio(j));
+    return r;
+  }
+
   // dt (evaluated last, e holds its maxima) scaled onto the limits and evaluated; for b > 0 the
   // scale only grows (shrinking trades J for T, which the polish decides).
   Eigen::VectorXd scaled(const Eigen::VectorXd& dt, double fraction, const LimitPenalty& none) {
@@ -160,5 +178,14 @@ struct Run {
 // end. Stops after `patience` iterates without a gain of 1e-6.
 Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
                         double gamma, int patience);
+
+// A start `dt` over its limits in a few places (a coarse level's timing spread onto dense
+// knots, starts.cpp) lengthened locally: up to `steps` times, each interval over its limits by
+// its ratio (Run::interval_ratio), the factor spread over `reach` neighbours on each side by a
+// raised cosine (on dense knots a lone lengthened interval is itself a jump in the lengths,
+// which the spline turns into new peaks beside it), never shortened; one evaluation per step.
+// Returns the step whose uniform scale onto the limits is the shortest, evaluated last (not
+// scaled).
+Eigen::VectorXd fit_locally(Run& run, Eigen::VectorXd dt, double fraction, int steps, int reach);
 
 }  // namespace timejerk::lagrangian_detail

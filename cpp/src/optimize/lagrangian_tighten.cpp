@@ -7,7 +7,7 @@ namespace timejerk::lagrangian_detail {
 Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterations,
                         double gamma, int patience) {
   const TimeJerkObjective& obj = run.objective;
-  const int N = obj.dimension(), n = obj.dof(), Q = obj.limited_quantities();
+  const int N = obj.dimension();
   const LimitPenalty none;
   run.evaluate(x, fraction, none);
   Eigen::VectorXd y = x, rho(N), smooth(N), best_y = x;
@@ -18,17 +18,8 @@ Eigen::VectorXd tighten(Run& run, Eigen::VectorXd x, double fraction, int iterat
   double best = run.limit_scale() * run.e.total_time;
   int since = 0;
   for (int it = 0; it < iterations && since < patience; ++it) {
-    const Eigen::VectorXd& c = run.pl.constraints;
     for (int j = 0; j < N; ++j) {
-      double r = 0.0;
-      for (int q = 0; q < Q; ++q)
-        for (int p = 0; p < n; ++p) {
-          const double ratio =
-              std::max(1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p], 0.0);
-          r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
-        }
-      if (run.torque) r = std::max(r, std::sqrt(std::max(1.0 + run.torque_rows[j], 0.0)));
-      if (run.tool) r = std::max(r, run.tool_ratio(j));
+      const double r = run.interval_ratio(j);
       rho[j] = std::log(std::clamp(r, kClampLo, 1.0 / kClampLo));
     }
     // Smoothed over neighbours (1/4, 1/2, 1/4 in log): an interval's peak also depends on its

@@ -1,14 +1,22 @@
-// Time-alone starts of the lagrangian engine that need no evaluation: the forward-backward pass
-// over the knots (TOPP on the knot polyline), and the pieces of the coarse-level (multigrid)
-// start: the knots every `stride`-th waypoint (both ends and every rest
-// knot kept) are timed first, and their interval lengths are spread back onto the dense knots.
+// Time-alone starts of the lagrangian engine: the forward-backward pass over the knots (TOPP on
+// the knot polyline), and the pieces of the coarse-level (multigrid) start: the knots every
+// `stride`-th waypoint (both ends and every rest knot kept) are timed first, their interval
+// lengths are spread back onto the dense knots (near the rest knots in the forward-backward
+// pass's shape), and the spread is lengthened where it exceeds the limits (fit_locally, the
+// one piece that evaluates).
 //
 // Why the spread is smooth: the spline through dense knots turns a relative jump eps between
 // neighbouring interval lengths h into an acceleration ~ eps v / h, so the coarse lengths are
 // not split piecewise constant (each coarse interval's fine lengths equal): the fine lengths
 // follow a natural cubic spline of the coarse rates (length per fine interval) through the
 // coarse intervals' midpoints, in the knot index.
+//
+// Why near the rest knots the shape: a coarse interval at a rest knot holds the whole start (or
+// stop) of the motion, where the fine lengths change fastest (from rest at a constant
+// acceleration the time to the i-th of equal chords grows like sqrt(i)); a smooth spread there
+// needed 6.5x amax on a velocity-limited 1000-waypoint UR5e path.
 #include "lagrangian.hpp"
+#include "lagrangian_run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -147,17 +155,24 @@ Eigen::VectorXd restrict_dt(const std::vector<int>& knots, const Eigen::VectorXd
   return out;
 }
 
-Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd& coarse_dt) {
+Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd& coarse_dt,
+                           const Eigen::VectorXd& shape) {
   const int K = static_cast<int>(knots.size()) - 1, N = knots.back();
+  const bool shaped = shape.size() == N;
   Eigen::VectorXd x(K), y(K);  // coarse midpoints (in fine intervals) and rates
   for (int k = 0; k < K; ++k) {
     const int len = knots[k + 1] - knots[k];
     x[k] = 0.5 * (knots[k] + knots[k + 1]);
-    y[k] = coarse_dt[k] / len;
+    y[k] = coarse_dt[k] / (shaped ? shape.segment(knots[k], len).sum() : len);
   }
   Eigen::VectorXd piecewise(N);  // each coarse interval's rate on its fine intervals
   for (int k = 0; k < K; ++k)
     piecewise.segment(knots[k], knots[k + 1] - knots[k]).setConstant(y[k]);
+  auto shaped_out = [&](Eigen::VectorXd rate) {
+    if (shaped) rate = rate.cwiseProduct(shape);
+    return rate;
+  };
+  if (K < 3) return shaped_out(piecewise);
   if (K < 3) return piecewise;
   // Natural cubic spline's second derivatives m (m_0 = m_{K-1} = 0), Thomas algorithm.
   Eigen::VectorXd m = Eigen::VectorXd::Zero(K), c(K), d(K);
@@ -186,7 +201,74 @@ Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd&
     // interval's own rate.
     out[i] = std::clamp(v, 0.5 * piecewise[i], 2.0 * piecewise[i]);
   }
-  return out;
+  return shaped_out(out);
 }
+
+Eigen::VectorXd rest_shape(const TimeJerkObjective& objective, const std::vector<int>& knots,
+                           int reach) {
+  const int N = objective.dimension();
+  const std::vector<unsigned char>& rest = objective.rest();
+  // Each fine interval's distance (in intervals) to its nearest rest knot (the ends included).
+  std::vector<int> distance(static_cast<std::size_t>(N), N);
+  int last = 0;  // the last rest knot at or before knot i
+  for (int i = 0; i < N; ++i) {
+    if (i > 0 && !rest.empty() && rest[static_cast<std::size_t>(i)] != 0) last = i;
+    distance[static_cast<std::size_t>(i)] = i - last;
+  }
+  int next = N;  // the first rest knot at or after knot i + 1
+  for (int i = N - 1; i >= 0; --i) {
+    if (i + 1 < N && !rest.empty() && rest[static_cast<std::size_t>(i + 1)] != 0) next = i + 1;
+    distance[static_cast<std::size_t>(i)] = std::min(distance[static_cast<std::size_t>(i)], next - 1 - i);
+  }
+  const Eigen::VectorXd fb = forward_backward_start(objective);
+  const Eigen::VectorXd smooth = prolong_dt(knots, restrict_dt(knots, fb));
+  Eigen::VectorXd shape(N);
+  for (int i = 0; i < N; ++i) {
+    const int d = distance[static_cast<std::size_t>(i)];
+    const double w = d < reach       ? 1.0
+                     : d < 3 * reach ? 0.5 * (1.0 + std::cos(M_PI * (d - reach) / (2.0 * reach)))
+                                     : 0.0;
+    shape[i] = std::pow(fb[i] / smooth[i], w);
+  }
+  return shape;
+}
+
+namespace lagrangian_detail {
+
+Eigen::VectorXd fit_locally(Run& run, Eigen::VectorXd dt, double fraction, int steps, int reach) {
+  const int N = run.objective.dimension();
+  const LimitPenalty none;
+  Eigen::VectorXd g(N), grow(N), taper(reach + 1), best_dt = dt;
+  for (int d = 0; d <= reach; ++d) taper[d] = 0.5 * (1.0 + std::cos(M_PI * d / (reach + 1.0)));
+  run.evaluate(dt, fraction, none);
+  double best = run.limit_scale() * run.e.total_time;
+  for (int step = 0; step < steps; ++step) {
+    bool over = false;
+    for (int j = 0; j < N; ++j) {
+      const double r = run.interval_ratio(j);
+      g[j] = r > 1.0 ? std::log(r) : 0.0;
+      over = over || r > 1.0 + 1e-4;
+    }
+    if (!over) break;
+    grow.setZero();
+    for (int j = 0; j < N; ++j) {
+      if (!(g[j] > 0.0)) continue;
+      for (int k = std::max(j - reach, 0); k <= std::min(j + reach, N - 1); ++k)
+        grow[k] = std::max(grow[k], g[j] * taper[std::abs(k - j)]);
+    }
+    dt = dt.cwiseProduct(grow.array().exp().matrix());
+    run.evaluate(dt, fraction, none);
+    const double scaled = run.limit_scale() * run.e.total_time;
+    if (scaled < best) {
+      best = scaled;
+      best_dt = dt;
+    }
+  }
+  if (best_dt.data() != dt.data() && !(best_dt.array() == dt.array()).all())
+    run.evaluate(best_dt, fraction, none);
+  return best_dt;
+}
+
+}  // namespace lagrangian_detail
 
 }  // namespace timejerk
