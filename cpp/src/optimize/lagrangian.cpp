@@ -70,7 +70,7 @@ constexpr double kCoarseStall = 3e-4;
 // at 11.936 s, 1.030x TOPP-RA), the fitted one starts at 11.638 s, 0.43 % above the coarse
 // level's 11.588 s (reach 10 / 40: 1.029 / 0.59 %). At M = 1000 the fit lands 1.7 % above the
 // coarse level and the polish from it stops earlier (1.021x where the plain spread reaches
-// 1.012x): kept only within 0.5 %.
+// 1.012x): kept only within 0.5 %, and only without jmax (coarse_start).
 constexpr int kFitSteps = 6;
 constexpr int kFitReach = 20;
 constexpr double kFitLoss = 5e-3;
@@ -200,6 +200,9 @@ Eigen::VectorXd coarse_start(Run& run, const Eigen::VectorXd& start, double refe
     // the coarse duration. Else the plain spread, as if the fit had not run: its points do not
     // stay the run's best either (the polish would start from them, without the coarse
     // start's stop).
+    // Not with jmax: on bench_dense.py's path at M = 10000 with jmax 20 the fitted spread was
+    // kept and the plan ended 1.8 % longer (20.944 s, where the plain spread gives 20.582 s).
+    if (obj.jmax()) return prolong_dt(knots, r.dt);
     const double best = run.best, least = run.least_violation;
     const Eigen::VectorXd kept_dt = run.result.dt;
     const Evaluation kept_evaluation = run.result.evaluation;
