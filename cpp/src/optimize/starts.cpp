@@ -173,7 +173,6 @@ Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd&
     return rate;
   };
   if (K < 3) return shaped_out(piecewise);
-  if (K < 3) return piecewise;
   // Natural cubic spline's second derivatives m (m_0 = m_{K-1} = 0), Thomas algorithm.
   Eigen::VectorXd m = Eigen::VectorXd::Zero(K), c(K), d(K);
   c.setZero();
@@ -218,7 +217,8 @@ Eigen::VectorXd rest_shape(const TimeJerkObjective& objective, const std::vector
   int next = N;  // the first rest knot at or after knot i + 1
   for (int i = N - 1; i >= 0; --i) {
     if (i + 1 < N && !rest.empty() && rest[static_cast<std::size_t>(i + 1)] != 0) next = i + 1;
-    distance[static_cast<std::size_t>(i)] = std::min(distance[static_cast<std::size_t>(i)], next - 1 - i);
+    int& d = distance[static_cast<std::size_t>(i)];
+    d = std::min(d, next - 1 - i);
   }
   const Eigen::VectorXd fb = forward_backward_start(objective);
   const Eigen::VectorXd smooth = prolong_dt(knots, restrict_dt(knots, fb));
@@ -264,8 +264,7 @@ Eigen::VectorXd fit_locally(Run& run, Eigen::VectorXd dt, double fraction, int s
       best_dt = dt;
     }
   }
-  if (best_dt.data() != dt.data() && !(best_dt.array() == dt.array()).all())
-    run.evaluate(best_dt, fraction, none);
+  if (!(best_dt.array() == dt.array()).all()) run.evaluate(best_dt, fraction, none);
   return best_dt;
 }
 
