@@ -404,7 +404,7 @@ void bind_free_motion(py::module_& m) {
          const FreeMotionOptions& options) {
         const Eigen::VectorXd q1 = to_vector(target, "target");
         const Eigen::Index n = q1.size();
-        const Eigen::MatrixXd x = to_matrix(state, "state", 4, n);
+        const Eigen::MatrixXd x = to_matrix(state, "state", -1, n);
         const Eigen::VectorXd v = to_broadcast(vmax, "vmax", n);
         const Eigen::VectorXd a = to_broadcast(amax, "amax", n);
         const Eigen::VectorXd j =
@@ -415,13 +415,13 @@ void bind_free_motion(py::module_& m) {
       py::arg("state"), py::arg("target"), py::arg("vmax"), py::arg("amax"),
       py::arg("jmax") = py::none(), py::arg("degree") = 7,
       py::arg("options") = FreeMotionOptions{}, R"doc(
-The time-optimal free motion from state (4, n) (rows q [rad], q' [rad/s], q'' [rad/s^2],
-q''' [rad/s^3]) to target (n,) [rad] at rest, nothing but vmax [rad/s], amax [rad/s^2] and
+The time-optimal free motion from state (4..7, n) (rows q [rad], q' [rad/s], q'' [rad/s^2],
+q''' [rad/s^3], then optionally q^(4..6) [rad/s^r], 0 when not given) to target (n,) [rad] at rest, nothing but vmax [rad/s], amax [rad/s^2] and
 jmax [rad/s^3] (scalars or (n,); jmax None: no jerk limit) constraining it, as the knots of a
 spline of `degree` (3, 5, 7): per joint the jerk-limited time-optimal profile (a faster joint
 arrives early and rests), smoothed by a B-spline kernel of degree - 3 boxes, which keeps every
 limit and makes it a spline of that degree through its values at the returned knots, starting
-at the state's derivatives exactly. Error when no profile exists from the state.
+at the state's derivatives exactly (every row given, up to the spline's degree - 1). Error when no profile exists from the state.
 )doc");
   m.def("time_optimal_duration", &time_optimal_duration, py::arg("p0"), py::arg("v0"),
         py::arg("a0"), py::arg("p1"), py::arg("vmax"), py::arg("amax"), py::arg("jmax"), R"doc(

@@ -274,6 +274,12 @@ initial_configuration, or any setting of the constructor. The waypoints are re-s
 the geometry or the sampling changed (robot, path, initial_configuration, intervals, duration,
 accel_fraction, jerk_fraction, max_joint_step).
 )doc")
+      .def("with_start_knots", &Task::with_start_knots, py::arg("fractions"),
+           "A joint-space task with knots 'waypoints': a copy with knots inserted into its first "
+           "interval at `fractions` (increasing in (0, 1)) of it, on the line between its first "
+           "two waypoints (and their times), none of the user's waypoints: the free knots of a "
+           "full start state (start_higher), whose positions the spline solves. ValueError for "
+           "another task or fractions out of order or range.")
       .def_property_readonly(
           "robot", [](const Task& t) { return t.has_robot() ? py::cast(t.robot()) : py::none(); },
           "The robot (None for a joint-space task without one).")

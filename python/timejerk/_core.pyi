@@ -1683,6 +1683,10 @@ class Task:
         corner rounds. ValueError for another task, an index that is no corner, or an offset not
         finite and >= 0.
         """
+    def with_start_knots(self, fractions: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> Task:
+        """
+        A joint-space task with knots 'waypoints': a copy with knots inserted into its first interval at `fractions` (increasing in (0, 1)) of it, on the line between its first two waypoints (and their times), none of the user's waypoints: the free knots of a full start state (start_higher), whose positions the spline solves. ValueError for another task or fractions out of order or range.
+        """
     @property
     def a(self) -> float:
         """
@@ -2622,13 +2626,13 @@ def distinct_waypoints(waypoints: numpy.typing.ArrayLike, tolerance: typing.Supp
     """
 def free_motion(state: numpy.typing.ArrayLike, target: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: typing.Any = None, degree: typing.SupportsInt | typing.SupportsIndex = 7, options: FreeMotionOptions = ...) -> FreeMotion:
     """
-    The time-optimal free motion from state (4, n) (rows q [rad], q' [rad/s], q'' [rad/s^2],
-    q''' [rad/s^3]) to target (n,) [rad] at rest, nothing but vmax [rad/s], amax [rad/s^2] and
+    The time-optimal free motion from state (4..7, n) (rows q [rad], q' [rad/s], q'' [rad/s^2],
+    q''' [rad/s^3], then optionally q^(4..6) [rad/s^r], 0 when not given) to target (n,) [rad] at rest, nothing but vmax [rad/s], amax [rad/s^2] and
     jmax [rad/s^3] (scalars or (n,); jmax None: no jerk limit) constraining it, as the knots of a
     spline of `degree` (3, 5, 7): per joint the jerk-limited time-optimal profile (a faster joint
     arrives early and rests), smoothed by a B-spline kernel of degree - 3 boxes, which keeps every
     limit and makes it a spline of that degree through its values at the returned knots, starting
-    at the state's derivatives exactly. Error when no profile exists from the state.
+    at the state's derivatives exactly (every row given, up to the spline's degree - 1). Error when no profile exists from the state.
     """
 def hermite_bernstein(h: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, end: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """

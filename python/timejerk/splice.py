@@ -7,10 +7,11 @@ rows), and returns the ``JoinedTrajectory``: the old trajectory on [0, t], then 
 The new spline also takes the running plan's derivatives m+1..2m there (degree k = 2m+1:
 Task.start_higher, its knots 1..m then free knots, solved rather than interpolated), so the
 junction is C^(k-1): q to q^(6) at degree 7, q to q^(4) at degree 5, q to q'' at degree 3
-(in floating point q^(5), q^(6) match to ~1e-6 of their scale: the pieces hold q^(r) at a
-segment's start to ~eps |h q'| r! / h^r, tests/python/test_splice_junction.py). A path splice
-inserts those m knots into its first interval; a Cartesian task's first m samples after the
-start become them. A free motion (path_tolerance=None) keeps its own start (C^m).
+(the new spline's first segment is kept in Taylor form at the junction, so every order
+matches the running state to rounding, tests/python/test_splice_junction.py). A path splice,
+and a joint-space task, insert those m knots into its first interval; a Cartesian task's first
+m samples become them; a free motion (path_tolerance=None) starts from the full state too.
+Where no plan within the limits starts with the full state, the splice keeps q..q^(m) (C^m).
 ``chain([a, b, ...])`` joins plans whose end and start states match.
 
 The joined trajectory is certified part by part: each part's certified maxima (its own spline,
@@ -239,9 +240,10 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
         kwargs.update(options)
         shared = shared_timing(old, at, q)
         if free:
-            # (its knots 1..m lie ~1 ms apart, where forcing q^(m+1..2m) bends the jerk past
-            # jmax: the free motion keeps its own start, C^m at the junction)
-            new = _free(q[-1], state, t.robot, kwargs, start)
+            # the free motion from the full running state (the core smooths it from all of
+            # q..q^(k-1)); the end rows only when no plan within the limits starts with it
+            new = _full_or_not(lambda: _free(q[-1], _full_rows(state, full), t.robot, kwargs, full),
+                               lambda: _free(q[-1], state, t.robot, kwargs, start))
         elif kwargs["knots"] != "waypoints":
             # (a layout of the core's own knots has no free knots to give: C^m at the junction)
             new = retime(q, t.robot, **kwargs, **start)
@@ -262,16 +264,19 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
         if np.max(np.abs(first - state[0])) > 1e-6:
             raise ValueError(f"task must start at the running position {state[0].tolist()} "
                              f"[rad], its first waypoint is {first.tolist()}")
-        # a Cartesian task's first m samples become the free knots (a joint-space task's rows
-        # are the user's waypoints: it keeps them, C^m at the junction), given enough of them
-        enough = task.path is not None and (task.tolerance is not None or
-                                             task.intervals >= m + 1)
+        # a Cartesian task's first m samples become the free knots, given enough of them; a
+        # joint-space task's rows are the user's waypoints: m knots are inserted into its first
+        # interval instead (Task.with_start_knots, as a path splice does)
+        joint = task.path is None and task.knots == "waypoints" and m > 0
+        enough = joint or (task.path is not None and (task.tolerance is not None or
+                                                      task.intervals >= m + 1))
 
-        def plan(state_rows: dict[str, Any]) -> Any:
-            moving = task.replace(**state_rows)
+        def plan(state_rows: dict[str, Any], base: Any = task) -> Any:
+            moving = base.replace(**state_rows)
             check_end_states(moving)
             return require_within(optimize(moving, method, **options))
-        new = (_full_or_not(lambda: plan(full), lambda: plan(start)) if enough
+        spliced = task.with_start_knots(list(FREE_FRACTIONS[m])) if joint else task
+        new = (_full_or_not(lambda: plan(full, spliced), lambda: plan(start)) if enough
                else plan(start))
     return JoinedTrajectory([Part(old, 0.0, at, 0.0),
                              Part(new.trajectory, 0.0, new.trajectory.duration, at)],
@@ -445,6 +450,15 @@ def _free(target: np.ndarray, state: np.ndarray, robot: Any, kwargs: dict[str, A
     result = require_within(min(runs, key=lambda r: (not r.feasible, r.fitness)))
     check_position_limits(result)
     return result
+
+
+def _full_rows(state: np.ndarray, full: dict[str, Any]) -> np.ndarray:
+    """(max(k, 4), n) q..q^(k-1) at the junction [rad/s^r]: state_at's rows q..q^(m) and
+    full's start_higher (q^(m+1..2m)), for the free motion of a degree k = 2m+1 >= 5; at
+    degree 3 the four rows of state."""
+    higher = np.asarray(full["start_higher"])
+    m = higher.shape[0]
+    return state if 2 * m + 1 < 4 else np.vstack([state[:m + 1], higher])
 
 
 def _end(result: Any) -> tuple[np.ndarray, np.ndarray]:

@@ -4,10 +4,10 @@ knots; the gradient of its objective against central differences; and the C^(k-1
 splices onto joint paths, Cartesian tasks and free motions (seeded random running states).
 
 The junction is measured as |new^(r)(0) - old^(r)(at)| against the quantity's scale, the
-running plan's largest |q^(r)| (sampled at 2001 points), for every r < k. What the spline's
-pieces can hold bounds it: q^(r) at a segment's start is a sum of terms ~ |dq| r! / h^r that
-cancel, so at degree 7 the 5th and 6th derivatives over short first intervals keep fewer
-digits (the bounds below are the measured worst cases with room, stated per order)."""
+running plan's largest |q^(r)| (sampled at 2001 points), for every r < k, to 1e-9 in every
+order: the new spline's first segment is held in Taylor form at the junction (its derivatives'
+coefficients formed from the start state, not as differences of the position's, which keep
+only ~eps |dq| r! / h^r of q^(r) over a short first interval)."""
 
 import numpy as np
 import pytest
@@ -151,14 +151,10 @@ def _running(rng, degree, n=3):
     return old, rng.uniform(0.05, 0.95) * old.trajectory.duration
 
 
-# Measured worst relative junction errors per order (on the cases below) with room: 1e-9 up
-# to q^(4) (measured 1.6e-10 at degree 5, 3.4e-10 at degree 7); at degree 7 q^(5) and q^(6)
-# (1.5e-8, 9.2e-7) over the ~20 ms free-knot intervals the optimiser chooses: the pieces keep
-# q^(r) at a segment's start to ~eps |h q'| r! / h^r, however exactly the start rows hold.
-# Cartesian tasks (their free knots are the first samples): 1.4e-7 (degree 5, q^(4)); 3.8e-8,
-# 4.8e-6, 5.3e-4 (degree 7, q^(4..6)).
-CARTESIAN_BOUNDS = {5: [1e-9] * 4 + [1e-6], 7: [1e-9] * 4 + [1e-7, 1e-5, 2e-3]}
-PATH_BOUNDS = {5: [1e-9] * 5, 7: [1e-9] * 5 + [1e-7, 1e-5]}
+# The junction to 1e-9 of each order's scale in every order r < k (measured: 0, the new
+# spline reproduces the running state bit for bit; before the Taylor form, q^(5) and q^(6) at
+# degree 7 kept 1.5e-8 and 9.2e-7 on path splices, up to 5.3e-4 on Cartesian ones).
+JUNCTION = 1e-9
 
 
 @pytest.mark.parametrize("degree", [5, 7])
@@ -178,7 +174,7 @@ def test_a_path_splice_is_c_k_minus_1_at_the_junction(degree):
         worst = np.maximum(worst, _junction(joined))
     print(f"degree {degree} path splices, worst relative junction per order:",
           " ".join(f"{w:.1e}" for w in worst))
-    assert np.all(worst <= PATH_BOUNDS[degree])
+    assert np.all(worst <= JUNCTION), worst
 
 
 @pytest.mark.parametrize("degree", [5, 7])
@@ -203,7 +199,7 @@ def test_a_splice_onto_the_running_path_is_the_running_plan(degree):
         worst = np.maximum(worst, _junction(joined))
     print(f"degree {degree} own-path splices, worst relative junction per order:",
           " ".join(f"{w:.1e}" for w in worst))
-    assert np.all(worst <= PATH_BOUNDS[degree])
+    assert np.all(worst <= JUNCTION), worst
 
 
 SEED = np.array([2.02, -0.85, 1.62, 0.81, 1.57, 0.45])
@@ -233,4 +229,79 @@ def test_a_cartesian_splice_is_c_k_minus_1_at_the_junction(degree):
         worst = np.maximum(worst, _junction(joined))
     print(f"degree {degree} Cartesian splices, worst relative junction per order:",
           " ".join(f"{w:.1e}" for w in worst))
-    assert np.all(worst <= CARTESIAN_BOUNDS[degree])
+    assert np.all(worst <= JUNCTION), worst
+
+
+@pytest.mark.parametrize("degree", [5, 7])
+def test_a_joint_space_task_splice_is_c_k_minus_1_and_keeps_the_users_waypoints(degree):
+    # a task= splice with a joint-space task: m knots are inserted into its first interval
+    # (Task.with_start_knots), so that its rows stay the user's waypoints
+    rng = np.random.default_rng(800 + degree)
+    m = (degree - 1) // 2
+    worst, full = np.zeros(degree), 0
+    for _ in range(40):
+        old, at = _running(rng, degree)
+        q = state_at(old.trajectory, at)[0] + np.cumsum(rng.uniform(-0.3, 0.3, (4, 3)), axis=0)
+        q[0] = state_at(old.trajectory, at)[0]
+        task = tj.Task.from_joint_path(q, **LIMITS, degree=degree)
+        joined = tj.splice(old, at=at, task=task)
+        assert joined.within_limits
+        new = joined.results[-1].trajectory
+        if new.task.start_higher is None:
+            # (no plan within the limits starts with the full state: C^m, q..q^(m) exact)
+            assert np.all(_junction(joined)[:m + 1] <= JUNCTION)
+            continue
+        full += 1
+        assert new.task.waypoints.shape[0] == len(q) + m
+        np.testing.assert_array_equal(new.task.waypoint_indices,
+                                      np.r_[0, np.arange(m + 1, len(q) + m)])
+        times = np.asarray(new.spline.times)
+        np.testing.assert_allclose(new.spline.evaluate(times[m + 1:], 0), q[1:], rtol=0,
+                                   atol=1e-9)
+        worst = np.maximum(worst, _junction(joined))
+    print(f"degree {degree} joint-space task splices: {full}/40 from the full state, worst "
+          "relative junction per order:", " ".join(f"{w:.1e}" for w in worst))
+    assert full >= 36
+    assert np.all(worst <= JUNCTION), worst
+
+
+def test_with_start_knots_inserts_knots_into_the_first_interval_only():
+    q = np.array([[0.0, 0.0], [0.4, -0.2], [0.9, 0.3]])
+    task = tj.Task.from_joint_path(q, times=[0.0, 1.0, 3.0], **LIMITS)
+    more = task.with_start_knots([0.5, 0.75])
+    np.testing.assert_allclose(more.waypoints, [[0, 0], [0.2, -0.1], [0.3, -0.15], [0.4, -0.2],
+                                                [0.9, 0.3]], rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(more.waypoint_indices, [0, 3, 4])
+    assert more.intervals == 4
+    assert task.with_start_knots([]).intervals == 2
+    with pytest.raises(ValueError, match="fractions"):
+        task.with_start_knots([0.5, 0.4])
+    with pytest.raises(ValueError, match="fractions"):
+        task.with_start_knots([1.0])
+    with pytest.raises(ValueError, match="fractions"):
+        tj.Task.from_joint_path(q, knots="auto", **LIMITS).with_start_knots([0.5])
+
+
+@pytest.mark.parametrize("degree", [5, 7])
+def test_a_free_splice_is_c_k_minus_1_at_the_junction(degree):
+    # path_tolerance=None: the core's free motion smoothed from the full running state, so its
+    # spline starts with q..q^(k-1) too (its first knots ~1 ms apart)
+    rng = np.random.default_rng(900 + degree)
+    m = (degree - 1) // 2
+    worst, full, count = np.zeros(degree), 0, 60
+    for _ in range(count):
+        old, at = _running(rng, degree)
+        target = state_at(old.trajectory, at)[0] + rng.uniform(-1.5, 1.5, 3)
+        joined = tj.splice(old, at=at, path=target, path_tolerance=None, a=1.0, b=0.0)
+        assert joined.within_limits
+        new = joined.results[-1].trajectory
+        gaps = _junction(joined)
+        if new.task.start_higher is None:
+            assert np.all(gaps[:m + 1] <= JUNCTION)
+            continue
+        full += 1
+        worst = np.maximum(worst, gaps)
+    print(f"degree {degree} free splices: {full}/{count} from the full state, worst relative "
+          "junction per order:", " ".join(f"{w:.1e}" for w in worst))
+    assert full >= 0.9 * count
+    assert np.all(worst <= JUNCTION), worst

@@ -1,6 +1,7 @@
 #include "timejerk/plan/free_motion.hpp"
 
 #include "timejerk/common/errors.hpp"
+#include "timejerk/spline/bernstein.hpp"
 
 #include <algorithm>
 #include <array>
@@ -254,10 +255,13 @@ constexpr double kGrading = 2.0;  // largest length ratio of neighbouring interv
 constexpr double kSameKnot = 1.001e-12;  // [rad]: the task's duplicate tolerance (1e-12)
 constexpr double kShortest = 1.001e-3;   // of the mean interval: the task's floor (1e-3)
 
-// One joint's motion before smoothing: the cubic P on t < 0, the profile from 0, rest after.
+// P's Taylor data at 0, P^(0..6)(0) (the orders beyond the state given are 0).
+using Taylor = std::array<double, 7>;
+
+// One joint's motion before smoothing: the polynomial P on t < 0, the profile from 0, rest after.
 class Raw {
  public:
-  Raw(const std::array<double, 4>& P, const Phases& phases)
+  Raw(const Taylor& P, const Phases& phases)
       : P_(P), phases_(phases.begin(), phases.end()) {
     Kin s{P[0], P[1], P[2]};
     double t = 0.0;
@@ -272,7 +276,11 @@ class Raw {
     times_.push_back(t);
   }
   double operator()(double t) const {
-    if (t < 0.0) return P_[0] + t * (P_[1] + t * (0.5 * P_[2] + t * P_[3] / 6.0));
+    if (t < 0.0) {
+      double v = P_[6] / 720.0;
+      for (int r = 5; r >= 0; --r) v = v * t + P_[r] / kFactorial[r];
+      return v;
+    }
     if (t >= times_.back()) return end_.p;
     const auto k = std::upper_bound(times_.begin(), times_.end(), t) - times_.begin() - 1;
     return step(starts_[k], phases_[k].jerk, t - times_[k]).p;
@@ -281,7 +289,8 @@ class Raw {
   void set_end(double p) { end_.p = p; }
 
  private:
-  std::array<double, 4> P_;
+  static constexpr std::array<double, 7> kFactorial = {1.0, 1.0, 2.0, 6.0, 24.0, 120.0, 720.0};
+  Taylor P_;
   std::vector<Phase> phases_;
   std::vector<Kin> starts_;
   std::vector<double> times_;
@@ -301,7 +310,7 @@ double kernel(double tau, int m, double h) {
   return sum / (factorial * h);
 }
 
-// (raw * K)(t): Gauss-Legendre on the pieces where both are polynomials (degree <= 6: exact).
+// (raw * K)(t): Gauss-Legendre on the pieces where both are polynomials (degree <= 9: exact; P of degree 6 times the cubic kernel).
 double smoothed(const Raw& raw, double t, int m, double h) {
   if (m == 0) return raw(t);
   std::vector<double> cuts;
@@ -309,16 +318,17 @@ double smoothed(const Raw& raw, double t, int m, double h) {
   for (double s : raw.switches())
     if (t - s > 0.0 && t - s < m * h) cuts.push_back(t - s);
   std::sort(cuts.begin(), cuts.end());
-  static constexpr std::array<double, 4> x = {-0.8611363115940526, -0.3399810435848563,
-                                              0.3399810435848563, 0.8611363115940526};
-  static constexpr std::array<double, 4> w = {0.3478548451374538, 0.6521451548625461,
-                                              0.6521451548625461, 0.3478548451374538};
+  static constexpr std::array<double, 5> x = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                              0.5384693101056831, 0.9061798459386640};
+  static constexpr std::array<double, 5> w = {0.2369268850561891, 0.4786286704993665,
+                                              0.5688888888888889, 0.4786286704993665,
+                                              0.2369268850561891};
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double a = cuts[i], b = cuts[i + 1];
     if (b <= a) continue;
     const double c = 0.5 * (a + b), r = 0.5 * (b - a);
-    for (int g = 0; g < 4; ++g) {
+    for (int g = 0; g < 5; ++g) {
       const double tau = c + r * x[g];
       sum += r * w[g] * raw(t - tau) * kernel(tau, m, h);
     }
@@ -349,9 +359,9 @@ FreeMotion free_motion(const Eigen::MatrixXd& state, const Eigen::VectorXd& targ
                        const Eigen::VectorXd& jmax, int degree,
                        const FreeMotionOptions& options) {
   const Eigen::Index n = target.size();
-  if (state.rows() != 4 || state.cols() != n)
-    argument_error("state", "", "must be (4, ", n, ") [q, q', q'', q'''], got (", state.rows(),
-                   ", ", state.cols(), ")");
+  if (state.rows() < 4 || state.rows() > 7 || state.cols() != n)
+    argument_error("state", "", "must be (4..7, ", n, ") [q, q', q'', q''', q^(4..6)], got (",
+                   state.rows(), ", ", state.cols(), ")");
   if (!state.allFinite()) argument_error("state", "", "must be finite");
   check_vector(target, "target", n, false);
   check_vector(vmax, "vmax", n, true);
@@ -382,19 +392,29 @@ FreeMotion free_motion(const Eigen::MatrixXd& state, const Eigen::VectorXd& targ
   const double slowest = out.joint_durations.size() ? out.joint_durations.maxCoeff() : 0.0;
   const double w = m > 0 ? options.smoothing * std::max(slowest, 1e-3) : 0.0;
   const double h = m > 0 ? w / m : 0.0;
-  // the moments of the sum of m uniform [0, h]: cumulants m h / 2, m h^2 / 12, 0
-  const double k1 = m * h / 2.0, k2 = m * h * h / 12.0;
-  const double mu1 = k1, mu2 = k2 + k1 * k1, mu3 = 3.0 * k2 * k1 + k1 * k1 * k1;
+  // the moments mu_r = E[X^r] of X, the sum of m uniform [0, h] (the kernel's), r <= 6
+  std::array<double, 7> mu{1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int box = 0; box < m; ++box) {
+    std::array<double, 7> next{};
+    for (int r = 0; r <= 6; ++r)
+      for (int i = 0; i <= r; ++i)  // E[(Y + U)^r], U uniform [0, h]: E[U^i] = h^i / (i + 1)
+        next[r] += binomial(r, i) * mu[r - i] * std::pow(h, i) / (i + 1);
+    mu = next;
+  }
+  static constexpr std::array<double, 7> factorial = {1.0, 1.0, 2.0, 6.0, 24.0, 120.0, 720.0};
 
   std::vector<Raw> raws;
   std::vector<double> times;
   for (Eigen::Index j = 0; j < n; ++j) {
-    // P (derivatives at 0) with (P * K)^(i)(0) = the running state's i-th derivative
-    std::array<double, 4> P;
-    P[3] = state(3, j);
-    P[2] = state(2, j) + mu1 * P[3];
-    P[1] = state(1, j) + mu1 * P[2] - mu2 / 2.0 * P[3];
-    P[0] = state(0, j) + mu1 * P[1] - mu2 / 2.0 * P[2] + mu3 / 6.0 * P[3];
+    // P (derivatives at 0) with (P * K)^(i)(0) = the running state's i-th derivative, every
+    // order given (P * K = sum_r (-1)^r mu_r / r! P^(r)): the smoothed motion, C^(degree-1),
+    // starts with that state in all of them
+    Taylor P{};
+    for (int i = static_cast<int>(state.rows()) - 1; i >= 0; --i) {
+      P[i] = state(i, j);
+      for (int r = 1; i + r <= 6; ++r)
+        P[i] -= ((r % 2 ? -1.0 : 1.0) * mu[r] / factorial[r]) * P[i + r];
+    }
     raws.emplace_back(P, profile({P[0], P[1], P[2]}, target[j], limits[j]));
     raws.back().set_end(target[j]);
     for (double s : raws.back().switches())

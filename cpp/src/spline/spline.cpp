@@ -74,11 +74,16 @@ Eigen::MatrixXd JointSpline::evaluate(const Eigen::Ref<const Eigen::VectorXd>& t
     const double s = t[i] == T ? 1.0 : std::clamp((t[i] - times_[j]) / h, 0.0, 1.0);
     for (int p = 0; p < dof(); ++p) {
       double c[kBernsteinStride];
-      const double* src = piece(p, stored, j);
-      for (int l = 0; l <= degree_ - stored; ++l) c[l] = src[l * dof()];
-      // Orders above 3 are not stored: keep differencing (q^(d+1) = (k-d)/h * diff q^(d)).
-      for (int d = stored; d < derivative; ++d)
-        for (int l = 0; l < degree_ - d; ++l) c[l] = (degree_ - d) / h * (c[l + 1] - c[l]);
+      if (j == 0 && derivative > stored && boundary_.free_knots()) {
+        // a full start state: from segment 0's Taylor form, exact at t_0 in every order
+        system_.start_coefficients(increments_, derivatives_, p, derivative, c);
+      } else {
+        const double* src = piece(p, stored, j);
+        for (int l = 0; l <= degree_ - stored; ++l) c[l] = src[l * dof()];
+        // Orders above 3 are not stored: keep differencing (q^(d+1) = (k-d)/h * diff q^(d)).
+        for (int d = stored; d < derivative; ++d)
+          for (int l = 0; l < degree_ - d; ++l) c[l] = (degree_ - d) / h * (c[l + 1] - c[l]);
+      }
       const double v = bernstein_value(c, n_coef, s);
       out(i, p) = derivative == 0 ? waypoints_(j, p) + v : v;
     }

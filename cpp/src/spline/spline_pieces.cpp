@@ -3,6 +3,7 @@
 // the certified maxima. One segment kernel serves all entry points, so pieces(), scan(),
 // segment_coefficients() and maxima() see bit-identical coefficients.
 #include "branch_bound.hpp"
+#include "taylor_start.hpp"
 #include "timejerk/common/errors.hpp"
 #include "timejerk/spline/spline_system.hpp"
 
@@ -96,23 +97,29 @@ struct Segment {
   // A full start state's first segment (SplineBoundary::start_higher, `higher` (M, n) at
   // joint p0): c_(M+1)..c_(K-1) from the start's Taylor data instead of knot 1's, the same
   // polynomial (q^(0..2M)(0) and q(1) fix it) without the cancellation of the right end's data
-  // in the derivatives at the junction.
-  void taylor_start(const Tables<K>& t, double h, const double* x, const double* higher, int n) {
+  // in the derivatives at the junction; and the derivatives' coefficients from the Taylor form
+  // too (taylor_start.hpp), not as differences of q's: their first is the start state exactly.
+  void taylor_start(const Tables<K>& t, double h, const double* x, const double* higher,
+                    const double* dy, int n) {
     using CMap = Eigen::Map<const V>;
-    V ua[K];
+    V ua[K], a[K + 1];
     double hr = 1.0;
+    a[0] = V::Zero();
     for (int r = 1; r < K; ++r) {
       hr *= h;
-      ua[r] = hr * (r <= M ? CMap(x + static_cast<std::size_t>(r - 1) * n)
-                           : CMap(higher + static_cast<std::size_t>(r - M - 1) * n));
+      a[r] = r <= M ? CMap(x + static_cast<std::size_t>(r - 1) * n)
+                    : CMap(higher + static_cast<std::size_t>(r - M - 1) * n);
+      ua[r] = hr * a[r];
     }
     for (int i = M + 1; i < K; ++i) {
       c0[i] = t.taylor[i][1] * ua[1];
       for (int r = 2; r <= i; ++r) c0[i] += t.taylor[i][r] * ua[r];
     }
-    for (int i = 0; i < K; ++i) d1[i] = c0[i + 1] - c0[i];
-    for (int i = 0; i < K - 1; ++i) d2[i] = d1[i + 1] - d1[i];
-    for (int i = 0; i < K - 2; ++i) d3[i] = d2[i + 1] - d2[i];
+    taylor::remainder<K>(a, V(CMap(dy)), h);
+    taylor::bernstein<K>(a, h, 1, d1);
+    taylor::bernstein<K>(a, h, 2, d2);
+    taylor::bernstein<K>(a, h, 3, d3);
+    scale[1] = scale[2] = scale[3] = 1.0;  // (d1..d3 hold the scaled coefficients)
   }
 
   // The closed-form jerk integral over the segment: h F_3^2 |R d3|^2 (R^T R = Gram).
@@ -148,7 +155,8 @@ void chunk(const Tables<K>& t, const Eigen::VectorXd& dt, const RowMatrixXd& inc
   for (int j = 0; j < N; ++j) {
     Segment<K, W> seg(t, dt[j], derivatives.data() + p0,
                       increments.data() + static_cast<std::size_t>(j) * n + p0, j, n);
-    if (higher && j == 0) seg.taylor_start(t, dt[0], derivatives.data() + p0, higher + p0, n);
+    if (higher && j == 0)
+      seg.taylor_start(t, dt[0], derivatives.data() + p0, higher + p0, increments.data() + p0, n);
     acc += seg.jerk_integral(t, dt[j]);
     if (out)
       for (int d = 0; d < kPieceDerivatives; ++d) {
@@ -198,7 +206,8 @@ void one_segment(const Eigen::VectorXd& dt,
   const int n = static_cast<int>(increments.cols());
   Segment<K, 1> seg(t, dt[j], derivatives.data() + p,
                     increments.data() + static_cast<std::size_t>(j) * n + p, j, n);
-  if (higher && j == 0) seg.taylor_start(t, dt[0], derivatives.data() + p, higher + p, n);
+  if (higher && j == 0)
+    seg.taylor_start(t, dt[0], derivatives.data() + p, higher + p, increments.data() + p, n);
   for (int i = 0; i <= K - d; ++i) out[i] = seg.coefficient(d, i)[0];
 }
 
@@ -343,6 +352,36 @@ void SplineSystem::segment_coefficients(const RowMatrixXd& increments,
                                        higher());
     default: return one_segment<7>(dt_, increments, derivatives, segment, joint, derivative, out,
                                        higher());
+  }
+}
+
+namespace {
+template <int K>
+void start_taylor(const RowMatrixXd& increments, const RowMatrixXd& derivatives,
+                  const RowMatrixXd& higher, double h, int p, int d, double* out) {
+  constexpr int M = (K - 1) / 2;
+  double a[K + 1];
+  a[0] = 0.0;
+  for (int r = 1; r < K; ++r) a[r] = r <= M ? derivatives(r - 1, p) : higher(r - M - 1, p);
+  taylor::remainder<K>(a, increments(0, p), h);
+  taylor::bernstein<K>(a, h, d, out);
+}
+}  // namespace
+
+void SplineSystem::start_coefficients(const RowMatrixXd& increments,
+                                      const RowMatrixXd& derivatives, int joint, int derivative,
+                                      double* out) const {
+  if (!higher()) argument_error_in("start_coefficients", "needs a full start state");
+  if (joint < 0 || joint >= increments.cols())
+    argument_error("joint", "", "must be in [0, ", increments.cols(), "), got ", joint);
+  if (derivative < 1 || derivative > degree())
+    argument_error("derivative", "", "must be in 1..", degree(), ", got ", derivative);
+  const RowMatrixXd& g = boundary_.start_higher;
+  const double h = dt_[0];
+  switch (degree()) {
+    case 3: return start_taylor<3>(increments, derivatives, g, h, joint, derivative, out);
+    case 5: return start_taylor<5>(increments, derivatives, g, h, joint, derivative, out);
+    default: return start_taylor<7>(increments, derivatives, g, h, joint, derivative, out);
   }
 }
 

@@ -179,6 +179,44 @@ Task Task::with_corners(CornerChoice choice) const {
   return copy;
 }
 
+Task Task::with_start_knots(const std::vector<double>& fractions) const {
+  if (path_ || knots_ != KnotPlacement::waypoints)
+    argument_error("fractions", "", "can only be inserted into a joint-space task with knots "
+                   "'waypoints' (its rows are the knots)");
+  for (std::size_t k = 0; k < fractions.size(); ++k)
+    if (!(fractions[k] > (k ? fractions[k - 1] : 0.0) && fractions[k] < 1.0))
+      argument_error("fractions", concat("[", k, "]"), "must be increasing in (0, 1), got ",
+                     fractions[k]);
+  const Eigen::Index M = waypoints_.rows(), f = static_cast<Eigen::Index>(fractions.size());
+  if (f == 0) return *this;
+  Task copy = *this;
+  const auto at = [&](double a, double b, double x) { return a + (b - a) * x; };
+  copy.waypoints_.resize(M + f, dof());
+  copy.waypoints_.row(0) = waypoints_.row(0);
+  for (Eigen::Index k = 0; k < f; ++k)
+    copy.waypoints_.row(k + 1) =
+        waypoints_.row(0) + fractions[static_cast<std::size_t>(k)] * (waypoints_.row(1) - waypoints_.row(0));
+  copy.waypoints_.bottomRows(M - 1) = waypoints_.bottomRows(M - 1);
+  if (given_times_) {
+    const Eigen::VectorXd& t = *given_times_;
+    Eigen::VectorXd u(M + f);
+    u[0] = t[0];
+    for (Eigen::Index k = 0; k < f; ++k) u[k + 1] = at(t[0], t[1], fractions[static_cast<std::size_t>(k)]);
+    u.tail(M - 1) = t.tail(M - 1);
+    copy.given_times_ = std::move(u);
+  }
+  if (!rest_.empty()) copy.rest_.insert(copy.rest_.begin() + 1, static_cast<std::size_t>(f), 0);
+  // the inserted knots are none of the user's waypoints
+  std::vector<int> indices = waypoint_indices();
+  for (std::size_t i = 1; i < indices.size(); ++i) indices[i] += static_cast<int>(f);
+  copy.waypoint_indices_ = std::move(indices);
+  copy.settings_.intervals = static_cast<int>(M + f) - 1;
+  copy.arc_lengths_ = Eigen::VectorXd::Zero(M + f);
+  copy.baseline_shape();
+  if (copy.auto_duration_) copy.shortest_uniform_duration();
+  return copy;
+}
+
 std::vector<Eigen::Index> distinct_waypoints(const Eigen::Ref<const Eigen::MatrixXd>& waypoints,
                                              double tolerance) {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))

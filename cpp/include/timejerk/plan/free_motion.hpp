@@ -14,9 +14,11 @@
 // non-negative kernel of unit mass keeps |q'|, |q''|, |q'''| within the profile's own bounds,
 // and it is a piecewise polynomial of degree k, C^(k-1), with breakpoints at the profile's
 // switch times plus multiples of w / m. Knots there make the spline of degree k through its
-// values that very motion. Before t = 0 the profile continues as the cubic P whose convolution
-// is the running state's Taylor cubic, so the smoothed motion starts at q, q', q'', q''' exactly;
-// each joint's profile starts from P's state at 0. The smoothed motion is w longer; it rests at
+// values that very motion. Before t = 0 the profile continues as the polynomial P whose
+// convolution is the running state's Taylor polynomial (degree 3 from q..q''', up to 6 when
+// q^(4..6) are given too), so the smoothed motion, C^(k-1) at 0, starts with every derivative
+// given exactly (all of q..q^(k-1) for a splice's C^(k-1) junction); each joint's profile
+// starts from P's state at 0. The smoothed motion is w longer; it rests at
 // the target from its end on. Intervals more than twice a neighbour are halved (the spline
 // system keeps its digits), and knots a task would merge (positions within its duplicate
 // tolerance, intervals below its floor) are dropped.
@@ -44,8 +46,8 @@ struct FreeMotion {
   double duration = 0.0;            ///< times[N] [s]
 };
 
-/// The free motion (see above) from state (4, n): rows q [rad], q' [rad/s], q'' [rad/s^2],
-/// q''' [rad/s^3], to target (n,) [rad] at rest, under vmax, amax (n,) and jmax (n,) (empty: no
+/// The free motion (see above) from state (4..7, n): rows q [rad], q' [rad/s], q'' [rad/s^2],
+/// q''' [rad/s^3], then optionally q^(4), q^(5), q^(6) [rad/s^r] (0 when not given), to target (n,) [rad] at rest, under vmax, amax (n,) and jmax (n,) (empty: no
 /// jerk limit, a jerk of 1e4 amax / duration is used) for a spline of degree 3, 5 or 7.
 /// ArgumentError for malformed input; Error when no profile exists (a state beyond a limit).
 FreeMotion free_motion(const Eigen::MatrixXd& state, const Eigen::VectorXd& target,

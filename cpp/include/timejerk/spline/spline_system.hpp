@@ -199,6 +199,13 @@ class SplineSystem {
   void segment_coefficients(const RowMatrixXd& increments, const RowMatrixXd& derivatives,
                             int segment, int joint, int derivative, double* out) const;
 
+  /// With a full start state (boundary().start_higher): the k+1-d Bernstein coefficients of
+  /// joint `joint`'s derivative d (1..k) on segment 0 from its Taylor form at t_0 (the start
+  /// state, and the remainder that ends the segment at knot 1): the first is the given start
+  /// derivative exactly. For d <= 3 they are those pieces() writes.
+  void start_coefficients(const RowMatrixXd& increments, const RowMatrixXd& derivatives,
+                          int joint, int derivative, double* out) const;
+
   int degree() const { return basis_->degree; }
   int order() const { return basis_->order; }
   int intervals() const { return static_cast<int>(dt_.size()); }

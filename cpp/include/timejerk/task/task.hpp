@@ -273,6 +273,12 @@ class Task {
   /// layout of from_joint_path. ArgumentError for another task, an index that is no corner or
   /// an offset that is not finite and >= 0 (or not M entries).
   Task with_corners(CornerChoice choice) const;
+  /// A joint-space task with knots 'waypoints': a copy with knots inserted into its first
+  /// interval at `fractions` (increasing in (0, 1)) of it, on the straight line between its
+  /// first two rows (and their given times), flagged as none of the user's waypoints: the free
+  /// knots of a full start state (SplineBoundary::start_higher), whose positions the spline
+  /// solves. ArgumentError for another task or fractions out of order or range.
+  Task with_start_knots(const std::vector<double>& fractions) const;
   /// The time-jerk objective over dt for these waypoints, limits, weights and degree.
   TimeJerkObjective objective() const;
   /// The torque limits as planner constraints, or nullptr without settings().torque_max.
