@@ -10,7 +10,8 @@ junction is C^(k-1): q to q^(6) at degree 7, q to q^(4) at degree 5, q to q'' at
 (the new spline's first segment is kept in Taylor form at the junction, so every order
 matches the running state to rounding, tests/python/test_splice_junction.py). A path splice,
 and a joint-space task, insert those m knots into its first interval; a Cartesian task's first
-m samples become them; a free motion (path_tolerance=None) starts from the full state too.
+m samples become them; a free motion (path_tolerance=None) starts from the full state too,
+but for one with torque limits (C^m).
 Where no plan within the limits starts with the full state, the splice keeps q..q^(m) (C^m).
 ``chain([a, b, ...])`` joins plans whose end and start states match.
 
@@ -239,11 +240,16 @@ def splice(result: Any, at: float, path: Any = None, task: Any = None,
                                              gap_rel=SPLICE_GAP)
         kwargs.update(options)
         shared = shared_timing(old, at, q)
-        if free:
+        if free and t.torque_max is None:
             # the free motion from the full running state (the core smooths it from all of
             # q..q^(k-1)); the end rows only when no plan within the limits starts with it
-            new = _full_or_not(lambda: _free(q[-1], _full_rows(state, full), t.robot, kwargs, full),
+            new = _full_or_not(lambda: _free(q[-1], _full_rows(state, full), t.robot, kwargs,
+                                             full),
                                lambda: _free(q[-1], state, t.robot, kwargs, start))
+        elif free:
+            # (with torque limits the dt optimiser times the free motion's ~1e-5 s knots, and
+            # from the full state it has been seen to leave the interval box: the end rows, C^m)
+            new = _free(q[-1], state, t.robot, kwargs, start)
         elif kwargs["knots"] != "waypoints":
             # (a layout of the core's own knots has no free knots to give: C^m at the junction)
             new = retime(q, t.robot, **kwargs, **start)

@@ -60,19 +60,23 @@ def _cases(count, n=3, seed=11):
 def test_free_splice_is_certified_and_within_one_percent_of_ruckig_on_200_cases():
     ruckig = pytest.importorskip("ruckig")
     n = 3
-    ratios = []
+    ratios, full = [], 0
     for old, at, state, q1 in _cases(200, n):
         joined = tj.splice(old, at=at, path=q1, path_tolerance=None, a=1.0, b=0.0)
         new = joined.results[-1]
         assert joined.within_limits and new.feasible
-        # the junction: q, q', q'', q''' of the new part equal the running state there
+        # the junction: q .. q^(6) of the new part equal the running state there (the free
+        # motion starts from the full state; its spline's first segment in Taylor form)
         spline = new.trajectory.spline
-        start = np.array([spline.evaluate([0.0], d)[0] for d in range(4)])
-        np.testing.assert_allclose(start[:3], state[:3], rtol=0, atol=1e-9)
-        # the jerk to 1e-8 of jmax: the spline's first intervals are ~1 ms, where the core's
-        # spline keeps fewer digits of the jerk (measured on these 200 cases: 99 % within
-        # 1.4e-8 rad/s^3, the largest 5.5e-8)
-        np.testing.assert_allclose(start[3], state[3], rtol=0, atol=1e-8 * LIMITS["jmax"])
+        start = np.array([spline.evaluate([0.0], d)[0] for d in range(7)])
+        running = np.array([old.trajectory.spline.evaluate([at], d)[0] for d in range(7)])
+        np.testing.assert_allclose(start[:4], state, rtol=0, atol=1e-9)
+        if new.trajectory.task.start_higher is not None:
+            full += 1
+            for d in range(7):
+                scale = max(1.0, np.max(np.abs(old.trajectory.spline.evaluate(
+                    np.linspace(0, old.trajectory.duration, 501), d))))
+                np.testing.assert_allclose(start[d], running[d], rtol=0, atol=1e-9 * scale)
         end = np.array([spline.evaluate([new.total_time], d)[0] for d in range(4)])
         np.testing.assert_allclose(end, np.vstack([q1, np.zeros((3, n))]), rtol=0, atol=1e-9)
         T = ruckig_duration(ruckig, state[0], state[1], state[2], q1)
@@ -80,6 +84,7 @@ def test_free_splice_is_certified_and_within_one_percent_of_ruckig_on_200_cases(
                   for j in range(n))
         assert new.total_time >= own * (1 - 1e-9)  # no joint faster than its own optimum
         ratios.append(new.total_time / T)
+    assert full >= 190  # (measured: 200 of 200 from the full state)
     ratios = np.array(ratios)
     # within 1 % on every case, though the spline's jerk is continuous and starts at the
     # running jerk, where Ruckig's jumps (measured: median 1.0032, the largest 1.0075)
