@@ -157,8 +157,9 @@ def higher_state(trajectory: Any, t: float) -> np.ndarray:
 
 
 # Where with_free_knots puts the free knots in the first interval (fractions of it): the
-# first sub-interval long, because the spline's pieces hold q^(r) at the junction to about
-# eps |dq| r! / h^r (h that sub-interval), the rest short, next to the first waypoint.
+# first sub-interval long, the rest short, next to the first waypoint. (The junction is exact
+# whatever its length, the first segment held in Taylor form; its remainder, and so the
+# continuity at knot 1, keeps ~eps |dq| k! / h^k, h that sub-interval.)
 FREE_FRACTIONS = {1: (0.75,), 2: (0.7, 0.85), 3: (0.7, 0.8, 0.9)}
 
 

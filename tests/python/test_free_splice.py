@@ -130,3 +130,28 @@ def test_free_splice_takes_one_target_only_its_last_row():
     b = tj.splice(old, at=at, path=np.array([[5.0, 5.0], target]), path_tolerance=None,
                   a=1.0, b=0.0)
     assert a.results[-1].total_time == b.results[-1].total_time
+
+
+def test_the_free_motion_from_the_full_state_is_what_a_full_state_spline_follows():
+    # from q..q^(6) the core smooths the profile continued by a pre-start polynomial whose
+    # convolution is the running Taylor polynomial of degree 6: the spline that starts with
+    # that state (its knots 1..3 free) puts its free knots where the smoothed motion is, to
+    # within ~2x the 4th order's share q^(4) t^4 / 24 of them (on [0, w] the smoothed motion
+    # is of degree up to 10, the spline of degree 7; measured 1.97). From q..q''' only (q^(4..6)
+    # taken as 0 by the motion) they are 44x that share apart.
+    rng = np.random.default_rng(3)
+    worst = {4: 0.0, 7: 0.0}
+    for _ in range(30):
+        s = np.zeros((7, 3))
+        s[0], s[1] = rng.uniform(-1, 1, 3), rng.uniform(-0.5, 0.5, 3)
+        s[2], s[3], s[4:] = rng.uniform(-1, 1, 3), rng.uniform(-5, 5, 3), rng.uniform(-20, 20, (3, 3))
+        target = s[0] + rng.uniform(-1.5, 1.5, 3)
+        for rows in worst:
+            motion = _core.free_motion(s[:rows], target, 1.0, 2.0, 10.0, 7)
+            knots, times = np.asarray(motion.knots), np.asarray(motion.times)
+            spline = _core.JointSpline(knots, np.diff(times), 7, start_state=s[1:4],
+                                       start_higher=s[4:7])
+            share = np.abs(s[4]) * times[1:4, None] ** 4 / 24
+            gap = np.abs(np.asarray(spline.waypoints)[1:4] - knots[1:4]) / share
+            worst[rows] = max(worst[rows], float(gap.max()))
+    assert worst[7] <= 4.0 and worst[4] >= 20.0, worst

@@ -18,7 +18,9 @@
 // convolution is the running state's Taylor polynomial (degree 3 from q..q''', up to 6 when
 // q^(4..6) are given too), so the smoothed motion, C^(k-1) at 0, starts with every derivative
 // given exactly (all of q..q^(k-1) for a splice's C^(k-1) junction); each joint's profile
-// starts from P's state at 0. The smoothed motion is w longer; it rests at
+// starts from P's state at 0. (With P of degree > 3 the smoothed motion on [0, w] is of degree
+// up to 10: there the spline of degree k follows it only to about the 4th-order term's share,
+// ~q^(4) t^4 / 24, tests/python/test_free_splice.py; from the kernel's width on it is exact.) The smoothed motion is w longer; it rests at
 // the target from its end on. Intervals more than twice a neighbour are halved (the spline
 // system keeps its digits), and knots a task would merge (positions within its duplicate
 // tolerance, intervals below its floor) are dropped.
