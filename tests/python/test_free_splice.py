@@ -117,6 +117,11 @@ def test_free_motion_is_deterministic_and_refuses_malformed_input():
         _core.free_motion(state, [1.0, -1.0], 1.0, [2.0, -1.0], 10.0, 7)
     with pytest.raises(ValueError, match="state"):
         _core.free_motion(state[:3], [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    with pytest.raises(ValueError, match=r"state.*4\.\.7"):
+        _core.free_motion(np.vstack([state, np.zeros((4, 2))]), [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    # rows q^(4..6) of zeros are the four-row state
+    c = _core.free_motion(np.vstack([state, np.zeros((3, 2))]), [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    assert np.array_equal(a.knots, c.knots) and np.array_equal(a.times, c.times)
     with pytest.raises(ValueError, match="degree"):
         _core.free_motion(state, [1.0, -1.0], 1.0, 2.0, 10.0, 6)
 
