@@ -60,19 +60,23 @@ def _cases(count, n=3, seed=11):
 def test_free_splice_is_certified_and_within_one_percent_of_ruckig_on_200_cases():
     ruckig = pytest.importorskip("ruckig")
     n = 3
-    ratios = []
+    ratios, full = [], 0
     for old, at, state, q1 in _cases(200, n):
         joined = tj.splice(old, at=at, path=q1, path_tolerance=None, a=1.0, b=0.0)
         new = joined.results[-1]
         assert joined.within_limits and new.feasible
-        # the junction: q, q', q'', q''' of the new part equal the running state there
+        # the junction: q .. q^(6) of the new part equal the running state there (the free
+        # motion starts from the full state; its spline's first segment in Taylor form)
         spline = new.trajectory.spline
-        start = np.array([spline.evaluate([0.0], d)[0] for d in range(4)])
-        np.testing.assert_allclose(start[:3], state[:3], rtol=0, atol=1e-9)
-        # the jerk to 1e-8 of jmax: the spline's first intervals are ~1 ms, where the core's
-        # spline keeps fewer digits of the jerk (measured on these 200 cases: 99 % within
-        # 1.4e-8 rad/s^3, the largest 5.5e-8)
-        np.testing.assert_allclose(start[3], state[3], rtol=0, atol=1e-8 * LIMITS["jmax"])
+        start = np.array([spline.evaluate([0.0], d)[0] for d in range(7)])
+        running = np.array([old.trajectory.spline.evaluate([at], d)[0] for d in range(7)])
+        np.testing.assert_allclose(start[:4], state, rtol=0, atol=1e-9)
+        if new.trajectory.task.start_higher is not None:
+            full += 1
+            for d in range(7):
+                scale = max(1.0, np.max(np.abs(old.trajectory.spline.evaluate(
+                    np.linspace(0, old.trajectory.duration, 501), d))))
+                np.testing.assert_allclose(start[d], running[d], rtol=0, atol=1e-9 * scale)
         end = np.array([spline.evaluate([new.total_time], d)[0] for d in range(4)])
         np.testing.assert_allclose(end, np.vstack([q1, np.zeros((3, n))]), rtol=0, atol=1e-9)
         T = ruckig_duration(ruckig, state[0], state[1], state[2], q1)
@@ -80,6 +84,7 @@ def test_free_splice_is_certified_and_within_one_percent_of_ruckig_on_200_cases(
                   for j in range(n))
         assert new.total_time >= own * (1 - 1e-9)  # no joint faster than its own optimum
         ratios.append(new.total_time / T)
+    assert full >= 190  # (measured: 200 of 200 from the full state)
     ratios = np.array(ratios)
     # within 1 % on every case, though the spline's jerk is continuous and starts at the
     # running jerk, where Ruckig's jumps (measured: median 1.0032, the largest 1.0075)
@@ -112,6 +117,11 @@ def test_free_motion_is_deterministic_and_refuses_malformed_input():
         _core.free_motion(state, [1.0, -1.0], 1.0, [2.0, -1.0], 10.0, 7)
     with pytest.raises(ValueError, match="state"):
         _core.free_motion(state[:3], [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    with pytest.raises(ValueError, match=r"state.*4\.\.7"):
+        _core.free_motion(np.vstack([state, np.zeros((4, 2))]), [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    # rows q^(4..6) of zeros are the four-row state
+    c = _core.free_motion(np.vstack([state, np.zeros((3, 2))]), [1.0, -1.0], 1.0, 2.0, 10.0, 7)
+    assert np.array_equal(a.knots, c.knots) and np.array_equal(a.times, c.times)
     with pytest.raises(ValueError, match="degree"):
         _core.free_motion(state, [1.0, -1.0], 1.0, 2.0, 10.0, 6)
 
@@ -125,3 +135,28 @@ def test_free_splice_takes_one_target_only_its_last_row():
     b = tj.splice(old, at=at, path=np.array([[5.0, 5.0], target]), path_tolerance=None,
                   a=1.0, b=0.0)
     assert a.results[-1].total_time == b.results[-1].total_time
+
+
+def test_the_free_motion_from_the_full_state_is_what_a_full_state_spline_follows():
+    # from q..q^(6) the core smooths the profile continued by a pre-start polynomial whose
+    # convolution is the running Taylor polynomial of degree 6: the spline that starts with
+    # that state (its knots 1..3 free) puts its free knots where the smoothed motion is, to
+    # within ~2x the 4th order's share q^(4) t^4 / 24 of them (on [0, w] the smoothed motion
+    # is of degree up to 10, the spline of degree 7; measured 1.97). From q..q''' only (q^(4..6)
+    # taken as 0 by the motion) they are 44x that share apart.
+    rng = np.random.default_rng(3)
+    worst = {4: 0.0, 7: 0.0}
+    for _ in range(30):
+        s = np.zeros((7, 3))
+        s[0], s[1] = rng.uniform(-1, 1, 3), rng.uniform(-0.5, 0.5, 3)
+        s[2], s[3], s[4:] = rng.uniform(-1, 1, 3), rng.uniform(-5, 5, 3), rng.uniform(-20, 20, (3, 3))
+        target = s[0] + rng.uniform(-1.5, 1.5, 3)
+        for rows in worst:
+            motion = _core.free_motion(s[:rows], target, 1.0, 2.0, 10.0, 7)
+            knots, times = np.asarray(motion.knots), np.asarray(motion.times)
+            spline = _core.JointSpline(knots, np.diff(times), 7, start_state=s[1:4],
+                                       start_higher=s[4:7])
+            share = np.abs(s[4]) * times[1:4, None] ** 4 / 24
+            gap = np.abs(np.asarray(spline.waypoints)[1:4] - knots[1:4]) / share
+            worst[rows] = max(worst[rows], float(gap.max()))
+    assert worst[7] <= 4.0 and worst[4] >= 20.0, worst
