@@ -73,6 +73,9 @@ def test_certified_deviation_brackets_the_dense_samples_on_random_paths():
         dt = task.uniform_dt * rng.uniform(0.6, 1.4, task.intervals)
         trajectory = tj.Trajectory(task, dt)
         certified = tj.cartesian_deviation(task, trajectory.spline)
+        # the position is refined apart from the orientation: the same bound without it
+        assert tj.cartesian_deviation(task, trajectory.spline,
+                                      orientation=False).position == certified.position
         dense = trajectory.check(20000.0)  # 20 kHz, closest points by golden section
         assert dense.max_position_deviation <= certified.position * (1 + 1e-9) + 1e-12
         assert certified.position <= 2.0 * dense.max_position_deviation + 1e-9

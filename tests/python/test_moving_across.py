@@ -149,31 +149,43 @@ def test_every_state_along_the_path_is_taken_with_its_path_motion():
         assert motion[4] == pytest.approx(a, rel=1e-5, abs=1e-7) and motion[4] < a_allowed
 
 
-def test_states_along_the_path_plan_and_are_certified_within_limits_and_tolerance():
-    rng = np.random.default_rng(14)
-    worst, loose = 0.0, 0
-    for case in range(24):
+def _plan_and_certify(task, end, qd, qdd):
+    """The plan from the moving state, certified within the limits and the tolerance, with
+    check()'s deviation bound the plan's own and above the deviation sampled at 10 kHz; the plan's
+    certified deviation [m]."""
+    result = tj.optimize(_moving(task, end, qd, qdd), "sqp")
+    check = result.trajectory.check(10000.0)
+    # the limits certified over continuous time, by the plan and by check()
+    assert result.feasible and check.certified.feasible and check.within_limits, end
+    assert check.within_position_limits and check.within_process and check.within_tolerance
+    assert result.deviation.position <= TOLERANCE
+    # check() certifies the orientation too, and its position bound is still the plan's
+    assert check.certified_deviation.position == result.deviation.position
+    # both bound the deviation sampled at 10 kHz, and not loosely
+    sampled = check.max_position_deviation
+    assert sampled <= result.deviation.position * (1 + 1e-9) + 1e-12
+    assert result.deviation.position <= 1.25 * sampled * 1.001 + 1e-9
+    assert check.max_orientation_deviation <= check.certified_deviation.orientation + 1e-12
+    assert check.certified_deviation.orientation <= 1.25 * check.max_orientation_deviation + 2e-9
+    # the plan starts (ends) in the given state
+    spline = result.trajectory.spline
+    at = [0.0] if end == "start" else [result.trajectory.duration]
+    np.testing.assert_allclose(spline.evaluate(at, 1)[0], qd, atol=1e-9)
+    np.testing.assert_allclose(spline.evaluate(at, 2)[0], qdd, atol=1e-8)
+    return result.deviation.position
+
+
+@pytest.mark.parametrize("seed, count", [(14, 24), (16, 12)])
+def test_states_along_the_path_plan_and_are_certified_within_limits_and_tolerance(seed, count):
+    # seed 14's 24 include the arc end on which check()'s bound was once 13.7 mm against 2.7 um
+    # sampled (the orientation's refinement had spent the evaluations the position needed)
+    rng = np.random.default_rng(seed)
+    worst = 0.0
+    for case in range(count):
         kind = list(PATHS)[case % 3]
-        task, end, qd, qdd, _, (a, _) = _case(rng, kind, None)
-        result = tj.optimize(_moving(task, end, qd, qdd), "sqp")
-        check = result.trajectory.check(1000.0)
-        # the limits certified over continuous time, by the plan and by check()
-        assert result.feasible and check.certified.feasible, (kind, end)
-        assert check.within_position_limits and check.within_process
-        assert result.deviation.position <= TOLERANCE, (kind, end, a)
-        # the plan's certified deviation bounds what check() samples at 1 kHz
-        assert check.max_position_deviation <= result.deviation.position * (1 + 1e-9)
-        # check()'s own deviation bound is loose for some moving ends (13.7 mm against 2.7 um
-        # sampled on one arc end), so it is reported, not asserted
-        loose += check.certified_deviation.position > TOLERANCE
-        worst = max(worst, result.deviation.position)
-        # the plan starts (ends) in the given state
-        spline = result.trajectory.spline
-        at = [0.0] if end == "start" else [result.trajectory.duration]
-        np.testing.assert_allclose(spline.evaluate(at, 1)[0], qd, atol=1e-9)
-        np.testing.assert_allclose(spline.evaluate(at, 2)[0], qdd, atol=1e-8)
-    print(f"largest certified deviation {worst:.3g} m (tolerance {TOLERANCE:g} m); check()'s "
-          f"bound above the tolerance on {loose} of 24")
+        task, end, qd, qdd, _, _ = _case(rng, kind, None)
+        worst = max(worst, _plan_and_certify(task, end, qd, qdd))
+    print(f"largest certified deviation {worst:.3g} m (tolerance {TOLERANCE:g} m)")
 
 
 def test_the_cli_refuses_a_task_file_accelerating_across_the_path(tmp_path, capsys):

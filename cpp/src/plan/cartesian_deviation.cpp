@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <vector>
 
 namespace timejerk {
@@ -191,9 +192,9 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
     return tool;
   };
   const double rtol = options.relative_tolerance;
-  double loose_p = 0.0, loose_o = 0.0;
-  // The bounds on piece [u0, u1] of interval i; updates the attained values at its centre.
-  auto bound = [&](const Piece& piece, double& bound_p, double& bound_o) {
+  // The bounds on piece [u0, u1] of interval i; updates the attained value of the quantity
+  // refined (the orientation: `turn`) at its centre.
+  auto bound = [&](const Piece& piece, bool turn, double& bound_p, double& bound_o) {
     const int i = piece.interval;
     const double h = spline.dt()[i];
     const double uc = 0.5 * (piece.u0 + piece.u1), r = 0.5 * (piece.u1 - piece.u0) * h;
@@ -226,12 +227,14 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
       }
       bound_p = std::min(bound_p, b);
     }
-    if (attained_p > out.position_attained) {
-      out.position_attained = attained_p;
-      out.position_time = tc;
-    }
     bound_o = 0.0;
-    if (!options.orientation) return;
+    if (!turn) {
+      if (attained_p > out.position_attained) {
+        out.position_attained = attained_p;
+        out.position_time = tc;
+      }
+      return;
+    }
     // the closest point lies on a candidate that can be nearer than the best upper bound
     double attained_o = 0.0;
     bool first = true;
@@ -271,38 +274,52 @@ CartesianDeviation cartesian_deviation(const Task& task, const JointSpline& spli
     }
   };
 
-  std::vector<Piece> open;
-  std::vector<std::pair<Piece, std::pair<double, double>>> pending;
-  for (int i = N - 1; i >= 0; --i) open.push_back(Piece{i, 0.0, 1.0, 0});
-  // First the centres of every interval (good attained values prune the rest early).
-  for (const Piece& piece : open) {
-    double bp, bo;
-    bound(piece, bp, bo);
-    pending.push_back({piece, {bp, bo}});
-  }
-  open.clear();
-  auto target_p = [&] { return std::max(out.position_attained * (1.0 + rtol), options.position_floor); };
+  auto target_p = [&] {
+    return std::max(out.position_attained * (1.0 + rtol), options.position_floor);
+  };
   auto target_o = [&] {
     return std::max(out.orientation_attained * (1.0 + rtol), options.orientation_floor);
   };
-  while (!pending.empty()) {
-    auto [piece, b] = pending.back();
-    pending.pop_back();
-    if (b.first <= target_p() && b.second <= target_o()) continue;
-    if (piece.depth >= options.max_depth || out.evaluations >= options.max_evaluations) {
-      loose_p = std::max(loose_p, b.first), loose_o = std::max(loose_o, b.second);
-      continue;
-    }
-    const double um = 0.5 * (piece.u0 + piece.u1);
-    for (const Piece& half : {Piece{piece.interval, um, piece.u1, piece.depth + 1},
-                              Piece{piece.interval, piece.u0, um, piece.depth + 1}}) {
+  // Branch and bound on one quantity, the widest piece first: a max-heap on the piece's bound,
+  // so that when the evaluation budget ends the open pieces are the tightest that budget
+  // allows (depth first, one interval's refinement could spend it all and leave the others at
+  // their coarse bounds). Position and orientation are refined apart, each with its own
+  // budget: a piece refined for one quantity does not loosen the other, and the position
+  // certificate is the same whether the orientation is asked for or not.
+  // Returns the certified maximum of the quantity.
+  auto refine = [&](bool turn) {
+    auto target = [&] { return turn ? target_o() : target_p(); };
+    using Open = std::pair<double, Piece>;
+    auto wider = [](const Open& a, const Open& b) {  // ties: the earlier piece (determinism)
+      if (a.first != b.first) return a.first < b.first;
+      if (a.second.interval != b.second.interval) return a.second.interval > b.second.interval;
+      return a.second.u0 > b.second.u0;
+    };
+    std::priority_queue<Open, std::vector<Open>, decltype(wider)> pending(wider);
+    const int budget = out.evaluations + options.max_evaluations;
+    auto push = [&](const Piece& piece) {
       double bp, bo;
-      bound(half, bp, bo);
-      pending.push_back({half, {bp, bo}});
+      bound(piece, turn, bp, bo);
+      pending.push({turn ? bo : bp, piece});
+    };
+    // First the centres of every interval (good attained values prune the rest early).
+    for (int i = 0; i < N; ++i) push(Piece{i, 0.0, 1.0, 0});
+    double loose = 0.0;
+    while (!pending.empty() && pending.top().first > target()) {
+      const auto [b, piece] = pending.top();
+      pending.pop();
+      if (piece.depth >= options.max_depth || out.evaluations >= budget) {
+        loose = std::max(loose, b);
+        continue;
+      }
+      const double um = 0.5 * (piece.u0 + piece.u1);
+      push(Piece{piece.interval, piece.u0, um, piece.depth + 1});
+      push(Piece{piece.interval, um, piece.u1, piece.depth + 1});
     }
-  }
-  out.position = std::max(target_p(), loose_p);
-  out.orientation = options.orientation ? std::max(target_o(), loose_o) : 0.0;
+    return std::max(target(), loose);
+  };
+  out.position = refine(false);
+  out.orientation = options.orientation ? refine(true) : 0.0;
   return out;
 }
 

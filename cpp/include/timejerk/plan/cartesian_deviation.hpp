@@ -25,7 +25,9 @@
 //   |omega|max + w_seg |sigma'|max.
 // Sub-intervals whose bound exceeds the largest attained value by more than `relative_tolerance`
 // are halved until none does: the result is never below the true maximum and at most that
-// fraction above the largest value found at an evaluated point.
+// fraction above the largest value found at an evaluated point. The position and the orientation
+// are refined apart, so that the position certificate does not depend on whether the orientation
+// is certified too (check() certifies both, a plan without orientation tolerance the position).
 #pragma once
 
 #include "timejerk/spline/spline.hpp"
@@ -44,8 +46,10 @@ struct DeviationOptions {
   double orientation_floor = 1e-9;  ///< deviations below this are not refined [rad]
   bool orientation = true;          ///< also certify the orientation deviation
   int max_depth = 30;               ///< halvings of one interval at most
-  /// forward-kinematics evaluations at most: beyond them the open sub-intervals keep their
-  /// (still certified, looser) bounds, so that the cost stays bounded on any trajectory
+  /// forward-kinematics evaluations at most for each quantity (the position, then the
+  /// orientation, refined apart): beyond them the open sub-intervals keep their (still
+  /// certified, looser) bounds, so that the cost stays bounded on any trajectory. The widest
+  /// bound is halved first, so that those left open are the tightest the budget allows.
   int max_evaluations = 400000;
 };
 
