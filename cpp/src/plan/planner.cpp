@@ -210,6 +210,42 @@ double tolerance_ratio(const TaskSettings& s, const CartesianDeviation& d) {
   return ratio;
 }
 
+// Throws the error of a moving-state plan outside the tolerance and beyond the limits (see
+// optimize_to_tolerance): a BoundaryStateError naming the moving end and the joint limit the
+// plan exceeds most (a plain Error when only other rows, torque or tool speed, are exceeded).
+[[noreturn]] void throw_unfollowable(const Task& task, int intervals, const Result& planned) {
+  const Evaluation& e = planned.evaluation;
+  const CartesianDeviation& d = planned.deviation;
+  const std::string end = task.boundary().start.size() != 0 ? "start" : "end";
+  const std::string head =
+      concat("the tolerance cannot be met from the moving ", end, " state: at ", intervals,
+             " intervals the certified deviation is ", d.position, " m, ", d.orientation,
+             " rad, and the plan exceeds its limits");
+  const std::string tail =
+      "; more intervals only shorten the first (last) one, which then turns that state faster, "
+      "so no plan within the limits follows the path within the tolerance from it";
+  int joint = -1;
+  double worst = 1.0, value = 0.0, limit = 0.0;
+  std::string quantity;
+  auto consider = [&](const Eigen::VectorXd& max, const Eigen::VectorXd& lim, const char* name) {
+    for (Eigen::Index j = 0; j < max.size(); ++j)
+      if (max[j] / lim[j] > worst)
+        worst = max[j] / lim[j], joint = static_cast<int>(j), value = max[j], limit = lim[j],
+        quantity = name;
+  };
+  consider(e.max_velocity, task.vmax(), "velocity");
+  consider(e.max_acceleration, task.amax(), "acceleration");
+  if (task.jmax()) consider(e.max_jerk, *task.jmax(), "jerk");
+  if (joint < 0) throw Error(concat(head, " (its torque or tool-speed rows)", tail));
+  const char* unit = quantity == "velocity" ? "rad/s" : quantity == "acceleration" ? "rad/s^2"
+                                                                                 : "rad/s^3";
+  throw BoundaryStateError(
+      concat(head, ": joint ", joint + 1, " ", quantity, " ", value, " ", unit, " > ",
+             quantity == "velocity" ? "vmax " : quantity == "acceleration" ? "amax " : "jmax ",
+             limit, " by ", value - limit, " ", unit, tail),
+      end, joint, quantity, value, limit);
+}
+
 // The smallest N within the task's tolerances (see optimize()).
 Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
                              const IterationCallback& callback) {
@@ -244,13 +280,10 @@ Result optimize_to_tolerance(const Task& task, const PlanOptions& options,
     const double ratio = tolerance_ratio(task.settings(), planned->deviation);
     // From rest a plan can always slow down; from a moving state more intervals shorten the
     // first (or last) one, which then needs more acceleration to turn that state: outside the
-    // tolerance and beyond the limits, larger N only fails slower.
+    // tolerance and beyond the limits, larger N only fails slower. The error names the limit
+    // the plan exceeds most (joint, quantity, excess) and the moving end.
     if (ratio > 1.0 && !planned->evaluation.feasible && !task.boundary().rest() && !best)
-      throw Error(concat("the tolerance cannot be met: at ", n, " intervals the certified ",
-                         "deviation is ", planned->deviation.position, " m, ",
-                         planned->deviation.orientation, " rad and no plan within the limits ",
-                         "follows the path from the moving start or end state (a state moving ",
-                         "across the path)"));
+      throw_unfollowable(task, n, *planned);
     rows.push_back({static_cast<double>(n), planned->deviation.position,
                     planned->deviation.orientation});
     seen.emplace_back(n, ratio);

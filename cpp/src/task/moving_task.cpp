@@ -40,6 +40,74 @@ Eigen::Vector3d curvature(const Path& path, double s) {
   return Eigen::Vector3d::Zero();
 }
 
+// The tool's acceleration J q'' + dJ/dt q' [m/s^2] (dJ/dt by a central difference along qd).
+Eigen::Vector3d tool_acceleration(const Robot& robot, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+  Eigen::Vector3d a = robot.jacobian(q).topRows(3) * qdd;
+  const double rate = qd.cwiseAbs().maxCoeff();
+  if (rate > 0.0) {  // error ~ h^2
+    const double h = 1e-5 / rate;
+    a += (robot.jacobian(q + h * qd) - robot.jacobian(q - h * qd)).topRows(3) * qd / (2.0 * h);
+  }
+  return a;
+}
+
+// The peak [m] of x(t) = v t + a t^2 / 2 - j t^3 / 6 over t >= 0 (j > 0), at t* where
+// x' = v + a t - j t^2 / 2 returns to zero; zero when x' starts and stays negative.
+double peak_under_jerk(double v, double a, double j) {
+  const double d = a * a + 2.0 * j * v;
+  if (d <= 0.0 || (v <= 0.0 && a <= 0.0)) return 0.0;
+  const double t = (a + std::sqrt(d)) / j;
+  return std::max(0.0, t * (v + t * (a / 2.0 - j * t / 6.0)));
+}
+
+}  // namespace
+
+double least_across_deviation(const Robot& robot, const Path& path, double s,
+                              const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                              const Eigen::VectorXd& qdd, const Eigen::VectorXd& amax,
+                              const std::optional<Eigen::VectorXd>& jmax, bool reversed) {
+  const Eigen::MatrixXd J = robot.jacobian(q).topRows(3);
+  const Eigen::Vector3d t = path.tangent(s);
+  const Eigen::Vector3d v = J * qd, a = tool_acceleration(robot, q, qd, qdd);
+  const double speed = t.dot(v);
+  const Eigen::Vector3d a_across = a - t.dot(a) * t - speed * speed * curvature(path, s);
+  // in reversed time the velocity changes sign and the acceleration keeps it
+  const Eigen::Vector3d v_across = (reversed ? -1.0 : 1.0) * (v - speed * t);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  // r, the tool's jerk with q''' = 0: a central difference of the tool's acceleration along
+  // the state's motion with q''' = 0, q + q' t + q'' t^2 / 2 (error ~ h^2); and dJ/dt q'
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  const double rate = std::max(qd.cwiseAbs().maxCoeff(), std::sqrt(qdd.cwiseAbs().maxCoeff()));
+  if (rate > 0.0) {
+    const double h = 1e-3 / rate;
+    auto accel_at = [&](double dt) {
+      return tool_acceleration(robot, q + dt * qd + 0.5 * dt * dt * qdd, qd + dt * qdd, qdd);
+    };
+    r = (reversed ? -1.0 : 1.0) * (accel_at(h) - accel_at(-h)) / (2.0 * h);
+  }
+  const Eigen::Vector3d turning = tool_acceleration(robot, q, qd, zero);  // dJ/dt q'
+  double least = 0.0;
+  for (const Eigen::Vector3d& direction : {a_across, v_across}) {
+    if (direction.norm() == 0.0) continue;
+    const Eigen::Vector3d e = direction.normalized();
+    const double x1 = e.dot(v_across), x2 = e.dot(a_across);
+    double reach = 0.0;  // sum_j |e.J_j| times each joint's limit
+    if (jmax) {
+      for (Eigen::Index j = 0; j < J.cols(); ++j) reach += std::abs(e.dot(J.col(j))) * (*jmax)[j];
+      least = std::max(least, peak_under_jerk(x1, x2, kAcrossCapacityMargin *
+                                                           (reach + std::abs(e.dot(r)))));
+    } else if (x1 > 0.0) {
+      for (Eigen::Index j = 0; j < J.cols(); ++j) reach += std::abs(e.dot(J.col(j))) * amax[j];
+      least = std::max(least, x1 * x1 / (2.0 * kAcrossCapacityMargin *
+                                         (reach + std::abs(e.dot(turning)))));
+    }
+  }
+  return least;
+}
+
+namespace {
+
 // The path motion of the joint state (q, qd, qdd) at arc length s.
 PathMotion path_motion(const Robot& robot, const Path& path, double s, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
@@ -96,26 +164,24 @@ void Task::moving_time_scale_from_states() {
                  " rad/s by ", m.turn_across - turn, " rad/s; a Cartesian task must ",
                  end == "start" ? "start" : "end", " along the running motion"),
           end, -1, "orientation deviation", m.turn_across, turn);
-    // An acceleration across the path is held to the across speed a state may have: over the
-    // time scale's first (last) jerk phase Tj, in which it turns the state's path acceleration
-    // s'' into its own, an across acceleration a adds a Tj of speed across the path, which must
-    // stay within `allowed` (a state that would be refused for its speed Tj later is refused
-    // now). Tj does not depend on N, so a tolerance search that changes N never meets this
-    // check half-way. The relative part is the speed check's: kAcrossPathRelative of the
-    // tool's whole acceleration (the running plan's own bend about its path between waypoints
-    // and J q'' rounding).
-    const double tj = settings_.duration * settings_.accel_fraction * settings_.jerk_fraction;
-    const double accel_allowed = allowed / tj + kAcrossPathRelative * m.tool_acceleration;
-    if (m.acceleration_across > accel_allowed)
-      throw BoundaryStateError(
-          concat(end, " state cannot be followed along the path: it accelerates the tool ",
-                 m.acceleration_across, " m/s^2 across the path (beyond the centripetal ",
-                 m.speed * m.speed * curvature(*path_, s).norm(), " m/s^2 of its curvature at ",
-                 m.speed, " m/s along it, s = ", s, " m), more than ", accel_allowed,
-                 " m/s^2 by ", m.acceleration_across - accel_allowed,
-                 " m/s^2; a Cartesian task must ", end == "start" ? "start" : "end",
-                 " along the running motion"),
-          end, -1, "path deviation acceleration", m.acceleration_across, accel_allowed);
+    // The acceleration across the path is refused only when no motion within the joint limits
+    // follows the path within the tolerance from this state (least_across_deviation).
+    if (settings_.tolerance && m.acceleration_across > 0.0) {
+      const double least = least_across_deviation(
+          *robot_, *path_, s, q, state.row(0).transpose(), state.row(1).transpose(), amax_,
+          jmax_, end == "end");
+      if (least > *settings_.tolerance)
+        throw BoundaryStateError(
+            concat(end, " state cannot be followed along the path: it accelerates the tool ",
+                   m.acceleration_across, " m/s^2 across the path (beyond the centripetal ",
+                   m.speed * m.speed * curvature(*path_, s).norm(), " m/s^2 of its curvature at ",
+                   m.speed, " m/s along it, s = ", s, " m): within the joint limits the least ",
+                   "motion turning it back leaves the path by ", least, " m, more than the ",
+                   "tolerance ", *settings_.tolerance, " m by ", least - *settings_.tolerance,
+                   " m; a Cartesian task must ", end == "start" ? "start" : "end",
+                   " along the running motion"),
+            end, -1, "path deviation acceleration", least, *settings_.tolerance);
+    }
     m.speed = std::max(0.0, m.speed);
     return m;
   };

@@ -144,6 +144,26 @@ struct PathMotion {
 inline constexpr double kAcrossPathSpeed = 1e-3;
 /// The same, relative to the tool's speed along the path [-].
 inline constexpr double kAcrossPathRelative = 0.02;
+/// The margin [-] on the tool's capacity to turn an acceleration across the path
+/// (least_across_deviation): its Jacobian bounds are taken at the state, and over the turn's
+/// few milliseconds the arm moves by a few per cent of them.
+inline constexpr double kAcrossCapacityMargin = 1.05;
+
+/// The least distance [m] from `path` that any motion within the joint limits (amax, and jmax
+/// when given) incurs from the joint state (q, qd, qdd) at arc length s (`reversed`: an end
+/// state, the motion leading into it). Along a unit direction e across the path (that of the
+/// across acceleration, and that of the across velocity) the tool's offset x starts at zero
+/// with x' = e.v_across and x'' = e.a_across (a_across: J q'' + dJ/dt q' less the path's own
+/// s'' t + s'^2 kappa n), and |x'''| <= j_e = sum_j |e.J_j| jmax_j + |e.r| (r: the tool's jerk
+/// with zero joint jerk). Every such motion stays above the one with x''' = -j_e throughout,
+/// so it leaves the path by at least that one's peak (closed form). Without jmax the
+/// acceleration may turn at once: (x')^2 / (2 a_e), a_e = sum_j |e.J_j| amax_j + |e.dJ/dt q'|.
+/// The capacities carry kAcrossCapacityMargin.
+double least_across_deviation(const Robot& robot, const Path& path, double s,
+                              const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                              const Eigen::VectorXd& qdd, const Eigen::VectorXd& amax,
+                              const std::optional<Eigen::VectorXd>& jmax, bool reversed);
+
 /// The angular counterpart [rad/s] of kAcrossPathSpeed: the tool's angular velocity may differ
 /// from the path's turn at speed s' by this, plus kAcrossPathRelative of its own magnitude.
 inline constexpr double kAcrossPathTurn = 1e-2;
