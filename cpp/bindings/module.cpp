@@ -29,8 +29,9 @@ class BoundaryStateError(Error):
     Cartesian path or accelerates it off it. Nothing was written. Fields: end ("start" or
     "end"), joint (0-based, -1: the tool's motion over all joints), quantity ("velocity",
     "acceleration", "jerk", "torque", "path deviation" [m/s across a Cartesian path or rad across
-    a joint path], "path deviation acceleration" [m/s^2 across a Cartesian path, beyond its
-    centripetal part], "orientation deviation" [rad/s]), value and limit in its unit, excess =
+    a joint path], "path deviation acceleration" [m: the least deviation from a Cartesian
+    path that any motion within the limits incurs from the state's acceleration across it;
+    limit: the tolerance], "orientation deviation" [rad/s]), value and limit in its unit, excess =
     |value| - limit (> 0)."""
 
     def __init__(self, message, end, joint, quantity, value, limit):

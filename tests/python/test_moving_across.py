@@ -403,3 +403,33 @@ def _dj(robot, q, qd, h=1e-6):
     # dJ/dt q' (the tool's acceleration at q'' = 0), by a central difference along q'
     dJ = (np.asarray(robot.jacobian(q + h * qd)) - np.asarray(robot.jacobian(q - h * qd))) / (2 * h)
     return (dJ @ qd)[:3]
+
+
+def test_jerk_limited_states_below_the_bound_plan_or_are_marked_beyond_their_limits():
+    # The bound is a lower bound: below it a plan may still need more jerk than jmax gives (the
+    # spline turns the state over its first intervals, not at the full jerk from t = 0). Each
+    # accepted state either plans within the limits and the tolerance (certified), or its plan
+    # is marked beyond its limits and check() refuses it, or the search stops naming the limit.
+    rng = np.random.default_rng(18)
+    outcomes = {"certified": 0, "marked": 0, "stopped": 0}
+    while sum(outcomes.values()) < 9:
+        kind = list(PATHS)[sum(outcomes.values()) % 3]
+        task, end, qd, qdd, least = _jerk_limited_case(rng, kind, 10 ** rng.uniform(-1.5, -0.5))
+        if least > 0.7 * TOLERANCE:
+            continue
+        try:
+            result = tj.optimize(_moving(task, end, qd, qdd), "sqp")
+        except tj.BoundaryStateError as e:
+            assert e.end == end and e.joint >= 0 and e.value > e.limit, str(e)
+            outcomes["stopped"] += 1
+            continue
+        check = result.trajectory.check(1000.0)
+        assert check.certified_deviation.position == result.deviation.position
+        if result.feasible and result.deviation.position <= TOLERANCE:
+            assert check.within_limits
+            outcomes["certified"] += 1
+        else:
+            assert not check.within_limits
+            outcomes["marked"] += 1
+    assert outcomes["certified"] >= 1
+    print(outcomes)

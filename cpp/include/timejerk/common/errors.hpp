@@ -59,7 +59,8 @@ class BoundaryStateError : public Error {
   std::string end;       ///< "start" or "end"
   int joint = -1;        ///< 0-based joint, -1: over all joints (the tool's motion)
   /// "velocity", ..., "path deviation" ([m/s] across the path), "path deviation
-  /// acceleration" ([m/s^2] across it beyond its centripetal part)
+  /// acceleration" ([m] the least deviation any motion within the limits incurs from the
+  /// state's acceleration across the path; limit: the tolerance)
   std::string quantity;
   double value = 0.0;    ///< the state's value in the unit of `quantity`
   double limit = 0.0;    ///< what it may reach; value exceeds it
