@@ -158,3 +158,52 @@ def test_the_moving_baseline_is_the_shortest_feasible_uniform_scale():
         assert not objective.evaluate(dt * (1 - 1e-7)).feasible
         for k in range(-40, 0):
             assert not objective.evaluate(dt * 2.0 ** (k / 4)).feasible
+
+
+@pytest.mark.parametrize("M, count, bound", [(20, 6, 1.75), (200, 2, 1.35)])
+def test_a_full_state_splice_costs_little_more_than_one_from_the_end_rows(M, count, bound):
+    # The full running state (free knots 1..3 in the first interval) against the same path
+    # from q, q', q'', q''' alone, both with the splice's engine: evaluations summed over the
+    # splices (measured 1.56x at 20 waypoints and 1.13x at 200; 2.3x and 1.6x when the
+    # engine started the free-knot intervals as the path's first interval split at 0.7, 0.8,
+    # 0.9), and the full-state plan no longer than the end-row one by more than 1 %.
+    rng = np.random.default_rng(9)
+    old = tj.retime(_walk(rng, 20, 6), **LIMITS, knots="waypoints")
+    sqp = tj.SqpOptions(algorithm=LAGRANGIAN, gap_rel=SPLICE_GAP)
+    full = ends = 0
+    for _ in range(count):
+        at = rng.uniform(0.05, 0.95) * old.trajectory.duration
+        state = state_at(old.trajectory, at)
+        q = _walk(rng, M, 6, state[0])
+        joined = splice(old, at=at, path=q)
+        new = joined.results[-1]
+        assert joined.within_limits and new.trajectory.task.start_higher is not None
+        task = _core.Task.from_joint_path(q, **LIMITS, start_velocity=state[1],
+                                          start_acceleration=state[2], start_jerk=state[3])
+        rows = tj.optimize(task, "sqp", sqp=sqp)
+        assert rows.feasible
+        assert new.total_time <= 1.01 * rows.total_time
+        full += new.sqp.evaluations
+        ends += rows.sqp.evaluations
+    assert full <= bound * ends
+
+
+def test_the_engine_lays_the_free_knot_intervals_out_itself():
+    # With a full start state the engine re-lays a start's first m + 1 intervals (the path's
+    # first interval) as m short ones and the rest: two starts that split the same first
+    # interval differently (dyadic fractions: the same sum to the bit) plan the same dt, bit
+    # for bit; a start with another first interval does not.
+    rng = np.random.default_rng(11)
+    old = tj.retime(_walk(rng, 20, 6), **LIMITS, knots="waypoints")
+    at = 0.4 * old.trajectory.duration
+    joined = splice(old, at=at, path=_walk(rng, 12, 6, state_at(old.trajectory, at)[0]))
+    task = joined.results[-1].trajectory.task
+    dt = np.asarray(joined.results[-1].trajectory.dt)
+    first, rest = dt[:4].sum(), dt[4:]
+    sqp = tj.SqpOptions(algorithm=LAGRANGIAN, gap_rel=SPLICE_GAP)
+    plans = [tj.optimize(task, "sqp", sqp=sqp, start=np.r_[np.array(f) * first, rest])
+             for f in ((0.5, 0.25, 0.125, 0.125), (0.25, 0.25, 0.25, 0.25),
+                       (0.5, 0.25, 0.125, 0.25))]
+    assert all(p.feasible for p in plans)
+    np.testing.assert_array_equal(np.asarray(plans[0].dt), np.asarray(plans[1].dt))
+    assert not np.array_equal(np.asarray(plans[0].dt), np.asarray(plans[2].dt))

@@ -140,6 +140,70 @@ double polish_callback(unsigned n, const double* x, double* grad, void* data) {
   }
 }
 
+// With a full start state (SplineBoundary::start_higher, free knots 1..m) a start's first m + 1
+// intervals (the path's first interval, split at the free knots) are re-laid as m short ones of
+// kFreeHead of that interval each, then the rest of it. Why: the first piece keeps the running
+// state's q..q^(2m) and only q^(k) is free in it, so a long first piece extends the running
+// state's Taylor polynomial and bends its jerk far past jmax (a uniform scale up makes it
+// worse); the optimum's first m intervals are short (2-3 % of the path's first interval on
+// bench_splice.py's 20-waypoint splices, 18-28 ms), its (m+1)-th nearly the whole of it. On 5
+// of those splices the engine's starts took the polish 228 evaluations (median), 159 with this
+// head (tests/python/test_splice_speed.py).
+constexpr double kFreeHead = 0.025;
+
+void free_head(const TimeJerkObjective& objective, Eigen::VectorXd& x) {
+  const int m = objective.boundary().free_knots();
+  if (m <= 0 || x.size() <= m) return;
+  const double total = x.head(m + 1).sum();
+  x.head(m).setConstant(kFreeHead * total);
+  x[m] = (1.0 - m * kFreeHead) * total;
+}
+
+// y: dt (evaluated last: its rows are the run's) with every interval next to one over a limit
+// lengthened by the square (kRepairGain) of the largest peak ratio (peak / limit)^(1/d) of
+// itself and its two neighbours over their joints and limited quantities (and torque and tool
+// rows), times 1 + kRepairPad; false when no interval is over, or one by more than
+// kRepairAbove. Why the neighbours and the
+// square: a peak at a knot depends on both intervals beside it, and the spline spreads a
+// lengthened interval's slack onto its neighbours; on a 200-waypoint splice the plain ratio
+// left 45-60 % of the excess per step, the square with the neighbours certified in one step
+// (two at most) on each of its subproblem ends.
+constexpr double kRepairPad = 1e-5;
+constexpr int kRepairs = 4;
+// Intervals further over than this ratio: no repair (a last step onto the limits, not a search).
+constexpr double kRepairAbove = 1.05;
+constexpr double kRepairGain = 2.0;
+
+bool repaired(const Run& run, const Eigen::VectorXd& dt, Eigen::VectorXd& y) {
+  const TimeJerkObjective& obj = run.objective;
+  const int N = obj.dimension(), n = obj.dof(), Q = obj.limited_quantities();
+  const Eigen::VectorXd& c = run.pl.constraints;
+  y = dt;
+  bool any = false;
+  Eigen::VectorXd rs(N);
+  for (int j = 0; j < N; ++j) {
+    double r = 1.0;
+    for (int q = 0; q < Q; ++q)
+      for (int p = 0; p < n; ++p) {
+        const double ratio =
+            std::max(1.0 + c[(static_cast<Eigen::Index>(q) * N + j) * n + p], 0.0);
+        r = std::max(r, q == 0 ? ratio : q == 1 ? std::sqrt(ratio) : std::cbrt(ratio));
+      }
+    if (run.torque) r = std::max(r, std::sqrt(std::max(1.0 + run.torque_rows[j], 0.0)));
+    if (run.tool) r = std::max(r, run.tool_ratio(j));
+    if (r > kRepairAbove) return false;  // far over: the uniform scale
+    rs[j] = r;
+  }
+  for (int j = 0; j < N; ++j) {
+    const double r = std::max({rs[j], rs[std::max(j - 1, 0)], rs[std::min(j + 1, N - 1)]});
+    if (r > 1.0) {
+      y[j] *= std::pow(r, kRepairGain) * (1.0 + kRepairPad);
+      any = true;
+    }
+  }
+  return any;
+}
+
 // The multigrid start for time alone on dense knots: the same problem on every kCoarseStride-th
 // knot (coarse_knots), solved by this engine (recursively coarser while it is still dense) with
 // at most half the budget, its lengths spread onto the dense knots (prolong_dt); not yet
@@ -224,13 +288,16 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     // 1. Starts, scaled onto the limits.
     const double reference0 =
         options.reference_interval > 0.0 ? options.reference_interval : start.mean();
-    Eigen::VectorXd x = start.cwiseMax(options.box_lo * reference0).cwiseMin(options.box_hi * reference0);
+    Eigen::VectorXd x = start;
+    free_head(objective, x);
+    x = x.cwiseMax(options.box_lo * reference0).cwiseMin(options.box_hi * reference0);
     run.evaluate(x, fraction, none);
     x = run.scaled(x, fraction, none);
     double fx = run.e.feasible ? run.e.fitness : kInf;
     if (time_alone) {
       try {
         Eigen::VectorXd y = forward_backward_start(objective);
+        free_head(objective, y);
         run.evaluate(y, fraction, none);
         y = run.scaled(y, fraction, none);
         if (run.e.feasible && run.e.fitness < fx) {
@@ -261,6 +328,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // no tightening (it gained nothing on those splices).
       try {
         Eigen::VectorXd y = forward_backward_start(objective, true);
+        free_head(objective, y);
         run.evaluate(y, fraction, none);
         y = run.scaled(y, fraction, none);
         if (run.e.feasible && run.e.fitness < fx) {
@@ -270,7 +338,11 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       } catch (const Error&) {
       }
     }
-    if (result.feasible) x = result.dt;
+    // From a moving end no start may certify (its state does not scale): the least violating
+    // point evaluated (Run::keep), not the first start (bench_splice.py's 200-waypoint
+    // splices: the forward-backward start scaled to 9e-3 over its limits, where the uniform
+    // start stayed 12.5 over at 1.5x the duration).
+    if (result.feasible || (!objective.boundary().rest() && result.dt.size() == N)) x = result.dt;
     // 3. Polish.
     Polish P;
     P.run = &run;
@@ -318,10 +390,25 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       run.evaluate(P.dt, fraction, none);
       const Eigen::VectorXd c = run.pl.constraints, ct = run.torque_rows, cs = run.tool_rows;
       const double end_fitness = run.e.fitness;
-      run.scaled(P.dt, fraction, none);
-      // the end scaled onto the limits: certified, and the best so far
-      const bool end_certified = run.e.feasible && run.e.fitness <= run.best;
-      const double scaled_fitness = run.e.fitness;
+      // A fast plan (gap_rel > 0) first repairs the end interval by interval (only the
+      // intervals over a limit grow): a uniform scale pays for a local excess over the whole
+      // duration, which on 200 waypoints kept the gap test below from passing for several
+      // subproblems more (bench_splice.py). Not certified: the uniform scale as before.
+      double scaled_fitness = kInf;
+      if (options.gap_rel > 0.0 && !run.e.feasible) {
+        Eigen::VectorXd y = P.dt;
+        for (int k = 0; k < kRepairs && !run.e.feasible && repaired(run, Eigen::VectorXd(y), y);
+             ++k) {
+          run.evaluate(y, fraction, none);
+          if (run.e.feasible) scaled_fitness = run.e.fitness;
+        }
+      }
+      if (!(scaled_fitness < kInf)) {
+        run.scaled(P.dt, fraction, none);
+        if (run.e.feasible) scaled_fitness = run.e.fitness;
+      }
+      // the end made certified: certified, and the best so far
+      const bool end_certified = scaled_fitness <= run.best;
       // The PHR measure of infeasibility and complementarity: |max(g, -lambda / mu)|.
       double violation = 0.0;
       for (Eigen::Index m = 0; m < c.size(); ++m) {
@@ -383,7 +470,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       }
       // A rival fitness (lagrangian_legs.cpp's second leg): not beaten within
       // kRivalSubproblems subproblems, the run ends.
-      if (outer + 1 >= kRivalSubproblems && !(run.best < rival)) {
+      if (rival < kInf && outer + 1 >= kRivalSubproblems && !(run.best < rival)) {
         stop = "the rival not beaten";
         break;
       }

@@ -17,6 +17,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Uniform scales land this far inside the limits: the certified bounds are at most 1e-6
 // relative above the true maxima, so 3e-6 keeps the scaled point certified feasible.
 constexpr double kScalePad = 3e-6;
+// Scales more onto the limits from a moving end's start (Run::scaled).
+constexpr int kMovingRescales = 4;
+// A rescale further than this is not tried (the excess is not one a uniform scale removes).
+constexpr double kMovingRescaleAbove = 2.0;
 
 struct Budget {};  // thrown when max_evaluations or max_time is reached
 
@@ -137,6 +141,23 @@ struct Run {
     if (!(s > 0.0) || !std::isfinite(s)) return dt;
     Eigen::VectorXd out = dt * s;
     evaluate(out, fraction, none);
+    // A moving end does not scale exactly (its state is held while the intervals grow): the
+    // scale again from the new maxima while the violation falls (bench_splice.py's
+    // 200-waypoint splices: the forward-backward start 0.39 over its limits after one scale,
+    // certified after two or three).
+    for (int retry = 0; retry < kMovingRescales && !e.feasible && !objective.boundary().rest();
+         ++retry) {
+      const double violation = e.violation, again = limit_scale();
+      if (!(again > 1.0) || !(again < kMovingRescaleAbove)) break;
+      const Eigen::VectorXd before = out;
+      out *= again;
+      evaluate(out, fraction, none);
+      if (!(e.violation < violation)) {
+        out = before;  // scaling up makes it worse (a long first piece of a full start state)
+        evaluate(out, fraction, none);
+        break;
+      }
+    }
     for (int retry = 0; retry < 3 && !e.feasible; ++retry) {  // round-off at the limit
       out *= 1.0 + 1e-5;
       evaluate(out, fraction, none);
