@@ -19,6 +19,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kScalePad = 3e-6;
 // Scales more onto the limits from a moving end's start (Run::scaled).
 constexpr int kMovingRescales = 4;
+// Excess (as a time scale) within which Run::scaled retries at 1 + 1e-5 steps.
+constexpr double kRoundOff = 1e-4;
 // A rescale further than this is not tried (the excess is not one a uniform scale removes).
 constexpr double kMovingRescaleAbove = 2.0;
 
@@ -145,7 +147,9 @@ struct Run {
     // scale again from the new maxima while the violation falls (bench_splice.py's
     // 200-waypoint splices: the forward-backward start 0.39 over its limits after one scale,
     // certified after two or three).
-    for (int retry = 0; retry < kMovingRescales && !e.feasible && !objective.boundary().rest();
+    // (Not once a certified point evaluated is better: scaling up lengthens it further.)
+    for (int retry = 0; retry < kMovingRescales && !e.feasible && !objective.boundary().rest() &&
+                        !(e.fitness > best);
          ++retry) {
       const double violation = e.violation, again = limit_scale();
       if (!(again > 1.0) || !(again < kMovingRescaleAbove)) break;
@@ -158,7 +162,8 @@ struct Run {
         break;
       }
     }
-    for (int retry = 0; retry < 3 && !e.feasible; ++retry) {  // round-off at the limit
+    // round-off at the limit (not an excess a moving end left: the retries do not reach it)
+    for (int retry = 0; retry < 3 && !e.feasible && limit_scale() < 1.0 + kRoundOff; ++retry) {
       out *= 1.0 + 1e-5;
       evaluate(out, fraction, none);
     }
