@@ -164,7 +164,7 @@ def test_the_moving_baseline_is_the_shortest_feasible_uniform_scale():
 def test_a_full_state_splice_costs_little_more_than_one_from_the_end_rows(M, count, bound):
     # The full running state (free knots 1..3 in the first interval) against the same path
     # from q, q', q'', q''' alone, both with the splice's engine: evaluations summed over the
-    # splices (measured 1.56x at 20 waypoints and 1.13x at 200; 2.3x and 1.6x when the
+    # splices (measured 1.56x at 20 waypoints and 1.13x at 200; 2.8x and 1.7x when the
     # engine started the free-knot intervals as the path's first interval split at 0.7, 0.8,
     # 0.9), and the full-state plan no longer than the end-row one by more than 1 %.
     rng = np.random.default_rng(9)
