@@ -200,15 +200,10 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   // skip[j]: interval j is proven below skip_below, its enclosure's ratio (else -1). Blocks of
   // kGroup intervals are enclosed together (their boxes' union), halved where that fails.
   std::vector<double> skip(static_cast<std::size_t>(N), -1.0);
-  bool reused = false;
-  if (!peaks && skip_below > 0.0 && reuse && reuse->dt.size() == N &&
-      reuse->skip.size() == static_cast<std::size_t>(N) && reuse->fraction == fraction) {
-    reused = true;
-    for (int j = 0; j < N && reused; ++j)
-      reused = std::abs(dt[j] - reuse->dt[j]) <= kReuseChange * reuse->dt[j];
-    if (reused) skip = reuse->skip, ++reuse->reuses;
-  }
-  if (!peaks && skip_below > 0.0 && !reused) {
+  // checked[j]: interval j's decision was carried over from an earlier evaluation (its knots
+  // are then tested against skip_below before it is trusted).
+  std::vector<unsigned char> checked(static_cast<std::size_t>(N), 0);
+  if (!peaks && skip_below > 0.0) {
     const auto decide = [&](auto&& self, int first, int last) -> void {
       const Row bound = enclosure(first, last);
       if (bound.ratio < skip_below) {
@@ -220,14 +215,50 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       }
     };
     const int group = std::max(kGroup, N / kGroupShare);
-    for (int j = 0; j < N; j += group) decide(decide, j, std::min(N - 1, j + group - 1));
+    const bool carried = reuse && reuse->dt.size() == N &&
+                         reuse->skip.size() == static_cast<std::size_t>(N) &&
+                         reuse->fraction == fraction;
+    // Per block: its decisions are carried over while its intervals and their neighbours stay
+    // within kReuseChange of the lengths they were proven at (judged on the lengths before this
+    // evaluation's proofs), else the block is proven again.
+    std::vector<unsigned char> moved(static_cast<std::size_t>(N), 1);
+    if (carried)
+      for (int j = 0; j < N; ++j)
+        moved[static_cast<std::size_t>(j)] =
+            std::abs(dt[j] - reuse->dt[j]) > kReuseChange * reuse->dt[j];
+    bool proved = false;
+    for (int first = 0; first < N; first += group) {
+      const int last = std::min(N - 1, first + group - 1);
+      bool fresh = !carried;
+      for (int j = std::max(first - 1, 0); j <= std::min(last + 1, N - 1) && !fresh; ++j)
+        fresh = moved[static_cast<std::size_t>(j)] != 0;
+      if (fresh) {
+        decide(decide, first, last);
+        proved = true;
+      } else {
+        for (int j = first; j <= last; ++j) {
+          skip[static_cast<std::size_t>(j)] = reuse->skip[static_cast<std::size_t>(j)];
+          checked[static_cast<std::size_t>(j)] = 1;
+        }
+      }
+    }
     if (reuse) {
-      reuse->dt = dt;
+      if (!carried) {
+        reuse->dt = dt;
+        reuse->fraction = fraction;
+      } else {
+        for (int first = 0; first < N; first += group) {
+          const int last = std::min(N - 1, first + group - 1);
+          if (checked[static_cast<std::size_t>(first)]) continue;
+          for (int j = first; j <= last; ++j) reuse->dt[j] = dt[j];
+        }
+      }
       reuse->skip = skip;
-      reuse->fraction = fraction;
-      ++reuse->proofs;
+      ++(proved ? reuse->proofs : reuse->reuses);
     }
   }
+  const int m_order = (objective.degree() - 1) / 2;
+  const RowMatrixXd& D = ws.derivatives;  // ((N+1) m, n): q^(r+1) at knot i in row i m + r
   bool knot_sampled = false;  // knot_tau holds the previous interval's s = 1
   Eigen::VectorXd knot_tau(n);
   Eigen::MatrixXd tau(samples_, n);  // one interval's samples
@@ -253,11 +284,22 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       // A reused decision whose knots reach skip_below is not trusted: sampled densely.
       // The knots' states from the spline's end data (no polynomial of the interval).
       // With the knots' forms q is not needed (the waypoints).
-      for (int k = 0; k < n; ++k) {
-        if (!forms) ws.adjoint.segment_ends(0, k, j, q[k], q1[k]);
-        ws.adjoint.segment_ends(1, k, j, qd[k], qd1[k]);
-        ws.adjoint.segment_ends(2, k, j, qdd[k], qdd1[k]);
-        if (!forms) q[k] += W(j, k), q1[k] += W(j, k);
+      // Degree >= 5 (m >= 2): q' and q'' at the knots are the solved knot derivatives
+      // themselves (rows knot * m and knot * m + 1 of `derivatives`), read directly.
+      if (forms && m_order >= 2) {
+        const double* d0 = &D(static_cast<Eigen::Index>(j) * m_order, 0);
+        const double* d1 = &D(static_cast<Eigen::Index>(j + 1) * m_order, 0);
+        for (int k = 0; k < n; ++k) {
+          qd[k] = d0[k], qdd[k] = d0[n + k];
+          qd1[k] = d1[k], qdd1[k] = d1[n + k];
+        }
+      } else {
+        for (int k = 0; k < n; ++k) {
+          if (!forms) ws.adjoint.segment_ends(0, k, j, q[k], q1[k]);
+          ws.adjoint.segment_ends(1, k, j, qd[k], qd1[k]);
+          ws.adjoint.segment_ends(2, k, j, qdd[k], qdd1[k]);
+          if (!forms) q[k] += W(j, k), q1[k] += W(j, k);
+        }
       }
       if (!knot_sampled) {
         if (forms) {
@@ -273,7 +315,7 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
         dynamics_.evaluate(q1.data(), qd1.data(), qdd1.data(), tau_at.data());
       }
       bool low = true;
-      for (int p = 0; p < n && reused && low; ++p)
+      for (int p = 0; p < n && checked[static_cast<std::size_t>(j)] && low; ++p)
         low = std::abs(knot_tau[p]) < skip_below * torque_max_[p] &&
               std::abs(tau_at[p]) < skip_below * torque_max_[p];
       if (low) {
@@ -286,9 +328,7 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       ++reuse->unskipped;
     }
     const double step = 1.0 / (samples_ - 1);
-    // The knot s = 0 is the previous interval's s = 1 (q, q', q'' are continuous there).
-    if (knot_sampled) tau.row(0) = knot_tau.transpose();
-    for (int l = knot_sampled ? 1 : 0; l < samples_; ++l) {
+    const auto sample = [&](int l) {
       state(j, l * step);
       if (forms && (l == 0 || l == samples_ - 1)) {
         knot_torque(l == 0 ? j : j + 1, qd.data(), qdd.data(), tau_at.data());
@@ -296,6 +336,48 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
       } else {
         tau.row(l) = rne().transpose();
       }
+    };
+    // The knot s = 0 is the previous interval's s = 1 (q, q', q'' are continuous there).
+    if (knot_sampled) tau.row(0) = knot_tau.transpose();
+    // Coarse first: the samples at s = 0, 1/3, 2/3, 1 of the grid (its samples 0, c, 2c, 3c,
+    // the knots from their forms: two Newton-Euler calls) and, per joint, the vertices of the
+    // parabolas through three consecutive of them. An interval whose samples and vertices stay
+    // below skip_below (no gradient there, far from its limit) keeps its largest coarse sample
+    // as its row (at most the dense row: the same samples, fewer); any other is sampled
+    // on the whole grid, which the coarse samples belong to (the same values: its rows are
+    // those of the dense sampling to the bit). On the UR5e plans of benchmarks/bench_torque.py
+    // half of the intervals not proven low are low all the same (the interval enclosure of one
+    // interval is loose there).
+    const int c3 = (samples_ - 1) / 3;
+    if (!peaks && skip_below > 0.0 && c3 >= 2 && 3 * c3 == samples_ - 1) {
+      for (int i = knot_sampled ? 1 : 0; i < 4; ++i) sample(i * c3);
+      Row coarse;  // the largest coarse sample
+      double estimate = -1.0;  // and the parabolas' vertices
+      for (int p = 0; p < n; ++p) {
+        double a[4];
+        for (int i = 0; i < 4; ++i) {
+          a[i] = std::abs(tau(i * c3, p));
+          if (a[i] / torque_max_[p] > coarse.ratio) coarse = Row{a[i] / torque_max_[p], p, i / 3.0};
+        }
+        for (int i = 1; i <= 2; ++i) {
+          const double curvature = a[i - 1] - 2.0 * a[i] + a[i + 1];
+          if (!(curvature < 0.0)) continue;
+          const double x = std::clamp(0.5 * (a[i - 1] - a[i + 1]) / curvature, -1.0, 1.0);
+          estimate = std::max(estimate, (a[i] + 0.5 * (a[i + 1] - a[i - 1]) * x +
+                                         0.5 * curvature * x * x) / torque_max_[p]);
+        }
+      }
+      if (std::max(coarse.ratio, estimate) < skip_below) {
+        row = coarse;
+        knot_tau = tau.row(samples_ - 1).transpose();
+        knot_sampled = true;
+        t0 += dt[j];
+        continue;
+      }
+      for (int l = 1; l < samples_ - 1; ++l)
+        if (l % c3 != 0) sample(l);
+    } else {
+      for (int l = knot_sampled ? 1 : 0; l < samples_; ++l) sample(l);
     }
     for (int l = 0; l < samples_; ++l)
       for (int p = 0; p < n; ++p) consider(p, l * step, tau(l, p));
