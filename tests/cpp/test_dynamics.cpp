@@ -10,9 +10,11 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace timejerk {
 namespace {
@@ -160,6 +162,73 @@ TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
     LimitConstraints c;
     torque.evaluate(objective, dt, 0.0, c);  // every row with its gradient
     ASSERT_EQ(c.with_gradient, N);
+    const int compared = testing::expect_rows_match_finite_differences(torque, objective, dt, c, 1e-5);
+    EXPECT_GT(compared, N * N * 9 / 10);
+  }
+}
+
+// At a fixed position the quadratic form's partials (dtau/dq' with the viscous term, M) are the
+// dual-number Newton-Euler's, on 2000 seeded states with a payload and both friction terms.
+TEST(Dynamics, FormPartialsEqualTheDualPartialsAtTheFormsPosition) {
+  DynamicsSettings s;
+  s.payload.mass = 4.0;
+  s.payload.center_of_mass = Eigen::Vector3d(0.02, -0.01, 0.06);
+  s.viscous = Eigen::VectorXd::LinSpaced(6, 0.2, 1.2);
+  s.coulomb = Eigen::VectorXd::Constant(1, 0.7);
+  const Dynamics d(Robot::ur10e(), s);
+  const int n = d.dof();
+  std::mt19937 rng(53);
+  std::vector<double> form(static_cast<std::size_t>(d.form_size()));
+  Eigen::MatrixXd dqd(n, n), mass(n, n), dq_ref, dqd_ref, mass_ref;
+  Eigen::VectorXd tau(n), tau_ref;
+  double worst = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::VectorXd q = random_q(rng, n), qd = random_q(rng, n, 2.0),
+                          qdd = random_q(rng, n, 8.0);
+    d.quadratic_form(q.data(), form.data());
+    d.form_partials(form.data(), qd.data(), dqd.data(), mass.data());
+    d.evaluate_form(form.data(), qd.data(), qdd.data(), tau.data());
+    d.partials(q, qd, qdd, tau_ref, dq_ref, dqd_ref, mass_ref);
+    const double scale = 1.0 + dqd_ref.cwiseAbs().maxCoeff() + mass_ref.cwiseAbs().maxCoeff();
+    worst = std::max({worst, (dqd - dqd_ref).cwiseAbs().maxCoeff() / scale,
+                      (mass - mass_ref).cwiseAbs().maxCoeff() / scale});
+    EXPECT_LT((tau - tau_ref).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + tau_ref.cwiseAbs().maxCoeff()));
+  }
+  EXPECT_LT(worst, 1e-11);
+}
+
+// With a TorqueSkipCache (the knots' quadratic forms) the rows whose peak is at a knot take
+// their gradient from the form (form_partials, q fixed there): the Jacobian still matches
+// finite differences of the whole constraint and the dual-number Jacobian without the cache.
+TEST(TorqueConstraint, KnotRowsGradientFromTheFormsMatchesFiniteDifferences) {
+  for (int degree : {5, 7}) {
+    const int N = 12;
+    const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+                                      Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
+                                      degree);
+    DynamicsSettings s;
+    s.payload.mass = 3.0;
+    s.viscous = Eigen::VectorXd::Constant(1, 0.5);
+    const TorqueConstraint torque(Dynamics(Robot::ur5e(), s), Robot::ur5e().effort_limits(), 9),
+        knots(Dynamics(Robot::ur5e(), s), Robot::ur5e().effort_limits(), 2);
+    std::mt19937 rng(degree + 100);
+    std::uniform_real_distribution<double> u(0.08, 0.2);
+    Eigen::VectorXd dt(N);
+    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    TorqueSkipCache cache;
+    LimitConstraints c, plain, ends;
+    torque.evaluate(objective, dt, 0.0, c, nullptr, &cache);  // every row with its gradient
+    torque.evaluate(objective, dt, 0.0, plain);
+    knots.evaluate(objective, dt, 0.0, ends);
+    ASSERT_EQ(c.with_gradient, N);
+    int at_knot = 0;
+    for (int j = 0; j < N; ++j) {
+      if (std::abs(c.value[j] - ends.value[j]) < 1e-12) ++at_knot;
+      const double scale = 1.0 + plain.jacobian.row(j).cwiseAbs().maxCoeff();
+      EXPECT_LT((c.jacobian.row(j) - plain.jacobian.row(j)).cwiseAbs().maxCoeff(), 1e-9 * scale)
+          << degree << " " << j;
+    }
+    EXPECT_GE(at_knot, 3) << degree;
     const int compared = testing::expect_rows_match_finite_differences(torque, objective, dt, c, 1e-5);
     EXPECT_GT(compared, N * N * 9 / 10);
   }

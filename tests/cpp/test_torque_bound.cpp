@@ -406,6 +406,51 @@ TEST(TorqueConstraint, IntervalsSkippedBelowTheMarginAreProvenLowTheOthersUnchan
   EXPECT_GE(kept, 5) << low;
 }
 
+// Intervals not proven low are sampled at s = 0, 1/3, 2/3, 1 first and keep that row when those
+// samples and their parabolas stay below fraction - 0.1. On 50 seeded sweeps of 60 intervals
+// (3000 rows, limits scaled so that the median row is at half its limit) every row that differs
+// from the full 16-sample row has its 200-sample peak below 0.85 (no row with a gradient or an
+// excess is lost); every row is at most the full one, and rows from 0.86 up are those of the
+// full sampling to the bit. (Every third sample, s = 0, 1/3, 2/3, 1, failed here: a 0.98 peak
+// next to a rest end kept a 0.74 row.)
+TEST(TorqueConstraint, CoarselySampledRowsArePeaksFarBelowTheFraction) {
+  std::mt19937 rng(59);
+  const Dynamics dynamics(Robot::ur10e(), DynamicsSettings());
+  int coarse = 0, kept = 0;
+  for (int seed = 0; seed < 50; ++seed) {
+    const int N = 60;
+    const TimeJerkObjective objective = sweep_objective(rng, N);
+    const Eigen::VectorXd dt = sweep_dt(rng, N);
+    LimitConstraints probe;
+    TorqueConstraint(dynamics, Robot::ur10e().effort_limits()).evaluate(objective, dt, 0.0, probe);
+    std::vector<double> ratios(probe.value.data(), probe.value.data() + N);
+    std::nth_element(ratios.begin(), ratios.begin() + N / 2, ratios.end());
+    const Eigen::VectorXd limit =
+        Robot::ur10e().effort_limits() * ((1.0 + ratios[N / 2]) / 0.5);
+    const TorqueConstraint torque(dynamics, limit), dense(dynamics, limit, 200),
+        ends(dynamics, limit, 2);
+    LimitConstraints screened, full, reference, knots;
+    torque.evaluate(objective, dt, 0.9, screened);
+    torque.evaluate(objective, dt, 0.0, full);
+    dense.evaluate(objective, dt, 0.0, reference);
+    ends.evaluate(objective, dt, 0.0, knots);
+    for (int j = 0; j < N; ++j) {
+      EXPECT_LE(screened.value[j], full.value[j] + 1e-12) << seed << " " << j;
+      if (screened.value[j] != full.value[j]) {
+        EXPECT_LT(reference.value[j] + 1.0, 0.85) << seed << " " << j;
+        // above both knots, below the full row: from the interior coarse samples
+        if (screened.value[j] > knots.value[j] + 1e-12) ++coarse;
+      }
+      if (full.value[j] + 1.0 >= 0.86) {
+        EXPECT_EQ(screened.value[j], full.value[j]) << seed << " " << j;
+        ++kept;
+      }
+    }
+  }
+  EXPECT_GE(coarse, 100) << kept;
+  EXPECT_GE(kept, 300) << coarse;
+}
+
 // The skip decisions carried between evaluations (TorqueSkipCache): reused while every interval
 // stays within 2 % of the lengths they were proven at, proven again beyond; on 200 random
 // timings within 2 % every reused skip is of an interval whose densely sampled peak is below

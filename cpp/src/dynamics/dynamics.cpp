@@ -250,29 +250,72 @@ void Dynamics::quadratic_form(const double* q, double* form) const {
     }
 }
 
+namespace {
+// evaluate_form's sums with the joint count NJ fixed at compile time (NJ = 0: n at run time):
+// the fixed loops unroll and vectorise (6 joints: the UR arms).
+template <int NJ>
+void form_sums(int dof, const double* form, const double* qd, const double* qdd, double* tau) {
+  const int n = NJ > 0 ? NJ : dof;
+  const double* M = form + n;
+  const double* C = M + n * n;
+  double acc[NJ > 0 ? NJ : 1];
+  double* t = NJ > 0 ? acc : tau;
+  for (int p = 0; p < n; ++p) t[p] = form[p];
+  for (int k = 0; k < n; ++k) {
+    const double a = qdd[k];
+    const double* m = M + k * n;
+    for (int p = 0; p < n; ++p) t[p] += m[p] * a;
+  }
+  const double* c = C;
+  for (int k = 0; k < n; ++k)
+    for (int l = k; l < n; ++l, c += n) {
+      const double w = qd[k] * qd[l];
+      for (int p = 0; p < n; ++p) t[p] += c[p] * w;
+    }
+  if (NJ > 0)
+    for (int p = 0; p < n; ++p) tau[p] = t[p];
+}
+}  // namespace
+
 void Dynamics::evaluate_form(const double* form, const double* qd, const double* qdd,
                              double* tau) const {
   const rne::Chain& chain = impl_->rne_chain;
   const int n = chain.dof;
-  const double* M = form + n;
-  const double* C = M + n * n;
-  for (int p = 0; p < n; ++p) tau[p] = form[p];
-  for (int k = 0; k < n; ++k) {
-    const double a = qdd[k];
-    const double* m = M + k * n;
-    for (int p = 0; p < n; ++p) tau[p] += m[p] * a;
+  if (n == 6) {
+    form_sums<6>(n, form, qd, qdd, tau);
+  } else if (n == 7) {
+    form_sums<7>(n, form, qd, qdd, tau);
+  } else {
+    form_sums<0>(n, form, qd, qdd, tau);
   }
-  int pair = 0;
-  for (int k = 0; k < n; ++k)
-    for (int l = k; l < n; ++l, ++pair) {
-      const double w = qd[k] * qd[l];
-      const double* c = C + pair * n;
-      for (int p = 0; p < n; ++p) tau[p] += c[p] * w;
-    }
   for (int i = 0; i < n; ++i) {
     if (chain.viscous.size()) tau[i] += chain.viscous[i] * qd[i];
     if (chain.coulomb.size()) tau[i] += chain.coulomb[i] * sign(qd[i]);
   }
+}
+
+void Dynamics::form_partials(const double* form, const double* qd, double* dqd,
+                             double* mass) const {
+  const rne::Chain& chain = impl_->rne_chain;
+  const int n = chain.dof;
+  const double* M = form + n;
+  for (int i = 0; i < n * n; ++i) mass[i] = M[i];
+  for (int i = 0; i < n * n; ++i) dqd[i] = 0.0;
+  // d/dq'_k of sum_{a<=b} c_ab q'_a q'_b: c_kk 2 q'_k, c_kl q'_l and c_lk q'_l.
+  const double* c = M + n * n;
+  for (int k = 0; k < n; ++k)
+    for (int l = k; l < n; ++l, c += n) {
+      if (l == k) {
+        for (int p = 0; p < n; ++p) dqd[k * n + p] += 2.0 * c[p] * qd[k];
+        continue;
+      }
+      for (int p = 0; p < n; ++p) {
+        dqd[k * n + p] += c[p] * qd[l];
+        dqd[l * n + p] += c[p] * qd[k];
+      }
+    }
+  if (chain.viscous.size())
+    for (int i = 0; i < n; ++i) dqd[i * n + i] += chain.viscous[i];
 }
 
 void Dynamics::enclose(const Interval* q, const Interval* qd, const Interval* qdd, Interval* tau,

@@ -16,9 +16,11 @@ constexpr double kSkipMargin = 0.1;
 // at least this many, and at least 1/kGroupShare of the intervals (a block then spans about
 // the same share of the move at any N, and so does its enclosure's width).
 constexpr int kGroup = 8, kGroupShare = 32;
-// A TorqueSkipCache's decisions are reused while every interval length is within this
-// (relative) of the lengths they were proven at.
+// A TorqueSkipCache block's decisions are reused while its intervals and their neighbours are
+// within this (relative) of the lengths they were proven at.
 constexpr double kReuseChange = 0.02;
+// Intervals not proven low are sampled at every kCoarseStride-th sample first (compute()).
+constexpr int kCoarseStride = 3;
 }  // namespace
 
 TorqueConstraint::TorqueConstraint(Dynamics dynamics, Eigen::VectorXd torque_max, int samples)
@@ -339,32 +341,35 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
     };
     // The knot s = 0 is the previous interval's s = 1 (q, q', q'' are continuous there).
     if (knot_sampled) tau.row(0) = knot_tau.transpose();
-    // Coarse first: the samples at s = 0, 1/3, 2/3, 1 of the grid (its samples 0, c, 2c, 3c,
-    // the knots from their forms: two Newton-Euler calls) and, per joint, the vertices of the
-    // parabolas through three consecutive of them. An interval whose samples and vertices stay
-    // below skip_below (no gradient there, far from its limit) keeps its largest coarse sample
-    // as its row (at most the dense row: the same samples, fewer); any other is sampled
-    // on the whole grid, which the coarse samples belong to (the same values: its rows are
-    // those of the dense sampling to the bit). On the UR5e plans of benchmarks/bench_torque.py
-    // half of the intervals not proven low are low all the same (the interval enclosure of one
-    // interval is loose there).
-    const int c3 = (samples_ - 1) / 3;
-    if (!peaks && skip_below > 0.0 && c3 >= 2 && 3 * c3 == samples_ - 1) {
-      for (int i = knot_sampled ? 1 : 0; i < 4; ++i) sample(i * c3);
+    // Coarse first: every kCoarseStride-th sample of the grid (s = 0, 1/5, ..., 1 at 16
+    // samples; the knots from their forms: four Newton-Euler calls) and, per joint, the
+    // vertices of the parabolas through three consecutive of them. An interval whose samples
+    // and vertices stay below skip_below (no gradient there, far from its limit) keeps its
+    // largest coarse sample as its row (at most the dense row: the same samples, fewer); any
+    // other is sampled on the whole grid, which the coarse samples belong to (the same values:
+    // its rows are those of the dense sampling to the bit). On the UR5e plans of
+    // benchmarks/bench_torque.py about half of the intervals not proven low are low all the
+    // same (one interval's interval enclosure is loose there). Every third of the grid, s = 0,
+    // 1/3, 2/3, 1, missed a 0.98 peak near a rest end that the screening test found.
+    const int stride = kCoarseStride, K = (samples_ - 1) / stride + 1;
+    if (!peaks && skip_below > 0.0 && K >= 4 && (K - 1) * stride == samples_ - 1) {
+      for (int i = knot_sampled ? 1 : 0; i < K; ++i) sample(i * stride);
       Row coarse;  // the largest coarse sample
       double estimate = -1.0;  // and the parabolas' vertices
       for (int p = 0; p < n; ++p) {
-        double a[4];
-        for (int i = 0; i < 4; ++i) {
-          a[i] = std::abs(tau(i * c3, p));
-          if (a[i] / torque_max_[p] > coarse.ratio) coarse = Row{a[i] / torque_max_[p], p, i / 3.0};
+        const double limit = torque_max_[p];
+        for (int i = 0; i < K; ++i) {
+          const double r = std::abs(tau(i * stride, p)) / limit;
+          if (r > coarse.ratio) coarse = Row{r, p, static_cast<double>(i) / (K - 1)};
         }
-        for (int i = 1; i <= 2; ++i) {
-          const double curvature = a[i - 1] - 2.0 * a[i] + a[i + 1];
+        for (int i = 1; i + 1 < K; ++i) {
+          const double a = std::abs(tau((i - 1) * stride, p)), b = std::abs(tau(i * stride, p)),
+                       c = std::abs(tau((i + 1) * stride, p));
+          const double curvature = a - 2.0 * b + c;
           if (!(curvature < 0.0)) continue;
-          const double x = std::clamp(0.5 * (a[i - 1] - a[i + 1]) / curvature, -1.0, 1.0);
-          estimate = std::max(estimate, (a[i] + 0.5 * (a[i + 1] - a[i - 1]) * x +
-                                         0.5 * curvature * x * x) / torque_max_[p]);
+          const double x = std::clamp(0.5 * (a - c) / curvature, -1.0, 1.0);
+          estimate =
+              std::max(estimate, (b + 0.5 * (c - a) * x + 0.5 * curvature * x * x) / limit);
         }
       }
       if (std::max(coarse.ratio, estimate) < skip_below) {
@@ -375,7 +380,7 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
         continue;
       }
       for (int l = 1; l < samples_ - 1; ++l)
-        if (l % c3 != 0) sample(l);
+        if (l % stride != 0) sample(l);
     } else {
       for (int l = knot_sampled ? 1 : 0; l < samples_; ++l) sample(l);
     }
@@ -478,17 +483,30 @@ void TorqueConstraint::compute(const TimeJerkObjective& objective,
   ws.adjoint.begin(columns);
   Eigen::VectorXd torque;
   Eigen::MatrixXd dq, dqd, mass;
+  // A row whose peak is at a knot (s = 0 or s = 1 up to the grid's rounding) with the knots'
+  // forms: q is the waypoint there, fixed as dt moves (no free knots), so only dtau/dq' and
+  // dtau/dq'' enter, both from the knot's quadratic form (Dynamics::form_partials) instead of
+  // the dual-number Newton-Euler. On the UR5e plans most rows with a gradient peak at a knot.
+  const bool knot_partials = forms && objective.boundary().free_knots() == 0;
   for (std::size_t a = 0; a < active.size(); ++a) {
     const int j = active[a];
     const Row& row = rows[static_cast<std::size_t>(j)];
     state(j, row.s);
-    dynamics_.partials(q, qd, qdd, torque, dq, dqd, mass);
+    const int knot = !knot_partials ? -1 : row.s == 0.0 ? j : row.s >= 1.0 - 1e-12 ? j + 1 : -1;
+    if (knot >= 0) {
+      const double* form = forms + form_size * static_cast<std::size_t>(knot);
+      torque.resize(n), dq.setZero(n, n), dqd.resize(n, n), mass.resize(n, n);
+      dynamics_.evaluate_form(form, qd.data(), qdd.data(), torque.data());
+      dynamics_.form_partials(form, qd.data(), dqd.data(), mass.data());
+    } else {
+      dynamics_.partials(q, qd, qdd, torque, dq, dqd, mass);
+    }
     const int p = row.joint;
     const double scale =
         (torque[p] >= 0.0 ? 1.0 : -1.0) / torque_max_[p] * (penalized ? weights[j] : 1.0);
     for (int k = 0; k < n; ++k) {
       const int c = penalized ? k : static_cast<int>(a) * n + k;
-      ws.adjoint.seed_value(c, 0, k, j, row.s, scale * dq(p, k));
+      if (knot < 0) ws.adjoint.seed_value(c, 0, k, j, row.s, scale * dq(p, k));
       ws.adjoint.seed_value(c, 1, k, j, row.s, scale * dqd(p, k));
       ws.adjoint.seed_value(c, 2, k, j, row.s, scale * mass(p, k));
     }

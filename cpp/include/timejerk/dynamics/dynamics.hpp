@@ -93,6 +93,11 @@ class Dynamics {
   int form_size() const;
   void quadratic_form(const double* q, double* form) const;
   void evaluate_form(const double* form, const double* qd, const double* qdd, double* tau) const;
+  /// The partial derivatives of evaluate_form's tau at the form's position: dtau/dqd (n, n)
+  /// [N m s/rad] (with the viscous term; the Coulomb step has derivative 0 off q' = 0) into
+  /// `dqd` and dtau/dqdd = M(q) (n, n) [kg m^2] into `mass`, both column-major (n^2 doubles
+  /// each); equal to partials() at that position to rounding, without its dual numbers.
+  void form_partials(const double* form, const double* qd, double* dqd, double* mass) const;
 
   /// An enclosure of tau (n,) [N m] over every state in the box q x qd x qdd (n Intervals each,
   /// [rad], [rad/s], [rad/s^2]): the templated RNE in outward-rounded interval arithmetic;

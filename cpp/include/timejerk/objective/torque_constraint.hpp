@@ -17,13 +17,18 @@
 // interval arithmetic over the Bernstein ranges of q, q', q'' on blocks of max(8, N / 32)
 // intervals, halved where a block's enclosure is not low enough) are sampled at their knots only:
 // those rows carry no gradient and cannot be violated, so no peak that matters is missed. A
-// planner run passes a TorqueSkipCache: the decisions are then proven again only once some
-// interval length has moved by more than 2 % since their proof (reused on 80-90 % of the
-// evaluations of the UR5e plans of benchmarks/bench_torque.py), a reused interval whose knot
-// torques reach the skip level being sampled densely.
+// planner run passes a TorqueSkipCache: a block's decisions are then proven again only once one
+// of its intervals or their neighbours has moved by more than 2 % since their proof (on the
+// M = 1000 UR5e plan of benchmarks/bench_torque.py 2.4 % of the blocks are proven again per
+// evaluation), a reused interval whose knot torques reach the skip level being sampled densely.
+// The other intervals are sampled at every third sample of the grid first (s = 0, 1/5, ..., 1
+// at 16 samples); one whose samples and their parabolas' vertices stay below the skip level keeps
+// its largest such sample as its row (no gradient, no violation; the screening test holds every
+// such row's 200-sample peak below 0.85), the others are sampled on the whole grid.
 // The samples run the Newton-Euler on doubles (Dynamics::evaluate, equal to KDL's to rounding);
 // with a TorqueSkipCache the knots' samples come from per-waypoint quadratic forms
-// (Dynamics::quadratic_form, built once per run: q is fixed at the knots).
+// (Dynamics::quadratic_form, built once per run: q is fixed at the knots), and so does the
+// gradient of a row whose peak is at a knot (Dynamics::form_partials; without free knots).
 // The gradient is the chain rule through the spline's adjoint at fixed s: dtau/dq'' = M(q),
 // dtau/dq' and dtau/dq by dual numbers through the same Newton-Euler (Dynamics::partials), and
 // dq^(d)(s)/ddt from the adjoint of the factored spline system (one right-hand side per joint
@@ -53,17 +58,18 @@ struct TorquePeaks {
 
 /// What consecutive evaluations of one planner run share (evaluate's and penalize's `reuse`):
 /// the skip decisions (intervals proven below `fraction` - 0.1 by the interval Newton-Euler)
-/// and the dt they were proven at. While every interval length stays within 2 % of that dt
-/// they are reused instead of proven again, and a reused interval whose knot torques reach the
-/// skip level is sampled densely all the same. Not a certificate (check()'s certify_torque is):
+/// and the dt they were proven at, per block of max(8, N / 32) intervals: while a block's
+/// intervals and their neighbours stay within 2 % of that dt its decisions are reused instead
+/// of proven again, and a reused interval whose knot torques reach the skip level is sampled
+/// densely all the same. Not a certificate (check()'s certify_torque is):
 /// it only chooses which intervals the rows sample. Owned by one run of one objective, on one
 /// thread; a run's results depend only on its own sequence of evaluations (deterministic).
 struct TorqueSkipCache {
   Eigen::VectorXd dt;         ///< (N,) where the decisions were proven [s]; empty: none yet
   std::vector<double> skip;   ///< (N,) the proven enclosure ratio of a skipped interval, else -1
   double fraction = -1.0;     ///< the fraction they were proven for
-  int proofs = 0;             ///< evaluations that proved the decisions
-  int reuses = 0;             ///< evaluations that reused them
+  int proofs = 0;             ///< evaluations that proved the decisions of some block
+  int reuses = 0;             ///< evaluations that reused those of every block
   int unskipped = 0;          ///< reused intervals sampled densely (their knots reached the level)
   /// The knots' torques from Dynamics::quadratic_form at each waypoint (q is fixed there, only
   /// q' and q'' move with dt): `knots` (N+1, n) the waypoints they are of (empty: none yet),
