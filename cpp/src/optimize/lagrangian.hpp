@@ -59,4 +59,9 @@ Eigen::VectorXd prolong_dt(const std::vector<int>& knots, const Eigen::VectorXd&
 Eigen::VectorXd rest_shape(const TimeJerkObjective& objective, const std::vector<int>& knots,
                            int reach);
 
+/// With a full start state (SplineBoundary::start_higher, free knots 1..m): a start `x` (N,)
+/// [s] whose first m + 1 intervals (the path's first interval, split at the free knots) are
+/// re-laid in place as m short ones of 2.5 % of that interval each, then the rest of it.
+void free_head(const TimeJerkObjective& objective, Eigen::VectorXd& x);
+
 }  // namespace timejerk

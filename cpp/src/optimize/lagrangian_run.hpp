@@ -138,9 +138,10 @@ struct Run {
   // The time-scale ratio of interval j at the last evaluation: the largest (peak / limit)^(1/d)
   // over its joints and limited quantities (d = 1, 2, 3 for velocity, acceleration, jerk; the
   // torque rows count like an acceleration, the tool rows by tool_ratio).
-  double interval_ratio(int j) const {
+  // With `c` (PenalizedLimits::constraints of an earlier evaluation) for the joint rows.
+  double interval_ratio(int j) const { return interval_ratio(j, pl.constraints); }
+  double interval_ratio(int j, const Eigen::VectorXd& c) const {
     const int N = objective.dimension(), n = objective.dof(), Q = objective.limited_quantities();
-    const Eigen::VectorXd& c = pl.constraints;
     double r = 0.0;
     for (int q = 0; q < Q; ++q)
       for (int p = 0; p < n; ++p) {
@@ -221,6 +222,24 @@ Eigen::VectorXd stretched(Run& run, const Eigen::VectorXd& y, const Eigen::Vecto
 // The evaluations stretched() spends at most (besides Run::scaled's).
 constexpr int stretch_rounds() { return 6; }
 
+// How lengthened() spreads an interval's excess onto its neighbours.
+struct Lengthening {
+  int reach = 0;         // neighbours on each side an interval's factor reaches [intervals]
+  bool taper = false;    // the factor falls off by a raised cosine over the reach (else flat)
+  int box = 0;           // then three box means of this half-width smooth it (0: none)
+  double cap = kInf;     // the largest log factor of an interval per round
+  double over = 0.0;     // a round runs while some interval's log ratio exceeds this
+  int rounds = 0;        // at most this many rounds, one evaluation each
+};
+
+// The one local lengthening of stretched() and fit_locally(): from `dt` (its joint rows `c`, its
+// uniform-scale estimate `best` [s]), each round lengthens every interval over its limits by
+// its ratio (Run::interval_ratio, as a log factor capped at how.cap), spread as `how` says,
+// and evaluates. Returns the round whose uniform-scale estimate is least (`best` updated;
+// `dt` itself when none is less), evaluated last when it is not `dt` or `start_evaluated`.
+Eigen::VectorXd lengthened(Run& run, const Eigen::VectorXd& dt, Eigen::VectorXd c, double& best,
+                           bool start_evaluated, const Lengthening& how, double fraction);
+
 // A start `dt` over its limits in a few places (a coarse level's timing spread onto dense
 // knots, starts.cpp) lengthened locally: up to `steps` times, each interval over its limits by
 // its ratio (Run::interval_ratio), the factor spread over `reach` neighbours on each side by a
@@ -229,5 +248,20 @@ constexpr int stretch_rounds() { return 6; }
 // Returns the step whose uniform scale onto the limits is the shortest, evaluated last (not
 // scaled).
 Eigen::VectorXd fit_locally(Run& run, Eigen::VectorXd dt, double fraction, int steps, int reach);
+
+// A splice's subproblem end `dt` (evaluated last: its rows are the run's) repaired interval by
+// interval into `y`: every interval next to one over a limit lengthened by the square
+// (kRepairGain) of the largest ratio (Run::interval_ratio) of itself and its two neighbours,
+// times 1 + kRepairPad; false when no interval is over, or one by more than kRepairAbove.
+// Why the neighbours and the square: a peak at a knot depends on both intervals beside it, and
+// the spline spreads a lengthened interval's slack onto its neighbours; on a 200-waypoint splice
+// the plain ratio left 45-60 % of the excess per step, the square with the neighbours certified
+// in one step (two at most) on each of its subproblem ends.
+constexpr double kRepairPad = 1e-5;
+constexpr int kRepairs = 4;
+// Intervals further over than this ratio: no repair (a last step onto the limits, not a search).
+constexpr double kRepairAbove = 1.05;
+constexpr double kRepairGain = 2.0;
+bool repaired(const Run& run, const Eigen::VectorXd& dt, Eigen::VectorXd& y);
 
 }  // namespace timejerk::lagrangian_detail

@@ -2,8 +2,8 @@
 // the knot polyline), and the pieces of the coarse-level (multigrid) start: the knots every
 // `stride`-th waypoint (both ends and every rest knot kept) are timed first, their interval
 // lengths are spread back onto the dense knots (near the rest knots in the forward-backward
-// pass's shape), and the spread is lengthened where it exceeds the limits (fit_locally, the
-// one piece that evaluates).
+// pass's shape; lagrangian_tighten.cpp's fit_locally then lengthens it where it exceeds the
+// limits); and a full start state's free-knot head (free_head).
 //
 // Why the spread is smooth: the spline through dense knots turns a relative jump eps between
 // neighbouring interval lengths h into an acceleration ~ eps v / h, so the coarse lengths are
@@ -16,7 +16,6 @@
 // acceleration the time to the i-th of equal chords grows like sqrt(i)); a smooth spread there
 // needed 6.5x amax on a velocity-limited 1000-waypoint UR5e path.
 #include "lagrangian.hpp"
-#include "lagrangian_run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -233,41 +232,21 @@ Eigen::VectorXd rest_shape(const TimeJerkObjective& objective, const std::vector
   return shape;
 }
 
-namespace lagrangian_detail {
 
-Eigen::VectorXd fit_locally(Run& run, Eigen::VectorXd dt, double fraction, int steps, int reach) {
-  const int N = run.objective.dimension();
-  const LimitPenalty none;
-  Eigen::VectorXd g(N), grow(N), taper(reach + 1), best_dt = dt;
-  for (int d = 0; d <= reach; ++d) taper[d] = 0.5 * (1.0 + std::cos(M_PI * d / (reach + 1.0)));
-  run.evaluate(dt, fraction, none);
-  double best = run.limit_scale() * run.e.total_time;
-  for (int step = 0; step < steps; ++step) {
-    bool over = false;
-    for (int j = 0; j < N; ++j) {
-      const double r = run.interval_ratio(j);
-      g[j] = r > 1.0 ? std::log(r) : 0.0;
-      over = over || r > 1.0 + 1e-4;
-    }
-    if (!over) break;
-    grow.setZero();
-    for (int j = 0; j < N; ++j) {
-      if (!(g[j] > 0.0)) continue;
-      for (int k = std::max(j - reach, 0); k <= std::min(j + reach, N - 1); ++k)
-        grow[k] = std::max(grow[k], g[j] * taper[std::abs(k - j)]);
-    }
-    dt = dt.cwiseProduct(grow.array().exp().matrix());
-    run.evaluate(dt, fraction, none);
-    const double scaled = run.limit_scale() * run.e.total_time;
-    if (scaled < best) {
-      best = scaled;
-      best_dt = dt;
-    }
-  }
-  if (!(best_dt.array() == dt.array()).all()) run.evaluate(best_dt, fraction, none);
-  return best_dt;
+// Why the free-knot head: the first piece keeps the running state's q..q^(2m) and only q^(k)
+// is free in it, so a long first piece extends the running state's Taylor polynomial and bends
+// its jerk far past jmax (a uniform scale up makes it worse); the optimum's first m intervals are
+// short (2-3 % of the path's first interval on bench_splice.py's 20-waypoint splices, 18-28 ms),
+// its (m+1)-th nearly the whole of it. On 5 of those splices the engine's starts took the
+// polish 228 evaluations (median), 159 with this head (tests/python/test_splice_speed.py).
+constexpr double kFreeHead = 0.025;
+
+void free_head(const TimeJerkObjective& objective, Eigen::VectorXd& x) {
+  const int m = objective.boundary().free_knots();
+  if (m <= 0 || x.size() <= m) return;
+  const double total = x.head(m + 1).sum();
+  x.head(m).setConstant(kFreeHead * total);
+  x[m] = (1.0 - m * kFreeHead) * total;
 }
-
-}  // namespace lagrangian_detail
 
 }  // namespace timejerk
