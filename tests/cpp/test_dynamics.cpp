@@ -145,20 +145,41 @@ TEST(Dynamics, PartialsMatchFiniteDifferences) {
 
 using testing::smooth_joint_path;
 
+namespace {
+
+// A 12-interval smooth path on one joint at `degree` and UR5e dynamics with a 3 kg payload and
+// viscous friction, its torque rows at `samples` per interval, and seeded random dt in
+// [0.08, 0.2] s: the setting of the torque Jacobian tests below.
+struct TorqueCase {
+  static constexpr int N = 12;
+  TimeJerkObjective objective;
+  DynamicsSettings settings;
+  Eigen::VectorXd dt;
+  TorqueCase(int degree, unsigned seed)
+      : objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
+                  Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1, degree),
+        dt(N) {
+    settings.payload.mass = 3.0;
+    settings.viscous = Eigen::VectorXd::Constant(1, 0.5);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.08, 0.2);
+    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+  }
+  TorqueConstraint torque(int samples) const {
+    return TorqueConstraint(Dynamics(Robot::ur5e(), settings), Robot::ur5e().effort_limits(),
+                            samples);
+  }
+};
+
+}  // namespace
+
 TEST(TorqueConstraint, JacobianMatchesFiniteDifferencesOfTheWholeConstraint) {
   for (int degree : {5, 7}) {
-    const int N = 12;
-    const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
-                                      Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
-                                      degree);
-    DynamicsSettings s;
-    s.payload.mass = 3.0;
-    s.viscous = Eigen::VectorXd::Constant(1, 0.5);
-    const TorqueConstraint torque(Dynamics(Robot::ur5e(), s), Robot::ur5e().effort_limits(), 9);
-    std::mt19937 rng(degree);
-    std::uniform_real_distribution<double> u(0.08, 0.2);
-    Eigen::VectorXd dt(N);
-    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    const TorqueCase k(degree, degree);
+    const int N = k.N;
+    const TimeJerkObjective& objective = k.objective;
+    const Eigen::VectorXd& dt = k.dt;
+    const TorqueConstraint torque = k.torque(9);
     LimitConstraints c;
     torque.evaluate(objective, dt, 0.0, c);  // every row with its gradient
     ASSERT_EQ(c.with_gradient, N);
@@ -202,19 +223,11 @@ TEST(Dynamics, FormPartialsEqualTheDualPartialsAtTheFormsPosition) {
 // finite differences of the whole constraint and the dual-number Jacobian without the cache.
 TEST(TorqueConstraint, KnotRowsGradientFromTheFormsMatchesFiniteDifferences) {
   for (int degree : {5, 7}) {
-    const int N = 12;
-    const TimeJerkObjective objective(smooth_joint_path(N), Eigen::VectorXd::Constant(1, 3.0),
-                                      Eigen::VectorXd::Constant(1, 10.0), std::nullopt, 0.9, 0.1,
-                                      degree);
-    DynamicsSettings s;
-    s.payload.mass = 3.0;
-    s.viscous = Eigen::VectorXd::Constant(1, 0.5);
-    const TorqueConstraint torque(Dynamics(Robot::ur5e(), s), Robot::ur5e().effort_limits(), 9),
-        knots(Dynamics(Robot::ur5e(), s), Robot::ur5e().effort_limits(), 2);
-    std::mt19937 rng(degree + 100);
-    std::uniform_real_distribution<double> u(0.08, 0.2);
-    Eigen::VectorXd dt(N);
-    for (int i = 0; i < N; ++i) dt[i] = u(rng);
+    const TorqueCase k(degree, degree + 100);
+    const int N = k.N;
+    const TimeJerkObjective& objective = k.objective;
+    const Eigen::VectorXd& dt = k.dt;
+    const TorqueConstraint torque = k.torque(9), knots = k.torque(2);
     TorqueSkipCache cache;
     LimitConstraints c, plain, ends;
     torque.evaluate(objective, dt, 0.0, c, nullptr, &cache);  // every row with its gradient
