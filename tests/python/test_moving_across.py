@@ -75,20 +75,26 @@ def _unit_normal(rng, t):
     return n / np.linalg.norm(n)
 
 
+def _random_end(rng, task, path):
+    """A random end of `task` on `path`: (which end, its arc length, its joint position, the
+    path's tangent there, a tool speed along it [m/s] and its acceleration along it [m/s^2]),
+    speeding up from the start and slowing into the end (a 2 s time scale over 0.15 m would
+    otherwise have to reverse: a ValueError of its own)."""
+    end = "start" if rng.random() < 0.5 else "end"
+    s = 0.0 if end == "start" else path.length
+    q = np.asarray(task.waypoints[0 if end == "start" else -1])
+    t = np.asarray(path.tangent(s))
+    speed, along = rng.uniform(0.02, 0.12), rng.uniform(0.0, 0.5)
+    return end, s, q, t, speed, along if end == "start" else -along
+
+
 def _case(rng, kind, across):
     """A random state at a random end of path `kind`: (task at rest, end, q', q'', the across
     speed and acceleration given, the allowance of each)."""
     path, centre = PATHS[kind]
     task = tj.Task(ROBOT, path, SEED, intervals=20, duration=DURATION, vmax=3.0, amax=10.0,
                    tolerance=TOLERANCE)
-    end = "start" if rng.random() < 0.5 else "end"
-    s = 0.0 if end == "start" else path.length
-    q = np.asarray(task.waypoints[0 if end == "start" else -1])
-    t = np.asarray(path.tangent(s))
-    # speeding up from the start, slowing into the end (a 2 s time scale over 0.15 m would
-    # otherwise have to reverse: a ValueError of its own)
-    speed, along = rng.uniform(0.02, 0.12), rng.uniform(0.0, 0.5)
-    along = along if end == "start" else -along
+    end, s, q, t, speed, along = _random_end(rng, task, path)
     v_allowed = ACROSS_SPEED + RELATIVE * speed
     v_across = a_across = 0.0
     if across == "velocity":
@@ -226,12 +232,7 @@ def _jerk_limited_case(rng, kind, magnitude):
     path, centre = PATHS[kind]
     task = tj.Task(ROBOT, path, SEED, duration=DURATION, vmax=3.0, amax=10.0, jmax=JMAX,
                    tolerance=TOLERANCE)
-    end = "start" if rng.random() < 0.5 else "end"
-    s = 0.0 if end == "start" else path.length
-    q = np.asarray(task.waypoints[0 if end == "start" else -1])
-    t = np.asarray(path.tangent(s))
-    speed, along = rng.uniform(0.02, 0.12), rng.uniform(0.0, 0.5)
-    along = along if end == "start" else -along
+    end, s, q, t, speed, along = _random_end(rng, task, path)
     n = _unit_normal(rng, t)
     v_across = 0.5 * ACROSS_SPEED * _unit_normal(rng, t)  # within the across-speed allowance
     a = along * t + speed ** 2 * _curvature(path, centre, AXES[kind], s) + magnitude * n
