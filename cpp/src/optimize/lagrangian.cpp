@@ -280,9 +280,11 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
     run.evaluate(x, fraction, none);
     x = run.scaled(x, fraction, none);
     double fx = run.e.feasible ? run.e.fitness : kInf;
-    if (time_alone) {
+    // The forward-backward pass (from the end states' path speeds with `moving_ends`) as a
+    // start, scaled; kept when it certifies better.
+    const auto forward_backward = [&](bool moving_ends) {
       try {
-        Eigen::VectorXd y = forward_backward_start(objective);
+        Eigen::VectorXd y = forward_backward_start(objective, moving_ends);
         free_head(objective, y);
         run.evaluate(y, fraction, none);
         y = run.scaled(y, fraction, none);
@@ -292,6 +294,9 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
         }
       } catch (const Error&) {  // a spline the double precision cannot hold: skip this start
       }
+    };
+    if (time_alone) {
+      forward_backward(false);
       if (!torque && !tool && N > kCoarseAbove) {
         Eigen::VectorXd y = coarse_start(run, x, reference0, fraction);
         if (y.size() == N) {
@@ -318,17 +323,7 @@ SqpResult minimize(const TimeJerkObjective& objective, const Eigen::Ref<const Ei
       // states' path speeds too (the uniform scale of the baseline, which a moving end does not
       // scale exactly, starts 2.5-5.6x above the optimum of a 200-waypoint splice, this 1.2x),
       // no tightening (it gained nothing on those splices).
-      try {
-        Eigen::VectorXd y = forward_backward_start(objective, true);
-        free_head(objective, y);
-        run.evaluate(y, fraction, none);
-        y = run.scaled(y, fraction, none);
-        if (run.e.feasible && run.e.fitness < fx) {
-          x = y;
-          fx = run.e.fitness;
-        }
-      } catch (const Error&) {
-      }
+      forward_backward(true);
     }
     // From a moving end no start may certify (its state does not scale): the least violating
     // point evaluated (Run::keep), not the first start (bench_splice.py's 200-waypoint
